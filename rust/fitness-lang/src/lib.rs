@@ -1,0 +1,1 @@
+//! The evaluator language of Creature Farm.

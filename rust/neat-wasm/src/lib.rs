@@ -1,0 +1,1 @@
+//! The NEAT engine of Creature Farm.

@@ -1,0 +1,1 @@
+//! Creatures, worlds, sensors, motors and evaluators on Rapier.
