@@ -1,0 +1,123 @@
+#!/usr/bin/env node
+// Runs every test of the project, each under its own header, and ends with a
+// summary of which sections passed. A failing section does not stop the
+// others (one CI run shows every problem), except that sections which need
+// the WASM module are skipped when it did not build. Exit code 1 if any
+// section failed or was skipped.
+//
+// `npm test` runs `node scripts/setup.mjs --test` first; this script assumes
+// the tools are in place.
+//
+// Usage: node scripts/test.mjs [group...]
+//   groups: rust (fmt, clippy, cargo test), typecheck, unit, browser; default all.
+
+import { join } from 'node:path';
+import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
+import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
+
+const bin = (name) => join(ROOT, 'node_modules', '.bin', name);
+const node = (script, args = []) => [process.execPath, [join(ROOT, script), ...args]];
+
+/**
+ * The sections in order. `needs` names sections that must have passed for
+ * this one to be meaningful; `groups` says which command-line groups run it.
+ */
+const SECTIONS = [
+  {
+    id: 'rust-fmt',
+    title: 'Rust: cargo fmt --check',
+    groups: ['rust'],
+    cmd: ['cargo', ['fmt', '--manifest-path', WORKSPACE_MANIFEST, '--all', '--', '--check']],
+  },
+  {
+    id: 'rust-clippy',
+    title: 'Rust: cargo clippy --workspace --all-targets -- -D warnings',
+    groups: ['rust'],
+    cmd: ['cargo', ['clippy', '--manifest-path', WORKSPACE_MANIFEST, '--workspace', '--all-targets', '--', '-D', 'warnings']],
+  },
+  {
+    id: 'rust-test',
+    title: 'Rust: cargo test --workspace',
+    groups: ['rust'],
+    cmd: ['cargo', ['test', '--manifest-path', WORKSPACE_MANIFEST, '--workspace']],
+  },
+  {
+    id: 'wasm',
+    title: 'WASM module build',
+    groups: ['typecheck', 'browser'],
+    cmd: node('scripts/build-wasm.mjs'),
+  },
+  {
+    id: 'typecheck',
+    title: 'TypeScript: tsc --noEmit (strict; app, workers, tooling)',
+    groups: ['typecheck'],
+    needs: ['wasm'],
+    cmds: [
+      [bin('tsc'), ['--noEmit', '-p', 'web/tsconfig.json']],
+      [bin('tsc'), ['--noEmit', '-p', 'web/tsconfig.worker.json']],
+      [bin('tsc'), ['--noEmit', '-p', 'tsconfig.json']],
+    ],
+  },
+  {
+    id: 'unit',
+    title: 'Unit tests: vitest run',
+    groups: ['unit'],
+    cmd: [bin('vitest'), ['run']],
+  },
+  {
+    id: 'web-build',
+    title: 'Web app production build (vite build -> web/dist)',
+    groups: ['browser'],
+    needs: ['wasm'],
+    cmd: [bin('vite'), ['build', '--config', 'web/vite.config.ts']],
+  },
+  {
+    id: 'browser',
+    title: 'Browser tests: Playwright in Chromium',
+    groups: ['browser'],
+    needs: ['web-build'],
+    cmd: [bin('playwright'), ['test']],
+  },
+];
+
+const wanted = process.argv.slice(2);
+const known = new Set(SECTIONS.flatMap((s) => s.groups));
+for (const g of wanted) {
+  if (!known.has(g)) {
+    console.error(`test: unknown group "${g}"; groups are ${[...known].join(', ')}`);
+    process.exit(2);
+  }
+}
+const selected = SECTIONS.filter((s) => wanted.length === 0 || s.groups.some((g) => wanted.includes(g)));
+
+const results = new Map();
+const startedAll = Date.now();
+for (const s of selected) {
+  section(s.title);
+  const missing = (s.needs ?? []).filter((id) => results.has(id) && results.get(id).status !== 'passed');
+  if (missing.length > 0) {
+    console.log(`skipped: needs ${missing.join(', ')}, which did not pass`);
+    results.set(s.id, { title: s.title, status: 'skipped', ms: 0 });
+    continue;
+  }
+  const t0 = Date.now();
+  try {
+    for (const [cmd, args] of s.cmds ?? [s.cmd]) run(cmd, args);
+    results.set(s.id, { title: s.title, status: 'passed', ms: Date.now() - t0 });
+  } catch (err) {
+    if (!(err instanceof StepError)) throw err;
+    console.log(err.message);
+    results.set(s.id, { title: s.title, status: 'FAILED', ms: Date.now() - t0 });
+  }
+}
+
+section('Summary');
+for (const r of results.values()) {
+  console.log(`  ${r.status.padEnd(8)} ${r.title}${r.ms ? ` (${formatSeconds(r.ms)})` : ''}`);
+}
+const all = [...results.values()];
+const passed = all.filter((r) => r.status === 'passed').length;
+const failed = all.length - passed;
+console.log(`  total time ${formatSeconds(Date.now() - startedAll)}`);
+console.log(`sections: ${passed} passed, ${failed} failed`);
+process.exitCode = failed === 0 ? 0 : 1;

@@ -1,0 +1,214 @@
+/**
+ * The messages between the main thread and the XOR evolution worker
+ * (`xor.worker.ts`). Both sides import these types, so a message that one
+ * side sends is a message the other side knows; the guards at the bottom
+ * check what arrives, because `postMessage` data is untyped at run time.
+ *
+ * Flow:
+ *   main → worker  `xor/start` (a fresh population from seed + config),
+ *                  `xor/pause`, `xor/resume`
+ *   worker → main  `ready` once the WASM module is instantiated,
+ *                  `xor/progress` while generations run (throttled),
+ *                  `xor/stopped` when the run ends or pauses (always carries
+ *                  the latest progress, so the UI never misses the last one),
+ *                  `error` for any failure (WASM errors and panics included).
+ *
+ * A worker that reported `fatal: true` must be terminated and replaced: its
+ * WASM instance may be left inconsistent by a panic.
+ */
+
+/** Settings of one XOR run, chosen on the page. */
+export interface XorRunSettings {
+  /** Seed of the population's RNG; same seed and config give the same run. */
+  seed: number;
+  /** NEAT config overrides as JSON text (`{}` for the defaults). */
+  configJson: string;
+  /** The run stops after this many generations if it has not solved XOR. */
+  maxGenerations: number;
+}
+
+/** Main thread → worker. */
+export type MainToWorker =
+  | { type: 'xor/start'; settings: XorRunSettings }
+  | { type: 'xor/pause' }
+  | { type: 'xor/resume' };
+
+/** One node of a network as the diagram draws it. */
+export interface DiagramNode {
+  id: number;
+  kind: 'input' | 'bias' | 'hidden' | 'output';
+  /** Activation function name, shown as a tooltip. */
+  activation: string;
+}
+
+/** One connection of a network as the diagram draws it. */
+export interface DiagramLink {
+  from: number;
+  to: number;
+  weight: number;
+  enabled: boolean;
+}
+
+/** A genome reduced to what the diagram needs (see `neat/genome-view.ts`). */
+export interface NetworkView {
+  nodes: DiagramNode[];
+  links: DiagramLink[];
+}
+
+/** The state of an XOR run after one generation, for the page. */
+export interface XorProgress {
+  /** Index of the generation just evaluated; the initial population is generation 0. */
+  generation: number;
+  /** Best fitness of the generation just evaluated (max 4). */
+  bestFitness: number;
+  /** Mean fitness of that generation. */
+  meanFitness: number;
+  /** Number of species after speciation. */
+  species: number;
+  /** Number of genomes in the population. */
+  populationSize: number;
+  /**
+   * Outputs on the 4 XOR cases (in `XOR_CASES` order) of the genome shown:
+   * the generation's first solver when it has one, else its best genome.
+   */
+  shownOutputs: number[];
+  /** Generation at which XOR was first solved, or null while unsolved. */
+  solvedAt: number | null;
+  /** The shown genome's network, for the diagram; null if its JSON could not be read. */
+  network: NetworkView | null;
+  /** Generations per second: over the last interval while running; in `xor/stopped`, over the whole run's compute time. */
+  generationsPerSecond: number;
+  /** Best and mean fitness per generation so far, for the chart. */
+  history: FitnessHistory;
+}
+
+/**
+ * Fitness over the run, oldest first; the three arrays have one entry per
+ * kept generation. Long runs keep every other old entry (bounded size), so
+ * `generations` says which generation each entry is.
+ */
+export interface FitnessHistory {
+  generations: number[];
+  best: number[];
+  mean: number[];
+}
+
+/** Why a run stopped. */
+export type StopReason = 'paused' | 'solved' | 'generation-limit';
+
+/** Worker → main thread. */
+export type WorkerToMain =
+  | { type: 'ready' }
+  | { type: 'xor/progress'; progress: XorProgress }
+  | { type: 'xor/stopped'; reason: StopReason; progress: XorProgress }
+  | {
+      type: 'error';
+      /** What the worker was doing, e.g. `new NeatPopulation` or `advance`. */
+      during: string;
+      /** The error's message; for a Rust panic the panic message when it was captured. */
+      message: string;
+      /** True for a WASM trap (a Rust panic ends in one); the worker must then be replaced. */
+      fatal: boolean;
+    };
+
+const isObject = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null;
+const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+const isNumberArray = (v: unknown): v is number[] => Array.isArray(v) && v.every((x) => typeof x === 'number');
+
+/** Checks settings sent to the worker: bounded, integer seed and limit. */
+export function isXorRunSettings(v: unknown): v is XorRunSettings {
+  return (
+    isObject(v) &&
+    isFiniteNumber(v.seed) &&
+    Number.isInteger(v.seed) &&
+    v.seed >= 0 &&
+    v.seed <= 0xffff_ffff &&
+    typeof v.configJson === 'string' &&
+    isFiniteNumber(v.maxGenerations) &&
+    Number.isInteger(v.maxGenerations) &&
+    v.maxGenerations >= 1 &&
+    v.maxGenerations <= MAX_GENERATIONS_LIMIT
+  );
+}
+
+/** The largest generation limit the page accepts (keeps a run bounded). */
+export const MAX_GENERATIONS_LIMIT = 100_000;
+
+/** Is `v` a message the worker understands? */
+export function isMainToWorker(v: unknown): v is MainToWorker {
+  if (!isObject(v)) return false;
+  switch (v.type) {
+    case 'xor/start':
+      return isXorRunSettings(v.settings);
+    case 'xor/pause':
+    case 'xor/resume':
+      return true;
+    default:
+      return false;
+  }
+}
+
+function isNetworkView(v: unknown): v is NetworkView {
+  if (!isObject(v) || !Array.isArray(v.nodes) || !Array.isArray(v.links)) return false;
+  const kinds = ['input', 'bias', 'hidden', 'output'];
+  return (
+    v.nodes.every(
+      (n) => isObject(n) && isFiniteNumber(n.id) && kinds.includes(n.kind as string) && typeof n.activation === 'string',
+    ) &&
+    v.links.every(
+      (l) =>
+        isObject(l) &&
+        isFiniteNumber(l.from) &&
+        isFiniteNumber(l.to) &&
+        typeof l.weight === 'number' &&
+        typeof l.enabled === 'boolean',
+    )
+  );
+}
+
+function isFitnessHistory(v: unknown): v is FitnessHistory {
+  return (
+    isObject(v) &&
+    isNumberArray(v.generations) &&
+    isNumberArray(v.best) &&
+    isNumberArray(v.mean) &&
+    v.best.length === v.generations.length &&
+    v.mean.length === v.generations.length
+  );
+}
+
+/** Checks a progress report field by field. */
+export function isXorProgress(v: unknown): v is XorProgress {
+  return (
+    isObject(v) &&
+    isFiniteNumber(v.generation) &&
+    typeof v.bestFitness === 'number' &&
+    typeof v.meanFitness === 'number' &&
+    isFiniteNumber(v.species) &&
+    isFiniteNumber(v.populationSize) &&
+    isNumberArray(v.shownOutputs) &&
+    (v.solvedAt === null || isFiniteNumber(v.solvedAt)) &&
+    (v.network === null || isNetworkView(v.network)) &&
+    typeof v.generationsPerSecond === 'number' &&
+    isFitnessHistory(v.history)
+  );
+}
+
+const STOP_REASONS: readonly string[] = ['paused', 'solved', 'generation-limit'];
+
+/** Is `v` a message the main thread understands? */
+export function isWorkerToMain(v: unknown): v is WorkerToMain {
+  if (!isObject(v)) return false;
+  switch (v.type) {
+    case 'ready':
+      return true;
+    case 'xor/progress':
+      return isXorProgress(v.progress);
+    case 'xor/stopped':
+      return typeof v.reason === 'string' && STOP_REASONS.includes(v.reason) && isXorProgress(v.progress);
+    case 'error':
+      return typeof v.during === 'string' && typeof v.message === 'string' && typeof v.fatal === 'boolean';
+    default:
+      return false;
+  }
+}
