@@ -2,7 +2,8 @@
 // Benchmarks of the NEAT engine (rust/neat-wasm), side by side with neat-python.
 //
 // 1. Creates .venv-bench/ with `python3 -m venv` when missing and installs
-//    neat-python into it, then times XOR with bench/neat-python/xor.py.
+//    neat-python into it, then times XOR with bench/neat-python/xor.py
+//    (best of three runs, like ours).
 // 2. Runs `cargo run --release -p neat-wasm --bin bench_neat` (XOR over 100
 //    seeds, double-pole balancing, reproduction timing, XOR timing).
 // 3. Prints, as its last line, one JSON object with the figures.
@@ -52,8 +53,15 @@ function neatPython() {
   if (probe.status !== 0) {
     run(venvPython, ['-m', 'pip', 'install', '--quiet', 'neat-python']);
   }
-  const out = run(venvPython, [join(root, 'bench', 'neat-python', 'xor.py'), '300'], { capture: true });
-  return lastJsonLine(out, 'bench/neat-python/xor.py');
+  // Best of three, as bench_neat does for ours: the machine may be shared.
+  let best = null;
+  for (let i = 0; i < 3; i++) {
+    const out = run(venvPython, [join(root, 'bench', 'neat-python', 'xor.py'), '300'], { capture: true });
+    const r = lastJsonLine(out, 'bench/neat-python/xor.py');
+    log(`neat-python run ${i + 1}: ${JSON.stringify(r)}`);
+    if (best === null || r.ms_per_generation < best.ms_per_generation) best = r;
+  }
+  return best;
 }
 
 function ours(extra) {
