@@ -65,6 +65,12 @@ impl ByteWriter {
         self.varint(s.len() as u64);
         self.buf.extend_from_slice(s.as_bytes());
     }
+
+    /// A byte blob (e.g. an embedded file): varint length then bytes.
+    pub fn blob(&mut self, b: &[u8]) {
+        self.varint(b.len() as u64);
+        self.buf.extend_from_slice(b);
+    }
 }
 
 /// Reads encoded values, reporting the byte offset of any problem.
@@ -223,6 +229,12 @@ impl<'a> ByteReader<'a> {
         })
     }
 
+    /// A length-prefixed byte blob of at most `max` bytes (see [`ByteWriter::blob`]).
+    pub fn blob(&mut self, field: &str, max: usize) -> Result<&'a [u8], FormatError> {
+        let len = self.count(field, max, 1)?;
+        self.take(len, field)
+    }
+
     /// Fails unless every byte was consumed.
     pub fn finish(&self) -> Result<(), FormatError> {
         if self.remaining() != 0 {
@@ -248,6 +260,7 @@ mod tests {
         w.f32(-0.0);
         w.f64(f64::MIN_POSITIVE);
         w.str("héllo");
+        w.blob(&[7, 0, 255]);
         w.u8(1);
         let bytes = w.into_bytes();
         let mut r = ByteReader::new(&bytes, "test");
@@ -257,6 +270,12 @@ mod tests {
         assert_eq!(r.f32("f").expect("f32").to_bits(), (-0.0f32).to_bits());
         assert_eq!(r.f64("d").expect("f64"), f64::MIN_POSITIVE);
         assert_eq!(r.str("s", 100).expect("str"), "héllo");
+        assert_eq!(r.blob("blob", 3).expect("blob"), &[7, 0, 255]);
+        let mut w2 = ByteWriter::new();
+        w2.blob(&[1, 2, 3]);
+        let b2 = w2.into_bytes();
+        assert!(ByteReader::new(&b2, "test").blob("blob", 2).is_err());
+        assert!(ByteReader::new(&b2[..3], "test").blob("blob", 9).is_err());
         assert!(r.bool("b").expect("bool"));
         r.finish().expect("all read");
     }

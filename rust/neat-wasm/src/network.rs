@@ -259,6 +259,13 @@ impl Network {
     pub fn connection_count(&self) -> usize {
         self.sources.len()
     }
+
+    /// Every node's value after the last activation (0 after a reset), indexed
+    /// like the genome's `nodes()` (inputs, bias, outputs, hidden), so a
+    /// viewer can draw live activations next to the network diagram.
+    pub fn node_values(&self) -> &[f32] {
+        &self.values
+    }
 }
 
 #[cfg(test)]
@@ -380,6 +387,7 @@ mod tests {
             seen.push(out[0]);
         }
         assert_eq!(seen, vec![1.0, 1.5, 1.75, 1.875]);
+        assert_eq!(net.node_values(), &[1.0, 1.0, 1.875]);
         net.reset();
         net.activate(&[1.0], &mut out);
         assert_eq!(out[0], 1.0);

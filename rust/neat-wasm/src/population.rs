@@ -22,7 +22,7 @@
 //! seed give one run, and a checkpoint taken between generations resumes it bit
 //! for bit.
 
-use crate::config::NeatConfig;
+use crate::config::{ConfigError, NeatConfig};
 use crate::crossover::crossover;
 use crate::error::NeatError;
 use crate::genome::{initial_connection_pairs, Genome};
@@ -264,6 +264,40 @@ impl Population {
     /// The run's config.
     pub fn config(&self) -> &NeatConfig {
         &self.config
+    }
+
+    /// Replaces the config between generations (parameters changed while a
+    /// run goes on apply from the next `advance`). Refused, leaving the run
+    /// unchanged, when the new config is invalid, changes `population_size`
+    /// (the genomes awaiting evaluation are already made) or forbids recurrent
+    /// links while the run allows them (existing genomes may have cycles);
+    /// `initial_*` keys only affect new runs.
+    pub fn set_config(&mut self, cfg: NeatConfig) -> Result<(), NeatError> {
+        cfg.validate()?;
+        cfg.check_io(self.inputs, self.outputs)?;
+        if cfg.population_size != self.config.population_size {
+            return Err(ConfigError {
+                key: "population_size".to_string(),
+                message: format!(
+                    "cannot change during a run (it is {}); start a new run",
+                    self.config.population_size
+                ),
+                line: 0,
+                column: 0,
+            }
+            .into());
+        }
+        if self.config.allow_recurrent && !cfg.allow_recurrent {
+            return Err(ConfigError {
+                key: "allow_recurrent".to_string(),
+                message: "cannot be switched off during a run (genomes may already have cycles); start a new run".to_string(),
+                line: 0,
+                column: 0,
+            }
+            .into());
+        }
+        self.config = cfg;
+        Ok(())
     }
 
     /// The genomes awaiting evaluation, in a fixed order: `advance` takes their
@@ -810,6 +844,41 @@ mod tests {
         )
         .unwrap_err();
         assert!(err.to_string().contains("max_nodes"), "{err}");
+    }
+
+    #[test]
+    fn config_changes_between_generations() {
+        let mut pop = Population::new(small_cfg(), 2, 1, 3).expect("pop");
+        let changed = NeatConfig {
+            add_node_prob: 0.5,
+            ..small_cfg()
+        };
+        pop.set_config(changed.clone()).expect("allowed");
+        assert_eq!(pop.config(), &changed);
+        let err = pop
+            .set_config(NeatConfig {
+                population_size: 41,
+                ..small_cfg()
+            })
+            .unwrap_err();
+        assert!(err.to_string().contains("population_size"), "{err}");
+        pop.set_config(NeatConfig {
+            allow_recurrent: true,
+            ..small_cfg()
+        })
+        .expect("switching recurrence on is fine");
+        let err = pop.set_config(small_cfg()).unwrap_err();
+        assert!(err.to_string().contains("allow_recurrent"), "{err}");
+        assert!(pop
+            .set_config(NeatConfig {
+                add_node_prob: 2.0,
+                ..small_cfg()
+            })
+            .is_err());
+        assert!(
+            pop.config().allow_recurrent,
+            "refused changes leave the config"
+        );
     }
 
     #[test]

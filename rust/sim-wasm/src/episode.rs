@@ -52,6 +52,12 @@ pub enum Broken {
         /// Joint name.
         joint: String,
     },
+    /// The controller produced a NaN output (motors would read it as the
+    /// middle of the range, hiding a broken network).
+    NonFiniteOutput {
+        /// Index of the first NaN output.
+        output: usize,
+    },
 }
 
 impl core::fmt::Display for Broken {
@@ -61,6 +67,9 @@ impl core::fmt::Display for Broken {
             Broken::TooFast { part } => write!(f, "part '{part}' moved or spun impossibly fast"),
             Broken::TooFar { part } => write!(f, "part '{part}' flew off the world"),
             Broken::TornApart { joint } => write!(f, "joint '{joint}' was torn apart"),
+            Broken::NonFiniteOutput { output } => {
+                write!(f, "the network's output {output} was NaN")
+            }
         }
     }
 }
@@ -156,6 +165,14 @@ impl Episode {
     /// Why the episode broke, if it did.
     pub fn broken_reason(&self) -> Option<&Broken> {
         self.broken.as_ref()
+    }
+
+    /// Stops the episode as broken for a reason found outside the physics
+    /// (e.g. the controller output NaN); the first reason is kept.
+    pub fn mark_broken(&mut self, reason: Broken) {
+        if self.broken.is_none() {
+            self.broken = Some(reason);
+        }
     }
 
     /// World pose of part `i`.

@@ -96,6 +96,15 @@ pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(
     text: &str,
     file: &str,
 ) -> Result<T, LoadError> {
+    parse_json_bounded(text, file, crate::bounds::MAX_FILE_BYTES)
+}
+
+/// [`parse_json`] with another size bound (run files hold whole runs).
+pub(crate) fn parse_json_bounded<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+    max_bytes: usize,
+) -> Result<T, LoadError> {
     let whole = |reason: String| LoadError {
         file: file.to_string(),
         path: String::new(),
@@ -103,11 +112,10 @@ pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(
         column: 0,
         reason,
     };
-    if text.len() > crate::bounds::MAX_FILE_BYTES {
+    if text.len() > max_bytes {
         return Err(whole(format!(
-            "file is {} bytes, more than the {} allowed",
+            "file is {} bytes, more than the {max_bytes} allowed",
             text.len(),
-            crate::bounds::MAX_FILE_BYTES
         )));
     }
     let mut de = serde_json::Deserializer::from_str(text);

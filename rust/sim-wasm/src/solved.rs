@@ -62,15 +62,83 @@ pub enum ConditionDef {
         /// Lower bound.
         at_least: f64,
     },
+    /// `min ≤ slot ≤ max` on every frame of the last `last_seconds` (e.g. a
+    /// raised hand held still: its speed components near 0).
+    HoldBetween {
+        /// Slot name.
+        slot: String,
+        /// Lower bound.
+        min: f64,
+        /// Upper bound.
+        max: f64,
+        /// Window at the end of the episode, seconds.
+        last_seconds: f64,
+    },
+    /// `min ≤ slot ≤ max` on every frame of the episode (e.g. a walker that
+    /// never strays sideways).
+    AlwaysBetween {
+        /// Slot name.
+        slot: String,
+        /// Lower bound.
+        min: f64,
+        /// Upper bound.
+        max: f64,
+    },
+    /// `final − value at the start of the last last_seconds ≥ at_least`:
+    /// progress kept up to the end, not one early lunge.
+    GainOver {
+        /// Slot name.
+        slot: String,
+        /// Required increase within the window.
+        at_least: f64,
+        /// Window at the end of the episode, seconds.
+        last_seconds: f64,
+    },
 }
 
 impl ConditionDef {
+    /// The condition in a few words (`thorax.x gains >= 1.3`), for logs.
+    pub fn summary(&self) -> String {
+        match self {
+            ConditionDef::HoldAbove {
+                slot,
+                value,
+                last_seconds,
+            } => format!("{slot} >= {value} over the last {last_seconds} s"),
+            ConditionDef::HoldAboveSlot {
+                slot,
+                other,
+                margin,
+                last_seconds,
+            } => format!("{slot} >= {other} + {margin} over the last {last_seconds} s"),
+            ConditionDef::Gain { slot, at_least } => format!("{slot} gains >= {at_least}"),
+            ConditionDef::Always { slot, at_least } => format!("{slot} >= {at_least} always"),
+            ConditionDef::HoldBetween {
+                slot,
+                min,
+                max,
+                last_seconds,
+            } => format!("{min} <= {slot} <= {max} over the last {last_seconds} s"),
+            ConditionDef::AlwaysBetween { slot, min, max } => {
+                format!("{min} <= {slot} <= {max} always")
+            }
+            ConditionDef::GainOver {
+                slot,
+                at_least,
+                last_seconds,
+            } => format!("{slot} gains >= {at_least} in the last {last_seconds} s"),
+        }
+    }
+
     /// Slot names this condition reads, with their field names for error paths.
     pub fn slots(&self) -> Vec<(&'static str, &str)> {
         match self {
             ConditionDef::HoldAbove { slot, .. }
             | ConditionDef::Gain { slot, .. }
-            | ConditionDef::Always { slot, .. } => vec![("slot", slot.as_str())],
+            | ConditionDef::Always { slot, .. }
+            | ConditionDef::HoldBetween { slot, .. }
+            | ConditionDef::AlwaysBetween { slot, .. }
+            | ConditionDef::GainOver { slot, .. } => vec![("slot", slot.as_str())],
             ConditionDef::HoldAboveSlot { slot, other, .. } => {
                 vec![("slot", slot.as_str()), ("other", other.as_str())]
             }
@@ -144,10 +212,48 @@ impl SolvedDef {
                 ConditionDef::Gain { at_least, .. } | ConditionDef::Always { at_least, .. } => {
                     num("at_least", *at_least)?;
                 }
+                ConditionDef::HoldBetween {
+                    min,
+                    max,
+                    last_seconds,
+                    ..
+                } => {
+                    between(&p, *min, *max)?;
+                    window(*last_seconds)?;
+                }
+                ConditionDef::AlwaysBetween { min, max, .. } => between(&p, *min, *max)?,
+                ConditionDef::GainOver {
+                    at_least,
+                    last_seconds,
+                    ..
+                } => {
+                    num("at_least", *at_least)?;
+                    window(*last_seconds)?;
+                }
             }
         }
         Ok(())
     }
+}
+
+/// Checks a `[min, max]` pair of a condition at path `p`.
+fn between(p: &str, min: f64, max: f64) -> Result<(), Issue> {
+    for (field, v) in [("min", min), ("max", max)] {
+        check::in_range(
+            &format!("{p}.{field}"),
+            v,
+            -MAX_THRESHOLD,
+            MAX_THRESHOLD,
+            "",
+        )?;
+    }
+    if min > max {
+        return Err(Issue::new(
+            format!("{p}.min"),
+            format!("min {min} is above max {max}"),
+        ));
+    }
+    Ok(())
 }
 
 /// A condition resolved against a slot layout.
@@ -166,6 +272,22 @@ enum Condition {
     Always {
         slot: usize,
         at_least: f64,
+    },
+    HoldRange {
+        slot: usize,
+        min: f64,
+        max: f64,
+        window_frames: u32,
+    },
+    AlwaysRange {
+        slot: usize,
+        min: f64,
+        max: f64,
+    },
+    GainOver {
+        slot: usize,
+        at_least: f64,
+        window_frames: u32,
     },
 }
 
@@ -223,6 +345,31 @@ impl SolvedCriterion {
                 ConditionDef::Always { slot, at_least } => Condition::Always {
                     slot: find(i, "slot", slot)?,
                     at_least: *at_least,
+                },
+                ConditionDef::HoldBetween {
+                    slot,
+                    min,
+                    max,
+                    last_seconds,
+                } => Condition::HoldRange {
+                    slot: find(i, "slot", slot)?,
+                    min: *min,
+                    max: *max,
+                    window_frames: window(*last_seconds),
+                },
+                ConditionDef::AlwaysBetween { slot, min, max } => Condition::AlwaysRange {
+                    slot: find(i, "slot", slot)?,
+                    min: *min,
+                    max: *max,
+                },
+                ConditionDef::GainOver {
+                    slot,
+                    at_least,
+                    last_seconds,
+                } => Condition::GainOver {
+                    slot: find(i, "slot", slot)?,
+                    at_least: *at_least,
+                    window_frames: window(*last_seconds),
                 },
             });
         }
@@ -313,6 +460,24 @@ impl SolvedTracker {
                     v.is_finite()
                 }
                 Condition::Always { slot, at_least } => get(slot) >= at_least,
+                Condition::HoldRange { slot, min, max, .. }
+                | Condition::AlwaysRange { slot, min, max } => {
+                    let v = get(slot);
+                    v >= min && v <= max
+                }
+                Condition::GainOver {
+                    slot,
+                    window_frames,
+                    ..
+                } => {
+                    let v = get(slot);
+                    if frame <= crit.frames.saturating_sub(window_frames) || self.frames_seen == 0 {
+                        // The latest value at or before the window start.
+                        self.initial[k] = v;
+                    }
+                    self.latest[k] = v;
+                    v.is_finite()
+                }
             };
             if !ok {
                 self.last_fail[k] = Some(frame);
@@ -333,14 +498,20 @@ impl SolvedTracker {
             .map(|(k, c)| {
                 complete
                     && match *c {
-                        Condition::Hold { window_frames, .. } => {
+                        Condition::Hold { window_frames, .. }
+                        | Condition::HoldRange { window_frames, .. } => {
                             let window_start = self.last_frame.saturating_sub(window_frames);
                             self.last_fail[k].is_none_or(|f| f <= window_start)
                         }
                         Condition::Gain { at_least, .. } => {
                             !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
                         }
-                        Condition::Always { .. } => !self.ever_failed[k],
+                        Condition::Always { .. } | Condition::AlwaysRange { .. } => {
+                            !self.ever_failed[k]
+                        }
+                        Condition::GainOver { at_least, .. } => {
+                            !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
+                        }
                     }
             })
             .collect();
@@ -380,6 +551,41 @@ mod tests {
         rows[7 * 2] = 1.5;
         assert!(!c.check_series(&rows, false).solved);
         assert!(!c.check_series(&rows[..8 * 2], true).solved);
+    }
+
+    #[test]
+    fn ranges_and_window_gain() {
+        // 4 frames of 0.5 s; windows of 1 s = 2 frames (3..=4).
+        let c = crit(
+            r#"{"all":[{"type":"hold_between","slot":"a","min":-1,"max":1,"last_seconds":1},{"type":"always_between","slot":"b","min":0,"max":2}]}"#,
+            4,
+        );
+        let rows = [9.0, 1.0, 9.0, 1.0, 0.5, 1.0, -0.5, 2.0, 1.0, 0.0];
+        assert_eq!(c.check_series(&rows, true).met, vec![true, true]);
+        let rows = [9.0, 1.0, 9.0, 1.0, 0.5, 1.0, -1.5, 2.0, 1.0, 0.0];
+        assert_eq!(c.check_series(&rows, true).met, vec![false, true]);
+        let rows = [9.0, 1.0, 9.0, 3.0, 0.5, 1.0, -0.5, 2.0, 1.0, 0.0];
+        assert_eq!(c.check_series(&rows, true).met, vec![true, false]);
+        let g = crit(
+            r#"{"all":[{"type":"gain_over","slot":"a","at_least":1,"last_seconds":1}]}"#,
+            4,
+        );
+        // Window starts at frame 2 (value 5): 5 -> 6 is a gain of 1.
+        assert!(
+            g.check_series(&[0.0, 0.0, 4.0, 0.0, 5.0, 0.0, 5.5, 0.0, 6.0, 0.0], true)
+                .solved
+        );
+        // A big early lunge does not count: 0 -> 5 before the window, then 0.5.
+        assert!(
+            !g.check_series(&[0.0, 0.0, 5.0, 0.0, 5.0, 0.0, 5.2, 0.0, 5.5, 0.0], true)
+                .solved
+        );
+        let bad: SolvedDef = serde_json::from_str(
+            r#"{"all":[{"type":"always_between","slot":"a","min":2,"max":1}]}"#,
+        )
+        .expect("json");
+        let e = bad.check("solved", 10.0).unwrap_err();
+        assert_eq!(e.path, "solved.all[0].min");
     }
 
     #[test]

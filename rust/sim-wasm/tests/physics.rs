@@ -155,7 +155,17 @@ fn explosions_and_nan_are_flagged_not_panicking() {
     }
     let mut scorer = ValueTimesTime::new(root_slot(&t, "y"));
     let r = run_episode(&t, &mut Kicker, &mut scorer, 0, false);
-    assert!(!r.broken, "NaN outputs are read as 0.5, not propagated");
+    // A NaN output never reaches the motors (they would read it as 0.5); the
+    // creature is flagged broken so it gets the worst fitness.
+    assert!(r.broken, "a NaN network output flags the creature");
+    assert_eq!(r.frames, 0);
+    assert!(
+        r.broken_reason
+            .as_deref()
+            .is_some_and(|m| m.contains("NaN")),
+        "{:?}",
+        r.broken_reason
+    );
 }
 
 #[test]
@@ -248,8 +258,8 @@ fn an_idle_spider_has_not_walked() {
     assert!(!r.solved);
     assert_eq!(
         r.conditions_met,
-        vec![false, true],
-        "did not walk, never flipped"
+        vec![false, false, true, true],
+        "did not walk (overall or lately), stayed in its lane, never tipped"
     );
     assert!(r.fitness.abs() < 1.0, "idle fitness {}", r.fitness);
 }

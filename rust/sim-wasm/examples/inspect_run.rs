@@ -1,0 +1,86 @@
+//! Prints what a run's champion does, as text: every `--every` seconds the
+//! root part's position and tilt and which parts touch the ground, so a gait
+//! (or a fake one: sliding, vibrating, tumbling) can be judged without a
+//! browser.
+//!
+//! `cargo run --release -p sim-wasm --example inspect_run -- runs/spider-walk-seed1.run.json [--first-solved] [--every 0.25]`
+
+use sim::{evaluate, Episode, EvolutionTask, LoadedTask, RunFile};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some(path) = args.first() else {
+        eprintln!("usage: inspect_run FILE.run.json [--first-solved] [--every SECONDS]");
+        std::process::exit(2);
+    };
+    let every: f64 = args
+        .iter()
+        .position(|a| a == "--every")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.5);
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let run = RunFile::from_json(&text, path).unwrap_or_else(|e| panic!("{e}"));
+    let loaded = LoadedTask::new(run.task_definition.clone(), run.creature_definition.clone())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let task = EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"));
+    let entry = if args.iter().any(|a| a == "--first-solved") {
+        run.first_solved
+            .clone()
+            .unwrap_or_else(|| panic!("the run was never solved"))
+    } else {
+        run.champion.clone()
+    };
+    let seed = run
+        .statistics
+        .iter()
+        .find(|s| s.neat.generation == entry.generation)
+        .map_or(0, |s| s.evaluation_seed);
+    let e = evaluate(&entry.genome.0, &task, seed, true).unwrap_or_else(|e| panic!("{e}"));
+    println!(
+        "generation {} fitness {:.3} solved {} frames {} conditions {:?} broken {:?}",
+        entry.generation,
+        e.fitness,
+        e.solved(),
+        e.frames,
+        e.conditions_met,
+        e.broken_reason
+    );
+    let creature = task.loaded().creature();
+    let parts = creature.parts.len();
+    let dt = task.loaded().dt() as f64;
+    let step = ((every / dt).round() as usize).max(1);
+    let names: Vec<String> = creature.parts.iter().map(|p| p.name.clone()).collect();
+    println!("contact columns: {}", names.join(" "));
+    // Contacts are not in the poses; re-run the episode frame by frame.
+    let mut ep = Episode::new(task.loaded(), seed);
+    let mut net = neat::Network::from_genome(&entry.genome.0).unwrap_or_else(|e| panic!("{e}"));
+    let mut inputs = vec![0.0f32; ep.input_count()];
+    let mut outputs = vec![0.5f32; ep.output_count()];
+    let frames = e.poses.len() / (parts * 7);
+    for f in 0..frames {
+        if f % step == 0 {
+            let p = &e.poses[f * parts * 7..f * parts * 7 + 7];
+            let q = (p[3], p[4], p[5], p[6]);
+            // World up of the root's local +y: second column of its rotation.
+            let up_y = 1.0 - 2.0 * (q.0 * q.0 + q.2 * q.2);
+            let contacts: String = (0..parts)
+                .map(|i| if ep.part_contact(i) { '#' } else { '.' })
+                .collect();
+            println!(
+                "t {:>5.2}  x {:>6.3} y {:>6.3} z {:>6.3} up_y {:>5.2}  {contacts}",
+                f as f64 * dt,
+                p[0],
+                p[1],
+                p[2],
+                up_y
+            );
+        }
+        if f + 1 < frames {
+            ep.read_sensors(&mut inputs);
+            neat::Network::activate(&mut net, &inputs, &mut outputs);
+            ep.apply_outputs(&outputs);
+            ep.step();
+        }
+    }
+}
