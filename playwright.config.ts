@@ -43,7 +43,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `node node_modules/vite/bin/vite.js preview --config web/vite.config.ts --port ${PORT} --strictPort`,
+    command: `node node_modules/vite/bin/vite.js preview --config web/vite.config.ts --port ${PORT} --strictPort --bypass-lock`,
     url: `http://localhost:${PORT}/`,
     reuseExistingServer: !isCI,
     timeout: 60_000,

@@ -1,31 +1,54 @@
 #!/usr/bin/env node
 // Benchmarks the production build in headless Chromium (Debian's
-// /usr/bin/chromium): for each seed it runs the XOR proof page to the end
-// and records the generation it solved at, wall time and generations per
-// second as the page reports them. This measures the whole browser path
-// (WASM in a module worker, one activateBatch per genome, one advance per
-// generation), not the Rust engine alone (`npm run bench:neat` does that).
+// /usr/bin/chromium, the browser tests' settings) and prints, as its last
+// line, one JSON object:
+//
+//   wasm_vs_native                creature-steps/s of the WASM build evaluating
+//                                 quadbot-stand generations in one worker, divided by
+//                                 the native build on the same generations (sim-wasm's
+//                                 `evolve` on one thread, same seed, run from here)
+//   two_workers_speedup           one generation on two helper workers vs one
+//   generation_wall_seconds       one full generation of the paper's setups (77 quad
+//                                 bots × 5 s; 84 spiders × 10 s) with a helper per core
+//   rapier_compat_baseline_ratio  our in-WASM loop vs the same quad bot built with
+//                                 @dimforge/rapier3d-compat stepped from JS in a worker,
+//                                 network in JS (bench.html); our speedup
+//   wasm_gzip_bytes               the module, gzipped (level 9)
+//   main_thread_longest_task_ms   longest main-thread task while two environments
+//                                 evolve in turbo ('longtask' entries; below 50 ms,
+//                                 where those are not reported, the longest gap of an
+//                                 event-loop probe)
+//
+// Everything goes through the real page (`#/farm?...` URL options, read through
+// the read-only `window.__farm` hooks), so the figures include the workers,
+// messages and the page, not the engine alone. Same seed, same genomes: the
+// one- and two-helper runs evaluate identical generations, so they compare
+// equal work.
 //
 // `npm run bench:browser` builds first; run directly it expects web/dist.
-// Usage: node scripts/bench-browser.mjs [--seeds N] [--max-generations G] [--overrides JSON] [--json FILE]
-//   --overrides: NEAT config keys merged over the page's XOR settings, e.g.
-//   '{"add_node_prob": 0}' (XOR then cannot be solved: a pure speed run).
+// Usage: node scripts/bench-browser.mjs [--generations N] [--json FILE] [--skip-native] [--only PARTS]
+//   --only: comma-separated parts to run (workers, paper, baseline, main, native); default all.
+//   Figures of parts not run are null.
 
-import { existsSync, writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { preview } from 'vite';
-import { ROOT, StepError, formatSeconds, info, runMain, section } from './lib/run.mjs';
+import { ROOT, StepError, formatSeconds, info, runMain, section, warn } from './lib/run.mjs';
+import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
+/** The browser tests' launch arguments (playwright.config.ts). */
+const CHROMIUM_ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
 
 function intArg(name, fallback, min, max) {
   const i = process.argv.indexOf(name);
   if (i < 0) return fallback;
   const v = Number(process.argv[i + 1]);
-  if (!Number.isInteger(v) || v < min || v > max) {
-    throw new StepError(`${name} wants a whole number from ${min} to ${max}, got ${process.argv[i + 1]}`);
-  }
+  if (!Number.isInteger(v) || v < min || v > max) throw new StepError(`${name} wants a whole number from ${min} to ${max}, got ${process.argv[i + 1]}`);
   return v;
 }
 
@@ -33,36 +56,221 @@ function stringArg(name) {
   const i = process.argv.indexOf(name);
   if (i < 0) return null;
   const v = process.argv[i + 1];
-  if (!v || v.startsWith('--')) throw new StepError(`${name} wants a file name`);
+  if (!v || v.startsWith('--')) throw new StepError(`${name} wants a value`);
   return v;
 }
 
 function median(values) {
-  const s = [...values].sort((a, b) => a - b);
+  const s = [...values].filter(Number.isFinite).sort((a, b) => a - b);
+  if (s.length === 0) return Number.NaN;
   const m = Math.floor(s.length / 2);
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 }
 
-await runMain('bench-browser', async () => {
-  const seeds = intArg('--seeds', 10, 1, 1000);
-  const maxGenerations = intArg('--max-generations', 300, 1, 100_000);
-  const jsonOut = stringArg('--json');
-  const overridesText = stringArg('--overrides');
-  let overrides = null;
-  if (overridesText !== null) {
-    try {
-      overrides = JSON.parse(overridesText);
-    } catch (err) {
-      throw new StepError(`--overrides is not JSON: ${err.message}`);
-    }
-    if (typeof overrides !== 'object' || overrides === null || Array.isArray(overrides)) {
-      throw new StepError('--overrides wants a JSON object of NEAT config keys');
-    }
-  }
-  if (!existsSync(join(ROOT, 'web', 'dist', 'index.html'))) throw new StepError('web/dist is missing; run `npm run build` first');
-  if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
+const round = (v, digits = 3) => (Number.isFinite(v) ? Number(v.toFixed(digits)) : null);
 
-  section(`Browser benchmark: XOR, ${seeds} seeds, limit ${maxGenerations} generations${overrides ? `, overrides ${JSON.stringify(overrides)}` : ''}`);
+/** Opens the farm with URL options and waits until `generations` generations of every environment are done. */
+async function runFarm(browser, url, query, generations, { timeoutMs = 600_000, init } = {}) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const problems = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  page.on('pageerror', (e) => problems.push(e.message));
+  if (init) await page.addInitScript(init);
+  await page.goto(`${url}#/farm?${query}`);
+  const t0 = Date.now();
+  for (;;) {
+    const envs = await page.evaluate(() => (window.__farm ? window.__farm.envs : []));
+    const failed = envs.find((e) => e.status === 'failed' || e.error);
+    if (failed) throw new StepError(`farm ${query}: environment ${failed.id} failed: ${failed.error}`);
+    if (envs.length > 0 && envs.every((e) => e.generationsDone >= generations)) return { page, envs, problems };
+    if (Date.now() - t0 > timeoutMs) throw new StepError(`farm ${query}: ${generations} generations did not finish in ${formatSeconds(timeoutMs)}`);
+    await page.waitForTimeout(100);
+  }
+}
+
+/** Timing of generations ≥ `from` (generation 0 also pays for compiling the module's hot code). */
+function timings(env, from = 1) {
+  return env.recent.filter((r) => r.generation >= from);
+}
+
+/**
+ * The native figure on the same run: sim-wasm's `evolve` binary on one
+ * thread, same task and seed, so it evaluates the very genomes the browser
+ * does (evaluation is deterministic). Returns creature-steps per second of
+ * each generation (steps over the generation's wall time, reproduction
+ * included as in the browser's figure).
+ */
+function nativeRun(task, seed, generations) {
+  const out = join(ROOT, 'rust', 'target', `bench-browser-${task}-seed${seed}.run.json`);
+  const args = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', 'evolve', '--'];
+  args.push('--task', task, '--seed', String(seed), '--generations', String(generations), '--threads', '1', '--out', out);
+  info(`$ cargo ${args.join(' ')}`);
+  const r = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'ignore', 'inherit'] });
+  if (r.status !== 0) throw new StepError(`cargo run --bin evolve failed (exit ${r.status})`);
+  const run = JSON.parse(readFileSync(out, 'utf8'));
+  if (!Array.isArray(run.statistics)) throw new StepError(`${out}: no statistics`);
+  const perGeneration = new Map();
+  for (const g of run.statistics) {
+    if (g.wall_seconds > 0) perGeneration.set(g.neat.generation, g.creature_steps / g.wall_seconds);
+  }
+  return { perGeneration, source: `evolve --task ${task} --seed ${seed} --generations ${generations} --threads 1` };
+}
+
+/** Quadbot generations in one worker, then on one and two helpers (same seed: identical work). */
+async function benchWorkers(browser, url, generations, figures, details) {
+  section(`quadbot-stand, 77 × 5 s, turbo: 1 worker, then 1 and 2 helpers (${generations} generations each)`);
+  const q = 'task=quadbot-stand&mode=turbo&seed=1&start=1';
+  const solo = await runFarm(browser, url, `${q}&helpers=0`, generations);
+  const soloT = timings(solo.envs[0]);
+  const soloRate = median(soloT.map((r) => r.creatureSteps / (r.evaluateMs / 1000)));
+  info(`one worker (environment worker evaluates): ${Math.round(soloRate)} creature-steps/s (median of generations 1–${generations - 1})`);
+  await solo.page.close();
+  const one = await runFarm(browser, url, `${q}&helpers=1`, generations);
+  const oneT = timings(one.envs[0]);
+  await one.page.close();
+  const two = await runFarm(browser, url, `${q}&helpers=2`, generations);
+  const twoT = timings(two.envs[0]);
+  await two.page.close();
+  const pairs = oneT.map((a) => [a, twoT.find((b) => b.generation === a.generation)]).filter(([, b]) => b);
+  const speedup = median(pairs.map(([a, b]) => a.evaluateMs / b.evaluateMs));
+  info(`one helper ${Math.round(median(oneT.map((r) => r.evaluateMs)))} ms, two helpers ${Math.round(median(twoT.map((r) => r.evaluateMs)))} ms per generation: ×${speedup.toFixed(2)}`);
+  figures.two_workers_speedup = round(speedup, 2);
+  details.one_worker_creature_steps_per_second = Math.round(soloRate);
+  return soloT;
+}
+
+/** One full generation of the paper's setups with a helper per core, report to report. */
+async function benchPaper(browser, url, generations, cores, figures) {
+  section(`paper setups with ${cores} helpers: quadbot-stand 77 × 5 s, spider-walk 84 × 10 s`);
+  const wall = {};
+  for (const task of ['quadbot-stand', 'spider-walk']) {
+    const run = await runFarm(browser, url, `task=${task}&mode=turbo&seed=1&start=1&helpers=${cores}`, generations);
+    const r = run.envs[0].recent;
+    const gaps = r.slice(1).map((x, i) => (x.at - r[i].at) / 1000);
+    wall[task] = round(median(gaps), 2);
+    info(`${task}: ${wall[task]} s per generation (report to report; evaluation ${Math.round(median(timings(run.envs[0]).map((x) => x.evaluateMs)))} ms)`);
+    await run.page.close();
+  }
+  figures.generation_wall_seconds = wall;
+}
+
+/** The quad bot on @dimforge/rapier3d-compat stepped from JS (bench.html), against ours in one worker. */
+async function benchBaseline(browser, url, oursRate, figures, details) {
+  section('baseline: the quad bot in @dimforge/rapier3d-compat, stepped from JS, network in JS');
+  const page = await browser.newPage();
+  await page.goto(`${url}bench.html`);
+  await page.waitForFunction(() => window.__bench !== undefined, undefined, { timeout: 30_000 });
+  const creatureJson = readFileSync(join(ROOT, 'web', 'public', 'creatures', 'quadbot.creature.json'), 'utf8');
+  const task = JSON.parse(readFileSync(join(ROOT, 'web', 'public', 'creatures', 'quadbot-stand.task.json'), 'utf8'));
+  const dt = task.dt_seconds ?? 1 / 60;
+  const baseline = await page.evaluate((req) => window.__bench.baseline(req), {
+    creatureJson,
+    neatConfigJson: JSON.stringify({ ...task.neat, population_size: task.population, initial_hidden: task.initial_hidden_nodes ?? 1 }),
+    inputs: 1,
+    outputs: 48,
+    seed: 1,
+    frames: Math.round(task.episode_seconds / dt),
+    dtSeconds: dt,
+    solverIterations: 2,
+    pgsIterations: 8,
+    gravity: 9.81,
+    fitnessPart: 0,
+  });
+  await page.close();
+  if (!baseline.ok) throw new StepError(`baseline failed: ${baseline.message}`);
+  const baseRate = baseline.steps / (baseline.ms / 1000);
+  info(`rapier3d-compat ${baseline.version}: ${Math.round(baseRate)} creature-steps/s (${baseline.steps} steps in ${formatSeconds(baseline.ms)}; joints hold the rest pose to ${(baseline.settleError * 1000).toFixed(2)} mm)`);
+  figures.rapier_compat_baseline_ratio = round(oursRate / baseRate, 2);
+  details.rapier_compat_creature_steps_per_second = Math.round(baseRate);
+  details.rapier_compat_settle_error_m = baseline.settleError;
+}
+
+/** The longest main-thread task while two environments evolve in turbo. */
+async function benchMainThread(browser, url, generations, figures, details) {
+  section('main thread: two environments in turbo');
+  const probe = () => {
+    window.__longTasks = [];
+    window.__maxGap = 0;
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.__longTasks.push({ start: e.startTime, duration: e.duration });
+    }).observe({ type: 'longtask', buffered: true });
+    // An event-loop probe: the longest gap between two consecutive tasks it queues.
+    const ch = new MessageChannel();
+    let last = performance.now();
+    ch.port1.onmessage = () => {
+      const now = performance.now();
+      if (window.__measureFrom !== undefined && now > window.__measureFrom) window.__maxGap = Math.max(window.__maxGap, now - last);
+      last = now;
+      setTimeout(() => ch.port2.postMessage(null), 0);
+    };
+    ch.port2.postMessage(null);
+  };
+  const dual = await runFarm(browser, url, 'task=quadbot-stand&mode=turbo&envs=2&start=1', 1, { init: probe });
+  // Measured from the first finished generations on: start-up (module, worlds) is not evolution.
+  await dual.page.evaluate(() => (window.__measureFrom = performance.now()));
+  const target = Math.max(...dual.envs.map((e) => e.generationsDone)) + generations;
+  for (;;) {
+    const envs = await dual.page.evaluate(() => window.__farm.envs);
+    const bad = envs.find((e) => e.error);
+    if (bad) throw new StepError(`two environments: ${bad.error}`);
+    if (envs.every((e) => e.generationsDone >= target)) break;
+    await dual.page.waitForTimeout(200);
+  }
+  const main = await dual.page.evaluate(() => ({
+    long: window.__longTasks.filter((t) => t.start >= window.__measureFrom).map((t) => t.duration),
+    gap: window.__maxGap,
+  }));
+  await dual.page.close();
+  const longest = main.long.length > 0 ? Math.max(...main.long) : main.gap;
+  info(`${main.long.length} long tasks (≥ 50 ms)${main.long.length ? `, longest ${Math.max(...main.long).toFixed(0)} ms` : ''}; event-loop probe's longest gap ${main.gap.toFixed(1)} ms`);
+  figures.main_thread_longest_task_ms = round(longest, 1);
+  details.main_thread_long_tasks = main.long.length;
+  details.main_thread_probe_longest_gap_ms = round(main.gap, 1);
+}
+
+/** WASM in one worker against native on one thread, generation by generation (same genomes). */
+function benchNative(generations, soloTimings, figures, details) {
+  section('native: sim-wasm evolve on one thread, same task and seed');
+  let native = null;
+  try {
+    native = nativeRun('quadbot-stand', 1, generations);
+  } catch (err) {
+    warn(err instanceof Error ? err.message : String(err));
+  }
+  const matched = native ? soloTimings.filter((r) => native.perGeneration.has(r.generation)) : [];
+  if (!native || matched.length === 0) {
+    warn('no native figure: wasm_vs_native is null');
+    return;
+  }
+  // Both sides over evaluation + reproduction, as `evolve` reports its wall time.
+  const ratios = matched.map((r) => ((r.creatureSteps / (r.evaluateMs + r.advanceMs)) * 1000) / native.perGeneration.get(r.generation));
+  const nativeRate = median(matched.map((r) => native.perGeneration.get(r.generation)));
+  info(`native: ${Math.round(nativeRate)} creature-steps/s (${native.source}); WASM/native per generation: ${ratios.map((x) => x.toFixed(2)).join(', ')}`);
+  figures.wasm_vs_native = round(median(ratios), 2);
+  details.native_creature_steps_per_second = Math.round(nativeRate);
+  details.native_source = native.source;
+}
+
+await runMain('bench-browser', async () => {
+  const generations = intArg('--generations', 3, 2, 50);
+  const jsonOut = stringArg('--json');
+  const PARTS = ['workers', 'paper', 'baseline', 'main', 'native'];
+  const onlyArg = stringArg('--only');
+  const only = onlyArg ? onlyArg.split(',') : PARTS;
+  for (const p of only) if (!PARTS.includes(p)) throw new StepError(`--only: unknown part "${p}" (parts: ${PARTS.join(', ')})`);
+  const want = (p) => only.includes(p) && !(p === 'native' && process.argv.includes('--skip-native'));
+  if (!existsSync(join(ROOT, 'web', 'dist', 'index.html')) || !existsSync(join(ROOT, 'web', 'dist', 'bench.html'))) {
+    throw new StepError('web/dist is missing or has no bench.html; run `npm run build` first');
+  }
+  if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
+  const cores = availableParallelism();
+  const figures = {};
+  const details = {};
+
+  const wasmFile = readdirSync(join(ROOT, 'web', 'dist', 'assets')).find((f) => f.startsWith('creature_farm_bg') && f.endsWith('.wasm'));
+  if (!wasmFile) throw new StepError('web/dist/assets has no creature_farm_bg*.wasm');
+  figures.wasm_gzip_bytes = gzipSync(readFileSync(join(ROOT, 'web', 'dist', 'assets', wasmFile)), { level: 9 }).length;
+
   const server = await preview({
     configFile: join(ROOT, 'web', 'vite.config.ts'),
     logLevel: 'warn',
@@ -70,63 +278,29 @@ await runMain('bench-browser', async () => {
   });
   const url = server.resolvedUrls?.local?.[0];
   if (!url) throw new StepError('vite preview did not report a URL');
-  const browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-  const results = [];
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+  let soloTimings = [];
   try {
-    const page = await browser.newPage();
-    const problems = [];
-    page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-    page.on('pageerror', (e) => problems.push(e.message));
-    await page.goto(`${url}#/xor`);
-    await page.getByTestId('xor-status').filter({ hasText: 'Ready' }).waitFor({ timeout: 30_000 });
-    await page.getByTestId('xor-max-generations').fill(String(maxGenerations));
-    if (overrides) {
-      const box = page.getByTestId('xor-config');
-      const merged = { ...JSON.parse(await box.inputValue()), ...overrides };
-      await page.locator('details.config summary').click();
-      await box.fill(JSON.stringify(merged));
-    }
-    for (let seed = 1; seed <= seeds; seed += 1) {
-      await page.getByTestId('xor-seed').fill(String(seed));
-      const t0 = Date.now();
-      await page.getByTestId('xor-start').click();
-      await page.waitForFunction(
-        () => {
-          const s = document.querySelector('[data-testid="xor-status"]')?.getAttribute('data-state');
-          return s === 'solved' || s === 'limit' || s === 'failed';
-        },
-        undefined,
-        { timeout: 300_000, polling: 20 },
-      );
-      const ms = Date.now() - t0;
-      const state = await page.getByTestId('xor-status').getAttribute('data-state');
-      const generation = Number(((await page.getByTestId('xor-generation').textContent()) ?? '').replace(/\s/g, ''));
-      const solvedText = (await page.getByTestId('xor-solved').textContent()) ?? '';
-      const solvedAt = state === 'solved' ? Number(/generation (\d+)/.exec(solvedText)?.[1]) : null;
-      if (state === 'failed') throw new StepError(`seed ${seed}: the run failed: ${await page.getByTestId('error-message').textContent()}`);
-      const generationsRun = generation + 1;
-      results.push({ seed, solvedAt, generationsRun, ms, generationsPerSecond: (generationsRun * 1000) / ms });
-      info(
-        `seed ${String(seed).padStart(3)}: ${solvedAt === null ? 'not solved' : `solved at generation ${solvedAt}`}, ` +
-          `${generationsRun} generations in ${formatSeconds(ms)} (${((generationsRun * 1000) / ms).toFixed(0)} gen/s incl. page overhead)`,
-      );
-    }
-    if (problems.length > 0) throw new StepError(`browser errors during the benchmark:\n${problems.join('\n')}`);
+    if (want('workers') || want('baseline') || want('native')) soloTimings = await benchWorkers(browser, url, generations, figures, details);
+    if (want('paper')) await benchPaper(browser, url, generations, cores, figures);
+    if (want('baseline')) await benchBaseline(browser, url, details.one_worker_creature_steps_per_second, figures, details);
+    if (want('main')) await benchMainThread(browser, url, generations, figures, details);
   } finally {
     await browser.close();
     await server.close();
   }
+  if (want('native')) benchNative(generations, soloTimings, figures, details);
 
-  const solved = results.filter((r) => r.solvedAt !== null);
-  section('Summary');
-  info(`solved ${solved.length}/${results.length} seeds within ${maxGenerations} generations`);
-  if (solved.length > 0) info(`median solve generation ${median(solved.map((r) => r.solvedAt))}, median time ${formatSeconds(median(solved.map((r) => r.ms)))}`);
-  info(`median speed ${median(results.map((r) => r.generationsPerSecond)).toFixed(0)} gen/s`);
-  if (jsonOut) {
-    writeFileSync(jsonOut, `${JSON.stringify({ bench: 'browser-xor', maxGenerations, overrides, results }, null, 2)}\n`);
-    info(`results written to ${jsonOut}`);
-  }
+  const result = {
+    wasm_vs_native: figures.wasm_vs_native ?? null,
+    two_workers_speedup: figures.two_workers_speedup ?? null,
+    generation_wall_seconds: figures.generation_wall_seconds ?? null,
+    rapier_compat_baseline_ratio: figures.rapier_compat_baseline_ratio ?? null,
+    wasm_gzip_bytes: figures.wasm_gzip_bytes,
+    main_thread_longest_task_ms: figures.main_thread_longest_task_ms ?? null,
+  };
+  section('Details');
+  for (const [k, v] of Object.entries(details)) info(`${k}: ${v}`);
+  if (jsonOut) writeFileSync(jsonOut, `${JSON.stringify({ ...result, details }, null, 2)}\n`);
+  console.log(JSON.stringify(result));
 });

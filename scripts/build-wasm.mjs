@@ -32,15 +32,13 @@ import {
 import { WORKSPACE_MANIFEST, findCargoTool, parseWasmBindgenVersion } from './lib/toolchain.mjs';
 
 /**
- * The crate whose `web` feature is the browser's WASM module.
- *
- * Today it is the NEAT engine alone (`neat-wasm`, lib name `neat`, class
- * NeatPopulation). When the simulation bindings land this becomes
- * `{ pkg: 'sim-wasm', lib: 'sim', features: 'web' }`: sim-wasm's `web`
- * feature enables `neat-wasm/web` too, so the one module then holds both and
- * the import path web/src/wasm/pkg/creature_farm.js stays the same.
+ * The crate whose `web` feature is the browser's WASM module: sim-wasm (lib
+ * name `sim`), whose `web` feature also enables `neat-wasm/web`, so the one
+ * module holds the simulation classes (SimEnvironment, SimEvaluator,
+ * checkEvaluator, …) and NEAT's NeatPopulation (the XOR page). The import
+ * path web/src/wasm/pkg/creature_farm.js is the same for both.
  */
-const WEB_CRATE = { pkg: 'neat-wasm', lib: 'neat', features: 'web' };
+const WEB_CRATE = { pkg: 'sim-wasm', lib: 'sim', features: 'web' };
 
 const TARGET = 'wasm32-unknown-unknown';
 const OUT_NAME = 'creature_farm';
@@ -94,6 +92,8 @@ await runMain('build-wasm', async () => {
   run('cargo', [
     'build',
     '--release',
+    // Only the cdylib: the crate's native bins (evolve, benches) are not for the web.
+    '--lib',
     '--target',
     TARGET,
     '--manifest-path',

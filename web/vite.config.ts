@@ -20,6 +20,14 @@ export default defineConfig({
     // three.js alone is ~600 kB minified; the warning at 500 kB would fire
     // on every build once the playground lands without telling us anything.
     chunkSizeWarningLimit: 1500,
+    // bench.html is the browser benchmark's page (scripts/bench-browser.mjs):
+    // built beside the app, linked from nowhere.
+    rolldownOptions: {
+      input: {
+        main: fileURLToPath(new URL('index.html', import.meta.url)),
+        bench: fileURLToPath(new URL('bench.html', import.meta.url)),
+      },
+    },
   },
   // Workers are module workers (`new Worker(url, { type: 'module' })`), so
   // they are bundled as ES modules too.

@@ -6,10 +6,11 @@
 import './ui/theme.css';
 import { h, setChildren } from './ui/dom';
 import { pageForHash, type PageDefinition } from './ui/page';
+import { farmPage } from './farm/farm-page';
 import { xorPage } from './xor/xor-page';
 
 /** Every page, in navigation order; the first is the default. */
-const PAGES: readonly PageDefinition[] = [xorPage];
+const PAGES: readonly PageDefinition[] = [farmPage, xorPage];
 
 function start(): void {
   const app = document.getElementById('app');
@@ -31,12 +32,18 @@ function start(): void {
 
   let unmount: (() => void) | null = null;
   let current: PageDefinition | undefined;
+  /** The options part (`?…`) of the hash the current page was mounted with. */
+  let currentHash = '';
 
   function route(): void {
     const page = pageForHash(PAGES, location.hash);
-    if (!page || page === current) return;
+    // Same page with other options in the URL (`#/farm?task=…`): mount it afresh with them.
+    const q = location.hash.indexOf('?');
+    const key = q >= 0 ? location.hash.slice(q) : '';
+    if (!page || (page === current && key === currentHash)) return;
     unmount?.();
     current = page;
+    currentHash = key;
     setChildren(
       nav,
       ...PAGES.map((p) =>

@@ -62,11 +62,15 @@ export interface DiagramOptions {
   height: number;
   inputNames?: readonly string[];
   outputNames?: readonly string[];
+  /** Node radius in user units (default 11); smaller for big networks. */
+  nodeRadius?: number;
+  /** Draw labels inside the nodes (default true; unreadable in big networks, where hovering still names each node). */
+  labels?: boolean;
 }
 
 /** Renders `net` into a new <svg> element. */
 export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SVGSVGElement {
-  const layout = layoutNetwork(net, { width: opts.width, height: opts.height, padding: NODE_RADIUS * 2.5 });
+  const layout = layoutNetwork(net, { width: opts.width, height: opts.height, padding: (opts.nodeRadius ?? NODE_RADIUS) * 2.5 });
   const root = svg('svg', {
     viewBox: `0 0 ${opts.width} ${opts.height}`,
     class: 'network-diagram',
@@ -96,9 +100,9 @@ export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SV
     let index = 0;
     if (n.kind === 'input') index = counters.input++;
     if (n.kind === 'output') index = counters.output++;
-    const g = svg('g', { class: `node node-${n.kind}`, transform: `translate(${n.x} ${n.y})` });
-    g.append(svg('circle', { r: NODE_RADIUS }));
-    const label = nodeLabel(n, opts.inputNames ?? [], opts.outputNames ?? [], index);
+    const g = svg('g', { class: `node node-${n.kind}`, transform: `translate(${n.x} ${n.y})`, 'data-node': n.id });
+    g.append(svg('circle', { r: opts.nodeRadius ?? NODE_RADIUS }));
+    const label = opts.labels === false ? '' : nodeLabel(n, opts.inputNames ?? [], opts.outputNames ?? [], index);
     if (label) {
       const t = svg('text', { 'text-anchor': 'middle', 'dominant-baseline': 'central' });
       t.textContent = label;
@@ -108,4 +112,23 @@ export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SV
   }
   root.append(links, nodes);
   return root;
+}
+
+/**
+ * Shows live node values on a diagram drawn by `renderNetworkDiagram`: each
+ * node's ring is filled in proportion to |value| (clamped to 1), amber for
+ * positive and blue for negative, so a replaying champion's network visibly
+ * pulses with its motor commands. Nodes without a value are left as drawn.
+ */
+export function setNodeActivations(root: SVGSVGElement, nodeIds: readonly number[], values: ArrayLike<number>, offset = 0): void {
+  const byId = new Map<number, number>();
+  nodeIds.forEach((id, i) => byId.set(id, values[offset + i] as number));
+  for (const g of root.querySelectorAll<SVGGElement>('g.node')) {
+    const id = Number(g.dataset.node);
+    const v = byId.get(id);
+    const circle = g.querySelector('circle');
+    if (!circle || v === undefined || !Number.isFinite(v)) continue;
+    const a = Math.min(1, Math.abs(v));
+    circle.style.fill = v >= 0 ? `hsl(32 85% ${18 + 42 * a}%)` : `hsl(210 85% ${18 + 42 * a}%)`;
+  }
 }

@@ -1,0 +1,74 @@
+import { describe, expect, it } from 'vitest';
+import { chunkRanges, FitnessAssembler, scheduleChunks } from '../web/src/workers/chunking';
+
+/** A stand-in for pure genome evaluation: fitness depends on the index only. */
+const fitnessOf = (i: number): number => Math.sin(i * 12.9898) * 43758.5453;
+
+/** Evaluates `total` genomes in the given chunks, returning results in a shuffled arrival order. */
+function evaluateInChunks(total: number, workers: number): Float64Array {
+  const chunks = scheduleChunks(total, workers);
+  const results = chunks.map((c) => {
+    const f = new Float64Array(c.end - c.start);
+    for (let i = c.start; i < c.end; i += 1) f[i - c.start] = fitnessOf(i);
+    return { start: c.start, f, flags: new Uint8Array(c.end - c.start).fill(c.start % 2) };
+  });
+  // Helpers finish in any order: arrival order must not matter.
+  results.reverse();
+  const a = new FitnessAssembler(total);
+  for (const r of results) a.put(r.start, r.f, r.flags);
+  expect(a.complete).toBe(true);
+  return a.fitness;
+}
+
+describe('chunking genomes across helpers', () => {
+  it('covers every index exactly once, contiguously and in order', () => {
+    for (const total of [0, 1, 2, 7, 77, 84, 150]) {
+      for (const parts of [1, 2, 3, 4, 8, 200]) {
+        const chunks = chunkRanges(total, parts);
+        expect(chunks.length).toBe(Math.min(total, parts));
+        let next = 0;
+        for (const c of chunks) {
+          expect(c.start).toBe(next);
+          expect(c.end).toBeGreaterThan(c.start);
+          next = c.end;
+        }
+        expect(next).toBe(total);
+        const sizes = chunks.map((c) => c.end - c.start);
+        if (sizes.length > 0) expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
+      }
+    }
+  });
+
+  it('gives several chunks per helper for big generations, never tiny ones', () => {
+    expect(scheduleChunks(84, 2).length).toBe(6);
+    expect(scheduleChunks(8, 2).length).toBe(2);
+    expect(scheduleChunks(3, 4).length).toBe(3);
+    for (const c of scheduleChunks(77, 2)) expect(c.end - c.start).toBeGreaterThanOrEqual(4);
+  });
+
+  it('puts fitness back in genome order whatever the number of workers (bit for bit)', () => {
+    const one = evaluateInChunks(84, 1);
+    for (const workers of [2, 3, 4, 16]) {
+      const many = evaluateInChunks(84, workers);
+      expect(new Uint8Array(many.buffer)).toEqual(new Uint8Array(one.buffer));
+    }
+  });
+
+  it('refuses overlaps, out-of-range chunks and mismatched flags', () => {
+    const a = new FitnessAssembler(10);
+    a.put(0, new Float64Array(5), new Uint8Array(5));
+    expect(() => a.put(4, new Float64Array(2), new Uint8Array(2))).toThrow(/genome 4 was evaluated twice/);
+    expect(() => a.put(8, new Float64Array(3), new Uint8Array(3))).toThrow(/outside the generation/);
+    expect(() => a.put(5, new Float64Array(2), new Uint8Array(1))).toThrow(/flags/);
+    expect(a.complete).toBe(false);
+    a.put(5, new Float64Array(5), new Uint8Array(5));
+    expect(a.complete).toBe(true);
+    expect(a.done).toBe(10);
+  });
+
+  it('rejects nonsense sizes', () => {
+    expect(() => chunkRanges(-1, 2)).toThrow();
+    expect(() => chunkRanges(5, 0)).toThrow();
+    expect(() => scheduleChunks(5, 0)).toThrow();
+  });
+});

@@ -1,0 +1,23 @@
+import { describe, expect, it } from 'vitest';
+import { hslToRgb, mixRgb, parseHexColour, speciesCss, speciesHue, speciesRgb } from '../web/src/farm/colours';
+
+describe('species colours', () => {
+  it('are stable per id and spread apart for neighbouring ids', () => {
+    expect(speciesRgb(7)).toEqual(speciesRgb(7));
+    for (let id = 0; id < 20; id += 1) {
+      const d = Math.abs(speciesHue(id) - speciesHue(id + 1));
+      expect(Math.min(d, 360 - d)).toBeGreaterThan(60);
+      expect(speciesHue(id)).toBeGreaterThanOrEqual(0);
+      expect(speciesHue(id)).toBeLessThan(360);
+    }
+    expect(speciesCss(3)).toMatch(/^hsl\(/);
+  });
+
+  it('convert HSL and hex correctly', () => {
+    expect(hslToRgb(0, 1, 0.5).map((v) => Math.round(v * 255))).toEqual([255, 0, 0]);
+    expect(hslToRgb(120, 1, 0.25).map((v) => Math.round(v * 255))).toEqual([0, 128, 0]);
+    expect(parseHexColour('#ff8000')).toEqual([1, 128 / 255, 0]);
+    expect(parseHexColour('orange')).toEqual([0.6, 0.6, 0.6]);
+    expect(mixRgb([0, 0, 0], [1, 1, 1], 0.25)).toEqual([0.25, 0.25, 0.25]);
+  });
+});

@@ -1,0 +1,143 @@
+import { describe, expect, it } from 'vitest';
+import {
+  isChampionReplay,
+  isEnvInit,
+  isEnvToHelper,
+  isEnvToMain,
+  isHelperToEnv,
+  isLintToMain,
+  isMainToEnv,
+  isMainToLint,
+  MAX_EVALUATOR_CHARS,
+  type ChampionReplay,
+  type EnvInit,
+  type GenerationReport,
+} from '../web/src/workers/protocol';
+
+/** The smallest valid WASM module: magic and version. */
+const module = new WebAssembly.Module(new Uint8Array([0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00]));
+
+const init: EnvInit = {
+  envId: 1,
+  module,
+  task: { name: 'quadbot-stand', taskJson: '{}', creatureJson: '{}' },
+  seed: 7,
+  evaluator: 'fitness += body.y * time',
+  neatOverridesJson: '{}',
+  helpers: 2,
+  mode: 'turbo',
+  visible: true,
+};
+
+const report: GenerationReport = {
+  generation: 3,
+  best: 10,
+  mean: Number.NaN,
+  bestEver: 10,
+  species: [{ id: 1, size: 77, best: 10 }],
+  solvedCount: 0,
+  firstSolvedGeneration: null,
+  brokenCount: 0,
+  championNodes: 51,
+  championHidden: 1,
+  championConnections: 50,
+  evaluations: 308,
+  evaluateMs: 812.5,
+  advanceMs: 1.2,
+  creatureSteps: 23_100,
+  workers: 2,
+  mode: 'turbo',
+};
+
+const replay: ChampionReplay = {
+  generation: 3,
+  fitness: 10,
+  species: 1,
+  frameCount: 2,
+  partCount: 3,
+  poses: new Float32Array(2 * 3 * 7),
+  activations: new Float32Array(2 * 4),
+  activationNodes: [0, 1, 2, 3],
+  network: null,
+};
+
+describe('main ↔ environment messages', () => {
+  it('accepts well-formed commands', () => {
+    expect(isEnvInit(init)).toBe(true);
+    expect(isMainToEnv({ type: 'env/init', init })).toBe(true);
+    for (const type of ['env/run', 'env/pause', 'env/step']) expect(isMainToEnv({ type })).toBe(true);
+    expect(isMainToEnv({ type: 'env/mode', mode: 'watch' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/evaluator', id: 3, source: 'fitness += 1' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/neat', id: 4, overridesJson: '{"add_node_prob":0.1}' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/view', visible: false })).toBe(true);
+  });
+
+  it('bounds what an environment starts from', () => {
+    expect(isEnvInit({ ...init, module: {} })).toBe(false);
+    expect(isEnvInit({ ...init, seed: 2 ** 32 })).toBe(false);
+    expect(isEnvInit({ ...init, helpers: 17 })).toBe(false);
+    expect(isEnvInit({ ...init, mode: 'fast' })).toBe(false);
+    expect(isEnvInit({ ...init, evaluator: 'x'.repeat(MAX_EVALUATOR_CHARS + 1) })).toBe(false);
+    expect(isMainToEnv({ type: 'env/evaluator', id: -1, source: '' })).toBe(false);
+    expect(isMainToEnv({ type: 'env/launch' })).toBe(false);
+  });
+
+  it('accepts every environment event', () => {
+    const envId = 1;
+    const info = { inputCount: 1, outputCount: 48, populationSize: 77, partCount: 9, partShapesJson: '[]', frames: 300, dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+    expect(isEnvToMain({ type: 'env/ready', envId, info })).toBe(true);
+    expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(true);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 2, totalFrames: 300, species: new Uint32Array([1, 2]) })).toBe(true);
+    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 12, poses: new Float32Array(14) })).toBe(true);
+    expect(isEnvToMain({ type: 'env/replay', envId, replay })).toBe(true);
+    expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 1, column: 2, endLine: 1, endColumn: 5, message: 'm' }], fromGeneration: 4 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/neat-result', envId, id: 2, error: '', fromGeneration: 4 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/error', envId, during: 'advance', message: 'Rust panic: x', fatal: true })).toBe(true);
+  });
+
+  it('rejects malformed events', () => {
+    const envId = 1;
+    expect(isEnvToMain({ type: 'env/state', running: true, mode: 'turbo', generation: 3 })).toBe(false);
+    expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 80, total: 77 })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, workers: 0 }, network: null })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null })).toBe(false);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 3, totalFrames: 300, species: new Uint32Array(2) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: new Float32Array(10) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
+    expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);
+  });
+
+  it('checks replay sizes against their counts', () => {
+    expect(isChampionReplay(replay)).toBe(true);
+    expect(isChampionReplay({ ...replay, poses: new Float32Array(41) })).toBe(false);
+    expect(isChampionReplay({ ...replay, activations: new Float32Array(7) })).toBe(false);
+    expect(isChampionReplay({ ...replay, activations: new Float32Array(0), activationNodes: [] })).toBe(true);
+  });
+});
+
+describe('environment ↔ helper and page ↔ checker messages', () => {
+  it('accept well-formed messages', () => {
+    expect(isEnvToHelper({ type: 'helper/init', module, taskJson: '{}', creatureJson: '{}', evaluator: 'fitness += 1', index: 0 })).toBe(true);
+    expect(isEnvToHelper({ type: 'helper/evaluate', job: 1, start: 40, count: 37, genomes: new Uint8Array(10), seed: 99 })).toBe(true);
+    expect(isEnvToHelper({ type: 'helper/evaluator', source: 'fitness += 2' })).toBe(true);
+    expect(isHelperToEnv({ type: 'helper/ready', index: 1 })).toBe(true);
+    expect(isHelperToEnv({ type: 'helper/result', job: 1, start: 40, fitness: new Float64Array(3), flags: new Uint8Array(3), ms: 12 })).toBe(true);
+    expect(isHelperToEnv({ type: 'helper/error', job: null, during: 'init', message: 'x', fatal: true })).toBe(true);
+    expect(isMainToLint({ type: 'lint/init', module })).toBe(true);
+    expect(isMainToLint({ type: 'lint/check', id: 1, source: 'x', taskJson: '{}', creatureJson: '{}' })).toBe(true);
+    expect(isMainToLint({ type: 'lint/names', id: 1, taskJson: '{}', creatureJson: '{}' })).toBe(true);
+    expect(isLintToMain({ type: 'lint/ready', functions: [{ name: 'abs', help: 'abs(x)' }] })).toBe(true);
+    expect(isLintToMain({ type: 'lint/result', id: 1, diagnostics: [] })).toBe(true);
+    expect(isLintToMain({ type: 'lint/names-result', id: 1, names: ['time', 'body.y'] })).toBe(true);
+  });
+
+  it('reject malformed ones', () => {
+    expect(isEnvToHelper({ type: 'helper/evaluate', job: 1, start: 0, count: 3, genomes: [1, 2], seed: 1 })).toBe(false);
+    expect(isHelperToEnv({ type: 'helper/result', job: 1, start: 0, fitness: new Float64Array(3), flags: new Uint8Array(2), ms: 1 })).toBe(false);
+    expect(isHelperToEnv({ type: 'helper/result', job: 1, start: 0, fitness: [1, 2], flags: new Uint8Array(2), ms: 1 })).toBe(false);
+    expect(isLintToMain({ type: 'lint/names-result', id: 1, names: [1] })).toBe(false);
+    expect(isMainToLint({ type: 'lint/check', id: 1, source: 5, taskJson: '{}', creatureJson: '{}' })).toBe(false);
+  });
+});

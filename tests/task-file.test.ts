@@ -1,0 +1,60 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { clampTaskOverrides, readTaskDefaults, taskTextWithOverrides } from '../web/src/farm/task-file';
+import { CREATURE_TASK_IDS } from '../web/src/farm/tasks';
+
+const read = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}`, import.meta.url), 'utf8');
+
+describe('task files', () => {
+  it('every creature task of the picker has a readable task file and its creature file', () => {
+    for (const id of CREATURE_TASK_IDS) {
+      const d = readTaskDefaults(read(`${id}.task.json`), `${id}.task.json`);
+      expect(d.name).toBe(id);
+      expect(d.population).toBeGreaterThan(1);
+      expect(d.episodeSeconds).toBeGreaterThan(0);
+      expect(d.evaluator).toContain('fitness');
+      expect(() => JSON.parse(read(`${d.creature}.creature.json`))).not.toThrow();
+    }
+  });
+
+  it('reads the paper setups’ sizes', () => {
+    const quad = readTaskDefaults(read('quadbot-stand.task.json'), 'q');
+    expect([quad.population, quad.episodeSeconds]).toEqual([77, 5]);
+    const spider = readTaskDefaults(read('spider-walk.task.json'), 's');
+    expect([spider.population, spider.episodeSeconds]).toEqual([84, 10]);
+    expect(spider.dtSeconds).toBeCloseTo(1 / 60, 12);
+    expect(spider.solvedDescription).toMatch(/forward/);
+  });
+
+  it('names the file and field of a problem', () => {
+    expect(() => readTaskDefaults('{"name":"x","creature":"y","population":"many","episode_seconds":5,"evaluator":"e"}', 'x.task.json')).toThrow(
+      /x\.task\.json: field "population"/,
+    );
+    expect(() => readTaskDefaults('[', 'bad.task.json')).toThrow(/bad\.task\.json: not valid JSON/);
+    expect(() => readTaskDefaults('{"name":"x","creature":"y","population":3.5,"episode_seconds":5,"evaluator":"e"}', 'f')).toThrow(/whole number/);
+  });
+
+  it('keeps the original text when nothing is overridden, else writes the overrides', () => {
+    const text = read('quadbot-stand.task.json');
+    const d = readTaskDefaults(text, 'q');
+    expect(taskTextWithOverrides(text, d, { population: 77, episodeSeconds: 5 }, 'q')).toBe(text);
+    const changed = JSON.parse(taskTextWithOverrides(text, d, { population: 12, episodeSeconds: 2 }, 'q')) as Record<string, unknown>;
+    expect(changed.population).toBe(12);
+    expect(changed.episode_seconds).toBe(2);
+    expect(changed.evaluator).toBe(d.evaluator);
+  });
+
+  it('clips solved time windows to a shortened episode', () => {
+    const text = read('quadbot-stand.task.json');
+    const d = readTaskDefaults(text, 'q');
+    const short = JSON.parse(taskTextWithOverrides(text, d, { population: 8, episodeSeconds: 1.5 }, 'q')) as { solved: { all: Array<{ last_seconds?: number }> } };
+    for (const c of short.solved.all) if (c.last_seconds !== undefined) expect(c.last_seconds).toBeLessThanOrEqual(1.5);
+    const long = JSON.parse(taskTextWithOverrides(text, d, { population: 8, episodeSeconds: 20 }, 'q')) as { solved: { all: Array<{ last_seconds?: number }> } };
+    expect(long.solved.all.map((c) => c.last_seconds)).toEqual((JSON.parse(text) as { solved: { all: Array<{ last_seconds?: number }> } }).solved.all.map((c) => c.last_seconds));
+  });
+
+  it('clamps overrides into range', () => {
+    expect(clampTaskOverrides({ population: 1, episodeSeconds: 0.1 })).toEqual({ population: 2, episodeSeconds: 0.5 });
+    expect(clampTaskOverrides({ population: 12.4, episodeSeconds: 1e9 })).toEqual({ population: 12, episodeSeconds: 600 });
+  });
+});

@@ -1,0 +1,266 @@
+/**
+ * One environment as the page holds it: its settings (task files, seed,
+ * population, episode length, NEAT values, evaluator), its worker client,
+ * its model (`EnvModel`), and the latest things to draw (poses, champion
+ * replay, network). Commands go to the worker; messages update the model and
+ * notify the page, which redraws what changed. Reset replaces the worker
+ * with a fresh one built from the current settings (the way task parameters
+ * are applied).
+ */
+import { EnvClient } from '../workers/env-client';
+import type { ChampionReplay, EnvToMain, EvaluatorDiagnostic, NetworkView, SpeedMode } from '../workers/protocol';
+import { EnvModel } from './env-model';
+import { neatOverridesJson, taskNeatDefaults } from './neat-params';
+import { parsePartShapes, type PartShape } from './part-shapes';
+import { taskTextWithOverrides, type TaskOverrides } from './task-file';
+import type { LoadedTaskFiles } from './tasks';
+
+/** What changed, so the page redraws only that. */
+export type EnvEvent =
+  | 'status'
+  | 'progress'
+  | 'generation'
+  | 'watch-begin'
+  | 'poses'
+  | 'replay'
+  | 'evaluator'
+  | 'neat'
+  | 'error'
+  | 'ready';
+
+/** Settings an environment is (re)started with. */
+export interface EnvSettings {
+  files: LoadedTaskFiles;
+  seed: number;
+  task: TaskOverrides;
+  neat: Record<string, number>;
+  evaluator: string;
+  helpers: number;
+  mode: SpeedMode;
+}
+
+export class EnvController {
+  model: EnvModel;
+  settings: EnvSettings;
+  shapes: PartShape[] | null = null;
+  /** Latest farm poses (watch mode) and the generation's species per creature. */
+  poses: Float32Array | null = null;
+  posesReceived = 0;
+  watchSpecies: Uint32Array = new Uint32Array(0);
+  watchCreatures = 0;
+  replay: ChampionReplay | null = null;
+  replayStartedAt = 0;
+  network: NetworkView | null = null;
+  /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
+  neatStatus: { error: string; fromGeneration: number } | null = null;
+  private client: EnvClient | null = null;
+  private nextRequest = 1;
+  private visible = false;
+  private activeHelpers = 0;
+  private readonly pendingEvaluators = new Map<number, string>();
+
+  constructor(
+    readonly id: number,
+    settings: EnvSettings,
+    private readonly module: WebAssembly.Module,
+    private readonly notify: (env: EnvController, what: EnvEvent) => void,
+  ) {
+    this.settings = settings;
+    this.model = this.newModel();
+  }
+
+  private newModel(): EnvModel {
+    const s = this.settings;
+    return new EnvModel(
+      this.id,
+      { task: s.files.id, seed: s.seed, population: s.task.population, episodeSeconds: s.task.episodeSeconds, helpers: s.helpers },
+      s.mode,
+      s.evaluator,
+    );
+  }
+
+  /** The task text handed to the engine (with the population and episode overrides written in). */
+  get taskJson(): string {
+    const f = this.settings.files;
+    return taskTextWithOverrides(f.taskJson, f.defaults, this.settings.task, `${f.id}.task.json`);
+  }
+
+  /** Starts the worker (from scratch: a new population from the seed). */
+  start(visible: boolean): void {
+    this.stop();
+    this.visible = visible;
+    this.activeHelpers = 0;
+    this.model = this.newModel();
+    this.poses = null;
+    this.posesReceived = 0;
+    this.replay = null;
+    this.network = null;
+    this.shapes = null;
+    this.neatStatus = null;
+    const s = this.settings;
+    let taskJson: string;
+    try {
+      taskJson = this.taskJson;
+    } catch (err) {
+      this.model.applyError('preparing the task file', err instanceof Error ? err.message : String(err), true);
+      this.notify(this, 'error');
+      return;
+    }
+    this.client = new EnvClient(
+      {
+        envId: this.id,
+        module: this.module,
+        task: { name: s.files.id, taskJson, creatureJson: s.files.creatureJson },
+        seed: s.seed,
+        evaluator: s.evaluator,
+        neatOverridesJson: neatOverridesJson(s.files.defaults.neat, s.neat),
+        helpers: s.helpers,
+        mode: s.mode,
+        visible,
+      },
+      (msg) => this.receive(msg),
+    );
+    this.notify(this, 'status');
+  }
+
+  /** Stops the worker; the model keeps what it showed. */
+  stop(): void {
+    this.client?.terminate();
+    this.client = null;
+  }
+
+  get running(): boolean {
+    return this.model.status === 'running';
+  }
+
+  run(): void {
+    this.client?.send({ type: 'env/run' });
+  }
+
+  pause(): void {
+    this.client?.send({ type: 'env/pause' });
+  }
+
+  step(): void {
+    this.client?.send({ type: 'env/step' });
+  }
+
+  setMode(mode: SpeedMode): void {
+    this.settings.mode = mode;
+    this.model.mode = mode;
+    this.client?.send({ type: 'env/mode', mode });
+    this.notify(this, 'status');
+  }
+
+  /** How many helpers this environment may keep busy at once. */
+  setActiveHelpers(active: number): void {
+    if (active === this.activeHelpers) return;
+    this.activeHelpers = active;
+    this.client?.send({ type: 'env/helpers', active });
+  }
+
+  setVisible(visible: boolean): void {
+    this.visible = visible;
+    this.client?.send({ type: 'env/view', visible });
+  }
+
+  /** Hands a (checked) evaluator to the environment; its answer comes back as an 'evaluator' event. */
+  applyEvaluator(source: string): void {
+    this.model.evaluatorDraft = source;
+    if (!this.client || this.model.status === 'loading' || this.model.status === 'failed') {
+      // Not running yet: it becomes the evaluator of the next start.
+      return;
+    }
+    const id = this.nextRequest++;
+    this.pendingEvaluators.set(id, source);
+    this.client.send({ type: 'env/evaluator', id, source });
+  }
+
+  /** Sends the NEAT values (all tunable keys) to the environment. */
+  applyNeat(values: Record<string, number>): void {
+    this.settings.neat = { ...values };
+    this.client?.send({ type: 'env/neat', id: this.nextRequest++, overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values) });
+  }
+
+  /** The task file's NEAT values for the panel's "restore defaults". */
+  neatDefaults(): Record<string, number> {
+    return taskNeatDefaults(this.settings.files.defaults.neat);
+  }
+
+  /** Records the checker's verdict on the text being edited (for the status line). */
+  noteDraft(source: string, diagnostics: EvaluatorDiagnostic[]): void {
+    this.model.evaluatorDraft = source;
+    this.model.evaluatorProblems = diagnostics;
+    if (diagnostics.length === 0 && (!this.client || this.model.status === 'loading' || this.model.status === 'failed')) {
+      this.settings.evaluator = source;
+      this.model.evaluatorInForce = source;
+    }
+  }
+
+  private receive(msg: EnvToMain): void {
+    const m = this.model;
+    switch (msg.type) {
+      case 'env/ready':
+        try {
+          this.shapes = parsePartShapes(msg.info.partShapesJson);
+        } catch (err) {
+          m.applyError('reading the creature’s part shapes', err instanceof Error ? err.message : String(err), false);
+          this.notify(this, 'error');
+        }
+        m.applyReady(msg.info);
+        this.notify(this, 'ready');
+        // The page may have been edited meanwhile: bring the environment up to date.
+        if (this.model.evaluatorDraft !== this.settings.evaluator && this.model.evaluatorProblems.length === 0) this.applyEvaluator(this.model.evaluatorDraft);
+        if (this.visible) this.client?.send({ type: 'env/view', visible: true });
+        break;
+      case 'env/state':
+        m.applyState(msg.running, msg.mode, msg.generation);
+        this.notify(this, 'status');
+        break;
+      case 'env/progress':
+        m.applyProgress(msg.phase, msg.done, msg.total);
+        this.notify(this, 'progress');
+        break;
+      case 'env/generation':
+        m.applyGeneration(msg.report, performance.now());
+        if (msg.network) this.network = msg.network;
+        this.notify(this, 'generation');
+        break;
+      case 'env/watch-begin':
+        this.watchSpecies = msg.species;
+        this.watchCreatures = msg.creatures;
+        this.poses = null;
+        this.notify(this, 'watch-begin');
+        break;
+      case 'env/poses':
+        this.poses = msg.poses;
+        this.posesReceived += 1;
+        this.notify(this, 'poses');
+        break;
+      case 'env/replay':
+        this.replay = msg.replay;
+        this.replayStartedAt = performance.now();
+        if (msg.replay.network) this.network = msg.replay.network;
+        this.notify(this, 'replay');
+        break;
+      case 'env/evaluator-result': {
+        const source = this.pendingEvaluators.get(msg.id);
+        this.pendingEvaluators.delete(msg.id);
+        if (source === undefined) return;
+        m.applyEvaluatorResult(source, msg.diagnostics, msg.fromGeneration);
+        if (msg.diagnostics.length === 0) this.settings.evaluator = source;
+        this.notify(this, 'evaluator');
+        break;
+      }
+      case 'env/neat-result':
+        this.neatStatus = { error: msg.error, fromGeneration: msg.fromGeneration };
+        this.notify(this, 'neat');
+        break;
+      case 'env/error':
+        m.applyError(msg.during, msg.message, msg.fatal);
+        if (msg.fatal) this.stop();
+        this.notify(this, 'error');
+        break;
+    }
+  }
+}

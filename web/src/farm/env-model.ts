@@ -1,0 +1,154 @@
+/**
+ * The page's record of one evolution environment: what it runs, where it
+ * is (loading, ready, running, paused, failed), and what it has produced
+ * (fitness and species histories, the generation the task was first solved
+ * at, throughput). Messages from the environment worker are applied here and
+ * the views render from it, so the views never keep state of their own and
+ * this logic is unit-tested without a browser. Pure data, no DOM.
+ */
+import { FitnessHistoryRecorder } from '../neat/fitness-history';
+import type { EnvInfo, EvaluatorDiagnostic, GenerationReport, SpeedMode } from '../workers/protocol';
+import { SpeciesHistory } from './species-history';
+import type { CreatureTaskId } from './tasks';
+
+/** Where an environment is. */
+export type EnvStatus = 'loading' | 'ready' | 'running' | 'paused' | 'failed';
+
+/** What an environment was started with (shown on its tab). */
+export interface EnvSetup {
+  task: CreatureTaskId;
+  seed: number;
+  population: number;
+  episodeSeconds: number;
+  helpers: number;
+}
+
+/** Throughput of the last finished generation. */
+export interface Throughput {
+  evaluationsPerSecond: number;
+  creatureStepsPerSecond: number;
+  generationSeconds: number;
+  workers: number;
+}
+
+/** Fitness history entries kept for the chart. */
+const MAX_HISTORY = 2_000;
+/** Recent generation timings kept. */
+const MAX_RECENT = 64;
+
+/** One finished generation's timing. */
+export interface RecentGeneration {
+  generation: number;
+  best: number;
+  mean: number;
+  evaluateMs: number;
+  advanceMs: number;
+  creatureSteps: number;
+  workers: number;
+  /** performance.now() when the report reached the page (ms). */
+  at: number;
+}
+
+export class EnvModel {
+  status: EnvStatus = 'loading';
+  mode: SpeedMode;
+  info: EnvInfo | null = null;
+  /** The generation under way (or next to run). */
+  generation = 0;
+  last: GenerationReport | null = null;
+  readonly fitness = new FitnessHistoryRecorder(MAX_HISTORY);
+  readonly species = new SpeciesHistory(MAX_HISTORY);
+  /** First generation whose champion met the task's solved criterion (the engine's verdict). */
+  solvedAt: number | null = null;
+  throughput: Throughput | null = null;
+  /** Progress of the generation under way, 0–1. */
+  progress = 0;
+  progressPhase: 'evaluate' | 'watch' = 'evaluate';
+  /** The last error, shown on the page; `fatal` ones stopped the environment. */
+  error: { during: string; message: string; fatal: boolean } | null = null;
+  /** The evaluator text in force, and the one being edited if it is not valid. */
+  evaluatorInForce: string;
+  evaluatorDraft: string;
+  evaluatorProblems: EvaluatorDiagnostic[] = [];
+  /** Generation from which the evaluator in force applies. */
+  evaluatorFrom = 0;
+  /** Generations finished since the page started this environment. */
+  generationsDone = 0;
+  /** The last generations' timings and when (performance.now(), ms) their reports arrived, for the benchmark. */
+  readonly recent: RecentGeneration[] = [];
+
+  constructor(
+    readonly id: number,
+    readonly setup: EnvSetup,
+    mode: SpeedMode,
+    evaluator: string,
+  ) {
+    this.mode = mode;
+    this.evaluatorInForce = evaluator;
+    this.evaluatorDraft = evaluator;
+  }
+
+  /** A short name for tabs: task, seed, and the evaluator's state when edited. */
+  get label(): string {
+    return `${this.setup.task} · seed ${this.setup.seed}`;
+  }
+
+  applyReady(info: EnvInfo): void {
+    this.info = info;
+    this.generation = info.generation;
+    if (this.status === 'loading') this.status = 'ready';
+  }
+
+  applyState(running: boolean, mode: SpeedMode, generation: number): void {
+    if (this.status === 'failed') return;
+    this.mode = mode;
+    this.generation = generation;
+    this.status = running ? 'running' : this.info ? (this.generationsDone > 0 || this.status === 'running' || this.status === 'paused' ? 'paused' : 'ready') : 'loading';
+  }
+
+  applyProgress(phase: 'evaluate' | 'watch', done: number, total: number): void {
+    this.progressPhase = phase;
+    this.progress = total > 0 ? Math.min(1, done / total) : 0;
+  }
+
+  applyGeneration(r: GenerationReport, now = 0): void {
+    this.recent.push({ generation: r.generation, best: r.best, mean: r.mean, evaluateMs: r.evaluateMs, advanceMs: r.advanceMs, creatureSteps: r.creatureSteps, workers: r.workers, at: now });
+    if (this.recent.length > MAX_RECENT) this.recent.shift();
+    this.last = r;
+    this.generationsDone += 1;
+    this.generation = r.generation + 1;
+    this.fitness.push(r.generation, r.best, r.mean);
+    this.species.push(r.generation, r.species);
+    if (r.firstSolvedGeneration !== null && this.solvedAt === null) this.solvedAt = r.firstSolvedGeneration;
+    const seconds = Math.max(1e-6, r.evaluateMs / 1000);
+    const population = r.species.reduce((a, s) => a + s.size, 0);
+    this.throughput = {
+      evaluationsPerSecond: population / seconds,
+      creatureStepsPerSecond: r.creatureSteps / seconds,
+      generationSeconds: (r.evaluateMs + r.advanceMs) / 1000,
+      workers: r.workers,
+    };
+    this.progress = 0;
+  }
+
+  /** The result of handing an evaluator to the environment. */
+  applyEvaluatorResult(source: string, diagnostics: EvaluatorDiagnostic[], fromGeneration: number): void {
+    if (diagnostics.length === 0) {
+      this.evaluatorInForce = source;
+      this.evaluatorFrom = fromGeneration;
+      this.evaluatorProblems = [];
+    } else {
+      this.evaluatorProblems = diagnostics;
+    }
+  }
+
+  applyError(during: string, message: string, fatal: boolean): void {
+    this.error = { during, message, fatal };
+    if (fatal) this.status = 'failed';
+  }
+
+  /** True while the evaluator being edited differs from the one in force. */
+  get evaluatorPending(): boolean {
+    return this.evaluatorDraft !== this.evaluatorInForce;
+  }
+}

@@ -1,0 +1,44 @@
+/**
+ * The farm page's read-only test hooks (`window.__farm`): what the browser
+ * tests and the benchmark read instead of scraping the page. Nothing here
+ * can change the page's state.
+ */
+import type { SceneStats, SpeedMode } from '../workers/protocol';
+import type { EnvStatus, RecentGeneration } from './env-model';
+
+/** The browser tests' and the benchmark's read-only view of the page. */
+export interface FarmHooks {
+  readonly ready: boolean;
+  readonly selected: number;
+  readonly envs: ReadonlyArray<{
+    id: number;
+    task: string;
+    status: EnvStatus;
+    mode: SpeedMode;
+    generation: number;
+    generationsDone: number;
+    best: number | null;
+    solvedAt: number | null;
+    helpers: number;
+    posesReceived: number;
+    replayGeneration: number | null;
+    evaluatorInForce: string;
+    evaluatorFrom: number;
+    lastEvaluateMs: number | null;
+    lastCreatureSteps: number | null;
+    lastWorkers: number | null;
+    /** The last generations' timings (evaluation, advance, arrival time). */
+    recent: RecentGeneration[];
+    error: string | null;
+  }>;
+  readonly chartPoints: number;
+  readonly scene: SceneStats;
+  /** Screen positions (canvas CSS px) of the first `n` drawn creatures. */
+  probe(n: number): Promise<Array<[number, number]>>;
+}
+
+declare global {
+  interface Window {
+    __farm?: FarmHooks;
+  }
+}

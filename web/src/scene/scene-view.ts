@@ -1,0 +1,214 @@
+/**
+ * The page's handle on the 3D view. Normally the view renders in a worker
+ * on an OffscreenCanvas (`render.worker.ts`): this class owns the canvas
+ * element, forwards its pointer and wheel events and its size, and passes
+ * on what to show. Where OffscreenCanvas is missing it runs `FarmScene` on
+ * the page itself, behind the same methods, so the page does not care.
+ */
+import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats, type SpeedMode } from '../workers/protocol';
+import type { PartShape } from '../farm/part-shapes';
+import { FarmScene, isSoftwareWebGL, type ReplayData } from './farm-scene';
+
+const EMPTY_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false };
+
+function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
+  const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
+  return {
+    kind,
+    pointerId: p.pointerId ?? 1,
+    pointerType: p.pointerType ?? 'mouse',
+    button: e.button,
+    buttons: e.buttons,
+    clientX: e.clientX - rect.left,
+    clientY: e.clientY - rect.top,
+    deltaX: p.deltaX ?? 0,
+    deltaY: p.deltaY ?? 0,
+    deltaMode: p.deltaMode ?? 0,
+    ctrlKey: e.ctrlKey,
+    metaKey: e.metaKey,
+    shiftKey: e.shiftKey,
+    altKey: e.altKey,
+  };
+}
+
+export class SceneView {
+  readonly canvas: HTMLCanvasElement;
+  private worker: Worker | null = null;
+  private local: FarmScene | null = null;
+  private stats: SceneStats = EMPTY_STATS;
+  private probes = new Map<number, (points: Array<[number, number]>) => void>();
+  private nextProbe = 1;
+  private readonly resizeObserver: ResizeObserver;
+  private readonly removers: Array<() => void> = [];
+  /** Called when the replay shows another frame (at most ~15 times a second). */
+  onReplayFrame: ((frame: number) => void) | null = null;
+  /** Called if the view fails (the page shows the message). */
+  onError: ((message: string) => void) | null = null;
+
+  constructor(private readonly host: HTMLElement) {
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'scene-canvas';
+    this.canvas.dataset.testid = 'scene-canvas';
+    this.canvas.tabIndex = 0;
+    this.canvas.setAttribute('aria-label', '3D view of the creatures: drag to orbit, wheel to zoom, right-drag to pan');
+    host.append(this.canvas);
+    const { width, height } = this.size();
+    if (typeof this.canvas.transferControlToOffscreen === 'function' && typeof Worker !== 'undefined') {
+      const offscreen = this.canvas.transferControlToOffscreen();
+      const worker = new Worker(new URL('./render.worker.ts', import.meta.url), { type: 'module', name: 'render' });
+      this.worker = worker;
+      worker.onmessage = (e: MessageEvent<unknown>) => this.receive(e.data);
+      worker.onerror = (e: ErrorEvent) => {
+        e.preventDefault();
+        this.onError?.(`the 3D view stopped: ${e.message || 'its worker failed'}`);
+      };
+      this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [offscreen]);
+      this.forwardEvents();
+    } else {
+      this.local = new FarmScene(this.canvas, this.canvas, isSoftwareWebGL());
+      this.local.setSize(width, height, window.devicePixelRatio || 1);
+      this.local.onReplayFrame = (frame) => this.onReplayFrame?.(frame);
+    }
+    this.resizeObserver = new ResizeObserver(() => {
+      const s = this.size();
+      if (this.worker) this.post({ type: 'render/size', width: s.width, height: s.height, pixelRatio: window.devicePixelRatio || 1 });
+      else this.local?.setSize(s.width, s.height, window.devicePixelRatio || 1);
+    });
+    this.resizeObserver.observe(host);
+  }
+
+  private size(): { width: number; height: number } {
+    return { width: Math.max(1, Math.floor(this.host.clientWidth)), height: Math.max(1, Math.floor(this.host.clientHeight)) };
+  }
+
+  private post(msg: MainToRender, transfer: Transferable[] = []): void {
+    this.worker?.postMessage(msg, transfer);
+  }
+
+  private receive(data: unknown): void {
+    if (!isRenderToMain(data)) return;
+    switch (data.type) {
+      case 'render/ready':
+        this.stats = { ...this.stats, software: data.software };
+        break;
+      case 'render/stats':
+        this.stats = data.stats;
+        break;
+      case 'render/replay-frame':
+        this.onReplayFrame?.(data.frame);
+        break;
+      case 'render/probe-result':
+        this.probes.get(data.id)?.(data.points);
+        this.probes.delete(data.id);
+        break;
+      case 'render/cursor':
+        this.canvas.style.cursor = data.cursor;
+        break;
+      case 'render/error':
+        this.onError?.(data.message);
+        break;
+    }
+  }
+
+  /** Forwards the canvas's pointer and wheel events to the worker's camera controls. */
+  private forwardEvents(): void {
+    const c = this.canvas;
+    const on = <K extends keyof HTMLElementEventMap>(type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions): void => {
+      c.addEventListener(type, fn, opts);
+      this.removers.push(() => c.removeEventListener(type, fn, opts));
+    };
+    const send = (kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent): void => {
+      this.post({ type: 'render/event', event: forwarded(kind, e, c.getBoundingClientRect()) });
+    };
+    on('pointerdown', (e) => {
+      c.setPointerCapture(e.pointerId);
+      c.focus({ preventScroll: true });
+      send('pointerdown', e);
+    });
+    // Moves matter to the camera only while a button is held (a drag).
+    on('pointermove', (e) => {
+      if (e.buttons !== 0 || c.hasPointerCapture(e.pointerId)) send('pointermove', e);
+    });
+    on('pointerup', (e) => {
+      if (c.hasPointerCapture(e.pointerId)) c.releasePointerCapture(e.pointerId);
+      send('pointerup', e);
+    });
+    on('pointercancel', (e) => send('pointercancel', e));
+    on(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        send('wheel', e);
+      },
+      { passive: false },
+    );
+    on('contextmenu', (e) => {
+      e.preventDefault();
+      send('contextmenu', e);
+    });
+    c.style.touchAction = 'none';
+  }
+
+  setCreature(shapes: PartShape[], capacity: number, walking: boolean): void {
+    if (this.local) this.local.setCreature(shapes, capacity, walking);
+    else this.post({ type: 'render/creature', parts: shapes, capacity, walking });
+  }
+
+  showFarm(count: number, species: Uint32Array): void {
+    if (this.local) this.local.showFarm(count, species);
+    else this.post({ type: 'render/farm', count, species: species.slice() });
+  }
+
+  /** Hands over a pose buffer (transferred to the worker: the caller must not keep using it). */
+  setPoses(poses: Float32Array): void {
+    if (this.local) this.local.setPoses(poses);
+    else this.post({ type: 'render/poses', poses }, [poses.buffer]);
+  }
+
+  /** Plays a champion replay (its poses are copied: the caller keeps them). */
+  playReplay(r: ReplayData): void {
+    if (this.local) this.local.playReplay(r);
+    else this.post({ type: 'render/replay', poses: r.poses.slice(), frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species });
+  }
+
+  setFollow(on: boolean): void {
+    if (this.local) this.local.setFollow(on);
+    else this.post({ type: 'render/follow', on });
+  }
+
+  frameView(): void {
+    if (this.local) this.local.frameView();
+    else this.post({ type: 'render/frame-view' });
+  }
+
+  setBudget(mode: SpeedMode): void {
+    if (this.local) this.local.setBudget(mode);
+    else this.post({ type: 'render/budget', mode });
+  }
+
+  /** Screen positions of the first `n` creatures drawn (tests). */
+  probe(n: number): Promise<Array<[number, number]>> {
+    if (this.local) return Promise.resolve(this.local.probe(n));
+    const id = this.nextProbe++;
+    return new Promise((resolve) => {
+      this.probes.set(id, resolve);
+      this.post({ type: 'render/probe', id, n });
+    });
+  }
+
+  /** The latest statistics (from the worker, a quarter of a second old at most). */
+  get info(): SceneStats {
+    return this.local ? this.local.info : this.stats;
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+    for (const r of this.removers) r();
+    this.worker?.terminate();
+    this.worker = null;
+    this.local?.dispose();
+    for (const resolve of this.probes.values()) resolve([]);
+    this.probes.clear();
+    this.canvas.remove();
+  }
+}

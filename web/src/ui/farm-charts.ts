@@ -1,0 +1,181 @@
+/**
+ * The farm's charts (uPlot): best and mean fitness per generation with a
+ * marker at the generation where the task was first solved, and species
+ * sizes over time as stacked bands in the species' own colours (the same
+ * colours as the creatures in the 3D view). Sized to their containers.
+ */
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import { speciesCss } from '../farm/colours';
+import type { StackedSpecies } from '../farm/species-history';
+import type { FitnessHistory } from '../workers/protocol';
+
+/** Tick steps of the generation axis: whole generations only. */
+const GENERATION_STEPS = [1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000, 10_000, 20_000, 50_000];
+
+function cssVar(name: string, fallback: string): string {
+  const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  return v || fallback;
+}
+
+function axisStyle(): Pick<uPlot.Axis, 'stroke' | 'grid' | 'ticks' | 'font'> {
+  const grid = cssVar('--grid', '#262c3a');
+  return {
+    stroke: cssVar('--text-dim', '#8b93a7'),
+    grid: { stroke: grid, width: 1 },
+    ticks: { stroke: grid, width: 1 },
+    font: '11px system-ui, sans-serif',
+  };
+}
+
+/** A uPlot chart that follows its container's width. */
+abstract class SizedChart {
+  protected plot: uPlot | null = null;
+  private readonly observer: ResizeObserver;
+
+  constructor(
+    protected readonly container: HTMLElement,
+    protected readonly height: number,
+  ) {
+    this.observer = new ResizeObserver(() => {
+      const width = Math.max(160, Math.floor(this.container.clientWidth));
+      if (this.plot && width !== this.plot.width) this.plot.setSize({ width, height: this.height });
+    });
+    this.observer.observe(container);
+  }
+
+  protected width(): number {
+    return Math.max(160, Math.floor(this.container.clientWidth));
+  }
+
+  destroy(): void {
+    this.observer.disconnect();
+    this.plot?.destroy();
+    this.plot = null;
+  }
+}
+
+/** Best and mean fitness, and the solved marker. */
+export class FitnessChart extends SizedChart {
+  private solvedAt: number | null = null;
+  private points = 0;
+
+  constructor(container: HTMLElement, height = 170) {
+    super(container, height);
+    const good = cssVar('--good', '#5fd38d');
+    const opts: uPlot.Options = {
+      width: this.width(),
+      height,
+      legend: { show: true, live: false },
+      cursor: { drag: { x: false, y: false } },
+      scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] } },
+      axes: [
+        { ...axisStyle(), label: 'generation', labelSize: 16, labelFont: '11px system-ui, sans-serif', incrs: GENERATION_STEPS },
+        { ...axisStyle(), size: 52 },
+      ],
+      series: [
+        { label: 'gen' },
+        { label: 'best', stroke: cssVar('--accent', '#f0a04b'), width: 2 },
+        { label: 'mean', stroke: cssVar('--accent-2', '#4b9ff0'), width: 1.5 },
+      ],
+      hooks: {
+        draw: [
+          (u: uPlot) => {
+            if (this.solvedAt === null) return;
+            const x = u.valToPos(this.solvedAt, 'x', true);
+            if (!Number.isFinite(x)) return;
+            const ctx = u.ctx;
+            const { top, height: h } = u.bbox;
+            ctx.save();
+            ctx.strokeStyle = good;
+            ctx.fillStyle = good;
+            ctx.lineWidth = 1.5 * devicePixelRatio;
+            ctx.setLineDash([5 * devicePixelRatio, 4 * devicePixelRatio]);
+            ctx.beginPath();
+            ctx.moveTo(x, top);
+            ctx.lineTo(x, top + h);
+            ctx.stroke();
+            ctx.setLineDash([]);
+            ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+            ctx.fillText(`solved (gen ${this.solvedAt})`, x + 4 * devicePixelRatio, top + 12 * devicePixelRatio);
+            ctx.restore();
+          },
+        ],
+      },
+    };
+    this.plot = new uPlot(opts, [[], [], []], container);
+  }
+
+  /** Points drawn (one per kept generation); the browser tests read it. */
+  get pointCount(): number {
+    return this.points;
+  }
+
+  update(history: FitnessHistory, solvedAt: number | null): void {
+    this.solvedAt = solvedAt;
+    this.points = history.generations.length;
+    this.plot?.setData([[...history.generations], [...history.best], [...history.mean]]);
+  }
+
+  clear(): void {
+    this.solvedAt = null;
+    this.points = 0;
+    this.plot?.setData([[], [], []]);
+  }
+}
+
+/** Species sizes over time, stacked. Rebuilt when the set of bands changes. */
+export class SpeciesChart extends SizedChart {
+  private bandKey = '';
+
+  constructor(container: HTMLElement, height = 150) {
+    super(container, height);
+    this.build([]);
+  }
+
+  private build(ids: Array<number | null>): void {
+    this.plot?.destroy();
+    const other = cssVar('--text-dim', '#8b93a7');
+    // uPlot paints series in order; each band is filled down to zero, so the
+    // tallest (topmost) band goes first and the lower ones paint over it.
+    const series: uPlot.Series[] = [{ label: 'gen' }];
+    for (const id of [...ids].reverse()) {
+      series.push({
+        label: id === null ? 'other' : `species ${id}`,
+        stroke: id === null ? other : speciesCss(id),
+        fill: id === null ? 'rgba(139,147,167,0.35)' : speciesCss(id, 0.55),
+        width: 1,
+        points: { show: false },
+      });
+    }
+    const opts: uPlot.Options = {
+      width: this.width(),
+      height: this.height,
+      legend: { show: false },
+      cursor: { drag: { x: false, y: false } },
+      scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] }, y: { range: (_u, _min, max) => [0, Math.max(1, max)] } },
+      axes: [
+        { ...axisStyle(), label: 'generation', labelSize: 16, labelFont: '11px system-ui, sans-serif', incrs: GENERATION_STEPS },
+        { ...axisStyle(), size: 52 },
+      ],
+      series,
+    };
+    this.plot = new uPlot(opts, [[], ...ids.map(() => [])], this.container);
+  }
+
+  update(stacked: StackedSpecies): void {
+    const ids = stacked.bands.map((b) => b.id);
+    const key = ids.join(',');
+    if (key !== this.bandKey) {
+      this.bandKey = key;
+      this.build(ids);
+    }
+    const data: uPlot.AlignedData = [[...stacked.generations], ...[...stacked.bands].reverse().map((b) => [...b.top])];
+    this.plot?.setData(data);
+  }
+
+  clear(): void {
+    this.bandKey = '';
+    this.build([]);
+  }
+}

@@ -1,0 +1,94 @@
+/**
+ * How one generation is split across helper workers and put back together.
+ *
+ * Genome evaluation is pure (same genome, task and seed give the same
+ * fitness), so the only thing that could make results depend on the number
+ * of workers is the bookkeeping: which genome's fitness lands where. Chunks
+ * are contiguous index ranges, and results are written back by their start
+ * index, never by arrival order; `FitnessAssembler` refuses overlaps, gaps
+ * and wrong lengths, so a mix-up fails loudly instead of scoring the wrong
+ * genome. Pure data, no workers here: unit-tested in tests/chunking.test.ts.
+ */
+
+/** A contiguous range of genome indices, `start` inclusive, `end` exclusive. */
+export interface Chunk {
+  start: number;
+  end: number;
+}
+
+/**
+ * Splits `total` genomes into at most `parts` contiguous chunks whose sizes
+ * differ by at most one (the larger ones first), in index order. Empty chunks
+ * are left out, so fewer genomes than parts gives one chunk per genome.
+ */
+export function chunkRanges(total: number, parts: number): Chunk[] {
+  if (!Number.isInteger(total) || total < 0) throw new Error(`chunkRanges: total must be a whole number ≥ 0, got ${total}`);
+  if (!Number.isInteger(parts) || parts < 1) throw new Error(`chunkRanges: parts must be a whole number ≥ 1, got ${parts}`);
+  const n = Math.min(parts, total);
+  const chunks: Chunk[] = [];
+  if (n === 0) return chunks;
+  const base = Math.floor(total / n);
+  const extra = total % n;
+  let start = 0;
+  for (let i = 0; i < n; i += 1) {
+    const size = base + (i < extra ? 1 : 0);
+    chunks.push({ start, end: start + size });
+    start += size;
+  }
+  return chunks;
+}
+
+/**
+ * Splits a generation into chunks for `workers` helpers, several per helper
+ * when the generation is large enough: a helper that finishes early then
+ * takes the next chunk, so a slow creature (one that falls into many
+ * contacts) does not leave the other cores idle at the end. At least
+ * `minChunk` genomes per chunk keeps the per-message overhead small.
+ */
+export function scheduleChunks(total: number, workers: number, chunksPerWorker = 3, minChunk = 4): Chunk[] {
+  if (!Number.isInteger(workers) || workers < 1) throw new Error(`scheduleChunks: workers must be a whole number ≥ 1, got ${workers}`);
+  const wanted = workers * Math.max(1, Math.floor(chunksPerWorker));
+  const bySize = Math.max(1, Math.floor(total / Math.max(1, minChunk)));
+  return chunkRanges(total, Math.max(1, Math.min(wanted, Math.max(workers, bySize))));
+}
+
+/** Collects chunk results into one fitness vector (and flags) in genome order. */
+export class FitnessAssembler {
+  readonly fitness: Float64Array;
+  readonly flags: Uint8Array;
+  private readonly filled: Uint8Array;
+  private count = 0;
+
+  constructor(readonly total: number) {
+    if (!Number.isInteger(total) || total < 0) throw new Error(`FitnessAssembler: total must be a whole number ≥ 0, got ${total}`);
+    this.fitness = new Float64Array(total);
+    this.flags = new Uint8Array(total);
+    this.filled = new Uint8Array(total);
+  }
+
+  /** Writes one chunk's results at `start`; throws on a range outside the generation or already filled. */
+  put(start: number, fitness: Float64Array, flags: Uint8Array): void {
+    const n = fitness.length;
+    if (flags.length !== n) throw new Error(`chunk at ${start}: ${n} fitness values but ${flags.length} flags`);
+    if (!Number.isInteger(start) || start < 0 || start + n > this.total) {
+      throw new Error(`chunk ${start}..${start + n} lies outside the generation of ${this.total} genomes`);
+    }
+    for (let i = start; i < start + n; i += 1) {
+      if (this.filled[i]) throw new Error(`genome ${i} was evaluated twice`);
+    }
+    this.fitness.set(fitness, start);
+    this.flags.set(flags, start);
+    this.filled.fill(1, start, start + n);
+    this.count += n;
+  }
+
+  /** Genomes with a result so far. */
+  get done(): number {
+    return this.count;
+  }
+
+  /** True once every genome has exactly one result. */
+  get complete(): boolean {
+    return this.count === this.total;
+  }
+}

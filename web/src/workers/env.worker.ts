@@ -1,0 +1,846 @@
+/**
+ * An evolution environment worker: one population with its task, evaluator,
+ * seed and parameters (`SimEnvironment` in its own WASM instance), as one of
+ * the paper's parallel environments. It runs generations in one of two
+ * speeds:
+ *
+ * - turbo: the generation's genomes go in contiguous chunks to helper
+ *   workers (`eval.worker.ts`, one per core), which return fitness in chunk
+ *   order; nothing is streamed, and after each generation the champion's
+ *   episode is recorded and posted for the page to replay in a loop;
+ * - watch: every creature of the generation is stepped here at real time and
+ *   one Float32Array of all poses is posted per frame.
+ *
+ * Pause takes effect at once in watch mode (the creatures freeze) and at the
+ * end of the generation in flight in turbo. New evaluators and NEAT
+ * parameters apply from the next generation. A WASM trap stops this
+ * environment and is reported; the page replaces the worker. Messages are in
+ * `protocol.ts`.
+ */
+import { networkViewFromJson } from '../neat/genome-view';
+import { parseDiagnosticsJson } from '../farm/diagnostics';
+import { parseSimGenerationStats } from '../farm/sim-stats';
+import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
+import {
+  isHelperToEnv,
+  isMainToEnv,
+  type ChampionReplay,
+  type EnvInit,
+  type EnvToMain,
+  type EnvToHelper,
+  type NetworkView,
+  type SpeedMode,
+} from './protocol';
+import { instantiate, SimEnvironment, SimEvaluator } from './sim-binding';
+import { describeFailure, Yielder } from './worker-kit';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+/** Least milliseconds between two progress messages. */
+const PROGRESS_MS = 80;
+/**
+ * Most frames one watch tick may catch up: if the machine cannot simulate
+ * the whole generation at real time, watch mode slows down instead of
+ * jumping.
+ */
+const WATCH_MAX_CATCHUP_FRAMES = 4;
+/** Budget of one slice of work between two looks at the message queue (ms). */
+const SLICE_MS = 25;
+
+function post(msg: EnvToMain, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+/** A helper worker and its state. */
+interface HelperSlot {
+  worker: Worker;
+  busy: boolean;
+}
+
+/** A chunk of genomes with its bytes, ready to send. */
+interface GenomeChunk extends Chunk {
+  genomes: Uint8Array;
+}
+
+/**
+ * The helper workers of this environment. `run` hands the chunks out one at
+ * a time to whichever helper is free (so a slow chunk does not hold the
+ * others), and reports each result with its start index.
+ */
+class HelperPool {
+  private readonly slots: HelperSlot[] = [];
+  private job = 0;
+  private current: {
+    queue: GenomeChunk[];
+    seed: number;
+    outstanding: number;
+    onResult: (start: number, fitness: Float64Array, flags: Uint8Array) => void;
+    resolve: () => void;
+    reject: (err: Error) => void;
+    jobs: Set<number>;
+  } | null = null;
+  private readyCount = 0;
+  /** Helpers that may be busy at once (the page's share of the cores for this environment). */
+  private active = Number.MAX_SAFE_INTEGER;
+  private readyWaiters: Array<{ resolve: () => void; reject: (err: Error) => void }> = [];
+  private failed: Error | null = null;
+
+  constructor(
+    count: number,
+    module: WebAssembly.Module,
+    taskJson: string,
+    creatureJson: string,
+    evaluator: string,
+  ) {
+    for (let i = 0; i < count; i += 1) {
+      const worker = new Worker(new URL('./eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
+      const slot: HelperSlot = { worker, busy: false };
+      worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
+      worker.onerror = (e: ErrorEvent) => {
+        e.preventDefault();
+        this.fail(new Error(`helper worker ${i} failed: ${e.message || 'it could not start'}`));
+      };
+      this.slots.push(slot);
+      this.send(slot, { type: 'helper/init', module, taskJson, creatureJson, evaluator, index: i });
+    }
+  }
+
+  get size(): number {
+    return this.slots.length;
+  }
+
+  /** True once a helper failed for good (the pool must be replaced). */
+  get broken(): boolean {
+    return this.failed !== null;
+  }
+
+  /** Resolves once every helper has loaded the task. */
+  ready(): Promise<void> {
+    if (this.failed) return Promise.reject(this.failed);
+    if (this.readyCount === this.slots.length) return Promise.resolve();
+    return new Promise((resolve, reject) => this.readyWaiters.push({ resolve, reject }));
+  }
+
+  /** Limits how many helpers work at once (at least one). */
+  setActive(n: number): void {
+    this.active = Math.max(1, Math.floor(n));
+    for (const s of this.slots) this.dispatch(s);
+  }
+
+  /** Helpers that will work on the next generation. */
+  get activeCount(): number {
+    return Math.min(this.active, this.slots.length);
+  }
+
+  /** The evaluator for the next chunks sent (call between generations only). */
+  setEvaluator(source: string): void {
+    for (const s of this.slots) this.send(s, { type: 'helper/evaluator', source });
+  }
+
+  /** Evaluates `chunks`; resolves when every one has a result. */
+  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array) => void): Promise<void> {
+    if (this.failed) return Promise.reject(this.failed);
+    if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
+    return new Promise((resolve, reject) => {
+      this.current = { queue: [...chunks], seed, outstanding: chunks.length, onResult, resolve, reject, jobs: new Set() };
+      if (chunks.length === 0) {
+        this.current = null;
+        resolve();
+        return;
+      }
+      for (const s of this.slots) this.dispatch(s);
+    });
+  }
+
+  terminate(): void {
+    for (const s of this.slots) s.worker.terminate();
+    this.slots.length = 0;
+    this.fail(new Error('the helper workers were stopped'));
+  }
+
+  private send(slot: HelperSlot, msg: EnvToHelper, transfer: Transferable[] = []): void {
+    slot.worker.postMessage(msg, transfer);
+  }
+
+  private dispatch(slot: HelperSlot): void {
+    const c = this.current;
+    if (!c || slot.busy) return;
+    if (this.slots.filter((s) => s.busy).length >= this.active) return;
+    const chunk = c.queue.shift();
+    if (!chunk) return;
+    slot.busy = true;
+    const job = (this.job += 1);
+    c.jobs.add(job);
+    this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
+  }
+
+  private receive(slot: HelperSlot, data: unknown): void {
+    if (!isHelperToEnv(data)) {
+      this.fail(new Error('a helper sent a message of unknown shape'));
+      return;
+    }
+    switch (data.type) {
+      case 'helper/ready':
+        this.readyCount += 1;
+        if (this.readyCount === this.slots.length) {
+          for (const w of this.readyWaiters) w.resolve();
+          this.readyWaiters = [];
+        }
+        break;
+      case 'helper/result': {
+        slot.busy = false;
+        const c = this.current;
+        if (!c || !c.jobs.delete(data.job)) return;
+        try {
+          c.onResult(data.start, data.fitness, data.flags);
+        } catch (err) {
+          this.finish(err instanceof Error ? err : new Error(String(err)));
+          return;
+        }
+        c.outstanding -= 1;
+        if (c.outstanding === 0) this.finish(null);
+        else for (const s of this.slots) this.dispatch(s);
+        break;
+      }
+      case 'helper/error':
+        slot.busy = false;
+        this.fail(new Error(`${data.during}: ${data.message}`), data.fatal);
+        break;
+    }
+  }
+
+  private finish(err: Error | null): void {
+    const c = this.current;
+    this.current = null;
+    if (!c) return;
+    if (err) c.reject(err);
+    else c.resolve();
+  }
+
+  private fail(err: Error, permanent = true): void {
+    if (permanent) this.failed = err;
+    for (const w of this.readyWaiters) w.reject(err);
+    this.readyWaiters = [];
+    this.finish(err);
+  }
+}
+
+/** Where the generation under way is. */
+type InFlight =
+  | { kind: 'none' }
+  | { kind: 'turbo'; generation: number }
+  | { kind: 'watch'; generation: number; startedAt: number; framesDone: number; totalFrames: number; fast: boolean };
+
+class Environment {
+  private running = false;
+  private stepOnce = false;
+  private inFlight: InFlight = { kind: 'none' };
+  private mode: SpeedMode;
+  private visible: boolean;
+  private poisoned = false;
+  private disposed = false;
+  private readonly yielder = new Yielder();
+  private watchTimer: ReturnType<typeof setTimeout> | null = null;
+  private lastProgressAt = 0;
+  /** The evaluator source the helpers (or the local evaluator) use; replaced between generations. */
+  private evaluatorSource: string;
+  private pendingEvaluator: string | null = null;
+  private local: SimEvaluator | null = null;
+  private pool: HelperPool | null = null;
+  private readonly frames: number;
+  private readonly dtSeconds: number;
+  private replayWanted: boolean;
+  private pausedAt: number | null = null;
+  /** Species of the last finished generation's champion (the replay's colour). */
+  private lastChampionSpecies = 0;
+
+  constructor(
+    private readonly env: SimEnvironment,
+    private readonly init: EnvInit,
+    frames: number,
+    dtSeconds: number,
+  ) {
+    this.mode = init.mode;
+    this.visible = init.visible;
+    this.evaluatorSource = init.evaluator;
+    this.frames = frames;
+    this.dtSeconds = dtSeconds;
+    this.replayWanted = init.visible;
+  }
+
+  /** Starts the helpers (or the local evaluator) and reports the environment as ready. */
+  async start(): Promise<void> {
+    const { task, helpers, module } = this.init;
+    if (helpers > 0) {
+      const pool = new HelperPool(helpers, module, task.taskJson, task.creatureJson, this.evaluatorSource);
+      try {
+        await pool.ready();
+        this.pool = pool;
+      } catch (err) {
+        pool.terminate();
+        post({
+          type: 'env/error',
+          envId: this.init.envId,
+          during: 'starting the helper workers',
+          message: `${err instanceof Error ? err.message : String(err)}; this environment evaluates on its own worker instead`,
+          fatal: false,
+        });
+      }
+    }
+    if (!this.pool) this.local = new SimEvaluator(task.taskJson, task.creatureJson, this.evaluatorSource);
+    post({
+      type: 'env/ready',
+      envId: this.init.envId,
+      info: {
+        inputCount: this.env.inputCount(),
+        outputCount: this.env.outputCount(),
+        populationSize: this.env.populationSize(),
+        partCount: this.env.partCount(),
+        partShapesJson: this.env.partShapesJson(),
+        frames: this.frames,
+        dtSeconds: this.dtSeconds,
+        helpers: this.pool?.size ?? 0,
+        generation: this.env.generation(),
+      },
+    });
+    this.postState();
+  }
+
+  // ---------------------------------------------------------------- commands
+
+  run(): void {
+    if (this.poisoned) return;
+    this.running = true;
+    this.stepOnce = false;
+    this.resumeWatchClock();
+    this.postState();
+    this.pump();
+  }
+
+  pause(): void {
+    this.running = false;
+    this.stepOnce = false;
+    if (this.inFlight.kind === 'watch' && !this.inFlight.fast) this.pausedAt = performance.now();
+    this.postState();
+  }
+
+  step(): void {
+    if (this.poisoned) return;
+    this.running = false;
+    this.stepOnce = true;
+    if (this.inFlight.kind === 'watch') {
+      this.inFlight.fast = true;
+      this.pausedAt = null;
+      this.scheduleWatch(0);
+    } else if (this.inFlight.kind === 'none') {
+      this.startGeneration('turbo');
+    }
+    this.postState();
+  }
+
+  setMode(mode: SpeedMode): void {
+    this.mode = mode;
+    if (mode === 'turbo' && this.inFlight.kind === 'watch' && this.running) {
+      // Finish the generation on screen as fast as possible.
+      this.inFlight.fast = true;
+      this.scheduleWatch(0);
+    }
+    if (mode === 'turbo') this.replayWanted = this.visible;
+    this.postState();
+  }
+
+  setVisible(visible: boolean): void {
+    this.visible = visible;
+    if (visible && this.mode === 'turbo') {
+      this.replayWanted = true;
+      if (this.inFlight.kind === 'none' && this.env.generation() > 0) this.postReplay();
+    }
+  }
+
+  setEvaluator(id: number, source: string): void {
+    let diagnosticsJson: string;
+    try {
+      diagnosticsJson = this.env.setEvaluator(source);
+    } catch (err) {
+      this.fail('checking the new evaluator', err);
+      return;
+    }
+    const diagnostics = parseDiagnosticsJson(diagnosticsJson);
+    if (diagnostics.length === 0) this.pendingEvaluator = source;
+    post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
+    if (this.inFlight.kind === 'none') this.applyPendingEvaluator();
+  }
+
+  setActiveHelpers(n: number): void {
+    this.pool?.setActive(n);
+  }
+
+  setNeat(id: number, overridesJson: string): void {
+    let error: string;
+    try {
+      error = this.env.setNeatOverrides(overridesJson);
+    } catch (err) {
+      this.fail('applying the NEAT parameters', err);
+      return;
+    }
+    // The new settings breed the offspring of the generation awaiting (or under) evaluation.
+    post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    this.running = false;
+    if (this.watchTimer !== null) clearTimeout(this.watchTimer);
+    this.yielder.cancel();
+    this.pool?.terminate();
+  }
+
+  // ---------------------------------------------------------------- generations
+
+  /** The first generation a change made now applies to. */
+  private nextGeneration(): number {
+    const g = this.poisoned ? 0 : this.env.generation();
+    return this.inFlight.kind === 'none' ? g : g + 1;
+  }
+
+  private applyPendingEvaluator(): void {
+    const source = this.pendingEvaluator;
+    if (source === null) return;
+    this.pendingEvaluator = null;
+    this.evaluatorSource = source;
+    if (this.pool) this.pool.setEvaluator(source);
+    if (this.local) {
+      const next = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, source);
+      this.local.free();
+      this.local = next;
+    }
+  }
+
+  /** Starts the next generation if the environment should be running one. */
+  private pump(): void {
+    if (this.disposed || this.poisoned || !this.running || this.inFlight.kind !== 'none') return;
+    this.startGeneration(this.mode);
+  }
+
+  private startGeneration(mode: SpeedMode): void {
+    try {
+      this.applyPendingEvaluator();
+      if (mode === 'watch') this.beginWatch();
+      else void this.runTurbo();
+    } catch (err) {
+      this.fail(`starting generation ${this.safeGeneration()}`, err);
+    }
+  }
+
+  private safeGeneration(): number {
+    if (this.poisoned) return 0;
+    try {
+      return this.env.generation();
+    } catch {
+      return 0;
+    }
+  }
+
+  private progress(done: number, total: number, phase: 'evaluate' | 'watch', force = false): void {
+    const now = performance.now();
+    if (!force && now - this.lastProgressAt < PROGRESS_MS) return;
+    this.lastProgressAt = now;
+    post({ type: 'env/progress', envId: this.init.envId, generation: this.env.generation(), phase, done, total });
+  }
+
+  /** Turbo: evaluates the generation on the helpers (or here), then advances. */
+  private async runTurbo(): Promise<void> {
+    const generation = this.env.generation();
+    this.inFlight = { kind: 'turbo', generation };
+    const t0 = performance.now();
+    const size = this.env.populationSize();
+    const species = this.env.speciesOfGenomes();
+    const assembler = new FitnessAssembler(size);
+    this.progress(0, size, 'evaluate', true);
+    const seed = this.env.evaluationSeed();
+    const workers = this.pool?.activeCount ?? 1;
+    const chunks = scheduleChunks(size, workers);
+    try {
+      if (this.pool) {
+        const withBytes = chunks.map((c) => ({ ...c, genomes: this.env.genomesBinary(c.start, c.end) }));
+        await this.pool.run(withBytes, seed, (start, fitness, flags) => {
+          assembler.put(start, fitness, flags);
+          this.progress(assembler.done, size, 'evaluate');
+        });
+      } else {
+        await this.evaluateLocally(chunks, seed, assembler);
+      }
+      if (this.disposed) return;
+      if (!assembler.complete) throw new Error(`only ${assembler.done} of ${size} genomes were evaluated`);
+    } catch (err) {
+      this.inFlight = { kind: 'none' };
+      if (this.pool?.broken) {
+        // A helper died (its own trap or a crash): evaluate here from now on;
+        // if the cause is in a genome, the same error comes back from here.
+        this.pool.terminate();
+        this.pool = null;
+        try {
+          this.local = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, this.evaluatorSource);
+        } catch (inner) {
+          this.fail('replacing the helper workers', inner);
+          return;
+        }
+      }
+      this.fail(`evaluating generation ${generation}`, err);
+      return;
+    }
+    this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, workers, 'turbo', size * this.frames);
+  }
+
+  /** Evaluates chunk after chunk in this worker, yielding between them so messages are handled. */
+  private evaluateLocally(chunks: Chunk[], seed: number, assembler: FitnessAssembler): Promise<void> {
+    const local = this.local;
+    if (!local) return Promise.reject(new Error('no evaluator in this worker'));
+    return new Promise((resolve, reject) => {
+      let i = 0;
+      const next = (): void => {
+        if (this.disposed) return resolve();
+        try {
+          const started = performance.now();
+          while (i < chunks.length && performance.now() - started < SLICE_MS) {
+            const c = chunks[i] as Chunk;
+            const fitness = local.evaluate(this.env.genomesBinary(c.start, c.end), seed);
+            assembler.put(c.start, fitness, local.lastFlags());
+            i += 1;
+          }
+          this.progress(assembler.done, assembler.total, 'evaluate');
+        } catch (err) {
+          // Passed on as thrown, so a trap is still recognised as one.
+          reject(err);
+          return;
+        }
+        if (i < chunks.length) this.yielder.then(next);
+        else resolve();
+      };
+      next();
+    });
+  }
+
+  /** Watch: starts stepping every creature of the generation at real time. */
+  private beginWatch(): void {
+    const generation = this.env.generation();
+    this.env.watchBegin();
+    this.inFlight = { kind: 'watch', generation, startedAt: performance.now(), framesDone: 0, totalFrames: this.frames, fast: false };
+    this.pausedAt = null;
+    const species = this.env.speciesOfGenomes();
+    const creatures = this.env.populationSize();
+    post({ type: 'env/watch-begin', envId: this.init.envId, generation, creatures, totalFrames: this.frames, species }, [species.buffer]);
+    this.progress(0, this.frames, 'watch', true);
+    this.scheduleWatch(0);
+  }
+
+  private resumeWatchClock(): void {
+    if (this.inFlight.kind !== 'watch' || this.pausedAt === null) return;
+    // Shift the start so the creatures continue from where they froze.
+    this.inFlight.startedAt += performance.now() - this.pausedAt;
+    this.pausedAt = null;
+    this.scheduleWatch(0);
+  }
+
+  private scheduleWatch(delayMs: number): void {
+    if (this.watchTimer !== null) clearTimeout(this.watchTimer);
+    this.watchTimer = setTimeout(() => {
+      this.watchTimer = null;
+      this.watchTick();
+    }, Math.max(0, delayMs));
+  }
+
+  private watchTick(): void {
+    const w = this.inFlight;
+    if (w.kind !== 'watch' || this.disposed || this.poisoned) return;
+    if (!w.fast && !this.running) return; // paused: the clock resumes on run
+    const dtMs = this.dtSeconds * 1000;
+    try {
+      if (w.fast) {
+        // As fast as possible, in slices; poses only every slice so the view follows.
+        const started = performance.now();
+        let poses: Float32Array | null = null;
+        while (w.framesDone < w.totalFrames && !this.env.watchDone() && performance.now() - started < SLICE_MS) {
+          const n = Math.min(10, w.totalFrames - w.framesDone);
+          poses = this.env.watchStep(n);
+          w.framesDone += n;
+        }
+        if (poses && this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+      } else {
+        const now = performance.now();
+        const due = Math.min(w.totalFrames, Math.floor((now - w.startedAt) / dtMs) + 1);
+        const n = Math.min(WATCH_MAX_CATCHUP_FRAMES, due - w.framesDone);
+        if (n > 0) {
+          const poses = this.env.watchStep(n);
+          w.framesDone += n;
+          if (this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+          // Fell behind (slow machine): move the clock so the view slows instead of skipping.
+          if (due - w.framesDone > WATCH_MAX_CATCHUP_FRAMES) w.startedAt = now - w.framesDone * dtMs;
+        }
+      }
+      this.progress(w.framesDone, w.totalFrames, 'watch');
+      if (w.framesDone >= w.totalFrames || this.env.watchDone()) {
+        const fitness = this.env.watchFitness();
+        const flags = this.env.watchFlags();
+        const species = this.env.speciesOfGenomes();
+        const seconds = (performance.now() - w.startedAt) / 1000;
+        this.finishGeneration(fitness, flags, species, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.framesDone);
+        return;
+      }
+    } catch (err) {
+      this.inFlight = { kind: 'none' };
+      this.fail(`watching generation ${w.generation}`, err);
+      return;
+    }
+    if (w.fast) this.yielder.then(() => this.watchTick());
+    else this.scheduleWatch(w.startedAt + (w.framesDone + 1) * dtMs - performance.now());
+  }
+
+  /** Speciates and reproduces, reports the generation, records the champion, continues. */
+  private finishGeneration(
+    fitness: Float64Array,
+    flags: Uint8Array,
+    species: Uint32Array,
+    evaluateMs: number,
+    workers: number,
+    mode: SpeedMode,
+    creatureSteps: number,
+  ): void {
+    let statsJson: string;
+    const t0 = performance.now();
+    try {
+      statsJson = this.env.advance(fitness, flags);
+    } catch (err) {
+      this.inFlight = { kind: 'none' };
+      this.fail('speciating and reproducing', err);
+      return;
+    }
+    const advanceMs = performance.now() - t0;
+    this.inFlight = { kind: 'none' };
+    try {
+      const s = parseSimGenerationStats(statsJson);
+      let network: NetworkView | null = null;
+      try {
+        network = networkViewFromJson(this.env.championJson());
+      } catch {
+        // A champion the diagram cannot read does not stop evolution; the diagram keeps the last one.
+        network = null;
+      }
+      post({
+        type: 'env/generation',
+        envId: this.init.envId,
+        report: {
+          generation: s.generation,
+          best: s.best,
+          mean: s.mean,
+          bestEver: s.bestEver,
+          species: s.species,
+          solvedCount: s.solvedCount,
+          firstSolvedGeneration: s.firstSolvedGeneration ?? (s.championSolved === null && s.solvedCount > 0 ? s.generation : null),
+          brokenCount: s.brokenCount,
+          championNodes: s.championNodes,
+          championHidden: s.championHidden,
+          championConnections: s.championConnections,
+          evaluations: s.evaluations,
+          evaluateMs,
+          advanceMs,
+          creatureSteps: s.creatureSteps ?? creatureSteps,
+          workers: Math.max(1, workers),
+          mode,
+        },
+        network,
+      });
+      this.lastChampionSpecies = species[s.championIndex] ?? 0;
+    } catch (err) {
+      this.fail('reading the generation statistics', err);
+      return;
+    }
+    if (this.stepOnce) {
+      this.stepOnce = false;
+      this.running = false;
+    }
+    this.postState();
+    if (this.visible && (mode === 'turbo' || this.mode === 'turbo')) this.postReplay();
+    this.yielder.then(() => this.pump());
+  }
+
+  /** Records the champion's episode and posts it for the page to replay. */
+  private postReplay(): void {
+    if (!this.replayWanted && !this.visible) return;
+    let replay: ChampionReplay;
+    try {
+      const poses = this.env.recordChampion();
+      const partCount = this.env.partCount();
+      const frameCount = partCount > 0 ? Math.floor(poses.length / (partCount * 7)) : 0;
+      let network: NetworkView | null = null;
+      try {
+        network = networkViewFromJson(this.env.championJson());
+      } catch {
+        network = null;
+      }
+      const acts = championActivations(this.env, frameCount, network);
+      replay = {
+        generation: Math.max(0, this.env.generation() - 1),
+        fitness: Number.NaN,
+        species: this.lastChampionSpecies,
+        frameCount,
+        partCount,
+        poses: poses.length === frameCount * partCount * 7 ? poses : poses.slice(0, frameCount * partCount * 7),
+        activations: acts.values,
+        activationNodes: acts.nodes,
+        network,
+      };
+    } catch (err) {
+      this.fail('recording the champion', err);
+      return;
+    }
+    post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
+  }
+
+  private postState(): void {
+    post({
+      type: 'env/state',
+      envId: this.init.envId,
+      running: this.running,
+      mode: this.mode,
+      generation: this.safeGeneration(),
+    });
+  }
+
+  /** Reports a failure; a trap also poisons this worker (the page replaces it). */
+  private fail(during: string, err: unknown): void {
+    const d = describeFailure(err);
+    this.running = false;
+    this.stepOnce = false;
+    if (d.fatal) {
+      this.poisoned = true;
+      this.pool?.terminate();
+    }
+    post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
+    if (!d.fatal) this.postState();
+  }
+}
+
+// ------------------------------------------------------------ binding details
+
+/**
+ * The champion's node values per recorded frame, rows in the diagram's node
+ * order (championJson's `nodes`). The recording has one more pose frame
+ * (frame 0, the start) than network activations; that row is left at zero.
+ */
+function championActivations(env: SimEnvironment, frames: number, network: NetworkView | null): { values: Float32Array; nodes: number[] } {
+  if (!network || frames === 0 || network.nodes.length === 0) return { values: new Float32Array(0), nodes: [] };
+  const raw = env.championActivations();
+  const nodes = network.nodes.map((n) => n.id);
+  const rows = raw.length / nodes.length;
+  if (!Number.isInteger(rows) || rows < frames - 1 || rows > frames) return { values: new Float32Array(0), nodes: [] };
+  if (rows === frames) return { values: raw, nodes };
+  const values = new Float32Array(frames * nodes.length);
+  values.set(raw, nodes.length);
+  return { values, nodes };
+}
+
+// ------------------------------------------------------------ message loop
+
+let environment: Environment | null = null;
+let envId = 0;
+let dead = false;
+
+function reportFatal(during: string, err: unknown): void {
+  dead = true;
+  const d = describeFailure(err);
+  post({ type: 'env/error', envId, during, message: d.message, fatal: true });
+}
+
+async function boot(init: EnvInit): Promise<void> {
+  envId = init.envId;
+  try {
+    await instantiate(init.module);
+  } catch (err) {
+    reportFatal('loading the WASM module', err);
+    return;
+  }
+  let env: SimEnvironment;
+  let frames: number;
+  let dtSeconds: number;
+  try {
+    env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
+    const timing = episodeTiming(init.task.taskJson);
+    frames = timing.frames;
+    dtSeconds = timing.dtSeconds;
+    const diagnostics = parseDiagnosticsJson(env.setEvaluator(init.evaluator));
+    if (diagnostics.length > 0) {
+      const d = diagnostics[0];
+      throw new Error(`the evaluator does not compile: ${d ? `${d.line}:${d.column} ${d.message}` : ''}`);
+    }
+  } catch (err) {
+    // The files or settings were refused: nothing to run, the page says why.
+    reportFatal(`creating the ${init.task.name} environment`, err);
+    return;
+  }
+  environment = new Environment(env, init, frames, dtSeconds);
+  try {
+    await environment.start();
+  } catch (err) {
+    reportFatal('starting the environment', err);
+  }
+}
+
+/** Frames per episode and the physics step, as the task file gives them (the Rust defaults otherwise). */
+function episodeTiming(taskJson: string): { frames: number; dtSeconds: number } {
+  const task = JSON.parse(taskJson) as { episode_seconds?: unknown; dt_seconds?: unknown };
+  const dt = typeof task.dt_seconds === 'number' && task.dt_seconds > 0 ? task.dt_seconds : 1 / 60;
+  const seconds = typeof task.episode_seconds === 'number' && task.episode_seconds > 0 ? task.episode_seconds : 5;
+  return { frames: Math.max(1, Math.round(seconds / dt)), dtSeconds: dt };
+}
+
+self.onmessage = (event: MessageEvent<unknown>) => {
+  const msg = event.data;
+  if (dead) return;
+  if (!isMainToEnv(msg)) {
+    post({ type: 'env/error', envId, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
+    return;
+  }
+  if (msg.type === 'env/init') {
+    if (environment) return;
+    void boot(msg.init);
+    return;
+  }
+  const e = environment;
+  if (!e) return;
+  try {
+    switch (msg.type) {
+      case 'env/run':
+        e.run();
+        break;
+      case 'env/pause':
+        e.pause();
+        break;
+      case 'env/step':
+        e.step();
+        break;
+      case 'env/mode':
+        e.setMode(msg.mode);
+        break;
+      case 'env/evaluator':
+        e.setEvaluator(msg.id, msg.source);
+        break;
+      case 'env/neat':
+        e.setNeat(msg.id, msg.overridesJson);
+        break;
+      case 'env/view':
+        e.setVisible(msg.visible);
+        break;
+      case 'env/helpers':
+        e.setActiveHelpers(msg.active);
+        break;
+    }
+  } catch (err) {
+    const d = describeFailure(err);
+    if (d.fatal) {
+      e.dispose();
+      dead = true;
+    }
+    post({ type: 'env/error', envId, during: msg.type, message: d.message, fatal: d.fatal });
+  }
+};
