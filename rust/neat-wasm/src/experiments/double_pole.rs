@@ -16,7 +16,6 @@ use super::RunResult;
 use crate::config::{InitialConnection, NeatConfig};
 use crate::error::NeatError;
 use crate::network::Network;
-use crate::population::Population;
 
 /// Gravity as signed in Wieland's equations here (m/s²).
 pub const GRAVITY_M_S2: f64 = -9.8;
@@ -175,41 +174,9 @@ pub fn config() -> NeatConfig {
 /// stopping at the first generation holding a network that balances
 /// `SOLVED_STEPS` decisions.
 pub fn run(cfg: &NeatConfig, seed: u64, max_generations: u64) -> Result<RunResult, NeatError> {
-    let mut pop = Population::new(cfg.clone(), 6, 1, seed)?;
-    let mut fitness = vec![0.0; pop.size()];
-    let mut net = Network::default();
-    for _ in 0..max_generations {
-        let mut solver = None;
-        for (i, g) in pop.genomes().iter().enumerate() {
-            net.decode(g)?;
-            let steps = evaluate(&mut net, SOLVED_STEPS);
-            fitness[i] = steps as f64;
-            if steps >= SOLVED_STEPS {
-                solver = Some(i);
-                break;
-            }
-        }
-        if let Some(i) = solver {
-            let g = &pop.genomes()[i];
-            return Ok(RunResult {
-                solved: true,
-                generations: pop.generation() + 1,
-                evaluations: pop.evaluations() + pop.size() as u64,
-                hidden_nodes: g.hidden_count(),
-                connections: g.enabled_count(),
-                genome: Some(g.clone()),
-            });
-        }
-        pop.advance(&fitness)?;
-    }
-    let champion = pop.champion().cloned();
-    Ok(RunResult {
-        solved: false,
-        generations: pop.generation(),
-        evaluations: pop.evaluations(),
-        hidden_nodes: champion.as_ref().map_or(0, |g| g.hidden_count()),
-        connections: champion.as_ref().map_or(0, |g| g.enabled_count()),
-        genome: champion,
+    super::run_until_solved(cfg, (6, 1), seed, max_generations, |net| {
+        let steps = evaluate(net, SOLVED_STEPS);
+        (steps as f64, steps >= SOLVED_STEPS)
     })
 }
 

@@ -7,7 +7,6 @@ use super::RunResult;
 use crate::config::{InitialConnection, NeatConfig};
 use crate::error::NeatError;
 use crate::network::Network;
-use crate::population::Population;
 
 /// The four XOR cases: inputs and target.
 pub const CASES: [([f32; 2], f32); 4] = [
@@ -66,39 +65,5 @@ pub fn evaluate(net: &mut Network) -> (f64, bool) {
 /// Evolves XOR from `seed` for at most `max_generations` generations, stopping
 /// at the first generation holding a solution.
 pub fn run(cfg: &NeatConfig, seed: u64, max_generations: u64) -> Result<RunResult, NeatError> {
-    let mut pop = Population::new(cfg.clone(), 2, 1, seed)?;
-    let mut fitness = vec![0.0; pop.size()];
-    let mut net = Network::default();
-    for _ in 0..max_generations {
-        let mut solver = None;
-        for (i, g) in pop.genomes().iter().enumerate() {
-            net.decode(g)?;
-            let (f, solved) = evaluate(&mut net);
-            fitness[i] = f;
-            if solved && solver.is_none() {
-                solver = Some(i);
-            }
-        }
-        if let Some(i) = solver {
-            let g = &pop.genomes()[i];
-            return Ok(RunResult {
-                solved: true,
-                generations: pop.generation() + 1,
-                evaluations: pop.evaluations() + pop.size() as u64,
-                hidden_nodes: g.hidden_count(),
-                connections: g.enabled_count(),
-                genome: Some(g.clone()),
-            });
-        }
-        pop.advance(&fitness)?;
-    }
-    let champion = pop.champion().cloned();
-    Ok(RunResult {
-        solved: false,
-        generations: pop.generation(),
-        evaluations: pop.evaluations(),
-        hidden_nodes: champion.as_ref().map_or(0, |g| g.hidden_count()),
-        connections: champion.as_ref().map_or(0, |g| g.enabled_count()),
-        genome: champion,
-    })
+    super::run_until_solved(cfg, (2, 1), seed, max_generations, evaluate)
 }
