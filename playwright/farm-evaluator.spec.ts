@@ -15,8 +15,13 @@ test('an invalid evaluator is marked in place and never stops the run', async ({
   const editor = page.getByTestId('evaluator-input');
   await editor.click();
   await page.keyboard.press('ControlOrMeta+a');
-  // Line 2, column 12 starts the unknown name `bodyy.y`.
-  await page.keyboard.type('fitness += body.y * time\nfitness += bodyy.y');
+  // Line 2, column 12 starts the unknown name `bodyy.y`. Escape closes the
+  // completion list first, or Enter would accept a completion, not break the line.
+  await page.keyboard.type('fitness += body.y * time');
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('Enter');
+  await page.keyboard.type('fitness += bodyy.y');
+  await page.keyboard.press('Escape');
   const status = page.getByTestId('evaluator-status');
   await expect(status).toHaveText(/Not applied — 1 problem, first at 2:12 /, { timeout: 15_000 });
   await expect(status).toContainText('bodyy.y');
@@ -38,6 +43,7 @@ test('an invalid evaluator is marked in place and never stops the run', async ({
   await page.keyboard.press('Backspace');
   await page.keyboard.press('Backspace');
   await page.keyboard.type('body.y * 2');
+  await page.keyboard.press('Escape');
   const fixed = 'fitness += body.y * time\nfitness += body.y * 2';
   await expect(page.locator('.cm-lintRange-error')).toHaveCount(0, { timeout: 15_000 });
   await expect(status).toHaveText(/^Valid\. In force from generation \d+\./, { timeout: 30_000 });

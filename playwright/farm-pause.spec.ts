@@ -1,7 +1,8 @@
 /**
  * Pause holds the generation counter (the champion keeps replaying, so the
  * page is demonstrably alive while the counter stands still); resume moves
- * it again. Space is the shortcut for both.
+ * it again. Space is the shortcut for both. In turbo the generation under
+ * way runs to its end first ("Pausing…"); "Paused" means the counter holds.
  */
 import { expect, test } from './fixtures';
 import { firstEnv, openFarm, shownGeneration } from './farm-helpers';

@@ -3,7 +3,8 @@
 // output where the web app imports it: web/src/wasm/pkg/creature_farm.js
 // (+ creature_farm_bg.wasm and .d.ts). Steps:
 //   1. cargo build --release --target wasm32-unknown-unknown of the web crate
-//      (+simd128 comes from .cargo/config.toml at the root, so cargo runs here),
+//      (+simd128 comes from .cargo/config.toml at the root, so cargo runs here;
+//      RUSTC_BOOTSTRAP=libm, see CARGO_ENV),
 //   2. wasm-bindgen --target web --out-name creature_farm --out-dir web/src/wasm/pkg,
 //   3. wasm-opt (npm package binaryen) on the result,
 //   4. prints raw and gzipped sizes.
@@ -47,16 +48,19 @@ const STAMP = join(OUT_DIR, '.build-stamp.json');
 const CARGO_OUTPUT = join(ROOT, 'rust', 'target', TARGET, 'release', `${WEB_CRATE.lib}.wasm`);
 
 /**
- * wasm-opt settings. -O3 rather than -Os/-Oz: the module runs physics and
- * networks in tight loops. Measured on the NEAT-only module (XOR generations
- * in Node): wasm-opt cut the gzipped size by about 8 % (138 → 127 kB); -O3,
- * -Os and -Oz came within 0.5 % of each other in size and within noise in
- * speed, so speed decides. The features are the ones rustc 1.95 emits for
- * wasm32-unknown-unknown by default plus our +simd128; wasm-opt must be told,
- * since wasm-bindgen drops the target_features section.
+ * wasm-opt settings. -O1: measured on the full module (simulation + NEAT +
+ * evaluator language), it gives the same gzipped size as -O3 (999 kB against
+ * 1,002 kB; 1,074 kB without wasm-opt) in 13 s instead of about 6.5 minutes
+ * (binaryen from npm is itself WebAssembly, single-threaded), and quad-bot
+ * generations ran equally fast with -O1, -O3 or no wasm-opt at all (within
+ * noise, in Node): LLVM has optimised the code already, and V8 compiles it
+ * again. So the cheap level keeps builds quick and the module small. The
+ * features are the ones rustc emits for wasm32-unknown-unknown by default
+ * plus our +simd128; wasm-opt must be told, since wasm-bindgen drops the
+ * target_features section.
  */
 const WASM_OPT_ARGS = [
-  '-O3',
+  '-O1',
   '--enable-simd',
   '--enable-bulk-memory',
   '--enable-nontrapping-float-to-int',
@@ -65,6 +69,18 @@ const WASM_OPT_ARGS = [
   '--enable-reference-types',
   '--enable-multivalue',
 ];
+
+/**
+ * Lets the `libm` crate (only it) use its `unstable-intrinsics` feature on a
+ * stable compiler. sim-wasm turns that feature on for wasm32 (see its
+ * Cargo.toml) so that libm's exactly rounded operations (sqrt, floor, ceil,
+ * trunc, rint, fabs) become single WebAssembly instructions instead of
+ * software loops: quad-bot generations ran about 5 % faster in Node, with
+ * bit-identical fitness (the same values, by IEEE 754; tests/sim-golden.test.ts
+ * checks WASM against the native golden run). Native builds do not need it:
+ * libm uses the SSE instructions there already.
+ */
+const CARGO_ENV = { RUSTC_BOOTSTRAP: 'libm' };
 
 const skipOpt = process.argv.includes('--no-opt');
 
@@ -89,20 +105,24 @@ await runMain('build-wasm', async () => {
   const started = Date.now();
   section(`WASM build (${WEB_CRATE.pkg} --features ${WEB_CRATE.features})`);
 
-  run('cargo', [
-    'build',
-    '--release',
-    // Only the cdylib: the crate's native bins (evolve, benches) are not for the web.
-    '--lib',
-    '--target',
-    TARGET,
-    '--manifest-path',
-    WORKSPACE_MANIFEST,
-    '-p',
-    WEB_CRATE.pkg,
-    '--features',
-    WEB_CRATE.features,
-  ]);
+  run(
+    'cargo',
+    [
+      'build',
+      '--release',
+      // Only the cdylib: the crate's native bins (evolve, benches) are not for the web.
+      '--lib',
+      '--target',
+      TARGET,
+      '--manifest-path',
+      WORKSPACE_MANIFEST,
+      '-p',
+      WEB_CRATE.pkg,
+      '--features',
+      WEB_CRATE.features,
+    ],
+    { env: { ...process.env, ...CARGO_ENV } },
+  );
   if (!existsSync(CARGO_OUTPUT)) {
     throw new StepError(`cargo finished but ${relative(ROOT, CARGO_OUTPUT)} is missing (is the lib a cdylib?)`);
   }

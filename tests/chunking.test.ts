@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { chunkRanges, FitnessAssembler, scheduleChunks } from '../web/src/workers/chunking';
+import { chunkRanges, FitnessAssembler, scheduleChunks, type Chunk } from '../web/src/workers/chunking';
 
 /** A stand-in for pure genome evaluation: fitness depends on the index only. */
 const fitnessOf = (i: number): number => Math.sin(i * 12.9898) * 43758.5453;
@@ -20,30 +20,46 @@ function evaluateInChunks(total: number, workers: number): Float64Array {
   return a.fitness;
 }
 
+/** Checks that `chunks` cover 0..total once, in order, none empty; returns their sizes. */
+function expectContiguous(chunks: Chunk[], total: number): number[] {
+  let next = 0;
+  for (const c of chunks) {
+    expect(c.start).toBe(next);
+    expect(c.end).toBeGreaterThan(c.start);
+    next = c.end;
+  }
+  expect(next).toBe(total);
+  return chunks.map((c) => c.end - c.start);
+}
+
 describe('chunking genomes across helpers', () => {
   it('covers every index exactly once, contiguously and in order', () => {
     for (const total of [0, 1, 2, 7, 77, 84, 150]) {
       for (const parts of [1, 2, 3, 4, 8, 200]) {
         const chunks = chunkRanges(total, parts);
         expect(chunks.length).toBe(Math.min(total, parts));
-        let next = 0;
-        for (const c of chunks) {
-          expect(c.start).toBe(next);
-          expect(c.end).toBeGreaterThan(c.start);
-          next = c.end;
-        }
-        expect(next).toBe(total);
-        const sizes = chunks.map((c) => c.end - c.start);
+        const sizes = expectContiguous(chunks, total);
         if (sizes.length > 0) expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
       }
     }
   });
 
-  it('gives several chunks per helper for big generations, never tiny ones', () => {
-    expect(scheduleChunks(84, 2).length).toBe(6);
-    expect(scheduleChunks(8, 2).length).toBe(2);
+  it('schedules big chunks first and small ones last, covering every genome once', () => {
+    for (const total of [0, 1, 3, 8, 77, 84, 150]) {
+      for (const workers of [1, 2, 3, 4, 8]) {
+        const sizes = expectContiguous(scheduleChunks(total, workers), total);
+        for (let i = 1; i < sizes.length; i += 1) expect(sizes[i]).toBeLessThanOrEqual(sizes[i - 1] as number);
+        expect(Math.min(...sizes, 1)).toBeGreaterThanOrEqual(1);
+      }
+    }
+    const paper = scheduleChunks(77, 2).map((c) => c.end - c.start);
+    expect(paper[0]).toBe(20); // a quarter of 77, rounded up
+    expect(paper.at(-1)).toBe(1); // the tail is single creatures
+    expect(paper.length).toBeLessThanOrEqual(16); // and messages stay few
     expect(scheduleChunks(3, 4).length).toBe(3);
-    for (const c of scheduleChunks(77, 2)) expect(c.end - c.start).toBeGreaterThanOrEqual(4);
+    // A larger minimum keeps chunks at that size until the last one.
+    const coarse = scheduleChunks(77, 2, 4).map((c) => c.end - c.start);
+    coarse.slice(0, -1).forEach((n) => expect(n).toBeGreaterThanOrEqual(4));
   });
 
   it('puts fitness back in genome order whatever the number of workers (bit for bit)', () => {

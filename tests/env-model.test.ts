@@ -44,6 +44,19 @@ describe('environment model', () => {
     expect(m.generation).toBe(3);
   });
 
+  it('says pausing while a paused turbo generation runs to its end', () => {
+    const m = new EnvModel(1, setup, 'turbo', 'e');
+    m.applyReady(info);
+    m.applyState(true, 'turbo', 2);
+    m.applyState(false, 'turbo', 2, true);
+    expect(m.status).toBe('pausing');
+    m.applyState(false, 'turbo', 3, false);
+    expect(m.status).toBe('paused');
+    expect(m.generation).toBe(3);
+    m.applyState(true, 'turbo', 3);
+    expect(m.status).toBe('running');
+  });
+
   it('records histories, the first solved generation and throughput', () => {
     const m = new EnvModel(1, setup, 'turbo', 'e');
     m.applyReady(info);

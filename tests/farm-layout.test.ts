@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { creatureRadius, farmGrid, rootPosition } from '../web/src/farm/farm-layout';
+import { creatureRadius, farmGrid } from '../web/src/farm/farm-layout';
 
 describe('farm layout', () => {
   it('puts every creature on its own cell, centred on the origin', () => {
@@ -29,7 +29,5 @@ describe('farm layout', () => {
     ];
     const poses = new Float32Array([1, 0.2, 1, 0, 0, 0, 1, 1.3, 0.2, 1.4, 0, 0, 0, 1]);
     expect(creatureRadius(poses, shapes)).toBeCloseTo(0.55, 5);
-    expect(rootPosition(poses, 2, 0)).toEqual([1, expect.closeTo(0.2, 5), 1]);
-    expect(rootPosition(poses, 2, 1)).toBeNull();
   });
 });

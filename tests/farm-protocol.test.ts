@@ -86,7 +86,9 @@ describe('main ↔ environment messages', () => {
     const envId = 1;
     const info = { inputCount: 1, outputCount: 48, populationSize: 77, partCount: 9, partShapesJson: '[]', frames: 300, dtSeconds: 1 / 60, helpers: 2, generation: 0 };
     expect(isEnvToMain({ type: 'env/ready', envId, info })).toBe(true);
-    expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3, finishing: false })).toBe(true);
+    expect(isEnvToMain({ type: 'env/state', envId, running: false, mode: 'turbo', generation: 3, finishing: true })).toBe(true);
+    expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(false);
     expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
     expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(true);
     expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 2, totalFrames: 300, species: new Uint32Array([1, 2]) })).toBe(true);
@@ -107,6 +109,16 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: new Float32Array(10) })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);
+  });
+
+  it('checks the farm at rest against its counts', () => {
+    const initial = { type: 'env/initial', envId: 1, generation: 0, creatures: 2, species: new Uint32Array([1, 1]), poses: new Float32Array(2 * 3 * 7) };
+    expect(isEnvToMain(initial)).toBe(true);
+    expect(isEnvToMain({ ...initial, creatures: 0, species: new Uint32Array(0), poses: new Float32Array(0) })).toBe(true);
+    expect(isEnvToMain({ ...initial, species: new Uint32Array([1]) })).toBe(false);
+    expect(isEnvToMain({ ...initial, poses: new Float32Array(2 * 3 * 7 + 7) })).toBe(false);
+    expect(isEnvToMain({ ...initial, poses: new Float32Array(20) })).toBe(false);
+    expect(isEnvToMain({ ...initial, poses: [0, 0, 0] })).toBe(false);
   });
 
   it('checks replay sizes against their counts', () => {

@@ -251,16 +251,24 @@ impl SimEnvironment {
         self.evo.evaluation_seed() as f64
     }
 
+    /// Starts the current generation when its genomes are evaluated outside
+    /// this object (helper workers, or a `SimEvaluator` in this worker): an
+    /// evaluator accepted by `setEvaluator` is in force from here, and the
+    /// replay of this generation's champion is scored with it. Call it once,
+    /// before the first `genomesBinary` of the generation, and give the
+    /// evaluators the same source: `genomesBinary` itself never switches the
+    /// evaluator, so one arriving while chunks are handed out waits for the
+    /// next generation. (`evaluateAll` and `watchBegin` start a generation
+    /// themselves.)
+    #[wasm_bindgen(js_name = beginGeneration)]
+    pub fn begin_generation(&mut self) -> Result<(), JsError> {
+        self.apply_pending()
+    }
+
     /// Genomes `start..end` of the current generation (all when omitted) as a
-    /// binary genome list for helper workers. Starts the generation: an
-    /// evaluator accepted by `setEvaluator` is in force from here.
+    /// binary genome list for helper workers.
     #[wasm_bindgen(js_name = genomesBinary)]
-    pub fn genomes_binary(
-        &mut self,
-        start: Option<u32>,
-        end: Option<u32>,
-    ) -> Result<Vec<u8>, JsError> {
-        self.apply_pending()?;
+    pub fn genomes_binary(&self, start: Option<u32>, end: Option<u32>) -> Result<Vec<u8>, JsError> {
         let genomes = self.evo.population().genomes();
         let s = start.unwrap_or(0) as usize;
         let e = end.map_or(genomes.len(), |e| e as usize);
@@ -328,8 +336,8 @@ impl SimEnvironment {
 
     /// Compiles a new evaluator; returns diagnostics JSON (`[]` when valid).
     /// A valid one applies from the next generation started (`evaluateAll`,
-    /// `watchBegin` or `genomesBinary`); an invalid one leaves the last valid
-    /// one in force.
+    /// `watchBegin` or `beginGeneration`); an invalid one leaves the last
+    /// valid one in force.
     #[wasm_bindgen(js_name = setEvaluator)]
     pub fn set_evaluator(&mut self, source: &str) -> String {
         match self.evo.task().with_evaluator(source) {

@@ -22,6 +22,7 @@ export type EnvEvent =
   | 'generation'
   | 'watch-begin'
   | 'poses'
+  | 'initial'
   | 'replay'
   | 'evaluator'
   | 'neat'
@@ -48,8 +49,13 @@ export class EnvController {
   posesReceived = 0;
   watchSpecies: Uint32Array = new Uint32Array(0);
   watchCreatures = 0;
+  /**
+   * The generation awaiting evaluation at rest, as the worker sent it after
+   * starting (shown before Start and after Reset); the page copies its poses
+   * to the 3D view, so this stays whole.
+   */
+  initial: { generation: number; species: Uint32Array; poses: Float32Array } | null = null;
   replay: ChampionReplay | null = null;
-  replayStartedAt = 0;
   network: NetworkView | null = null;
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
   neatStatus: { error: string; fromGeneration: number } | null = null;
@@ -93,6 +99,9 @@ export class EnvController {
     this.model = this.newModel();
     this.poses = null;
     this.posesReceived = 0;
+    this.watchSpecies = new Uint32Array(0);
+    this.watchCreatures = 0;
+    this.initial = null;
     this.replay = null;
     this.network = null;
     this.shapes = null;
@@ -214,7 +223,7 @@ export class EnvController {
         if (this.visible) this.client?.send({ type: 'env/view', visible: true });
         break;
       case 'env/state':
-        m.applyState(msg.running, msg.mode, msg.generation);
+        m.applyState(msg.running, msg.mode, msg.generation, msg.finishing);
         this.notify(this, 'status');
         break;
       case 'env/progress':
@@ -237,9 +246,12 @@ export class EnvController {
         this.posesReceived += 1;
         this.notify(this, 'poses');
         break;
+      case 'env/initial':
+        this.initial = { generation: msg.generation, species: msg.species, poses: msg.poses };
+        this.notify(this, 'initial');
+        break;
       case 'env/replay':
         this.replay = msg.replay;
-        this.replayStartedAt = performance.now();
         if (msg.replay.network) this.network = msg.replay.network;
         this.notify(this, 'replay');
         break;

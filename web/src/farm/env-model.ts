@@ -12,7 +12,8 @@ import { SpeciesHistory } from './species-history';
 import type { CreatureTaskId } from './tasks';
 
 /** Where an environment is. */
-export type EnvStatus = 'loading' | 'ready' | 'running' | 'paused' | 'failed';
+/** `pausing`: paused, but the generation under way still runs to its end (turbo). */
+export type EnvStatus = 'loading' | 'ready' | 'running' | 'pausing' | 'paused' | 'failed';
 
 /** What an environment was started with (shown on its tab). */
 export interface EnvSetup {
@@ -99,11 +100,15 @@ export class EnvModel {
     if (this.status === 'loading') this.status = 'ready';
   }
 
-  applyState(running: boolean, mode: SpeedMode, generation: number): void {
+  applyState(running: boolean, mode: SpeedMode, generation: number, finishing = false): void {
     if (this.status === 'failed') return;
     this.mode = mode;
     this.generation = generation;
-    this.status = running ? 'running' : this.info ? (this.generationsDone > 0 || this.status === 'running' || this.status === 'paused' ? 'paused' : 'ready') : 'loading';
+    const started = this.generationsDone > 0 || this.status === 'running' || this.status === 'pausing' || this.status === 'paused';
+    if (running) this.status = 'running';
+    else if (!this.info) this.status = 'loading';
+    else if (finishing) this.status = 'pausing';
+    else this.status = started ? 'paused' : 'ready';
   }
 
   applyProgress(phase: 'evaluate' | 'watch', done: number, total: number): void {

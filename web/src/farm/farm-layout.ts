@@ -60,10 +60,3 @@ export function creatureRadius(poses: Float32Array, shapes: readonly PartShape[]
   });
   return r > 0 ? r : 0.5;
 }
-
-/** Centre (x, y, z) of creature `index`'s first part in a pose buffer, or null when it is not there. */
-export function rootPosition(poses: Float32Array, partCount: number, index: number): [number, number, number] | null {
-  const o = index * partCount * POSE_FLOATS;
-  if (o + 2 >= poses.length) return null;
-  return [poses[o] as number, poses[o + 1] as number, poses[o + 2] as number];
-}

@@ -13,7 +13,7 @@ import { h, setChildren } from '../ui/dom';
 import { EvaluatorEditor } from '../ui/evaluator-editor';
 import { FitnessChart, SpeciesChart } from '../ui/farm-charts';
 import { formatCount, formatRate } from '../ui/format';
-import { renderNetworkDiagram, setNodeActivations } from '../ui/network-diagram';
+import { networkSignature, renderNetworkDiagram, setNodeActivations } from '../ui/network-diagram';
 import { SceneView } from '../scene/scene-view';
 import { LintClient } from '../workers/lint-client';
 import { MAX_HELPERS, type NetworkView, type SpeedMode } from '../workers/protocol';
@@ -32,20 +32,35 @@ const STATUS_TEXT: Record<EnvStatus, string> = {
   loading: 'Starting…',
   ready: 'Ready',
   running: 'Evolving',
+  pausing: 'Pausing…',
   paused: 'Paused',
   failed: 'Stopped by an error',
 };
 
 /** Most environments side by side (each is a worker plus its helpers). */
 const MAX_ENVS = 6;
-/** Least time between two redraws of the costlier views (ms). */
-const VIEW_MIN_MS: Partial<Record<string, number>> = { tabs: 250, charts: 300, network: 700, stats: 100, progress: 50 };
+/**
+ * Least time between two redraws of a view (ms). Every redraw costs the page
+ * a rendering update (style, layout, paint), and while evolution keeps every
+ * core busy each of those takes many times its CPU time in wall time, so
+ * the numbers change a few times a second, not at the frame rate.
+ */
+const VIEW_MIN_MS: Partial<Record<string, number>> = { tabs: 250, fitness: 300, species: 300, network: 700, stats: 250, progress: 200, activations: 100 };
+/** Least time between two frames that redraw the views evolution updates by itself (ms). */
+const PERIODIC_FRAME_MS = 100;
+/** Species drawn as bands of their own in the species chart (the rest are one "other" band). */
+const SPECIES_BANDS = 12;
 /** Debounce of NEAT slider changes before they are sent (ms). */
 const NEAT_APPLY_DELAY_MS = 300;
 
 function statTile(label: string, testid: string): { tile: HTMLElement; value: HTMLElement } {
   const value = h('span', { class: 'stat-value', testid }, '–');
   return { tile: h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value), value };
+}
+
+/** Sets an element's text only when it differs (rewriting equal text still costs style and layout work). */
+function setText(el: Node, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
 }
 
 function mount(container: HTMLElement): () => void {
@@ -66,6 +81,8 @@ function mount(container: HTMLElement): () => void {
   const watchBtn = h('button', { class: 'seg', testid: 'farm-speed-watch', attrs: { type: 'button', 'aria-pressed': 'false', title: 'Every creature simulated at real time and drawn (T)' } }, 'Watch');
   const turboBtn = h('button', { class: 'seg', testid: 'farm-speed-turbo', attrs: { type: 'button', 'aria-pressed': 'false', title: 'As fast as the cores allow; the last champion replays (T)' } }, 'Turbo');
   const followBox = h('input', { testid: 'farm-follow', attrs: { type: 'checkbox' } });
+  const viewBox = h('input', { testid: 'farm-view-on', attrs: { type: 'checkbox' } });
+  viewBox.checked = url.view;
   const progressFill = h('div', { class: 'progress-fill' });
   const progressBar = h('div', { class: 'progress', testid: 'farm-progress', attrs: { role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' } }, progressFill);
   const progressText = h('span', { class: 'progress-text', testid: 'farm-progress-text' });
@@ -99,6 +116,7 @@ function mount(container: HTMLElement): () => void {
   const overlay = h('div', { class: 'scene-overlay', testid: 'scene-overlay' }, h('span', { class: 'spinner', attrs: { 'aria-hidden': 'true' } }), overlayText);
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
   const hint = h('div', { class: 'scene-hint' }, 'drag to orbit · wheel to zoom · right-drag to pan');
+  const viewOff = h('div', { class: 'scene-off', testid: 'scene-off', hidden: true }, '3D view off — every core evolves. Tick “3D view” to draw again.');
 
   const editorHost = h('div', { class: 'editor-host' });
   const evalStatus = h('p', { class: 'evaluator-status', testid: 'evaluator-status' });
@@ -125,7 +143,7 @@ function mount(container: HTMLElement): () => void {
         taskBlurb,
         h('div', { class: 'button-row' }, startBtn, stepBtn, resetBtn),
         h('div', { class: 'seg-row' }, h('span', { class: 'field-label' }, 'Speed'), h('div', { class: 'segmented', attrs: { role: 'group', 'aria-label': 'Speed' } }, watchBtn, turboBtn)),
-        h('label', { class: 'check' }, followBox, 'Follow the champion'),
+        h('div', { class: 'check-row' }, h('label', { class: 'check' }, followBox, 'Follow the champion'), h('label', { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' }, viewBox, '3D view')),
         h('div', { class: 'status-row' }, statePill, solvedNote),
         progressBar,
         progressText,
@@ -138,7 +156,7 @@ function mount(container: HTMLElement): () => void {
         'div',
         { class: 'card farm-view' },
         h('div', { class: 'env-bar' }, tabs, addEnvBtn),
-        h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, hint),
+        h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, hint, viewOff),
       ),
       h(
         'div',
@@ -191,8 +209,12 @@ function mount(container: HTMLElement): () => void {
   let ready = false;
   let networkSvg: SVGSVGElement | null = null;
   /** What the 3D view shows now, so the page hands it a replay or a farm once, not on every event. */
-  let shown: { env: EnvController | null; kind: 'none' | 'farm' | 'replay'; replay: unknown; farmGeneration: number } = { env: null, kind: 'none', replay: null, farmGeneration: -1 };
+  let shown: { env: EnvController | null; kind: 'none' | 'initial' | 'farm' | 'replay'; replay: unknown; farmGeneration: number } = { env: null, kind: 'none', replay: null, farmGeneration: -1 };
   let shownNetwork: NetworkView | null = null;
+  /** `networkSignature` of the diagram drawn: a new champion with the same network keeps the drawing. */
+  let shownNetworkKey = '';
+  /** The replay frame the 3D view showed last (the diagram's activations follow it). */
+  let replayFrame = 0;
   let neatTimer: ReturnType<typeof setTimeout> | null = null;
   const fileCache = new Map<CreatureTaskId, Promise<LoadedTaskFiles>>();
   /** Environments reset while running: they start again once ready. */
@@ -201,7 +223,17 @@ function mount(container: HTMLElement): () => void {
   // Views are redrawn once per animation frame at most, and the costly ones
   // (charts, network, tabs) at most every few hundred ms: small populations
   // finish dozens of generations a second, which must not flood the page.
-  type ViewPart = 'tabs' | 'controls' | 'stats' | 'progress' | 'charts' | 'network' | 'evaluator' | 'params' | 'head';
+  // The costly ones also go one per frame (uPlot's redraw, the diagram's SVG
+  // and the tabs' DOM each bring their own style, layout and paint), so the
+  // end of a generation never adds up to one long task on the page's thread.
+  type ViewPart = 'tabs' | 'controls' | 'stats' | 'progress' | 'fitness' | 'species' | 'network' | 'activations' | 'evaluator' | 'params' | 'head';
+  const HEAVY: ReadonlySet<ViewPart> = new Set<ViewPart>(['fitness', 'species', 'network', 'tabs']);
+  // The views that change by themselves while evolution runs are drawn together,
+  // on frames at least PERIODIC_FRAME_MS apart, so they cost the page ten
+  // rendering updates a second at most instead of one per view; the ones that
+  // answer the user (controls, editor status, parameters) are drawn at once.
+  const PERIODIC: ReadonlySet<ViewPart> = new Set<ViewPart>(['tabs', 'stats', 'progress', 'fitness', 'species', 'network', 'activations']);
+  let lastPeriodicFrame = -Infinity;
   const dirty = new Set<ViewPart>();
   const lastDrawn = new Map<ViewPart, number>();
   let drawFrame = 0;
@@ -213,27 +245,50 @@ function mount(container: HTMLElement): () => void {
   function draw(now: number): void {
     drawFrame = 0;
     let wait = Infinity;
+    let heavyDrawn = false;
+    let heavyLeft = false;
+    const periodicLeft = lastPeriodicFrame + PERIODIC_FRAME_MS - now;
+    let periodicDrawn = false;
     const due = (part: ViewPart): boolean => {
       if (!dirty.has(part)) return false;
+      if (PERIODIC.has(part)) {
+        if (periodicLeft > 1) {
+          wait = Math.min(wait, periodicLeft);
+          return false;
+        }
+      }
       const gap = VIEW_MIN_MS[part] ?? 0;
       const left = (lastDrawn.get(part) ?? -Infinity) + gap - now;
       if (left > 0) {
         wait = Math.min(wait, left);
         return false;
       }
+      if (HEAVY.has(part)) {
+        if (heavyDrawn) {
+          heavyLeft = true;
+          return false;
+        }
+        heavyDrawn = true;
+      }
+      if (PERIODIC.has(part)) periodicDrawn = true;
       dirty.delete(part);
       lastDrawn.set(part, now);
       return true;
     };
     if (due('head')) renderHead();
-    if (due('tabs')) renderTabs();
     if (due('controls')) renderControls();
     if (due('stats')) renderStats();
     if (due('progress')) renderProgress();
-    if (due('charts')) renderCharts();
-    if (due('network')) renderNetwork();
     if (due('evaluator')) renderEvaluatorStatus();
     if (due('params')) renderParamsNote();
+    if (due('fitness')) renderFitnessChart();
+    if (due('species')) renderSpeciesChart();
+    if (due('network')) renderNetwork();
+    if (due('activations')) renderActivations();
+    if (due('tabs')) renderTabs();
+    if (periodicDrawn) lastPeriodicFrame = now;
+    // A costly view left for later is drawn with the next periodic frame.
+    if (heavyLeft) wait = Math.min(wait, PERIODIC_FRAME_MS);
     if (wait < Infinity && drawTimer === null && !disposed) {
       drawTimer = setTimeout(() => {
         drawTimer = null;
@@ -329,7 +384,8 @@ function mount(container: HTMLElement): () => void {
    * not oversubscribe the machine and starve the page.
    */
   function shareCores(): void {
-    const running = envs.filter((e) => e.model.status === 'running').length;
+    // A pausing environment still finishes its generation on its helpers.
+    const running = envs.filter((e) => e.model.status === 'running' || e.model.status === 'pausing').length;
     const share = Math.max(1, Math.floor(cores / Math.max(1, running)));
     for (const e of envs) e.setActiveHelpers(share);
   }
@@ -351,7 +407,7 @@ function mount(container: HTMLElement): () => void {
         shown = { env, kind: 'none', replay: null, farmGeneration: -1 };
         if (scene && env.shapes) scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.id === 'spider-walk');
         overlay.hidden = true;
-        invalidate('head', 'controls', 'stats', 'progress', 'charts', 'network', 'evaluator', 'params');
+        invalidate('head', 'controls', 'stats', 'progress', 'fitness', 'species', 'network', 'evaluator', 'params');
         refreshScene();
         break;
       case 'status':
@@ -362,7 +418,7 @@ function mount(container: HTMLElement): () => void {
         invalidate('progress');
         break;
       case 'generation':
-        invalidate('stats', 'charts', 'network', 'evaluator', 'params');
+        invalidate('stats', 'fitness', 'species', 'network', 'evaluator', 'params');
         break;
       case 'watch-begin':
         if (env.model.mode === 'watch') showFarm(env);
@@ -374,6 +430,9 @@ function mount(container: HTMLElement): () => void {
           scene.setPoses(env.poses);
           env.poses = null;
         }
+        break;
+      case 'initial':
+        refreshScene();
         break;
       case 'replay':
         refreshScene();
@@ -406,7 +465,27 @@ function mount(container: HTMLElement): () => void {
     if (shown.env === env && shown.kind === 'farm' && shown.farmGeneration === generation) return;
     scene.showFarm(env.watchCreatures, env.watchSpecies);
     shown = { env, kind: 'farm', replay: null, farmGeneration: generation };
-    caption.textContent = env.model.mode === 'watch' ? `Generation ${generation} · ${env.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`;
+    setText(caption, env.model.mode === 'watch' ? `Generation ${generation} · ${env.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`);
+  }
+
+  /**
+   * Shows `env`'s generation awaiting evaluation at rest on the farm grid
+   * (before Start, after Reset, and in turbo until the first champion's
+   * replay arrives). The poses are copied: the controller keeps them for
+   * when this environment is selected again.
+   */
+  function showInitial(env: EnvController): void {
+    const initial = env.initial;
+    if (!scene || !initial || initial.species.length === 0) return;
+    if (shown.env !== env || shown.kind !== 'initial' || shown.replay !== initial) {
+      scene.showFarm(initial.species.length, initial.species);
+      scene.setPoses(initial.poses.slice());
+      shown = { env, kind: 'initial', replay: initial, farmGeneration: initial.generation };
+    }
+    const n = initial.species.length;
+    const rest = `Generation ${initial.generation} · ${n} creatures at rest`;
+    if (env.model.status !== 'running') setText(caption, `${rest} · press Start`);
+    else setText(caption, env.model.mode === 'turbo' ? `${rest} · evaluating; the champion replays here next` : rest);
   }
 
   /** Chooses what the 3D view shows for the selected environment. */
@@ -421,48 +500,66 @@ function mount(container: HTMLElement): () => void {
         scene.playReplay({ poses: r.poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: env.model.info?.dtSeconds ?? 1 / 60, species: r.species });
         shown = { env, kind: 'replay', replay: r, farmGeneration: -1 };
       }
-      caption.textContent = `Champion of generation ${r.generation} · replay`;
+      setText(caption, `Champion of generation ${r.generation} · replay`);
     } else if (env.model.mode === 'watch' && env.watchCreatures > 0) {
       showFarm(env);
+    } else if (env.initial && env.model.generationsDone === 0 && env.watchCreatures === 0) {
+      showInitial(env);
     } else if (shown.kind === 'none') {
-      caption.textContent = env.model.mode === 'watch' ? 'Watch mode: press Start to see the generation live' : 'Turbo: the champion replays here after each generation';
+      setText(caption, env.model.mode === 'watch' ? 'Watch mode: press Start to see the generation live' : 'Turbo: the champion replays here after each generation');
     }
   }
 
   // ------------------------------------------------------------ rendering
 
+  /** The tabs' elements by environment, and which layout (environments, selection) they were built for. */
+  let tabParts = new Map<EnvController, { dot: HTMLElement; tab: HTMLElement; label: Text; gen: HTMLElement }>();
+  let tabsLayout = '';
+
+  /** The tabs: rebuilt when environments come, go or the selection moves; otherwise only their texts change. */
   function renderTabs(): void {
-    setChildren(
-      tabs,
-      ...envs.map((env) => {
-        const active = env === selected;
-        const m = env.model;
-        const tab = h(
-          'div',
-          { class: `env-tab${active ? ' active' : ''}`, testid: `env-tab-${env.id}`, attrs: { role: 'tab', 'aria-selected': String(active), 'data-status': m.status } },
-          h('span', { class: `dot dot-${m.status}` }),
-          h(
-            'button',
-            { class: 'env-tab-label', attrs: { type: 'button' }, on: { click: () => selectEnv(env) } },
-            `${env.id}. ${env.settings.files.id} · seed ${env.settings.seed}`,
-            h('span', { class: 'env-tab-gen', testid: `env-tab-gen-${env.id}` }, `gen ${m.generationsDone > 0 ? m.generation : 0}`),
-          ),
-          envs.length > 1 ? h('button', { class: 'env-close', attrs: { type: 'button', 'aria-label': `Close environment ${env.id}`, title: 'Close this environment' }, on: { click: () => removeEnv(env) } }, '×') : null,
-        );
-        return tab;
-      }),
-    );
+    const layout = `${envs.map((e) => e.id).join(',')}|${selected?.id ?? 0}`;
+    if (layout !== tabsLayout) {
+      tabsLayout = layout;
+      tabParts = new Map();
+      setChildren(
+        tabs,
+        ...envs.map((env) => {
+          const active = env === selected;
+          const dot = h('span', {});
+          const label = document.createTextNode('');
+          const gen = h('span', { class: 'env-tab-gen', testid: `env-tab-gen-${env.id}` });
+          const tab = h(
+            'div',
+            { class: `env-tab${active ? ' active' : ''}`, testid: `env-tab-${env.id}`, attrs: { role: 'tab', 'aria-selected': String(active) } },
+            dot,
+            h('button', { class: 'env-tab-label', attrs: { type: 'button' }, on: { click: () => selectEnv(env) } }, label, gen),
+            envs.length > 1 ? h('button', { class: 'env-close', attrs: { type: 'button', 'aria-label': `Close environment ${env.id}`, title: 'Close this environment' }, on: { click: () => removeEnv(env) } }, '×') : null,
+          );
+          tabParts.set(env, { dot, tab, label, gen });
+          return tab;
+        }),
+      );
+    }
+    for (const [env, p] of tabParts) {
+      const m = env.model;
+      if (p.tab.dataset.status !== m.status) p.tab.dataset.status = m.status;
+      const dotClass = `dot dot-${m.status}`;
+      if (p.dot.className !== dotClass) p.dot.className = dotClass;
+      setText(p.label, `${env.id}. ${env.settings.files.id} · seed ${env.settings.seed}`);
+      setText(p.gen, `gen ${m.generationsDone > 0 ? m.generation : 0}`);
+    }
     addEnvBtn.disabled = envs.length >= MAX_ENVS || !module;
   }
 
   function renderControls(): void {
     const m = selected?.model;
     const status = m?.status ?? 'loading';
-    statePill.textContent = STATUS_TEXT[status];
+    setText(statePill, STATUS_TEXT[status]);
     statePill.dataset.state = status;
-    startBtn.textContent = status === 'running' ? 'Pause' : status === 'paused' ? 'Resume' : 'Start';
+    setText(startBtn, status === 'running' ? 'Pause' : status === 'paused' || status === 'pausing' ? 'Resume' : 'Start');
     startBtn.disabled = status === 'loading' || status === 'failed';
-    stepBtn.disabled = status === 'loading' || status === 'failed' || status === 'running';
+    stepBtn.disabled = status === 'loading' || status === 'failed' || status === 'running' || status === 'pausing';
     resetBtn.disabled = !selected;
     const mode = m?.mode ?? 'watch';
     watchBtn.setAttribute('aria-pressed', String(mode === 'watch'));
@@ -472,37 +569,43 @@ function mount(container: HTMLElement): () => void {
   function renderProgress(): void {
     const m = selected?.model;
     const p = m ? m.progress : 0;
-    progressFill.style.width = `${(p * 100).toFixed(1)}%`;
+    progressFill.style.transform = `scaleX(${Math.max(0, Math.min(1, p)).toFixed(3)})`;
     progressBar.setAttribute('aria-valuenow', String(Math.round(p * 100)));
-    if (!m || m.status === 'loading') progressText.textContent = '';
-    else progressText.textContent = `Generation ${m.generation}: ${m.progressPhase === 'watch' ? 'episode' : 'evaluated'} ${Math.round(p * 100)} %`;
+    if (!m || m.status === 'loading') setText(progressText, '');
+    else setText(progressText, `Generation ${m.generation}: ${m.progressPhase === 'watch' ? 'episode' : 'evaluated'} ${Math.round(p * 100)} %`);
   }
 
   function renderStats(): void {
     const m = selected?.model;
-    tiles.gen.value.textContent = m ? formatCount(m.generation) : '–';
-    tiles.best.value.textContent = m?.last ? formatFitnessValue(m.last.best) : '–';
-    tiles.species.value.textContent = m?.last ? formatCount(m.last.species.length) : '–';
-    tiles.evals.value.textContent = m?.throughput ? perSecond(m.throughput.evaluationsPerSecond) : '–';
-    tiles.steps.value.textContent = m?.throughput ? perSecond(m.throughput.creatureStepsPerSecond) : '–';
+    setText(tiles.gen.value, m ? formatCount(m.generation) : '–');
+    setText(tiles.best.value, m?.last ? formatFitnessValue(m.last.best) : '–');
+    setText(tiles.species.value, m?.last ? formatCount(m.last.species.length) : '–');
+    setText(tiles.evals.value, m?.throughput ? perSecond(m.throughput.evaluationsPerSecond) : '–');
+    setText(tiles.steps.value, m?.throughput ? perSecond(m.throughput.creatureStepsPerSecond) : '–');
     const helpers = m?.info?.helpers ?? 0;
-    tiles.workers.value.textContent = m?.info ? (m.throughput ? String(m.throughput.workers) : String(Math.max(1, helpers))) : '–';
+    setText(tiles.workers.value, m?.info ? (m.throughput ? String(m.throughput.workers) : String(Math.max(1, helpers))) : '–');
     tiles.workers.tile.title = m?.info ? `${helpers} helper worker${helpers === 1 ? '' : 's'} (${cores} cores); watch mode steps every creature in the environment worker` : '';
     if (m && m.solvedAt !== null) {
       solvedNote.hidden = false;
-      solvedNote.textContent = `Solved at generation ${m.solvedAt}`;
+      setText(solvedNote, `Solved at generation ${m.solvedAt}`);
     } else solvedNote.hidden = true;
   }
 
   function renderCharts(): void {
+    renderFitnessChart();
+    renderSpeciesChart();
+  }
+
+  function renderFitnessChart(): void {
     const m = selected?.model;
-    if (!m) {
-      fitnessChart.clear();
-      speciesChart.clear();
-      return;
-    }
-    fitnessChart.update(m.fitness.snapshot(), m.solvedAt);
-    speciesChart.update(m.species.stacked(12));
+    if (m) fitnessChart.update(m.fitness.snapshot(), m.solvedAt);
+    else fitnessChart.clear();
+  }
+
+  function renderSpeciesChart(): void {
+    const m = selected?.model;
+    if (m) speciesChart.update(m.species.stacked(SPECIES_BANDS));
+    else speciesChart.clear();
   }
 
   function renderNetwork(): void {
@@ -511,12 +614,18 @@ function mount(container: HTMLElement): () => void {
     if (!net) {
       networkSvg = null;
       shownNetwork = null;
+      shownNetworkKey = '';
       setChildren(networkHost, h('p', { class: 'placeholder' }, 'The champion’s network appears after the first generation.'));
       networkCaption.textContent = '';
       return;
     }
     if (net === shownNetwork) return;
     shownNetwork = net;
+    // Every generation brings a new object (in its report and in its replay);
+    // rebuilding the SVG costs a frame, so only a network that differs is redrawn.
+    const key = networkSignature(net);
+    if (networkSvg && key === shownNetworkKey) return;
+    shownNetworkKey = key;
     const columns = new Map<string, number>();
     for (const n of net.nodes) columns.set(n.kind, (columns.get(n.kind) ?? 0) + 1);
     const tallest = Math.max(columns.get('input') ?? 0, columns.get('output') ?? 0, (columns.get('hidden') ?? 0) / 2, 4);
@@ -528,6 +637,13 @@ function mount(container: HTMLElement): () => void {
     const hidden = columns.get('hidden') ?? 0;
     const enabled = net.links.filter((l) => l.enabled).length;
     networkCaption.textContent = `${columns.get('input') ?? 0} inputs, ${hidden} hidden, ${columns.get('output') ?? 0} outputs; ${enabled} enabled links (of ${net.links.length}).`;
+  }
+
+  /** Lights up the diagram with the replay's node values at the frame the 3D view shows. */
+  function renderActivations(): void {
+    const r = selected?.replay;
+    const frame = replayFrame;
+    if (networkSvg && r && r.activationNodes.length > 0 && frame < r.frameCount) setNodeActivations(networkSvg, r.activationNodes, r.activations, frame * r.activationNodes.length);
   }
 
   function renderEvaluatorStatus(): void {
@@ -681,7 +797,7 @@ function mount(container: HTMLElement): () => void {
     const env = selected;
     if (!env) return;
     if (env.model.status === 'running') env.pause();
-    else if (env.model.status === 'ready' || env.model.status === 'paused') env.run();
+    else if (env.model.status === 'ready' || env.model.status === 'paused' || env.model.status === 'pausing') env.run();
   }
 
   function setMode(mode: SpeedMode): void {
@@ -710,6 +826,11 @@ function mount(container: HTMLElement): () => void {
   watchBtn.addEventListener('click', () => setMode('watch'));
   turboBtn.addEventListener('click', () => setMode('turbo'));
   followBox.addEventListener('change', () => scene?.setFollow(followBox.checked));
+  const applyView = (): void => {
+    scene?.setEnabled(viewBox.checked);
+    viewOff.hidden = viewBox.checked;
+  };
+  viewBox.addEventListener('change', applyView);
   addEnvBtn.addEventListener('click', () => {
     const base = selected;
     if (!base) return;
@@ -760,7 +881,7 @@ function mount(container: HTMLElement): () => void {
         toggleRun();
         break;
       case 'step':
-        if (selected && selected.model.status !== 'running') selected.step();
+        if (selected && selected.model.status !== 'running' && selected.model.status !== 'pausing') selected.step();
         break;
       case 'toggle-speed':
         setMode(selected?.model.mode === 'watch' ? 'turbo' : 'watch');
@@ -830,12 +951,18 @@ function mount(container: HTMLElement): () => void {
       if (disposed) return;
       module = m;
       overlayText.textContent = `Starting ${firstTask}…`;
-      scene = new SceneView(sceneHost);
+      const view = await SceneView.create(sceneHost);
+      if (disposed) {
+        view.dispose();
+        return;
+      }
+      scene = view;
       scene.onReplayFrame = (frame) => {
-        const r = selected?.replay;
-        if (networkSvg && r && r.activationNodes.length > 0 && frame < r.frameCount) setNodeActivations(networkSvg, r.activationNodes, r.activations, frame * r.activationNodes.length);
+        replayFrame = frame;
+        invalidate('activations');
       };
       scene.onError = (message) => showError('The 3D view failed', message);
+      applyView();
       lint = new LintClient(m);
       editor = new EvaluatorEditor(editorHost, {
         initial: f.defaults.evaluator,

@@ -12,6 +12,7 @@
  *   helpers=2            helper workers per environment (0 to 16; default: the cores)
  *   envs=2               environments side by side at start (1 to 4)
  *   start=1              start evolving as soon as the page is ready
+ *   view=off             3D view off (slow machines; the benchmark measures evaluation alone with it)
  *
  * Unknown keys and bad values are reported (the page shows them), never fatal.
  */
@@ -32,6 +33,8 @@ export interface FarmUrlOptions {
   helpers?: number;
   envs?: number;
   start: boolean;
+  /** False when the URL switches the 3D view off. */
+  view: boolean;
 }
 
 function numberIn(text: string, min: number, max: number, integer: boolean): number | null {
@@ -45,7 +48,7 @@ function numberIn(text: string, min: number, max: number, integer: boolean): num
 export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems: string[] } {
   const q = hash.indexOf('?');
   const params = new URLSearchParams(q >= 0 ? hash.slice(q + 1) : '');
-  const options: FarmUrlOptions = { start: false };
+  const options: FarmUrlOptions = { start: false, view: true };
   const problems: string[] = [];
   const bad = (key: string, value: string, want: string): void => {
     problems.push(`URL option ${key}=${value.slice(0, 40)}: expected ${want}`);
@@ -93,8 +96,13 @@ export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems:
       case 'start':
         options.start = value === '' || value === '1' || value === 'true';
         break;
+      case 'view':
+        if (value === 'off' || value === '0' || value === 'false') options.view = false;
+        else if (value === 'on' || value === '1' || value === 'true') options.view = true;
+        else bad(key, value, 'on or off');
+        break;
       default:
-        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start)`);
+        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view)`);
     }
   }
   return { options, problems };

@@ -17,7 +17,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../farm/farm-layout';
-import type { PartShape } from '../farm/part-shapes';
+import { boundingRadius, type PartShape } from '../farm/part-shapes';
 import { replayFrameAt } from '../farm/replay';
 import type { SceneStats, SpeedMode } from '../workers/protocol';
 import { CreatureInstances } from './creature-mesh';
@@ -114,6 +114,7 @@ export class FarmScene {
   private lastFrameAt = 0;
   private lastRenderAt = 0;
   private softwareFps: number = SOFTWARE_MAX_FPS.watch;
+  private enabled = true;
   private disposed = false;
   /** True until the first poses of new content arrive (the camera is framed on them). */
   private frame0 = true;
@@ -304,6 +305,12 @@ export class FarmScene {
     this.dirty = true;
   }
 
+  /** Switches drawing on or off (off: no frames are rendered; the content keeps updating). */
+  setEnabled(on: boolean): void {
+    this.enabled = on;
+    this.dirty = true;
+  }
+
   /** Which frame-rate cap applies with software WebGL (see SOFTWARE_MAX_FPS). */
   setBudget(mode: SpeedMode): void {
     this.softwareFps = SOFTWARE_MAX_FPS[mode];
@@ -317,9 +324,23 @@ export class FarmScene {
     const centre = new THREE.Vector3(0, 0.2, 0);
     if (this.stats.content === 'farm' && this.grid) {
       radius = Math.max(1, (Math.max(this.grid.columns * this.grid.spacingZ, this.grid.rows * this.grid.spacingX) / 2) * 1.05);
-    } else if (this.lastPoses && this.lastPoses.length >= 3) {
-      centre.set(this.lastPoses[0] as number, 0.2, this.lastPoses[2] as number);
-      radius = Math.max(0.8, creatureRadius(this.lastPoses, c.shapes) * 2.2);
+    } else if (this.lastPoses && this.lastPoses.length >= c.partCount * POSE_FLOATS) {
+      // The box around the creature's parts: a humanoid is tall, a quad bot flat.
+      const lo = new THREE.Vector3(Infinity, Infinity, Infinity);
+      const hi = new THREE.Vector3(-Infinity, -Infinity, -Infinity);
+      c.shapes.forEach((shape, i) => {
+        const o = i * POSE_FLOATS;
+        const r = boundingRadius(shape);
+        const p = new THREE.Vector3(this.lastPoses?.[o] ?? 0, this.lastPoses?.[o + 1] ?? 0, this.lastPoses?.[o + 2] ?? 0);
+        if (![p.x, p.y, p.z].every(Number.isFinite)) return;
+        lo.min(p.clone().subScalar(r));
+        hi.max(p.clone().addScalar(r));
+      });
+      if (Number.isFinite(lo.x) && Number.isFinite(hi.x)) {
+        centre.copy(lo).add(hi).multiplyScalar(0.5);
+        centre.y = Math.max(0.1, centre.y);
+        radius = Math.max(0.6, lo.distanceTo(hi) * 0.75);
+      }
     }
     // A lower view for one creature (horizon and sky in sight), higher over a whole farm.
     const farm = this.stats.content === 'farm';
@@ -413,6 +434,7 @@ export class FarmScene {
   private readonly frame = (now: number): void => {
     if (this.disposed) return;
     this.frameHandle = requestAnimationFrame(this.frame);
+    if (!this.enabled) return;
     if (this.software && now - this.lastRenderAt < 1000 / this.softwareFps - 2) return;
     const dtFrames = this.lastFrameAt > 0 ? Math.min(10, (now - this.lastFrameAt) / (1000 / 60)) : 1;
     this.lastFrameAt = now;

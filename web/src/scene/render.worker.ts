@@ -160,6 +160,9 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       case 'render/budget':
         s.setBudget(msg.mode);
         break;
+      case 'render/enabled':
+        s.setEnabled(msg.on);
+        break;
       case 'render/probe':
         post({ type: 'render/probe-result', id: msg.id, points: s.probe(msg.n) });
         break;

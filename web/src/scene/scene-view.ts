@@ -3,11 +3,12 @@
  * on an OffscreenCanvas (`render.worker.ts`): this class owns the canvas
  * element, forwards its pointer and wheel events and its size, and passes
  * on what to show. Where OffscreenCanvas is missing it runs `FarmScene` on
- * the page itself, behind the same methods, so the page does not care.
+ * the page itself, behind the same methods, so the page does not care
+ * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
 import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats, type SpeedMode } from '../workers/protocol';
 import type { PartShape } from '../farm/part-shapes';
-import { FarmScene, isSoftwareWebGL, type ReplayData } from './farm-scene';
+import type { FarmScene, ReplayData } from './farm-scene';
 
 const EMPTY_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false };
 
@@ -45,7 +46,21 @@ export class SceneView {
   /** Called if the view fails (the page shows the message). */
   onError: ((message: string) => void) | null = null;
 
-  constructor(private readonly host: HTMLElement) {
+  /** Creates the view in `host`: in a render worker when the browser can, else on the page. */
+  static async create(host: HTMLElement): Promise<SceneView> {
+    const view = new SceneView(host);
+    if (!view.worker) {
+      const { FarmScene, isSoftwareWebGL } = await import('./farm-scene');
+      const { width, height } = view.size();
+      const local = new FarmScene(view.canvas, view.canvas, isSoftwareWebGL());
+      local.setSize(width, height, window.devicePixelRatio || 1);
+      local.onReplayFrame = (frame) => view.onReplayFrame?.(frame);
+      view.local = local;
+    }
+    return view;
+  }
+
+  private constructor(private readonly host: HTMLElement) {
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'scene-canvas';
     this.canvas.dataset.testid = 'scene-canvas';
@@ -64,10 +79,6 @@ export class SceneView {
       };
       this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [offscreen]);
       this.forwardEvents();
-    } else {
-      this.local = new FarmScene(this.canvas, this.canvas, isSoftwareWebGL());
-      this.local.setSize(width, height, window.devicePixelRatio || 1);
-      this.local.onReplayFrame = (frame) => this.onReplayFrame?.(frame);
     }
     this.resizeObserver = new ResizeObserver(() => {
       const s = this.size();
@@ -165,10 +176,18 @@ export class SceneView {
     else this.post({ type: 'render/poses', poses }, [poses.buffer]);
   }
 
-  /** Plays a champion replay (its poses are copied: the caller keeps them). */
+  /**
+   * Plays a champion replay (its poses are copied: the caller keeps them).
+   * The copy is transferred, not cloned again, so the page's thread copies
+   * the recording once.
+   */
   playReplay(r: ReplayData): void {
-    if (this.local) this.local.playReplay(r);
-    else this.post({ type: 'render/replay', poses: r.poses.slice(), frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species });
+    if (this.local) {
+      this.local.playReplay(r);
+      return;
+    }
+    const poses = r.poses.slice();
+    this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species }, [poses.buffer]);
   }
 
   setFollow(on: boolean): void {
@@ -179,6 +198,11 @@ export class SceneView {
   frameView(): void {
     if (this.local) this.local.frameView();
     else this.post({ type: 'render/frame-view' });
+  }
+
+  setEnabled(on: boolean): void {
+    if (this.local) this.local.setEnabled(on);
+    else this.post({ type: 'render/enabled', on });
   }
 
   setBudget(mode: SpeedMode): void {

@@ -97,7 +97,9 @@ export class FitnessChart extends SizedChart {
             ctx.stroke();
             ctx.setLineDash([]);
             ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
-            ctx.fillText(`solved (gen ${this.solvedAt})`, x + 4 * devicePixelRatio, top + 12 * devicePixelRatio);
+            ctx.textAlign = 'left';
+            ctx.textBaseline = 'top';
+            ctx.fillText(`solved (gen ${this.solvedAt})`, x + 4 * devicePixelRatio, top + 2 * devicePixelRatio);
             ctx.restore();
           },
         ],
@@ -124,26 +126,40 @@ export class FitnessChart extends SizedChart {
   }
 }
 
-/** Species sizes over time, stacked. Rebuilt when the set of bands changes. */
+/** Bands the species chart has room for without being rebuilt (the page's 12 species plus "other"). */
+const SPECIES_SLOTS = 13;
+
+/**
+ * Species sizes over time, stacked. The chart has a fixed number of series
+ * slots whose colours follow the bands shown, so a change in the set of
+ * species (frequent early in a run) is a redraw, not a new uPlot (which
+ * would rebuild its DOM and cost the page a long task); only more bands
+ * than slots rebuild it.
+ */
 export class SpeciesChart extends SizedChart {
-  private bandKey = '';
+  private slots = 0;
+  /** Stroke and fill of each series (index 0 is x). */
+  private strokes: string[] = [];
+  private fills: string[] = [];
+  /** The "other" band's colour (read once: reading a CSS variable forces a style recalculation). */
+  private readonly otherColour = cssVar('--text-dim', '#8b93a7');
 
   constructor(container: HTMLElement, height = 150) {
     super(container, height);
-    this.build([]);
+    this.build(SPECIES_SLOTS);
   }
 
-  private build(ids: Array<number | null>): void {
+  private build(slots: number): void {
     this.plot?.destroy();
-    const other = cssVar('--text-dim', '#8b93a7');
+    this.slots = slots;
     // uPlot paints series in order; each band is filled down to zero, so the
     // tallest (topmost) band goes first and the lower ones paint over it.
     const series: uPlot.Series[] = [{ label: 'gen' }];
-    for (const id of [...ids].reverse()) {
+    for (let i = 1; i <= slots; i += 1) {
       series.push({
-        label: id === null ? 'other' : `species ${id}`,
-        stroke: id === null ? other : speciesCss(id),
-        fill: id === null ? 'rgba(139,147,167,0.35)' : speciesCss(id, 0.55),
+        label: `band ${i}`,
+        stroke: (_u, si) => this.strokes[si] ?? 'transparent',
+        fill: (_u, si) => this.fills[si] ?? 'transparent',
         width: 1,
         points: { show: false },
       });
@@ -160,22 +176,34 @@ export class SpeciesChart extends SizedChart {
       ],
       series,
     };
-    this.plot = new uPlot(opts, [[], ...ids.map(() => [])], this.container);
+    this.plot = new uPlot(opts, [[], ...Array.from({ length: slots }, () => [])], this.container);
   }
 
   update(stacked: StackedSpecies): void {
-    const ids = stacked.bands.map((b) => b.id);
-    const key = ids.join(',');
-    if (key !== this.bandKey) {
-      this.bandKey = key;
-      this.build(ids);
+    if (stacked.bands.length > this.slots) this.build(stacked.bands.length);
+    const other = this.otherColour;
+    const top = [...stacked.bands].reverse();
+    this.strokes = [''];
+    this.fills = [''];
+    const data: uPlot.AlignedData = [[...stacked.generations]];
+    for (let i = 0; i < this.slots; i += 1) {
+      const band = top[i];
+      if (band) {
+        this.strokes.push(band.id === null ? other : speciesCss(band.id));
+        this.fills.push(band.id === null ? 'rgba(139,147,167,0.35)' : speciesCss(band.id, 0.55));
+        data.push([...band.top]);
+      } else {
+        this.strokes.push('transparent');
+        this.fills.push('transparent');
+        data.push(stacked.generations.map(() => null));
+      }
     }
-    const data: uPlot.AlignedData = [[...stacked.generations], ...[...stacked.bands].reverse().map((b) => [...b.top])];
     this.plot?.setData(data);
   }
 
   clear(): void {
-    this.bandKey = '';
-    this.build([]);
+    this.strokes = [];
+    this.fills = [];
+    this.plot?.setData([[], ...Array.from({ length: this.slots }, () => [])]);
   }
 }

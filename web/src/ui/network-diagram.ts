@@ -115,20 +115,46 @@ export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SV
 }
 
 /**
+ * A text that is equal for two networks exactly when the diagram would draw
+ * them the same (nodes, kinds, activations, links, weights, enabled flags):
+ * the page redraws the diagram only when the champion's network changed.
+ */
+export function networkSignature(net: NetworkView): string {
+  const nodes = net.nodes.map((n) => `${n.id}:${n.kind}:${n.activation}`).join(',');
+  const links = net.links.map((l) => `${l.from}>${l.to}:${l.weight}:${l.enabled ? 1 : 0}`).join(',');
+  return `${nodes}|${links}`;
+}
+
+/** Each diagram's node circles by node id, and the fill last written to each (found once per diagram). */
+const circlesOf = new WeakMap<SVGSVGElement, Map<number, { circle: SVGCircleElement; fill: string }>>();
+
+/**
  * Shows live node values on a diagram drawn by `renderNetworkDiagram`: each
  * node's ring is filled in proportion to |value| (clamped to 1), amber for
  * positive and blue for negative, so a replaying champion's network visibly
  * pulses with its motor commands. Nodes without a value are left as drawn.
+ * Called many times a second while a replay runs, so it looks the circles up
+ * once per diagram and writes only the fills that change.
  */
 export function setNodeActivations(root: SVGSVGElement, nodeIds: readonly number[], values: ArrayLike<number>, offset = 0): void {
-  const byId = new Map<number, number>();
-  nodeIds.forEach((id, i) => byId.set(id, values[offset + i] as number));
-  for (const g of root.querySelectorAll<SVGGElement>('g.node')) {
-    const id = Number(g.dataset.node);
-    const v = byId.get(id);
-    const circle = g.querySelector('circle');
-    if (!circle || v === undefined || !Number.isFinite(v)) continue;
-    const a = Math.min(1, Math.abs(v));
-    circle.style.fill = v >= 0 ? `hsl(32 85% ${18 + 42 * a}%)` : `hsl(210 85% ${18 + 42 * a}%)`;
+  let circles = circlesOf.get(root);
+  if (!circles) {
+    circles = new Map();
+    for (const g of root.querySelectorAll<SVGGElement>('g.node')) {
+      const circle = g.querySelector('circle');
+      if (circle) circles.set(Number(g.dataset.node), { circle, fill: '' });
+    }
+    circlesOf.set(root, circles);
   }
+  nodeIds.forEach((id, i) => {
+    const entry = circles.get(id);
+    const v = values[offset + i] as number;
+    if (!entry || !Number.isFinite(v)) return;
+    const a = Math.min(1, Math.abs(v));
+    // Whole percent steps: finer changes are invisible and would only cost style work.
+    const fill = v >= 0 ? `hsl(32 85% ${Math.round(18 + 42 * a)}%)` : `hsl(210 85% ${Math.round(18 + 42 * a)}%)`;
+    if (fill === entry.fill) return;
+    entry.fill = fill;
+    entry.circle.style.fill = fill;
+  });
 }

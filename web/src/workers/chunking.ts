@@ -39,17 +39,29 @@ export function chunkRanges(total: number, parts: number): Chunk[] {
 }
 
 /**
- * Splits a generation into chunks for `workers` helpers, several per helper
- * when the generation is large enough: a helper that finishes early then
- * takes the next chunk, so a slow creature (one that falls into many
- * contacts) does not leave the other cores idle at the end. At least
- * `minChunk` genomes per chunk keeps the per-message overhead small.
+ * Splits a generation into chunks for `workers` helpers, largest first
+ * (guided self-scheduling): each chunk takes `1 / (2 × workers)` of the
+ * genomes still unassigned, never fewer than `minChunk` (the last one may be
+ * smaller). Helpers take the next chunk from the queue when they finish one,
+ * so the big chunks keep messages few while the small ones at the end even
+ * out creatures of different cost (one that falls into many contacts, one
+ * whose episode ends early): no core waits long for the last chunk. With
+ * even thirds per helper, two helpers reached 1.68× of one here; the tail
+ * was the loss.
  */
-export function scheduleChunks(total: number, workers: number, chunksPerWorker = 3, minChunk = 4): Chunk[] {
+export function scheduleChunks(total: number, workers: number, minChunk = 1): Chunk[] {
+  if (!Number.isInteger(total) || total < 0) throw new Error(`scheduleChunks: total must be a whole number ≥ 0, got ${total}`);
   if (!Number.isInteger(workers) || workers < 1) throw new Error(`scheduleChunks: workers must be a whole number ≥ 1, got ${workers}`);
-  const wanted = workers * Math.max(1, Math.floor(chunksPerWorker));
-  const bySize = Math.max(1, Math.floor(total / Math.max(1, minChunk)));
-  return chunkRanges(total, Math.max(1, Math.min(wanted, Math.max(workers, bySize))));
+  const least = Math.max(1, Math.floor(minChunk));
+  const chunks: Chunk[] = [];
+  let start = 0;
+  while (start < total) {
+    const left = total - start;
+    const size = Math.min(left, Math.max(least, Math.ceil(left / (2 * workers))));
+    chunks.push({ start, end: start + size });
+    start += size;
+  }
+  return chunks;
 }
 
 /** Collects chunk results into one fitness vector (and flags) in genome order. */

@@ -54,8 +54,18 @@ function post(msg: EnvToMain, transfer: Transferable[] = []): void {
 /** A helper worker and its state. */
 interface HelperSlot {
   worker: Worker;
-  busy: boolean;
+  /** Chunks sent to it and not answered yet (at most PIPELINE_DEPTH). */
+  pending: number;
 }
+
+/**
+ * Chunks a helper holds at once: the one it evaluates and the next, already
+ * in its message queue. Without the second, each chunk ended with the helper
+ * idle until this worker (sharing two cores with the helpers, the page and
+ * the browser) got scheduled to answer: one helper ran 10 % slower than the
+ * same evaluation done here, and two reached only 1.64× of one.
+ */
+const PIPELINE_DEPTH = 2;
 
 /** A chunk of genomes with its bytes, ready to send. */
 interface GenomeChunk extends Chunk {
@@ -94,7 +104,7 @@ class HelperPool {
   ) {
     for (let i = 0; i < count; i += 1) {
       const worker = new Worker(new URL('./eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
-      const slot: HelperSlot = { worker, busy: false };
+      const slot: HelperSlot = { worker, pending: 0 };
       worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
       worker.onerror = (e: ErrorEvent) => {
         e.preventDefault();
@@ -162,16 +172,21 @@ class HelperPool {
     slot.worker.postMessage(msg, transfer);
   }
 
+  /** Tops `slot` up to PIPELINE_DEPTH chunks, if it is one of the `active` helpers allowed to work. */
   private dispatch(slot: HelperSlot): void {
     const c = this.current;
-    if (!c || slot.busy) return;
-    if (this.slots.filter((s) => s.busy).length >= this.active) return;
-    const chunk = c.queue.shift();
-    if (!chunk) return;
-    slot.busy = true;
-    const job = (this.job += 1);
-    c.jobs.add(job);
-    this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
+    if (!c) return;
+    if (slot.pending === 0 && this.slots.filter((s) => s.pending > 0).length >= this.active) return;
+    while (slot.pending < PIPELINE_DEPTH) {
+      // At the tail a second chunk held here could leave another helper idle.
+      if (slot.pending > 0 && c.queue.length < this.slots.length) return;
+      const chunk = c.queue.shift();
+      if (!chunk) return;
+      slot.pending += 1;
+      const job = (this.job += 1);
+      c.jobs.add(job);
+      this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
+    }
   }
 
   private receive(slot: HelperSlot, data: unknown): void {
@@ -188,7 +203,7 @@ class HelperPool {
         }
         break;
       case 'helper/result': {
-        slot.busy = false;
+        slot.pending = Math.max(0, slot.pending - 1);
         const c = this.current;
         if (!c || !c.jobs.delete(data.job)) return;
         try {
@@ -203,7 +218,7 @@ class HelperPool {
         break;
       }
       case 'helper/error':
-        slot.busy = false;
+        slot.pending = 0;
         this.fail(new Error(`${data.during}: ${data.message}`), data.fatal);
         break;
     }
@@ -249,7 +264,6 @@ class Environment {
   private pool: HelperPool | null = null;
   private readonly frames: number;
   private readonly dtSeconds: number;
-  private replayWanted: boolean;
   private pausedAt: number | null = null;
   /** Species of the last finished generation's champion (the replay's colour). */
   private lastChampionSpecies = 0;
@@ -265,7 +279,6 @@ class Environment {
     this.evaluatorSource = init.evaluator;
     this.frames = frames;
     this.dtSeconds = dtSeconds;
-    this.replayWanted = init.visible;
   }
 
   /** Starts the helpers (or the local evaluator) and reports the environment as ready. */
@@ -303,7 +316,30 @@ class Environment {
         generation: this.env.generation(),
       },
     });
+    this.postInitial();
     this.postState();
+  }
+
+  /**
+   * Posts the generation awaiting evaluation at rest (before Start, after
+   * Reset): `watchBegin` puts every creature at frame 0 of its episode and
+   * `watchStep(0)` reads those poses without stepping. Nothing of the
+   * population or its RNG changes (the watch state is dropped by the next
+   * `watchBegin` or `advance`), so the run is the same as without it.
+   */
+  private postInitial(): void {
+    let poses: Float32Array;
+    let species: Uint32Array;
+    const generation = this.env.generation();
+    try {
+      this.env.watchBegin();
+      poses = this.env.watchStep(0);
+      species = this.env.speciesOfGenomes();
+    } catch (err) {
+      this.fail(`placing generation ${generation} at rest`, err);
+      return;
+    }
+    post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
   }
 
   // ---------------------------------------------------------------- commands
@@ -345,14 +381,12 @@ class Environment {
       this.inFlight.fast = true;
       this.scheduleWatch(0);
     }
-    if (mode === 'turbo') this.replayWanted = this.visible;
     this.postState();
   }
 
   setVisible(visible: boolean): void {
     this.visible = visible;
     if (visible && this.mode === 'turbo') {
-      this.replayWanted = true;
       if (this.inFlight.kind === 'none' && this.env.generation() > 0) this.postReplay();
     }
   }
@@ -424,9 +458,15 @@ class Environment {
 
   private startGeneration(mode: SpeedMode): void {
     try {
+      // The helpers (applyPendingEvaluator) and the environment (watchBegin,
+      // beginGeneration) switch to an evaluator accepted since the last
+      // generation at this same boundary, so fitness and replay agree.
       this.applyPendingEvaluator();
       if (mode === 'watch') this.beginWatch();
-      else void this.runTurbo();
+      else {
+        this.env.beginGeneration();
+        void this.runTurbo();
+      }
     } catch (err) {
       this.fail(`starting generation ${this.safeGeneration()}`, err);
     }
@@ -666,7 +706,7 @@ class Environment {
 
   /** Records the champion's episode and posts it for the page to replay. */
   private postReplay(): void {
-    if (!this.replayWanted && !this.visible) return;
+    if (!this.visible) return;
     let replay: ChampionReplay;
     try {
       const poses = this.env.recordChampion();
@@ -704,6 +744,9 @@ class Environment {
       running: this.running,
       mode: this.mode,
       generation: this.safeGeneration(),
+      // A watch generation freezes where it is on pause; a turbo one (or a
+      // watch one fast-forwarded by Step) runs on to its end.
+      finishing: !this.running && (this.inFlight.kind === 'turbo' || (this.inFlight.kind === 'watch' && this.inFlight.fast)),
     });
   }
 

@@ -231,7 +231,9 @@ export function isWorkerToMain(v: unknown): v is WorkerToMain {
 //                `env/step` (one generation as fast as possible, then pause),
 //                `env/mode` (watch / turbo), `env/evaluator`, `env/neat`, `env/view`,
 //                `env/helpers` (how many helpers may run at once).
-// env → main     `env/ready` once the population exists, `env/state` after every
+// env → main     `env/ready` once the population exists, then `env/initial` (the
+//                generation awaiting evaluation at rest: every creature's start pose,
+//                drawn before Start and after Reset), `env/state` after every
 //                change of running/mode, `env/progress` while a generation is under
 //                way, `env/generation` when one is finished, `env/watch-begin` and
 //                `env/poses` (watch mode: one transferable Float32Array per frame
@@ -368,7 +370,11 @@ export type ProgressPhase = 'evaluate' | 'watch';
 /** Environment worker → main thread. */
 export type EnvToMain =
   | { type: 'env/ready'; envId: number; info: EnvInfo }
-  | { type: 'env/state'; envId: number; running: boolean; mode: SpeedMode; generation: number }
+  /**
+   * `finishing`: paused (or stepping), but the turbo generation under way
+   * still runs to its end, so the counter moves once more before it holds.
+   */
+  | { type: 'env/state'; envId: number; running: boolean; mode: SpeedMode; generation: number; finishing: boolean }
   | { type: 'env/progress'; envId: number; generation: number; phase: ProgressPhase; done: number; total: number }
   /** A finished generation; `network` is the run's champion so far, for the diagram (null if unreadable). */
   | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null }
@@ -382,6 +388,12 @@ export type EnvToMain =
       species: Uint32Array;
     }
   | { type: 'env/poses'; envId: number; generation: number; frame: number; poses: Float32Array }
+  /**
+   * The generation awaiting evaluation at rest, sent once after `env/ready`
+   * (so a fresh or reset environment shows its farm before Start): every
+   * creature's start pose (frame 0 of its episode) and its species.
+   */
+  | { type: 'env/initial'; envId: number; generation: number; creatures: number; species: Uint32Array; poses: Float32Array }
   | { type: 'env/replay'; envId: number; replay: ChampionReplay }
   | { type: 'env/evaluator-result'; envId: number; id: number; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
   | { type: 'env/neat-result'; envId: number; id: number; error: string; fromGeneration: number }
@@ -598,7 +610,7 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
     case 'env/ready':
       return isEnvInfo(v.info);
     case 'env/state':
-      return typeof v.running === 'boolean' && isSpeedMode(v.mode) && isCount(v.generation);
+      return typeof v.running === 'boolean' && isSpeedMode(v.mode) && isCount(v.generation) && typeof v.finishing === 'boolean';
     case 'env/progress':
       return (
         isCount(v.generation) &&
@@ -619,6 +631,16 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       );
     case 'env/poses':
       return isCount(v.generation) && isCount(v.frame) && v.poses instanceof Float32Array && v.poses.length % 7 === 0;
+    case 'env/initial':
+      return (
+        isCount(v.generation) &&
+        isCount(v.creatures) &&
+        v.species instanceof Uint32Array &&
+        v.species.length === v.creatures &&
+        v.poses instanceof Float32Array &&
+        v.poses.length % 7 === 0 &&
+        (v.creatures === 0 ? v.poses.length === 0 : v.poses.length % v.creatures === 0)
+      );
     case 'env/replay':
       return isChampionReplay(v.replay);
     case 'env/evaluator-result':
@@ -718,7 +740,7 @@ export function isLintToMain(v: unknown): v is LintToMain {
 //
 // main → render  `render/init` (first, with the canvas), `render/size`, `render/event`,
 //                `render/creature`, `render/farm`, `render/poses`, `render/replay`,
-//                `render/follow`, `render/frame-view`, `render/budget`, `render/probe`.
+//                `render/follow`, `render/frame-view`, `render/budget`, `render/enabled`, `render/probe`.
 // render → main  `render/ready`, `render/stats`, `render/replay-frame`,
 //                `render/probe-result`, `render/cursor`, `render/error`.
 
@@ -773,6 +795,8 @@ export type MainToRender =
   | { type: 'render/follow'; on: boolean }
   | { type: 'render/frame-view' }
   | { type: 'render/budget'; mode: SpeedMode }
+  /** Switches drawing on or off (off: no frames at all, for slow machines and for measuring evaluation alone). */
+  | { type: 'render/enabled'; on: boolean }
   | { type: 'render/probe'; id: number; n: number };
 
 /** Render worker → main thread. */
@@ -839,6 +863,8 @@ export function isMainToRender(v: unknown): v is MainToRender {
       return true;
     case 'render/budget':
       return isSpeedMode(v.mode);
+    case 'render/enabled':
+      return typeof v.on === 'boolean';
     case 'render/probe':
       return isCount(v.id) && isInt(v.n, 0, 10_000);
     default:

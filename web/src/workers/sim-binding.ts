@@ -10,13 +10,12 @@
 import init, {
   builtinFunctionsJson,
   checkEvaluator,
-  lastPanicMessage,
   SimEnvironment,
   SimEvaluator,
   slotNamesJson,
 } from '../wasm/pkg/creature_farm.js';
 
-export { builtinFunctionsJson, checkEvaluator, lastPanicMessage, SimEnvironment, SimEvaluator, slotNamesJson };
+export { builtinFunctionsJson, checkEvaluator, SimEnvironment, SimEvaluator, slotNamesJson };
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {
