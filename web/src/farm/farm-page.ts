@@ -240,7 +240,10 @@ function mount(container: HTMLElement): () => void {
   let drawTimer: ReturnType<typeof setTimeout> | null = null;
   function invalidate(...parts: ViewPart[]): void {
     for (const p of parts) dirty.add(p);
-    if (drawFrame === 0 && drawTimer === null && !disposed) drawFrame = requestAnimationFrame(draw);
+    // A view that answers the user is drawn on the next frame even while a
+    // timer waits for the throttled ones.
+    const urgent = parts.some((p) => !PERIODIC.has(p));
+    if (drawFrame === 0 && (drawTimer === null || urgent) && !disposed) drawFrame = requestAnimationFrame(draw);
   }
   function draw(now: number): void {
     drawFrame = 0;
@@ -276,7 +279,15 @@ function mount(container: HTMLElement): () => void {
       return true;
     };
     if (due('head')) renderHead();
-    if (due('controls')) renderControls();
+    if (due('controls')) {
+      renderControls();
+      // The status pill and the generation counter change together (Paused
+      // means the counter holds): the stats skip their throttle here.
+      if (dirty.delete('stats')) {
+        lastDrawn.set('stats', now);
+        renderStats();
+      }
+    }
     if (due('stats')) renderStats();
     if (due('progress')) renderProgress();
     if (due('evaluator')) renderEvaluatorStatus();
