@@ -36,7 +36,6 @@
 //   --only: comma-separated parts to run (workers, paper, baseline, main, native); default all.
 //   Figures of parts not run are null.
 
-import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
@@ -44,7 +43,7 @@ import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { preview } from 'vite';
 import { ROOT, StepError, formatSeconds, info, runMain, section, warn } from './lib/run.mjs';
-import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
+import { nativeEvolve } from './lib/native-evolve.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 /** The browser tests' launch arguments (playwright.config.ts). */
@@ -100,29 +99,6 @@ function timings(env, from = 1) {
 }
 
 /**
- * The native figure on the same run: sim-wasm's `evolve` binary on one
- * thread, same task and seed, so it evaluates the very genomes the browser
- * does (evaluation is deterministic). Returns creature-steps per second of
- * each generation (steps over the generation's wall time, reproduction
- * included as in the browser's figure).
- */
-function nativeRun(task, seed, generations) {
-  const out = join(ROOT, 'rust', 'target', `bench-browser-${task}-seed${seed}.run.json`);
-  const args = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', 'evolve', '--'];
-  args.push('--task', task, '--seed', String(seed), '--generations', String(generations), '--threads', '1', '--out', out);
-  info(`$ cargo ${args.join(' ')}`);
-  const r = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'ignore', 'inherit'] });
-  if (r.status !== 0) throw new StepError(`cargo run --bin evolve failed (exit ${r.status})`);
-  const run = JSON.parse(readFileSync(out, 'utf8'));
-  if (!Array.isArray(run.statistics)) throw new StepError(`${out}: no statistics`);
-  const perGeneration = new Map();
-  for (const g of run.statistics) {
-    if (g.wall_seconds > 0) perGeneration.set(g.neat.generation, g.creature_steps / g.wall_seconds);
-  }
-  return { perGeneration, source: `evolve --task ${task} --seed ${seed} --generations ${generations} --threads 1` };
-}
-
-/**
  * Quadbot generations in one worker, then on one and two helpers (same
  * seed: identical work). Evaluation alone, so with the 3D view off: with
  * software WebGL the view's frames take a good part of one of the two cores
@@ -158,6 +134,13 @@ async function benchWorkers(browser, url, generations, repeat, figures, details,
   const twoOff = await evaluate(2, 'off');
   const speedup = speedupOf(oneOff, twoOff);
   info(`view off: one helper ${ms(oneOff)} ms, two helpers ${ms(twoOff)} ms per generation: ×${speedup.toFixed(2)}`);
+  // Where two helpers lose against one: idle helpers (busy < 100 %) or
+  // dearer creatures (more evaluator time for the same genomes).
+  const busyShare = median(twoOff.map((r) => r.busyMs / (r.workers * r.evaluateMs)));
+  const costRatio = median(oneOff.map((a) => [a, twoOff.find((b) => b.generation === a.generation)]).filter(([, b]) => b).map(([a, b]) => b.busyMs / a.busyMs));
+  info(`two helpers busy ${(busyShare * 100).toFixed(1)} % of the generation; evaluator time for the same creatures ×${costRatio.toFixed(2)} of one helper's`);
+  details.two_helpers_busy_share = round(busyShare, 3);
+  details.two_helpers_evaluator_time_ratio = round(costRatio, 2);
   const oneOn = await evaluate(1, 'on');
   const twoOn = await evaluate(2, 'on');
   const speedupOn = speedupOf(oneOn, twoOn);
@@ -326,7 +309,7 @@ async function benchMainThread(browser, url, generations, figures, details) {
  */
 function collectNative(generations, native) {
   try {
-    const run = nativeRun('quadbot-stand', 1, generations);
+    const run = nativeEvolve('quadbot-stand', 1, generations);
     native.source = run.source;
     for (const [g, v] of run.perGeneration) native.perGeneration.set(g, Math.max(v, native.perGeneration.get(g) ?? 0));
   } catch (err) {

@@ -16,6 +16,9 @@ import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+/** The neat-python release the comparison is made against. */
+const NEAT_PYTHON = '2.0.0';
+
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const venv = join(root, '.venv-bench');
 const isWindows = process.platform === 'win32';
@@ -49,9 +52,10 @@ function neatPython() {
     const python = isWindows ? 'python' : 'python3';
     run(python, ['-m', 'venv', venv]);
   }
-  const probe = spawnSync(venvPython, ['-c', 'import neat'], { cwd: root });
+  // The version docs/benchmarks.md quotes; another one would be another comparison.
+  const probe = spawnSync(venvPython, ['-c', `import importlib.metadata as m; assert m.version('neat-python') == '${NEAT_PYTHON}'`], { cwd: root });
   if (probe.status !== 0) {
-    run(venvPython, ['-m', 'pip', 'install', '--quiet', 'neat-python']);
+    run(venvPython, ['-m', 'pip', 'install', '--quiet', `neat-python==${NEAT_PYTHON}`]);
   }
   // Best of three, as bench_neat does for ours: the machine may be shared.
   let best = null;

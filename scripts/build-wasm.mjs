@@ -50,7 +50,7 @@ const CARGO_OUTPUT = join(ROOT, 'rust', 'target', TARGET, 'release', `${WEB_CRAT
 /**
  * wasm-opt settings. -O1: measured on the full module (simulation + NEAT +
  * evaluator language), it gives the same gzipped size as -O3 (999 kB against
- * 1,002 kB; 1,074 kB without wasm-opt) in 13 s instead of about 6.5 minutes
+ * 1,006 kB; 1,074 kB without wasm-opt) in 13 s instead of about 6.5 minutes
  * (binaryen from npm is itself WebAssembly, single-threaded), and quad-bot
  * generations ran equally fast with -O1, -O3 or no wasm-opt at all (within
  * noise, in Node): LLVM has optimised the code already, and V8 compiles it

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { chunkRanges, FitnessAssembler, scheduleChunks, type Chunk } from '../web/src/workers/chunking';
+import { FitnessAssembler, scheduleChunks, type Chunk } from '../web/src/workers/chunking';
 
 /** A stand-in for pure genome evaluation: fitness depends on the index only. */
 const fitnessOf = (i: number): number => Math.sin(i * 12.9898) * 43758.5453;
@@ -33,23 +33,14 @@ function expectContiguous(chunks: Chunk[], total: number): number[] {
 }
 
 describe('chunking genomes across helpers', () => {
-  it('covers every index exactly once, contiguously and in order', () => {
-    for (const total of [0, 1, 2, 7, 77, 84, 150]) {
-      for (const parts of [1, 2, 3, 4, 8, 200]) {
-        const chunks = chunkRanges(total, parts);
-        expect(chunks.length).toBe(Math.min(total, parts));
-        const sizes = expectContiguous(chunks, total);
-        if (sizes.length > 0) expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
-      }
-    }
-  });
-
   it('schedules big chunks first and small ones last, covering every genome once', () => {
     for (const total of [0, 1, 3, 8, 77, 84, 150]) {
       for (const workers of [1, 2, 3, 4, 8]) {
         const sizes = expectContiguous(scheduleChunks(total, workers), total);
         for (let i = 1; i < sizes.length; i += 1) expect(sizes[i]).toBeLessThanOrEqual(sizes[i - 1] as number);
         expect(Math.min(...sizes, 1)).toBeGreaterThanOrEqual(1);
+        // Each chunk takes 1 / (2 × workers) of what is left, rounded up.
+        if (total > 0) expect(sizes[0]).toBe(Math.ceil(total / (2 * workers)));
       }
     }
     const paper = scheduleChunks(77, 2).map((c) => c.end - c.start);
@@ -70,6 +61,13 @@ describe('chunking genomes across helpers', () => {
     }
   });
 
+  it('sums the evaluator time of the chunks', () => {
+    const a = new FitnessAssembler(4);
+    a.put(0, new Float64Array(2), new Uint8Array(2), 12.5);
+    a.put(2, new Float64Array(2), new Uint8Array(2), 7.5);
+    expect(a.busyMs).toBe(20);
+  });
+
   it('refuses overlaps, out-of-range chunks and mismatched flags', () => {
     const a = new FitnessAssembler(10);
     a.put(0, new Float64Array(5), new Uint8Array(5));
@@ -83,8 +81,7 @@ describe('chunking genomes across helpers', () => {
   });
 
   it('rejects nonsense sizes', () => {
-    expect(() => chunkRanges(-1, 2)).toThrow();
-    expect(() => chunkRanges(5, 0)).toThrow();
+    expect(() => scheduleChunks(-1, 2)).toThrow();
     expect(() => scheduleChunks(5, 0)).toThrow();
   });
 });

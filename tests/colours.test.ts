@@ -4,6 +4,8 @@ import { hslToRgb, mixRgb, parseHexColour, speciesCss, speciesHue, speciesRgb } 
 describe('species colours', () => {
   it('are stable per id and spread apart for neighbouring ids', () => {
     expect(speciesRgb(7)).toEqual(speciesRgb(7));
+    // Pinned: a shared link must show the same colours next year.
+    speciesRgb(7).forEach((c, i) => expect(c).toBeCloseTo([0.5651, 0.2872, 0.8328][i] as number, 4));
     for (let id = 0; id < 20; id += 1) {
       const d = Math.abs(speciesHue(id) - speciesHue(id + 1));
       expect(Math.min(d, 360 - d)).toBeGreaterThan(60);

@@ -22,6 +22,7 @@ function report(generation: number, solvedCount = 0): GenerationReport {
     championConnections: 49,
     evaluations: 10 * (generation + 1),
     evaluateMs: 500,
+    busyMs: 950,
     advanceMs: 2,
     creatureSteps: 3000,
     workers: 2,
@@ -50,9 +51,12 @@ describe('environment model', () => {
     m.applyState(true, 'turbo', 2);
     m.applyState(false, 'turbo', 2, true);
     expect(m.status).toBe('pausing');
-    m.applyState(false, 'turbo', 3, false);
+    expect(m.applyState(false, 'turbo', 3, false)).toBe(true);
     expect(m.status).toBe('paused');
     expect(m.generation).toBe(3);
+    // Only the counter moving is not a status change.
+    expect(m.applyState(false, 'turbo', 4, false)).toBe(false);
+    expect(m.generation).toBe(4);
     m.applyState(true, 'turbo', 3);
     expect(m.status).toBe('running');
   });

@@ -43,6 +43,7 @@ const report: GenerationReport = {
   championConnections: 50,
   evaluations: 308,
   evaluateMs: 812.5,
+  busyMs: 1600,
   advanceMs: 1.2,
   creatureSteps: 23_100,
   workers: 2,

@@ -339,7 +339,7 @@ mod tests {
             let c = child.connections();
             if c[0].weight == 1.0 {
                 from_p1 += 1;
-            } else {
+            } else if c[0].weight == -1.0 {
                 w1_from_p2_weight += 1;
             }
             gene2_disabled += usize::from(!c[1].enabled);
@@ -347,6 +347,7 @@ mod tests {
         }
         let frac = |n: usize| n as f64 / trials as f64;
         assert!((frac(from_p1) - 0.5).abs() < 0.04, "{}", frac(from_p1));
+        // The matching gene's weight is one parent's, never a blend or another value.
         assert_eq!(from_p1 + w1_from_p2_weight, trials);
         assert!((frac(gene2_disabled) - 0.75).abs() < 0.04);
         assert!((frac(gene5_disabled) - 0.75).abs() < 0.04);

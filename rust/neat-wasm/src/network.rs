@@ -358,9 +358,15 @@ mod tests {
         net.activate(&[2.0], &mut out);
         assert_eq!(out[0], 1.0 / (1.0 + libm::expf(-4.9 * -0.25)));
         assert_eq!(net.connection_count(), 1);
-        // Missing and non-finite inputs count as 0.
+        // Missing and non-finite inputs count as 0 (with the input link back on,
+        // input 0 leaves only the bias: the value above).
+        g.connections[0].enabled = true;
+        let mut net = Network::from_genome(&g).expect("net");
+        let input_zero = 1.0 / (1.0 + libm::expf(-4.9 * -0.25));
         net.activate(&[], &mut out);
+        assert_eq!(out[0], input_zero);
         net.activate(&[f32::NAN], &mut out);
+        assert_eq!(out[0], input_zero);
     }
 
     #[test]

@@ -91,12 +91,6 @@ impl Rng {
         (self.next_u64() >> 40) as f32 * (1.0 / (1u32 << 24) as f32)
     }
 
-    /// Uniform in `[-1, 1)`.
-    #[inline]
-    pub fn next_signed_f32(&mut self) -> f32 {
-        self.next_f32() * 2.0 - 1.0
-    }
-
     /// `true` with probability `p` (`p <= 0` never, `p >= 1` always).
     #[inline]
     pub fn chance(&mut self, p: f64) -> bool {
@@ -150,13 +144,6 @@ impl Rng {
         const MEAN: f64 = 4.0 * 32_767.5;
         const INV_SD: f64 = 1.0 / 37_837.227_237_206_48; // sqrt(4 * (65536^2 - 1) / 12)
         (sum as f64 - MEAN) * INV_SD
-    }
-
-    /// A new generator with a stream independent of this one, derived from it.
-    /// Use it to hand a separate stream to, for example, an evaluation, without
-    /// the two interleaving.
-    pub fn fork(&mut self) -> Rng {
-        Rng::seed_from_u64(self.next_u64())
     }
 
     /// Shuffles `items` in place (Fisher–Yates).

@@ -267,7 +267,7 @@ pub fn generation_line(r: &GenerationReport) -> String {
 
 /// The end-of-run summary: species, each champion's behaviour, distances.
 pub fn variety_summary(evolution: &Evolution) -> String {
-    let names = crate::behaviour::BehaviourSpec::new(evolution.task().loaded());
+    let names = evolution.task().loaded().behaviour_spec();
     let champions = evolution.species_champions();
     let mut out = format!(
         "{} species in the last generation; champion behaviours ({}):\n",

@@ -130,10 +130,6 @@ impl Episode {
         }
     }
 
-    /// Slot names (same as the task's).
-    pub fn slot_names(&self) -> &[String] {
-        &self.task.slot_names
-    }
     /// Number of slots [`Self::fill_slots`] writes.
     pub fn slot_count(&self) -> usize {
         self.task.slot_names.len()
@@ -385,6 +381,17 @@ impl Episode {
             }
         }
         None
+    }
+
+    /// The sensor values [`Self::fill_slots`] stored in `slots` (the `in.*`
+    /// slots), as network inputs: the same values [`Self::read_sensors`] would
+    /// compute for the same state (f32 → f64 → f32 is exact), without casting
+    /// the eye rays or scanning the contacts a second time in the frame.
+    pub fn sensors_from_slots(&self, slots: &[f64], inputs: &mut [f32]) {
+        let base = self.task.layout.input_base();
+        for (x, v) in inputs.iter_mut().zip(slots.iter().skip(base)) {
+            *x = *v as f32;
+        }
     }
 
     /// Writes every slot value (see [`crate::slots`]) for the current state.

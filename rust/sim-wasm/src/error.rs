@@ -5,7 +5,7 @@
 //! can show next to the text, e.g.
 //! `quadbot.creature.json:41:17: joints[3].limits_deg.x: lower limit 50° is above upper limit 10°`.
 
-use crate::locate::{line_column, locate_path};
+use crate::locate::locate_path;
 use core::fmt;
 
 /// A problem found in a file, located as precisely as the text allows.
@@ -148,9 +148,4 @@ fn json_error(file: &str, path: String, e: &serde_json::Error) -> LoadError {
         column: e.column(),
         reason,
     }
-}
-
-/// 1-based line and column of byte `offset` in `text` (re-exported for tests).
-pub fn position_of(text: &str, offset: usize) -> (usize, usize) {
-    line_column(text, offset)
 }

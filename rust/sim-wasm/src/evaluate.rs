@@ -11,7 +11,7 @@
 //! when the population advances ([`selection_fitness`]), and the run goes on.
 
 use crate::evaluator::ProgramScorer;
-use crate::run::{run_episode_with, EpisodeResult, RunOptions};
+use crate::run::{run_episode, EpisodeResult};
 use crate::setup::EvolutionTask;
 use fitness_lang::ProgramState;
 use neat::{Genome, Network};
@@ -165,12 +165,7 @@ impl Evaluator {
             Some(state) => ProgramScorer::with_state(program, state),
             None => ProgramScorer::new(program),
         };
-        let opts = if record {
-            RunOptions::ALL
-        } else {
-            RunOptions::NONE
-        };
-        let result = run_episode_with(self.task.loaded(), &mut self.net, &mut scorer, seed, opts);
+        let result = run_episode(self.task.loaded(), &mut self.net, &mut scorer, seed, record);
         self.state = Some(scorer.into_state());
         Ok(Evaluation::from_episode(result))
     }

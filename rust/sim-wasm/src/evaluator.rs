@@ -121,11 +121,6 @@ impl ProgramScorer {
     pub fn into_state(self) -> ProgramState {
         self.state
     }
-
-    /// The program's state (fitness, non-finite events).
-    pub fn state(&self) -> &ProgramState {
-        &self.state
-    }
 }
 
 impl Scorer for ProgramScorer {

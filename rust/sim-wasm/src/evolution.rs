@@ -87,16 +87,10 @@ pub struct LastChampion {
 /// Largest episode seed, 2^53 − 1, so the browser can carry it as a number.
 pub const MAX_JS_SEED: u64 = (1 << 53) - 1;
 
-/// SplitMix64's finaliser: a well-mixed 64-bit hash.
-fn mix(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
-}
-
 /// The episode seed of `generation` in a run seeded `run_seed` (below 2^53).
 pub fn evaluation_seed(run_seed: u64, generation: u64) -> u64 {
-    mix(run_seed ^ mix(generation.wrapping_add(0x9e37_79b9_7f4a_7c15))) & MAX_JS_SEED
+    crate::noise::mix(run_seed ^ crate::noise::mix(generation.wrapping_add(0x9e37_79b9_7f4a_7c15)))
+        & MAX_JS_SEED
 }
 
 /// Evaluates `genomes` (in order) with one seed; natively in parallel on the

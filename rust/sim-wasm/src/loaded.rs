@@ -5,6 +5,7 @@
 //! part or joint its creature lacks is an error in the *task* file, located at
 //! the offending field.
 
+use crate::behaviour::BehaviourSpec;
 use crate::body_plan::BodyPlan;
 use crate::bounds::MAX_INPUTS;
 use crate::creature::{CreatureDef, ShapeDef};
@@ -16,7 +17,7 @@ use crate::solved::SolvedCriterion;
 use crate::task::{AngleScale, MotorMapping, SensorDef, TaskDef};
 use crate::world::{static_boxes, StaticBox, StaticBoxShape};
 use rapier3d::math::Vector;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// A sensor with names resolved to indices.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,6 +82,9 @@ pub(crate) struct TaskModel {
     pub settings: PhysicsSettings,
     /// Per joint: anchor distance (m) beyond which the joint counts as torn apart.
     pub tear_distance: Vec<f32>,
+    /// The behaviour descriptor's components, built on first use (it is
+    /// resolved from the finished task, so it cannot be built before it).
+    pub behaviour: OnceLock<BehaviourSpec>,
 }
 
 /// A validated task with its creature, shared cheaply between episodes.
@@ -256,6 +260,7 @@ impl LoadedTask {
                 dt,
                 settings: PhysicsSettings::default(),
                 tear_distance,
+                behaviour: OnceLock::new(),
             }),
         })
     }
@@ -269,10 +274,14 @@ impl LoadedTask {
         }
     }
 
-    /// Engine settings in use.
-    pub fn settings(&self) -> PhysicsSettings {
-        self.inner.settings
+    /// What the behaviour descriptor of this task's episodes holds; built
+    /// once per task, not per episode.
+    pub fn behaviour_spec(&self) -> &BehaviourSpec {
+        self.inner
+            .behaviour
+            .get_or_init(|| BehaviourSpec::new(self))
     }
+
     /// Network inputs per frame (the sensors' total width).
     pub fn input_count(&self) -> usize {
         self.inner.input_count

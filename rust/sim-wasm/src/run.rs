@@ -9,7 +9,7 @@
 //! the end. Both paths are the same code, so a watched creature scores exactly
 //! what it scores in a batch evaluation.
 
-use crate::behaviour::{BehaviourSpec, BehaviourTracker};
+use crate::behaviour::BehaviourTracker;
 use crate::episode::{Broken, Episode};
 use crate::loaded::LoadedTask;
 use crate::solved::SolvedTracker;
@@ -107,7 +107,6 @@ pub struct EpisodeRun {
     task: LoadedTask,
     opts: RunOptions,
     tracker: SolvedTracker,
-    behaviour_spec: BehaviourSpec,
     behaviour: BehaviourTracker,
     inputs: Vec<f32>,
     outputs: Vec<f32>,
@@ -127,11 +126,9 @@ impl EpisodeRun {
     /// observes frame 0.
     pub fn new(task: &LoadedTask, seed: u64, opts: RunOptions) -> EpisodeRun {
         let ep = Episode::new(task, seed);
-        let behaviour_spec = BehaviourSpec::new(task);
         let mut run = EpisodeRun {
             tracker: task.solved_criterion().tracker(),
-            behaviour: behaviour_spec.tracker(),
-            behaviour_spec,
+            behaviour: task.behaviour_spec().tracker(),
             inputs: vec![0.0f32; ep.input_count()],
             outputs: vec![0.5f32; ep.output_count()],
             cur: vec![0.0f64; ep.slot_count()],
@@ -156,13 +153,8 @@ impl EpisodeRun {
         run.pose_frames = 1;
         run.ep.fill_slots(&mut run.last);
         run.tracker.observe(task.solved_criterion(), 0, &run.last);
-        run.behaviour.observe(&run.behaviour_spec, &run.last);
+        run.behaviour.observe(task.behaviour_spec(), &run.last);
         run
-    }
-
-    /// The episode (poses, frame, broken state).
-    pub fn episode(&self) -> &Episode {
-        &self.ep
     }
 
     /// Whether the episode is over (full length, broken or ended early).
@@ -210,7 +202,9 @@ impl EpisodeRun {
             self.finished = true;
             return false;
         }
-        self.ep.read_sensors(&mut self.inputs);
+        // `last` holds this state's slots (filled at the end of the previous
+        // frame, or in `new`), sensors included.
+        self.ep.sensors_from_slots(&self.last, &mut self.inputs);
         brain.activate(&self.inputs, &mut self.outputs);
         self.record_activation(brain);
         if let Some(output) = self.outputs.iter().position(|o| o.is_nan()) {
@@ -227,7 +221,8 @@ impl EpisodeRun {
         self.ep.fill_slots(&mut self.cur);
         self.tracker
             .observe(self.task.solved_criterion(), self.ep.frame(), &self.cur);
-        self.behaviour.observe(&self.behaviour_spec, &self.cur);
+        self.behaviour
+            .observe(self.task.behaviour_spec(), &self.cur);
         if self.opts.record_poses {
             self.ep.write_poses(&mut self.poses);
         }
@@ -256,7 +251,7 @@ impl EpisodeRun {
     ) -> EpisodeResult {
         if self.opts.record_activations {
             while self.activation_frames < self.pose_frames {
-                self.ep.read_sensors(&mut self.inputs);
+                self.ep.sensors_from_slots(&self.last, &mut self.inputs);
                 brain.activate(&self.inputs, &mut self.outputs);
                 self.record_activation(brain);
             }
@@ -275,7 +270,7 @@ impl EpisodeRun {
             solved: outcome.solved,
             conditions_met: outcome.met,
             scorer_non_finite: scorer.non_finite_count(),
-            behaviour: self.behaviour.finish(&self.behaviour_spec),
+            behaviour: self.behaviour.finish(self.task.behaviour_spec()),
             poses: self.poses,
             activations: self.activations,
             activation_width: self.activation_width,

@@ -14,7 +14,7 @@
 //! validated and checked against the task's input and output counts; errors
 //! name the field path and line:column.
 
-use crate::behaviour::{BehaviourSpec, Variety};
+use crate::behaviour::Variety;
 use crate::creature::CreatureDef;
 use crate::error::{parse_json_bounded, Issue, LoadError, Source};
 use crate::evolution::{Evolution, GenerationReport};
@@ -204,7 +204,7 @@ impl RunFile {
                 })
                 .collect(),
             behaviour: BehaviourSummary {
-                components: BehaviourSpec::new(task).names().to_vec(),
+                components: task.behaviour_spec().names().to_vec(),
                 variety: species_variety(evolution),
             },
         })

@@ -153,11 +153,6 @@ impl EvolutionTask {
         &self.task
     }
 
-    /// The compiled evaluator.
-    pub fn program(&self) -> &Program {
-        &self.program
-    }
-
     /// The compiled evaluator, shared (for scorers that outlive a borrow).
     pub fn program_arc(&self) -> Arc<Program> {
         Arc::clone(&self.program)

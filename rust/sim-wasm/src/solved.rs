@@ -1,7 +1,7 @@
 //! The typed `solved` criterion of a task and the code that checks it.
 //!
 //! A task is solved when a person watching would agree: the quad bot *stands*
-//! (body high over the last 2 s), the spider *walks* (moved 2 body lengths and
+//! (body high over the last 2 s), the spider *walks* (moved 2 m, three body lengths, and
 //! never flipped). Such statements are conditions on per-frame slot values
 //! (`body.y`, `thorax.up_y`), all of which must hold, and only an episode that
 //! ran its full length unbroken can be solved. [`SolvedTracker`] checks them
@@ -127,21 +127,6 @@ impl ConditionDef {
                 at_least,
                 last_seconds,
             } => format!("{slot} gains >= {at_least} in the last {last_seconds} s"),
-        }
-    }
-
-    /// Slot names this condition reads, with their field names for error paths.
-    pub fn slots(&self) -> Vec<(&'static str, &str)> {
-        match self {
-            ConditionDef::HoldAbove { slot, .. }
-            | ConditionDef::Gain { slot, .. }
-            | ConditionDef::Always { slot, .. }
-            | ConditionDef::HoldBetween { slot, .. }
-            | ConditionDef::AlwaysBetween { slot, .. }
-            | ConditionDef::GainOver { slot, .. } => vec![("slot", slot.as_str())],
-            ConditionDef::HoldAboveSlot { slot, other, .. } => {
-                vec![("slot", slot.as_str()), ("other", other.as_str())]
-            }
         }
     }
 }

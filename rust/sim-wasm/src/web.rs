@@ -20,7 +20,7 @@ use crate::evaluator::{compile_evaluator, ProgramScorer};
 use crate::evolution::{Evolution, FirstSolved, LastChampion, MAX_JS_SEED};
 use crate::genome_list;
 use crate::run::{EpisodeRun, RunOptions};
-use crate::setup::{EvolutionTask, TaskError};
+use crate::setup::EvolutionTask;
 use fitness_lang::Diagnostic;
 use neat::binary::{ByteReader, ByteWriter};
 use neat::{Genome, NeatConfig, Network, Population};
@@ -79,17 +79,21 @@ fn file_name(text: &str, suffix: &str, fallback: &str) -> String {
         .map_or_else(|| fallback.to_string(), |n| format!("{n}{suffix}"))
 }
 
+/// The file names errors name for a task text and a creature text.
+fn file_names(task_json: &str, creature_json: &str) -> (String, String) {
+    (
+        file_name(task_json, crate::files::TASK_SUFFIX, "task.json"),
+        file_name(
+            creature_json,
+            crate::files::CREATURE_SUFFIX,
+            "creature.json",
+        ),
+    )
+}
+
 fn load_task(task_json: &str, creature_json: &str) -> Result<EvolutionTask, JsError> {
-    let tf = file_name(task_json, crate::files::TASK_SUFFIX, "task.json");
-    let cf = file_name(
-        creature_json,
-        crate::files::CREATURE_SUFFIX,
-        "creature.json",
-    );
-    EvolutionTask::from_json(task_json, &tf, creature_json, &cf).map_err(|e| match e {
-        TaskError::Evaluator(ev) => js(ev),
-        other => js(other),
-    })
+    let (tf, cf) = file_names(task_json, creature_json);
+    EvolutionTask::from_json(task_json, &tf, creature_json, &cf).map_err(js)
 }
 
 /// Diagnostics as the editor reads them: `[{line, column, endLine, endColumn, message}]`.
@@ -728,12 +732,7 @@ pub fn check_evaluator(
 }
 
 fn loaded_only(task_json: &str, creature_json: &str) -> Result<crate::LoadedTask, JsError> {
-    let tf = file_name(task_json, crate::files::TASK_SUFFIX, "task.json");
-    let cf = file_name(
-        creature_json,
-        crate::files::CREATURE_SUFFIX,
-        "creature.json",
-    );
+    let (tf, cf) = file_names(task_json, creature_json);
     let t = crate::TaskDef::from_json(task_json, &tf).map_err(js)?;
     let c = crate::CreatureDef::from_json(creature_json, &cf).map_err(js)?;
     crate::LoadedTask::new(t, c).map_err(js)

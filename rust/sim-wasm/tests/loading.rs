@@ -8,17 +8,17 @@ use sim::{CreatureDef, LoadedTask, MotorMapping, TaskDef};
 #[test]
 fn builtin_tasks_have_the_papers_counts() {
     let expected = [
-        // (task, joints, inputs, outputs, population)
-        ("humanoid-arm", 14, 10, 18, 100),
-        ("quadbot-stand", 8, 1, 48, 77),
-        ("spider-walk", 10, 31, 60, 84),
-        ("spiderbot-stand", 16, 1, 96, 77),
+        // (task, joints, inputs, outputs, population, solved conditions)
+        ("humanoid-arm", 14, 10, 18, 100, 5),
+        ("quadbot-stand", 8, 1, 48, 77, 2),
+        ("spider-walk", 10, 31, 60, 84, 4),
+        ("spiderbot-stand", 16, 1, 96, 77, 2),
     ];
     assert_eq!(
         list_tasks(&creatures_dir()),
         expected.iter().map(|e| e.0.to_string()).collect::<Vec<_>>()
     );
-    for (name, joints, inputs, outputs, population) in expected {
+    for (name, joints, inputs, outputs, population, conditions) in expected {
         let t = load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(t.creature().joints.len(), joints, "{name} joints");
         assert_eq!(t.input_count(), inputs, "{name} inputs");
@@ -27,7 +27,13 @@ fn builtin_tasks_have_the_papers_counts() {
         assert_eq!(t.task().initial_hidden_nodes, 1, "{name} hidden nodes");
         assert_eq!(t.task().motor_mapping, MotorMapping::Paper);
         assert!(!t.task().evaluator.is_empty() && !t.task().description.is_empty());
+        // Validation already refuses an empty criterion: check it kept every condition.
         assert!(!t.solved_criterion().is_empty());
+        assert_eq!(
+            t.solved_criterion().len(),
+            conditions,
+            "{name} solved conditions"
+        );
     }
     let arm = load_builtin_task("humanoid-arm").expect("loads");
     let names: Vec<&str> = arm

@@ -138,10 +138,6 @@ export class EnvController {
     this.client = null;
   }
 
-  get running(): boolean {
-    return this.model.status === 'running';
-  }
-
   run(): void {
     this.client?.send({ type: 'env/run' });
   }
@@ -223,8 +219,8 @@ export class EnvController {
         if (this.visible) this.client?.send({ type: 'env/view', visible: true });
         break;
       case 'env/state':
-        m.applyState(msg.running, msg.mode, msg.generation, msg.finishing);
-        this.notify(this, 'status');
+        // A counter-only change is drawn with the other per-generation views.
+        this.notify(this, m.applyState(msg.running, msg.mode, msg.generation, msg.finishing) ? 'status' : 'generation');
         break;
       case 'env/progress':
         m.applyProgress(msg.phase, msg.done, msg.total);

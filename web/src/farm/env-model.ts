@@ -43,6 +43,8 @@ export interface RecentGeneration {
   best: number;
   mean: number;
   evaluateMs: number;
+  /** Evaluator time summed over the workers (GenerationReport.busyMs). */
+  busyMs: number;
   advanceMs: number;
   creatureSteps: number;
   workers: number;
@@ -89,19 +91,20 @@ export class EnvModel {
     this.evaluatorDraft = evaluator;
   }
 
-  /** A short name for tabs: task, seed, and the evaluator's state when edited. */
-  get label(): string {
-    return `${this.setup.task} · seed ${this.setup.seed}`;
-  }
-
   applyReady(info: EnvInfo): void {
     this.info = info;
     this.generation = info.generation;
     if (this.status === 'loading') this.status = 'ready';
   }
 
-  applyState(running: boolean, mode: SpeedMode, generation: number, finishing = false): void {
-    if (this.status === 'failed') return;
+  /**
+   * Takes the worker's state; returns whether the status or the mode changed
+   * (the worker also sends its state after every generation, when often only
+   * the counter moved).
+   */
+  applyState(running: boolean, mode: SpeedMode, generation: number, finishing = false): boolean {
+    if (this.status === 'failed') return false;
+    const before = `${this.status} ${this.mode}`;
     this.mode = mode;
     this.generation = generation;
     const started = this.generationsDone > 0 || this.status === 'running' || this.status === 'pausing' || this.status === 'paused';
@@ -109,6 +112,7 @@ export class EnvModel {
     else if (!this.info) this.status = 'loading';
     else if (finishing) this.status = 'pausing';
     else this.status = started ? 'paused' : 'ready';
+    return `${this.status} ${this.mode}` !== before;
   }
 
   applyProgress(phase: 'evaluate' | 'watch', done: number, total: number): void {
@@ -117,7 +121,7 @@ export class EnvModel {
   }
 
   applyGeneration(r: GenerationReport, now = 0): void {
-    this.recent.push({ generation: r.generation, best: r.best, mean: r.mean, evaluateMs: r.evaluateMs, advanceMs: r.advanceMs, creatureSteps: r.creatureSteps, workers: r.workers, at: now });
+    this.recent.push({ generation: r.generation, best: r.best, mean: r.mean, evaluateMs: r.evaluateMs, busyMs: r.busyMs, advanceMs: r.advanceMs, creatureSteps: r.creatureSteps, workers: r.workers, at: now });
     if (this.recent.length > MAX_RECENT) this.recent.shift();
     this.last = r;
     this.generationsDone += 1;

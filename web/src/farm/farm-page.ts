@@ -9,7 +9,7 @@
  */
 import GUI from 'lil-gui';
 import type { PageDefinition } from '../ui/page';
-import { h, setChildren } from '../ui/dom';
+import { h, setChildren, statTile } from '../ui/dom';
 import { EvaluatorEditor } from '../ui/evaluator-editor';
 import { FitnessChart, SpeciesChart } from '../ui/farm-charts';
 import { formatCount, formatRate } from '../ui/format';
@@ -52,11 +52,6 @@ const PERIODIC_FRAME_MS = 100;
 const SPECIES_BANDS = 12;
 /** Debounce of NEAT slider changes before they are sent (ms). */
 const NEAT_APPLY_DELAY_MS = 300;
-
-function statTile(label: string, testid: string): { tile: HTMLElement; value: HTMLElement } {
-  const value = h('span', { class: 'stat-value', testid }, '–');
-  return { tile: h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value), value };
-}
 
 /** Sets an element's text only when it differs (rewriting equal text still costs style and layout work). */
 function setText(el: Node, text: string): void {
@@ -281,8 +276,9 @@ function mount(container: HTMLElement): () => void {
     if (due('head')) renderHead();
     if (due('controls')) {
       renderControls();
-      // The status pill and the generation counter change together (Paused
-      // means the counter holds): the stats skip their throttle here.
+      // On a status change (the controller notifies 'status' only then) the
+      // pill and the generation counter are drawn together: Paused means the
+      // counter holds, so the stats skip their throttle here.
       if (dirty.delete('stats')) {
         lastDrawn.set('stats', now);
         renderStats();

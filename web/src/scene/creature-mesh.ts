@@ -37,6 +37,20 @@ interface Group {
   parts: number[];
 }
 
+/**
+ * Uploads only the first `floats` of an instance buffer on the next render:
+ * the buffers are sized for the whole population, and a replay draws one
+ * creature, so a plain `needsUpdate` would send every instance to the GPU
+ * each frame.
+ */
+function markWritten(attribute: THREE.InstancedBufferAttribute, floats: number): void {
+  // (Without a range three.js would upload the whole buffer; nothing drawn, nothing to send.)
+  if (floats <= 0) return;
+  attribute.clearUpdateRanges();
+  attribute.addUpdateRange(0, floats);
+  attribute.needsUpdate = true;
+}
+
 export class CreatureInstances {
   readonly object = new THREE.Group();
   private readonly groups: Group[] = [];
@@ -90,7 +104,7 @@ export class CreatureInstances {
           k += 1;
         }
       }
-      if (g.mesh.instanceColor) g.mesh.instanceColor.needsUpdate = true;
+      if (g.mesh.instanceColor) markWritten(g.mesh.instanceColor, k * 3);
     }
   }
 
@@ -124,7 +138,7 @@ export class CreatureInstances {
           k += 1;
         }
       }
-      g.mesh.instanceMatrix.needsUpdate = true;
+      markWritten(g.mesh.instanceMatrix, k * 16);
     }
   }
 

@@ -45,3 +45,10 @@ export function h<K extends keyof HTMLElementTagNameMap>(
 export function setChildren(el: Element, ...children: Array<Node | string>): void {
   el.replaceChildren(...children);
 }
+
+/** A statistics tile (label, value, optional unit); `value` is the element to write into. */
+export function statTile(label: string, testid: string, unit = ''): { tile: HTMLElement; value: HTMLElement } {
+  const value = h('span', { class: 'stat-value', testid }, '–');
+  const tile = h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value, unit ? h('span', { class: 'stat-unit' }, unit) : null);
+  return { tile, value };
+}

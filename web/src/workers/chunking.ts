@@ -17,37 +17,14 @@ export interface Chunk {
 }
 
 /**
- * Splits `total` genomes into at most `parts` contiguous chunks whose sizes
- * differ by at most one (the larger ones first), in index order. Empty chunks
- * are left out, so fewer genomes than parts gives one chunk per genome.
- */
-export function chunkRanges(total: number, parts: number): Chunk[] {
-  if (!Number.isInteger(total) || total < 0) throw new Error(`chunkRanges: total must be a whole number ≥ 0, got ${total}`);
-  if (!Number.isInteger(parts) || parts < 1) throw new Error(`chunkRanges: parts must be a whole number ≥ 1, got ${parts}`);
-  const n = Math.min(parts, total);
-  const chunks: Chunk[] = [];
-  if (n === 0) return chunks;
-  const base = Math.floor(total / n);
-  const extra = total % n;
-  let start = 0;
-  for (let i = 0; i < n; i += 1) {
-    const size = base + (i < extra ? 1 : 0);
-    chunks.push({ start, end: start + size });
-    start += size;
-  }
-  return chunks;
-}
-
-/**
  * Splits a generation into chunks for `workers` helpers, largest first
  * (guided self-scheduling): each chunk takes `1 / (2 × workers)` of the
  * genomes still unassigned, never fewer than `minChunk` (the last one may be
  * smaller). Helpers take the next chunk from the queue when they finish one,
  * so the big chunks keep messages few while the small ones at the end even
  * out creatures of different cost (one that falls into many contacts, one
- * whose episode ends early): no core waits long for the last chunk. With
- * even thirds per helper, two helpers reached 1.68× of one here; the tail
- * was the loss.
+ * whose episode ends early): no core waits long for the last chunk (the
+ * helpers' busy share is a detail of `npm run bench:browser`).
  */
 export function scheduleChunks(total: number, workers: number, minChunk = 1): Chunk[] {
   if (!Number.isInteger(total) || total < 0) throw new Error(`scheduleChunks: total must be a whole number ≥ 0, got ${total}`);
@@ -70,6 +47,8 @@ export class FitnessAssembler {
   readonly flags: Uint8Array;
   private readonly filled: Uint8Array;
   private count = 0;
+  /** Evaluator time of the chunks put so far (ms), summed over the workers that ran them. */
+  busyMs = 0;
 
   constructor(readonly total: number) {
     if (!Number.isInteger(total) || total < 0) throw new Error(`FitnessAssembler: total must be a whole number ≥ 0, got ${total}`);
@@ -78,8 +57,11 @@ export class FitnessAssembler {
     this.filled = new Uint8Array(total);
   }
 
-  /** Writes one chunk's results at `start`; throws on a range outside the generation or already filled. */
-  put(start: number, fitness: Float64Array, flags: Uint8Array): void {
+  /**
+   * Writes one chunk's results at `start`, which took `ms` of evaluator time;
+   * throws on a range outside the generation or already filled.
+   */
+  put(start: number, fitness: Float64Array, flags: Uint8Array, ms = 0): void {
     const n = fitness.length;
     if (flags.length !== n) throw new Error(`chunk at ${start}: ${n} fitness values but ${flags.length} flags`);
     if (!Number.isInteger(start) || start < 0 || start + n > this.total) {
@@ -92,6 +74,7 @@ export class FitnessAssembler {
     this.flags.set(flags, start);
     this.filled.fill(1, start, start + n);
     this.count += n;
+    this.busyMs += ms;
   }
 
   /** Genomes with a result so far. */

@@ -49,8 +49,4 @@ export class EnvClient {
     this.worker?.terminate();
     this.worker = null;
   }
-
-  get alive(): boolean {
-    return this.worker !== null;
-  }
 }

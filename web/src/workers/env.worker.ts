@@ -84,7 +84,7 @@ class HelperPool {
     queue: GenomeChunk[];
     seed: number;
     outstanding: number;
-    onResult: (start: number, fitness: Float64Array, flags: Uint8Array) => void;
+    onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void;
     resolve: () => void;
     reject: (err: Error) => void;
     jobs: Set<number>;
@@ -148,7 +148,7 @@ class HelperPool {
   }
 
   /** Evaluates `chunks`; resolves when every one has a result. */
-  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array) => void): Promise<void> {
+  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void): Promise<void> {
     if (this.failed) return Promise.reject(this.failed);
     if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
     return new Promise((resolve, reject) => {
@@ -207,7 +207,7 @@ class HelperPool {
         const c = this.current;
         if (!c || !c.jobs.delete(data.job)) return;
         try {
-          c.onResult(data.start, data.fitness, data.flags);
+          c.onResult(data.start, data.fitness, data.flags, data.ms);
         } catch (err) {
           this.finish(err instanceof Error ? err : new Error(String(err)));
           return;
@@ -265,6 +265,8 @@ class Environment {
   private readonly frames: number;
   private readonly dtSeconds: number;
   private pausedAt: number | null = null;
+  /** The last finished generation's champion network (read once per generation, for the report and the replay). */
+  private championNetwork: NetworkView | null = null;
   /** Species of the last finished generation's champion (the replay's colour). */
   private lastChampionSpecies = 0;
 
@@ -503,8 +505,8 @@ class Environment {
     try {
       if (this.pool) {
         const withBytes = chunks.map((c) => ({ ...c, genomes: this.env.genomesBinary(c.start, c.end) }));
-        await this.pool.run(withBytes, seed, (start, fitness, flags) => {
-          assembler.put(start, fitness, flags);
+        await this.pool.run(withBytes, seed, (start, fitness, flags, ms) => {
+          assembler.put(start, fitness, flags, ms);
           this.progress(assembler.done, size, 'evaluate');
         });
       } else {
@@ -529,7 +531,7 @@ class Environment {
       this.fail(`evaluating generation ${generation}`, err);
       return;
     }
-    this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, workers, 'turbo', size * this.frames);
+    this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
   }
 
   /** Evaluates chunk after chunk in this worker, yielding between them so messages are handled. */
@@ -544,8 +546,9 @@ class Environment {
           const started = performance.now();
           while (i < chunks.length && performance.now() - started < SLICE_MS) {
             const c = chunks[i] as Chunk;
+            const t = performance.now();
             const fitness = local.evaluate(this.env.genomesBinary(c.start, c.end), seed);
-            assembler.put(c.start, fitness, local.lastFlags());
+            assembler.put(c.start, fitness, local.lastFlags(), performance.now() - t);
             i += 1;
           }
           this.progress(assembler.done, assembler.total, 'evaluate');
@@ -624,7 +627,8 @@ class Environment {
         const flags = this.env.watchFlags();
         const species = this.env.speciesOfGenomes();
         const seconds = (performance.now() - w.startedAt) / 1000;
-        this.finishGeneration(fitness, flags, species, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.framesDone);
+        // Watch mode steps every creature here, between frames: its busy time is not measured apart.
+        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.framesDone);
         return;
       }
     } catch (err) {
@@ -642,6 +646,7 @@ class Environment {
     flags: Uint8Array,
     species: Uint32Array,
     evaluateMs: number,
+    busyMs: number,
     workers: number,
     mode: SpeedMode,
     creatureSteps: number,
@@ -666,6 +671,7 @@ class Environment {
         // A champion the diagram cannot read does not stop evolution; the diagram keeps the last one.
         network = null;
       }
+      this.championNetwork = network;
       post({
         type: 'env/generation',
         envId: this.init.envId,
@@ -683,6 +689,7 @@ class Environment {
           championConnections: s.championConnections,
           evaluations: s.evaluations,
           evaluateMs,
+          busyMs,
           advanceMs,
           creatureSteps: s.creatureSteps ?? creatureSteps,
           workers: Math.max(1, workers),
@@ -712,12 +719,7 @@ class Environment {
       const poses = this.env.recordChampion();
       const partCount = this.env.partCount();
       const frameCount = partCount > 0 ? Math.floor(poses.length / (partCount * 7)) : 0;
-      let network: NetworkView | null = null;
-      try {
-        network = networkViewFromJson(this.env.championJson());
-      } catch {
-        network = null;
-      }
+      const network = this.championNetwork;
       const acts = championActivations(this.env, frameCount, network);
       replay = {
         generation: Math.max(0, this.env.generation() - 1),

@@ -354,6 +354,14 @@ export interface GenerationReport {
   evaluations: number;
   /** Wall time of evaluating the generation (ms), helpers included. */
   evaluateMs: number;
+  /**
+   * Evaluator time summed over the workers (ms): each chunk's evaluate call,
+   * in whichever worker ran it. `busyMs / (workers × evaluateMs)` is how busy
+   * the workers were; `busyMs / genomes` what one creature cost. In watch
+   * mode the environment worker steps everything between frames and this is
+   * just `evaluateMs`.
+   */
+  busyMs: number;
   /** Wall time of speciation and reproduction (ms). */
   advanceMs: number;
   /** Creature physics steps taken to evaluate it (genomes × frames). */
@@ -554,6 +562,7 @@ export function isGenerationReport(v: unknown): v is GenerationReport {
     isCount(v.championConnections) &&
     isCount(v.evaluations) &&
     isFiniteNumber(v.evaluateMs) &&
+    isFiniteNumber(v.busyMs) &&
     isFiniteNumber(v.advanceMs) &&
     isCount(v.creatureSteps) &&
     isInt(v.workers, 1, MAX_HELPERS + 1) &&

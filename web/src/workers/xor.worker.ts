@@ -28,7 +28,7 @@ import {
   type XorProgress,
   type XorRunSettings,
 } from './protocol';
-import { describeWasmError, PanicCapture } from './wasm-errors';
+import { describeFailure, Yielder } from './worker-kit';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -39,7 +39,6 @@ const PROGRESS_MS = 100;
 /** Fitness history entries kept for the chart; older ones are thinned out beyond this. */
 const MAX_HISTORY = 2_000;
 
-const panics = new PanicCapture(console);
 /** Set after a WASM trap: this worker's instance must not run again. */
 let poisoned = false;
 
@@ -48,7 +47,7 @@ function post(msg: WorkerToMain): void {
 }
 
 function reportError(during: string, err: unknown): void {
-  const described = describeWasmError(err, panics.take());
+  const described = describeFailure(err);
   if (described.fatal) poisoned = true;
   post({ type: 'error', during, message: described.message, fatal: described.fatal });
 }
@@ -191,7 +190,7 @@ class XorRun {
     }
     const now = performance.now();
     if (now - this.lastPostAt >= PROGRESS_MS) post({ type: 'xor/progress', progress: this.progress(now) });
-    yieldThen(this.slice);
+    yielder.then(this.slice);
   };
 
   start(): void {
@@ -200,7 +199,7 @@ class XorRun {
     this.lastPostAt = performance.now();
     this.generationsSincePost = 0;
     post({ type: 'xor/progress', progress: this.progress(this.lastPostAt) });
-    yieldThen(this.slice);
+    yielder.then(this.slice);
   }
 
   pause(): void {
@@ -215,22 +214,8 @@ class XorRun {
   }
 }
 
-/**
- * Schedules `fn` after pending messages, without the 4 ms clamp nested
- * `setTimeout` calls get: a MessageChannel task runs as soon as the queue
- * allows.
- */
-const channel = new MessageChannel();
-let pending: (() => void) | null = null;
-channel.port1.onmessage = () => {
-  const fn = pending;
-  pending = null;
-  fn?.();
-};
-function yieldThen(fn: () => void): void {
-  pending = fn;
-  channel.port2.postMessage(null);
-}
+/** Continues a run after pending messages (pause, stop) have been handled. */
+const yielder = new Yielder();
 
 let run: XorRun | null = null;
 
@@ -254,7 +239,7 @@ async function boot(): Promise<void> {
   } catch (err) {
     // Without its module the worker is useless: fatal, so the page replaces it.
     poisoned = true;
-    post({ type: 'error', during: 'loading the WASM module', message: describeWasmError(err, panics.take()).message, fatal: true });
+    post({ type: 'error', during: 'loading the WASM module', message: describeFailure(err).message, fatal: true });
     return;
   }
   self.onmessage = (event: MessageEvent<unknown>) => {

@@ -5,7 +5,7 @@
  * end check of the stack (Rust → WASM → module worker → page).
  */
 import type { PageDefinition } from '../ui/page';
-import { h, setChildren } from '../ui/dom';
+import { h, setChildren, statTile } from '../ui/dom';
 import { FitnessChart } from '../ui/fitness-chart';
 import { formatCount, formatFitness, formatOutput, formatRate } from '../ui/format';
 import { renderNetworkDiagram } from '../ui/network-diagram';
@@ -31,12 +31,6 @@ const STATE_TEXT: Record<RunState, string> = {
 /** Diagram drawing size in SVG units (it scales to the card's width). */
 const DIAGRAM_W = 560;
 const DIAGRAM_H = 300;
-
-function statTile(label: string, testid: string, unit = ''): { tile: HTMLElement; value: HTMLElement } {
-  const value = h('span', { class: 'stat-value', testid }, '–');
-  const tile = h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value, unit ? h('span', { class: 'stat-unit' }, unit) : null);
-  return { tile, value };
-}
 
 function field(label: string, input: HTMLElement, hint?: string): HTMLElement {
   return h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input, hint ? h('span', { class: 'field-hint' }, hint) : null);

@@ -152,9 +152,9 @@ fn bench_reproduce() -> Result<Value, String> {
     std::hint::black_box(&out);
 
     Ok(json!({
-        "population": 150,
-        "inputs": 31,
-        "outputs": 60,
+        "population": pop.size(),
+        "inputs": pop.num_inputs(),
+        "outputs": pop.num_outputs(),
         "median_ms": times[times.len() / 2],
         "p90_ms": times[times.len() * 9 / 10],
         "species": pop.species().len(),

@@ -1,0 +1,35 @@
+// The native side of the benchmarks that compare the WASM build with it:
+// sim-wasm's `evolve` binary on one thread, same task and seed as the WASM
+// run, so it evaluates the very same genomes (evaluation is deterministic).
+
+import { spawnSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { ROOT, StepError, info } from './run.mjs';
+import { WORKSPACE_MANIFEST } from './toolchain.mjs';
+
+/**
+ * Runs `evolve --threads 1` for `generations` generations and returns, per
+ * generation number, its wall time (`wallMs`: evaluation and reproduction,
+ * as `evolve` reports it) and creature-steps per second over that time
+ * (`perGeneration`), plus the command as `source`.
+ */
+export function nativeEvolve(task, seed, generations) {
+  const out = join(ROOT, 'rust', 'target', `bench-native-${task}-seed${seed}.run.json`);
+  const args = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', 'evolve', '--'];
+  args.push('--task', task, '--seed', String(seed), '--generations', String(generations), '--threads', '1', '--out', out);
+  info(`$ cargo ${args.join(' ')}`);
+  const r = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'ignore', 'inherit'] });
+  if (r.status !== 0) throw new StepError(`cargo run --bin evolve failed (exit ${r.status})`);
+  const run = JSON.parse(readFileSync(out, 'utf8'));
+  if (!Array.isArray(run.statistics)) throw new StepError(`${out}: no statistics`);
+  const perGeneration = new Map();
+  const wallMs = new Map();
+  for (const g of run.statistics) {
+    if (g.wall_seconds > 0) {
+      perGeneration.set(g.neat.generation, g.creature_steps / g.wall_seconds);
+      wallMs.set(g.neat.generation, g.wall_seconds * 1000);
+    }
+  }
+  return { perGeneration, wallMs, source: `evolve --task ${task} --seed ${seed} --generations ${generations} --threads 1` };
+}
