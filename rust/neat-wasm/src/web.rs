@@ -1,10 +1,18 @@
 //! The thin wasm-bindgen layer over [`Population`] (feature `web`): the class
-//! `NeatPopulation` that the evolution workers call (see docs/architecture.md).
+//! `NeatPopulation` that the evolution workers call (see docs/architecture.md),
+//! and `xorConfigJson` for the XOR page.
 //! No logic lives here; errors become `JsError`s carrying the engine's message.
 #![deny(clippy::unwrap_used)]
 
 use crate::{NeatConfig, Network, Population};
 use wasm_bindgen::prelude::*;
+
+/// The engine's XOR experiment config as `NeatConfig` JSON (the one
+/// `npm run bench:neat` uses), so the XOR page runs exactly those settings.
+#[wasm_bindgen(js_name = xorConfigJson)]
+pub fn xor_config_json() -> String {
+    crate::experiments::xor::config().to_json()
+}
 
 /// A NEAT population living in WASM memory.
 #[wasm_bindgen]

@@ -94,6 +94,18 @@ impl Evaluation {
     }
 }
 
+/// The raw fitness and flags of a list of genomes, what a generation's
+/// advance takes (one value per genome, in order).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scores {
+    /// Raw fitness per genome (before the broken-creature penalty).
+    pub fitness: Vec<f64>,
+    /// [`flags`] bits per genome.
+    pub flags: Vec<u8>,
+    /// Physics steps the episodes took, all genomes together.
+    pub creature_steps: u64,
+}
+
 /// A genome that does not fit the task.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct EvaluateError {
@@ -146,6 +158,38 @@ impl Evaluator {
     /// The task evaluated.
     pub fn task(&self) -> &EvolutionTask {
         &self.task
+    }
+
+    /// Evaluates with `task` from now on (a new evaluator program, same
+    /// creature), keeping the network buffers.
+    pub fn set_task(&mut self, task: &EvolutionTask) {
+        self.task = task.clone();
+        // The evaluator state belongs to the old program.
+        self.state = None;
+    }
+
+    /// Evaluates `genomes` one after another with episode seed `seed`, no
+    /// recording. Errors name the genome by `first_index` + its position.
+    pub fn evaluate_list(
+        &mut self,
+        genomes: &[Genome],
+        seed: u64,
+        first_index: usize,
+    ) -> Result<Scores, EvaluateError> {
+        let mut scores = Scores {
+            fitness: Vec::with_capacity(genomes.len()),
+            flags: Vec::with_capacity(genomes.len()),
+            creature_steps: 0,
+        };
+        for (i, g) in genomes.iter().enumerate() {
+            let e = self.evaluate(g, seed, false).map_err(|e| EvaluateError {
+                message: format!("genome {}: {e}", first_index + i),
+            })?;
+            scores.fitness.push(e.fitness);
+            scores.flags.push(e.flags);
+            scores.creature_steps += u64::from(e.frames);
+        }
+        Ok(scores)
     }
 
     /// Evaluates `genome` with episode seed `seed`; with `record`, poses and

@@ -41,6 +41,92 @@ pub struct GenerationReport {
     pub wall_seconds: f64,
 }
 
+/// A [`GenerationReport`] in the shape the playground reads (camelCase
+/// names, NEAT's statistics flattened), so the page parses what Rust writes
+/// and nothing else. Run files keep [`GenerationReport`]'s own format.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ReportView {
+    /// The evaluated generation (0 for the initial population).
+    pub generation: u64,
+    /// Best fitness of the generation (after the broken-creature penalty).
+    pub best: f64,
+    /// Mean fitness of the generation.
+    pub mean: f64,
+    /// Best fitness of the run so far.
+    pub best_ever: f64,
+    /// The generation's species, by id.
+    pub species: Vec<SpeciesView>,
+    /// Index of the generation's champion among its genomes.
+    pub champion_index: usize,
+    /// The champion's nodes (all kinds).
+    pub champion_nodes: usize,
+    /// The champion's hidden nodes.
+    pub champion_hidden: usize,
+    /// The champion's enabled connections.
+    pub champion_connections: usize,
+    /// Genomes evaluated in the run so far.
+    pub evaluations: u64,
+    /// Genomes that met the solved criterion.
+    pub solved_count: usize,
+    /// Genomes whose creature broke.
+    pub broken_count: usize,
+    /// Whether the champion met the solved criterion.
+    pub champion_solved: bool,
+    /// The first generation whose champion met it, so far (`null`: not yet).
+    pub first_solved_generation: Option<u64>,
+    /// The episode seed of the generation.
+    pub evaluation_seed: u64,
+    /// Physics steps simulated for the generation (all creatures).
+    pub creature_steps: u64,
+}
+
+/// One species in a [`ReportView`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpeciesView {
+    /// Stable species id (charts stack by it).
+    pub id: u32,
+    /// Members in the generation.
+    pub size: usize,
+    /// Best fitness among them.
+    pub best: f64,
+    /// Generations since the species last improved.
+    pub stagnation: u64,
+}
+
+impl From<&GenerationReport> for ReportView {
+    fn from(r: &GenerationReport) -> ReportView {
+        let n = &r.neat;
+        ReportView {
+            generation: n.generation,
+            best: n.best_fitness,
+            mean: n.mean_fitness,
+            best_ever: n.best_ever_fitness,
+            species: n
+                .species
+                .iter()
+                .map(|s| SpeciesView {
+                    id: s.id,
+                    size: s.size,
+                    best: s.best_fitness,
+                    stagnation: s.stagnation,
+                })
+                .collect(),
+            champion_index: n.champion_index,
+            champion_nodes: n.champion_nodes,
+            champion_hidden: n.champion_hidden_nodes,
+            champion_connections: n.champion_connections,
+            evaluations: n.evaluations,
+            solved_count: r.solved_count,
+            broken_count: r.broken_count,
+            champion_solved: r.champion_solved,
+            first_solved_generation: r.first_solved_generation,
+            evaluation_seed: r.evaluation_seed,
+            creature_steps: r.creature_steps,
+        }
+    }
+}
+
 /// The best genome of one species in the last evaluated generation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpeciesChampion {
@@ -263,6 +349,35 @@ impl Evolution {
         self.last_champion = last;
     }
 
+    /// Genomes `start..end` of the generation awaiting evaluation (for
+    /// helpers or an evaluation in parts); an error names a bad range.
+    pub fn genomes_in(&self, start: usize, end: usize) -> Result<&[Genome], EvaluateError> {
+        let genomes = self.pop.genomes();
+        if start > end || end > genomes.len() {
+            return Err(EvaluateError {
+                message: format!(
+                    "genome range {start}..{end} is outside the population of {}",
+                    genomes.len()
+                ),
+            });
+        }
+        Ok(&genomes[start..end])
+    }
+
+    /// Species id of every genome of the generation awaiting evaluation (the
+    /// playground colours creatures by it).
+    pub fn species_of_genomes(&self) -> Vec<u32> {
+        let mut out = vec![0u32; self.pop.size()];
+        for sp in self.pop.species() {
+            for &m in &sp.members {
+                if let Some(slot) = out.get_mut(m) {
+                    *slot = sp.id;
+                }
+            }
+        }
+        out
+    }
+
     /// Evaluates the generation awaiting evaluation (no recording).
     pub fn evaluate(&self) -> Result<Vec<Evaluation>, EvaluateError> {
         evaluate_genomes(&self.task, self.pop.genomes(), self.evaluation_seed())
@@ -271,12 +386,15 @@ impl Evolution {
     /// Takes the raw fitness and flags of every genome (from [`Self::evaluate`]
     /// or from browser helpers), applies the broken-creature penalty,
     /// records species champions and the solved generation, and advances NEAT.
-    /// `behaviours` (one descriptor per genome) are optional.
+    /// `behaviours` (one descriptor per genome) are optional; `creature_steps`
+    /// is the physics steps the evaluation took (the sum of the episodes'
+    /// frames), reported as is.
     pub fn advance(
         &mut self,
         raw_fitness: &[f64],
         flag_bytes: &[u8],
         behaviours: Option<&[Vec<f64>]>,
+        creature_steps: u64,
     ) -> Result<GenerationReport, NeatError> {
         let n = self.pop.size();
         if raw_fitness.len() != n || flag_bytes.len() != n {
@@ -319,7 +437,6 @@ impl Evolution {
             }
         }
         let champion_genome = self.pop.genomes()[ci].clone();
-        let frames = self.task.loaded().frames() as u64;
         let stats = self.pop.advance(&fitness)?;
         debug_assert_eq!(stats.champion_index, ci);
         let champion_flags = flag_bytes[ci];
@@ -342,7 +459,6 @@ impl Evolution {
             genome: champion_genome,
         });
         self.species_champions = champions;
-        let steps = raw_fitness.len() as u64 * frames;
         let report = GenerationReport {
             neat: stats,
             solved_count: flag_bytes
@@ -356,7 +472,7 @@ impl Evolution {
             champion_solved,
             first_solved_generation: self.first_solved.as_ref().map(|f| f.generation),
             evaluation_seed: seed,
-            creature_steps: steps,
+            creature_steps,
             wall_seconds: 0.0,
         };
         if self.keep_history {
@@ -374,20 +490,24 @@ impl Evolution {
         let fl: Vec<u8> = results.iter().map(|e| e.flags).collect();
         let steps: u64 = results.iter().map(|e| e.frames as u64).sum();
         let behaviours: Vec<Vec<f64>> = results.into_iter().map(|e| e.behaviour).collect();
-        let mut report = self
-            .advance(&raw, &fl, Some(&behaviours))
+        let report = self
+            .advance(&raw, &fl, Some(&behaviours), steps)
             .map_err(StepError::Neat)?;
-        report.creature_steps = steps;
         #[cfg(not(target_arch = "wasm32"))]
-        {
-            report.wall_seconds = t0.elapsed().as_secs_f64();
-        }
+        let report = self.with_wall_seconds(report, t0.elapsed().as_secs_f64());
+        Ok(report)
+    }
+
+    /// `report` (the last one advanced) with its wall time, in the history too.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn with_wall_seconds(&mut self, mut report: GenerationReport, s: f64) -> GenerationReport {
+        report.wall_seconds = s;
         if self.keep_history {
             if let Some(last) = self.history.last_mut() {
-                *last = report.clone();
+                last.wall_seconds = s;
             }
         }
-        Ok(report)
+        report
     }
 }
 

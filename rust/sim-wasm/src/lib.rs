@@ -15,6 +15,7 @@ pub mod behaviour;
 pub mod body_plan;
 pub mod bounds;
 mod check;
+pub mod checkpoint;
 pub mod cli;
 pub mod creature;
 pub mod episode;
@@ -41,6 +42,7 @@ pub mod shapes;
 pub mod slots;
 pub mod solved;
 pub mod task;
+pub mod watch;
 pub mod world;
 
 #[cfg(feature = "web")]

@@ -1,37 +1,37 @@
 //! The thin wasm-bindgen layer (feature `web`): what the playground's
 //! workers call, exactly as docs/playground-design.md lists it.
 //!
-//! - `SimEnvironment` (environment worker): a population on a task; turbo
-//!   (`evaluateAll` or helpers + `advance`), watch (`watchBegin`,
-//!   `watchStep`…), champion replays, checkpoints.
+//! - `SimEnvironment` (environment worker): a population on a task;
+//!   `beginGeneration` (the one place a new evaluator takes effect), turbo
+//!   (`evaluateRange` or helpers, then `advance`), watch (`watchBegin`,
+//!   `watchStep`, `watchPoses`…), champion replays, checkpoints.
 //! - `SimEvaluator` (helper workers): evaluates binary genome lists.
+//! - `EvaluationBatch`: what an evaluation returns (fitness and flags).
 //! - `checkEvaluator`, `builtinFunctionsJson`, `slotNamesJson`: the editor.
 //! - `NeatPopulation` is re-exported from NEAT's own bindings, so the one
 //!   module the browser loads has both.
 //!
 //! Panics: a hook installed when the module starts (`#[wasm_bindgen(start)]`)
-//! writes the panic message to `console.error` (which the workers capture
-//! just before the trap) and keeps it for `lastPanicMessage()`. No logic
-//! lives here; errors become `Error`s carrying the core's message.
+//! writes the panic message to `console.error`, which the workers capture
+//! just before the trap (the only way a panic message crosses). No logic
+//! lives here: every fallible export throws an `Error` carrying the core's
+//! message.
 #![deny(clippy::unwrap_used)]
 
-use crate::evaluate::{check_genome, Evaluation, Evaluator};
-use crate::evaluator::{compile_evaluator, ProgramScorer};
-use crate::evolution::{Evolution, FirstSolved, LastChampion, MAX_JS_SEED};
+use crate::checkpoint;
+use crate::evaluate::{Evaluation, Evaluator, Scores};
+use crate::evaluator::compile_evaluator;
+use crate::evolution::{Evolution, ReportView, MAX_JS_SEED};
 use crate::genome_list;
-use crate::run::{EpisodeRun, RunOptions};
 use crate::setup::EvolutionTask;
+use crate::watch::Watch;
 use fitness_lang::Diagnostic;
-use neat::binary::{ByteReader, ByteWriter};
-use neat::{Genome, NeatConfig, Network, Population};
-use std::sync::Mutex;
+use neat::{Genome, NeatConfig};
 use wasm_bindgen::prelude::*;
 
-pub use neat::web::NeatPopulation;
+pub use neat::web::{xor_config_json, NeatPopulation};
 
 // ------------------------------------------------------------------ panics
-
-static LAST_PANIC: Mutex<String> = Mutex::new(String::new());
 
 #[wasm_bindgen]
 extern "C" {
@@ -43,20 +43,16 @@ extern "C" {
 #[wasm_bindgen(start)]
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
-        let message = format!("Rust panic in the simulation: {info}");
-        if let Ok(mut last) = LAST_PANIC.lock() {
-            last.clear();
-            last.push_str(&message);
-        }
-        console_error(&message);
+        console_error(&format!("Rust panic in the simulation: {info}"));
     }));
 }
 
-/// The message of the last Rust panic in this module instance ("" if none).
-/// After a panic the instance has trapped and must not be used except for this.
-#[wasm_bindgen(js_name = lastPanicMessage)]
-pub fn last_panic_message() -> String {
-    LAST_PANIC.lock().map(|m| m.clone()).unwrap_or_default()
+/// Panics on purpose with the message "panic requested by a test", so a test
+/// can check that a panic message reaches the page (not for the app).
+#[doc(hidden)]
+#[wasm_bindgen(js_name = panicForTests)]
+pub fn panic_for_tests() {
+    panic!("panic requested by a test");
 }
 
 // ------------------------------------------------------------------ helpers
@@ -114,45 +110,51 @@ fn diagnostics_json(d: &[Diagnostic]) -> String {
 }
 
 fn seed_from_js(seed: f64) -> Result<u64, JsError> {
-    if (0.0..=MAX_JS_SEED as f64).contains(&seed) && seed.fract() == 0.0 {
-        Ok(seed as u64)
+    whole_from_js(seed, "seed")
+}
+
+/// A whole number in `[0, 2^53)` from JS (`what` names it in the error).
+fn whole_from_js(value: f64, what: &str) -> Result<u64, JsError> {
+    if (0.0..=MAX_JS_SEED as f64).contains(&value) && value.fract() == 0.0 {
+        Ok(value as u64)
     } else {
         Err(JsError::new(&format!(
-            "seed must be a whole number between 0 and 2^53 - 1, got {seed}"
+            "{what} must be a whole number between 0 and 2^53 - 1, got {value}"
         )))
     }
 }
 
 /// The task's NEAT config with user overrides (a JSON object, `""` for none).
-fn config_with(task: &EvolutionTask, overrides: &str) -> Result<NeatConfig, String> {
+fn config_with(task: &EvolutionTask, overrides: &str) -> Result<NeatConfig, JsError> {
     let mut cfg = task.neat_config().clone();
     if !overrides.trim().is_empty() {
-        cfg.apply_overrides_json(overrides)
-            .map_err(|e| e.to_string())?;
+        cfg.apply_overrides_json(overrides).map_err(js)?;
     }
     Ok(cfg)
 }
 
-// ------------------------------------------------------------------ watch
+// ------------------------------------------------------------------ batch
 
-/// One creature stepped frame by frame in watch mode.
-struct Watched {
-    run: Option<EpisodeRun>,
-    net: Network,
-    scorer: ProgramScorer,
-    result: Option<Evaluation>,
-    last_poses: Vec<f32>,
+/// The raw fitness and flags of evaluated genomes, one value per genome
+/// (flag bits 1 solved, 2 broken, 4 ended early, 8 evaluator caught a
+/// non-finite value).
+#[wasm_bindgen]
+pub struct EvaluationBatch {
+    scores: Scores,
 }
 
-/// A generation being watched.
-struct Watch {
-    creatures: Vec<Watched>,
-    frame: u32,
-}
+#[wasm_bindgen]
+impl EvaluationBatch {
+    /// Raw fitness per genome (before the broken-creature penalty).
+    #[wasm_bindgen(getter)]
+    pub fn fitness(&self) -> Vec<f64> {
+        self.scores.fitness.clone()
+    }
 
-impl Watch {
-    fn done(&self) -> bool {
-        self.creatures.iter().all(|c| c.run.is_none())
+    /// Flag bits per genome.
+    #[wasm_bindgen(getter)]
+    pub fn flags(&self) -> Vec<u8> {
+        self.scores.flags.clone()
     }
 }
 
@@ -162,21 +164,47 @@ impl Watch {
 #[wasm_bindgen]
 pub struct SimEnvironment {
     evo: Evolution,
-    /// Evaluator accepted by `setEvaluator`, applied from the next generation.
+    /// Evaluates genomes here (`evaluateRange`), with the task in force.
+    evaluator: Evaluator,
+    /// Evaluator accepted by `setEvaluator`, applied by the next `beginGeneration`.
     pending: Option<EvolutionTask>,
     /// The task that evaluated the last advanced generation (for replays).
     replay_task: Option<EvolutionTask>,
     overrides: String,
-    last_flags: Vec<u8>,
     watch: Option<Watch>,
     replay: Option<Evaluation>,
 }
 
-const CHECKPOINT_MAGIC: &[u8; 4] = b"CFSE";
-const CHECKPOINT_VERSION: u64 = 1;
-const CHECKPOINT_WHAT: &str = "environment checkpoint";
-const MAX_TEXT: usize = 1 << 20;
-const MAX_BLOB: usize = 256 << 20;
+impl SimEnvironment {
+    fn around(evo: Evolution, overrides: String) -> SimEnvironment {
+        SimEnvironment {
+            evaluator: Evaluator::new(evo.task()),
+            evo,
+            pending: None,
+            replay_task: None,
+            overrides,
+            watch: None,
+            replay: None,
+        }
+    }
+
+    fn record(&mut self) -> Result<&Evaluation, JsError> {
+        if self.replay.is_none() {
+            let last = self
+                .evo
+                .last_champion()
+                .ok_or_else(|| JsError::new("no generation has been evaluated yet"))?;
+            let task = self.replay_task.as_ref().unwrap_or(self.evo.task());
+            let e = Evaluator::new(task)
+                .evaluate(&last.genome, last.seed, true)
+                .map_err(js)?;
+            self.replay = Some(e);
+        }
+        self.replay
+            .as_ref()
+            .ok_or_else(|| JsError::new("no replay recorded"))
+    }
+}
 
 #[wasm_bindgen]
 impl SimEnvironment {
@@ -192,18 +220,10 @@ impl SimEnvironment {
     ) -> Result<SimEnvironment, JsError> {
         let task = load_task(task_json, creature_json)?;
         let seed = seed_from_js(seed)?;
-        let cfg = config_with(&task, overrides_json).map_err(|e| JsError::new(&e))?;
+        let cfg = config_with(&task, overrides_json)?;
         let mut evo = Evolution::with_config(task, cfg, seed).map_err(js)?;
         evo.set_keep_history(false);
-        Ok(SimEnvironment {
-            evo,
-            pending: None,
-            replay_task: None,
-            overrides: overrides_json.to_string(),
-            last_flags: Vec::new(),
-            watch: None,
-            replay: None,
-        })
+        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
     }
 
     /// Network inputs per frame.
@@ -227,6 +247,17 @@ impl SimEnvironment {
     /// The generation awaiting evaluation.
     pub fn generation(&self) -> f64 {
         self.evo.generation() as f64
+    }
+
+    /// Physics frames per episode (from the task file).
+    pub fn frames(&self) -> u32 {
+        self.evo.task().loaded().frames()
+    }
+
+    /// Seconds per physics frame (from the task file).
+    #[wasm_bindgen(js_name = dtSeconds)]
+    pub fn dt_seconds(&self) -> f64 {
+        f64::from(self.evo.task().loaded().dt())
     }
 
     /// Rigid parts per creature (7 pose floats each).
@@ -255,93 +286,69 @@ impl SimEnvironment {
         self.evo.evaluation_seed() as f64
     }
 
-    /// Starts the current generation when its genomes are evaluated outside
-    /// this object (helper workers, or a `SimEvaluator` in this worker): an
-    /// evaluator accepted by `setEvaluator` is in force from here, and the
-    /// replay of this generation's champion is scored with it. Call it once,
-    /// before the first `genomesBinary` of the generation, and give the
-    /// evaluators the same source: `genomesBinary` itself never switches the
-    /// evaluator, so one arriving while chunks are handed out waits for the
-    /// next generation. (`evaluateAll` and `watchBegin` start a generation
-    /// themselves.)
+    /// Starts the current generation, turbo or watch: an evaluator accepted by
+    /// `setEvaluator` since the last generation is in force from here (and
+    /// scores this generation's champion replay). Returns the evaluator
+    /// source in force, for the helpers. Nothing else switches evaluators.
     #[wasm_bindgen(js_name = beginGeneration)]
-    pub fn begin_generation(&mut self) -> Result<(), JsError> {
-        self.apply_pending()
+    pub fn begin_generation(&mut self) -> Result<String, JsError> {
+        if let Some(task) = self.pending.take() {
+            self.evo.set_task(task).map_err(js)?;
+            self.evaluator.set_task(self.evo.task());
+        }
+        Ok(self.evo.task().evaluator_source().to_string())
     }
 
     /// Genomes `start..end` of the current generation (all when omitted) as a
     /// binary genome list for helper workers.
     #[wasm_bindgen(js_name = genomesBinary)]
     pub fn genomes_binary(&self, start: Option<u32>, end: Option<u32>) -> Result<Vec<u8>, JsError> {
-        let genomes = self.evo.population().genomes();
-        let s = start.unwrap_or(0) as usize;
-        let e = end.map_or(genomes.len(), |e| e as usize);
-        if s > e || e > genomes.len() {
-            return Err(JsError::new(&format!(
-                "genome range {s}..{e} is outside the population of {}",
-                genomes.len()
-            )));
-        }
-        Ok(genome_list::encode(&genomes[s..e]))
+        let n = self.evo.population().size();
+        let s = start.map_or(0, |s| s as usize);
+        let e = end.map_or(n, |e| e as usize);
+        Ok(genome_list::encode(self.evo.genomes_in(s, e).map_err(js)?))
     }
 
-    fn apply_pending(&mut self) -> Result<(), JsError> {
-        if let Some(task) = self.pending.take() {
-            self.evo.set_task(task).map_err(js)?;
-        }
-        Ok(())
-    }
-
-    /// Evaluates every genome here (no helpers); returns the raw fitness per
-    /// genome (flags via `lastFlags()`).
-    #[wasm_bindgen(js_name = evaluateAll)]
-    pub fn evaluate_all(&mut self) -> Result<Vec<f64>, JsError> {
-        self.apply_pending()?;
-        let results = self.evo.evaluate().map_err(js)?;
-        self.last_flags = results.iter().map(|r| r.flags).collect();
-        Ok(results.iter().map(|r| r.fitness).collect())
-    }
-
-    /// Flags of the last `evaluateAll` (bit 1 solved, 2 broken, 4 ended early,
-    /// 8 evaluator caught a non-finite value).
-    #[wasm_bindgen(js_name = lastFlags)]
-    pub fn last_flags(&self) -> Vec<u8> {
-        self.last_flags.clone()
+    /// Evaluates genomes `start..end` of the current generation here, with
+    /// the evaluator in force (no helpers).
+    #[wasm_bindgen(js_name = evaluateRange)]
+    pub fn evaluate_range(&mut self, start: u32, end: u32) -> Result<EvaluationBatch, JsError> {
+        let (s, e) = (start as usize, end as usize);
+        let genomes = self.evo.genomes_in(s, e).map_err(js)?;
+        let seed = self.evo.evaluation_seed();
+        let scores = self.evaluator.evaluate_list(genomes, seed, s).map_err(js)?;
+        Ok(EvaluationBatch { scores })
     }
 
     /// Takes one raw fitness and one flag byte per genome (broken creatures
-    /// get the worst fitness), speciates and reproduces; returns statistics
-    /// JSON: `{"neat": GenerationStats, "solved_count", "broken_count",
-    /// "champion_solved", "first_solved_generation", "evaluation_seed",
-    /// "creature_steps", "wall_seconds"}`.
-    pub fn advance(&mut self, fitness: &[f64], flags: &[u8]) -> Result<String, JsError> {
-        let report = self.evo.advance(fitness, flags, None).map_err(js)?;
+    /// get the worst fitness) and the physics steps the evaluation took,
+    /// speciates and reproduces; returns the report JSON the page reads
+    /// (camelCase: `generation`, `best`, `mean`, `bestEver`, `species`,
+    /// `championIndex`, … `creatureSteps`).
+    pub fn advance(
+        &mut self,
+        fitness: &[f64],
+        flags: &[u8],
+        creature_steps: f64,
+    ) -> Result<String, JsError> {
+        let steps = whole_from_js(creature_steps, "creature steps")?;
+        let report = self.evo.advance(fitness, flags, None, steps).map_err(js)?;
         // The task that started this generation scored it: replays use it.
         self.replay_task = Some(self.evo.task().clone());
         self.replay = None;
         self.watch = None;
-        serde_json::to_string(&report).map_err(js)
+        serde_json::to_string(&ReportView::from(&report)).map_err(js)
     }
 
     /// Species id of every genome of the current generation (for colours).
     #[wasm_bindgen(js_name = speciesOfGenomes)]
     pub fn species_of_genomes(&self) -> Vec<u32> {
-        let pop = self.evo.population();
-        let mut out = vec![0u32; pop.size()];
-        for sp in pop.species() {
-            for &m in &sp.members {
-                if let Some(slot) = out.get_mut(m) {
-                    *slot = sp.id;
-                }
-            }
-        }
-        out
+        self.evo.species_of_genomes()
     }
 
     /// Compiles a new evaluator; returns diagnostics JSON (`[]` when valid).
-    /// A valid one applies from the next generation started (`evaluateAll`,
-    /// `watchBegin` or `beginGeneration`); an invalid one leaves the last
-    /// valid one in force.
+    /// A valid one applies from the next `beginGeneration`; an invalid one
+    /// leaves the last valid one in force.
     #[wasm_bindgen(js_name = setEvaluator)]
     pub fn set_evaluator(&mut self, source: &str) -> String {
         match self.evo.task().with_evaluator(source) {
@@ -354,89 +361,55 @@ impl SimEnvironment {
     }
 
     /// Replaces the user's NEAT overrides (a JSON object; `""` for none, on
-    /// top of the task's config); returns an error message or `""`. Applies
-    /// from the next generation; `population_size` cannot change in a run.
+    /// top of the task's config); throws when refused. Applies from the next
+    /// generation; `population_size` cannot change in a run.
     #[wasm_bindgen(js_name = setNeatOverrides)]
-    pub fn set_neat_overrides(&mut self, json: &str) -> String {
-        let cfg = match config_with(self.evo.task(), json) {
-            Ok(c) => c,
-            Err(e) => return e,
-        };
-        match self.evo.population_mut().set_config(cfg) {
-            Ok(()) => {
-                self.overrides = json.to_string();
-                String::new()
-            }
-            Err(e) => e.to_string(),
-        }
-    }
-
-    /// Starts watching the current generation: one episode per genome, all
-    /// at frame 0.
-    #[wasm_bindgen(js_name = watchBegin)]
-    pub fn watch_begin(&mut self) -> Result<(), JsError> {
-        self.apply_pending()?;
-        let task = self.evo.task().clone();
-        let seed = self.evo.evaluation_seed();
-        let mut creatures = Vec::with_capacity(self.evo.population().size());
-        for g in self.evo.population().genomes() {
-            check_genome(g, &task).map_err(js)?;
-            let net = Network::from_genome(g).map_err(js)?;
-            creatures.push(Watched {
-                run: Some(EpisodeRun::new(task.loaded(), seed, RunOptions::NONE)),
-                net,
-                scorer: ProgramScorer::new(task.program_arc()),
-                result: None,
-                last_poses: Vec::new(),
-            });
-        }
-        self.watch = Some(Watch {
-            creatures,
-            frame: 0,
-        });
+    pub fn set_neat_overrides(&mut self, json: &str) -> Result<(), JsError> {
+        let cfg = config_with(self.evo.task(), json)?;
+        self.evo.population_mut().set_config(cfg).map_err(js)?;
+        self.overrides = json.to_string();
         Ok(())
     }
 
-    /// Steps every watched creature `frames` frames (finished ones stay put);
-    /// returns all creatures' poses after the last step: 7 floats per part
-    /// (x, y, z, qx, qy, qz, qw), creature after creature.
+    /// Starts watching the current generation: one episode per genome, all
+    /// at frame 0, with the evaluator in force.
+    #[wasm_bindgen(js_name = watchBegin)]
+    pub fn watch_begin(&mut self) -> Result<(), JsError> {
+        let genomes = self.evo.population().genomes();
+        let watch = Watch::begin(self.evo.task(), genomes, self.evo.evaluation_seed());
+        self.watch = Some(watch.map_err(js)?);
+        Ok(())
+    }
+
+    /// Steps every watched creature `frames` frames (finished ones stay put).
     #[wasm_bindgen(js_name = watchStep)]
-    pub fn watch_step(&mut self, frames: u32) -> Result<Vec<f32>, JsError> {
-        let parts = self.part_count() as usize;
+    pub fn watch_step(&mut self, frames: u32) -> Result<(), JsError> {
         let w = self
             .watch
             .as_mut()
             .ok_or_else(|| JsError::new("watchStep before watchBegin"))?;
-        let mut poses = Vec::with_capacity(w.creatures.len() * parts * 7);
-        for c in &mut w.creatures {
-            if let Some(run) = c.run.as_mut() {
-                for _ in 0..frames {
-                    if !run.step(&mut c.net, &mut c.scorer) {
-                        break;
-                    }
-                }
-                if run.is_finished() {
-                    if let Some(run) = c.run.take() {
-                        c.last_poses.clear();
-                        run.write_poses(&mut c.last_poses);
-                        let result = run.finish(&mut c.net, &c.scorer);
-                        c.result = Some(Evaluation::from_episode(result));
-                    }
-                }
-            }
-            match &c.run {
-                Some(run) => run.write_poses(&mut poses),
-                None => poses.extend_from_slice(&c.last_poses),
-            }
-        }
-        w.frame = w.frame.saturating_add(frames);
+        w.step(frames);
+        Ok(())
+    }
+
+    /// All watched creatures' current poses: 7 floats per part (x, y, z, qx,
+    /// qy, qz, qw), creature after creature.
+    #[wasm_bindgen(js_name = watchPoses)]
+    pub fn watch_poses(&self) -> Result<Vec<f32>, JsError> {
+        let w = self
+            .watch
+            .as_ref()
+            .ok_or_else(|| JsError::new("watchPoses before watchBegin"))?;
+        let parts = self.part_count() as usize;
+        let mut poses = Vec::with_capacity(self.evo.population().size() * parts * 7);
+        w.write_poses(&mut poses);
         Ok(poses)
     }
 
     /// Frames stepped since `watchBegin`.
     #[wasm_bindgen(js_name = watchFrame)]
     pub fn watch_frame(&self) -> u32 {
-        self.watch.as_ref().map_or(0, |w| w.frame)
+        self.watch.as_ref().map_or(0, Watch::frame)
     }
 
     /// Whether every watched episode is over.
@@ -446,48 +419,16 @@ impl SimEnvironment {
     }
 
     /// Raw fitness of every watched creature (final once `watchDone`), the
-    /// same bits `evaluateAll` gives.
+    /// same bits `evaluateRange` gives.
     #[wasm_bindgen(js_name = watchFitness)]
     pub fn watch_fitness(&self) -> Vec<f64> {
-        use crate::run::Scorer;
-        self.watch.as_ref().map_or_else(Vec::new, |w| {
-            w.creatures
-                .iter()
-                .map(|c| {
-                    c.result
-                        .as_ref()
-                        .map_or_else(|| c.scorer.fitness(), |r| r.fitness)
-                })
-                .collect()
-        })
+        self.watch.as_ref().map_or_else(Vec::new, Watch::fitness)
     }
 
     /// Flags of every watched creature (0 while still running).
     #[wasm_bindgen(js_name = watchFlags)]
     pub fn watch_flags(&self) -> Vec<u8> {
-        self.watch.as_ref().map_or_else(Vec::new, |w| {
-            w.creatures
-                .iter()
-                .map(|c| c.result.as_ref().map_or(0, |r| r.flags))
-                .collect()
-        })
-    }
-
-    fn record(&mut self) -> Result<&Evaluation, JsError> {
-        if self.replay.is_none() {
-            let last = self
-                .evo
-                .last_champion()
-                .ok_or_else(|| JsError::new("no generation has been evaluated yet"))?;
-            let task = self.replay_task.as_ref().unwrap_or(self.evo.task());
-            let e = Evaluator::new(task)
-                .evaluate(&last.genome, last.seed, true)
-                .map_err(js)?;
-            self.replay = Some(e);
-        }
-        self.replay
-            .as_ref()
-            .ok_or_else(|| JsError::new("no replay recorded"))
+        self.watch.as_ref().map_or_else(Vec::new, Watch::flags)
     }
 
     /// Records the last evaluated generation's champion: frames × parts × 7
@@ -525,36 +466,8 @@ impl SimEnvironment {
     /// The whole environment state (population, evaluator, overrides,
     /// solved record) as bytes; `SimEnvironment.restore` continues bit for bit.
     pub fn checkpoint(&self) -> Vec<u8> {
-        let mut w = ByteWriter::new();
-        w.bytes(CHECKPOINT_MAGIC);
-        w.varint(CHECKPOINT_VERSION);
-        w.u64(self.evo.seed());
         let task = self.pending.as_ref().unwrap_or(self.evo.task());
-        w.str(task.evaluator_source());
-        w.str(&self.overrides);
-        w.blob(&self.evo.population().to_bytes());
-        w.u8(self.evo.champion_flags());
-        match self.evo.first_solved() {
-            Some(f) => {
-                w.u8(1);
-                w.varint(f.generation);
-                w.f64(f.fitness);
-                w.blob(&f.genome.to_bytes());
-            }
-            None => w.u8(0),
-        }
-        match self.evo.last_champion() {
-            Some(c) => {
-                w.u8(1);
-                w.varint(c.generation);
-                w.u64(c.seed);
-                w.f64(c.fitness);
-                w.u8(c.flags);
-                w.blob(&c.genome.to_bytes());
-            }
-            None => w.u8(0),
-        }
-        w.into_bytes()
+        checkpoint::write(&self.evo, task.evaluator_source(), &self.overrides)
     }
 
     /// Restores an environment from `checkpoint()` bytes and the same task
@@ -565,78 +478,11 @@ impl SimEnvironment {
         creature_json: &str,
     ) -> Result<SimEnvironment, JsError> {
         let base = load_task(task_json, creature_json)?;
-        let mut r = ByteReader::new(bytes, CHECKPOINT_WHAT);
-        r.expect_bytes(CHECKPOINT_MAGIC, "magic").map_err(js)?;
-        let v = r.varint("version").map_err(js)?;
-        if v != CHECKPOINT_VERSION {
-            return Err(JsError::new(&format!(
-                "{CHECKPOINT_WHAT}: unsupported version {v}"
-            )));
-        }
-        let seed = r.u64("seed").map_err(js)?;
-        let source = r.str("evaluator", MAX_TEXT).map_err(js)?.to_string();
-        let overrides = r.str("overrides", MAX_TEXT).map_err(js)?.to_string();
-        let pop =
-            Population::from_bytes(r.blob("population", MAX_BLOB).map_err(js)?).map_err(js)?;
-        let champion_flags = r.u8("champion_flags").map_err(js)?;
-        let task = if source == base.evaluator_source() {
-            base
-        } else {
-            base.with_evaluator(&source).map_err(|d| {
-                JsError::new(&format!(
-                    "{CHECKPOINT_WHAT}: its evaluator no longer compiles: {}",
-                    fitness_lang::render_all(&d, &source)
-                ))
-            })?
-        };
-        let (i, o) = (task.loaded().input_count(), task.loaded().output_count());
-        if pop.num_inputs() != i || pop.num_outputs() != o {
-            return Err(JsError::new(&format!(
-                "{CHECKPOINT_WHAT}: the population has {} inputs and {} outputs but the task needs {i} and {o}",
-                pop.num_inputs(),
-                pop.num_outputs()
-            )));
-        }
-        let mut evo = Evolution::from_parts(task, pop, seed);
-        evo.set_keep_history(false);
-        evo.set_champion_flags(champion_flags);
-        if r.bool("first_solved").map_err(js)? {
-            let generation = r.varint("first_solved.generation").map_err(js)?;
-            let fitness = r.f64("first_solved.fitness").map_err(js)?;
-            let genome = Genome::from_bytes(r.blob("first_solved.genome", MAX_BLOB).map_err(js)?)
-                .map_err(js)?;
-            evo.set_first_solved(Some(FirstSolved {
-                generation,
-                fitness,
-                genome,
-            }));
-        }
-        if r.bool("last_champion").map_err(js)? {
-            let generation = r.varint("last_champion.generation").map_err(js)?;
-            let seed = r.u64("last_champion.seed").map_err(js)?;
-            let fitness = r.f64("last_champion.fitness").map_err(js)?;
-            let flags = r.u8("last_champion.flags").map_err(js)?;
-            let genome = Genome::from_bytes(r.blob("last_champion.genome", MAX_BLOB).map_err(js)?)
-                .map_err(js)?;
-            check_genome(&genome, evo.task()).map_err(js)?;
-            evo.set_last_champion(Some(LastChampion {
-                generation,
-                seed,
-                fitness,
-                flags,
-                genome,
-            }));
-        }
-        r.finish().map_err(js)?;
-        Ok(SimEnvironment {
-            evo,
-            pending: None,
-            replay_task: None,
-            overrides,
-            last_flags: Vec::new(),
-            watch: None,
-            replay: None,
-        })
+        let restored = checkpoint::read(bytes, base).map_err(js)?;
+        Ok(SimEnvironment::around(
+            restored.evolution,
+            restored.overrides,
+        ))
     }
 }
 
@@ -646,7 +492,6 @@ impl SimEnvironment {
 #[wasm_bindgen]
 pub struct SimEvaluator {
     evaluator: Evaluator,
-    flags: Vec<u8>,
 }
 
 #[wasm_bindgen]
@@ -659,57 +504,40 @@ impl SimEvaluator {
         creature_json: &str,
         evaluator_source: &str,
     ) -> Result<SimEvaluator, JsError> {
-        let mut task = load_task(task_json, creature_json)?;
+        let task = load_task(task_json, creature_json)?;
+        let mut evaluator = Evaluator::new(&task);
         if !evaluator_source.trim().is_empty() && evaluator_source != task.evaluator_source() {
-            task = task.with_evaluator(evaluator_source).map_err(|d| {
-                JsError::new(&format!(
-                    "the evaluator does not compile:\n{}",
-                    fitness_lang::render_all(&d, evaluator_source)
-                ))
-            })?;
+            evaluator.set_task(&compiled(&task, evaluator_source)?);
         }
-        Ok(SimEvaluator {
-            evaluator: Evaluator::new(&task),
-            flags: Vec::new(),
-        })
+        Ok(SimEvaluator { evaluator })
     }
 
-    /// Evaluates every genome of a binary genome list with episode seed
-    /// `seed`; returns one raw fitness per genome (flags via `lastFlags()`).
-    pub fn evaluate(&mut self, genomes: &[u8], seed: f64) -> Result<Vec<f64>, JsError> {
+    /// Evaluates every genome of a binary genome list with episode seed `seed`.
+    pub fn evaluate(&mut self, genomes: &[u8], seed: f64) -> Result<EvaluationBatch, JsError> {
         let seed = seed_from_js(seed)?;
         let list = genome_list::decode(genomes).map_err(js)?;
-        let mut fitness = Vec::with_capacity(list.len());
-        self.flags.clear();
-        for (i, g) in list.iter().enumerate() {
-            let e = self
-                .evaluator
-                .evaluate(g, seed, false)
-                .map_err(|e| JsError::new(&format!("genome {i}: {e}")))?;
-            fitness.push(e.fitness);
-            self.flags.push(e.flags);
-        }
-        Ok(fitness)
+        let scores = self.evaluator.evaluate_list(&list, seed, 0).map_err(js)?;
+        Ok(EvaluationBatch { scores })
     }
 
-    /// Flags of the last `evaluate`, one byte per genome.
-    #[wasm_bindgen(js_name = lastFlags)]
-    pub fn last_flags(&self) -> Vec<u8> {
-        self.flags.clone()
-    }
-
-    /// Replaces the evaluator; returns diagnostics JSON (`[]` when valid, and
-    /// then it is in force for the next `evaluate`).
+    /// Replaces the evaluator program (the task is not reloaded); throws the
+    /// rendered diagnostics when `source` does not compile.
     #[wasm_bindgen(js_name = setEvaluator)]
-    pub fn set_evaluator(&mut self, source: &str) -> String {
-        match self.evaluator.task().with_evaluator(source) {
-            Ok(task) => {
-                self.evaluator = Evaluator::new(&task);
-                "[]".to_string()
-            }
-            Err(d) => diagnostics_json(&d),
-        }
+    pub fn set_evaluator(&mut self, source: &str) -> Result<(), JsError> {
+        let task = compiled(self.evaluator.task(), source)?;
+        self.evaluator.set_task(&task);
+        Ok(())
     }
+}
+
+/// `task` with the evaluator `source`, or an Error with its rendered diagnostics.
+fn compiled(task: &EvolutionTask, source: &str) -> Result<EvolutionTask, JsError> {
+    task.with_evaluator(source).map_err(|d| {
+        JsError::new(&format!(
+            "the evaluator does not compile:\n{}",
+            fitness_lang::render_all(&d, source)
+        ))
+    })
 }
 
 // ------------------------------------------------------------------ editor

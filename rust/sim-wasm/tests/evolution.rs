@@ -276,7 +276,7 @@ fn broken_creatures_are_flagged_and_get_the_worst_fitness() {
     raw[0] = 1.0e6;
     fl[0] |= flags::BROKEN;
     results.clear();
-    let report = ev.advance(&raw, &fl, None).expect("advance");
+    let report = ev.advance(&raw, &fl, None, 0).expect("advance");
     assert_eq!(report.broken_count, 1);
     assert!(
         report.neat.best_fitness < 1.0e6,

@@ -55,7 +55,7 @@ fn golden_run(name: &str) -> u64 {
             h = fnv1a(h, &f.to_bits().to_le_bytes());
         }
         h = fnv1a(h, &flags);
-        evo.advance(&fitness, &flags, None)
+        evo.advance(&fitness, &flags, None, 0)
             .unwrap_or_else(|e| panic!("{e}"));
     }
     h
