@@ -40,6 +40,8 @@ import { WORKSPACE_MANIFEST, findCargoTool, parseWasmBindgenVersion } from './li
  * path web/src/wasm/pkg/creature_farm.js is the same for both.
  */
 const WEB_CRATE = { pkg: 'sim-wasm', lib: 'sim', features: 'web' };
+// Not the default features: `cli` (clap, indicatif, the command-line tools'
+// shared code) is for native builds only.
 
 const TARGET = 'wasm32-unknown-unknown';
 const OUT_NAME = 'creature_farm';
@@ -103,7 +105,7 @@ function wasmOptTool() {
 
 await runMain('build-wasm', async () => {
   const started = Date.now();
-  section(`WASM build (${WEB_CRATE.pkg} --features ${WEB_CRATE.features})`);
+  section(`WASM build (${WEB_CRATE.pkg} --no-default-features --features ${WEB_CRATE.features})`);
 
   run(
     'cargo',
@@ -118,6 +120,7 @@ await runMain('build-wasm', async () => {
       WORKSPACE_MANIFEST,
       '-p',
       WEB_CRATE.pkg,
+      '--no-default-features',
       '--features',
       WEB_CRATE.features,
     ],

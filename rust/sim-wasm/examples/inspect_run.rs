@@ -5,7 +5,9 @@
 //!
 //! `cargo run --release -p sim-wasm --example inspect_run -- runs/spider-walk-seed1.run.json [--first-solved] [--every 0.25]`
 
-use sim::{evaluate, Episode, EvolutionTask, LoadedTask, RunFile};
+use sim::episode::Episode;
+use sim::evolution::{evaluate, EvolutionTask, RunFile};
+use sim::model::LoadedTask;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

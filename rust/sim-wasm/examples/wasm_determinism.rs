@@ -7,9 +7,11 @@
 //! `cargo build --release -p sim-wasm --example wasm_determinism --target wasm32-unknown-unknown`
 //! and run with node (see docs/creatures.md). Equal hashes = identical bits.
 
-use sim::paper_scorers::DeltaTimesTime;
-use sim::scripted::SineBrain;
-use sim::{run_episode, CreatureDef, LoadedTask, TaskDef};
+use sim::episode::run_episode;
+use sim::episode::SineBrain;
+use sim::files::{CreatureDef, TaskDef};
+use sim::model::LoadedTask;
+use sim::scoring::DeltaTimesTime;
 
 const TASKS: [(&str, &str, &str); 4] = [
     (

@@ -1,12 +1,14 @@
 //! Every file in `tests/bad-files/` must be rejected with a message containing
 //! each line of its `.expected` file (file name, field path, line:column, reason).
 //!
-//! Creature files are loaded with `CreatureDef::from_json`; task files with
+//! Creature files are loaded with `CreatureDef::from_json` and given their
+//! body plan (`BodyPlan::of`, the geometric checks); task files with
 //! `TaskDef::from_json` and then combined with their creature from
 //! `web/public/creatures/`, so cross-file errors are covered too.
 
 use sim::files::{creatures_dir, load_creature, read_bounded};
-use sim::{CreatureDef, LoadedTask, TaskDef};
+use sim::files::{CreatureDef, TaskDef};
+use sim::model::{BodyPlan, LoadedTask};
 use std::path::Path;
 
 fn error_for(path: &Path) -> Option<String> {
@@ -17,6 +19,7 @@ fn error_for(path: &Path) -> Option<String> {
     };
     if file.ends_with(".creature.json") {
         return CreatureDef::from_json(&text, &file)
+            .and_then(|c| BodyPlan::of(&c))
             .err()
             .map(|e| e.to_string());
     }

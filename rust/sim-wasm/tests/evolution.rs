@@ -5,10 +5,11 @@
 
 use neat::{Genome, Population};
 use sim::evolution::evaluate_genomes;
-use sim::{evaluate, files, flags, Evolution, EvolutionTask, RunFile, TaskError};
+use sim::evolution::{evaluate, flags, Evolution, EvolutionTask, RunFile, TaskError};
+use sim::files;
 
 fn builtin(name: &str) -> EvolutionTask {
-    let loaded = files::load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
+    let loaded = sim::model::load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
     EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -78,7 +79,9 @@ fn evaluation_is_deterministic_with_stored_bits() {
     let two = pool(2)
         .install(|| evaluate_genomes(&task, small_set, 11))
         .expect("2 threads");
-    let bits = |v: &[sim::Evaluation]| v.iter().map(|e| e.fitness.to_bits()).collect::<Vec<_>>();
+    let bits = |v: &[sim::evolution::Evaluation]| {
+        v.iter().map(|e| e.fitness.to_bits()).collect::<Vec<_>>()
+    };
     assert_eq!(bits(&one), bits(&two));
     assert_eq!(one[3].fitness.to_bits(), STORED_QUADBOT_FITNESS_BITS);
     for (e, g) in one.iter().zip(small_set) {
@@ -150,10 +153,7 @@ fn a_short_evolution_improves_quadbot_stand() {
         20
     );
     for c in ev.species_champions() {
-        assert_eq!(
-            c.behaviour.len(),
-            sim::BehaviourSpec::new(ev.task().loaded()).len()
-        );
+        assert_eq!(c.behaviour.len(), ev.task().loaded().behaviour_spec().len());
     }
 }
 

@@ -8,7 +8,7 @@
 //! one of the two tests fails, that target drifted; if a change alters every
 //! stored run on purpose, renew the constants in both files and say why.
 
-use sim::{files, Evolution, EvolutionTask};
+use sim::evolution::{Evolution, EvolutionTask};
 
 /// Run seed of every golden run.
 const SEED: u64 = 3;
@@ -40,7 +40,7 @@ const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 /// The hash of one golden run of `name`.
 fn golden_run(name: &str) -> u64 {
-    let loaded = files::load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
+    let loaded = sim::model::load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
     let task = EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"));
     let mut cfg = task.neat_config().clone();
     cfg.apply_overrides_json(OVERRIDES)

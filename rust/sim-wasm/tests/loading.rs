@@ -2,8 +2,10 @@
 
 mod support;
 
-use sim::files::{creatures_dir, list_tasks, load_builtin_task, load_creature};
-use sim::{CreatureDef, LoadedTask, MotorMapping, TaskDef};
+use sim::files::{creatures_dir, list_tasks, load_creature};
+use sim::files::{CreatureDef, MotorMapping, TaskDef};
+use sim::model::load_builtin_task;
+use sim::model::LoadedTask;
 
 #[test]
 fn builtin_tasks_have_the_papers_counts() {

@@ -3,10 +3,13 @@
 
 mod support;
 
-use sim::files::{creatures_dir, load_builtin_task, load_creature};
-use sim::paper_scorers::{DeltaTimesTime, ValueTimesTime};
-use sim::scripted::{ConstantBrain, SineBrain};
-use sim::{run_episode, Brain, Broken, Episode, LoadedTask, TaskDef};
+use sim::episode::{run_episode, Brain, Broken, Episode};
+use sim::episode::{ConstantBrain, SineBrain};
+use sim::files::TaskDef;
+use sim::files::{creatures_dir, load_creature};
+use sim::model::load_builtin_task;
+use sim::model::LoadedTask;
+use sim::scoring::{DeltaTimesTime, ValueTimesTime};
 
 const BUILTIN: [&str; 4] = [
     "quadbot-stand",

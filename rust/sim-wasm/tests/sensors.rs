@@ -2,8 +2,8 @@
 
 mod support;
 
-use sim::scripted::outputs_for_pose;
-use sim::Episode;
+use sim::episode::outputs_for_pose;
+use sim::episode::Episode;
 use support::{inputs, pendulum, scene, step_with, task, MOTOR};
 
 const NO_GRAVITY: &str = r#", "world": {"gravity": 0}"#;

@@ -2,12 +2,12 @@
 //! ends with the same fitness and flag bits as batch evaluation, and a run
 //! restored from a checkpoint continues bit for bit.
 
-use sim::watch::Watch;
-use sim::{checkpoint, files, Evaluator, Evolution, EvolutionTask};
+use sim::evolution::Watch;
+use sim::evolution::{read_checkpoint, write_checkpoint, Evaluator, Evolution, EvolutionTask};
 
 /// A small quad-bot run (population 8), so the test stays quick.
 fn run(seed: u64) -> Evolution {
-    let loaded = files::load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}"));
+    let loaded = sim::model::load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}"));
     let task = EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"));
     let mut cfg = task.neat_config().clone();
     cfg.apply_overrides_json(r#"{"population_size": 8}"#)
@@ -49,16 +49,16 @@ fn checkpoint_round_trip_continues_bit_identically() {
     let mut evo = run(9);
     evo.step().expect("generation 0");
     let source = evo.task().evaluator_source().to_string();
-    let bytes = checkpoint::write(&evo, &source, r#"{"population_size": 8}"#);
+    let bytes = write_checkpoint(&evo, &source, r#"{"population_size": 8}"#);
     let base = EvolutionTask::new(
-        files::load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}")),
+        sim::model::load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}")),
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let restored = checkpoint::read(&bytes, base).expect("restores");
+    let restored = read_checkpoint(&bytes, base).expect("restores");
     assert_eq!(restored.overrides, r#"{"population_size": 8}"#);
     let mut again = restored.evolution;
     assert_eq!(
-        checkpoint::write(&again, &source, &restored.overrides),
+        write_checkpoint(&again, &source, &restored.overrides),
         bytes,
         "the same bytes again"
     );
@@ -74,7 +74,7 @@ fn checkpoint_round_trip_continues_bit_identically() {
     let mut bad = bytes.clone();
     bad[0] = b'X';
     let base = evo.task().clone();
-    assert!(checkpoint::read(&bad, base).is_err(), "bad magic refused");
+    assert!(read_checkpoint(&bad, base).is_err(), "bad magic refused");
 }
 
 #[test]

@@ -10,9 +10,11 @@
 //! Run: `cargo run --release -p sim-wasm --bin bench_physics -- [--all] [--seconds S]
 //! [--task NAME] [--dir FOLDER] [--settings ITERSxPGS]`
 
-use sim::paper_scorers::ValueTimesTime;
-use sim::scripted::{ConstantBrain, SineBrain};
-use sim::{files, run_episode, Brain, JointBackend, LoadedTask, PhysicsSettings};
+use sim::episode::{run_episode, Brain};
+use sim::episode::{ConstantBrain, SineBrain};
+use sim::files;
+use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
+use sim::scoring::ValueTimesTime;
 use std::time::Instant;
 
 /// Builds a fresh scripted brain for each episode.
@@ -123,7 +125,7 @@ fn main() {
         if only.as_deref().is_some_and(|o| o != name) {
             continue;
         }
-        let base = match files::load_task(&dir, name) {
+        let base = match sim::model::load_task(&dir, name) {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("{e}");

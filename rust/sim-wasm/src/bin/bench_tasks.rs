@@ -21,7 +21,7 @@
 
 use serde::Serialize;
 use sim::cli::{load_task_arg, usage, with_threads, FlagSpec, Flags};
-use sim::{Evolution, EvolutionTask};
+use sim::evolution::{Evolution, EvolutionTask};
 use std::process::ExitCode;
 
 /// The built-in tasks and the generations the paper needed (section 5).

@@ -7,13 +7,14 @@
 //! descriptors and the distances between them. The run file
 //! (`runs/<task>-seed<seed>.run.json` unless `--out`) holds the task, config,
 //! seed, champion genome, per-generation statistics and species champions
-//! (`sim::run_file`). Results do not depend on `--threads`.
+//! (`sim::evolution::RunFile`). Results do not depend on `--threads`.
 
 use sim::cli::{
     generation_line, load_task_arg, usage, variety_summary, with_threads, FlagSpec, Flags,
     ProgressBar,
 };
-use sim::{Evolution, EvolutionTask, MotorMapping, RunFile};
+use sim::evolution::{Evolution, EvolutionTask, RunFile};
+use sim::files::MotorMapping;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -80,7 +81,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let until_solved = flags.has("--until-solved");
     let loaded = load_task_arg(task_arg).map_err(|e| e.to_string())?;
     let mut task = EvolutionTask::new(loaded).map_err(|e| match e {
-        sim::TaskError::Evaluator(ev) => ev.render(),
+        sim::evolution::TaskError::Evaluator(ev) => ev.render(),
         other => other.to_string(),
     })?;
     if let Some(m) = flags.get("--mapping") {
@@ -165,7 +166,7 @@ fn champion_report(evolution: &Evolution) -> Option<String> {
         .history()
         .iter()
         .find(|r| r.neat.generation == champion.generation)?;
-    let e = sim::evaluate(
+    let e = sim::evolution::evaluate(
         &champion.genome,
         evolution.task(),
         last.evaluation_seed,

@@ -14,8 +14,9 @@
 //!
 //! Run: `cargo run --release -p sim-wasm --bin joint_choice`
 
-use sim::scripted::{ConstantBrain, SineBrain};
-use sim::{files, Brain, Episode, JointBackend, LoadedTask, PhysicsSettings};
+use sim::episode::{Brain, Episode};
+use sim::episode::{ConstantBrain, SineBrain};
+use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
 use std::time::Instant;
 
 const SECONDS: f32 = 10.0;
@@ -124,7 +125,7 @@ fn main() {
         "spider-walk",
         "humanoid-arm",
     ] {
-        let base = match files::load_builtin_task(name) {
+        let base = match sim::model::load_builtin_task(name) {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("{e}");

@@ -1,7 +1,9 @@
 //! Helpers shared by the integration tests: tiny scenes built from JSON text.
 #![allow(dead_code)]
 
-use sim::{CreatureDef, Episode, LoadedTask, TaskDef};
+use sim::episode::Episode;
+use sim::files::{CreatureDef, TaskDef};
+use sim::model::LoadedTask;
 
 /// A creature and task from JSON text, combined (panics with the load error: tests only).
 pub fn scene(creature: &str, task: &str) -> LoadedTask {

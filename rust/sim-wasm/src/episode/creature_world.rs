@@ -1,0 +1,473 @@
+//! One creature living through one episode: sensors in, motor targets out, physics steps.
+//!
+//! The per-frame path (`read_sensors`, `apply_outputs`, `step`, `fill_slots`,
+//! `write_poses` into a reserved buffer) does not allocate. Explosions and NaN
+//! are detected after every step ([`Episode::is_broken`]); a broken episode
+//! stops stepping and the caller gives it the worst fitness.
+
+use super::motors::targets;
+use super::physics::{build, JointHandle, ANG_AXES};
+use crate::files::AngleScale;
+use crate::math::SplitMix64;
+use crate::math::{axis_angle, deg_to_rad, joint_angles};
+use crate::model::PART_FIELDS;
+use crate::model::{LoadedTask, Sensor, TaskModel};
+use rapier3d::dynamics::RigidBodyHandle;
+use rapier3d::geometry::{ColliderHandle, Ray};
+use rapier3d::math::{Pose, Vector};
+use rapier3d::parry::query::RayCast;
+use rapier3d::parry::shape::Cuboid;
+use rapier3d::pipeline::{PhysicsWorld, QueryFilter};
+use std::sync::Arc;
+
+/// Gap (m) left under the creature's lowest point when it is placed.
+pub const SPAWN_CLEARANCE_M: f32 = 0.005;
+/// A part farther than this from the origin has flown off (m).
+pub const MAX_DISTANCE_M: f32 = 10_000.0;
+/// A part faster than this has exploded (m/s).
+pub const MAX_SPEED_M_S: f32 = 100.0;
+/// A part spinning faster than this has exploded (rad/s).
+pub const MAX_SPIN_RAD_S: f32 = 1000.0;
+
+/// Why an episode was stopped as broken.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Broken {
+    /// A part's pose or velocity became NaN/infinite (or Rapier quarantined it).
+    NonFinite {
+        /// Part name.
+        part: String,
+    },
+    /// A part moved faster than [`MAX_SPEED_M_S`] or spun faster than [`MAX_SPIN_RAD_S`].
+    TooFast {
+        /// Part name.
+        part: String,
+    },
+    /// A part flew farther than [`MAX_DISTANCE_M`].
+    TooFar {
+        /// Part name.
+        part: String,
+    },
+    /// A joint's two anchors drifted apart (the constraint gave way).
+    TornApart {
+        /// Joint name.
+        joint: String,
+    },
+    /// The controller produced a NaN output (motors would read it as the
+    /// middle of the range, hiding a broken network).
+    NonFiniteOutput {
+        /// Index of the first NaN output.
+        output: usize,
+    },
+}
+
+impl core::fmt::Display for Broken {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Broken::NonFinite { part } => write!(f, "part '{part}' reached a non-finite state"),
+            Broken::TooFast { part } => write!(f, "part '{part}' moved or spun impossibly fast"),
+            Broken::TooFar { part } => write!(f, "part '{part}' flew off the world"),
+            Broken::TornApart { joint } => write!(f, "joint '{joint}' was torn apart"),
+            Broken::NonFiniteOutput { output } => {
+                write!(f, "the network's output {output} was NaN")
+            }
+        }
+    }
+}
+
+/// A running episode of one creature in its own physics world.
+pub struct Episode {
+    task: Arc<TaskModel>,
+    world: PhysicsWorld,
+    bodies: Vec<RigidBodyHandle>,
+    colliders: Vec<ColliderHandle>,
+    joints: Vec<JointHandle>,
+    angle_offsets: Vec<[f32; 3]>,
+    frame: u32,
+    broken: Option<Broken>,
+}
+
+impl Episode {
+    /// Builds the world and places the creature in its idle pose. `seed` draws
+    /// the task's optional pose noise (`start.pose_noise_deg`, default none).
+    pub fn new(task: &LoadedTask, seed: u64) -> Episode {
+        let m = task.inner.clone();
+        let plan = &m.plan;
+        let rest: Vec<[f32; 3]> = plan.joints.iter().map(|j| j.rest).collect();
+        let mut initial = rest.clone();
+        let noise = deg_to_rad(m.task.start.pose_noise_deg) as f32;
+        if noise > 0.0 {
+            let mut rng = SplitMix64::new(seed);
+            for (a, jp) in initial.iter_mut().zip(&plan.joints) {
+                for ((angle, free), [lo, hi]) in a.iter_mut().zip(jp.free).zip(jp.limits) {
+                    if free {
+                        *angle = (*angle + noise * rng.symmetric_f32()).clamp(lo, hi);
+                    }
+                }
+            }
+        }
+        let mut local = Vec::new();
+        plan.poses_for(&initial, &mut local);
+        let lowest = plan.lowest_y(&local);
+        let s = &m.task.start;
+        let placement = Pose::from_parts(
+            Vector::new(
+                s.position[0] as f32,
+                s.position[1] as f32 - lowest + SPAWN_CLEARANCE_M,
+                s.position[2] as f32,
+            ),
+            axis_angle(Vector::Y, deg_to_rad(s.yaw_deg) as f32),
+        );
+        let built = build(&m, placement, &initial, &rest);
+        Episode {
+            task: m,
+            world: built.world,
+            bodies: built.bodies,
+            colliders: built.colliders,
+            joints: built.joints,
+            angle_offsets: built.angle_offsets,
+            frame: 0,
+            broken: None,
+        }
+    }
+
+    /// Number of slots [`Self::fill_slots`] writes.
+    pub fn slot_count(&self) -> usize {
+        self.task.slot_names.len()
+    }
+    /// Network inputs per frame.
+    pub fn input_count(&self) -> usize {
+        self.task.input_count
+    }
+    /// Network outputs per frame.
+    pub fn output_count(&self) -> usize {
+        self.task.output_count
+    }
+    /// Steps taken so far.
+    pub fn frame(&self) -> u32 {
+        self.frame
+    }
+    /// Simulated seconds so far.
+    pub fn time(&self) -> f32 {
+        self.frame as f32 * self.task.dt
+    }
+    /// Whether the episode has run its full length.
+    pub fn done(&self) -> bool {
+        self.frame >= self.task.frames
+    }
+    /// Whether the creature exploded or went non-finite (it then no longer steps).
+    pub fn is_broken(&self) -> bool {
+        self.broken.is_some()
+    }
+    /// Why the episode broke, if it did.
+    pub fn broken_reason(&self) -> Option<&Broken> {
+        self.broken.as_ref()
+    }
+
+    /// Stops the episode as broken for a reason found outside the physics
+    /// (e.g. the controller output NaN); the first reason is kept.
+    pub fn mark_broken(&mut self, reason: Broken) {
+        if self.broken.is_none() {
+            self.broken = Some(reason);
+        }
+    }
+
+    /// World pose of part `i`.
+    pub fn part_pose(&self, i: usize) -> Option<Pose> {
+        let h = *self.bodies.get(i)?;
+        self.world.bodies.get(h).map(|b| *b.position())
+    }
+
+    /// Linear velocity of part `i` (m/s).
+    pub fn part_velocity(&self, i: usize) -> Option<Vector> {
+        let h = *self.bodies.get(i)?;
+        self.world.bodies.get(h).map(|b| b.linvel())
+    }
+
+    /// The joint angles (radians, joint x, y, z) of joint `j`, read from the part poses.
+    pub fn joint_angles(&self, j: usize) -> [f32; 3] {
+        let Some(jp) = self.task.plan.joints.get(j) else {
+            return [0.0; 3];
+        };
+        let (Some(p), Some(c)) = (self.part_pose(jp.parent), self.part_pose(jp.child)) else {
+            return [0.0; 3];
+        };
+        let rel = (p.rotation * jp.frame1.rotation).inverse() * (c.rotation * jp.frame2.rotation);
+        joint_angles(rel)
+    }
+
+    /// Whether part `i` touches world geometry (ground or objects) now.
+    pub fn part_contact(&self, i: usize) -> bool {
+        let Some(&ch) = self.colliders.get(i) else {
+            return false;
+        };
+        self.world.narrow_phase.contact_pairs_with(ch).any(|pair| {
+            let other = if pair.collider1 == ch {
+                pair.collider2
+            } else {
+                pair.collider1
+            };
+            pair.has_any_active_contact()
+                && self
+                    .world
+                    .colliders
+                    .get(other)
+                    .is_some_and(|c| c.parent().is_none())
+        })
+    }
+
+    /// Writes the network inputs for the current state, in the task's sensor order.
+    /// `inputs` should hold [`Self::input_count`] values; extra room is left untouched.
+    pub fn read_sensors(&self, inputs: &mut [f32]) {
+        let mut k = 0usize;
+        let mut put = |v: f32| {
+            if let Some(x) = inputs.get_mut(k) {
+                *x = v;
+            }
+            k += 1;
+        };
+        for s in &self.task.sensors {
+            match s {
+                Sensor::Walk => put(1.0),
+                Sensor::JointOrientation { joints, scale } => {
+                    for &j in joints {
+                        let a = self.joint_angles(j);
+                        let jp = &self.task.plan.joints[j];
+                        for ((angle, free), [lo, hi]) in a.iter().zip(jp.free).zip(jp.limits) {
+                            put(match scale {
+                                AngleScale::Pi => angle / core::f32::consts::PI,
+                                AngleScale::Limits if !free || hi <= lo => 0.0,
+                                AngleScale::Limits => {
+                                    ((2.0 * angle - lo - hi) / (hi - lo)).clamp(-1.5, 1.5)
+                                }
+                            });
+                        }
+                    }
+                }
+                Sensor::Eye {
+                    part,
+                    origin,
+                    direction,
+                    range,
+                } => put(self.eye(*part, *origin, *direction, *range)),
+                Sensor::Contact { part } => put(if self.part_contact(*part) { 1.0 } else { 0.0 }),
+                Sensor::Height { part, inv_scale } => put(self
+                    .part_pose(*part)
+                    .map_or(0.0, |p| p.translation.y * inv_scale)),
+                Sensor::Up { part } => {
+                    let up = self
+                        .part_pose(*part)
+                        .map_or(Vector::Y, |p| p.rotation * Vector::Y);
+                    put(up.x);
+                    put(up.y);
+                    put(up.z);
+                }
+                Sensor::Clock {
+                    omega_rad_s,
+                    phase_rad,
+                } => put(libm::sinf(omega_rad_s * self.time() + phase_rad)),
+            }
+        }
+    }
+
+    /// Distance along the eye ray to the first world object, divided by range; 1 when nothing is hit.
+    fn eye(&self, part: usize, origin: Vector, direction: Vector, range: f32) -> f32 {
+        let Some(pose) = self.part_pose(part) else {
+            return 1.0;
+        };
+        let ray = Ray::new(pose * origin, pose.rotation * direction);
+        let toi = if self.frame == 0 {
+            // The broad phase is filled by the first step; until then test the boxes directly.
+            self.task
+                .statics
+                .iter()
+                .filter_map(|b| Cuboid::new(b.half).cast_ray(&b.pose, &ray, range, true))
+                .fold(None, |best: Option<f32>, t| {
+                    Some(best.map_or(t, |b| b.min(t)))
+                })
+        } else {
+            self.world
+                .cast_ray(&ray, range, true, QueryFilter::only_fixed())
+                .map(|(_, t)| t)
+        };
+        toi.map_or(1.0, |t| (t / range).clamp(0.0, 1.0))
+    }
+
+    /// Sets the controlled joints' motor targets from network outputs
+    /// (see `motors.rs`); missing outputs read as 0.5.
+    pub fn apply_outputs(&mut self, outputs: &[f32]) {
+        let m = self.task.clone();
+        for (k, &j) in m.controlled.iter().enumerate() {
+            let start = m.output_offsets[k].min(outputs.len());
+            let (angle, vel) = targets(&m.plan.joints[j], m.task.motor_mapping, &outputs[start..]);
+            self.set_motor(j, angle, vel);
+        }
+    }
+
+    fn set_motor(&mut self, j: usize, angle: [f32; 3], vel: [f32; 3]) {
+        let task = &self.task;
+        let jp = &task.plan.joints[j];
+        let off = self.angle_offsets[j];
+        let set = |data: &mut rapier3d::dynamics::GenericJoint| {
+            for (i, axis) in ANG_AXES.iter().enumerate() {
+                if jp.free[i] {
+                    data.set_motor(
+                        *axis,
+                        angle[i] - off[i],
+                        vel[i],
+                        jp.motor.stiffness,
+                        jp.motor.damping,
+                    );
+                }
+            }
+        };
+        match self.joints[j] {
+            JointHandle::Impulse(h) => {
+                if let Some(joint) = self.world.impulse_joints.get_mut(h, false) {
+                    set(&mut joint.data);
+                }
+            }
+            JointHandle::Multibody(h) => {
+                if let Some((mb, link)) = self.world.multibody_joints.get_mut(h) {
+                    if let Some(l) = mb.link_mut(link) {
+                        set(&mut l.joint.data);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Advances one physics step (no-op once broken), then checks for explosions.
+    pub fn step(&mut self) {
+        if self.broken.is_some() {
+            return;
+        }
+        self.world.step();
+        self.frame += 1;
+        self.broken = self.check_broken();
+    }
+
+    fn check_broken(&self) -> Option<Broken> {
+        let m = &self.task;
+        let name = |i: usize| m.creature.parts[i].name.clone();
+        if let Some(&h) = self.world.quarantine().bodies().first() {
+            let i = self.bodies.iter().position(|b| *b == h).unwrap_or(0);
+            return Some(Broken::NonFinite { part: name(i) });
+        }
+        for (i, &h) in self.bodies.iter().enumerate() {
+            let Some(b) = self.world.bodies.get(h) else {
+                return Some(Broken::NonFinite { part: name(i) });
+            };
+            let p = b.translation();
+            let (v, w) = (b.linvel(), b.angvel());
+            let rot = b.rotation();
+            if !(p.is_finite() && v.is_finite() && w.is_finite() && rot.is_finite()) {
+                return Some(Broken::NonFinite { part: name(i) });
+            }
+            if p.length() > MAX_DISTANCE_M {
+                return Some(Broken::TooFar { part: name(i) });
+            }
+            if v.length() > MAX_SPEED_M_S || w.length() > MAX_SPIN_RAD_S {
+                return Some(Broken::TooFast { part: name(i) });
+            }
+        }
+        for (j, jp) in m.plan.joints.iter().enumerate() {
+            if let (Some(p), Some(c)) = (self.part_pose(jp.parent), self.part_pose(jp.child)) {
+                let gap = (p * jp.frame1.translation) - (c * jp.frame2.translation);
+                if gap.length() > m.tear_distance[j] {
+                    return Some(Broken::TornApart {
+                        joint: m.creature.joints[j].name.clone(),
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    /// The sensor values [`Self::fill_slots`] stored in `slots` (the `in.*`
+    /// slots), as network inputs: the same values [`Self::read_sensors`] would
+    /// compute for the same state (f32 → f64 → f32 is exact), without casting
+    /// the eye rays or scanning the contacts a second time in the frame.
+    pub fn sensors_from_slots(&self, slots: &[f64], inputs: &mut [f32]) {
+        let base = self.task.layout.input_base();
+        for (x, v) in inputs.iter_mut().zip(slots.iter().skip(base)) {
+            *x = *v as f32;
+        }
+    }
+
+    /// Writes every slot value (see [`crate::model::SlotLayout`]) for the current state.
+    /// `slots` should hold [`Self::slot_count`] values; extra room is left untouched.
+    pub fn fill_slots(&self, slots: &mut [f64]) {
+        let m = &self.task;
+        let layout = m.layout;
+        let mut put = |i: usize, v: f64| {
+            if let Some(x) = slots.get_mut(i) {
+                *x = v;
+            }
+        };
+        put(0, self.time() as f64);
+        put(1, m.dt as f64);
+        put(2, self.frame as f64);
+        for i in 0..layout.parts {
+            let base = layout.part_base(i);
+            let Some(b) = self.world.bodies.get(self.bodies[i]) else {
+                continue;
+            };
+            let p = b.translation();
+            let v = b.linvel();
+            let up = b.rotation() * Vector::Y;
+            let fwd = b.rotation() * Vector::X;
+            let contact = if self.part_contact(i) { 1.0 } else { 0.0 };
+            let vals = [
+                p.x, p.y, p.z, v.x, v.y, v.z, up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, contact,
+            ];
+            debug_assert_eq!(vals.len(), PART_FIELDS.len());
+            for (k, val) in vals.iter().enumerate() {
+                put(base + k, *val as f64);
+            }
+        }
+        for j in 0..layout.joints {
+            let a = self.joint_angles(j);
+            let base = layout.joint_base(j);
+            for (k, val) in a.iter().enumerate() {
+                put(base + k, *val as f64);
+            }
+        }
+        // Sensor values are written through a small stack buffer in chunks so
+        // this stays allocation-free for any input count.
+        let base = layout.input_base();
+        let n = layout.inputs;
+        if n > 0 {
+            let mut buf = [0.0f32; crate::files::bounds::MAX_INPUTS];
+            self.read_sensors(&mut buf[..n]);
+            for (k, v) in buf[..n].iter().enumerate() {
+                put(base + k, *v as f64);
+            }
+        }
+    }
+
+    /// Appends 7 floats per part (x, y, z, qx, qy, qz, qw), in creature part order.
+    pub fn write_poses(&self, out: &mut Vec<f32>) {
+        for &h in &self.bodies {
+            match self.world.bodies.get(h) {
+                Some(b) => {
+                    let p = b.translation();
+                    let q = b.rotation();
+                    out.extend_from_slice(&[p.x, p.y, p.z, q.x, q.y, q.z, q.w]);
+                }
+                None => out.extend_from_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
+            }
+        }
+    }
+
+    /// Adds `delta_v` (m/s) to part `i`'s velocity: an interactive poke in the
+    /// playground, and how tests provoke explosions. Non-finite values are
+    /// accepted and end the episode as broken at the next step.
+    pub fn nudge_part(&mut self, i: usize, delta_v: [f32; 3]) {
+        if let Some(&h) = self.bodies.get(i) {
+            if let Some(b) = self.world.bodies.get_mut(h) {
+                let v = b.linvel() + Vector::new(delta_v[0], delta_v[1], delta_v[2]);
+                b.set_linvel(v, true);
+            }
+        }
+    }
+}

@@ -1,0 +1,19 @@
+//! One creature in its own deterministic Rapier world: the physics build,
+//! the per-frame step with sensors and motors ([`Episode`]), the [`Brain`]
+//! seam (a NEAT network, or scripted brains for tests and benchmarks), and
+//! [`EpisodeRun`], which drives an episode frame by frame with its scorer and
+//! trackers, so watch mode and batch evaluation are the same code.
+
+mod brain;
+mod creature_world;
+mod episode_run;
+mod motors;
+mod physics;
+mod scripted;
+
+pub use brain::Brain;
+pub use creature_world::{
+    Broken, Episode, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S, SPAWN_CLEARANCE_M,
+};
+pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
+pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain};

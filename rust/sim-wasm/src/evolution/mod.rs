@@ -1,0 +1,29 @@
+//! Evolving controllers: a task ready to evolve ([`EvolutionTask`]: compiled
+//! evaluator and NEAT config), evaluating genomes on it ([`Evaluator`]), the
+//! generation loop ([`Evolution`]) and its reports, run files, watch mode
+//! (a generation stepped frame by frame) and the environment checkpoint
+//! (`CFSE`). `flags` stays a module: the bit names of an evaluation's flag byte.
+
+mod checkpoint;
+mod evolution_loop;
+mod evolution_task;
+mod genome_evaluator;
+mod report;
+mod run_file;
+mod watch;
+
+pub use checkpoint::{read_checkpoint, write_checkpoint, CheckpointError, Restored};
+pub use evolution_loop::{
+    evaluate_genomes, evaluation_seed, Evolution, FirstSolved, LastChampion, SpeciesChampion,
+    StepError, MAX_JS_SEED,
+};
+pub use evolution_task::{neat_config_for, EvolutionTask, TaskError};
+pub use genome_evaluator::{
+    check_genome, evaluate, flags, selection_fitness, EvaluateError, Evaluation, Evaluator, Scores,
+};
+pub use report::{GenerationReport, ReportView, SpeciesView};
+pub use run_file::{
+    species_variety, BehaviourSummary, ChampionEntry, GenomeJson, NoGenerations, RunFile,
+    SpeciesEntry, MAX_RUN_FILE_BYTES, RUN_FORMAT, RUN_VERSION,
+};
+pub use watch::Watch;

@@ -1,0 +1,37 @@
+//! File formats and their validation: creature and task files, their
+//! `solved` section, the binary genome list, the errors that name file,
+//! field and line:column, and (natively) reading files from a folder.
+//!
+//! Everything here checks one file on its own; what needs a creature and a
+//! task together (joint names, slot names, the body plan's geometry) is
+//! checked when `model` builds a `model::LoadedTask`. `bounds` and
+//! `genome_list` stay modules: a namespace of limits and a codec's
+//! `encode`/`decode`.
+
+pub mod bounds;
+mod check;
+mod creature;
+mod errors;
+pub mod genome_list;
+mod locate;
+mod names;
+#[cfg(not(target_arch = "wasm32"))]
+mod native;
+mod solved;
+mod task;
+
+pub use creature::{
+    AxisAngles, AxisLimits, CreatureDef, JointDef, JointKind, MotorDef, PartDef, SelfCollision,
+    ShapeDef, DEFAULT_LIMIT_DEG,
+};
+pub(crate) use errors::parse_json_bounded;
+pub use errors::{Issue, LoadError, Source};
+#[cfg(not(target_arch = "wasm32"))]
+pub(crate) use names::checked_name;
+pub use names::{file_name_for, CREATURE_SUFFIX, TASK_SUFFIX};
+#[cfg(not(target_arch = "wasm32"))]
+pub use native::{creatures_dir, list_tasks, load_creature, read_bounded};
+pub use solved::{ConditionDef, SolvedDef};
+pub use task::{
+    AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, WorldDef, WorldObjectDef,
+};

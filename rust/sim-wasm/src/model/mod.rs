@@ -1,0 +1,36 @@
+//! What a loaded task is: a task file resolved against its creature file into
+//! one immutable [`LoadedTask`] (sensors, controlled joints, motor outputs,
+//! slot layout and names, body plan, world, physics settings, behaviour
+//! descriptor layout, solved criterion), built once per load and shared.
+//!
+//! The cross-file checks live here: joint and part names, slot names, and
+//! the body plan's geometry ([`BodyPlan::of`], reported at the creature
+//! file's position). Native loading of a task by name is here too
+//! ([`load_task`]), since its result is a model, not a file.
+
+mod behaviour_spec;
+mod body_plan;
+mod loaded_task;
+mod settings;
+mod shapes;
+mod slots;
+mod solved_criterion;
+#[cfg(not(target_arch = "wasm32"))]
+mod task_files;
+mod world;
+
+pub use behaviour_spec::{BehaviourSpec, FIXED_COMPONENTS};
+pub use body_plan::{BodyPlan, JointPlan, MotorPlan, PartPlan, Shape};
+pub use loaded_task::LoadedTask;
+pub(crate) use loaded_task::{Sensor, TaskModel};
+pub use settings::{JointBackend, PhysicsSettings};
+pub use shapes::{PartShape, ShapeInfo, DEFAULT_PALETTE};
+pub use slots::{SlotLayout, GLOBAL_SLOTS, JOINT_FIELDS, PART_FIELDS};
+pub(crate) use solved_criterion::Condition;
+pub use solved_criterion::SolvedCriterion;
+#[cfg(not(target_arch = "wasm32"))]
+pub use task_files::{load_builtin_task, load_task};
+pub use world::{
+    static_boxes, StaticBox, StaticBoxShape, GROUND_HALF_EXTENT_M, GROUND_HALF_THICKNESS_M,
+    SLOPE_THICKNESS_M,
+};

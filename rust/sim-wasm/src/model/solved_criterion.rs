@@ -1,0 +1,141 @@
+//! A task's solved criterion resolved against its slot layout: the
+//! conditions of the task file's `solved` section with slot names turned into
+//! indices and windows into frames, so checking them per frame is cheap
+//! (`scoring::SolvedTracker`).
+
+use crate::files::{ConditionDef, Issue, SolvedDef};
+
+/// A condition resolved against a slot layout.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Condition {
+    Hold {
+        slot: usize,
+        other: Option<usize>,
+        threshold: f64,
+        window_frames: u32,
+    },
+    Gain {
+        slot: usize,
+        at_least: f64,
+    },
+    Always {
+        slot: usize,
+        at_least: f64,
+    },
+    HoldRange {
+        slot: usize,
+        min: f64,
+        max: f64,
+        window_frames: u32,
+    },
+    AlwaysRange {
+        slot: usize,
+        min: f64,
+        max: f64,
+    },
+    GainOver {
+        slot: usize,
+        at_least: f64,
+        window_frames: u32,
+    },
+}
+
+/// A solved criterion with slot names resolved to indices.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolvedCriterion {
+    pub(crate) conditions: Vec<Condition>,
+    pub(crate) slot_count: usize,
+    pub(crate) frames: u32,
+}
+
+impl SolvedCriterion {
+    /// Resolves `def` against `slot_names`; `dt_s` and `frames` give the window lengths.
+    pub fn resolve(
+        def: &SolvedDef,
+        at: &str,
+        slot_names: &[String],
+        dt_s: f64,
+        frames: u32,
+    ) -> Result<Self, Issue> {
+        let find = |i: usize, field: &str, name: &str| {
+            slot_names.iter().position(|s| s == name).ok_or_else(|| {
+                Issue::new(format!("{at}.all[{i}].{field}"), format!("no slot is named '{name}' (slots are like 'body.y', 'hip.angle_x', 'time')"))
+            })
+        };
+        let window = |s: f64| ((s / dt_s).round() as u32).clamp(1, frames.max(1));
+        let mut conditions = Vec::with_capacity(def.all.len());
+        for (i, c) in def.all.iter().enumerate() {
+            conditions.push(match c {
+                ConditionDef::HoldAbove {
+                    slot,
+                    value,
+                    last_seconds,
+                } => Condition::Hold {
+                    slot: find(i, "slot", slot)?,
+                    other: None,
+                    threshold: *value,
+                    window_frames: window(*last_seconds),
+                },
+                ConditionDef::HoldAboveSlot {
+                    slot,
+                    other,
+                    margin,
+                    last_seconds,
+                } => Condition::Hold {
+                    slot: find(i, "slot", slot)?,
+                    other: Some(find(i, "other", other)?),
+                    threshold: *margin,
+                    window_frames: window(*last_seconds),
+                },
+                ConditionDef::Gain { slot, at_least } => Condition::Gain {
+                    slot: find(i, "slot", slot)?,
+                    at_least: *at_least,
+                },
+                ConditionDef::Always { slot, at_least } => Condition::Always {
+                    slot: find(i, "slot", slot)?,
+                    at_least: *at_least,
+                },
+                ConditionDef::HoldBetween {
+                    slot,
+                    min,
+                    max,
+                    last_seconds,
+                } => Condition::HoldRange {
+                    slot: find(i, "slot", slot)?,
+                    min: *min,
+                    max: *max,
+                    window_frames: window(*last_seconds),
+                },
+                ConditionDef::AlwaysBetween { slot, min, max } => Condition::AlwaysRange {
+                    slot: find(i, "slot", slot)?,
+                    min: *min,
+                    max: *max,
+                },
+                ConditionDef::GainOver {
+                    slot,
+                    at_least,
+                    last_seconds,
+                } => Condition::GainOver {
+                    slot: find(i, "slot", slot)?,
+                    at_least: *at_least,
+                    window_frames: window(*last_seconds),
+                },
+            });
+        }
+        Ok(SolvedCriterion {
+            conditions,
+            slot_count: slot_names.len(),
+            frames,
+        })
+    }
+
+    /// Number of conditions.
+    pub fn len(&self) -> usize {
+        self.conditions.len()
+    }
+
+    /// Whether there are no conditions (never true for a loaded task).
+    pub fn is_empty(&self) -> bool {
+        self.conditions.is_empty()
+    }
+}

@@ -1,0 +1,339 @@
+//! `SimEnvironment`: one evolution environment (a population on a task) for
+//! the environment worker. Turbo, watch, replays and checkpoints, each a call
+//! into `crate::evolution`.
+
+use super::batch::EvaluationBatch;
+use super::convert::{config_with, diagnostics_json, js, load_task, seed_from_js, whole_from_js};
+use crate::evolution::{
+    read_checkpoint, write_checkpoint, Evaluation, Evaluator, Evolution, EvolutionTask, ReportView,
+    Watch,
+};
+use crate::files::genome_list;
+use neat::Genome;
+use wasm_bindgen::prelude::*;
+
+/// One evolution environment: a population evolving on a task.
+#[wasm_bindgen]
+pub struct SimEnvironment {
+    evo: Evolution,
+    /// Evaluates genomes here (`evaluateRange`), with the task in force.
+    evaluator: Evaluator,
+    /// Evaluator accepted by `setEvaluator`, applied by the next `beginGeneration`.
+    pending: Option<EvolutionTask>,
+    /// The task that evaluated the last advanced generation (for replays).
+    replay_task: Option<EvolutionTask>,
+    overrides: String,
+    watch: Option<Watch>,
+    replay: Option<Evaluation>,
+}
+
+impl SimEnvironment {
+    fn around(evo: Evolution, overrides: String) -> SimEnvironment {
+        SimEnvironment {
+            evaluator: Evaluator::new(evo.task()),
+            evo,
+            pending: None,
+            replay_task: None,
+            overrides,
+            watch: None,
+            replay: None,
+        }
+    }
+
+    fn record(&mut self) -> Result<&Evaluation, JsError> {
+        if self.replay.is_none() {
+            let last = self
+                .evo
+                .last_champion()
+                .ok_or_else(|| JsError::new("no generation has been evaluated yet"))?;
+            let task = self.replay_task.as_ref().unwrap_or(self.evo.task());
+            let e = Evaluator::new(task)
+                .evaluate(&last.genome, last.seed, true)
+                .map_err(js)?;
+            self.replay = Some(e);
+        }
+        self.replay
+            .as_ref()
+            .ok_or_else(|| JsError::new("no replay recorded"))
+    }
+}
+
+#[wasm_bindgen]
+impl SimEnvironment {
+    /// `new SimEnvironment(taskJson, creatureJson, seed, overridesJson)`: the
+    /// task's evaluator and NEAT config (plus the JSON object of overrides,
+    /// `""` for none). Throws an Error naming file, field and line:column.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        task_json: &str,
+        creature_json: &str,
+        seed: f64,
+        overrides_json: &str,
+    ) -> Result<SimEnvironment, JsError> {
+        let task = load_task(task_json, creature_json)?;
+        let seed = seed_from_js(seed)?;
+        let cfg = config_with(&task, overrides_json)?;
+        let mut evo = Evolution::with_config(task, cfg, seed).map_err(js)?;
+        evo.set_keep_history(false);
+        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+    }
+
+    /// Network inputs per frame.
+    #[wasm_bindgen(js_name = inputCount)]
+    pub fn input_count(&self) -> u32 {
+        self.evo.task().loaded().input_count() as u32
+    }
+
+    /// Network outputs per frame.
+    #[wasm_bindgen(js_name = outputCount)]
+    pub fn output_count(&self) -> u32 {
+        self.evo.task().loaded().output_count() as u32
+    }
+
+    /// Genomes per generation.
+    #[wasm_bindgen(js_name = populationSize)]
+    pub fn population_size(&self) -> u32 {
+        self.evo.population().size() as u32
+    }
+
+    /// The generation awaiting evaluation.
+    pub fn generation(&self) -> f64 {
+        self.evo.generation() as f64
+    }
+
+    /// Physics frames per episode (from the task file).
+    pub fn frames(&self) -> u32 {
+        self.evo.task().loaded().frames()
+    }
+
+    /// Seconds per physics frame (from the task file).
+    #[wasm_bindgen(js_name = dtSeconds)]
+    pub fn dt_seconds(&self) -> f64 {
+        f64::from(self.evo.task().loaded().dt())
+    }
+
+    /// Rigid parts per creature (7 pose floats each).
+    #[wasm_bindgen(js_name = partCount)]
+    pub fn part_count(&self) -> u32 {
+        self.evo.task().loaded().creature().parts.len() as u32
+    }
+
+    /// Part names, shapes, sizes and colours for the renderer (pose order).
+    #[wasm_bindgen(js_name = partShapesJson)]
+    pub fn part_shapes_json(&self) -> String {
+        self.evo.task().loaded().part_shapes_json()
+    }
+
+    /// The world's static boxes (ground and objects) for the renderer.
+    #[wasm_bindgen(js_name = worldShapesJson)]
+    pub fn world_shapes_json(&self) -> String {
+        serde_json::to_string(&self.evo.task().loaded().world_shapes())
+            .unwrap_or_else(|_| "[]".to_string())
+    }
+
+    /// The episode seed every genome of the current generation is evaluated
+    /// with (pass it to `SimEvaluator.evaluate`).
+    #[wasm_bindgen(js_name = evaluationSeed)]
+    pub fn evaluation_seed(&self) -> f64 {
+        self.evo.evaluation_seed() as f64
+    }
+
+    /// Starts the current generation, turbo or watch: an evaluator accepted by
+    /// `setEvaluator` since the last generation is in force from here (and
+    /// scores this generation's champion replay). Returns the evaluator
+    /// source in force, for the helpers. Nothing else switches evaluators.
+    #[wasm_bindgen(js_name = beginGeneration)]
+    pub fn begin_generation(&mut self) -> Result<String, JsError> {
+        if let Some(task) = self.pending.take() {
+            self.evo.set_task(task).map_err(js)?;
+            self.evaluator.set_task(self.evo.task());
+        }
+        Ok(self.evo.task().evaluator_source().to_string())
+    }
+
+    /// Genomes `start..end` of the current generation (all when omitted) as a
+    /// binary genome list for helper workers.
+    #[wasm_bindgen(js_name = genomesBinary)]
+    pub fn genomes_binary(&self, start: Option<u32>, end: Option<u32>) -> Result<Vec<u8>, JsError> {
+        let n = self.evo.population().size();
+        let s = start.map_or(0, |s| s as usize);
+        let e = end.map_or(n, |e| e as usize);
+        Ok(genome_list::encode(self.evo.genomes_in(s, e).map_err(js)?))
+    }
+
+    /// Evaluates genomes `start..end` of the current generation here, with
+    /// the evaluator in force (no helpers).
+    #[wasm_bindgen(js_name = evaluateRange)]
+    pub fn evaluate_range(&mut self, start: u32, end: u32) -> Result<EvaluationBatch, JsError> {
+        let (s, e) = (start as usize, end as usize);
+        let genomes = self.evo.genomes_in(s, e).map_err(js)?;
+        let seed = self.evo.evaluation_seed();
+        let scores = self.evaluator.evaluate_list(genomes, seed, s).map_err(js)?;
+        Ok(EvaluationBatch { scores })
+    }
+
+    /// Takes one raw fitness and one flag byte per genome (broken creatures
+    /// get the worst fitness) and the physics steps the evaluation took,
+    /// speciates and reproduces; returns the report JSON the page reads
+    /// (camelCase: `generation`, `best`, `mean`, `bestEver`, `species`,
+    /// `championIndex`, … `creatureSteps`).
+    pub fn advance(
+        &mut self,
+        fitness: &[f64],
+        flags: &[u8],
+        creature_steps: f64,
+    ) -> Result<String, JsError> {
+        let steps = whole_from_js(creature_steps, "creature steps")?;
+        let report = self.evo.advance(fitness, flags, None, steps).map_err(js)?;
+        // The task that started this generation scored it: replays use it.
+        self.replay_task = Some(self.evo.task().clone());
+        self.replay = None;
+        self.watch = None;
+        serde_json::to_string(&ReportView::from(&report)).map_err(js)
+    }
+
+    /// Species id of every genome of the current generation (for colours).
+    #[wasm_bindgen(js_name = speciesOfGenomes)]
+    pub fn species_of_genomes(&self) -> Vec<u32> {
+        self.evo.species_of_genomes()
+    }
+
+    /// Compiles a new evaluator; returns diagnostics JSON (`[]` when valid).
+    /// A valid one applies from the next `beginGeneration`; an invalid one
+    /// leaves the last valid one in force.
+    #[wasm_bindgen(js_name = setEvaluator)]
+    pub fn set_evaluator(&mut self, source: &str) -> String {
+        match self.evo.task().with_evaluator(source) {
+            Ok(task) => {
+                self.pending = Some(task);
+                "[]".to_string()
+            }
+            Err(d) => diagnostics_json(&d),
+        }
+    }
+
+    /// Replaces the user's NEAT overrides (a JSON object; `""` for none, on
+    /// top of the task's config); throws when refused. Applies from the next
+    /// generation; `population_size` cannot change in a run.
+    #[wasm_bindgen(js_name = setNeatOverrides)]
+    pub fn set_neat_overrides(&mut self, json: &str) -> Result<(), JsError> {
+        let cfg = config_with(self.evo.task(), json)?;
+        self.evo.population_mut().set_config(cfg).map_err(js)?;
+        self.overrides = json.to_string();
+        Ok(())
+    }
+
+    /// Starts watching the current generation: one episode per genome, all
+    /// at frame 0, with the evaluator in force.
+    #[wasm_bindgen(js_name = watchBegin)]
+    pub fn watch_begin(&mut self) -> Result<(), JsError> {
+        let genomes = self.evo.population().genomes();
+        let watch = Watch::begin(self.evo.task(), genomes, self.evo.evaluation_seed());
+        self.watch = Some(watch.map_err(js)?);
+        Ok(())
+    }
+
+    /// Steps every watched creature `frames` frames (finished ones stay put).
+    #[wasm_bindgen(js_name = watchStep)]
+    pub fn watch_step(&mut self, frames: u32) -> Result<(), JsError> {
+        let w = self
+            .watch
+            .as_mut()
+            .ok_or_else(|| JsError::new("watchStep before watchBegin"))?;
+        w.step(frames);
+        Ok(())
+    }
+
+    /// All watched creatures' current poses: 7 floats per part (x, y, z, qx,
+    /// qy, qz, qw), creature after creature.
+    #[wasm_bindgen(js_name = watchPoses)]
+    pub fn watch_poses(&self) -> Result<Vec<f32>, JsError> {
+        let w = self
+            .watch
+            .as_ref()
+            .ok_or_else(|| JsError::new("watchPoses before watchBegin"))?;
+        let parts = self.part_count() as usize;
+        let mut poses = Vec::with_capacity(self.evo.population().size() * parts * 7);
+        w.write_poses(&mut poses);
+        Ok(poses)
+    }
+
+    /// Frames stepped since `watchBegin`.
+    #[wasm_bindgen(js_name = watchFrame)]
+    pub fn watch_frame(&self) -> u32 {
+        self.watch.as_ref().map_or(0, Watch::frame)
+    }
+
+    /// Whether every watched episode is over.
+    #[wasm_bindgen(js_name = watchDone)]
+    pub fn watch_done(&self) -> bool {
+        self.watch.as_ref().is_some_and(Watch::done)
+    }
+
+    /// Raw fitness of every watched creature (final once `watchDone`), the
+    /// same bits `evaluateRange` gives.
+    #[wasm_bindgen(js_name = watchFitness)]
+    pub fn watch_fitness(&self) -> Vec<f64> {
+        self.watch.as_ref().map_or_else(Vec::new, Watch::fitness)
+    }
+
+    /// Flags of every watched creature (0 while still running).
+    #[wasm_bindgen(js_name = watchFlags)]
+    pub fn watch_flags(&self) -> Vec<u8> {
+        self.watch.as_ref().map_or_else(Vec::new, Watch::flags)
+    }
+
+    /// Records the last evaluated generation's champion: frames × parts × 7
+    /// floats (frame 0 = start), the episode it was scored on.
+    #[wasm_bindgen(js_name = recordChampion)]
+    pub fn record_champion(&mut self) -> Result<Vec<f32>, JsError> {
+        Ok(self.record()?.poses.clone())
+    }
+
+    /// The recorded champion's network node values per frame: frames ×
+    /// nodes floats, nodes in `championJson()`'s `nodes` order.
+    #[wasm_bindgen(js_name = championActivations)]
+    pub fn champion_activations(&mut self) -> Result<Vec<f32>, JsError> {
+        Ok(self.record()?.activations.clone())
+    }
+
+    /// The last evaluated generation's champion as genome-file JSON (the
+    /// genome `recordChampion` replays); `"null"` before the first `advance`.
+    #[wasm_bindgen(js_name = championJson)]
+    pub fn champion_json(&self) -> String {
+        self.evo
+            .last_champion()
+            .map_or_else(|| "null".to_string(), |c| c.genome.to_json())
+    }
+
+    /// The run's best genome so far as genome-file JSON, `"null"` before the first `advance`.
+    #[wasm_bindgen(js_name = bestGenomeJson)]
+    pub fn best_genome_json(&self) -> String {
+        self.evo
+            .population()
+            .champion()
+            .map_or_else(|| "null".to_string(), Genome::to_json)
+    }
+
+    /// The whole environment state (population, evaluator, overrides,
+    /// solved record) as bytes; `SimEnvironment.restore` continues bit for bit.
+    pub fn checkpoint(&self) -> Vec<u8> {
+        let task = self.pending.as_ref().unwrap_or(self.evo.task());
+        write_checkpoint(&self.evo, task.evaluator_source(), &self.overrides)
+    }
+
+    /// Restores an environment from `checkpoint()` bytes and the same task
+    /// and creature files.
+    pub fn restore(
+        bytes: &[u8],
+        task_json: &str,
+        creature_json: &str,
+    ) -> Result<SimEnvironment, JsError> {
+        let base = load_task(task_json, creature_json)?;
+        let restored = read_checkpoint(bytes, base).map_err(js)?;
+        Ok(SimEnvironment::around(
+            restored.evolution,
+            restored.overrides,
+        ))
+    }
+}
