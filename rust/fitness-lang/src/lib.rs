@@ -16,6 +16,8 @@
 //! read-only values it is given, and every size is bounded ([`limits`]).
 //! The language itself is described in this crate's `README.md`.
 
+#![warn(missing_docs)]
+
 mod builtins;
 mod compiler;
 mod diagnostic;

@@ -13,7 +13,7 @@
 //! that would close a cycle.
 
 use crate::config::NeatConfig;
-use crate::genome::{ConnectionGene, Genome, NodeGene};
+use crate::genome::{creates_cycle_in, ConnectionGene, CycleScratch, Genome, NodeGene};
 use crate::rng::Rng;
 
 /// Hands out random bits one at a time from a 64-bit word, so that the coin
@@ -140,7 +140,7 @@ fn add_pending(
 ) {
     let mut pairs: Vec<(u32, u32)> = child.connections.iter().map(|c| (c.from, c.to)).collect();
     pairs.sort_unstable();
-    let mut scratch = Vec::new();
+    let mut scratch = CycleScratch::default();
     for gene in pending {
         let key = (gene.from, gene.to);
         let Err(pos) = pairs.binary_search(&key) else {
@@ -159,31 +159,6 @@ fn add_pending(
     child.connections.sort_by_key(|c| c.innovation);
     extra_nodes.sort_unstable();
     extra_nodes.dedup();
-}
-
-/// Is `from` reachable from `to` through `conns`? (Then `from -> to` closes a
-/// cycle.) Only used in feed-forward mode with equal-fitness parents.
-fn creates_cycle_in(conns: &[ConnectionGene], from: u32, to: u32, stack: &mut Vec<u32>) -> bool {
-    if from == to {
-        return true;
-    }
-    stack.clear();
-    stack.push(to);
-    let mut visited: Vec<u32> = vec![to];
-    while let Some(v) = stack.pop() {
-        for c in conns {
-            if c.from == v {
-                if c.to == from {
-                    return true;
-                }
-                if !visited.contains(&c.to) {
-                    visited.push(c.to);
-                    stack.push(c.to);
-                }
-            }
-        }
-    }
-    false
 }
 
 fn merge_nodes(

@@ -548,32 +548,8 @@ impl Genome {
 
     /// Whether adding `from -> to` would close a cycle: is `from` reachable from
     /// `to` along existing connections (enabled or not)?
-    pub(crate) fn creates_cycle(&self, from: u32, to: u32, scratch: &mut Vec<u32>) -> bool {
-        if from == to {
-            return true;
-        }
-        let mut visited = vec![false; self.nodes.len()];
-        scratch.clear();
-        scratch.push(to);
-        if let Some(i) = self.node_index(to) {
-            visited[i] = true;
-        }
-        while let Some(v) = scratch.pop() {
-            for c in &self.connections {
-                if c.from == v {
-                    if c.to == from {
-                        return true;
-                    }
-                    if let Some(i) = self.node_index(c.to) {
-                        if !visited[i] {
-                            visited[i] = true;
-                            scratch.push(c.to);
-                        }
-                    }
-                }
-            }
-        }
-        false
+    pub(crate) fn creates_cycle(&self, from: u32, to: u32, scratch: &mut CycleScratch) -> bool {
+        creates_cycle_in(&self.connections, from, to, scratch)
     }
 
     /// Inserts a node keeping the id order (ids are new, so usually an append).
@@ -620,6 +596,48 @@ impl Genome {
             connections: Vec::new(),
         }
     }
+}
+
+/// Reused buffers of [`creates_cycle_in`], so the check does not allocate
+/// once they have grown to a genome's size.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct CycleScratch {
+    stack: Vec<u32>,
+    /// Node ids already reached, sorted.
+    visited: Vec<u32>,
+}
+
+/// Is `from` reachable from `to` through `conns` (enabled or not)? Then the
+/// connection `from -> to` would close a cycle. One rule for mutation (a
+/// genome's connections) and crossover (a child's while it is assembled).
+pub(crate) fn creates_cycle_in(
+    conns: &[ConnectionGene],
+    from: u32,
+    to: u32,
+    scratch: &mut CycleScratch,
+) -> bool {
+    if from == to {
+        return true;
+    }
+    let CycleScratch { stack, visited } = scratch;
+    stack.clear();
+    visited.clear();
+    stack.push(to);
+    visited.push(to);
+    while let Some(v) = stack.pop() {
+        for c in conns {
+            if c.from == v {
+                if c.to == from {
+                    return true;
+                }
+                if let Err(pos) = visited.binary_search(&c.to) {
+                    visited.insert(pos, c.to);
+                    stack.push(c.to);
+                }
+            }
+        }
+    }
+    false
 }
 
 #[cfg(test)]

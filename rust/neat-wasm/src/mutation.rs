@@ -9,7 +9,7 @@
 //! ([`Genome::validate`]); in feed-forward mode no operator can close a cycle.
 
 use crate::config::NeatConfig;
-use crate::genome::{random_weight, ConnectionGene, Genome, NodeGene, NodeKind};
+use crate::genome::{random_weight, ConnectionGene, CycleScratch, Genome, NodeGene, NodeKind};
 use crate::innovation::InnovationTracker;
 use crate::rng::Rng;
 
@@ -156,7 +156,7 @@ pub fn add_connection(
     }
     let first_sink = g.inputs as usize + 1;
     let sinks = g.nodes.len() - first_sink;
-    let mut scratch = Vec::new();
+    let mut scratch = CycleScratch::default();
     for _ in 0..cfg.add_connection_attempts {
         let from = g.nodes[rng.below(g.nodes.len())].id;
         let to = g.nodes[first_sink + rng.below(sinks)].id;

@@ -776,15 +776,29 @@ mod tests {
             pop.species().len() > 1,
             "tight threshold gives several species"
         );
+        // The first species scores 2, everyone else 1, every generation: after
+        // the first generation nobody improves, so every species stagnates and
+        // only the protected best (the first) may outlive the limit.
+        let best_id = pop.species()[0].id;
         let mut removed = 0;
-        for _ in 0..8 {
-            // Constant fitness: nobody improves after the first generation.
-            let fit = vec![1.0; pop.size()];
+        for generation in 0..8 {
+            let mut fit = vec![1.0; pop.size()];
+            let best = pop
+                .species()
+                .iter()
+                .find(|sp| sp.id == best_id)
+                .expect("the best species is still there");
+            for &m in &best.members {
+                fit[m] = 2.0;
+            }
             let stats = pop.advance(&fit).expect("advance");
             removed += stats.stagnant_species_removed;
+            assert!(
+                pop.species().iter().any(|sp| sp.id == best_id),
+                "generation {generation}: the best species was removed"
+            );
         }
-        assert!(removed > 0);
-        assert!(!pop.species().is_empty());
+        assert!(removed > 0, "stagnant species were removed");
     }
 
     #[test]
