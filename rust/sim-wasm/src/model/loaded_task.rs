@@ -125,6 +125,24 @@ impl LoadedTask {
                 ))
             })
         };
+        // A list of joint names at `at` (all joints when absent), each once.
+        let joint_list = |at: &str, list: Option<&[String]>| -> Result<Vec<usize>, LoadError> {
+            let Some(list) = list else {
+                return Ok((0..creature.joints.len()).collect());
+            };
+            let mut idx = Vec::with_capacity(list.len());
+            for (k, name) in list.iter().enumerate() {
+                let j = joint(format!("{at}[{k}]"), name)?;
+                if idx.contains(&j) {
+                    return Err(terr(Issue::new(
+                        format!("{at}[{k}]"),
+                        format!("joint '{name}' is listed twice"),
+                    )));
+                }
+                idx.push(j);
+            }
+            Ok(idx)
+        };
         let v = |a: [f64; 3]| Vector::new(a[0] as f32, a[1] as f32, a[2] as f32);
         let mut sensors = Vec::with_capacity(task.sensors.len());
         let mut input_count = 0usize;
@@ -132,29 +150,10 @@ impl LoadedTask {
             let at = format!("sensors[{i}]");
             let sensor = match s {
                 SensorDef::Walk => Sensor::Walk,
-                SensorDef::JointOrientation { joints, scale } => {
-                    let idx = match joints {
-                        None => (0..creature.joints.len()).collect(),
-                        Some(list) => {
-                            let mut idx = Vec::with_capacity(list.len());
-                            for (k, name) in list.iter().enumerate() {
-                                let j = joint(format!("{at}.joints[{k}]"), name)?;
-                                if idx.contains(&j) {
-                                    return Err(terr(Issue::new(
-                                        format!("{at}.joints[{k}]"),
-                                        format!("joint '{name}' is listed twice"),
-                                    )));
-                                }
-                                idx.push(j);
-                            }
-                            idx
-                        }
-                    };
-                    Sensor::JointOrientation {
-                        joints: idx,
-                        scale: *scale,
-                    }
-                }
+                SensorDef::JointOrientation { joints, scale } => Sensor::JointOrientation {
+                    joints: joint_list(&format!("{at}.joints"), joints.as_deref())?,
+                    scale: *scale,
+                },
                 SensorDef::Eye {
                     part: p,
                     origin,
@@ -193,23 +192,7 @@ impl LoadedTask {
             }
             sensors.push(sensor);
         }
-        let controlled: Vec<usize> = match &task.controlled_joints {
-            None => (0..creature.joints.len()).collect(),
-            Some(list) => {
-                let mut idx = Vec::with_capacity(list.len());
-                for (k, name) in list.iter().enumerate() {
-                    let j = joint(format!("controlled_joints[{k}]"), name)?;
-                    if idx.contains(&j) {
-                        return Err(terr(Issue::new(
-                            format!("controlled_joints[{k}]"),
-                            format!("joint '{name}' is listed twice"),
-                        )));
-                    }
-                    idx.push(j);
-                }
-                idx
-            }
-        };
+        let controlled = joint_list("controlled_joints", task.controlled_joints.as_deref())?;
         let mut output_offsets = Vec::with_capacity(controlled.len());
         let mut output_count = 0usize;
         for &j in &controlled {

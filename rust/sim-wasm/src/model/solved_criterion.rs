@@ -5,7 +5,9 @@
 
 use crate::files::{ConditionDef, Issue, SolvedDef};
 
-/// A condition resolved against a slot layout.
+/// A condition resolved against a slot layout. The file's `gain` and
+/// `always` are special cases: a `GainOver` whose window is the whole
+/// episode and an `AlwaysRange` without an upper end.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Condition {
     Hold {
@@ -13,14 +15,6 @@ pub(crate) enum Condition {
         other: Option<usize>,
         threshold: f64,
         window_frames: u32,
-    },
-    Gain {
-        slot: usize,
-        at_least: f64,
-    },
-    Always {
-        slot: usize,
-        at_least: f64,
     },
     HoldRange {
         slot: usize,
@@ -87,13 +81,17 @@ impl SolvedCriterion {
                     threshold: *margin,
                     window_frames: window(*last_seconds),
                 },
-                ConditionDef::Gain { slot, at_least } => Condition::Gain {
+                // A gain over the whole episode: the window starts at frame 0.
+                ConditionDef::Gain { slot, at_least } => Condition::GainOver {
                     slot: find(i, "slot", slot)?,
                     at_least: *at_least,
+                    window_frames: frames,
                 },
-                ConditionDef::Always { slot, at_least } => Condition::Always {
+                // At least a value, always: a range without an upper end.
+                ConditionDef::Always { slot, at_least } => Condition::AlwaysRange {
                     slot: find(i, "slot", slot)?,
-                    at_least: *at_least,
+                    min: *at_least,
+                    max: f64::INFINITY,
                 },
                 ConditionDef::HoldBetween {
                     slot,

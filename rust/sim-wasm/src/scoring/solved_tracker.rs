@@ -53,15 +53,6 @@ impl SolvedTracker {
                     let base = other.map_or(0.0, get);
                     get(slot) >= base + threshold
                 }
-                Condition::Gain { slot, .. } => {
-                    let v = get(slot);
-                    if self.frames_seen == 0 {
-                        self.initial[k] = v;
-                    }
-                    self.latest[k] = v;
-                    v.is_finite()
-                }
-                Condition::Always { slot, at_least } => get(slot) >= at_least,
                 Condition::HoldRange { slot, min, max, .. }
                 | Condition::AlwaysRange { slot, min, max } => {
                     let v = get(slot);
@@ -105,12 +96,7 @@ impl SolvedTracker {
                             let window_start = self.last_frame.saturating_sub(window_frames);
                             self.last_fail[k].is_none_or(|f| f <= window_start)
                         }
-                        Condition::Gain { at_least, .. } => {
-                            !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
-                        }
-                        Condition::Always { .. } | Condition::AlwaysRange { .. } => {
-                            !self.ever_failed[k]
-                        }
+                        Condition::AlwaysRange { .. } => !self.ever_failed[k],
                         Condition::GainOver { at_least, .. } => {
                             !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
                         }
