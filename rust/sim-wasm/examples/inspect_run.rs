@@ -5,28 +5,36 @@
 //!
 //! `cargo run --release -p sim-wasm --example inspect_run -- runs/spider-walk-seed1.run.json [--first-solved] [--every 0.25]`
 
+use clap::Parser;
 use sim::episode::Episode;
 use sim::evolution::{evaluate, EvolutionTask, RunFile};
 use sim::model::LoadedTask;
 
+/// Prints what a run's champion does, as text.
+#[derive(Debug, Parser)]
+#[command(name = "inspect_run")]
+struct Args {
+    /// The run file (`evolve` writes it)
+    #[arg(value_name = "FILE.run.json")]
+    path: String,
+    /// Show the champion of the first solved generation instead of the run's champion
+    #[arg(long)]
+    first_solved: bool,
+    /// Seconds between two printed frames
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.5)]
+    every: f64,
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else {
-        eprintln!("usage: inspect_run FILE.run.json [--first-solved] [--every SECONDS]");
-        std::process::exit(2);
-    };
-    let every: f64 = args
-        .iter()
-        .position(|a| a == "--every")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0.5);
+    let args = Args::parse();
+    let path = &args.path;
+    let every = args.every;
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let run = RunFile::from_json(&text, path).unwrap_or_else(|e| panic!("{e}"));
     let loaded = LoadedTask::new(run.task_definition.clone(), run.creature_definition.clone())
         .unwrap_or_else(|e| panic!("{e}"));
     let task = EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"));
-    let entry = if args.iter().any(|a| a == "--first-solved") {
+    let entry = if args.first_solved {
         run.first_solved
             .clone()
             .unwrap_or_else(|| panic!("the run was never solved"))

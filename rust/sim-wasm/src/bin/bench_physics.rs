@@ -10,11 +10,13 @@
 //! Run: `cargo run --release -p sim-wasm --bin bench_physics -- [--all] [--seconds S]
 //! [--task NAME] [--dir FOLDER] [--settings ITERSxPGS]`
 
+use clap::Parser;
 use sim::episode::{run_episode, Brain};
 use sim::episode::{ConstantBrain, SineBrain};
 use sim::files;
 use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
 use sim::scoring::ValueTimesTime;
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// Builds a fresh scripted brain for each episode.
@@ -66,30 +68,35 @@ fn bench(
     (per_s, ms_per_episode, clock)
 }
 
+/// Physics speed of every built-in creature: creature-steps per second on one core.
+#[derive(Debug, Parser)]
+#[command(name = "bench_physics")]
+struct Args {
+    /// Also measure the alternative engine settings of docs/creatures.md
+    #[arg(long)]
+    all: bool,
+    /// Seconds of episodes per measurement (at least)
+    #[arg(long, value_name = "S", default_value_t = 1.5)]
+    seconds: f64,
+    /// Only this task
+    #[arg(long, value_name = "NAME")]
+    task: Option<String>,
+    /// Folder of the task and creature files (default web/public/creatures)
+    #[arg(long, value_name = "FOLDER")]
+    dir: Option<PathBuf>,
+    /// Solver and PGS iterations of the default settings, e.g. 4x1
+    #[arg(long, value_name = "ITERSxPGS")]
+    settings: Option<String>,
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let all = args.iter().any(|a| a == "--all");
-    let min_seconds = args
-        .iter()
-        .position(|a| a == "--seconds")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1.5);
-    let flag = |name: &str| {
-        args.iter()
-            .position(|a| a == name)
-            .and_then(|i| args.get(i + 1))
-            .cloned()
-    };
-    let dir = flag("--dir")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(files::creatures_dir);
-    let only = flag("--task");
+    let args = Args::parse();
+    let all = args.all;
+    let min_seconds = args.seconds;
+    let dir = args.dir.clone().unwrap_or_else(files::creatures_dir);
+    let only = args.task.clone();
     let mut default = PhysicsSettings::default();
-    if let Some((i, p)) = flag("--settings")
-        .as_deref()
-        .and_then(|s| s.split_once('x'))
-    {
+    if let Some((i, p)) = args.settings.as_deref().and_then(|s| s.split_once('x')) {
         default.solver_iterations = i.parse().unwrap_or(default.solver_iterations);
         default.pgs_iterations = p.parse().unwrap_or(default.pgs_iterations);
     }

@@ -19,8 +19,9 @@
 //! `null` when the cap was reached. Steps per second per core = creature
 //! physics steps of the whole benchmark / wall seconds / threads.
 
+use clap::Parser;
 use serde::Serialize;
-use sim::cli::{load_task_arg, usage, with_threads, FlagSpec, Flags};
+use sim::cli::{load_task_arg, with_threads};
 use sim::evolution::{Evolution, EvolutionTask};
 use std::process::ExitCode;
 
@@ -36,41 +37,27 @@ const DEFAULT_CAP: u64 = 100;
 /// Cap in `--quick` mode.
 const QUICK_CAP: u64 = 20;
 
-const SPEC: [FlagSpec; 6] = [
-    FlagSpec {
-        name: "--quick",
-        value: None,
-        help: "one seed and at most 20 generations per task (development)",
-    },
-    FlagSpec {
-        name: "--seeds",
-        value: Some("N"),
-        help: "seeds per task, 1..N (default 5, --quick 1)",
-    },
-    FlagSpec {
-        name: "--tasks",
-        value: Some("A,B"),
-        help: "comma-separated task names or paths (default: the four built-in tasks)",
-    },
-    FlagSpec {
-        name: "--threads",
-        value: Some("T"),
-        help: "worker threads (default 2, both cores of the reference machine)",
-    },
-    FlagSpec {
-        name: "--generations",
-        value: Some("N"),
-        help: "generation cap for every task (default: the paper's, else 100; --quick 20)",
-    },
-    FlagSpec {
-        name: "--help",
-        value: None,
-        help: "show this help",
-    },
-];
-
-const ABOUT: &str =
-    "Evolves each task over several seeds: generations to solve, physics speed, time per generation.";
+/// Evolves each task over several seeds: generations to solve, physics speed, time per generation.
+#[derive(Debug, Parser)]
+#[command(name = "bench_tasks")]
+struct Args {
+    /// One seed and at most 20 generations per task (development)
+    #[arg(long)]
+    quick: bool,
+    /// Seeds per task, 1..N (default 5, --quick 1)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1000))]
+    seeds: Option<u64>,
+    /// Comma-separated task names or paths (default: the four built-in tasks)
+    #[arg(long, value_name = "A,B")]
+    tasks: Option<String>,
+    /// Worker threads (default 2, both cores of the reference machine)
+    #[arg(long, value_name = "T", default_value_t = 2,
+          value_parser = clap::value_parser!(u64).range(1..=1024))]
+    threads: u64,
+    /// Generation cap for every task (default: the paper's, else 100; --quick 20)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+    generations: Option<u64>,
+}
 
 /// One line of the final JSON.
 #[derive(Serialize)]
@@ -89,20 +76,12 @@ struct Output {
     tasks: Vec<TaskResult>,
 }
 
-fn run(args: &[String]) -> Result<(), String> {
-    let flags = Flags::parse(args, &SPEC)?;
-    if flags.has("--help") {
-        print!("{}", usage("bench_tasks", ABOUT, &SPEC));
-        return Ok(());
-    }
-    let quick = flags.has("--quick");
-    let seeds = flags.number("--seeds", if quick { 1 } else { 5 }, 1, 1000)?;
-    let threads = flags.number("--threads", 2, 1, 1024)? as usize;
-    let cap_override = match flags.get("--generations") {
-        Some(_) => Some(flags.number("--generations", 1, 1, 1_000_000)?),
-        None => None,
-    };
-    let tasks: Vec<(String, Option<u64>)> = match flags.get("--tasks") {
+fn run(args: &Args) -> Result<(), String> {
+    let quick = args.quick;
+    let seeds = args.seeds.unwrap_or(if quick { 1 } else { 5 });
+    let threads = args.threads as usize;
+    let cap_override = args.generations;
+    let tasks: Vec<(String, Option<u64>)> = match &args.tasks {
         Some(list) => list
             .split(',')
             .filter(|s| !s.is_empty())
@@ -197,8 +176,7 @@ fn run(args: &[String]) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    match run(&Args::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("bench_tasks: {e}");

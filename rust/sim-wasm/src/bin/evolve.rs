@@ -9,94 +9,59 @@
 //! seed, champion genome, per-generation statistics and species champions
 //! (`sim::evolution::RunFile`). Results do not depend on `--threads`.
 
+use clap::Parser;
 use sim::cli::{
-    generation_line, load_task_arg, usage, variety_summary, with_threads, FlagSpec, Flags,
-    ProgressBar,
+    generation_line, load_task_arg, progress_bar, variety_summary, with_threads, MappingArg,
 };
 use sim::evolution::{Evolution, EvolutionTask, RunFile};
-use sim::files::MotorMapping;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-const SPEC: [FlagSpec; 8] = [
-    FlagSpec {
-        name: "--task",
-        value: Some("NAME|PATH"),
-        help: "built-in task name (quadbot-stand, spiderbot-stand, spider-walk, humanoid-arm) or a .task.json path",
-    },
-    FlagSpec {
-        name: "--generations",
-        value: Some("N"),
-        help: "generations to run at most (default 60)",
-    },
-    FlagSpec {
-        name: "--seed",
-        value: Some("S"),
-        help: "run seed, a whole number (default 1)",
-    },
-    FlagSpec {
-        name: "--threads",
-        value: Some("T"),
-        help: "worker threads (default: all cores); results do not depend on it",
-    },
-    FlagSpec {
-        name: "--out",
-        value: Some("FILE"),
-        help: "run file to write (default runs/<task>-seed<seed>.run.json)",
-    },
-    FlagSpec {
-        name: "--until-solved",
-        value: None,
-        help: "stop at the first generation whose champion meets the task's solved criterion",
-    },
-    FlagSpec {
-        name: "--mapping",
-        value: Some("paper|compact"),
-        help: "motor mapping: paper = 6 outputs per joint (eq. 1), compact = 2 per DOF (default: the task's)",
-    },
-    FlagSpec {
-        name: "--help",
-        value: None,
-        help: "show this help",
-    },
-];
+/// Evolves a creature controller with NEAT on a task, headless, and saves the run.
+#[derive(Debug, Parser)]
+#[command(name = "evolve")]
+struct Args {
+    /// Built-in task name (quadbot-stand, spiderbot-stand, spider-walk, humanoid-arm) or a .task.json path
+    #[arg(long, value_name = "NAME|PATH")]
+    task: String,
+    /// Generations to run at most
+    #[arg(long, value_name = "N", default_value_t = 60,
+          value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+    generations: u64,
+    /// Run seed, a whole number
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Worker threads (default: all cores); results do not depend on it
+    #[arg(long, value_name = "T", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    threads: Option<u64>,
+    /// Run file to write (default runs/<task>-seed<seed>.run.json)
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Stop at the first generation whose champion meets the task's solved criterion
+    #[arg(long)]
+    until_solved: bool,
+    /// Motor mapping: paper = 6 outputs per joint (eq. 1), compact = 2 per DOF (default: the task's)
+    #[arg(long, value_enum)]
+    mapping: Option<MappingArg>,
+}
 
-const ABOUT: &str =
-    "Evolves a creature controller with NEAT on a task, headless, and saves the run.";
-
-fn run(args: &[String]) -> Result<(), String> {
-    let flags = Flags::parse(args, &SPEC)?;
-    if flags.has("--help") {
-        print!("{}", usage("evolve", ABOUT, &SPEC));
-        return Ok(());
-    }
-    let task_arg = flags
-        .get("--task")
-        .ok_or("`--task` is required, e.g. --task quadbot-stand")?;
-    let generations = flags.number("--generations", 60, 1, 1_000_000)?;
-    let seed = flags.number("--seed", 1, 0, u64::MAX)?;
+fn run(args: &Args) -> Result<(), String> {
+    let seed = args.seed;
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let threads = flags.number("--threads", cores, 1, 1024)? as usize;
-    let until_solved = flags.has("--until-solved");
-    let loaded = load_task_arg(task_arg).map_err(|e| e.to_string())?;
+    let threads = args.threads.unwrap_or(cores) as usize;
+    let generations = args.generations;
+    let loaded = load_task_arg(&args.task).map_err(|e| e.to_string())?;
     let mut task = EvolutionTask::new(loaded).map_err(|e| match e {
         sim::evolution::TaskError::Evaluator(ev) => ev.render(),
         other => other.to_string(),
     })?;
-    if let Some(m) = flags.get("--mapping") {
-        let mapping = match m {
-            "paper" => MotorMapping::Paper,
-            "compact" => MotorMapping::Compact,
-            other => {
-                return Err(format!(
-                    "`--mapping` must be `paper` or `compact`, got `{other}`"
-                ))
-            }
-        };
-        task = task.with_mapping(mapping).map_err(|e| e.to_string())?;
+    if let Some(mapping) = args.mapping {
+        task = task
+            .with_mapping(mapping.into())
+            .map_err(|e| e.to_string())?;
     }
-    let out = flags.get("--out").map(PathBuf::from).unwrap_or_else(|| {
+    let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-seed{seed}.run.json", task.name()))
     });
     let loaded = task.loaded();
@@ -113,25 +78,22 @@ fn run(args: &[String]) -> Result<(), String> {
     println!("solved when: {}", loaded.task().solved.description);
     let mut evolution = Evolution::new(task, seed).map_err(|e| e.to_string())?;
     let started = Instant::now();
-    let mut bar = ProgressBar::new(generations);
-    bar.set(0, "evaluating generation 0");
+    let bar = progress_bar(generations);
+    bar.set_message("evaluating generation 0");
     for g in 0..generations {
         let report = with_threads(threads, || evolution.step())?
             .map_err(|e| format!("generation {g}: {e}"))?;
-        bar.clear();
-        println!("{}", generation_line(&report));
-        bar.set(
-            g + 1,
-            &format!(
-                "best {:.3}, {} species",
-                report.neat.best_fitness, report.neat.species_count
-            ),
-        );
-        if until_solved && report.champion_solved {
+        bar.suspend(|| println!("{}", generation_line(&report)));
+        bar.set_position(g + 1);
+        bar.set_message(format!(
+            "best {:.3}, {} species",
+            report.neat.best_fitness, report.neat.species_count
+        ));
+        if args.until_solved && report.champion_solved {
             break;
         }
     }
-    bar.clear();
+    bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     match evolution.first_solved() {
         Some(f) => println!(
@@ -189,8 +151,7 @@ fn champion_report(evolution: &Evolution) -> Option<String> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    match run(&Args::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("evolve: {e}");

@@ -14,6 +14,7 @@
 //!
 //! Run: `cargo run --release -p sim-wasm --bin joint_choice`
 
+use clap::Parser;
 use sim::episode::{Brain, Episode};
 use sim::episode::{ConstantBrain, SineBrain};
 use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
@@ -116,7 +117,13 @@ fn pose_target(name: &str, task: &LoadedTask) -> Vec<[f32; 3]> {
     t
 }
 
+/// Measures Rapier impulse joints against multibody joints on the built-in creatures.
+#[derive(Debug, Parser)]
+#[command(name = "joint_choice")]
+struct Args {}
+
 fn main() {
+    Args::parse();
     println!("| task | joints | iters×pgs | scenario | broken | drift m | err° | jitter m/s | root y m | steps/s |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
     for name in [

@@ -23,19 +23,12 @@ const MAX_TEXT: usize = 1 << 20;
 const MAX_BLOB: usize = 256 << 20;
 
 /// Why checkpoint bytes could not be restored (the message names the field).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
 pub struct CheckpointError {
     /// What is wrong.
     pub message: String,
 }
-
-impl fmt::Display for CheckpointError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for CheckpointError {}
 
 fn err(e: impl fmt::Display) -> CheckpointError {
     CheckpointError {

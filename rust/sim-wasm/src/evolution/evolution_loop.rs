@@ -403,21 +403,12 @@ impl Evolution {
 }
 
 /// Why a generation could not be run.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum StepError {
     /// A genome did not fit the task (never for genomes this run made).
+    #[error("{0}")]
     Evaluate(EvaluateError),
     /// NEAT refused the fitness (never for finite fitness).
+    #[error("{0}")]
     Neat(NeatError),
 }
-
-impl std::fmt::Display for StepError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            StepError::Evaluate(e) => write!(f, "{e}"),
-            StepError::Neat(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for StepError {}

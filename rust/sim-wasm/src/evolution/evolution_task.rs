@@ -15,34 +15,18 @@ use crate::model::LoadedTask;
 use crate::scoring::{compile_evaluator, EvaluatorError};
 use fitness_lang::{Diagnostic, Program};
 use neat::NeatConfig;
-use std::fmt;
 use std::sync::Arc;
 
 /// Why a task cannot be evolved.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum TaskError {
     /// A task or creature file is malformed or inconsistent (including a bad
     /// `neat` override, located at `neat.<key>`).
-    Load(LoadError),
+    #[error("{0}")]
+    Load(#[from] LoadError),
     /// The evaluator does not compile.
+    #[error("{0}")]
     Evaluator(EvaluatorError),
-}
-
-impl fmt::Display for TaskError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            TaskError::Load(e) => write!(f, "{e}"),
-            TaskError::Evaluator(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for TaskError {}
-
-impl From<LoadError> for TaskError {
-    fn from(e: LoadError) -> Self {
-        TaskError::Load(e)
-    }
 }
 
 /// NEAT keys a task sets through its own fields, not through `neat`.

@@ -15,7 +15,6 @@ use crate::episode::{run_episode, EpisodeResult};
 use crate::scoring::ProgramScorer;
 use fitness_lang::ProgramState;
 use neat::{Genome, Network};
-use std::fmt;
 
 /// Bits of an evaluation's flag byte (what the browser's helper workers pass
 /// back next to each fitness).
@@ -107,19 +106,12 @@ pub struct Scores {
 }
 
 /// A genome that does not fit the task.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
 pub struct EvaluateError {
     /// What is wrong.
     pub message: String,
 }
-
-impl fmt::Display for EvaluateError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.message)
-    }
-}
-
-impl std::error::Error for EvaluateError {}
 
 /// Checks that `genome` has the task's input and output counts.
 pub fn check_genome(genome: &Genome, task: &EvolutionTask) -> Result<(), EvaluateError> {

@@ -133,19 +133,9 @@ pub struct RunFile {
 }
 
 /// Reasons a run cannot be written yet.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("no generation was evaluated, so there is no champion to save")]
 pub struct NoGenerations;
-
-impl std::fmt::Display for NoGenerations {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "no generation was evaluated, so there is no champion to save"
-        )
-    }
-}
-
-impl std::error::Error for NoGenerations {}
 
 /// Pairwise behaviour distances among species champions.
 pub fn species_variety(evolution: &Evolution) -> Variety {

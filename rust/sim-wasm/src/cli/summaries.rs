@@ -1,0 +1,63 @@
+//! Human-readable run summaries: one line per generation, and the species
+//! champions' behaviours and the distances between them at the end.
+
+use crate::evolution::{flags, species_variety, Evolution, GenerationReport};
+
+/// One line of statistics for a generation.
+pub fn generation_line(r: &GenerationReport) -> String {
+    let solved = if r.champion_solved {
+        "yes".to_string()
+    } else if r.solved_count > 0 {
+        format!("no ({} others)", r.solved_count)
+    } else {
+        "no".to_string()
+    };
+    let broken = if r.broken_count > 0 {
+        format!("  broken {}", r.broken_count)
+    } else {
+        String::new()
+    };
+    format!(
+        "gen {:>4}  best {:>10.3}  mean {:>10.3}  species {:>3}  solved {solved:<12} {:>6.2} s{broken}",
+        r.neat.generation, r.neat.best_fitness, r.neat.mean_fitness, r.neat.species_count, r.wall_seconds
+    )
+}
+
+/// The end-of-run summary: species, each champion's behaviour, distances.
+pub fn variety_summary(evolution: &Evolution) -> String {
+    let names = evolution.task().loaded().behaviour_spec();
+    let champions = evolution.species_champions();
+    let mut out = format!(
+        "{} species in the last generation; champion behaviours ({}):\n",
+        champions.len(),
+        names.names().join(", ")
+    );
+    for c in champions {
+        let v: Vec<String> = c.behaviour.iter().map(|x| format!("{x:.2}")).collect();
+        out.push_str(&format!(
+            "  species {:>3} ({:>3} members) fitness {:>10.3} solved {:<3} [{}]\n",
+            c.species,
+            c.size,
+            c.fitness,
+            if c.flags & flags::SOLVED != 0 {
+                "yes"
+            } else {
+                "no"
+            },
+            v.join(", ")
+        ));
+    }
+    let variety = species_variety(evolution);
+    if champions.len() > 1 {
+        out.push_str("behaviour distances between species champions:\n");
+        for (c, row) in champions.iter().zip(&variety.matrix) {
+            let cells: Vec<String> = row.iter().map(|d| format!("{d:>6.2}")).collect();
+            out.push_str(&format!("  {:>3} {}\n", c.species, cells.join(" ")));
+        }
+        out.push_str(&format!(
+            "mean distance {:.3}, min distance {:.3}\n",
+            variety.mean, variety.min
+        ));
+    }
+    out
+}
