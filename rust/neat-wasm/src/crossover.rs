@@ -13,7 +13,8 @@
 //! that would close a cycle.
 
 use crate::config::NeatConfig;
-use crate::genome::{creates_cycle_in, ConnectionGene, CycleScratch, Genome, NodeGene};
+use crate::cycles::{creates_cycle_in, CycleScratch};
+use crate::genome::{ConnectionGene, Genome, NodeGene};
 use crate::rng::Rng;
 
 /// Hands out random bits one at a time from a 64-bit word, so that the coin

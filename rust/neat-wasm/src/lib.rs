@@ -28,6 +28,7 @@ pub mod activation;
 pub mod binary;
 pub mod config;
 pub mod crossover;
+mod cycles;
 pub mod error;
 pub mod experiments;
 pub mod format;

@@ -9,7 +9,8 @@
 //! ([`Genome::validate`]); in feed-forward mode no operator can close a cycle.
 
 use crate::config::NeatConfig;
-use crate::genome::{random_weight, ConnectionGene, CycleScratch, Genome, NodeGene, NodeKind};
+use crate::cycles::CycleScratch;
+use crate::genome::{random_weight, ConnectionGene, Genome, NodeGene, NodeKind};
 use crate::innovation::InnovationTracker;
 use crate::rng::Rng;
 
