@@ -147,7 +147,7 @@ pub struct BodyPlan {
 impl BodyPlan {
     /// The body plan of a validated creature, or the first geometric problem
     /// (anchors, rest pose, overlaps) located in the creature file. Built once
-    /// per load, by [`crate::model::LoadedTask::new`].
+    /// per load, by `LoadedTask::new`.
     pub fn of(def: &CreatureDef) -> Result<BodyPlan, LoadError> {
         BodyPlan::build(def).map_err(|i| def.source.error(i))
     }

@@ -1,6 +1,6 @@
 //! The seam where the evaluator language plugs into an episode: a
 //! [`Scorer`] sees every frame's slot values and accumulates the fitness (a
-//! compiled fitness-lang program in [`crate::scoring::ProgramScorer`]; the
+//! compiled fitness-lang program in `ProgramScorer` (`program.rs`); the
 //! paper's hand-written scorers in physics tests).
 
 /// A per-frame fitness accumulator (what the evaluator language compiles to).
