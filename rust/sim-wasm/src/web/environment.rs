@@ -106,10 +106,11 @@ impl SimEnvironment {
         self.evo.task().loaded().frames()
     }
 
-    /// Seconds per physics frame (from the task file).
+    /// Seconds per physics frame, as the task file gives it (the f64 value,
+    /// not the f32 the physics steps with, so `frames × dt` is the episode).
     #[wasm_bindgen(js_name = dtSeconds)]
     pub fn dt_seconds(&self) -> f64 {
-        f64::from(self.evo.task().loaded().dt())
+        self.evo.task().loaded().task().dt_seconds
     }
 
     /// Rigid parts per creature (7 pose floats each).
