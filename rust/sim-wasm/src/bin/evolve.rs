@@ -35,8 +35,11 @@ struct Args {
     /// Worker threads (default: all cores); results do not depend on it
     #[arg(long, value_name = "T", value_parser = clap::value_parser!(u64).range(1..=1024))]
     threads: Option<u64>,
-    /// Run file to write (default runs/<task>-seed<seed>.run.json)
-    #[arg(long, value_name = "FILE")]
+    #[arg(
+        long,
+        value_name = "FILE",
+        help = "Run file to write (default runs/<task>-seed<seed>.run.json)"
+    )]
     out: Option<PathBuf>,
     /// Stop at the first generation whose champion meets the task's solved criterion
     #[arg(long)]

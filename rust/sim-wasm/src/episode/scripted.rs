@@ -10,7 +10,7 @@ use crate::model::LoadedTask;
 
 /// The output vector that makes the controlled joints target `angles`
 /// (radians per joint, creature order) at zero velocity — the inverse of
-/// [`super::motors::targets`]. Angles outside the limits are clamped.
+/// `motors::targets`. Angles outside the limits are clamped.
 pub fn outputs_for_pose(task: &LoadedTask, angles: &[[f32; 3]]) -> Vec<f32> {
     let mut out = vec![0.5f32; task.output_count()];
     let plan = task.body_plan();
