@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { FitnessAssembler, scheduleChunks, type Chunk } from '../web/src/workers/chunking';
+import { FitnessAssembler, scheduleChunks, type Chunk } from '../web/src/workers/env/chunking';
 
 /** A stand-in for pure genome evaluation: fitness depends on the index only. */
 const fitnessOf = (i: number): number => Math.sin(i * 12.9898) * 43758.5453;

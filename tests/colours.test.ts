@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { hslToRgb, mixRgb, parseHexColour, speciesCss, speciesHue, speciesRgb } from '../web/src/farm/colours';
+import { mixRgb, parseHexColour, speciesCss, speciesHue, speciesRgb } from '../web/src/ui/colours';
 
 describe('species colours', () => {
   it('are stable per id and spread apart for neighbouring ids', () => {
@@ -16,8 +16,10 @@ describe('species colours', () => {
   });
 
   it('convert HSL and hex correctly', () => {
-    expect(hslToRgb(0, 1, 0.5).map((v) => Math.round(v * 255))).toEqual([255, 0, 0]);
-    expect(hslToRgb(120, 1, 0.25).map((v) => Math.round(v * 255))).toEqual([0, 128, 0]);
+    // hsl(0.0 62% 56%) and hsl(137.5 62% 56%): the first two species, as CSS would draw them.
+    expect(speciesCss(0)).toBe('hsl(28.0 62% 56%)');
+    expect(speciesRgb(0).map((v) => Math.round(v * 255))).toEqual([212, 138, 73]);
+    expect(speciesCss(7, 0.5)).toBe('hsl(270.6 62% 56% / 0.5)');
     expect(parseHexColour('#ff8000')).toEqual([1, 128 / 255, 0]);
     expect(parseHexColour('orange')).toEqual([0.6, 0.6, 0.6]);
     expect(mixRgb([0, 0, 0], [1, 1, 1], 0.25)).toEqual([0.25, 0.25, 0.25]);

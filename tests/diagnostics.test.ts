@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { diagnosticOffsets, formatDiagnostic, lineStarts, offsetOf, parseDiagnosticsJson } from '../web/src/farm/diagnostics';
+import { diagnosticOffsets, formatDiagnostic, lineStarts, offsetOf } from '../web/src/ui/diagnostics';
+import { parseDiagnosticsJson } from '../web/src/workers/diagnostics-json';
 
 describe('reading the checker’s diagnostics', () => {
   it('accepts both spellings of the end position', () => {

@@ -1,26 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import { EnvModel } from '../web/src/farm/env-model';
-import type { EnvInfo, GenerationReport } from '../web/src/workers/protocol';
+import type { EnvInfo, GenerationReport } from '../web/src/protocol/env';
 
-const info: EnvInfo = { inputCount: 1, outputCount: 48, populationSize: 10, partCount: 9, partShapesJson: '[]', frames: 300, dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+const info: EnvInfo = { populationSize: 10, partShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
 
 function report(generation: number, solvedCount = 0): GenerationReport {
   return {
     generation,
     best: 1 + generation,
     mean: 0.5 + generation / 2,
-    bestEver: 1 + generation,
     species: [
       { id: 1, size: 6, best: 1 },
       { id: 2, size: 4, best: 0.5 },
     ],
     solvedCount,
     firstSolvedGeneration: solvedCount > 0 ? 1 : null,
-    brokenCount: 0,
-    championNodes: 50,
-    championHidden: 1,
-    championConnections: 49,
-    evaluations: 10 * (generation + 1),
     evaluateMs: 500,
     busyMs: 950,
     advanceMs: 2,

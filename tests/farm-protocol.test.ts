@@ -1,18 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import {
-  isChampionReplay,
-  isEnvInit,
-  isEnvToHelper,
-  isEnvToMain,
-  isHelperToEnv,
-  isLintToMain,
-  isMainToEnv,
-  isMainToLint,
-  MAX_EVALUATOR_CHARS,
-  type ChampionReplay,
-  type EnvInit,
-  type GenerationReport,
-} from '../web/src/workers/protocol';
+import { isChampionReplay, isEnvInit, isEnvToMain, isMainToEnv, type ChampionReplay, type EnvInit, type GenerationReport } from '../web/src/protocol/env';
+import { isEnvToHelper, isHelperToEnv } from '../web/src/protocol/helper';
+import { isLintToMain, isMainToLint } from '../web/src/protocol/lint';
+import { MAX_EVALUATOR_CHARS } from '../web/src/protocol/views';
 
 /** The smallest valid WASM module: magic and version. */
 const module = new WebAssembly.Module(new Uint8Array([0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00]));
@@ -33,15 +23,9 @@ const report: GenerationReport = {
   generation: 3,
   best: 10,
   mean: Number.NaN,
-  bestEver: 10,
   species: [{ id: 1, size: 77, best: 10 }],
   solvedCount: 0,
   firstSolvedGeneration: null,
-  brokenCount: 0,
-  championNodes: 51,
-  championHidden: 1,
-  championConnections: 50,
-  evaluations: 308,
   evaluateMs: 812.5,
   busyMs: 1600,
   advanceMs: 1.2,
@@ -52,7 +36,6 @@ const report: GenerationReport = {
 
 const replay: ChampionReplay = {
   generation: 3,
-  fitness: 10,
   species: 1,
   frameCount: 2,
   partCount: 3,
@@ -85,14 +68,14 @@ describe('main ↔ environment messages', () => {
 
   it('accepts every environment event', () => {
     const envId = 1;
-    const info = { inputCount: 1, outputCount: 48, populationSize: 77, partCount: 9, partShapesJson: '[]', frames: 300, dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+    const info = { populationSize: 77, partShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
     expect(isEnvToMain({ type: 'env/ready', envId, info })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3, finishing: false })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: false, mode: 'turbo', generation: 3, finishing: true })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(false);
     expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
     expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(true);
-    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 2, totalFrames: 300, species: new Uint32Array([1, 2]) })).toBe(true);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 2, species: new Uint32Array([1, 2]) })).toBe(true);
     expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 12, poses: new Float32Array(14) })).toBe(true);
     expect(isEnvToMain({ type: 'env/replay', envId, replay })).toBe(true);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 1, column: 2, endLine: 1, endColumn: 5, message: 'm' }], fromGeneration: 4 })).toBe(true);
@@ -106,7 +89,7 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 80, total: 77 })).toBe(false);
     expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, workers: 0 }, network: null })).toBe(false);
     expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null })).toBe(false);
-    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 3, totalFrames: 300, species: new Uint32Array(2) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 3, species: new Uint32Array(2) })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: new Float32Array(10) })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);

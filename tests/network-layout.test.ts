@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { layoutNetwork, linkColour, linkWidth, MAX_LINK_WIDTH, MIN_LINK_WIDTH } from '../web/src/ui/network-layout';
-import type { NetworkView } from '../web/src/workers/protocol';
+import type { NetworkView } from '../web/src/protocol/views';
 
 const box = { width: 400, height: 200, padding: 20 };
 

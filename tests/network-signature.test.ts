@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { networkSignature } from '../web/src/ui/network-diagram';
-import type { NetworkView } from '../web/src/workers/protocol';
+import type { NetworkView } from '../web/src/protocol/views';
 
 const net: NetworkView = {
   nodes: [

@@ -1,11 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import {
-  isMainToWorker,
-  isWorkerToMain,
-  isXorRunSettings,
-  MAX_GENERATIONS_LIMIT,
-  type XorProgress,
-} from '../web/src/workers/protocol';
+import { isMainToWorker, isWorkerToMain, isXorRunSettings, MAX_GENERATIONS_LIMIT, type XorProgress } from '../web/src/protocol/xor';
 
 const progress: XorProgress = {
   generation: 3,

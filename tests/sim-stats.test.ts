@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parseSimGenerationStats } from '../web/src/farm/sim-stats';
+import { parseSimGenerationStats } from '../web/src/workers/env/sim-stats';
 
 const NEAT = {
   generation: 4,

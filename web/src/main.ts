@@ -6,7 +6,7 @@
 import './ui/theme.css';
 import { h, setChildren } from './ui/dom';
 import { pageForHash, type PageDefinition } from './ui/page';
-import { farmPage } from './farm/farm-page';
+import { farmPage } from './farm/page/farm-page';
 import { xorPage } from './xor/xor-page';
 
 /** Every page, in navigation order; the first is the default. */

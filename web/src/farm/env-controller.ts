@@ -8,7 +8,8 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, EnvToMain, EvaluatorDiagnostic, NetworkView, SpeedMode } from '../workers/protocol';
+import type { ChampionReplay, EnvToMain } from '../protocol/env';
+import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from './part-shapes';

@@ -7,7 +7,8 @@
  * this logic is unit-tested without a browser. Pure data, no DOM.
  */
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
-import type { EnvInfo, EvaluatorDiagnostic, GenerationReport, SpeedMode } from '../workers/protocol';
+import type { EnvInfo, GenerationReport } from '../protocol/env';
+import type { EvaluatorDiagnostic, SpeedMode } from '../protocol/views';
 import { SpeciesHistory } from './species-history';
 import type { CreatureTaskId } from './tasks';
 

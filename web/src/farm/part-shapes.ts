@@ -4,7 +4,7 @@
  * a geometry, so the farm view draws each distinct part shape with one
  * InstancedMesh for the whole generation. Pure, no three.js.
  */
-import type { RenderPart } from '../workers/protocol';
+import type { RenderPart } from '../protocol/render';
 
 /** One part as the renderer draws it; sizes in metres (the type travels to the render worker). */
 export type PartShape = RenderPart;

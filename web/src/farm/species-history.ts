@@ -6,28 +6,13 @@
  * species of the run get a band each, the rest share one "other" band, so a
  * long run with hundreds of species stays readable. Pure data, no DOM.
  */
-import type { SpeciesReport } from '../workers/protocol';
+import type { SpeciesReport } from '../protocol/views';
+import type { StackedBand, StackedSpecies } from '../ui/charts';
 
 interface Entry {
   generation: number;
   /** [species id, size] pairs. */
   sizes: Array<[number, number]>;
-}
-
-/** One band of the stacked chart. */
-export interface StackedBand {
-  /** Species id, or null for the band of all other species. */
-  id: number | null;
-  /** Members per kept generation. */
-  size: number[];
-  /** Top edge of the band: this band plus all bands below it. */
-  top: number[];
-}
-
-/** The chart's data: x values and bands, bottom band first. */
-export interface StackedSpecies {
-  generations: number[];
-  bands: StackedBand[];
 }
 
 export class SpeciesHistory {

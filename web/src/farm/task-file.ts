@@ -7,7 +7,7 @@
  * checks only the fields it uses and names the first bad one, because the
  * file comes from the network.
  */
-import { MAX_FILE_CHARS } from '../workers/protocol';
+import { MAX_FILE_CHARS } from '../protocol/views';
 
 /** The task fields the page uses. */
 export interface TaskDefaults {

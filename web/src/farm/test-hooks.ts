@@ -3,7 +3,8 @@
  * tests and the benchmark read instead of scraping the page. Nothing here
  * can change the page's state.
  */
-import type { SceneStats, SpeedMode } from '../workers/protocol';
+import type { SceneStats } from '../protocol/render';
+import type { SpeedMode } from '../protocol/views';
 import type { EnvStatus, RecentGeneration } from './env-model';
 
 /** The browser tests' and the benchmark's read-only view of the page. */

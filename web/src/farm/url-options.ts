@@ -16,7 +16,7 @@
  *
  * Unknown keys and bad values are reported (the page shows them), never fatal.
  */
-import { MAX_HELPERS, type SpeedMode } from '../workers/protocol';
+import { MAX_HELPERS, type SpeedMode } from '../protocol/views';
 import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from './task-file';
 import { isCreatureTaskId, type CreatureTaskId } from './tasks';
 

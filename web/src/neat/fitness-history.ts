@@ -4,7 +4,7 @@
  * newest), so a run of any length costs O(capacity) to store and to post to
  * the page, while the chart keeps the curve's shape. Pure data, no DOM.
  */
-import type { FitnessHistory } from '../workers/protocol';
+import type { FitnessHistory } from '../protocol/views';
 
 export class FitnessHistoryRecorder {
   private generations: number[] = [];

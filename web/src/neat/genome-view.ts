@@ -10,7 +10,7 @@
  * as `{ genome: { ... } }`. Nodes are `{ id, kind, activation }` with kind
  * one of input/bias/hidden/output; connections `{ from, to, weight, enabled }`.
  */
-import type { DiagramLink, DiagramNode, NetworkView } from '../workers/protocol';
+import type { DiagramLink, DiagramNode, NetworkView } from '../protocol/views';
 
 /** Largest genome the diagram reads; beyond this it would be unreadable anyway. */
 export const MAX_VIEW_NODES = 5_000;

@@ -8,7 +8,7 @@
  * matrices, with each creature shifted onto its farm grid cell.
  */
 import * as THREE from 'three';
-import { mixRgb, parseHexColour, speciesRgb } from '../farm/colours';
+import { mixRgb, parseHexColour, speciesRgb } from '../ui/colours';
 import { POSE_FLOATS } from '../farm/farm-layout';
 import { groupByGeometry, type PartShape } from '../farm/part-shapes';
 

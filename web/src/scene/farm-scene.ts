@@ -19,7 +19,8 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../farm/farm-layout';
 import { boundingRadius, type PartShape } from '../farm/part-shapes';
 import { replayFrameAt } from '../farm/replay';
-import type { SceneStats, SpeedMode } from '../workers/protocol';
+import type { SceneStats } from '../protocol/render';
+import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
 
 /** Shadow map size in texels (GPU, and software WebGL where every texel costs CPU). */

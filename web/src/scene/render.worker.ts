@@ -6,7 +6,7 @@
  * the page. Messages are `MainToRender` / `RenderToMain` in
  * workers/protocol.ts.
  */
-import { isMainToRender, type ForwardedEvent, type RenderToMain } from '../workers/protocol';
+import { isMainToRender, type ForwardedEvent, type RenderToMain } from '../protocol/render';
 import { FarmScene, isSoftwareWebGL, type ControlsElement } from './farm-scene';
 
 declare const self: DedicatedWorkerGlobalScope;

@@ -6,7 +6,8 @@
  * the page itself, behind the same methods, so the page does not care
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
-import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats, type SpeedMode } from '../workers/protocol';
+import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats } from '../protocol/render';
+import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../farm/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
 

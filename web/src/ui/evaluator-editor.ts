@@ -15,8 +15,8 @@ import { linter, lintGutter, type Diagnostic } from '@codemirror/lint';
 import { EditorState } from '@codemirror/state';
 import { drawSelection, EditorView, highlightActiveLine, keymap, lineNumbers, placeholder } from '@codemirror/view';
 import { tags } from '@lezer/highlight';
-import { diagnosticOffsets, lineStarts } from '../farm/diagnostics';
-import type { EvaluatorDiagnostic } from '../workers/protocol';
+import { diagnosticOffsets, lineStarts } from './diagnostics';
+import type { EvaluatorDiagnostic } from '../protocol/views';
 
 /** Quiet time after a keystroke before the text is checked (ms). */
 export const CHECK_DELAY_MS = 250;

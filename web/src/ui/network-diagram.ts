@@ -4,7 +4,7 @@
  * weight's sign and width its size, recurrent links as arcs. Each element
  * has a <title>, so hovering shows ids, activation and weight.
  */
-import type { NetworkView } from '../workers/protocol';
+import type { NetworkView } from '../protocol/views';
 import { layoutNetwork, type PlacedLink, type PlacedNode } from './network-layout';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';

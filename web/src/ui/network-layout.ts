@@ -11,7 +11,7 @@
  * barycentre pass, ties by id), which removes most crossings of small nets.
  * Disabled links are not drawn.
  */
-import type { DiagramNode, NetworkView } from '../workers/protocol';
+import type { DiagramNode, NetworkView } from '../protocol/views';
 
 /** Size of the drawing area in SVG user units. */
 export interface LayoutBox {

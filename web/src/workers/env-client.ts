@@ -5,7 +5,7 @@
  * `env/error`, so the page shows it and the rest keeps running. Resetting
  * an environment is `terminate()` and a new client.
  */
-import { isEnvToMain, type EnvInit, type EnvToMain, type MainToEnv } from './protocol';
+import { isEnvToMain, type EnvInit, type EnvToMain, type MainToEnv } from '../protocol/env';
 
 export class EnvClient {
   private worker: Worker | null;
@@ -14,7 +14,7 @@ export class EnvClient {
     init: EnvInit,
     private readonly onMessage: (msg: EnvToMain) => void,
   ) {
-    const worker = new Worker(new URL('./env.worker.ts', import.meta.url), { type: 'module', name: `environment-${init.envId}` });
+    const worker = new Worker(new URL('./env/env.worker.ts', import.meta.url), { type: 'module', name: `environment-${init.envId}` });
     this.worker = worker;
     const envId = init.envId;
     worker.onmessage = (event: MessageEvent<unknown>) => {

@@ -6,7 +6,7 @@
  * the environment's results do not depend on how many helpers it has.
  * Messages are `EnvToHelper` / `HelperToEnv` in `protocol.ts`.
  */
-import { isEnvToHelper, type HelperToEnv } from './protocol';
+import { isEnvToHelper, type HelperToEnv } from '../protocol/helper';
 import { instantiate, SimEvaluator } from './sim-binding';
 import { describeFailure } from './worker-kit';
 

@@ -3,7 +3,8 @@
  * promise per check, answered by id. A checker that traps is replaced on
  * the next check, so one bad text cannot switch checking off.
  */
-import { isLintToMain, type EvaluatorDiagnostic, type MainToLint } from './protocol';
+import { isLintToMain, type MainToLint } from '../protocol/lint';
+import type { EvaluatorDiagnostic } from '../protocol/views';
 
 type Waiter = { resolve: (d: EvaluatorDiagnostic[] | string[]) => void; reject: (e: Error) => void };
 

@@ -6,8 +6,8 @@
  * page drops answers to texts it no longer shows. Messages are `MainToLint`
  * / `LintToMain` in `protocol.ts`.
  */
-import { parseDiagnosticsJson } from '../farm/diagnostics';
-import { isMainToLint, type LintToMain } from './protocol';
+import { parseDiagnosticsJson } from './diagnostics-json';
+import { isMainToLint, type LintToMain } from '../protocol/lint';
 import { builtinFunctionsJson, checkEvaluator, instantiate, slotNamesJson } from './sim-binding';
 import { describeFailure } from './worker-kit';
 

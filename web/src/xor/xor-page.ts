@@ -6,11 +6,11 @@
  */
 import type { PageDefinition } from '../ui/page';
 import { h, setChildren, statTile } from '../ui/dom';
-import { FitnessChart } from '../ui/fitness-chart';
+import { FitnessChart } from '../ui/charts';
 import { formatCount, formatFitness, formatOutput, formatRate } from '../ui/format';
 import { renderNetworkDiagram } from '../ui/network-diagram';
-import { MAX_GENERATIONS_LIMIT, type WorkerToMain, type XorProgress, type XorRunSettings } from '../workers/protocol';
-import { XorWorkerClient } from '../workers/xor-client';
+import { MAX_GENERATIONS_LIMIT, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
+import { XorWorkerClient } from './xor-client';
 import { isCaseRight, XOR_CASES, XOR_MAX_FITNESS } from './xor-task';
 import { xorConfigText } from './xor-config';
 import { parseXorSettings, type SettingsInput } from './xor-settings';
@@ -152,7 +152,7 @@ function mount(container: HTMLElement): () => void {
     ),
   );
   setChildren(container, view);
-  const chart = new FitnessChart(chartHolder, XOR_MAX_FITNESS);
+  const chart = new FitnessChart(chartHolder, { height: 180, maxFitness: XOR_MAX_FITNESS });
 
   function renderTruth(outputs: readonly number[]): void {
     setChildren(
@@ -190,7 +190,7 @@ function mount(container: HTMLElement): () => void {
     popSize.value.textContent = formatCount(p.populationSize);
     speed.value.textContent = formatRate(p.generationsPerSecond, 'gen');
     renderTruth(p.shownOutputs);
-    chart.update(p.history);
+    chart.update(p.history, null);
     if (p.network) {
       setChildren(diagramHolder, renderNetworkDiagram(p.network, { width: DIAGRAM_W, height: DIAGRAM_H, inputNames: ['a', 'b'], outputNames: ['y'] }));
       const hidden = p.network.nodes.filter((n) => n.kind === 'hidden').length;

@@ -5,7 +5,7 @@
  * ranges are checked by the Rust side (`NeatConfig`), whose message the page
  * shows if it rejects them.
  */
-import { MAX_GENERATIONS_LIMIT, type XorRunSettings } from '../workers/protocol';
+import { MAX_GENERATIONS_LIMIT, type XorRunSettings } from '../protocol/xor';
 
 /** Raw text of the form's fields. */
 export interface SettingsInput {

@@ -1,40 +1,33 @@
 /**
- * An evolution environment worker: one population with its task, evaluator,
- * seed and parameters (`SimEnvironment` in its own WASM instance), as one of
- * the paper's parallel environments. It runs generations in one of two
+ * One evolution environment inside its worker: the population with its task,
+ * evaluator, seed and parameters (`SimEnvironment`), run at one of two
  * speeds:
  *
- * - turbo: the generation's genomes go in contiguous chunks to helper
- *   workers (`eval.worker.ts`, one per core), which return fitness in chunk
- *   order; nothing is streamed, and after each generation the champion's
- *   episode is recorded and posted for the page to replay in a loop;
+ * - turbo: the generation's genomes go in contiguous chunks to the helper
+ *   workers (`helper-pool.ts`), which return fitness in chunk order; nothing
+ *   is streamed, and after each generation the champion's episode is
+ *   recorded and posted for the page to replay in a loop;
  * - watch: every creature of the generation is stepped here at real time and
  *   one Float32Array of all poses is posted per frame.
  *
  * Pause takes effect at once in watch mode (the creatures freeze) and at the
  * end of the generation in flight in turbo. New evaluators and NEAT
  * parameters apply from the next generation. A WASM trap stops this
- * environment and is reported; the page replaces the worker. Messages are in
- * `protocol.ts`.
+ * environment and is reported; the page replaces the worker.
  */
-import { networkViewFromJson } from '../neat/genome-view';
-import { parseDiagnosticsJson } from '../farm/diagnostics';
-import { parseSimGenerationStats } from '../farm/sim-stats';
+import { networkViewFromJson } from '../../neat/genome-view';
+import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
+import type { NetworkView, SpeedMode } from '../../protocol/views';
+import { parseDiagnosticsJson } from '../diagnostics-json';
+import type { SimEnvironment } from '../sim-binding';
+import { SimEvaluator } from '../sim-binding';
+import { describeFailure, Yielder } from '../worker-kit';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
-import {
-  isHelperToEnv,
-  isMainToEnv,
-  type ChampionReplay,
-  type EnvInit,
-  type EnvToMain,
-  type EnvToHelper,
-  type NetworkView,
-  type SpeedMode,
-} from './protocol';
-import { instantiate, SimEnvironment, SimEvaluator } from './sim-binding';
-import { describeFailure, Yielder } from './worker-kit';
+import { HelperPool } from './helper-pool';
+import { parseSimGenerationStats } from './sim-stats';
 
-declare const self: DedicatedWorkerGlobalScope;
+/** Posts a message to the page (the worker's `postMessage`). */
+export type PostToMain = (msg: EnvToMain, transfer?: Transferable[]) => void;
 
 /** Least milliseconds between two progress messages. */
 const PROGRESS_MS = 80;
@@ -47,206 +40,13 @@ const WATCH_MAX_CATCHUP_FRAMES = 4;
 /** Budget of one slice of work between two looks at the message queue (ms). */
 const SLICE_MS = 25;
 
-function post(msg: EnvToMain, transfer: Transferable[] = []): void {
-  self.postMessage(msg, transfer);
-}
-
-/** A helper worker and its state. */
-interface HelperSlot {
-  worker: Worker;
-  /** Chunks sent to it and not answered yet (at most PIPELINE_DEPTH). */
-  pending: number;
-}
-
-/**
- * Chunks a helper holds at once: the one it evaluates and the next, already
- * in its message queue. Without the second, each chunk ended with the helper
- * idle until this worker (sharing two cores with the helpers, the page and
- * the browser) got scheduled to answer: one helper ran 10 % slower than the
- * same evaluation done here, and two reached only 1.64× of one.
- */
-const PIPELINE_DEPTH = 2;
-
-/** A chunk of genomes with its bytes, ready to send. */
-interface GenomeChunk extends Chunk {
-  genomes: Uint8Array;
-}
-
-/**
- * The helper workers of this environment. `run` hands the chunks out one at
- * a time to whichever helper is free (so a slow chunk does not hold the
- * others), and reports each result with its start index.
- */
-class HelperPool {
-  private readonly slots: HelperSlot[] = [];
-  private job = 0;
-  private current: {
-    queue: GenomeChunk[];
-    seed: number;
-    outstanding: number;
-    onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void;
-    resolve: () => void;
-    reject: (err: Error) => void;
-    jobs: Set<number>;
-  } | null = null;
-  private readyCount = 0;
-  /** Helpers that may be busy at once (the page's share of the cores for this environment). */
-  private active = Number.MAX_SAFE_INTEGER;
-  private readyWaiters: Array<{ resolve: () => void; reject: (err: Error) => void }> = [];
-  private failed: Error | null = null;
-
-  constructor(
-    count: number,
-    module: WebAssembly.Module,
-    taskJson: string,
-    creatureJson: string,
-    evaluator: string,
-  ) {
-    for (let i = 0; i < count; i += 1) {
-      const worker = new Worker(new URL('./eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
-      const slot: HelperSlot = { worker, pending: 0 };
-      worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
-      worker.onerror = (e: ErrorEvent) => {
-        e.preventDefault();
-        this.fail(new Error(`helper worker ${i} failed: ${e.message || 'it could not start'}`));
-      };
-      this.slots.push(slot);
-      this.send(slot, { type: 'helper/init', module, taskJson, creatureJson, evaluator, index: i });
-    }
-  }
-
-  get size(): number {
-    return this.slots.length;
-  }
-
-  /** True once a helper failed for good (the pool must be replaced). */
-  get broken(): boolean {
-    return this.failed !== null;
-  }
-
-  /** Resolves once every helper has loaded the task. */
-  ready(): Promise<void> {
-    if (this.failed) return Promise.reject(this.failed);
-    if (this.readyCount === this.slots.length) return Promise.resolve();
-    return new Promise((resolve, reject) => this.readyWaiters.push({ resolve, reject }));
-  }
-
-  /** Limits how many helpers work at once (at least one). */
-  setActive(n: number): void {
-    this.active = Math.max(1, Math.floor(n));
-    for (const s of this.slots) this.dispatch(s);
-  }
-
-  /** Helpers that will work on the next generation. */
-  get activeCount(): number {
-    return Math.min(this.active, this.slots.length);
-  }
-
-  /** The evaluator for the next chunks sent (call between generations only). */
-  setEvaluator(source: string): void {
-    for (const s of this.slots) this.send(s, { type: 'helper/evaluator', source });
-  }
-
-  /** Evaluates `chunks`; resolves when every one has a result. */
-  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void): Promise<void> {
-    if (this.failed) return Promise.reject(this.failed);
-    if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
-    return new Promise((resolve, reject) => {
-      this.current = { queue: [...chunks], seed, outstanding: chunks.length, onResult, resolve, reject, jobs: new Set() };
-      if (chunks.length === 0) {
-        this.current = null;
-        resolve();
-        return;
-      }
-      for (const s of this.slots) this.dispatch(s);
-    });
-  }
-
-  terminate(): void {
-    for (const s of this.slots) s.worker.terminate();
-    this.slots.length = 0;
-    this.fail(new Error('the helper workers were stopped'));
-  }
-
-  private send(slot: HelperSlot, msg: EnvToHelper, transfer: Transferable[] = []): void {
-    slot.worker.postMessage(msg, transfer);
-  }
-
-  /** Tops `slot` up to PIPELINE_DEPTH chunks, if it is one of the `active` helpers allowed to work. */
-  private dispatch(slot: HelperSlot): void {
-    const c = this.current;
-    if (!c) return;
-    if (slot.pending === 0 && this.slots.filter((s) => s.pending > 0).length >= this.active) return;
-    while (slot.pending < PIPELINE_DEPTH) {
-      // At the tail a second chunk held here could leave another helper idle.
-      if (slot.pending > 0 && c.queue.length < this.slots.length) return;
-      const chunk = c.queue.shift();
-      if (!chunk) return;
-      slot.pending += 1;
-      const job = (this.job += 1);
-      c.jobs.add(job);
-      this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
-    }
-  }
-
-  private receive(slot: HelperSlot, data: unknown): void {
-    if (!isHelperToEnv(data)) {
-      this.fail(new Error('a helper sent a message of unknown shape'));
-      return;
-    }
-    switch (data.type) {
-      case 'helper/ready':
-        this.readyCount += 1;
-        if (this.readyCount === this.slots.length) {
-          for (const w of this.readyWaiters) w.resolve();
-          this.readyWaiters = [];
-        }
-        break;
-      case 'helper/result': {
-        slot.pending = Math.max(0, slot.pending - 1);
-        const c = this.current;
-        if (!c || !c.jobs.delete(data.job)) return;
-        try {
-          c.onResult(data.start, data.fitness, data.flags, data.ms);
-        } catch (err) {
-          this.finish(err instanceof Error ? err : new Error(String(err)));
-          return;
-        }
-        c.outstanding -= 1;
-        if (c.outstanding === 0) this.finish(null);
-        else for (const s of this.slots) this.dispatch(s);
-        break;
-      }
-      case 'helper/error':
-        slot.pending = 0;
-        this.fail(new Error(`${data.during}: ${data.message}`), data.fatal);
-        break;
-    }
-  }
-
-  private finish(err: Error | null): void {
-    const c = this.current;
-    this.current = null;
-    if (!c) return;
-    if (err) c.reject(err);
-    else c.resolve();
-  }
-
-  private fail(err: Error, permanent = true): void {
-    if (permanent) this.failed = err;
-    for (const w of this.readyWaiters) w.reject(err);
-    this.readyWaiters = [];
-    this.finish(err);
-  }
-}
-
 /** Where the generation under way is. */
 type InFlight =
   | { kind: 'none' }
   | { kind: 'turbo'; generation: number }
   | { kind: 'watch'; generation: number; startedAt: number; framesDone: number; totalFrames: number; fast: boolean };
 
-class Environment {
+export class Environment {
   private running = false;
   private stepOnce = false;
   private inFlight: InFlight = { kind: 'none' };
@@ -273,6 +73,7 @@ class Environment {
   constructor(
     private readonly env: SimEnvironment,
     private readonly init: EnvInit,
+    private readonly post: PostToMain,
     frames: number,
     dtSeconds: number,
   ) {
@@ -293,7 +94,7 @@ class Environment {
         this.pool = pool;
       } catch (err) {
         pool.terminate();
-        post({
+        this.post({
           type: 'env/error',
           envId: this.init.envId,
           during: 'starting the helper workers',
@@ -303,16 +104,12 @@ class Environment {
       }
     }
     if (!this.pool) this.local = new SimEvaluator(task.taskJson, task.creatureJson, this.evaluatorSource);
-    post({
+    this.post({
       type: 'env/ready',
       envId: this.init.envId,
       info: {
-        inputCount: this.env.inputCount(),
-        outputCount: this.env.outputCount(),
         populationSize: this.env.populationSize(),
-        partCount: this.env.partCount(),
         partShapesJson: this.env.partShapesJson(),
-        frames: this.frames,
         dtSeconds: this.dtSeconds,
         helpers: this.pool?.size ?? 0,
         generation: this.env.generation(),
@@ -341,7 +138,7 @@ class Environment {
       this.fail(`placing generation ${generation} at rest`, err);
       return;
     }
-    post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
+    this.post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
   }
 
   // ---------------------------------------------------------------- commands
@@ -403,7 +200,7 @@ class Environment {
     }
     const diagnostics = parseDiagnosticsJson(diagnosticsJson);
     if (diagnostics.length === 0) this.pendingEvaluator = source;
-    post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
+    this.post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
     if (this.inFlight.kind === 'none') this.applyPendingEvaluator();
   }
 
@@ -420,7 +217,7 @@ class Environment {
       return;
     }
     // The new settings breed the offspring of the generation awaiting (or under) evaluation.
-    post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
+    this.post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
   }
 
   dispose(): void {
@@ -487,7 +284,7 @@ class Environment {
     const now = performance.now();
     if (!force && now - this.lastProgressAt < PROGRESS_MS) return;
     this.lastProgressAt = now;
-    post({ type: 'env/progress', envId: this.init.envId, generation: this.env.generation(), phase, done, total });
+    this.post({ type: 'env/progress', envId: this.init.envId, generation: this.env.generation(), phase, done, total });
   }
 
   /** Turbo: evaluates the generation on the helpers (or here), then advances. */
@@ -572,7 +369,7 @@ class Environment {
     this.pausedAt = null;
     const species = this.env.speciesOfGenomes();
     const creatures = this.env.populationSize();
-    post({ type: 'env/watch-begin', envId: this.init.envId, generation, creatures, totalFrames: this.frames, species }, [species.buffer]);
+    this.post({ type: 'env/watch-begin', envId: this.init.envId, generation, creatures, species }, [species.buffer]);
     this.progress(0, this.frames, 'watch', true);
     this.scheduleWatch(0);
   }
@@ -608,7 +405,7 @@ class Environment {
           poses = this.env.watchStep(n);
           w.framesDone += n;
         }
-        if (poses && this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+        if (poses && this.visible) this.post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
       } else {
         const now = performance.now();
         const due = Math.min(w.totalFrames, Math.floor((now - w.startedAt) / dtMs) + 1);
@@ -616,7 +413,7 @@ class Environment {
         if (n > 0) {
           const poses = this.env.watchStep(n);
           w.framesDone += n;
-          if (this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+          if (this.visible) this.post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
           // Fell behind (slow machine): move the clock so the view slows instead of skipping.
           if (due - w.framesDone > WATCH_MAX_CATCHUP_FRAMES) w.startedAt = now - w.framesDone * dtMs;
         }
@@ -672,22 +469,16 @@ class Environment {
         network = null;
       }
       this.championNetwork = network;
-      post({
+      this.post({
         type: 'env/generation',
         envId: this.init.envId,
         report: {
           generation: s.generation,
           best: s.best,
           mean: s.mean,
-          bestEver: s.bestEver,
           species: s.species,
           solvedCount: s.solvedCount,
           firstSolvedGeneration: s.firstSolvedGeneration ?? (s.championSolved === null && s.solvedCount > 0 ? s.generation : null),
-          brokenCount: s.brokenCount,
-          championNodes: s.championNodes,
-          championHidden: s.championHidden,
-          championConnections: s.championConnections,
-          evaluations: s.evaluations,
           evaluateMs,
           busyMs,
           advanceMs,
@@ -723,7 +514,6 @@ class Environment {
       const acts = championActivations(this.env, frameCount, network);
       replay = {
         generation: Math.max(0, this.env.generation() - 1),
-        fitness: Number.NaN,
         species: this.lastChampionSpecies,
         frameCount,
         partCount,
@@ -736,11 +526,11 @@ class Environment {
       this.fail('recording the champion', err);
       return;
     }
-    post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
+    this.post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
   }
 
   private postState(): void {
-    post({
+    this.post({
       type: 'env/state',
       envId: this.init.envId,
       running: this.running,
@@ -761,7 +551,7 @@ class Environment {
       this.poisoned = true;
       this.pool?.terminate();
     }
-    post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
+    this.post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
     if (!d.fatal) this.postState();
   }
 }
@@ -784,108 +574,3 @@ function championActivations(env: SimEnvironment, frames: number, network: Netwo
   values.set(raw, nodes.length);
   return { values, nodes };
 }
-
-// ------------------------------------------------------------ message loop
-
-let environment: Environment | null = null;
-let envId = 0;
-let dead = false;
-
-function reportFatal(during: string, err: unknown): void {
-  dead = true;
-  const d = describeFailure(err);
-  post({ type: 'env/error', envId, during, message: d.message, fatal: true });
-}
-
-async function boot(init: EnvInit): Promise<void> {
-  envId = init.envId;
-  try {
-    await instantiate(init.module);
-  } catch (err) {
-    reportFatal('loading the WASM module', err);
-    return;
-  }
-  let env: SimEnvironment;
-  let frames: number;
-  let dtSeconds: number;
-  try {
-    env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
-    const timing = episodeTiming(init.task.taskJson);
-    frames = timing.frames;
-    dtSeconds = timing.dtSeconds;
-    const diagnostics = parseDiagnosticsJson(env.setEvaluator(init.evaluator));
-    if (diagnostics.length > 0) {
-      const d = diagnostics[0];
-      throw new Error(`the evaluator does not compile: ${d ? `${d.line}:${d.column} ${d.message}` : ''}`);
-    }
-  } catch (err) {
-    // The files or settings were refused: nothing to run, the page says why.
-    reportFatal(`creating the ${init.task.name} environment`, err);
-    return;
-  }
-  environment = new Environment(env, init, frames, dtSeconds);
-  try {
-    await environment.start();
-  } catch (err) {
-    reportFatal('starting the environment', err);
-  }
-}
-
-/** Frames per episode and the physics step, as the task file gives them (the Rust defaults otherwise). */
-function episodeTiming(taskJson: string): { frames: number; dtSeconds: number } {
-  const task = JSON.parse(taskJson) as { episode_seconds?: unknown; dt_seconds?: unknown };
-  const dt = typeof task.dt_seconds === 'number' && task.dt_seconds > 0 ? task.dt_seconds : 1 / 60;
-  const seconds = typeof task.episode_seconds === 'number' && task.episode_seconds > 0 ? task.episode_seconds : 5;
-  return { frames: Math.max(1, Math.round(seconds / dt)), dtSeconds: dt };
-}
-
-self.onmessage = (event: MessageEvent<unknown>) => {
-  const msg = event.data;
-  if (dead) return;
-  if (!isMainToEnv(msg)) {
-    post({ type: 'env/error', envId, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
-    return;
-  }
-  if (msg.type === 'env/init') {
-    if (environment) return;
-    void boot(msg.init);
-    return;
-  }
-  const e = environment;
-  if (!e) return;
-  try {
-    switch (msg.type) {
-      case 'env/run':
-        e.run();
-        break;
-      case 'env/pause':
-        e.pause();
-        break;
-      case 'env/step':
-        e.step();
-        break;
-      case 'env/mode':
-        e.setMode(msg.mode);
-        break;
-      case 'env/evaluator':
-        e.setEvaluator(msg.id, msg.source);
-        break;
-      case 'env/neat':
-        e.setNeat(msg.id, msg.overridesJson);
-        break;
-      case 'env/view':
-        e.setVisible(msg.visible);
-        break;
-      case 'env/helpers':
-        e.setActiveHelpers(msg.active);
-        break;
-    }
-  } catch (err) {
-    const d = describeFailure(err);
-    if (d.fatal) {
-      e.dispose();
-      dead = true;
-    }
-    post({ type: 'env/error', envId, during: msg.type, message: d.message, fatal: d.fatal });
-  }
-};

@@ -1,14 +1,30 @@
 /**
- * The farm's charts (uPlot): best and mean fitness per generation with a
- * marker at the generation where the task was first solved, and species
+ * The pages' charts (uPlot: small, fast, canvas-based): best and mean
+ * fitness per generation with a marker at the generation where the task was
+ * first solved (the farm and the XOR demo), and species
  * sizes over time as stacked bands in the species' own colours (the same
  * colours as the creatures in the 3D view). Sized to their containers.
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { speciesCss } from '../farm/colours';
-import type { StackedSpecies } from '../farm/species-history';
-import type { FitnessHistory } from '../workers/protocol';
+import { speciesCss } from './colours';
+import type { FitnessHistory } from '../protocol/views';
+
+/** One band of the stacked chart. */
+export interface StackedBand {
+  /** Species id, or null for the band of all other species. */
+  id: number | null;
+  /** Members per kept generation. */
+  size: number[];
+  /** Top edge of the band: this band plus all bands below it. */
+  top: number[];
+}
+
+/** The chart's data: x values and bands, bottom band first. */
+export interface StackedSpecies {
+  generations: number[];
+  bands: StackedBand[];
+}
 
 /** Tick steps of the generation axis: whole generations only. */
 const GENERATION_STEPS = [1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000, 10_000, 20_000, 50_000];
@@ -55,12 +71,20 @@ abstract class SizedChart {
   }
 }
 
+/** How a fitness chart is drawn. */
+export interface FitnessChartOptions {
+  /** Height in CSS pixels. */
+  height?: number;
+  /** A fixed top of the fitness axis (XOR's maximum of 4); by default the axis follows the data. */
+  maxFitness?: number;
+}
+
 /** Best and mean fitness, and the solved marker. */
 export class FitnessChart extends SizedChart {
   private solvedAt: number | null = null;
   private points = 0;
 
-  constructor(container: HTMLElement, height = 170) {
+  constructor(container: HTMLElement, { height = 170, maxFitness }: FitnessChartOptions = {}) {
     super(container, height);
     const good = cssVar('--good', '#5fd38d');
     const opts: uPlot.Options = {
@@ -68,7 +92,10 @@ export class FitnessChart extends SizedChart {
       height,
       legend: { show: true, live: false },
       cursor: { drag: { x: false, y: false } },
-      scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] } },
+      scales: {
+        x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] },
+        ...(maxFitness === undefined ? {} : { y: { range: [0, maxFitness] as uPlot.Range.MinMax } }),
+      },
       axes: [
         { ...axisStyle(), label: 'generation', labelSize: 16, labelFont: '11px system-ui, sans-serif', incrs: GENERATION_STEPS },
         { ...axisStyle(), size: 52 },

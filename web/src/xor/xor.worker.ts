@@ -19,16 +19,10 @@ import {
   XOR_OUTPUTS,
   xorFitness,
   xorInputBatch,
-} from '../xor/xor-task';
-import {
-  isMainToWorker,
-  type NetworkView,
-  type StopReason,
-  type WorkerToMain,
-  type XorProgress,
-  type XorRunSettings,
-} from './protocol';
-import { describeFailure, Yielder } from './worker-kit';
+} from './xor-task';
+import type { NetworkView } from '../protocol/views';
+import { isMainToWorker, type StopReason, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
+import { describeFailure, Yielder } from '../workers/worker-kit';
 
 declare const self: DedicatedWorkerGlobalScope;
 

@@ -4,7 +4,7 @@
  * commands until the worker is ready, and replaces the worker after a fatal
  * error (a WASM trap) or a crash, so the page keeps working.
  */
-import { isWorkerToMain, type MainToWorker, type WorkerToMain } from './protocol';
+import { isWorkerToMain, type MainToWorker, type WorkerToMain } from '../protocol/xor';
 
 /** What the page hears from the client. */
 export interface XorClientEvents {

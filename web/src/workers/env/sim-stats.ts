@@ -9,7 +9,7 @@
  * Every field used is type-checked and a missing one is named, since this
  * JSON crosses the WASM boundary.
  */
-import type { SpeciesReport } from '../workers/protocol';
+import type { SpeciesReport } from '../../protocol/views';
 
 /** The engine's part of a generation report. */
 export interface SimGenerationStats {

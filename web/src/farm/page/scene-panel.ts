@@ -1,0 +1,189 @@
+/**
+ * The 3D view of the selected environment (its own render worker, see
+ * `scene/`): chooses what it shows (the generation at rest before Start, the
+ * farm live in watch mode, the last champion's replay in turbo), with the
+ * caption saying which, the start-up overlay and the "3D view off" note.
+ */
+import type { SceneStats } from '../../protocol/render';
+import { SceneView } from '../../scene/scene-view';
+import { h } from '../../ui/dom';
+import type { EnvController } from '../env-controller';
+import { setText, type FarmContext } from './context';
+
+export interface ScenePanel {
+  element: HTMLElement;
+  /** Chooses what the view shows for the selected environment. */
+  refresh(): void;
+  setFollow(on: boolean): void;
+  setEnabled(on: boolean): void;
+  frameView(): void;
+  setOverlayText(text: string): void;
+  /** Creates the view's worker; resolves false if the page went away meanwhile. */
+  create(): Promise<boolean>;
+  readonly info: SceneStats;
+  probe(n: number): Promise<Array<[number, number]>>;
+  dispose(): void;
+}
+
+/** What the view shows now, so the page hands it a replay or a farm once, not on every event. */
+interface Shown {
+  env: EnvController | null;
+  kind: 'none' | 'initial' | 'farm' | 'replay';
+  replay: unknown;
+  farmGeneration: number;
+}
+
+export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => void): ScenePanel {
+  const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
+  const overlayText = h('span', {}, 'Compiling WebAssembly…');
+  const overlay = h('div', { class: 'scene-overlay', testid: 'scene-overlay' }, h('span', { class: 'spinner', attrs: { 'aria-hidden': 'true' } }), overlayText);
+  const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
+  const hint = h('div', { class: 'scene-hint' }, 'drag to orbit · wheel to zoom · right-drag to pan');
+  const viewOff = h('div', { class: 'scene-off', testid: 'scene-off', hidden: true }, '3D view off — every core evolves. Tick “3D view” to draw again.');
+  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, hint, viewOff);
+  let scene: SceneView | null = null;
+  let follow = false;
+  let enabled = ctx.url.view;
+  let shown: Shown = { env: null, kind: 'none', replay: null, farmGeneration: -1 };
+
+  const forget = (env: EnvController | null): void => {
+    shown = { env, kind: 'none', replay: null, farmGeneration: -1 };
+  };
+  function setCreature(env: EnvController): void {
+    if (scene && env.shapes) scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.id === 'spider-walk');
+  }
+
+  /** Shows `env`'s generation on the farm grid (once per generation). */
+  function showFarm(env: EnvController): void {
+    if (!scene || env.watchCreatures === 0) return;
+    const generation = env.model.generation;
+    if (shown.env === env && shown.kind === 'farm' && shown.farmGeneration === generation) return;
+    scene.showFarm(env.watchCreatures, env.watchSpecies);
+    shown = { env, kind: 'farm', replay: null, farmGeneration: generation };
+    setText(caption, env.model.mode === 'watch' ? `Generation ${generation} · ${env.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`);
+  }
+
+  /**
+   * Shows `env`'s generation awaiting evaluation at rest on the farm grid
+   * (before Start, after Reset, and in turbo until the first champion's
+   * replay arrives). The poses are copied: the controller keeps them for
+   * when this environment is selected again.
+   */
+  function showInitial(env: EnvController): void {
+    const initial = env.initial;
+    if (!scene || !initial || initial.species.length === 0) return;
+    if (shown.env !== env || shown.kind !== 'initial' || shown.replay !== initial) {
+      scene.showFarm(initial.species.length, initial.species);
+      scene.setPoses(initial.poses.slice());
+      shown = { env, kind: 'initial', replay: initial, farmGeneration: initial.generation };
+    }
+    const n = initial.species.length;
+    const rest = `Generation ${initial.generation} · ${n} creatures at rest`;
+    if (env.model.status !== 'running') setText(caption, `${rest} · press Start`);
+    else setText(caption, env.model.mode === 'turbo' ? `${rest} · evaluating; the champion replays here next` : rest);
+  }
+
+  function refresh(): void {
+    const env = ctx.selected;
+    if (!scene || !env || !env.shapes) return;
+    scene.setBudget(env.model.mode);
+    scene.setFollow(follow);
+    if (env.model.mode === 'turbo' && env.replay) {
+      const r = env.replay;
+      if (shown.env !== env || shown.kind !== 'replay' || shown.replay !== r) {
+        scene.playReplay({ poses: r.poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: env.model.info?.dtSeconds ?? 1 / 60, species: r.species });
+        shown = { env, kind: 'replay', replay: r, farmGeneration: -1 };
+      }
+      setText(caption, `Champion of generation ${r.generation} · replay`);
+    } else if (env.model.mode === 'watch' && env.watchCreatures > 0) {
+      showFarm(env);
+    } else if (env.initial && env.model.generationsDone === 0 && env.watchCreatures === 0) {
+      showInitial(env);
+    } else if (shown.kind === 'none') {
+      setText(caption, env.model.mode === 'watch' ? 'Watch mode: press Start to see the generation live' : 'Turbo: the champion replays here after each generation');
+    }
+  }
+
+  function setEnabled(on: boolean): void {
+    enabled = on;
+    scene?.setEnabled(on);
+    viewOff.hidden = on;
+  }
+
+  ctx.signals.selectedEvent.add((what) => {
+    const env = ctx.selected;
+    if (!env) return;
+    switch (what) {
+      case 'ready':
+        forget(env);
+        setCreature(env);
+        overlay.hidden = true;
+        refresh();
+        break;
+      case 'status':
+      case 'initial':
+      case 'replay':
+        refresh();
+        break;
+      case 'watch-begin':
+        if (env.model.mode === 'watch') showFarm(env);
+        break;
+      case 'poses':
+        if (scene && env.poses && env.poses.length > 0 && (env.model.mode === 'watch' || !env.replay)) {
+          showFarm(env);
+          // The buffer moves on to the 3D view's worker.
+          scene.setPoses(env.poses);
+          env.poses = null;
+        }
+        break;
+      case 'error':
+        overlay.hidden = true;
+        break;
+      default:
+        break;
+    }
+  });
+  ctx.signals.selection.add((why) => {
+    const env = ctx.selected;
+    if (why !== 'task') forget(env);
+    if (why === 'select' && env) setCreature(env);
+    refresh();
+  });
+
+  return {
+    element,
+    refresh,
+    setFollow(on) {
+      follow = on;
+      scene?.setFollow(on);
+    },
+    setEnabled,
+    frameView() {
+      scene?.frameView();
+    },
+    setOverlayText(text) {
+      overlayText.textContent = text;
+    },
+    async create() {
+      const view = await SceneView.create(sceneHost);
+      if (ctx.disposed) {
+        view.dispose();
+        return false;
+      }
+      scene = view;
+      scene.onReplayFrame = onReplayFrame;
+      scene.onError = (message) => ctx.actions.showError('The 3D view failed', message);
+      setEnabled(enabled);
+      return true;
+    },
+    get info() {
+      return scene ? scene.info : { content: 'empty' as const, creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false };
+    },
+    probe(n) {
+      return scene ? scene.probe(n) : Promise.resolve([]);
+    },
+    dispose() {
+      scene?.dispose();
+    },
+  };
+}

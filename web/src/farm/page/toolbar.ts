@@ -1,0 +1,133 @@
+/**
+ * The farm's controls (the side card's top): task, Start/Step/Reset, speed,
+ * "follow the champion" and "3D view", the status pill with the solved note,
+ * and the generation's progress. Draws the 'head' (task blurb), 'controls'
+ * and 'progress' views and the solved note of 'stats'.
+ */
+import { h } from '../../ui/dom';
+import type { EnvStatus } from '../env-model';
+import { isCreatureTaskId, TASKS } from '../tasks';
+import { setText, type FarmContext } from './context';
+
+const STATUS_TEXT: Record<EnvStatus, string> = {
+  loading: 'Starting…',
+  ready: 'Ready',
+  running: 'Evolving',
+  pausing: 'Pausing…',
+  paused: 'Paused',
+  failed: 'Stopped by an error',
+};
+
+/** What the 3D view panel does for the toolbar's two check boxes. */
+export interface ViewSwitches {
+  setFollow(on: boolean): void;
+  setEnabled(on: boolean): void;
+}
+
+export interface Toolbar {
+  element: HTMLElement;
+  /** Flips "Follow the champion" as a click would (the F shortcut). */
+  toggleFollow(): void;
+}
+
+export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
+  const { actions, draw } = ctx;
+  const taskSelect = h('select', { testid: 'farm-task', attrs: { 'aria-label': 'Task' } });
+  for (const t of TASKS) taskSelect.append(h('option', { attrs: { value: t.id } }, t.title));
+  const taskBlurb = h('p', { class: 'task-blurb', testid: 'farm-task-blurb' });
+  const startBtn = h('button', { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } }, 'Start');
+  const stepBtn = h('button', { class: 'btn', testid: 'farm-step', attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' } }, 'Step');
+  const resetBtn = h('button', { class: 'btn', testid: 'farm-reset', attrs: { type: 'button', title: 'A new population from the seed, with the run parameters' } }, 'Reset');
+  const watchBtn = h('button', { class: 'seg', testid: 'farm-speed-watch', attrs: { type: 'button', 'aria-pressed': 'false', title: 'Every creature simulated at real time and drawn (T)' } }, 'Watch');
+  const turboBtn = h('button', { class: 'seg', testid: 'farm-speed-turbo', attrs: { type: 'button', 'aria-pressed': 'false', title: 'As fast as the cores allow; the last champion replays (T)' } }, 'Turbo');
+  const followBox = h('input', { testid: 'farm-follow', attrs: { type: 'checkbox' } });
+  const viewBox = h('input', { testid: 'farm-view-on', attrs: { type: 'checkbox' } });
+  viewBox.checked = ctx.url.view;
+  const progressFill = h('div', { class: 'progress-fill' });
+  const progressBar = h('div', { class: 'progress', testid: 'farm-progress', attrs: { role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' } }, progressFill);
+  const progressText = h('span', { class: 'progress-text', testid: 'farm-progress-text' });
+  const statePill = h('span', { class: 'pill', testid: 'farm-status' }, 'Loading…');
+  const solvedNote = h('span', { class: 'solved-note', testid: 'farm-solved', hidden: true });
+
+  const element = h(
+    'div',
+    {},
+    h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Task'), taskSelect),
+    taskBlurb,
+    h('div', { class: 'button-row' }, startBtn, stepBtn, resetBtn),
+    h('div', { class: 'seg-row' }, h('span', { class: 'field-label' }, 'Speed'), h('div', { class: 'segmented', attrs: { role: 'group', 'aria-label': 'Speed' } }, watchBtn, turboBtn)),
+    h('div', { class: 'check-row' }, h('label', { class: 'check' }, followBox, 'Follow the champion'), h('label', { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' }, viewBox, '3D view')),
+    h('div', { class: 'status-row' }, statePill, solvedNote),
+    progressBar,
+    progressText,
+  );
+
+  draw.register('head', () => {
+    const env = ctx.selected;
+    if (!env) return;
+    const entry = TASKS.find((t) => t.id === env.settings.files.id);
+    taskBlurb.textContent = `${entry?.blurb ?? ''} ${env.settings.files.defaults.description}`;
+  });
+  draw.register('controls', () => {
+    const m = ctx.selected?.model;
+    const status = m?.status ?? 'loading';
+    setText(statePill, STATUS_TEXT[status]);
+    statePill.dataset.state = status;
+    setText(startBtn, status === 'running' ? 'Pause' : status === 'paused' || status === 'pausing' ? 'Resume' : 'Start');
+    startBtn.disabled = status === 'loading' || status === 'failed';
+    stepBtn.disabled = status === 'loading' || status === 'failed' || status === 'running' || status === 'pausing';
+    resetBtn.disabled = !ctx.selected;
+    const mode = m?.mode ?? 'watch';
+    watchBtn.setAttribute('aria-pressed', String(mode === 'watch'));
+    turboBtn.setAttribute('aria-pressed', String(mode === 'turbo'));
+  });
+  draw.register('progress', () => {
+    const m = ctx.selected?.model;
+    const p = m ? m.progress : 0;
+    progressFill.style.transform = `scaleX(${Math.max(0, Math.min(1, p)).toFixed(3)})`;
+    progressBar.setAttribute('aria-valuenow', String(Math.round(p * 100)));
+    if (!m || m.status === 'loading') setText(progressText, '');
+    else setText(progressText, `Generation ${m.generation}: ${m.progressPhase === 'watch' ? 'episode' : 'evaluated'} ${Math.round(p * 100)} %`);
+  });
+  draw.register('stats', () => {
+    const m = ctx.selected?.model;
+    if (m && m.solvedAt !== null) {
+      solvedNote.hidden = false;
+      setText(solvedNote, `Solved at generation ${m.solvedAt}`);
+    } else solvedNote.hidden = true;
+  });
+
+  ctx.signals.selectedEvent.add((what) => {
+    if (what === 'ready') draw.invalidate('head', 'controls', 'progress');
+    else if (what === 'status' || what === 'error') draw.invalidate('controls');
+    else if (what === 'progress') draw.invalidate('progress');
+  });
+  ctx.signals.selection.add(() => {
+    if (ctx.selected) taskSelect.value = ctx.selected.settings.files.id;
+  });
+
+  startBtn.addEventListener('click', () => actions.toggleRun());
+  stepBtn.addEventListener('click', () => ctx.selected?.step());
+  resetBtn.addEventListener('click', () => actions.reset());
+  watchBtn.addEventListener('click', () => actions.setMode('watch'));
+  turboBtn.addEventListener('click', () => actions.setMode('turbo'));
+  followBox.addEventListener('change', () => view.setFollow(followBox.checked));
+  viewBox.addEventListener('change', () => view.setEnabled(viewBox.checked));
+  taskSelect.addEventListener('change', () => {
+    const id = taskSelect.value;
+    if (id === 'xor') {
+      location.hash = '#/xor';
+      return;
+    }
+    if (isCreatureTaskId(id)) actions.changeTask(id);
+  });
+  taskSelect.value = ctx.url.task ?? 'quadbot-stand';
+
+  return {
+    element,
+    toggleFollow() {
+      followBox.checked = !followBox.checked;
+      followBox.dispatchEvent(new Event('change'));
+    },
+  };
+}

@@ -1,0 +1,347 @@
+/**
+ * The creature farm's environment channel: the page (`farm/env-controller.ts`
+ * through `workers/env-client.ts`) ↔ one environment worker
+ * (`workers/env/env.worker.ts`). Threads (docs/playground-design.md):
+ *
+ *   main thread ──► environment worker, one per environment: its population,
+ *                   task, evaluator, seed and parameters
+ *                      └─► helper workers (`eval.worker.ts`, channel in `helper.ts`):
+ *                          evaluate contiguous chunks of a generation's genomes
+ *              ──► lint worker (`lint.ts`): checks evaluator text as the user types
+ *              ──► render worker (`render.ts`): the 3D view
+ *
+ * main → env     `env/init` (first, once), then `env/run`, `env/pause`,
+ *                `env/step` (one generation as fast as possible, then pause),
+ *                `env/mode` (watch / turbo), `env/evaluator`, `env/neat`, `env/view`,
+ *                `env/helpers` (how many helpers may run at once).
+ * env → main     `env/ready` once the population exists, then `env/initial` (the
+ *                generation awaiting evaluation at rest: every creature's start pose,
+ *                drawn before Start and after Reset), `env/state` after every
+ *                change of running/mode, `env/progress` while a generation is under
+ *                way, `env/generation` when one is finished, `env/watch-begin` and
+ *                `env/poses` (watch mode: one transferable Float32Array per frame
+ *                holding every creature's parts), `env/replay` (turbo: the last
+ *                finished generation's champion, recorded frames), the answers
+ *                `env/evaluator-result` and `env/neat-result`, and `env/error`.
+ *
+ * Poses are 7 floats per part (x, y, z, qx, qy, qz, qw; metres, unit quaternion),
+ * parts in creature order, creatures in genome order. Resetting an
+ * environment terminates its worker (and so its helpers) and starts a new one.
+ * Any `*error` with `fatal: true` means that worker's WASM instance trapped
+ * (a Rust panic): the worker stops and must be replaced; nothing else is affected.
+ */
+import { isCount, isFailure, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
+import {
+  isDiagnostics,
+  isNetworkView,
+  isSpeciesReport,
+  isSpeedMode,
+  MAX_EVALUATOR_CHARS,
+  MAX_FILE_CHARS,
+  MAX_HELPERS,
+  type EvaluatorDiagnostic,
+  type NetworkView,
+  type SpeciesReport,
+  type SpeedMode,
+} from './views';
+
+/** The two files of a task, as text: the Rust side parses and validates them. */
+export interface TaskFiles {
+  /** Task name (`quadbot-stand`), for messages. */
+  name: string;
+  /** The task file, with the page's population and episode overrides already written in. */
+  taskJson: string;
+  /** The creature file the task names. */
+  creatureJson: string;
+}
+
+/** Everything one environment worker starts from. */
+export interface EnvInit {
+  /** The page's id of this environment (tabs), echoed in every reply. */
+  envId: number;
+  /** The compiled WASM module, shared so each worker skips compiling it. */
+  module: WebAssembly.Module;
+  task: TaskFiles;
+  /** Seed of the population's RNG (0 to 2^32 − 1). */
+  seed: number;
+  /** Evaluator text in force from generation 0 (the task's, or the user's). */
+  evaluator: string;
+  /** NEAT config overrides as a JSON object text (`{}` for the task's settings). */
+  neatOverridesJson: string;
+  /** Helper workers to evaluate with; 0 evaluates inside the environment worker. */
+  helpers: number;
+  mode: SpeedMode;
+  /** Whether this environment is on screen (watch mode streams poses only then). */
+  visible: boolean;
+}
+
+/** Main thread → environment worker. */
+export type MainToEnv =
+  | { type: 'env/init'; init: EnvInit }
+  | { type: 'env/run' }
+  | { type: 'env/pause' }
+  | { type: 'env/step' }
+  | { type: 'env/mode'; mode: SpeedMode }
+  | { type: 'env/evaluator'; id: number; source: string }
+  | { type: 'env/neat'; id: number; overridesJson: string }
+  | { type: 'env/view'; visible: boolean }
+  /**
+   * How many of its helpers the environment may keep busy at once: the page
+   * shares the cores among the environments running, so two environments
+   * on two cores do not fight over them (and over the page's own thread).
+   */
+  | { type: 'env/helpers'; active: number };
+
+/** What the environment reports once its population exists. */
+export interface EnvInfo {
+  populationSize: number;
+  /** `partShapesJson()` as given, read on the main thread by `farm/part-shapes.ts`. */
+  partShapesJson: string;
+  /** Physics step in seconds (replays and watch mode run at this rate). */
+  dtSeconds: number;
+  /** Helper workers actually running. */
+  helpers: number;
+  /** The generation awaiting evaluation (0 for a fresh population). */
+  generation: number;
+}
+
+/** One finished generation, as the page shows it. */
+export interface GenerationReport {
+  generation: number;
+  best: number;
+  mean: number;
+  species: SpeciesReport[];
+  /** Genomes of this generation that met the task's solved criterion. */
+  solvedCount: number;
+  /** First generation whose champion met the solved criterion, so far (null: not yet). */
+  firstSolvedGeneration: number | null;
+  /** Wall time of evaluating the generation (ms), helpers included. */
+  evaluateMs: number;
+  /**
+   * Evaluator time summed over the workers (ms): each chunk's evaluate call,
+   * in whichever worker ran it. `busyMs / (workers × evaluateMs)` is how busy
+   * the workers were; `busyMs / genomes` what one creature cost. In watch
+   * mode the environment worker steps everything between frames and this is
+   * just `evaluateMs`.
+   */
+  busyMs: number;
+  /** Wall time of speciation and reproduction (ms). */
+  advanceMs: number;
+  /** Creature physics steps taken to evaluate it (genomes × frames). */
+  creatureSteps: number;
+  /** Workers that evaluated it (1 when the environment worker did it alone). */
+  workers: number;
+  /** How it was evaluated. */
+  mode: SpeedMode;
+}
+
+/** Why a generation is under way. */
+export type ProgressPhase = 'evaluate' | 'watch';
+
+/** Environment worker → main thread. */
+export type EnvToMain =
+  | { type: 'env/ready'; envId: number; info: EnvInfo }
+  /**
+   * `finishing`: paused (or stepping), but the turbo generation under way
+   * still runs to its end, so the counter moves once more before it holds.
+   */
+  | { type: 'env/state'; envId: number; running: boolean; mode: SpeedMode; generation: number; finishing: boolean }
+  | { type: 'env/progress'; envId: number; generation: number; phase: ProgressPhase; done: number; total: number }
+  /** A finished generation; `network` is the run's champion so far, for the diagram (null if unreadable). */
+  | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null }
+  | {
+      type: 'env/watch-begin';
+      envId: number;
+      generation: number;
+      creatures: number;
+      /** Species id of each genome, for colours. */
+      species: Uint32Array;
+    }
+  | { type: 'env/poses'; envId: number; generation: number; frame: number; poses: Float32Array }
+  /**
+   * The generation awaiting evaluation at rest, sent once after `env/ready`
+   * (so a fresh or reset environment shows its farm before Start): every
+   * creature's start pose (frame 0 of its episode) and its species.
+   */
+  | { type: 'env/initial'; envId: number; generation: number; creatures: number; species: Uint32Array; poses: Float32Array }
+  | { type: 'env/replay'; envId: number; replay: ChampionReplay }
+  | { type: 'env/evaluator-result'; envId: number; id: number; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
+  | { type: 'env/neat-result'; envId: number; id: number; error: string; fromGeneration: number }
+  | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean };
+
+/** A champion's recorded episode, replayed in a loop by the page. */
+export interface ChampionReplay {
+  /** The generation it won. */
+  generation: number;
+  /** Species id of the champion (its colour). */
+  species: number;
+  frameCount: number;
+  partCount: number;
+  /** frameCount × partCount × 7 floats. */
+  poses: Float32Array;
+  /** frameCount × activationNodes floats (node values after each frame), or empty. */
+  activations: Float32Array;
+  /** Node ids in the order of each activation row. */
+  activationNodes: number[];
+  /** The champion's network for the diagram; null if its JSON could not be read. */
+  network: NetworkView | null;
+}
+
+/** Checks the files of a task (sizes only; the Rust side checks their content). */
+export function isTaskFiles(v: unknown): v is TaskFiles {
+  return (
+    isObject(v) &&
+    isText(v.name, 200) &&
+    isText(v.taskJson, MAX_FILE_CHARS) &&
+    isText(v.creatureJson, MAX_FILE_CHARS)
+  );
+}
+
+/** Checks an environment's start settings. */
+export function isEnvInit(v: unknown): v is EnvInit {
+  return (
+    isObject(v) &&
+    isCount(v.envId) &&
+    isModule(v.module) &&
+    isTaskFiles(v.task) &&
+    isInt(v.seed, 0, 0xffff_ffff) &&
+    isText(v.evaluator, MAX_EVALUATOR_CHARS) &&
+    isText(v.neatOverridesJson, MAX_FILE_CHARS) &&
+    isInt(v.helpers, 0, MAX_HELPERS) &&
+    isSpeedMode(v.mode) &&
+    typeof v.visible === 'boolean'
+  );
+}
+
+/** Is `v` a message the environment worker understands? */
+export function isMainToEnv(v: unknown): v is MainToEnv {
+  if (!isObject(v)) return false;
+  switch (v.type) {
+    case 'env/init':
+      return isEnvInit(v.init);
+    case 'env/run':
+    case 'env/pause':
+    case 'env/step':
+      return true;
+    case 'env/mode':
+      return isSpeedMode(v.mode);
+    case 'env/evaluator':
+      return isCount(v.id) && isText(v.source, MAX_EVALUATOR_CHARS);
+    case 'env/neat':
+      return isCount(v.id) && isText(v.overridesJson, MAX_FILE_CHARS);
+    case 'env/view':
+      return typeof v.visible === 'boolean';
+    case 'env/helpers':
+      return isInt(v.active, 1, MAX_HELPERS);
+    default:
+      return false;
+  }
+}
+
+function isEnvInfo(v: unknown): v is EnvInfo {
+  return (
+    isObject(v) &&
+    isCount(v.populationSize) &&
+    typeof v.partShapesJson === 'string' &&
+    isFiniteNumber(v.dtSeconds) &&
+    v.dtSeconds > 0 &&
+    isInt(v.helpers, 0, MAX_HELPERS) &&
+    isCount(v.generation)
+  );
+}
+
+/** Checks a generation report field by field (fitness may be any number, NaN included). */
+export function isGenerationReport(v: unknown): v is GenerationReport {
+  return (
+    isObject(v) &&
+    isCount(v.generation) &&
+    isNumber(v.best) &&
+    isNumber(v.mean) &&
+    Array.isArray(v.species) &&
+    v.species.every(isSpeciesReport) &&
+    isCount(v.solvedCount) &&
+    (v.firstSolvedGeneration === null || isCount(v.firstSolvedGeneration)) &&
+    isFiniteNumber(v.evaluateMs) &&
+    isFiniteNumber(v.busyMs) &&
+    isFiniteNumber(v.advanceMs) &&
+    isCount(v.creatureSteps) &&
+    isInt(v.workers, 1, MAX_HELPERS + 1) &&
+    isSpeedMode(v.mode)
+  );
+}
+
+/** Checks a replay: array sizes agree with the counts. */
+export function isChampionReplay(v: unknown): v is ChampionReplay {
+  if (
+    !(
+      isObject(v) &&
+      isCount(v.generation) &&
+      isCount(v.species) &&
+      isCount(v.frameCount) &&
+      isCount(v.partCount) &&
+      v.poses instanceof Float32Array &&
+      v.activations instanceof Float32Array &&
+      Array.isArray(v.activationNodes) &&
+      v.activationNodes.every(isCount) &&
+      (v.network === null || isNetworkView(v.network))
+    )
+  ) {
+    return false;
+  }
+  const frames = v.frameCount as number;
+  const nodes = (v.activationNodes as number[]).length;
+  return (
+    (v.poses as Float32Array).length === frames * (v.partCount as number) * 7 &&
+    (v.activations as Float32Array).length === (nodes === 0 ? 0 : frames * nodes)
+  );
+}
+
+/** Is `v` a message the main thread understands from an environment worker? */
+export function isEnvToMain(v: unknown): v is EnvToMain {
+  if (!isObject(v) || !isCount(v.envId)) return false;
+  switch (v.type) {
+    case 'env/ready':
+      return isEnvInfo(v.info);
+    case 'env/state':
+      return typeof v.running === 'boolean' && isSpeedMode(v.mode) && isCount(v.generation) && typeof v.finishing === 'boolean';
+    case 'env/progress':
+      return (
+        isCount(v.generation) &&
+        (v.phase === 'evaluate' || v.phase === 'watch') &&
+        isCount(v.done) &&
+        isCount(v.total) &&
+        (v.done as number) <= (v.total as number)
+      );
+    case 'env/generation':
+      return isGenerationReport(v.report) && (v.network === null || isNetworkView(v.network));
+    case 'env/watch-begin':
+      return (
+        isCount(v.generation) &&
+        isCount(v.creatures) &&
+        v.species instanceof Uint32Array &&
+        v.species.length === v.creatures
+      );
+    case 'env/poses':
+      return isCount(v.generation) && isCount(v.frame) && v.poses instanceof Float32Array && v.poses.length % 7 === 0;
+    case 'env/initial':
+      return (
+        isCount(v.generation) &&
+        isCount(v.creatures) &&
+        v.species instanceof Uint32Array &&
+        v.species.length === v.creatures &&
+        v.poses instanceof Float32Array &&
+        v.poses.length % 7 === 0 &&
+        (v.creatures === 0 ? v.poses.length === 0 : v.poses.length % v.creatures === 0)
+      );
+    case 'env/replay':
+      return isChampionReplay(v.replay);
+    case 'env/evaluator-result':
+      return isCount(v.id) && isDiagnostics(v.diagnostics) && isCount(v.fromGeneration);
+    case 'env/neat-result':
+      return isCount(v.id) && typeof v.error === 'string' && isCount(v.fromGeneration);
+    case 'env/error':
+      return isFailure(v);
+    default:
+      return false;
+  }
+}

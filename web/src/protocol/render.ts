@@ -1,0 +1,177 @@
+/**
+ * The farm's 3D view renders in its own worker (`scene/render.worker.ts`) on
+ * an OffscreenCanvas, so WebGL (and, with software rendering, every
+ * rasterised frame) never blocks the page's thread. The page forwards the
+ * canvas's pointer and wheel events and its size, and what to show; the
+ * worker answers with statistics, replay frames (to light up the network)
+ * and probes (screen positions, for tests).
+ *
+ * main → render  `render/init` (first, with the canvas), `render/size`, `render/event`,
+ *                `render/creature`, `render/farm`, `render/poses`, `render/replay`,
+ *                `render/follow`, `render/frame-view`, `render/budget`, `render/enabled`, `render/probe`.
+ * render → main  `render/ready`, `render/stats`, `render/replay-frame`,
+ *                `render/probe-result`, `render/cursor`, `render/error`.
+ */
+import { isCount, isFiniteNumber, isInt, isObject } from './checks';
+import { isSpeedMode, type SpeedMode } from './views';
+
+/** What the view shows, as it reports it. */
+export type SceneContent = 'empty' | 'farm' | 'single';
+
+/** Read-only numbers of the 3D view for the status line and the tests. */
+export interface SceneStats {
+  content: SceneContent;
+  creatures: number;
+  framesRendered: number;
+  poseUpdates: number;
+  /** Mean time of one `render` call (ms): the CPU side of a frame. */
+  renderMs: number;
+  /** Whether WebGL runs on the CPU (fewer pixels, lower frame rate, see scene/farm-scene.ts). */
+  software: boolean;
+}
+
+/** A pointer or wheel event of the canvas, coordinates relative to the canvas (CSS px). */
+export interface ForwardedEvent {
+  kind: 'pointerdown' | 'pointermove' | 'pointerup' | 'pointercancel' | 'wheel' | 'contextmenu';
+  pointerId: number;
+  pointerType: string;
+  button: number;
+  buttons: number;
+  clientX: number;
+  clientY: number;
+  deltaX: number;
+  deltaY: number;
+  deltaMode: number;
+  ctrlKey: boolean;
+  metaKey: boolean;
+  shiftKey: boolean;
+  altKey: boolean;
+}
+
+/** One creature part as the renderer draws it (see farm/part-shapes.ts). */
+export type RenderPart =
+  | { name: string; colour: string; kind: 'box'; size: [number, number, number] }
+  | { name: string; colour: string; kind: 'capsule'; radius: number; length: number }
+  | { name: string; colour: string; kind: 'sphere'; radius: number };
+
+/** Main thread → render worker. */
+export type MainToRender =
+  | { type: 'render/init'; canvas: OffscreenCanvas; width: number; height: number; pixelRatio: number }
+  | { type: 'render/size'; width: number; height: number; pixelRatio: number }
+  | { type: 'render/event'; event: ForwardedEvent }
+  | { type: 'render/creature'; parts: RenderPart[]; capacity: number; walking: boolean }
+  | { type: 'render/farm'; count: number; species: Uint32Array }
+  | { type: 'render/poses'; poses: Float32Array }
+  | { type: 'render/replay'; poses: Float32Array; frameCount: number; partCount: number; dtSeconds: number; species: number }
+  | { type: 'render/follow'; on: boolean }
+  | { type: 'render/frame-view' }
+  | { type: 'render/budget'; mode: SpeedMode }
+  /** Switches drawing on or off (off: no frames at all, for slow machines and for measuring evaluation alone). */
+  | { type: 'render/enabled'; on: boolean }
+  | { type: 'render/probe'; id: number; n: number };
+
+/** Render worker → main thread. */
+export type RenderToMain =
+  | { type: 'render/ready'; software: boolean }
+  | { type: 'render/stats'; stats: SceneStats }
+  | { type: 'render/replay-frame'; frame: number }
+  | { type: 'render/probe-result'; id: number; points: Array<[number, number]> }
+  | { type: 'render/cursor'; cursor: string }
+  | { type: 'render/error'; message: string };
+
+const EVENT_KINDS: readonly string[] = ['pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'wheel', 'contextmenu'];
+const isFinite3 = (v: unknown): boolean => Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
+
+function isRenderPart(v: unknown): v is RenderPart {
+  if (!isObject(v) || typeof v.name !== 'string' || typeof v.colour !== 'string') return false;
+  switch (v.kind) {
+    case 'box':
+      return isFinite3(v.size);
+    case 'capsule':
+      return isFiniteNumber(v.radius) && isFiniteNumber(v.length);
+    case 'sphere':
+      return isFiniteNumber(v.radius);
+    default:
+      return false;
+  }
+}
+
+function isForwardedEvent(v: unknown): v is ForwardedEvent {
+  return (
+    isObject(v) &&
+    typeof v.kind === 'string' &&
+    EVENT_KINDS.includes(v.kind) &&
+    [v.pointerId, v.button, v.buttons, v.clientX, v.clientY, v.deltaX, v.deltaY, v.deltaMode].every(isFiniteNumber) &&
+    typeof v.pointerType === 'string' &&
+    [v.ctrlKey, v.metaKey, v.shiftKey, v.altKey].every((b) => typeof b === 'boolean')
+  );
+}
+
+const isSize = (v: Record<string, unknown>): boolean =>
+  isFiniteNumber(v.width) && isFiniteNumber(v.height) && isFiniteNumber(v.pixelRatio) && (v.width as number) >= 0 && (v.height as number) >= 0 && (v.pixelRatio as number) > 0;
+
+/** Is `v` a message the render worker understands? */
+export function isMainToRender(v: unknown): v is MainToRender {
+  if (!isObject(v)) return false;
+  switch (v.type) {
+    case 'render/init':
+      return typeof OffscreenCanvas !== 'undefined' && v.canvas instanceof OffscreenCanvas && isSize(v);
+    case 'render/size':
+      return isSize(v);
+    case 'render/event':
+      return isForwardedEvent(v.event);
+    case 'render/creature':
+      return Array.isArray(v.parts) && v.parts.length > 0 && v.parts.length <= 64 && v.parts.every(isRenderPart) && isInt(v.capacity, 1, 10_000) && typeof v.walking === 'boolean';
+    case 'render/farm':
+      return isInt(v.count, 0, 10_000) && v.species instanceof Uint32Array;
+    case 'render/poses':
+      return v.poses instanceof Float32Array;
+    case 'render/replay':
+      return v.poses instanceof Float32Array && isCount(v.frameCount) && isInt(v.partCount, 1, 64) && isFiniteNumber(v.dtSeconds) && (v.dtSeconds as number) > 0 && isCount(v.species) && v.poses.length >= (v.frameCount as number) * (v.partCount as number) * 7;
+    case 'render/follow':
+      return typeof v.on === 'boolean';
+    case 'render/frame-view':
+      return true;
+    case 'render/budget':
+      return isSpeedMode(v.mode);
+    case 'render/enabled':
+      return typeof v.on === 'boolean';
+    case 'render/probe':
+      return isCount(v.id) && isInt(v.n, 0, 10_000);
+    default:
+      return false;
+  }
+}
+
+function isSceneStats(v: unknown): v is SceneStats {
+  return (
+    isObject(v) &&
+    (v.content === 'empty' || v.content === 'farm' || v.content === 'single') &&
+    isCount(v.creatures) &&
+    isCount(v.framesRendered) &&
+    isCount(v.poseUpdates) &&
+    isFiniteNumber(v.renderMs) &&
+    typeof v.software === 'boolean'
+  );
+}
+
+/** Is `v` a message the main thread understands from the render worker? */
+export function isRenderToMain(v: unknown): v is RenderToMain {
+  if (!isObject(v)) return false;
+  switch (v.type) {
+    case 'render/ready':
+      return typeof v.software === 'boolean';
+    case 'render/stats':
+      return isSceneStats(v.stats);
+    case 'render/replay-frame':
+      return isCount(v.frame);
+    case 'render/probe-result':
+      return isCount(v.id) && Array.isArray(v.points) && v.points.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber));
+    case 'render/cursor':
+      return typeof v.cursor === 'string' && v.cursor.length < 40;
+    case 'render/error':
+      return typeof v.message === 'string';
+    default:
+      return false;
+  }
+}

@@ -1,0 +1,123 @@
+/**
+ * An evolution environment worker, one per environment (tab): start-up (the
+ * WASM instance, the `SimEnvironment` from the task files, seed, NEAT
+ * overrides and evaluator) and the message loop that hands the page's
+ * commands to the `Environment` (`environment.ts`). Messages are in
+ * `protocol/env.ts`.
+ */
+import { isMainToEnv, type EnvInit, type EnvToMain } from '../../protocol/env';
+import { parseDiagnosticsJson } from '../diagnostics-json';
+import { instantiate, SimEnvironment } from '../sim-binding';
+import { describeFailure } from '../worker-kit';
+import { Environment } from './environment';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+function post(msg: EnvToMain, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+// ------------------------------------------------------------ message loop
+
+let environment: Environment | null = null;
+let envId = 0;
+let dead = false;
+
+function reportFatal(during: string, err: unknown): void {
+  dead = true;
+  const d = describeFailure(err);
+  post({ type: 'env/error', envId, during, message: d.message, fatal: true });
+}
+
+async function boot(init: EnvInit): Promise<void> {
+  envId = init.envId;
+  try {
+    await instantiate(init.module);
+  } catch (err) {
+    reportFatal('loading the WASM module', err);
+    return;
+  }
+  let env: SimEnvironment;
+  let frames: number;
+  let dtSeconds: number;
+  try {
+    env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
+    const timing = episodeTiming(init.task.taskJson);
+    frames = timing.frames;
+    dtSeconds = timing.dtSeconds;
+    const diagnostics = parseDiagnosticsJson(env.setEvaluator(init.evaluator));
+    if (diagnostics.length > 0) {
+      const d = diagnostics[0];
+      throw new Error(`the evaluator does not compile: ${d ? `${d.line}:${d.column} ${d.message}` : ''}`);
+    }
+  } catch (err) {
+    // The files or settings were refused: nothing to run, the page says why.
+    reportFatal(`creating the ${init.task.name} environment`, err);
+    return;
+  }
+  environment = new Environment(env, init, post, frames, dtSeconds);
+  try {
+    await environment.start();
+  } catch (err) {
+    reportFatal('starting the environment', err);
+  }
+}
+
+/** Frames per episode and the physics step, as the task file gives them (the Rust defaults otherwise). */
+function episodeTiming(taskJson: string): { frames: number; dtSeconds: number } {
+  const task = JSON.parse(taskJson) as { episode_seconds?: unknown; dt_seconds?: unknown };
+  const dt = typeof task.dt_seconds === 'number' && task.dt_seconds > 0 ? task.dt_seconds : 1 / 60;
+  const seconds = typeof task.episode_seconds === 'number' && task.episode_seconds > 0 ? task.episode_seconds : 5;
+  return { frames: Math.max(1, Math.round(seconds / dt)), dtSeconds: dt };
+}
+
+self.onmessage = (event: MessageEvent<unknown>) => {
+  const msg = event.data;
+  if (dead) return;
+  if (!isMainToEnv(msg)) {
+    post({ type: 'env/error', envId, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
+    return;
+  }
+  if (msg.type === 'env/init') {
+    if (environment) return;
+    void boot(msg.init);
+    return;
+  }
+  const e = environment;
+  if (!e) return;
+  try {
+    switch (msg.type) {
+      case 'env/run':
+        e.run();
+        break;
+      case 'env/pause':
+        e.pause();
+        break;
+      case 'env/step':
+        e.step();
+        break;
+      case 'env/mode':
+        e.setMode(msg.mode);
+        break;
+      case 'env/evaluator':
+        e.setEvaluator(msg.id, msg.source);
+        break;
+      case 'env/neat':
+        e.setNeat(msg.id, msg.overridesJson);
+        break;
+      case 'env/view':
+        e.setVisible(msg.visible);
+        break;
+      case 'env/helpers':
+        e.setActiveHelpers(msg.active);
+        break;
+    }
+  } catch (err) {
+    const d = describeFailure(err);
+    if (d.fatal) {
+      e.dispose();
+      dead = true;
+    }
+    post({ type: 'env/error', envId, during: msg.type, message: d.message, fatal: d.fatal });
+  }
+};
