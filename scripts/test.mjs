@@ -9,7 +9,7 @@
 // the tools are in place.
 //
 // Usage: node scripts/test.mjs [group...]
-//   groups: rust (fmt, clippy, cargo test), typecheck, unit, browser; default all.
+//   groups: rust (fmt, clippy, cargo test), imports, typecheck, unit, browser; default all.
 
 import { join } from 'node:path';
 import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
@@ -40,6 +40,12 @@ const SECTIONS = [
     title: 'Rust: cargo test --workspace',
     groups: ['rust'],
     cmd: ['cargo', ['test', '--manifest-path', WORKSPACE_MANIFEST, '--workspace']],
+  },
+  {
+    id: 'imports',
+    title: 'Import check: no circles, no unexplained long files (web/src, rust/*/src)',
+    groups: ['imports'],
+    cmd: node('scripts/check-imports.mjs', ['web', 'rust']),
   },
   {
     id: 'wasm',

@@ -1,0 +1,138 @@
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { afterEach, describe, expect, it } from 'vitest';
+import { check, expandUseTree, findCycles, longFiles, MAX_LINES } from '../scripts/check-imports.mjs';
+
+type Check = (root: string, trees?: string[]) => string[];
+const run = check as Check;
+
+const roots: string[] = [];
+/** Writes a fixture tree (path → text) into a fresh temporary folder laid out like the repository. */
+function tree(files: Record<string, string>): string {
+  const root = mkdtempSync(join(tmpdir(), 'check-imports-'));
+  roots.push(root);
+  for (const [path, text] of Object.entries(files)) {
+    const p = join(root, path);
+    mkdirSync(dirname(p), { recursive: true });
+    writeFileSync(p, text);
+  }
+  return root;
+}
+afterEach(() => {
+  for (const r of roots.splice(0)) rmSync(r, { recursive: true, force: true });
+});
+
+describe('the import check on TypeScript', () => {
+  it('passes a clean tree, whatever comments and non-relative imports say', () => {
+    const root = tree({
+      'web/src/main.ts': "import { a } from './lib/a';\nimport 'three';\nexport * from './lib/b';\n",
+      'web/src/lib/a.ts': "/**\n * import { main } from '../main';\n */\nimport type { B } from './b';\nexport const a: B = 1;\n",
+      'web/src/lib/b.ts': 'export type B = number;\n',
+      // Generated code is not ours to arrange.
+      'web/src/wasm/pkg/x.ts': "import '../../main';\n",
+    });
+    expect(run(root, ['web'])).toEqual([]);
+  });
+
+  it('finds a circle between files, through multi-line imports and re-exports', () => {
+    const root = tree({
+      'web/src/a.ts': "import {\n  b,\n} from './b';\nexport const a = b;\n",
+      'web/src/b.ts': "export { c as b } from './c.js';\n",
+      'web/src/c.ts': "import { a } from './a';\nexport const c = a;\n",
+    });
+    expect(run(root, ['web'])).toEqual(['web: import circle between files: web/src/a.ts → web/src/b.ts → web/src/c.ts → web/src/a.ts']);
+  });
+
+  it('finds a circle between folders that no two files close', () => {
+    const root = tree({
+      'web/src/farm/page.ts': "import { view } from '../ui/view';\nexport const page = view;\n",
+      'web/src/ui/view.ts': 'export const view = 1;\n',
+      'web/src/ui/chart.ts': "import { colour } from '../farm/colour';\nexport const chart = colour;\n",
+      'web/src/farm/colour.ts': 'export const colour = 2;\n',
+    });
+    expect(run(root, ['web'])).toEqual(['web: import circle between folders: web/src/farm → web/src/ui → web/src/farm']);
+  });
+
+  it('names a long file unless the allow-list explains it', () => {
+    const long = 'export const x = 1;\n'.repeat(MAX_LINES + 1);
+    const root = tree({ 'web/src/long.ts': long, 'web/src/ok.ts': 'export const y = 1;\n'.repeat(MAX_LINES) });
+    expect(run(root, ['web'])).toEqual([`web: web/src/long.ts has ${MAX_LINES + 1} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`]);
+    expect(longFiles(['web/src/long.ts'], root, new Map([['web/src/long.ts', 'a generated table']]))).toEqual([]);
+  });
+});
+
+describe('the import check on Rust', () => {
+  /** A crate whose folder `shapes/` is a front door: private files, re-exports in mod.rs. */
+  const clean = {
+    'rust/demo/src/lib.rs': 'pub mod math;\npub mod shapes;\npub use shapes::Shape;\n',
+    'rust/demo/src/math.rs': '/// `use crate::shapes::Shape` in a comment is not an import.\npub fn square(x: f64) -> f64 { x * x }\n',
+    'rust/demo/src/shapes/mod.rs': 'mod circle;\nmod area;\npub use self::circle::Circle;\npub use area::{area, Shape as Shape};\n',
+    'rust/demo/src/shapes/circle.rs': 'use super::Shape;\npub struct Circle(pub f64);\nimpl Shape for Circle {}\n',
+    'rust/demo/src/shapes/area.rs':
+      'use crate::math::square;\npub trait Shape {}\npub fn area(r: f64) -> f64 { square(r) * 3.14 }\n#[cfg(test)]\nmod tests {\n    use super::*;\n    #[test]\n    fn a() { let s = "}"; assert!(area(1.0) > 3.0 && s.len() == 1); }\n}\n',
+    'rust/demo/src/bin/tool.rs': 'use demo::shapes::area;\nfn main() { println!("{}", area(2.0)); }\n',
+  };
+
+  it('passes a crate whose mod.rs front doors re-export their files', () => {
+    expect(run(tree(clean), ['rust'])).toEqual([]);
+  });
+
+  it('finds a circle between files, also through a path in code and a re-export', () => {
+    const root = tree({
+      ...clean,
+      // math now needs a shape, and shapes' area needs math: a real circle.
+      'rust/demo/src/math.rs': 'pub fn square(x: f64) -> f64 { let _ = crate::Shape::default; x * x }\n',
+    });
+    expect(run(root, ['rust'])).toEqual([
+      'rust: import circle between files: rust/demo/src/math.rs → rust/demo/src/shapes/area.rs → rust/demo/src/math.rs',
+      'rust: import circle between folders: rust/demo/src → rust/demo/src/shapes → rust/demo/src',
+    ]);
+  });
+
+  it('finds a circle between folders made by two different files', () => {
+    const root = tree({
+      'rust/demo/src/lib.rs': 'mod model;\nmod scoring;\n',
+      'rust/demo/src/model/mod.rs': 'mod task;\nmod spec;\npub use task::Task;\npub use spec::Spec;\n',
+      'rust/demo/src/model/task.rs': 'use crate::scoring::Score;\npub struct Task(Score);\n',
+      'rust/demo/src/model/spec.rs': 'pub struct Spec;\n',
+      'rust/demo/src/scoring/mod.rs': 'mod score;\npub use score::Score;\n',
+      'rust/demo/src/scoring/score.rs': 'use crate::model::Spec;\npub struct Score(Spec);\n',
+    });
+    expect(run(root, ['rust'])).toEqual(['rust: import circle between folders: rust/demo/src/model → rust/demo/src/scoring → rust/demo/src/model']);
+  });
+
+  it('expands use trees with groups, aliases and self', () => {
+    expect(expandUseTree('crate::a::{b::C, d as e, self, f::{g, h::*}}')).toEqual([
+      { segs: ['crate', 'a', 'b', 'C'], alias: null },
+      { segs: ['crate', 'a', 'd'], alias: 'e' },
+      { segs: ['crate', 'a'], alias: null },
+      { segs: ['crate', 'a', 'f', 'g'], alias: null },
+      { segs: ['crate', 'a', 'f', 'h', '*'], alias: null },
+    ]);
+  });
+});
+
+describe('finding circles', () => {
+  it('reports each circle once, as a closed path', () => {
+    const g = new Map([
+      ['a', new Set(['b'])],
+      ['b', new Set(['c', 'a'])],
+      ['c', new Set(['d'])],
+      ['d', new Set(['c'])],
+      ['e', new Set(['e'])],
+    ]);
+    expect(findCycles(g)).toEqual([
+      ['a', 'b', 'a'],
+      ['c', 'd', 'c'],
+      ['e', 'e'],
+    ]);
+    expect(findCycles(new Map([['a', new Set(['b'])]]))).toEqual([]);
+  });
+});
+
+describe('this repository', () => {
+  it('has a web tree without circles or unexplained long files', () => {
+    expect(run(resolve(__dirname, '..'), ['web'])).toEqual([]);
+  });
+});
