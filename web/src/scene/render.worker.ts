@@ -4,7 +4,7 @@
  * camera listens to an element-like proxy that replays the pointer and
  * wheel events the page forwards (`EventProxy`); cursor changes go back to
  * the page. Messages are `MainToRender` / `RenderToMain` in
- * workers/protocol.ts.
+ * protocol/render.ts.
  */
 import { isMainToRender, type ForwardedEvent, type RenderToMain } from '../protocol/render';
 import { FarmScene, isSoftwareWebGL, type ControlsElement } from './farm-scene';

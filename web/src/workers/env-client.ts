@@ -1,7 +1,7 @@
 /**
  * The page's handle on one environment worker: starts the module worker
  * with its settings, checks every message that comes back against
- * `protocol.ts`, and turns a crash of the worker itself into a fatal
+ * `protocol/env.ts`, and turns a crash of the worker itself into a fatal
  * `env/error`, so the page shows it and the rest keeps running. Resetting
  * an environment is `terminate()` and a new client.
  */

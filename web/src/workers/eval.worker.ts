@@ -4,7 +4,7 @@
  * environment worker sends and returning one fitness (and flag byte) per
  * genome, in chunk order. It holds no population; evaluation is pure, so
  * the environment's results do not depend on how many helpers it has.
- * Messages are `EnvToHelper` / `HelperToEnv` in `protocol.ts`.
+ * Messages are `EnvToHelper` / `HelperToEnv` in `protocol/helper.ts`.
  */
 import { isEnvToHelper, type HelperToEnv } from '../protocol/helper';
 import { instantiate, SimEvaluator } from './sim-binding';

@@ -4,7 +4,7 @@
  * (`checkEvaluator`), so checking never waits behind a generation being
  * evaluated and never blocks the page. Answers carry the request id; the
  * page drops answers to texts it no longer shows. Messages are `MainToLint`
- * / `LintToMain` in `protocol.ts`.
+ * / `LintToMain` in `protocol/lint.ts`.
  */
 import { parseDiagnosticsJson } from './diagnostics-json';
 import { isMainToLint, type LintToMain } from '../protocol/lint';

@@ -1,6 +1,6 @@
 /**
  * The main thread's handle on the XOR worker: starts the module worker,
- * checks every message that comes back against `protocol.ts`, queues
+ * checks every message that comes back against `protocol/xor.ts`, queues
  * commands until the worker is ready, and replaces the worker after a fatal
  * error (a WASM trap) or a crash, so the page keeps working.
  */

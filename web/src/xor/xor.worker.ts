@@ -6,7 +6,7 @@
  * (one row each), fitness 4 − Σ error² in JS (rounded as the Rust experiment
  * does), then one `advance(Float64Array)` with every fitness. Generations run in slices of about SLICE_MS so pause
  * messages are handled promptly; progress goes to the page at most every
- * PROGRESS_MS (plus always on stop). Messages are in `protocol.ts`.
+ * PROGRESS_MS (plus always on stop). Messages are in `protocol/xor.ts`.
  */
 import init, { NeatPopulation } from '../wasm/pkg/creature_farm.js';
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
