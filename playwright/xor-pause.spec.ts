@@ -1,20 +1,21 @@
 /**
  * Start/Pause/Resume: pausing holds the run (status, locked settings), resuming
  * continues it past the generation it paused at.
- * Hidden nodes are switched off (see UNSOLVABLE), so the run is still going
- * when we pause it.
+ * Adding hidden nodes is switched off, so the run is still going when we
+ * pause it.
  */
-import { XOR_CONFIG } from '../web/src/xor/xor-config';
 import { expect, test } from './fixtures';
-
-/** The page's XOR settings (sigmoid only, no hidden node at the start) without add-node: a linear model, which cannot solve XOR. */
-const UNSOLVABLE = JSON.stringify({ ...XOR_CONFIG, add_node_prob: 0 });
 
 test('pause stops the generations, resume continues them', async ({ page }) => {
   await page.goto('./#/xor');
   await expect(page.getByTestId('xor-status')).toHaveText('Ready', { timeout: 30_000 });
   await page.locator('details.config summary').click();
-  await page.getByTestId('xor-config').fill(UNSOLVABLE);
+  const config = page.getByTestId('xor-config');
+  // The page's XOR settings (the engine's: sigmoid only, no hidden node at the
+  // start) without add-node: a linear model, which cannot solve XOR.
+  const base = JSON.parse(await config.inputValue()) as Record<string, unknown>;
+  expect(base.add_node_prob).toBeGreaterThan(0);
+  await config.fill(JSON.stringify({ ...base, add_node_prob: 0 }));
   await page.getByTestId('xor-max-generations').fill('100000');
 
   const start = page.getByTestId('xor-start');

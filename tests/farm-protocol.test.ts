@@ -73,10 +73,10 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3, finishing: false })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: false, mode: 'turbo', generation: 3, finishing: true })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(false);
-    expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/progress', envId, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
     expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(true);
-    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 2, species: new Uint32Array([1, 2]) })).toBe(true);
-    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 12, poses: new Float32Array(14) })).toBe(true);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 2, species: new Uint32Array([1, 2]) })).toBe(true);
+    expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(14) })).toBe(true);
     expect(isEnvToMain({ type: 'env/replay', envId, replay })).toBe(true);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 1, column: 2, endLine: 1, endColumn: 5, message: 'm' }], fromGeneration: 4 })).toBe(true);
     expect(isEnvToMain({ type: 'env/neat-result', envId, id: 2, error: '', fromGeneration: 4 })).toBe(true);
@@ -86,12 +86,12 @@ describe('main ↔ environment messages', () => {
   it('rejects malformed events', () => {
     const envId = 1;
     expect(isEnvToMain({ type: 'env/state', running: true, mode: 'turbo', generation: 3 })).toBe(false);
-    expect(isEnvToMain({ type: 'env/progress', envId, generation: 3, phase: 'evaluate', done: 80, total: 77 })).toBe(false);
+    expect(isEnvToMain({ type: 'env/progress', envId, phase: 'evaluate', done: 80, total: 77 })).toBe(false);
     expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, workers: 0 }, network: null })).toBe(false);
     expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null })).toBe(false);
-    expect(isEnvToMain({ type: 'env/watch-begin', envId, generation: 3, creatures: 3, species: new Uint32Array(2) })).toBe(false);
-    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: new Float32Array(10) })).toBe(false);
-    expect(isEnvToMain({ type: 'env/poses', envId, generation: 3, frame: 1, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
+    expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 3, species: new Uint32Array(2) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(10) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/poses', envId, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);
   });
 

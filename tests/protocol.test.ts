@@ -52,7 +52,8 @@ describe('main → worker guards', () => {
 
 describe('worker → main guards', () => {
   it('accepts well-formed messages', () => {
-    expect(isWorkerToMain({ type: 'ready' })).toBe(true);
+    expect(isWorkerToMain({ type: 'ready', configJson: '{}' })).toBe(true);
+    expect(isWorkerToMain({ type: 'ready' })).toBe(false);
     expect(isWorkerToMain({ type: 'xor/progress', progress })).toBe(true);
     expect(isWorkerToMain({ type: 'xor/stopped', reason: 'solved', progress: { ...progress, solvedAt: 3 } })).toBe(true);
     expect(isWorkerToMain({ type: 'error', during: 'advance', message: 'boom', fatal: true })).toBe(true);

@@ -49,11 +49,14 @@ describe('WASM physics against the native golden values', () => {
       const env = new SimEnvironment(taskJson, creatures(`${creature}.creature.json`), SEED, OVERRIDES);
       let h = FNV_OFFSET;
       for (let g = 0; g < GENERATIONS; g += 1) {
-        const fitness = env.evaluateAll();
-        const flags = env.lastFlags();
+        env.beginGeneration();
+        const batch = env.evaluateRange(0, env.populationSize());
+        const fitness = batch.fitness;
+        const flags = batch.flags;
+        batch.free();
         h = fnv1a(h, new Uint8Array(fitness.buffer, fitness.byteOffset, fitness.byteLength));
         h = fnv1a(h, flags);
-        env.advance(fitness, flags);
+        env.advance(fitness, flags, fitness.length * env.frames());
       }
       env.free();
       expect(`0x${h.toString(16).padStart(16, '0')}`).toBe(`0x${stored.toString(16).padStart(16, '0')}`);

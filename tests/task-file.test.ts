@@ -22,7 +22,6 @@ describe('task files', () => {
     expect([quad.population, quad.episodeSeconds]).toEqual([77, 5]);
     const spider = readTaskDefaults(read('spider-walk.task.json'), 's');
     expect([spider.population, spider.episodeSeconds]).toEqual([84, 10]);
-    expect(spider.dtSeconds).toBeCloseTo(1 / 60, 12);
     expect(spider.solvedDescription).toMatch(/forward/);
   });
 

@@ -1,15 +1,14 @@
 /**
  * Native and WASM give the same bits: this repeats, against the WASM build in
  * Node, the run that rust/neat-wasm/tests/golden.rs pins natively (XOR, the
- * experiment's config, seed 7, 30 generations), and checks the same stored
+ * experiment's config as the module exports it, seed 7, 30 generations), and checks the same stored
  * constants. If one side drifts, exactly one of the two tests fails.
  * Needs the WASM build (`npm run build:wasm`; `npm test` builds it first).
  */
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import init, { NeatPopulation } from '../web/src/wasm/pkg/creature_farm.js';
-import { XOR_CONFIG } from '../web/src/xor/xor-config';
+import init, { NeatPopulation, xorConfigJson } from '../web/src/wasm/pkg/creature_farm.js';
 import { XOR_CASES, XOR_INPUTS, XOR_OUTPUTS, xorFitness, xorInputBatch } from '../web/src/xor/xor-task';
 
 /** The same constants as rust/neat-wasm/tests/golden.rs. */
@@ -38,7 +37,7 @@ describe('WASM build against the native golden values', () => {
   it('replays the pinned XOR run bit for bit', async () => {
     const wasmPath = fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url));
     await init({ module_or_path: readFileSync(wasmPath) });
-    const pop = new NeatPopulation(JSON.stringify(XOR_CONFIG), XOR_INPUTS, XOR_OUTPUTS, XOR_SEED);
+    const pop = new NeatPopulation(xorConfigJson(), XOR_INPUTS, XOR_OUTPUTS, XOR_SEED);
     const batch = xorInputBatch();
     let lastBest = Number.NaN;
     for (let g = 0; g < XOR_GENERATIONS; g += 1) {

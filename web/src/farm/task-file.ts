@@ -5,7 +5,8 @@
  * into the text handed to the engine. The Rust loader is the authority on
  * the format (it validates every field with line:column errors); this reader
  * checks only the fields it uses and names the first bad one, because the
- * file comes from the network.
+ * file comes from the network. The episode's frames and time step are the
+ * engine's (`SimEnvironment.frames()`, `dtSeconds()`), not read here.
  */
 import { MAX_FILE_CHARS } from '../protocol/views';
 
@@ -15,7 +16,6 @@ export interface TaskDefaults {
   description: string;
   creature: string;
   episodeSeconds: number;
-  dtSeconds: number;
   population: number;
   evaluator: string;
   /** The file's `neat` overrides object (may be empty). */
@@ -26,9 +26,6 @@ export interface TaskDefaults {
 /** Bounds the page enforces on its own task parameters (the Rust loader's). */
 export const POPULATION_RANGE = { min: 2, max: 10_000 } as const;
 export const EPISODE_SECONDS_RANGE = { min: 0.5, max: 600 } as const;
-
-/** The default physics step when the file gives none (the Rust default, 1/60 s). */
-const DEFAULT_DT_S = 1 / 60;
 
 type Json = Record<string, unknown>;
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
@@ -73,7 +70,6 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
     description: str(o, 'description', file, ''),
     creature: str(o, 'creature', file),
     episodeSeconds: num(o, 'episode_seconds', file),
-    dtSeconds: num(o, 'dt_seconds', file, DEFAULT_DT_S),
     population,
     evaluator: str(o, 'evaluator', file),
     neat: { ...neat },

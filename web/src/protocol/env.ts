@@ -146,18 +146,17 @@ export type EnvToMain =
    * still runs to its end, so the counter moves once more before it holds.
    */
   | { type: 'env/state'; envId: number; running: boolean; mode: SpeedMode; generation: number; finishing: boolean }
-  | { type: 'env/progress'; envId: number; generation: number; phase: ProgressPhase; done: number; total: number }
+  | { type: 'env/progress'; envId: number; phase: ProgressPhase; done: number; total: number }
   /** A finished generation; `network` is the run's champion so far, for the diagram (null if unreadable). */
   | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null }
   | {
       type: 'env/watch-begin';
       envId: number;
-      generation: number;
       creatures: number;
       /** Species id of each genome, for colours. */
       species: Uint32Array;
     }
-  | { type: 'env/poses'; envId: number; generation: number; frame: number; poses: Float32Array }
+  | { type: 'env/poses'; envId: number; poses: Float32Array }
   /**
    * The generation awaiting evaluation at rest, sent once after `env/ready`
    * (so a fresh or reset environment shows its farm before Start): every
@@ -306,7 +305,6 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       return typeof v.running === 'boolean' && isSpeedMode(v.mode) && isCount(v.generation) && typeof v.finishing === 'boolean';
     case 'env/progress':
       return (
-        isCount(v.generation) &&
         (v.phase === 'evaluate' || v.phase === 'watch') &&
         isCount(v.done) &&
         isCount(v.total) &&
@@ -316,13 +314,12 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       return isGenerationReport(v.report) && (v.network === null || isNetworkView(v.network));
     case 'env/watch-begin':
       return (
-        isCount(v.generation) &&
         isCount(v.creatures) &&
         v.species instanceof Uint32Array &&
         v.species.length === v.creatures
       );
     case 'env/poses':
-      return isCount(v.generation) && isCount(v.frame) && v.poses instanceof Float32Array && v.poses.length % 7 === 0;
+      return v.poses instanceof Float32Array && v.poses.length % 7 === 0;
     case 'env/initial':
       return (
         isCount(v.generation) &&

@@ -5,7 +5,8 @@
  *
  *   main → worker  `xor/start` (a fresh population from seed + config),
  *                  `xor/pause`, `xor/resume`
- *   worker → main  `ready` once the WASM module is instantiated,
+ *   worker → main  `ready` once the WASM module is instantiated (with the
+ *                  engine's XOR config, the page's starting settings),
  *                  `xor/progress` while generations run (throttled),
  *                  `xor/stopped` when the run ends or pauses (always carries
  *                  the latest progress, so the UI never misses the last one),
@@ -65,7 +66,8 @@ export type StopReason = 'paused' | 'solved' | 'generation-limit';
 
 /** Worker → main thread. */
 export type WorkerToMain =
-  | { type: 'ready' }
+  /** `configJson`: the engine's XOR experiment config (`xorConfigJson()`), the config box's starting text. */
+  | { type: 'ready'; configJson: string }
   | { type: 'xor/progress'; progress: XorProgress }
   | { type: 'xor/stopped'; reason: StopReason; progress: XorProgress }
   | {
@@ -135,7 +137,7 @@ export function isWorkerToMain(v: unknown): v is WorkerToMain {
   if (!isObject(v)) return false;
   switch (v.type) {
     case 'ready':
-      return true;
+      return typeof v.configJson === 'string';
     case 'xor/progress':
       return isXorProgress(v.progress);
     case 'xor/stopped':

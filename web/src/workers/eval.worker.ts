@@ -3,8 +3,10 @@
  * task loaded (`SimEvaluator`), evaluating the contiguous genome chunks the
  * environment worker sends and returning one fitness (and flag byte) per
  * genome, in chunk order. It holds no population; evaluation is pure, so
- * the environment's results do not depend on how many helpers it has.
- * Messages are `EnvToHelper` / `HelperToEnv` in `protocol/helper.ts`.
+ * the environment's results do not depend on how many helpers it has. The
+ * environment sends the evaluator in force whenever it changes (it is Rust's
+ * `beginGeneration` that says which one is). Messages are `EnvToHelper` /
+ * `HelperToEnv` in `protocol/helper.ts`.
  */
 import { isEnvToHelper, type HelperToEnv } from '../protocol/helper';
 import { instantiate, SimEvaluator } from './sim-binding';
@@ -13,7 +15,6 @@ import { describeFailure } from './worker-kit';
 declare const self: DedicatedWorkerGlobalScope;
 
 let evaluator: SimEvaluator | null = null;
-let files: { taskJson: string; creatureJson: string } | null = null;
 /** Set after a WASM trap: the instance must not run again. */
 let poisoned = false;
 
@@ -25,14 +26,6 @@ function fail(job: number | null, during: string, err: unknown): void {
   const d = describeFailure(err);
   if (d.fatal) poisoned = true;
   post({ type: 'helper/error', job, during, message: d.message, fatal: d.fatal });
-}
-
-/** Replaces the evaluator object; the last valid one stays if the new source is refused. */
-function load(evaluatorSource: string): void {
-  if (!files) throw new Error('helper: evaluator update before init');
-  const next = new SimEvaluator(files.taskJson, files.creatureJson, evaluatorSource);
-  evaluator?.free();
-  evaluator = next;
 }
 
 self.onmessage = async (event: MessageEvent<unknown>) => {
@@ -49,8 +42,7 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
     case 'helper/init':
       try {
         await instantiate(msg.module);
-        files = { taskJson: msg.taskJson, creatureJson: msg.creatureJson };
-        load(msg.evaluator);
+        evaluator = new SimEvaluator(msg.taskJson, msg.creatureJson, msg.evaluator);
         post({ type: 'helper/ready', index: msg.index });
       } catch (err) {
         // Without its evaluator the helper is useless: the environment replaces it.
@@ -61,7 +53,9 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
       break;
     case 'helper/evaluator':
       try {
-        load(msg.source);
+        if (!evaluator) throw new Error('helper: evaluator update before init');
+        // Replaces the program without reloading the task; a refused source keeps the last one.
+        evaluator.setEvaluator(msg.source);
       } catch (err) {
         fail(null, 'loading the new evaluator in a helper', err);
       }
@@ -73,8 +67,15 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
       }
       const t0 = performance.now();
       try {
-        const fitness = evaluator.evaluate(msg.genomes, msg.seed);
-        const flags = evaluator.lastFlags();
+        const batch = evaluator.evaluate(msg.genomes, msg.seed);
+        let fitness: Float64Array;
+        let flags: Uint8Array;
+        try {
+          fitness = batch.fitness;
+          flags = batch.flags;
+        } finally {
+          batch.free();
+        }
         if (fitness.length !== msg.count || flags.length !== msg.count) {
           throw new Error(`the evaluator returned ${fitness.length} fitness values and ${flags.length} flags for ${msg.count} genomes`);
         }

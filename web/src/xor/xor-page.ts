@@ -12,7 +12,6 @@ import { renderNetworkDiagram } from '../ui/network-diagram';
 import { MAX_GENERATIONS_LIMIT, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
 import { XorWorkerClient } from './xor-client';
 import { isCaseRight, XOR_CASES, XOR_MAX_FITNESS } from './xor-task';
-import { xorConfigText } from './xor-config';
 import { parseXorSettings, type SettingsInput } from './xor-settings';
 
 /** What the run is doing, as the page shows it. */
@@ -49,7 +48,6 @@ function mount(container: HTMLElement): () => void {
     attrs: { type: 'number', min: '1', max: String(MAX_GENERATIONS_LIMIT), step: '1', value: '300', inputmode: 'numeric' },
   });
   const configInput = h('textarea', { testid: 'xor-config', attrs: { rows: '6', spellcheck: 'false', 'aria-label': 'NEAT config overrides (JSON)' } });
-  configInput.value = xorConfigText();
   const settingsError = h('p', { class: 'field-error', testid: 'xor-settings-error', hidden: true });
   const primary = h('button', { class: 'btn btn-primary', testid: 'xor-start', attrs: { type: 'button' } }, 'Start');
   const reset = h('button', { class: 'btn', testid: 'xor-reset', attrs: { type: 'button' } }, 'Reset');
@@ -212,6 +210,8 @@ function mount(container: HTMLElement): () => void {
   function onMessage(msg: WorkerToMain): void {
     switch (msg.type) {
       case 'ready':
+        // The engine's XOR config (the one `npm run bench:neat` runs) is where the page starts.
+        if (configInput.value === '') configInput.value = msg.configJson;
         workerReady = true;
         if (state === 'loading') setState('idle');
         break;

@@ -8,7 +8,7 @@
  * messages are handled promptly; progress goes to the page at most every
  * PROGRESS_MS (plus always on stop). Messages are in `protocol/xor.ts`.
  */
-import init, { NeatPopulation } from '../wasm/pkg/creature_farm.js';
+import init, { NeatPopulation, xorConfigJson } from '../wasm/pkg/creature_farm.js';
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
 import { networkViewFromJson } from '../neat/genome-view';
 import { parseGenerationStats } from '../neat/stats';
@@ -262,7 +262,7 @@ async function boot(): Promise<void> {
       reportError(msg.type, err);
     }
   };
-  post({ type: 'ready' });
+  post({ type: 'ready', configJson: JSON.stringify(JSON.parse(xorConfigJson()), null, 2) });
 }
 
 void boot();

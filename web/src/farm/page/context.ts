@@ -3,7 +3,9 @@
  * environments and the selected one, the WASM module and the lint worker
  * once they exist, the draw scheduler (the one way to ask for a redraw), the
  * signals panels listen to, and the actions panels may ask of the page.
- * Panels take this and return their element; they never call each other.
+ * Panels take this and return their element; they do not import each other
+ * (where one needs another, as the toolbar's check boxes need the 3D view,
+ * the page hands it that panel's small interface).
  */
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';

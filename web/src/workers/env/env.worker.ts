@@ -42,9 +42,9 @@ async function boot(init: EnvInit): Promise<void> {
   let dtSeconds: number;
   try {
     env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
-    const timing = episodeTiming(init.task.taskJson);
-    frames = timing.frames;
-    dtSeconds = timing.dtSeconds;
+    // The episode's timing is the loaded task's (Rust's), not re-read here.
+    frames = env.frames();
+    dtSeconds = env.dtSeconds();
     const diagnostics = parseDiagnosticsJson(env.setEvaluator(init.evaluator));
     if (diagnostics.length > 0) {
       const d = diagnostics[0];
@@ -61,14 +61,6 @@ async function boot(init: EnvInit): Promise<void> {
   } catch (err) {
     reportFatal('starting the environment', err);
   }
-}
-
-/** Frames per episode and the physics step, as the task file gives them (the Rust defaults otherwise). */
-function episodeTiming(taskJson: string): { frames: number; dtSeconds: number } {
-  const task = JSON.parse(taskJson) as { episode_seconds?: unknown; dt_seconds?: unknown };
-  const dt = typeof task.dt_seconds === 'number' && task.dt_seconds > 0 ? task.dt_seconds : 1 / 60;
-  const seconds = typeof task.episode_seconds === 'number' && task.episode_seconds > 0 ? task.episode_seconds : 5;
-  return { frames: Math.max(1, Math.round(seconds / dt)), dtSeconds: dt };
 }
 
 self.onmessage = (event: MessageEvent<unknown>) => {

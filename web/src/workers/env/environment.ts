@@ -20,7 +20,6 @@ import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
 import type { NetworkView, SpeedMode } from '../../protocol/views';
 import { parseDiagnosticsJson } from '../diagnostics-json';
 import type { SimEnvironment } from '../sim-binding';
-import { SimEvaluator } from '../sim-binding';
 import { describeFailure, Yielder } from '../worker-kit';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
 import { HelperPool } from './helper-pool';
@@ -57,10 +56,11 @@ export class Environment {
   private readonly yielder = new Yielder();
   private watchTimer: ReturnType<typeof setTimeout> | null = null;
   private lastProgressAt = 0;
-  /** The evaluator source the helpers (or the local evaluator) use; replaced between generations. */
-  private evaluatorSource: string;
-  private pendingEvaluator: string | null = null;
-  private local: SimEvaluator | null = null;
+  /**
+   * The evaluator source the helpers hold. Which evaluator is in force is
+   * Rust's to say (`beginGeneration`); this only saves sending it again.
+   */
+  private helperEvaluator: string;
   private pool: HelperPool | null = null;
   private readonly frames: number;
   private readonly dtSeconds: number;
@@ -79,16 +79,16 @@ export class Environment {
   ) {
     this.mode = init.mode;
     this.visible = init.visible;
-    this.evaluatorSource = init.evaluator;
+    this.helperEvaluator = init.evaluator;
     this.frames = frames;
     this.dtSeconds = dtSeconds;
   }
 
-  /** Starts the helpers (or the local evaluator) and reports the environment as ready. */
+  /** Starts the helpers (if any) and reports the environment as ready. */
   async start(): Promise<void> {
     const { task, helpers, module } = this.init;
     if (helpers > 0) {
-      const pool = new HelperPool(helpers, module, task.taskJson, task.creatureJson, this.evaluatorSource);
+      const pool = new HelperPool(helpers, module, task.taskJson, task.creatureJson, this.helperEvaluator);
       try {
         await pool.ready();
         this.pool = pool;
@@ -103,7 +103,6 @@ export class Environment {
         });
       }
     }
-    if (!this.pool) this.local = new SimEvaluator(task.taskJson, task.creatureJson, this.evaluatorSource);
     this.post({
       type: 'env/ready',
       envId: this.init.envId,
@@ -122,7 +121,7 @@ export class Environment {
   /**
    * Posts the generation awaiting evaluation at rest (before Start, after
    * Reset): `watchBegin` puts every creature at frame 0 of its episode and
-   * `watchStep(0)` reads those poses without stepping. Nothing of the
+   * `watchPoses` reads those poses without stepping. Nothing of the
    * population or its RNG changes (the watch state is dropped by the next
    * `watchBegin` or `advance`), so the run is the same as without it.
    */
@@ -132,7 +131,7 @@ export class Environment {
     const generation = this.env.generation();
     try {
       this.env.watchBegin();
-      poses = this.env.watchStep(0);
+      poses = this.env.watchPoses();
       species = this.env.speciesOfGenomes();
     } catch (err) {
       this.fail(`placing generation ${generation} at rest`, err);
@@ -198,10 +197,9 @@ export class Environment {
       this.fail('checking the new evaluator', err);
       return;
     }
+    // Accepted, it applies from the next beginGeneration (Rust keeps it until then).
     const diagnostics = parseDiagnosticsJson(diagnosticsJson);
-    if (diagnostics.length === 0) this.pendingEvaluator = source;
     this.post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
-    if (this.inFlight.kind === 'none') this.applyPendingEvaluator();
   }
 
   setActiveHelpers(n: number): void {
@@ -209,12 +207,17 @@ export class Environment {
   }
 
   setNeat(id: number, overridesJson: string): void {
-    let error: string;
+    let error = '';
     try {
-      error = this.env.setNeatOverrides(overridesJson);
+      this.env.setNeatOverrides(overridesJson);
     } catch (err) {
-      this.fail('applying the NEAT parameters', err);
-      return;
+      // A refusal is an Error with the engine's message; a trap stops the environment.
+      const d = describeFailure(err);
+      if (d.fatal) {
+        this.fail('applying the NEAT parameters', err);
+        return;
+      }
+      error = d.message;
     }
     // The new settings breed the offspring of the generation awaiting (or under) evaluation.
     this.post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
@@ -236,19 +239,6 @@ export class Environment {
     return this.inFlight.kind === 'none' ? g : g + 1;
   }
 
-  private applyPendingEvaluator(): void {
-    const source = this.pendingEvaluator;
-    if (source === null) return;
-    this.pendingEvaluator = null;
-    this.evaluatorSource = source;
-    if (this.pool) this.pool.setEvaluator(source);
-    if (this.local) {
-      const next = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, source);
-      this.local.free();
-      this.local = next;
-    }
-  }
-
   /** Starts the next generation if the environment should be running one. */
   private pump(): void {
     if (this.disposed || this.poisoned || !this.running || this.inFlight.kind !== 'none') return;
@@ -257,15 +247,13 @@ export class Environment {
 
   private startGeneration(mode: SpeedMode): void {
     try {
-      // The helpers (applyPendingEvaluator) and the environment (watchBegin,
-      // beginGeneration) switch to an evaluator accepted since the last
-      // generation at this same boundary, so fitness and replay agree.
-      this.applyPendingEvaluator();
+      // Rust switches to an evaluator accepted since the last generation here
+      // and says which one is in force; the helpers get it only when it changed.
+      const source = this.env.beginGeneration();
+      if (this.pool && source !== this.helperEvaluator) this.pool.setEvaluator(source);
+      this.helperEvaluator = source;
       if (mode === 'watch') this.beginWatch();
-      else {
-        this.env.beginGeneration();
-        void this.runTurbo();
-      }
+      else void this.runTurbo();
     } catch (err) {
       this.fail(`starting generation ${this.safeGeneration()}`, err);
     }
@@ -284,7 +272,7 @@ export class Environment {
     const now = performance.now();
     if (!force && now - this.lastProgressAt < PROGRESS_MS) return;
     this.lastProgressAt = now;
-    this.post({ type: 'env/progress', envId: this.init.envId, generation: this.env.generation(), phase, done, total });
+    this.post({ type: 'env/progress', envId: this.init.envId, phase, done, total });
   }
 
   /** Turbo: evaluates the generation on the helpers (or here), then advances. */
@@ -307,7 +295,7 @@ export class Environment {
           this.progress(assembler.done, size, 'evaluate');
         });
       } else {
-        await this.evaluateLocally(chunks, seed, assembler);
+        await this.evaluateLocally(chunks, assembler);
       }
       if (this.disposed) return;
       if (!assembler.complete) throw new Error(`only ${assembler.done} of ${size} genomes were evaluated`);
@@ -318,12 +306,6 @@ export class Environment {
         // if the cause is in a genome, the same error comes back from here.
         this.pool.terminate();
         this.pool = null;
-        try {
-          this.local = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, this.evaluatorSource);
-        } catch (inner) {
-          this.fail('replacing the helper workers', inner);
-          return;
-        }
       }
       this.fail(`evaluating generation ${generation}`, err);
       return;
@@ -331,10 +313,11 @@ export class Environment {
     this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
   }
 
-  /** Evaluates chunk after chunk in this worker, yielding between them so messages are handled. */
-  private evaluateLocally(chunks: Chunk[], seed: number, assembler: FitnessAssembler): Promise<void> {
-    const local = this.local;
-    if (!local) return Promise.reject(new Error('no evaluator in this worker'));
+  /**
+   * Evaluates chunk after chunk in this worker with the environment's own
+   * evaluator (`evaluateRange`), yielding between them so messages are handled.
+   */
+  private evaluateLocally(chunks: Chunk[], assembler: FitnessAssembler): Promise<void> {
     return new Promise((resolve, reject) => {
       let i = 0;
       const next = (): void => {
@@ -344,8 +327,12 @@ export class Environment {
           while (i < chunks.length && performance.now() - started < SLICE_MS) {
             const c = chunks[i] as Chunk;
             const t = performance.now();
-            const fitness = local.evaluate(this.env.genomesBinary(c.start, c.end), seed);
-            assembler.put(c.start, fitness, local.lastFlags(), performance.now() - t);
+            const batch = this.env.evaluateRange(c.start, c.end);
+            try {
+              assembler.put(c.start, batch.fitness, batch.flags, performance.now() - t);
+            } finally {
+              batch.free();
+            }
             i += 1;
           }
           this.progress(assembler.done, assembler.total, 'evaluate');
@@ -369,7 +356,7 @@ export class Environment {
     this.pausedAt = null;
     const species = this.env.speciesOfGenomes();
     const creatures = this.env.populationSize();
-    this.post({ type: 'env/watch-begin', envId: this.init.envId, generation, creatures, species }, [species.buffer]);
+    this.post({ type: 'env/watch-begin', envId: this.init.envId, creatures, species }, [species.buffer]);
     this.progress(0, this.frames, 'watch', true);
     this.scheduleWatch(0);
   }
@@ -390,6 +377,12 @@ export class Environment {
     }, Math.max(0, delayMs));
   }
 
+  /** Posts every creature's current pose (copied out of the WASM memory only here, when it is shown). */
+  private postPoses(): void {
+    const poses = this.env.watchPoses();
+    this.post({ type: 'env/poses', envId: this.init.envId, poses }, [poses.buffer]);
+  }
+
   private watchTick(): void {
     const w = this.inFlight;
     if (w.kind !== 'watch' || this.disposed || this.poisoned) return;
@@ -399,21 +392,22 @@ export class Environment {
       if (w.fast) {
         // As fast as possible, in slices; poses only every slice so the view follows.
         const started = performance.now();
-        let poses: Float32Array | null = null;
+        let stepped = false;
         while (w.framesDone < w.totalFrames && !this.env.watchDone() && performance.now() - started < SLICE_MS) {
           const n = Math.min(10, w.totalFrames - w.framesDone);
-          poses = this.env.watchStep(n);
+          this.env.watchStep(n);
           w.framesDone += n;
+          stepped = true;
         }
-        if (poses && this.visible) this.post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+        if (stepped && this.visible) this.postPoses();
       } else {
         const now = performance.now();
         const due = Math.min(w.totalFrames, Math.floor((now - w.startedAt) / dtMs) + 1);
         const n = Math.min(WATCH_MAX_CATCHUP_FRAMES, due - w.framesDone);
         if (n > 0) {
-          const poses = this.env.watchStep(n);
+          this.env.watchStep(n);
           w.framesDone += n;
-          if (this.visible) this.post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+          if (this.visible) this.postPoses();
           // Fell behind (slow machine): move the clock so the view slows instead of skipping.
           if (due - w.framesDone > WATCH_MAX_CATCHUP_FRAMES) w.startedAt = now - w.framesDone * dtMs;
         }
@@ -425,7 +419,7 @@ export class Environment {
         const species = this.env.speciesOfGenomes();
         const seconds = (performance.now() - w.startedAt) / 1000;
         // Watch mode steps every creature here, between frames: its busy time is not measured apart.
-        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.framesDone);
+        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.totalFrames);
         return;
       }
     } catch (err) {
@@ -451,7 +445,7 @@ export class Environment {
     let statsJson: string;
     const t0 = performance.now();
     try {
-      statsJson = this.env.advance(fitness, flags);
+      statsJson = this.env.advance(fitness, flags, creatureSteps);
     } catch (err) {
       this.inFlight = { kind: 'none' };
       this.fail('speciating and reproducing', err);
@@ -478,11 +472,11 @@ export class Environment {
           mean: s.mean,
           species: s.species,
           solvedCount: s.solvedCount,
-          firstSolvedGeneration: s.firstSolvedGeneration ?? (s.championSolved === null && s.solvedCount > 0 ? s.generation : null),
+          firstSolvedGeneration: s.firstSolvedGeneration,
           evaluateMs,
           busyMs,
           advanceMs,
-          creatureSteps: s.creatureSteps ?? creatureSteps,
+          creatureSteps: s.creatureSteps,
           workers: Math.max(1, workers),
           mode,
         },
