@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // The WASM module outside the browser: quadbot-stand generations evaluated
-// by `SimEnvironment.evaluateAll` in Node, against the native build
+// by `SimEnvironment.evaluateRange` in Node, against the native build
 // (sim-wasm's `evolve --threads 1`, same task and seed, so the same genomes),
 // and the same module in one Node worker thread against two at once. Runs
 // alternate (WASM, native, one thread, two threads, again), and each
@@ -34,7 +34,7 @@ const TASK = 'quadbot-stand';
 const SEED = 1;
 const CREATURES = join(ROOT, 'web', 'public', 'creatures');
 
-/** Milliseconds of `evaluateAll` + `advance` for each of GENERATIONS generations of the package in `dir`. */
+/** Milliseconds of `evaluateRange` + `advance` for each of GENERATIONS generations of the package in `dir`. */
 async function wasmGenerations(dir, module) {
   const pkg = await import(pathToFileURL(join(dir, 'creature_farm.js')).href);
   pkg.initSync({ module });
@@ -45,8 +45,11 @@ async function wasmGenerations(dir, module) {
   for (let g = 0; g < GENERATIONS; g += 1) {
     // Evaluation and reproduction, as the native side's wall time counts them.
     const t0 = performance.now();
-    const fitness = env.evaluateAll();
-    env.advance(fitness, env.lastFlags());
+    env.beginGeneration();
+    const batch = env.evaluateRange(0, env.populationSize());
+    const fitness = batch.fitness;
+    env.advance(fitness, batch.flags, fitness.length * env.frames());
+    batch.free();
     ms.push(performance.now() - t0);
   }
   env.free();
