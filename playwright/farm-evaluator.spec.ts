@@ -15,12 +15,11 @@ test('an invalid evaluator is marked in place and never stops the run', async ({
   const editor = page.getByTestId('evaluator-input');
   await editor.click();
   await page.keyboard.press('ControlOrMeta+a');
-  // Line 2, column 12 starts the unknown name `bodyy.y`. Escape closes the
-  // completion list first, or Enter would accept a completion, not break the line.
-  await page.keyboard.type('fitness += body.y * time');
-  await page.keyboard.press('Escape');
-  await page.keyboard.press('Enter');
-  await page.keyboard.type('fitness += bodyy.y');
+  // Line 2, column 12 starts the unknown name `bodyy.y`. Inserted in one
+  // edit: typed key by key, the valid first line alone could be checked (and
+  // applied) while a loaded machine lags between the two lines. Escape closes
+  // a completion list.
+  await page.keyboard.insertText('fitness += body.y * time\nfitness += bodyy.y');
   await page.keyboard.press('Escape');
   const status = page.getByTestId('evaluator-status');
   await expect(status).toHaveText(/Not applied — 1 problem, first at 2:12 /, { timeout: 15_000 });

@@ -51,8 +51,8 @@ describe('main ↔ environment messages', () => {
     expect(isMainToEnv({ type: 'env/init', init })).toBe(true);
     for (const type of ['env/run', 'env/pause', 'env/step']) expect(isMainToEnv({ type })).toBe(true);
     expect(isMainToEnv({ type: 'env/mode', mode: 'watch' })).toBe(true);
-    expect(isMainToEnv({ type: 'env/evaluator', id: 3, source: 'fitness += 1' })).toBe(true);
-    expect(isMainToEnv({ type: 'env/neat', id: 4, overridesJson: '{"add_node_prob":0.1}' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/evaluator', source: 'fitness += 1' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/neat', overridesJson: '{"add_node_prob":0.1}' })).toBe(true);
     expect(isMainToEnv({ type: 'env/view', visible: false })).toBe(true);
   });
 
@@ -62,7 +62,8 @@ describe('main ↔ environment messages', () => {
     expect(isEnvInit({ ...init, helpers: 17 })).toBe(false);
     expect(isEnvInit({ ...init, mode: 'fast' })).toBe(false);
     expect(isEnvInit({ ...init, evaluator: 'x'.repeat(MAX_EVALUATOR_CHARS + 1) })).toBe(false);
-    expect(isMainToEnv({ type: 'env/evaluator', id: -1, source: '' })).toBe(false);
+    expect(isMainToEnv({ type: 'env/evaluator', source: 5 })).toBe(false);
+    expect(isMainToEnv({ type: 'env/evaluator', source: 'x'.repeat(MAX_EVALUATOR_CHARS + 1) })).toBe(false);
     expect(isMainToEnv({ type: 'env/launch' })).toBe(false);
   });
 
@@ -78,8 +79,8 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 2, species: new Uint32Array([1, 2]) })).toBe(true);
     expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(14) })).toBe(true);
     expect(isEnvToMain({ type: 'env/replay', envId, replay })).toBe(true);
-    expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 1, column: 2, endLine: 1, endColumn: 5, message: 'm' }], fromGeneration: 4 })).toBe(true);
-    expect(isEnvToMain({ type: 'env/neat-result', envId, id: 2, error: '', fromGeneration: 4 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/evaluator-result', envId, source: 'fitness += 1', diagnostics: [{ line: 1, column: 2, endLine: 1, endColumn: 5, message: 'm' }], fromGeneration: 4 })).toBe(true);
+    expect(isEnvToMain({ type: 'env/neat-result', envId, error: '', fromGeneration: 4 })).toBe(true);
     expect(isEnvToMain({ type: 'env/error', envId, during: 'advance', message: 'Rust panic: x', fatal: true })).toBe(true);
   });
 
@@ -91,8 +92,9 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null })).toBe(false);
     expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 3, species: new Uint32Array(2) })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(10) })).toBe(false);
+    expect(isEnvToMain({ type: 'env/evaluator-result', envId, diagnostics: [], fromGeneration: 4 })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, poses: [0, 0, 0, 0, 0, 0, 1] })).toBe(false);
-    expect(isEnvToMain({ type: 'env/evaluator-result', envId, id: 2, diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);
+    expect(isEnvToMain({ type: 'env/evaluator-result', envId, source: 'fitness += 1', diagnostics: [{ line: 2, column: 5, endLine: 1, endColumn: 1, message: 'm' }], fromGeneration: 4 })).toBe(false);
   });
 
   it('checks the farm at rest against its counts', () => {

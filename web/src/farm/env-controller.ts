@@ -61,10 +61,8 @@ export class EnvController {
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
   neatStatus: { error: string; fromGeneration: number } | null = null;
   private client: EnvClient | null = null;
-  private nextRequest = 1;
   private visible = false;
   private activeHelpers = 0;
-  private readonly pendingEvaluators = new Map<number, string>();
 
   constructor(
     readonly id: number,
@@ -177,15 +175,13 @@ export class EnvController {
       // Not running yet: it becomes the evaluator of the next start.
       return;
     }
-    const id = this.nextRequest++;
-    this.pendingEvaluators.set(id, source);
-    this.client.send({ type: 'env/evaluator', id, source });
+    this.client.send({ type: 'env/evaluator', source });
   }
 
   /** Sends the NEAT values (all tunable keys) to the environment. */
   applyNeat(values: Record<string, number>): void {
     this.settings.neat = { ...values };
-    this.client?.send({ type: 'env/neat', id: this.nextRequest++, overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values) });
+    this.client?.send({ type: 'env/neat', overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values) });
   }
 
   /** The task file's NEAT values for the panel's "restore defaults". */
@@ -252,15 +248,12 @@ export class EnvController {
         if (msg.replay.network) this.network = msg.replay.network;
         this.notify(this, 'replay');
         break;
-      case 'env/evaluator-result': {
-        const source = this.pendingEvaluators.get(msg.id);
-        this.pendingEvaluators.delete(msg.id);
-        if (source === undefined) return;
-        m.applyEvaluatorResult(source, msg.diagnostics, msg.fromGeneration);
-        if (msg.diagnostics.length === 0) this.settings.evaluator = source;
+      case 'env/evaluator-result':
+        // When it applies is the environment's answer (Rust's rule), not worked out here.
+        m.applyEvaluatorResult(msg.source, msg.diagnostics, msg.fromGeneration);
+        if (msg.diagnostics.length === 0) this.settings.evaluator = msg.source;
         this.notify(this, 'evaluator');
         break;
-      }
       case 'env/neat-result':
         this.neatStatus = { error: msg.error, fromGeneration: msg.fromGeneration };
         this.notify(this, 'neat');

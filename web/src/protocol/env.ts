@@ -82,8 +82,8 @@ export type MainToEnv =
   | { type: 'env/pause' }
   | { type: 'env/step' }
   | { type: 'env/mode'; mode: SpeedMode }
-  | { type: 'env/evaluator'; id: number; source: string }
-  | { type: 'env/neat'; id: number; overridesJson: string }
+  | { type: 'env/evaluator'; source: string }
+  | { type: 'env/neat'; overridesJson: string }
   | { type: 'env/view'; visible: boolean }
   /**
    * How many of its helpers the environment may keep busy at once: the page
@@ -164,8 +164,10 @@ export type EnvToMain =
    */
   | { type: 'env/initial'; envId: number; generation: number; creatures: number; species: Uint32Array; poses: Float32Array }
   | { type: 'env/replay'; envId: number; replay: ChampionReplay }
-  | { type: 'env/evaluator-result'; envId: number; id: number; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
-  | { type: 'env/neat-result'; envId: number; id: number; error: string; fromGeneration: number }
+  /** The check of `source` (an `env/evaluator`'s): valid when `diagnostics` is empty, then in force from `fromGeneration`. */
+  | { type: 'env/evaluator-result'; envId: number; source: string; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
+  /** `error`: '' when the NEAT values were accepted (they apply from `fromGeneration`), else the engine's message. */
+  | { type: 'env/neat-result'; envId: number; error: string; fromGeneration: number }
   | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean };
 
 /** A champion's recorded episode, replayed in a loop by the page. */
@@ -225,9 +227,9 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
     case 'env/mode':
       return isSpeedMode(v.mode);
     case 'env/evaluator':
-      return isCount(v.id) && isText(v.source, MAX_EVALUATOR_CHARS);
+      return isText(v.source, MAX_EVALUATOR_CHARS);
     case 'env/neat':
-      return isCount(v.id) && isText(v.overridesJson, MAX_FILE_CHARS);
+      return isText(v.overridesJson, MAX_FILE_CHARS);
     case 'env/view':
       return typeof v.visible === 'boolean';
     case 'env/helpers':
@@ -333,9 +335,9 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
     case 'env/replay':
       return isChampionReplay(v.replay);
     case 'env/evaluator-result':
-      return isCount(v.id) && isDiagnostics(v.diagnostics) && isCount(v.fromGeneration);
+      return isText(v.source, MAX_EVALUATOR_CHARS) && isDiagnostics(v.diagnostics) && isCount(v.fromGeneration);
     case 'env/neat-result':
-      return isCount(v.id) && typeof v.error === 'string' && isCount(v.fromGeneration);
+      return typeof v.error === 'string' && isCount(v.fromGeneration);
     case 'env/error':
       return isFailure(v);
     default:

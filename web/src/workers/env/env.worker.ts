@@ -92,10 +92,10 @@ self.onmessage = (event: MessageEvent<unknown>) => {
         e.setMode(msg.mode);
         break;
       case 'env/evaluator':
-        e.setEvaluator(msg.id, msg.source);
+        e.setEvaluator(msg.source);
         break;
       case 'env/neat':
-        e.setNeat(msg.id, msg.overridesJson);
+        e.setNeat(msg.overridesJson);
         break;
       case 'env/view':
         e.setVisible(msg.visible);

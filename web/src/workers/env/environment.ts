@@ -189,7 +189,7 @@ export class Environment {
     }
   }
 
-  setEvaluator(id: number, source: string): void {
+  setEvaluator(source: string): void {
     let diagnosticsJson: string;
     try {
       diagnosticsJson = this.env.setEvaluator(source);
@@ -199,14 +199,14 @@ export class Environment {
     }
     // Accepted, it applies from the next beginGeneration (Rust keeps it until then).
     const diagnostics = parseDiagnosticsJson(diagnosticsJson);
-    this.post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
+    this.post({ type: 'env/evaluator-result', envId: this.init.envId, source, diagnostics, fromGeneration: this.nextGeneration() });
   }
 
   setActiveHelpers(n: number): void {
     this.pool?.setActive(n);
   }
 
-  setNeat(id: number, overridesJson: string): void {
+  setNeat(overridesJson: string): void {
     let error = '';
     try {
       this.env.setNeatOverrides(overridesJson);
@@ -220,7 +220,7 @@ export class Environment {
       error = d.message;
     }
     // The new settings breed the offspring of the generation awaiting (or under) evaluation.
-    this.post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
+    this.post({ type: 'env/neat-result', envId: this.init.envId, error, fromGeneration: this.safeGeneration() + 1 });
   }
 
   dispose(): void {
