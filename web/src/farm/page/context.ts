@@ -36,9 +36,6 @@ export interface FarmActions {
   /** Loads `id`'s files and restarts the selected environment with them. */
   changeTask(id: CreatureTaskId): void;
   showError(title: string, message: string): void;
-  hideError(): void;
-  /** Chooses again what the 3D view shows for the selected environment. */
-  refreshScene(): void;
 }
 
 export interface FarmContext {

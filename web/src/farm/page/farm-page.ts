@@ -62,8 +62,6 @@ function mount(container: HTMLElement): () => void {
     setMode,
     changeTask,
     showError: (title, message) => banner.show(title, message),
-    hideError: () => banner.hide(),
-    refreshScene: () => scene.refresh(),
   };
   const ctx: FarmContext = {
     url,
