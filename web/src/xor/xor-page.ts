@@ -6,13 +6,12 @@
  */
 import type { PageDefinition } from '../ui/page';
 import { h, setChildren, statTile } from '../ui/dom';
-import { FitnessChart } from '../ui/fitness-chart';
+import { FitnessChart } from '../ui/charts';
 import { formatCount, formatFitness, formatOutput, formatRate } from '../ui/format';
 import { renderNetworkDiagram } from '../ui/network-diagram';
-import { MAX_GENERATIONS_LIMIT, type WorkerToMain, type XorProgress, type XorRunSettings } from '../workers/protocol';
-import { XorWorkerClient } from '../workers/xor-client';
+import { MAX_GENERATIONS_LIMIT, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
+import { XorWorkerClient } from './xor-client';
 import { isCaseRight, XOR_CASES, XOR_MAX_FITNESS } from './xor-task';
-import { xorConfigText } from './xor-config';
 import { parseXorSettings, type SettingsInput } from './xor-settings';
 
 /** What the run is doing, as the page shows it. */
@@ -49,7 +48,6 @@ function mount(container: HTMLElement): () => void {
     attrs: { type: 'number', min: '1', max: String(MAX_GENERATIONS_LIMIT), step: '1', value: '300', inputmode: 'numeric' },
   });
   const configInput = h('textarea', { testid: 'xor-config', attrs: { rows: '6', spellcheck: 'false', 'aria-label': 'NEAT config overrides (JSON)' } });
-  configInput.value = xorConfigText();
   const settingsError = h('p', { class: 'field-error', testid: 'xor-settings-error', hidden: true });
   const primary = h('button', { class: 'btn btn-primary', testid: 'xor-start', attrs: { type: 'button' } }, 'Start');
   const reset = h('button', { class: 'btn', testid: 'xor-reset', attrs: { type: 'button' } }, 'Reset');
@@ -152,7 +150,7 @@ function mount(container: HTMLElement): () => void {
     ),
   );
   setChildren(container, view);
-  const chart = new FitnessChart(chartHolder, XOR_MAX_FITNESS);
+  const chart = new FitnessChart(chartHolder, { height: 180, maxFitness: XOR_MAX_FITNESS });
 
   function renderTruth(outputs: readonly number[]): void {
     setChildren(
@@ -190,7 +188,7 @@ function mount(container: HTMLElement): () => void {
     popSize.value.textContent = formatCount(p.populationSize);
     speed.value.textContent = formatRate(p.generationsPerSecond, 'gen');
     renderTruth(p.shownOutputs);
-    chart.update(p.history);
+    chart.update(p.history, null);
     if (p.network) {
       setChildren(diagramHolder, renderNetworkDiagram(p.network, { width: DIAGRAM_W, height: DIAGRAM_H, inputNames: ['a', 'b'], outputNames: ['y'] }));
       const hidden = p.network.nodes.filter((n) => n.kind === 'hidden').length;
@@ -212,6 +210,8 @@ function mount(container: HTMLElement): () => void {
   function onMessage(msg: WorkerToMain): void {
     switch (msg.type) {
       case 'ready':
+        // The engine's XOR config (the one `npm run bench:neat` runs) is where the page starts.
+        if (configInput.value === '') configInput.value = msg.configJson;
         workerReady = true;
         if (state === 'loading') setState('idle');
         break;

@@ -1,40 +1,32 @@
 /**
- * An evolution environment worker: one population with its task, evaluator,
- * seed and parameters (`SimEnvironment` in its own WASM instance), as one of
- * the paper's parallel environments. It runs generations in one of two
+ * One evolution environment inside its worker: the population with its task,
+ * evaluator, seed and parameters (`SimEnvironment`), run at one of two
  * speeds:
  *
- * - turbo: the generation's genomes go in contiguous chunks to helper
- *   workers (`eval.worker.ts`, one per core), which return fitness in chunk
- *   order; nothing is streamed, and after each generation the champion's
- *   episode is recorded and posted for the page to replay in a loop;
+ * - turbo: the generation's genomes go in contiguous chunks to the helper
+ *   workers (`helper-pool.ts`), which return fitness in chunk order; nothing
+ *   is streamed, and after each generation the champion's episode is
+ *   recorded and posted for the page to replay in a loop;
  * - watch: every creature of the generation is stepped here at real time and
  *   one Float32Array of all poses is posted per frame.
  *
  * Pause takes effect at once in watch mode (the creatures freeze) and at the
  * end of the generation in flight in turbo. New evaluators and NEAT
  * parameters apply from the next generation. A WASM trap stops this
- * environment and is reported; the page replaces the worker. Messages are in
- * `protocol.ts`.
+ * environment and is reported; the page replaces the worker.
  */
-import { networkViewFromJson } from '../neat/genome-view';
-import { parseDiagnosticsJson } from '../farm/diagnostics';
-import { parseSimGenerationStats } from '../farm/sim-stats';
+import { networkViewFromJson } from '../../neat/genome-view';
+import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
+import type { NetworkView, SpeedMode } from '../../protocol/views';
+import { parseDiagnosticsJson } from '../diagnostics-json';
+import type { SimEnvironment } from '../sim-binding';
+import { describeFailure, Yielder } from '../worker-kit';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
-import {
-  isHelperToEnv,
-  isMainToEnv,
-  type ChampionReplay,
-  type EnvInit,
-  type EnvToMain,
-  type EnvToHelper,
-  type NetworkView,
-  type SpeedMode,
-} from './protocol';
-import { instantiate, SimEnvironment, SimEvaluator } from './sim-binding';
-import { describeFailure, Yielder } from './worker-kit';
+import { HelperPool } from './helper-pool';
+import { parseSimGenerationStats } from './sim-stats';
 
-declare const self: DedicatedWorkerGlobalScope;
+/** Posts a message to the page (the worker's `postMessage`). */
+export type PostToMain = (msg: EnvToMain, transfer?: Transferable[]) => void;
 
 /** Least milliseconds between two progress messages. */
 const PROGRESS_MS = 80;
@@ -47,206 +39,13 @@ const WATCH_MAX_CATCHUP_FRAMES = 4;
 /** Budget of one slice of work between two looks at the message queue (ms). */
 const SLICE_MS = 25;
 
-function post(msg: EnvToMain, transfer: Transferable[] = []): void {
-  self.postMessage(msg, transfer);
-}
-
-/** A helper worker and its state. */
-interface HelperSlot {
-  worker: Worker;
-  /** Chunks sent to it and not answered yet (at most PIPELINE_DEPTH). */
-  pending: number;
-}
-
-/**
- * Chunks a helper holds at once: the one it evaluates and the next, already
- * in its message queue. Without the second, each chunk ended with the helper
- * idle until this worker (sharing two cores with the helpers, the page and
- * the browser) got scheduled to answer: one helper ran 10 % slower than the
- * same evaluation done here, and two reached only 1.64× of one.
- */
-const PIPELINE_DEPTH = 2;
-
-/** A chunk of genomes with its bytes, ready to send. */
-interface GenomeChunk extends Chunk {
-  genomes: Uint8Array;
-}
-
-/**
- * The helper workers of this environment. `run` hands the chunks out one at
- * a time to whichever helper is free (so a slow chunk does not hold the
- * others), and reports each result with its start index.
- */
-class HelperPool {
-  private readonly slots: HelperSlot[] = [];
-  private job = 0;
-  private current: {
-    queue: GenomeChunk[];
-    seed: number;
-    outstanding: number;
-    onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void;
-    resolve: () => void;
-    reject: (err: Error) => void;
-    jobs: Set<number>;
-  } | null = null;
-  private readyCount = 0;
-  /** Helpers that may be busy at once (the page's share of the cores for this environment). */
-  private active = Number.MAX_SAFE_INTEGER;
-  private readyWaiters: Array<{ resolve: () => void; reject: (err: Error) => void }> = [];
-  private failed: Error | null = null;
-
-  constructor(
-    count: number,
-    module: WebAssembly.Module,
-    taskJson: string,
-    creatureJson: string,
-    evaluator: string,
-  ) {
-    for (let i = 0; i < count; i += 1) {
-      const worker = new Worker(new URL('./eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
-      const slot: HelperSlot = { worker, pending: 0 };
-      worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
-      worker.onerror = (e: ErrorEvent) => {
-        e.preventDefault();
-        this.fail(new Error(`helper worker ${i} failed: ${e.message || 'it could not start'}`));
-      };
-      this.slots.push(slot);
-      this.send(slot, { type: 'helper/init', module, taskJson, creatureJson, evaluator, index: i });
-    }
-  }
-
-  get size(): number {
-    return this.slots.length;
-  }
-
-  /** True once a helper failed for good (the pool must be replaced). */
-  get broken(): boolean {
-    return this.failed !== null;
-  }
-
-  /** Resolves once every helper has loaded the task. */
-  ready(): Promise<void> {
-    if (this.failed) return Promise.reject(this.failed);
-    if (this.readyCount === this.slots.length) return Promise.resolve();
-    return new Promise((resolve, reject) => this.readyWaiters.push({ resolve, reject }));
-  }
-
-  /** Limits how many helpers work at once (at least one). */
-  setActive(n: number): void {
-    this.active = Math.max(1, Math.floor(n));
-    for (const s of this.slots) this.dispatch(s);
-  }
-
-  /** Helpers that will work on the next generation. */
-  get activeCount(): number {
-    return Math.min(this.active, this.slots.length);
-  }
-
-  /** The evaluator for the next chunks sent (call between generations only). */
-  setEvaluator(source: string): void {
-    for (const s of this.slots) this.send(s, { type: 'helper/evaluator', source });
-  }
-
-  /** Evaluates `chunks`; resolves when every one has a result. */
-  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void): Promise<void> {
-    if (this.failed) return Promise.reject(this.failed);
-    if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
-    return new Promise((resolve, reject) => {
-      this.current = { queue: [...chunks], seed, outstanding: chunks.length, onResult, resolve, reject, jobs: new Set() };
-      if (chunks.length === 0) {
-        this.current = null;
-        resolve();
-        return;
-      }
-      for (const s of this.slots) this.dispatch(s);
-    });
-  }
-
-  terminate(): void {
-    for (const s of this.slots) s.worker.terminate();
-    this.slots.length = 0;
-    this.fail(new Error('the helper workers were stopped'));
-  }
-
-  private send(slot: HelperSlot, msg: EnvToHelper, transfer: Transferable[] = []): void {
-    slot.worker.postMessage(msg, transfer);
-  }
-
-  /** Tops `slot` up to PIPELINE_DEPTH chunks, if it is one of the `active` helpers allowed to work. */
-  private dispatch(slot: HelperSlot): void {
-    const c = this.current;
-    if (!c) return;
-    if (slot.pending === 0 && this.slots.filter((s) => s.pending > 0).length >= this.active) return;
-    while (slot.pending < PIPELINE_DEPTH) {
-      // At the tail a second chunk held here could leave another helper idle.
-      if (slot.pending > 0 && c.queue.length < this.slots.length) return;
-      const chunk = c.queue.shift();
-      if (!chunk) return;
-      slot.pending += 1;
-      const job = (this.job += 1);
-      c.jobs.add(job);
-      this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
-    }
-  }
-
-  private receive(slot: HelperSlot, data: unknown): void {
-    if (!isHelperToEnv(data)) {
-      this.fail(new Error('a helper sent a message of unknown shape'));
-      return;
-    }
-    switch (data.type) {
-      case 'helper/ready':
-        this.readyCount += 1;
-        if (this.readyCount === this.slots.length) {
-          for (const w of this.readyWaiters) w.resolve();
-          this.readyWaiters = [];
-        }
-        break;
-      case 'helper/result': {
-        slot.pending = Math.max(0, slot.pending - 1);
-        const c = this.current;
-        if (!c || !c.jobs.delete(data.job)) return;
-        try {
-          c.onResult(data.start, data.fitness, data.flags, data.ms);
-        } catch (err) {
-          this.finish(err instanceof Error ? err : new Error(String(err)));
-          return;
-        }
-        c.outstanding -= 1;
-        if (c.outstanding === 0) this.finish(null);
-        else for (const s of this.slots) this.dispatch(s);
-        break;
-      }
-      case 'helper/error':
-        slot.pending = 0;
-        this.fail(new Error(`${data.during}: ${data.message}`), data.fatal);
-        break;
-    }
-  }
-
-  private finish(err: Error | null): void {
-    const c = this.current;
-    this.current = null;
-    if (!c) return;
-    if (err) c.reject(err);
-    else c.resolve();
-  }
-
-  private fail(err: Error, permanent = true): void {
-    if (permanent) this.failed = err;
-    for (const w of this.readyWaiters) w.reject(err);
-    this.readyWaiters = [];
-    this.finish(err);
-  }
-}
-
 /** Where the generation under way is. */
 type InFlight =
   | { kind: 'none' }
   | { kind: 'turbo'; generation: number }
   | { kind: 'watch'; generation: number; startedAt: number; framesDone: number; totalFrames: number; fast: boolean };
 
-class Environment {
+export class Environment {
   private running = false;
   private stepOnce = false;
   private inFlight: InFlight = { kind: 'none' };
@@ -257,10 +56,11 @@ class Environment {
   private readonly yielder = new Yielder();
   private watchTimer: ReturnType<typeof setTimeout> | null = null;
   private lastProgressAt = 0;
-  /** The evaluator source the helpers (or the local evaluator) use; replaced between generations. */
-  private evaluatorSource: string;
-  private pendingEvaluator: string | null = null;
-  private local: SimEvaluator | null = null;
+  /**
+   * The evaluator source the helpers hold. Which evaluator is in force is
+   * Rust's to say (`beginGeneration`); this only saves sending it again.
+   */
+  private helperEvaluator: string;
   private pool: HelperPool | null = null;
   private readonly frames: number;
   private readonly dtSeconds: number;
@@ -273,27 +73,28 @@ class Environment {
   constructor(
     private readonly env: SimEnvironment,
     private readonly init: EnvInit,
+    private readonly post: PostToMain,
     frames: number,
     dtSeconds: number,
   ) {
     this.mode = init.mode;
     this.visible = init.visible;
-    this.evaluatorSource = init.evaluator;
+    this.helperEvaluator = init.evaluator;
     this.frames = frames;
     this.dtSeconds = dtSeconds;
   }
 
-  /** Starts the helpers (or the local evaluator) and reports the environment as ready. */
+  /** Starts the helpers (if any) and reports the environment as ready. */
   async start(): Promise<void> {
     const { task, helpers, module } = this.init;
     if (helpers > 0) {
-      const pool = new HelperPool(helpers, module, task.taskJson, task.creatureJson, this.evaluatorSource);
+      const pool = new HelperPool(helpers, module, task.taskJson, task.creatureJson, this.helperEvaluator);
       try {
         await pool.ready();
         this.pool = pool;
       } catch (err) {
         pool.terminate();
-        post({
+        this.post({
           type: 'env/error',
           envId: this.init.envId,
           during: 'starting the helper workers',
@@ -302,17 +103,12 @@ class Environment {
         });
       }
     }
-    if (!this.pool) this.local = new SimEvaluator(task.taskJson, task.creatureJson, this.evaluatorSource);
-    post({
+    this.post({
       type: 'env/ready',
       envId: this.init.envId,
       info: {
-        inputCount: this.env.inputCount(),
-        outputCount: this.env.outputCount(),
         populationSize: this.env.populationSize(),
-        partCount: this.env.partCount(),
         partShapesJson: this.env.partShapesJson(),
-        frames: this.frames,
         dtSeconds: this.dtSeconds,
         helpers: this.pool?.size ?? 0,
         generation: this.env.generation(),
@@ -325,7 +121,7 @@ class Environment {
   /**
    * Posts the generation awaiting evaluation at rest (before Start, after
    * Reset): `watchBegin` puts every creature at frame 0 of its episode and
-   * `watchStep(0)` reads those poses without stepping. Nothing of the
+   * `watchPoses` reads those poses without stepping. Nothing of the
    * population or its RNG changes (the watch state is dropped by the next
    * `watchBegin` or `advance`), so the run is the same as without it.
    */
@@ -335,13 +131,13 @@ class Environment {
     const generation = this.env.generation();
     try {
       this.env.watchBegin();
-      poses = this.env.watchStep(0);
+      poses = this.env.watchPoses();
       species = this.env.speciesOfGenomes();
     } catch (err) {
       this.fail(`placing generation ${generation} at rest`, err);
       return;
     }
-    post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
+    this.post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
   }
 
   // ---------------------------------------------------------------- commands
@@ -393,7 +189,7 @@ class Environment {
     }
   }
 
-  setEvaluator(id: number, source: string): void {
+  setEvaluator(source: string): void {
     let diagnosticsJson: string;
     try {
       diagnosticsJson = this.env.setEvaluator(source);
@@ -401,26 +197,30 @@ class Environment {
       this.fail('checking the new evaluator', err);
       return;
     }
+    // Accepted, it applies from the next beginGeneration (Rust keeps it until then).
     const diagnostics = parseDiagnosticsJson(diagnosticsJson);
-    if (diagnostics.length === 0) this.pendingEvaluator = source;
-    post({ type: 'env/evaluator-result', envId: this.init.envId, id, diagnostics, fromGeneration: this.nextGeneration() });
-    if (this.inFlight.kind === 'none') this.applyPendingEvaluator();
+    this.post({ type: 'env/evaluator-result', envId: this.init.envId, source, diagnostics, fromGeneration: this.nextGeneration() });
   }
 
   setActiveHelpers(n: number): void {
     this.pool?.setActive(n);
   }
 
-  setNeat(id: number, overridesJson: string): void {
-    let error: string;
+  setNeat(overridesJson: string): void {
+    let error = '';
     try {
-      error = this.env.setNeatOverrides(overridesJson);
+      this.env.setNeatOverrides(overridesJson);
     } catch (err) {
-      this.fail('applying the NEAT parameters', err);
-      return;
+      // A refusal is an Error with the engine's message; a trap stops the environment.
+      const d = describeFailure(err);
+      if (d.fatal) {
+        this.fail('applying the NEAT parameters', err);
+        return;
+      }
+      error = d.message;
     }
     // The new settings breed the offspring of the generation awaiting (or under) evaluation.
-    post({ type: 'env/neat-result', envId: this.init.envId, id, error, fromGeneration: this.safeGeneration() + 1 });
+    this.post({ type: 'env/neat-result', envId: this.init.envId, error, fromGeneration: this.safeGeneration() + 1 });
   }
 
   dispose(): void {
@@ -439,19 +239,6 @@ class Environment {
     return this.inFlight.kind === 'none' ? g : g + 1;
   }
 
-  private applyPendingEvaluator(): void {
-    const source = this.pendingEvaluator;
-    if (source === null) return;
-    this.pendingEvaluator = null;
-    this.evaluatorSource = source;
-    if (this.pool) this.pool.setEvaluator(source);
-    if (this.local) {
-      const next = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, source);
-      this.local.free();
-      this.local = next;
-    }
-  }
-
   /** Starts the next generation if the environment should be running one. */
   private pump(): void {
     if (this.disposed || this.poisoned || !this.running || this.inFlight.kind !== 'none') return;
@@ -460,15 +247,13 @@ class Environment {
 
   private startGeneration(mode: SpeedMode): void {
     try {
-      // The helpers (applyPendingEvaluator) and the environment (watchBegin,
-      // beginGeneration) switch to an evaluator accepted since the last
-      // generation at this same boundary, so fitness and replay agree.
-      this.applyPendingEvaluator();
+      // Rust switches to an evaluator accepted since the last generation here
+      // and says which one is in force; the helpers get it only when it changed.
+      const source = this.env.beginGeneration();
+      if (this.pool && source !== this.helperEvaluator) this.pool.setEvaluator(source);
+      this.helperEvaluator = source;
       if (mode === 'watch') this.beginWatch();
-      else {
-        this.env.beginGeneration();
-        void this.runTurbo();
-      }
+      else void this.runTurbo();
     } catch (err) {
       this.fail(`starting generation ${this.safeGeneration()}`, err);
     }
@@ -487,7 +272,7 @@ class Environment {
     const now = performance.now();
     if (!force && now - this.lastProgressAt < PROGRESS_MS) return;
     this.lastProgressAt = now;
-    post({ type: 'env/progress', envId: this.init.envId, generation: this.env.generation(), phase, done, total });
+    this.post({ type: 'env/progress', envId: this.init.envId, phase, done, total });
   }
 
   /** Turbo: evaluates the generation on the helpers (or here), then advances. */
@@ -510,7 +295,7 @@ class Environment {
           this.progress(assembler.done, size, 'evaluate');
         });
       } else {
-        await this.evaluateLocally(chunks, seed, assembler);
+        await this.evaluateLocally(chunks, assembler);
       }
       if (this.disposed) return;
       if (!assembler.complete) throw new Error(`only ${assembler.done} of ${size} genomes were evaluated`);
@@ -521,12 +306,6 @@ class Environment {
         // if the cause is in a genome, the same error comes back from here.
         this.pool.terminate();
         this.pool = null;
-        try {
-          this.local = new SimEvaluator(this.init.task.taskJson, this.init.task.creatureJson, this.evaluatorSource);
-        } catch (inner) {
-          this.fail('replacing the helper workers', inner);
-          return;
-        }
       }
       this.fail(`evaluating generation ${generation}`, err);
       return;
@@ -534,10 +313,11 @@ class Environment {
     this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
   }
 
-  /** Evaluates chunk after chunk in this worker, yielding between them so messages are handled. */
-  private evaluateLocally(chunks: Chunk[], seed: number, assembler: FitnessAssembler): Promise<void> {
-    const local = this.local;
-    if (!local) return Promise.reject(new Error('no evaluator in this worker'));
+  /**
+   * Evaluates chunk after chunk in this worker with the environment's own
+   * evaluator (`evaluateRange`), yielding between them so messages are handled.
+   */
+  private evaluateLocally(chunks: Chunk[], assembler: FitnessAssembler): Promise<void> {
     return new Promise((resolve, reject) => {
       let i = 0;
       const next = (): void => {
@@ -547,8 +327,12 @@ class Environment {
           while (i < chunks.length && performance.now() - started < SLICE_MS) {
             const c = chunks[i] as Chunk;
             const t = performance.now();
-            const fitness = local.evaluate(this.env.genomesBinary(c.start, c.end), seed);
-            assembler.put(c.start, fitness, local.lastFlags(), performance.now() - t);
+            const batch = this.env.evaluateRange(c.start, c.end);
+            try {
+              assembler.put(c.start, batch.fitness, batch.flags, performance.now() - t);
+            } finally {
+              batch.free();
+            }
             i += 1;
           }
           this.progress(assembler.done, assembler.total, 'evaluate');
@@ -572,7 +356,7 @@ class Environment {
     this.pausedAt = null;
     const species = this.env.speciesOfGenomes();
     const creatures = this.env.populationSize();
-    post({ type: 'env/watch-begin', envId: this.init.envId, generation, creatures, totalFrames: this.frames, species }, [species.buffer]);
+    this.post({ type: 'env/watch-begin', envId: this.init.envId, creatures, species }, [species.buffer]);
     this.progress(0, this.frames, 'watch', true);
     this.scheduleWatch(0);
   }
@@ -593,6 +377,12 @@ class Environment {
     }, Math.max(0, delayMs));
   }
 
+  /** Posts every creature's current pose (copied out of the WASM memory only here, when it is shown). */
+  private postPoses(): void {
+    const poses = this.env.watchPoses();
+    this.post({ type: 'env/poses', envId: this.init.envId, poses }, [poses.buffer]);
+  }
+
   private watchTick(): void {
     const w = this.inFlight;
     if (w.kind !== 'watch' || this.disposed || this.poisoned) return;
@@ -602,21 +392,22 @@ class Environment {
       if (w.fast) {
         // As fast as possible, in slices; poses only every slice so the view follows.
         const started = performance.now();
-        let poses: Float32Array | null = null;
+        let stepped = false;
         while (w.framesDone < w.totalFrames && !this.env.watchDone() && performance.now() - started < SLICE_MS) {
           const n = Math.min(10, w.totalFrames - w.framesDone);
-          poses = this.env.watchStep(n);
+          this.env.watchStep(n);
           w.framesDone += n;
+          stepped = true;
         }
-        if (poses && this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+        if (stepped && this.visible) this.postPoses();
       } else {
         const now = performance.now();
         const due = Math.min(w.totalFrames, Math.floor((now - w.startedAt) / dtMs) + 1);
         const n = Math.min(WATCH_MAX_CATCHUP_FRAMES, due - w.framesDone);
         if (n > 0) {
-          const poses = this.env.watchStep(n);
+          this.env.watchStep(n);
           w.framesDone += n;
-          if (this.visible) post({ type: 'env/poses', envId: this.init.envId, generation: w.generation, frame: w.framesDone, poses }, [poses.buffer]);
+          if (this.visible) this.postPoses();
           // Fell behind (slow machine): move the clock so the view slows instead of skipping.
           if (due - w.framesDone > WATCH_MAX_CATCHUP_FRAMES) w.startedAt = now - w.framesDone * dtMs;
         }
@@ -628,7 +419,7 @@ class Environment {
         const species = this.env.speciesOfGenomes();
         const seconds = (performance.now() - w.startedAt) / 1000;
         // Watch mode steps every creature here, between frames: its busy time is not measured apart.
-        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.framesDone);
+        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.totalFrames);
         return;
       }
     } catch (err) {
@@ -654,7 +445,7 @@ class Environment {
     let statsJson: string;
     const t0 = performance.now();
     try {
-      statsJson = this.env.advance(fitness, flags);
+      statsJson = this.env.advance(fitness, flags, creatureSteps);
     } catch (err) {
       this.inFlight = { kind: 'none' };
       this.fail('speciating and reproducing', err);
@@ -672,26 +463,20 @@ class Environment {
         network = null;
       }
       this.championNetwork = network;
-      post({
+      this.post({
         type: 'env/generation',
         envId: this.init.envId,
         report: {
           generation: s.generation,
           best: s.best,
           mean: s.mean,
-          bestEver: s.bestEver,
           species: s.species,
           solvedCount: s.solvedCount,
-          firstSolvedGeneration: s.firstSolvedGeneration ?? (s.championSolved === null && s.solvedCount > 0 ? s.generation : null),
-          brokenCount: s.brokenCount,
-          championNodes: s.championNodes,
-          championHidden: s.championHidden,
-          championConnections: s.championConnections,
-          evaluations: s.evaluations,
+          firstSolvedGeneration: s.firstSolvedGeneration,
           evaluateMs,
           busyMs,
           advanceMs,
-          creatureSteps: s.creatureSteps ?? creatureSteps,
+          creatureSteps: s.creatureSteps,
           workers: Math.max(1, workers),
           mode,
         },
@@ -723,7 +508,6 @@ class Environment {
       const acts = championActivations(this.env, frameCount, network);
       replay = {
         generation: Math.max(0, this.env.generation() - 1),
-        fitness: Number.NaN,
         species: this.lastChampionSpecies,
         frameCount,
         partCount,
@@ -736,11 +520,11 @@ class Environment {
       this.fail('recording the champion', err);
       return;
     }
-    post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
+    this.post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
   }
 
   private postState(): void {
-    post({
+    this.post({
       type: 'env/state',
       envId: this.init.envId,
       running: this.running,
@@ -761,7 +545,7 @@ class Environment {
       this.poisoned = true;
       this.pool?.terminate();
     }
-    post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
+    this.post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
     if (!d.fatal) this.postState();
   }
 }
@@ -784,108 +568,3 @@ function championActivations(env: SimEnvironment, frames: number, network: Netwo
   values.set(raw, nodes.length);
   return { values, nodes };
 }
-
-// ------------------------------------------------------------ message loop
-
-let environment: Environment | null = null;
-let envId = 0;
-let dead = false;
-
-function reportFatal(during: string, err: unknown): void {
-  dead = true;
-  const d = describeFailure(err);
-  post({ type: 'env/error', envId, during, message: d.message, fatal: true });
-}
-
-async function boot(init: EnvInit): Promise<void> {
-  envId = init.envId;
-  try {
-    await instantiate(init.module);
-  } catch (err) {
-    reportFatal('loading the WASM module', err);
-    return;
-  }
-  let env: SimEnvironment;
-  let frames: number;
-  let dtSeconds: number;
-  try {
-    env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
-    const timing = episodeTiming(init.task.taskJson);
-    frames = timing.frames;
-    dtSeconds = timing.dtSeconds;
-    const diagnostics = parseDiagnosticsJson(env.setEvaluator(init.evaluator));
-    if (diagnostics.length > 0) {
-      const d = diagnostics[0];
-      throw new Error(`the evaluator does not compile: ${d ? `${d.line}:${d.column} ${d.message}` : ''}`);
-    }
-  } catch (err) {
-    // The files or settings were refused: nothing to run, the page says why.
-    reportFatal(`creating the ${init.task.name} environment`, err);
-    return;
-  }
-  environment = new Environment(env, init, frames, dtSeconds);
-  try {
-    await environment.start();
-  } catch (err) {
-    reportFatal('starting the environment', err);
-  }
-}
-
-/** Frames per episode and the physics step, as the task file gives them (the Rust defaults otherwise). */
-function episodeTiming(taskJson: string): { frames: number; dtSeconds: number } {
-  const task = JSON.parse(taskJson) as { episode_seconds?: unknown; dt_seconds?: unknown };
-  const dt = typeof task.dt_seconds === 'number' && task.dt_seconds > 0 ? task.dt_seconds : 1 / 60;
-  const seconds = typeof task.episode_seconds === 'number' && task.episode_seconds > 0 ? task.episode_seconds : 5;
-  return { frames: Math.max(1, Math.round(seconds / dt)), dtSeconds: dt };
-}
-
-self.onmessage = (event: MessageEvent<unknown>) => {
-  const msg = event.data;
-  if (dead) return;
-  if (!isMainToEnv(msg)) {
-    post({ type: 'env/error', envId, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
-    return;
-  }
-  if (msg.type === 'env/init') {
-    if (environment) return;
-    void boot(msg.init);
-    return;
-  }
-  const e = environment;
-  if (!e) return;
-  try {
-    switch (msg.type) {
-      case 'env/run':
-        e.run();
-        break;
-      case 'env/pause':
-        e.pause();
-        break;
-      case 'env/step':
-        e.step();
-        break;
-      case 'env/mode':
-        e.setMode(msg.mode);
-        break;
-      case 'env/evaluator':
-        e.setEvaluator(msg.id, msg.source);
-        break;
-      case 'env/neat':
-        e.setNeat(msg.id, msg.overridesJson);
-        break;
-      case 'env/view':
-        e.setVisible(msg.visible);
-        break;
-      case 'env/helpers':
-        e.setActiveHelpers(msg.active);
-        break;
-    }
-  } catch (err) {
-    const d = describeFailure(err);
-    if (d.fatal) {
-      e.dispose();
-      dead = true;
-    }
-    post({ type: 'env/error', envId, during: msg.type, message: d.message, fatal: d.fatal });
-  }
-};

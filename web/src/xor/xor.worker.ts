@@ -6,9 +6,9 @@
  * (one row each), fitness 4 − Σ error² in JS (rounded as the Rust experiment
  * does), then one `advance(Float64Array)` with every fitness. Generations run in slices of about SLICE_MS so pause
  * messages are handled promptly; progress goes to the page at most every
- * PROGRESS_MS (plus always on stop). Messages are in `protocol.ts`.
+ * PROGRESS_MS (plus always on stop). Messages are in `protocol/xor.ts`.
  */
-import init, { NeatPopulation } from '../wasm/pkg/creature_farm.js';
+import init, { NeatPopulation, xorConfigJson } from '../wasm/pkg/creature_farm.js';
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
 import { networkViewFromJson } from '../neat/genome-view';
 import { parseGenerationStats } from '../neat/stats';
@@ -19,16 +19,10 @@ import {
   XOR_OUTPUTS,
   xorFitness,
   xorInputBatch,
-} from '../xor/xor-task';
-import {
-  isMainToWorker,
-  type NetworkView,
-  type StopReason,
-  type WorkerToMain,
-  type XorProgress,
-  type XorRunSettings,
-} from './protocol';
-import { describeFailure, Yielder } from './worker-kit';
+} from './xor-task';
+import type { NetworkView } from '../protocol/views';
+import { isMainToWorker, type StopReason, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
+import { describeFailure, Yielder } from '../workers/worker-kit';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -268,7 +262,7 @@ async function boot(): Promise<void> {
       reportError(msg.type, err);
     }
   };
-  post({ type: 'ready' });
+  post({ type: 'ready', configJson: JSON.stringify(JSON.parse(xorConfigJson()), null, 2) });
 }
 
 void boot();

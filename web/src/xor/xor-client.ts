@@ -1,10 +1,10 @@
 /**
  * The main thread's handle on the XOR worker: starts the module worker,
- * checks every message that comes back against `protocol.ts`, queues
+ * checks every message that comes back against `protocol/xor.ts`, queues
  * commands until the worker is ready, and replaces the worker after a fatal
  * error (a WASM trap) or a crash, so the page keeps working.
  */
-import { isWorkerToMain, type MainToWorker, type WorkerToMain } from './protocol';
+import { isWorkerToMain, type MainToWorker, type WorkerToMain } from '../protocol/xor';
 
 /** What the page hears from the client. */
 export interface XorClientEvents {
