@@ -13,13 +13,15 @@
 //! - [`episode`]: one creature in its Rapier world, stepped frame by frame by
 //!   a [`episode::Brain`] (a NEAT [`neat::Network`]).
 //! - [`evolution`]: evaluating genomes, the generation loop, run files, watch
-//!   mode, checkpoints.
+//!   mode, checkpoints, share links of champions.
+//! - [`export`]: a recorded episode as a glTF animation.
 //! - `web` (feature `web`): the wasm-bindgen layer, thin; `cli` (feature
 //!   `cli`): what the command-line tools share.
 #![warn(missing_docs)]
 
 pub mod episode;
 pub mod evolution;
+pub mod export;
 pub mod files;
 pub mod math;
 pub mod model;

@@ -1,9 +1,10 @@
 //! Evolving controllers: a task ready to evolve ([`EvolutionTask`]: compiled
 //! evaluator and NEAT config), evaluating genomes on it ([`Evaluator`]), the
 //! generation loop ([`Evolution`]) and its reports, run files, watch mode
-//! (a generation stepped frame by frame) and the environment checkpoint
-//! (`CFSE`). `flags` stays a module: the bit names of an evaluation's flag byte.
+//! (a generation stepped frame by frame), the environment checkpoint
+//! (`CFSE`), and share links of champions (made and opened). `flags` stays a module: the bit names of an evaluation's flag byte.
 
+mod champion_link;
 mod checkpoint;
 mod evolution_loop;
 mod evolution_task;
@@ -12,6 +13,9 @@ mod report;
 mod run_file;
 mod watch;
 
+pub use champion_link::{
+    builtin_names, champion_link, load_files, open_link, OpenedLink, RunFiles,
+};
 pub use checkpoint::{read_checkpoint, write_checkpoint, CheckpointError, Restored};
 pub use evolution_loop::{
     evaluate_genomes, evaluation_seed, Evolution, FirstSolved, LastChampion, SpeciesChampion,

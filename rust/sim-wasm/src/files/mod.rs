@@ -1,5 +1,5 @@
 //! File formats and their validation: creature and task files, their
-//! `solved` section, the binary genome list, the errors that name file,
+//! `solved` section, the binary genome list, share links, the errors that name file,
 //! field and line:column, and (natively) reading files from a folder.
 //!
 //! Everything here checks one file on its own; what needs a creature and a
@@ -17,6 +17,7 @@ mod locate;
 mod names;
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
+mod share_link;
 mod solved;
 mod task;
 
@@ -31,6 +32,9 @@ pub(crate) use names::checked_name;
 pub use names::{file_name_for, CREATURE_SUFFIX, TASK_SUFFIX};
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{creatures_dir, list_tasks, load_creature, read_bounded};
+pub use share_link::{
+    content_hash, FileRef, LinkError, ShareLink, LINK_VERSION, MAX_INFLATED_BYTES, MAX_LINK_CHARS,
+};
 pub use solved::{ConditionDef, SolvedDef};
 pub use task::{
     AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, WorldDef, WorldObjectDef,

@@ -1,15 +1,18 @@
 //! `SimEnvironment`: one evolution environment (a population on a task) for
 //! the environment worker. Turbo, watch, replays and checkpoints, each a call
-//! into `crate::evolution`.
+//! into `crate::evolution`; the link of its champion, its animation export,
+//! and a run seeded from a shared champion.
 
 use super::batch::EvaluationBatch;
 use super::convert::{config_with, diagnostics_json, js, load_task, seed_from_js, whole_from_js};
+use super::share::export_options;
 use crate::evolution::{
-    read_checkpoint, write_checkpoint, Evaluation, Evaluator, Evolution, EvolutionTask, ReportView,
-    Watch,
+    champion_link, check_genome, read_checkpoint, write_checkpoint, Evaluation, Evaluator,
+    Evolution, EvolutionTask, ReportView, RunFiles, Watch,
 };
+use crate::export::export_animation;
 use crate::files::genome_list;
-use neat::Genome;
+use neat::{Genome, Population};
 use wasm_bindgen::prelude::*;
 
 /// One evolution environment: a population evolving on a task.
@@ -335,5 +338,77 @@ impl SimEnvironment {
             restored.evolution,
             restored.overrides,
         ))
+    }
+
+    // ------------------------------------------------------------ taking it home
+    /// A new run whose first population is `genome` (a shared champion, in
+    /// the binary genome format) plus copies of it with mutated weights, the
+    /// innovation counters starting above its ids (*Evolve from this*). The
+    /// task may be another one than the genome's, as long as the input and
+    /// output counts fit. Throws an Error saying what does not fit.
+    #[wasm_bindgen(js_name = fromChampion)]
+    pub fn from_champion(
+        task_json: &str,
+        creature_json: &str,
+        genome: &[u8],
+        seed: f64,
+        overrides_json: &str,
+    ) -> Result<SimEnvironment, JsError> {
+        let task = load_task(task_json, creature_json)?;
+        let seed = seed_from_js(seed)?;
+        let cfg = config_with(&task, overrides_json)?;
+        let genome = Genome::from_bytes(genome).map_err(js)?;
+        check_genome(&genome, &task).map_err(js)?;
+        let pop = Population::from_genome(cfg, &genome, seed).map_err(js)?;
+        let mut evo = Evolution::from_parts(task, pop, seed);
+        evo.set_keep_history(false);
+        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+    }
+
+    /// The share link payload (base64url text for `#/play?c=`) of the last
+    /// evaluated generation's champion. `taskJson`/`creatureJson` are the
+    /// files this environment was made from; `taskBuiltin`/`creatureBuiltin`
+    /// name the built-in files they are unchanged copies of ("" when the user
+    /// changed them: the link then embeds the text).
+    #[wasm_bindgen(js_name = shareLink)]
+    pub fn share_link(
+        &self,
+        task_json: &str,
+        creature_json: &str,
+        task_builtin: &str,
+        creature_builtin: &str,
+    ) -> Result<String, JsError> {
+        let champion = self.evo.last_champion().ok_or_else(|| {
+            JsError::new("no generation has been evaluated yet: nothing to share")
+        })?;
+        let scoring = self.replay_task.as_ref().unwrap_or(self.evo.task());
+        let files = RunFiles {
+            task_json,
+            creature_json,
+            task_builtin: Some(task_builtin).filter(|n| !n.trim().is_empty()),
+            creature_builtin: Some(creature_builtin).filter(|n| !n.trim().is_empty()),
+        };
+        let link = champion_link(files, scoring, &self.overrides, self.evo.seed(), champion)
+            .map_err(|e| JsError::new(&e))?;
+        Ok(link.encode())
+    }
+
+    /// The last evaluated generation's champion as a `.glb` animation clip
+    /// (see `SharedCreature.exportAnimation` for the options).
+    #[wasm_bindgen(js_name = exportAnimation)]
+    pub fn export_animation(
+        &mut self,
+        fps: f64,
+        max_error_mm: f64,
+        max_error_deg: f64,
+    ) -> Result<Vec<u8>, JsError> {
+        let name = self.evo.task().name().to_string();
+        let dt = f64::from(self.evo.task().loaded().dt());
+        let parts = self.evo.task().loaded().part_shapes();
+        let replay = self.record()?;
+        let o = export_options(fps, max_error_mm, max_error_deg, &name);
+        Ok(export_animation(&parts, &replay.poses, dt, &o)
+            .map_err(js)?
+            .glb)
     }
 }

@@ -8,6 +8,7 @@
 //! - `SimEvaluator` (helper workers): evaluates binary genome lists.
 //! - `EvaluationBatch`: what an evaluation returns (fitness and flags).
 //! - `checkEvaluator`, `builtinFunctionsJson`, `slotNamesJson`: the editor.
+//! - `describeShareLink`, `SharedCreature`: the shared creature view.
 //! - `NeatPopulation` and `xorConfigJson` are re-exported from NEAT's own
 //!   bindings, so the one module the browser loads has both.
 //!
@@ -23,12 +24,14 @@ mod convert;
 mod editor;
 mod environment;
 mod helper;
+mod share;
 
 pub use batch::EvaluationBatch;
 pub use editor::{builtin_functions_json, check_evaluator, slot_names_json};
 pub use environment::SimEnvironment;
 pub use helper::SimEvaluator;
 pub use neat::web::{xor_config_json, NeatPopulation};
+pub use share::{describe_share_link, SharedCreature};
 
 use wasm_bindgen::prelude::*;
 
