@@ -30,7 +30,18 @@ export const MAX_LINES = 600;
  * that wants splitting.
  */
 export const ALLOWED_LONG_FILES = new Map([
-  // (none today)
+  [
+    'rust/fitness-lang/src/compiler.rs',
+    'a single-pass recursive-descent parser that emits bytecode as it recognises each rule, with no syntax tree in between; every rule shares one Compiler state (locals, diagnostics, peephole folding), so a split by grammar level would only spread that state across files',
+  ],
+  [
+    'rust/neat-wasm/src/format.rs',
+    'the genome and population formats, JSON and binary, and the one assemble step that validates a loaded population for both, side by side so a field added to one form is seen next to the other',
+  ],
+  [
+    'rust/neat-wasm/src/population.rs',
+    'advance is the NEAT generation (speciate, stagnation, shares, reproduction) in the order the paper gives it; its tests are in population_tests.rs',
+  ],
 ]);
 
 /** Folders of web/src that are generated, not written (wasm-bindgen's output). */

@@ -22,14 +22,15 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
-use crate::model::{PartShape, ShapeInfo};
+use super::keyframes::{
+    angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
+    POSE_FLOATS,
+};
+use super::part_meshes::{parse_colour, part_mesh, srgb_to_linear};
+use crate::model::PartShape;
 use gltf_json as json;
 use json::validation::{Checked, USize64};
 use std::collections::BTreeMap;
-use std::fmt;
-
-/// Floats per part per frame in a recording: x, y, z, qx, qy, qz, qw.
-pub const POSE_FLOATS: usize = 7;
 
 /// How to write the clip.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,326 +78,6 @@ pub struct ExportSummary {
     pub keys_written: usize,
     /// Keys there would be without reduction (frames x channels).
     pub keys_sampled: usize,
-}
-
-/// Why an export was refused.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ExportError {
-    /// What is wrong.
-    pub message: String,
-}
-
-impl fmt::Display for ExportError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "animation export: {}", self.message)
-    }
-}
-
-impl std::error::Error for ExportError {}
-
-fn refuse(message: impl Into<String>) -> ExportError {
-    ExportError {
-        message: message.into(),
-    }
-}
-
-// ------------------------------------------------------------------ samples
-
-/// One part's samples at the clip's key times (f64 for the reduction).
-struct Track {
-    positions: Vec<[f64; 3]>,
-    rotations: Vec<[f64; 4]>,
-}
-
-fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
-}
-
-fn normalise(q: [f64; 4]) -> [f64; 4] {
-    let n = dot4(&q, &q).sqrt();
-    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
-}
-
-fn lerp3(a: &[f64; 3], b: &[f64; 3], t: f64) -> [f64; 3] {
-    [
-        a[0] + (b[0] - a[0]) * t,
-        a[1] + (b[1] - a[1]) * t,
-        a[2] + (b[2] - a[2]) * t,
-    ]
-}
-
-/// Spherical interpolation the short way round (what glTF's LINEAR means
-/// for rotations), falling back to a normalised lerp for nearly equal keys.
-fn slerp(a: &[f64; 4], b: &[f64; 4], t: f64) -> [f64; 4] {
-    let mut d = dot4(a, b);
-    let mut b = *b;
-    if d < 0.0 {
-        d = -d;
-        b = [-b[0], -b[1], -b[2], -b[3]];
-    }
-    if d > 0.9995 {
-        return normalise([
-            a[0] + (b[0] - a[0]) * t,
-            a[1] + (b[1] - a[1]) * t,
-            a[2] + (b[2] - a[2]) * t,
-            a[3] + (b[3] - a[3]) * t,
-        ]);
-    }
-    let theta = libm::acos(d);
-    let s = libm::sin(theta);
-    let wa = libm::sin((1.0 - t) * theta) / s;
-    let wb = libm::sin(t * theta) / s;
-    normalise([
-        wa * a[0] + wb * b[0],
-        wa * a[1] + wb * b[1],
-        wa * a[2] + wb * b[2],
-        wa * a[3] + wb * b[3],
-    ])
-}
-
-/// Angle between two rotations (radians).
-fn angle_between(a: &[f64; 4], b: &[f64; 4]) -> f64 {
-    2.0 * libm::acos(dot4(a, b).abs().min(1.0))
-}
-
-fn distance3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
-}
-
-/// The recorded pose of `part` at `frame`, checked finite.
-fn recorded(
-    poses: &[f32],
-    parts: usize,
-    frame: usize,
-    part: usize,
-    name: &str,
-) -> Result<([f64; 3], [f64; 4]), ExportError> {
-    let at = (frame * parts + part) * POSE_FLOATS;
-    let v = &poses[at..at + POSE_FLOATS];
-    if v.iter().any(|x| !x.is_finite()) {
-        return Err(refuse(format!(
-            "frame {frame}, part '{name}': the recorded pose is not finite"
-        )));
-    }
-    let p = [f64::from(v[0]), f64::from(v[1]), f64::from(v[2])];
-    let q = [
-        f64::from(v[3]),
-        f64::from(v[4]),
-        f64::from(v[5]),
-        f64::from(v[6]),
-    ];
-    let n = dot4(&q, &q).sqrt();
-    if !(0.5..=1.5).contains(&n) {
-        return Err(refuse(format!(
-            "frame {frame}, part '{name}': the recorded rotation is not a unit quaternion (length {n:.3})"
-        )));
-    }
-    Ok((p, normalise(q)))
-}
-
-/// Samples every part at the clip's key times; consecutive rotations are put
-/// in the same hemisphere.
-fn sample_tracks(
-    parts: &[PartShape],
-    poses: &[f32],
-    frames: usize,
-    frame_s: f64,
-    key_times: &[f64],
-) -> Result<Vec<Track>, ExportError> {
-    let n = parts.len();
-    let mut tracks = Vec::with_capacity(n);
-    for (pi, part) in parts.iter().enumerate() {
-        let mut positions = Vec::with_capacity(key_times.len());
-        let mut rotations: Vec<[f64; 4]> = Vec::with_capacity(key_times.len());
-        for &t in key_times {
-            let f = t / frame_s;
-            let i = (f.floor() as usize).min(frames - 1);
-            let frac = (f - i as f64).clamp(0.0, 1.0);
-            let (p0, q0) = recorded(poses, n, i, pi, &part.name)?;
-            let (p, mut q) = if frac > 1e-9 && i + 1 < frames {
-                let (p1, q1) = recorded(poses, n, i + 1, pi, &part.name)?;
-                (lerp3(&p0, &p1, frac), slerp(&q0, &q1, frac))
-            } else {
-                (p0, q0)
-            };
-            if let Some(prev) = rotations.last() {
-                if dot4(prev, &q) < 0.0 {
-                    q = [-q[0], -q[1], -q[2], -q[3]];
-                }
-            }
-            positions.push(p);
-            rotations.push(q);
-        }
-        tracks.push(Track {
-            positions,
-            rotations,
-        });
-    }
-    Ok(tracks)
-}
-
-/// Greedy keyframe reduction: the indices of the keys to keep (always the
-/// first and the last) such that interpolating between kept keys reproduces
-/// every dropped key within `tolerance` by `error(interpolated, actual)`.
-/// A tolerance of 0 keeps every key.
-fn reduce<T>(
-    times: &[f64],
-    values: &[T],
-    tolerance: f64,
-    interpolate: impl Fn(&T, &T, f64) -> T,
-    error: impl Fn(&T, &T) -> f64,
-) -> Vec<usize> {
-    let n = values.len();
-    if n <= 2 || tolerance <= 0.0 {
-        return (0..n).collect();
-    }
-    let mut keep = vec![0];
-    let mut start = 0;
-    while start < n - 1 {
-        let mut end = start + 1;
-        while end + 1 < n {
-            let candidate = end + 1;
-            let (t0, t1) = (times[start], times[candidate]);
-            let fits = (start + 1..candidate).all(|k| {
-                let t = (times[k] - t0) / (t1 - t0);
-                error(
-                    &interpolate(&values[start], &values[candidate], t),
-                    &values[k],
-                ) <= tolerance
-            });
-            if !fits {
-                break;
-            }
-            end = candidate;
-        }
-        keep.push(end);
-        start = end;
-    }
-    keep
-}
-
-// ------------------------------------------------------------------ meshes
-
-/// Triangle mesh of one part: positions, normals, indices.
-struct MeshData {
-    positions: Vec<[f32; 3]>,
-    normals: Vec<[f32; 3]>,
-    indices: Vec<u16>,
-}
-
-fn box_mesh(size: [f32; 3]) -> MeshData {
-    let h = [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0];
-    let mut m = MeshData {
-        positions: Vec::with_capacity(24),
-        normals: Vec::with_capacity(24),
-        indices: Vec::with_capacity(36),
-    };
-    // Each face: its normal axis and sign; the two other axes span it.
-    for axis in 0..3 {
-        for sign in [1.0f32, -1.0] {
-            let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
-            let base = m.positions.len() as u16;
-            for (su, sv) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-                let mut p = [0.0f32; 3];
-                p[axis] = sign * h[axis];
-                p[u] = su * h[u];
-                p[v] = sv * h[v];
-                let mut n = [0.0f32; 3];
-                n[axis] = sign;
-                m.positions.push(p);
-                m.normals.push(n);
-            }
-            // Counter-clockwise seen from outside.
-            if sign > 0.0 {
-                m.indices
-                    .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
-            } else {
-                m.indices
-                    .extend([base, base + 2, base + 1, base, base + 3, base + 2]);
-            }
-        }
-    }
-    m
-}
-
-/// A sphere of `radius` whose upper half is raised by `half_gap` and lower
-/// half lowered by it along y: a sphere for 0, a capsule otherwise.
-fn rounded_mesh(radius: f32, half_gap: f32) -> MeshData {
-    const SEGMENTS: usize = 16;
-    const RINGS: usize = 12; // even, so the equator is a ring of its own
-    let mut m = MeshData {
-        positions: Vec::new(),
-        normals: Vec::new(),
-        indices: Vec::new(),
-    };
-    // Rings from the top pole to the bottom one; the equator appears twice
-    // for a capsule (top and bottom edges of the cylinder).
-    let mut rings: Vec<(f32, f32)> = Vec::new(); // (polar angle, y offset)
-    for r in 0..=RINGS {
-        let phi = std::f32::consts::PI * r as f32 / RINGS as f32;
-        if r == RINGS / 2 && half_gap > 0.0 {
-            rings.push((phi, half_gap));
-            rings.push((phi, -half_gap));
-        } else {
-            rings.push((phi, if r < RINGS / 2 { half_gap } else { -half_gap }));
-        }
-    }
-    for &(phi, dy) in &rings {
-        for s in 0..=SEGMENTS {
-            let theta = 2.0 * std::f32::consts::PI * s as f32 / SEGMENTS as f32;
-            let n = [
-                libm::sinf(phi) * libm::cosf(theta),
-                libm::cosf(phi),
-                libm::sinf(phi) * libm::sinf(theta),
-            ];
-            m.positions
-                .push([radius * n[0], radius * n[1] + dy, radius * n[2]]);
-            m.normals.push(n);
-        }
-    }
-    let row = (SEGMENTS + 1) as u16;
-    for r in 0..rings.len() - 1 {
-        for s in 0..SEGMENTS as u16 {
-            let a = r as u16 * row + s;
-            let b = a + row;
-            m.indices.extend([a, a + 1, b, a + 1, b + 1, b]);
-        }
-    }
-    m
-}
-
-fn part_mesh(shape: &ShapeInfo) -> MeshData {
-    match *shape {
-        ShapeInfo::Box { size } => box_mesh(size),
-        ShapeInfo::Sphere { radius } => rounded_mesh(radius, 0.0),
-        ShapeInfo::Capsule { radius, length } => {
-            rounded_mesh(radius, (length / 2.0 - radius).max(0.0))
-        }
-    }
-}
-
-/// `#rrggbb` to bytes; grey for anything else (the renderer's fallback).
-fn parse_colour(hex: &str) -> [u8; 3] {
-    let byte = |i: usize| {
-        hex.get(i..i + 2)
-            .and_then(|h| u8::from_str_radix(h, 16).ok())
-    };
-    match (hex.len(), hex.starts_with('#'), byte(1), byte(3), byte(5)) {
-        (7, true, Some(r), Some(g), Some(b)) => [r, g, b],
-        _ => [0xa0, 0xa8, 0xb4],
-    }
-}
-
-/// sRGB byte to the linear factor glTF's `baseColorFactor` expects.
-fn srgb_to_linear(c: u8) -> f32 {
-    let c = f64::from(c) / 255.0;
-    let l = if c <= 0.04045 {
-        c / 12.92
-    } else {
-        libm::pow((c + 0.055) / 1.055, 2.4)
-    };
-    l as f32
 }
 
 // ------------------------------------------------------------------ writing
@@ -547,19 +228,6 @@ impl Builder {
             }],
             weights: None,
         })
-    }
-}
-
-/// Key times (s) of the clip: every recorded frame at the physics rate, or
-/// `k / fps` up to the recording's end.
-fn key_times(frames: usize, frame_s: f64, fps: Option<f64>) -> Vec<f64> {
-    let duration = (frames - 1) as f64 * frame_s;
-    match fps {
-        None => (0..frames).map(|i| i as f64 * frame_s).collect(),
-        Some(fps) => {
-            let n = (duration * fps + 1e-9).floor() as usize;
-            (0..=n).map(|k| k as f64 / fps).collect()
-        }
     }
 }
 
@@ -751,7 +419,9 @@ pub fn export_animation(
 
 #[cfg(test)]
 mod tests {
+    use super::super::keyframes::dot4;
     use super::*;
+    use crate::model::ShapeInfo;
 
     fn parts() -> Vec<PartShape> {
         vec![

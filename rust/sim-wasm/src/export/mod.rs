@@ -3,8 +3,11 @@
 //! three.js), with keyframe reduction to a stated error.
 
 mod gltf_animation;
+mod keyframes;
+mod part_meshes;
 
 pub use gltf_animation::{
-    export_animation, ExportError, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
-    MAX_ROTATION_ERROR_DEG, POSE_FLOATS,
+    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
+    MAX_ROTATION_ERROR_DEG,
 };
+pub use keyframes::{ExportError, POSE_FLOATS};
