@@ -29,6 +29,9 @@ use fitness_lang::Diagnostic;
 use neat::{Genome, NeatConfig};
 use wasm_bindgen::prelude::*;
 
+mod share;
+pub use share::{describe_share_link, SharedCreature};
+
 pub use neat::web::{xor_config_json, NeatPopulation};
 
 // ------------------------------------------------------------------ panics

@@ -1,0 +1,884 @@
+//! Animation export: a recorded episode as a binary glTF 2.0 file (`.glb`)
+//! that plays without the physics engine (the paper's "kinematic replay").
+//!
+//! The file holds one node per creature part under a root node, each with a
+//! mesh of the shape the 3D view draws ([`PartShape`]: box, capsule, sphere)
+//! in the part's colour, and one animation clip with a translation and a rotation channel
+//! per part, sampled from the recorded poses (7 floats per part per frame:
+//! position, then the quaternion x, y, z, w, in world space).
+//!
+//! Options: the clip's frame rate (the physics rate or a lower one; lower
+//! rates resample the recording, linear for positions and spherical for
+//! rotations), and keyframe reduction to a maximum error. Reduction is a
+//! greedy pass per channel: from each kept key it extends the next one as far
+//! as every key in between stays within the tolerance of the interpolation
+//! glTF players do (linear, and spherical for rotations), so at every sampled
+//! time the reduced clip is within the tolerance of the recording.
+//!
+//! The JSON is written with `gltf-json`'s types and the container with
+//! `gltf`'s GLB writer. What the Khronos validator rejects is avoided by
+//! construction: sampler inputs carry min/max, key times increase strictly
+//! after rounding to float32, rotations are unit quaternions kept in one
+//! hemisphere (consecutive dot products >= 0, so interpolation takes the short
+//! way), one channel per node and property, no byte stride on animation data.
+
+use crate::shapes::{PartShape, ShapeInfo};
+use gltf_json as json;
+use json::validation::{Checked, USize64};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// Floats per part per frame in a recording: x, y, z, qx, qy, qz, qw.
+pub const POSE_FLOATS: usize = 7;
+
+/// How to write the clip.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportOptions {
+    /// Clip frame rate (frames per second); `None` keeps the physics rate.
+    pub fps: Option<f64>,
+    /// Largest position error a dropped key may leave (m); 0 keeps every key.
+    pub max_position_error_m: f64,
+    /// Largest rotation error a dropped key may leave (degrees); 0 keeps every key.
+    pub max_rotation_error_deg: f64,
+    /// Name of the clip, the root node and the scene.
+    pub name: String,
+}
+
+impl Default for ExportOptions {
+    /// The physics rate, reduced to about 1 mm and 0.5 degrees (the issue's
+    /// defaults; Unity's rotation tolerance is 0.5 degrees too).
+    fn default() -> Self {
+        ExportOptions {
+            fps: None,
+            max_position_error_m: 0.001,
+            max_rotation_error_deg: 0.5,
+            name: "creature".to_string(),
+        }
+    }
+}
+
+/// Lowest and highest clip rate accepted (frames per second).
+pub const FPS_RANGE: (f64, f64) = (1.0, 240.0);
+/// Largest tolerances accepted (coarser ones make a clip that no longer shows the motion).
+pub const MAX_POSITION_ERROR_M: f64 = 0.1;
+/// See [`MAX_POSITION_ERROR_M`].
+pub const MAX_ROTATION_ERROR_DEG: f64 = 10.0;
+
+/// What the export wrote, for the UI and the benchmark.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportSummary {
+    /// The `.glb` bytes.
+    pub glb: Vec<u8>,
+    /// Clip length (s).
+    pub duration_s: f64,
+    /// Keys per channel before reduction.
+    pub frames: usize,
+    /// Keys written over all channels.
+    pub keys_written: usize,
+    /// Keys there would be without reduction (frames x channels).
+    pub keys_sampled: usize,
+}
+
+/// Why an export was refused.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ExportError {
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ExportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "animation export: {}", self.message)
+    }
+}
+
+impl std::error::Error for ExportError {}
+
+fn refuse(message: impl Into<String>) -> ExportError {
+    ExportError {
+        message: message.into(),
+    }
+}
+
+// ------------------------------------------------------------------ samples
+
+/// One part's samples at the clip's key times (f64 for the reduction).
+struct Track {
+    positions: Vec<[f64; 3]>,
+    rotations: Vec<[f64; 4]>,
+}
+
+fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}
+
+fn normalise(q: [f64; 4]) -> [f64; 4] {
+    let n = dot4(&q, &q).sqrt();
+    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+}
+
+fn lerp3(a: &[f64; 3], b: &[f64; 3], t: f64) -> [f64; 3] {
+    [
+        a[0] + (b[0] - a[0]) * t,
+        a[1] + (b[1] - a[1]) * t,
+        a[2] + (b[2] - a[2]) * t,
+    ]
+}
+
+/// Spherical interpolation the short way round (what glTF's LINEAR means
+/// for rotations), falling back to a normalised lerp for nearly equal keys.
+fn slerp(a: &[f64; 4], b: &[f64; 4], t: f64) -> [f64; 4] {
+    let mut d = dot4(a, b);
+    let mut b = *b;
+    if d < 0.0 {
+        d = -d;
+        b = [-b[0], -b[1], -b[2], -b[3]];
+    }
+    if d > 0.9995 {
+        return normalise([
+            a[0] + (b[0] - a[0]) * t,
+            a[1] + (b[1] - a[1]) * t,
+            a[2] + (b[2] - a[2]) * t,
+            a[3] + (b[3] - a[3]) * t,
+        ]);
+    }
+    let theta = libm::acos(d);
+    let s = libm::sin(theta);
+    let wa = libm::sin((1.0 - t) * theta) / s;
+    let wb = libm::sin(t * theta) / s;
+    normalise([
+        wa * a[0] + wb * b[0],
+        wa * a[1] + wb * b[1],
+        wa * a[2] + wb * b[2],
+        wa * a[3] + wb * b[3],
+    ])
+}
+
+/// Angle between two rotations (radians).
+fn angle_between(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    2.0 * libm::acos(dot4(a, b).abs().min(1.0))
+}
+
+fn distance3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+}
+
+/// The recorded pose of `part` at `frame`, checked finite.
+fn recorded(
+    poses: &[f32],
+    parts: usize,
+    frame: usize,
+    part: usize,
+    name: &str,
+) -> Result<([f64; 3], [f64; 4]), ExportError> {
+    let at = (frame * parts + part) * POSE_FLOATS;
+    let v = &poses[at..at + POSE_FLOATS];
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(refuse(format!(
+            "frame {frame}, part '{name}': the recorded pose is not finite"
+        )));
+    }
+    let p = [f64::from(v[0]), f64::from(v[1]), f64::from(v[2])];
+    let q = [
+        f64::from(v[3]),
+        f64::from(v[4]),
+        f64::from(v[5]),
+        f64::from(v[6]),
+    ];
+    let n = dot4(&q, &q).sqrt();
+    if !(0.5..=1.5).contains(&n) {
+        return Err(refuse(format!(
+            "frame {frame}, part '{name}': the recorded rotation is not a unit quaternion (length {n:.3})"
+        )));
+    }
+    Ok((p, normalise(q)))
+}
+
+/// Samples every part at the clip's key times; consecutive rotations are put
+/// in the same hemisphere.
+fn sample_tracks(
+    parts: &[PartShape],
+    poses: &[f32],
+    frames: usize,
+    frame_s: f64,
+    key_times: &[f64],
+) -> Result<Vec<Track>, ExportError> {
+    let n = parts.len();
+    let mut tracks = Vec::with_capacity(n);
+    for (pi, part) in parts.iter().enumerate() {
+        let mut positions = Vec::with_capacity(key_times.len());
+        let mut rotations: Vec<[f64; 4]> = Vec::with_capacity(key_times.len());
+        for &t in key_times {
+            let f = t / frame_s;
+            let i = (f.floor() as usize).min(frames - 1);
+            let frac = (f - i as f64).clamp(0.0, 1.0);
+            let (p0, q0) = recorded(poses, n, i, pi, &part.name)?;
+            let (p, mut q) = if frac > 1e-9 && i + 1 < frames {
+                let (p1, q1) = recorded(poses, n, i + 1, pi, &part.name)?;
+                (lerp3(&p0, &p1, frac), slerp(&q0, &q1, frac))
+            } else {
+                (p0, q0)
+            };
+            if let Some(prev) = rotations.last() {
+                if dot4(prev, &q) < 0.0 {
+                    q = [-q[0], -q[1], -q[2], -q[3]];
+                }
+            }
+            positions.push(p);
+            rotations.push(q);
+        }
+        tracks.push(Track {
+            positions,
+            rotations,
+        });
+    }
+    Ok(tracks)
+}
+
+/// Greedy keyframe reduction: the indices of the keys to keep (always the
+/// first and the last) such that interpolating between kept keys reproduces
+/// every dropped key within `tolerance` by `error(interpolated, actual)`.
+/// A tolerance of 0 keeps every key.
+fn reduce<T>(
+    times: &[f64],
+    values: &[T],
+    tolerance: f64,
+    interpolate: impl Fn(&T, &T, f64) -> T,
+    error: impl Fn(&T, &T) -> f64,
+) -> Vec<usize> {
+    let n = values.len();
+    if n <= 2 || tolerance <= 0.0 {
+        return (0..n).collect();
+    }
+    let mut keep = vec![0];
+    let mut start = 0;
+    while start < n - 1 {
+        let mut end = start + 1;
+        while end + 1 < n {
+            let candidate = end + 1;
+            let (t0, t1) = (times[start], times[candidate]);
+            let fits = (start + 1..candidate).all(|k| {
+                let t = (times[k] - t0) / (t1 - t0);
+                error(
+                    &interpolate(&values[start], &values[candidate], t),
+                    &values[k],
+                ) <= tolerance
+            });
+            if !fits {
+                break;
+            }
+            end = candidate;
+        }
+        keep.push(end);
+        start = end;
+    }
+    keep
+}
+
+// ------------------------------------------------------------------ meshes
+
+/// Triangle mesh of one part: positions, normals, indices.
+struct MeshData {
+    positions: Vec<[f32; 3]>,
+    normals: Vec<[f32; 3]>,
+    indices: Vec<u16>,
+}
+
+fn box_mesh(size: [f32; 3]) -> MeshData {
+    let h = [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0];
+    let mut m = MeshData {
+        positions: Vec::with_capacity(24),
+        normals: Vec::with_capacity(24),
+        indices: Vec::with_capacity(36),
+    };
+    // Each face: its normal axis and sign; the two other axes span it.
+    for axis in 0..3 {
+        for sign in [1.0f32, -1.0] {
+            let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+            let base = m.positions.len() as u16;
+            for (su, sv) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                let mut p = [0.0f32; 3];
+                p[axis] = sign * h[axis];
+                p[u] = su * h[u];
+                p[v] = sv * h[v];
+                let mut n = [0.0f32; 3];
+                n[axis] = sign;
+                m.positions.push(p);
+                m.normals.push(n);
+            }
+            // Counter-clockwise seen from outside.
+            if sign > 0.0 {
+                m.indices
+                    .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+            } else {
+                m.indices
+                    .extend([base, base + 2, base + 1, base, base + 3, base + 2]);
+            }
+        }
+    }
+    m
+}
+
+/// A sphere of `radius` whose upper half is raised by `half_gap` and lower
+/// half lowered by it along y: a sphere for 0, a capsule otherwise.
+fn rounded_mesh(radius: f32, half_gap: f32) -> MeshData {
+    const SEGMENTS: usize = 16;
+    const RINGS: usize = 12; // even, so the equator is a ring of its own
+    let mut m = MeshData {
+        positions: Vec::new(),
+        normals: Vec::new(),
+        indices: Vec::new(),
+    };
+    // Rings from the top pole to the bottom one; the equator appears twice
+    // for a capsule (top and bottom edges of the cylinder).
+    let mut rings: Vec<(f32, f32)> = Vec::new(); // (polar angle, y offset)
+    for r in 0..=RINGS {
+        let phi = std::f32::consts::PI * r as f32 / RINGS as f32;
+        if r == RINGS / 2 && half_gap > 0.0 {
+            rings.push((phi, half_gap));
+            rings.push((phi, -half_gap));
+        } else {
+            rings.push((phi, if r < RINGS / 2 { half_gap } else { -half_gap }));
+        }
+    }
+    for &(phi, dy) in &rings {
+        for s in 0..=SEGMENTS {
+            let theta = 2.0 * std::f32::consts::PI * s as f32 / SEGMENTS as f32;
+            let n = [
+                libm::sinf(phi) * libm::cosf(theta),
+                libm::cosf(phi),
+                libm::sinf(phi) * libm::sinf(theta),
+            ];
+            m.positions
+                .push([radius * n[0], radius * n[1] + dy, radius * n[2]]);
+            m.normals.push(n);
+        }
+    }
+    let row = (SEGMENTS + 1) as u16;
+    for r in 0..rings.len() - 1 {
+        for s in 0..SEGMENTS as u16 {
+            let a = r as u16 * row + s;
+            let b = a + row;
+            m.indices.extend([a, a + 1, b, a + 1, b + 1, b]);
+        }
+    }
+    m
+}
+
+fn part_mesh(shape: &ShapeInfo) -> MeshData {
+    match *shape {
+        ShapeInfo::Box { size } => box_mesh(size),
+        ShapeInfo::Sphere { radius } => rounded_mesh(radius, 0.0),
+        ShapeInfo::Capsule { radius, length } => {
+            rounded_mesh(radius, (length / 2.0 - radius).max(0.0))
+        }
+    }
+}
+
+/// `#rrggbb` to bytes; grey for anything else (the renderer's fallback).
+fn parse_colour(hex: &str) -> [u8; 3] {
+    let byte = |i: usize| hex.get(i..i + 2).and_then(|h| u8::from_str_radix(h, 16).ok());
+    match (hex.len(), hex.starts_with('#'), byte(1), byte(3), byte(5)) {
+        (7, true, Some(r), Some(g), Some(b)) => [r, g, b],
+        _ => [0xa0, 0xa8, 0xb4],
+    }
+}
+
+/// sRGB byte to the linear factor glTF's `baseColorFactor` expects.
+fn srgb_to_linear(c: u8) -> f32 {
+    let c = f64::from(c) / 255.0;
+    let l = if c <= 0.04045 {
+        c / 12.92
+    } else {
+        libm::pow((c + 0.055) / 1.055, 2.4)
+    };
+    l as f32
+}
+
+// ------------------------------------------------------------------ writing
+
+/// Collects the binary chunk and the JSON objects that point into it.
+struct Builder {
+    root: json::Root,
+    bin: Vec<u8>,
+}
+
+impl Builder {
+    fn view(&mut self, bytes: &[u8], target: Option<json::buffer::Target>) -> json::Index<json::buffer::View> {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        let offset = self.bin.len();
+        self.bin.extend_from_slice(bytes);
+        self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(bytes.len()),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            name: None,
+            target: target.map(Checked::Valid),
+            extensions: None,
+            extras: Default::default(),
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn accessor(
+        &mut self,
+        bytes: &[u8],
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        target: Option<json::buffer::Target>,
+        min: Option<serde_json::Value>,
+        max: Option<serde_json::Value>,
+    ) -> json::Index<json::Accessor> {
+        let view = self.view(bytes, target);
+        self.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64::from(count),
+            component_type: Checked::Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: Default::default(),
+            type_: Checked::Valid(type_),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    }
+
+    fn floats(
+        &mut self,
+        values: &[f32],
+        per: usize,
+        type_: json::accessor::Type,
+        target: Option<json::buffer::Target>,
+        bounds: bool,
+    ) -> json::Index<json::Accessor> {
+        let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let (min, max) = if bounds {
+            let mut lo = vec![f32::INFINITY; per];
+            let mut hi = vec![f32::NEG_INFINITY; per];
+            for chunk in values.chunks_exact(per) {
+                for (k, &v) in chunk.iter().enumerate() {
+                    lo[k] = lo[k].min(v);
+                    hi[k] = hi[k].max(v);
+                }
+            }
+            (Some(serde_json::json!(lo)), Some(serde_json::json!(hi)))
+        } else {
+            (None, None)
+        };
+        self.accessor(
+            &bytes,
+            values.len() / per,
+            json::accessor::ComponentType::F32,
+            type_,
+            target,
+            min,
+            max,
+        )
+    }
+
+    fn mesh(&mut self, part: &PartShape) -> json::Index<json::Mesh> {
+        let data = part_mesh(&part.shape);
+        let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+        let positions = self.floats(
+            &flat(&data.positions),
+            3,
+            json::accessor::Type::Vec3,
+            Some(json::buffer::Target::ArrayBuffer),
+            true,
+        );
+        let normals = self.floats(
+            &flat(&data.normals),
+            3,
+            json::accessor::Type::Vec3,
+            Some(json::buffer::Target::ArrayBuffer),
+            false,
+        );
+        let index_bytes: Vec<u8> = data.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+        let indices = self.accessor(
+            &index_bytes,
+            data.indices.len(),
+            json::accessor::ComponentType::U16,
+            json::accessor::Type::Scalar,
+            Some(json::buffer::Target::ElementArrayBuffer),
+            None,
+            None,
+        );
+        let [r, g, b] = parse_colour(&part.colour).map(srgb_to_linear);
+        let material = self.root.push(json::Material {
+            name: Some(part.name.clone()),
+            pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+                base_color_factor: json::material::PbrBaseColorFactor([r, g, b, 1.0]),
+                metallic_factor: json::material::StrengthFactor(0.0),
+                roughness_factor: json::material::StrengthFactor(0.8),
+                ..Default::default()
+            },
+            ..Default::default()
+        });
+        let mut attributes = BTreeMap::new();
+        attributes.insert(Checked::Valid(json::mesh::Semantic::Positions), positions);
+        attributes.insert(Checked::Valid(json::mesh::Semantic::Normals), normals);
+        self.root.push(json::Mesh {
+            extensions: None,
+            extras: Default::default(),
+            name: Some(part.name.clone()),
+            primitives: vec![json::mesh::Primitive {
+                attributes,
+                extensions: None,
+                extras: Default::default(),
+                indices: Some(indices),
+                material: Some(material),
+                mode: Checked::Valid(json::mesh::Mode::Triangles),
+                targets: None,
+            }],
+            weights: None,
+        })
+    }
+}
+
+/// Key times (s) of the clip: every recorded frame at the physics rate, or
+/// `k / fps` up to the recording's end.
+fn key_times(frames: usize, frame_s: f64, fps: Option<f64>) -> Vec<f64> {
+    let duration = (frames - 1) as f64 * frame_s;
+    match fps {
+        None => (0..frames).map(|i| i as f64 * frame_s).collect(),
+        Some(fps) => {
+            let n = (duration * fps + 1e-9).floor() as usize;
+            (0..=n).map(|k| k as f64 / fps).collect()
+        }
+    }
+}
+
+/// Writes a recording as a `.glb` with one animation clip.
+///
+/// `poses` holds `frames x parts.len() x 7` floats (frame 0 = the start),
+/// `frame_seconds` is the time between recorded frames (the physics step).
+pub fn export_animation(
+    parts: &[PartShape],
+    poses: &[f32],
+    frame_seconds: f64,
+    options: &ExportOptions,
+) -> Result<ExportSummary, ExportError> {
+    if parts.is_empty() {
+        return Err(refuse("the creature has no parts"));
+    }
+    let per_frame = parts.len() * POSE_FLOATS;
+    if poses.len() < 2 * per_frame || poses.len() % per_frame != 0 {
+        return Err(refuse(format!(
+            "the recording has {} floats, not a whole number (at least 2) of frames of {} parts x 7",
+            poses.len(),
+            parts.len()
+        )));
+    }
+    if !(frame_seconds.is_finite() && frame_seconds > 0.0 && frame_seconds <= 1.0) {
+        return Err(refuse(format!(
+            "the frame time must be between 0 and 1 s, got {frame_seconds}"
+        )));
+    }
+    if let Some(fps) = options.fps {
+        if !(FPS_RANGE.0..=FPS_RANGE.1).contains(&fps) {
+            return Err(refuse(format!(
+                "the frame rate must be between {} and {} frames per second, got {fps}",
+                FPS_RANGE.0, FPS_RANGE.1
+            )));
+        }
+    }
+    if !(0.0..=MAX_POSITION_ERROR_M).contains(&options.max_position_error_m) {
+        return Err(refuse(format!(
+            "the position tolerance must be between 0 and {MAX_POSITION_ERROR_M} m, got {}",
+            options.max_position_error_m
+        )));
+    }
+    if !(0.0..=MAX_ROTATION_ERROR_DEG).contains(&options.max_rotation_error_deg) {
+        return Err(refuse(format!(
+            "the rotation tolerance must be between 0 and {MAX_ROTATION_ERROR_DEG} degrees, got {}",
+            options.max_rotation_error_deg
+        )));
+    }
+    let frames = poses.len() / per_frame;
+    let times = key_times(frames, frame_seconds, options.fps);
+    let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
+    let pos_tol = options.max_position_error_m;
+    let rot_tol = options.max_rotation_error_deg.to_radians();
+
+    let mut b = Builder {
+        root: json::Root {
+            asset: json::Asset {
+                copyright: None,
+                extensions: None,
+                extras: Default::default(),
+                generator: Some("Creature Farm".to_string()),
+                min_version: None,
+                version: "2.0".to_string(),
+            },
+            ..Default::default()
+        },
+        bin: Vec::new(),
+    };
+    let mut part_nodes = Vec::with_capacity(parts.len());
+    for (part, track) in parts.iter().zip(&tracks) {
+        let mesh = b.mesh(part);
+        let p = track.positions[0];
+        let q = track.rotations[0];
+        part_nodes.push(b.root.push(json::Node {
+            name: Some(part.name.clone()),
+            mesh: Some(mesh),
+            translation: Some([p[0] as f32, p[1] as f32, p[2] as f32]),
+            rotation: Some(json::scene::UnitQuaternion([
+                q[0] as f32,
+                q[1] as f32,
+                q[2] as f32,
+                q[3] as f32,
+            ])),
+            ..Default::default()
+        }));
+    }
+    let root_node = b.root.push(json::Node {
+        name: Some(options.name.clone()),
+        children: Some(part_nodes.clone()),
+        ..Default::default()
+    });
+    let scene = b.root.push(json::Scene {
+        extensions: None,
+        extras: Default::default(),
+        name: Some(options.name.clone()),
+        nodes: vec![root_node],
+    });
+    b.root.scene = Some(scene);
+
+    let mut samplers = Vec::new();
+    let mut channels = Vec::new();
+    let mut keys_written = 0;
+    let time_values = |b: &mut Builder, keep: &[usize]| {
+        let t: Vec<f32> = keep.iter().map(|&k| times[k] as f32).collect();
+        b.floats(&t, 1, json::accessor::Type::Scalar, None, true)
+    };
+    for (node, track) in part_nodes.iter().zip(&tracks) {
+        let keep_p = reduce(&times, &track.positions, pos_tol, lerp3, distance3);
+        let keep_r = reduce(&times, &track.rotations, rot_tol, slerp, angle_between);
+        for (keep, property) in [
+            (&keep_p, json::animation::Property::Translation),
+            (&keep_r, json::animation::Property::Rotation),
+        ] {
+            let input = time_values(&mut b, keep);
+            let output = if property == json::animation::Property::Translation {
+                let v: Vec<f32> = keep
+                    .iter()
+                    .flat_map(|&k| track.positions[k].map(|x| x as f32))
+                    .collect();
+                b.floats(&v, 3, json::accessor::Type::Vec3, None, false)
+            } else {
+                let v: Vec<f32> = keep
+                    .iter()
+                    .flat_map(|&k| track.rotations[k].map(|x| x as f32))
+                    .collect();
+                b.floats(&v, 4, json::accessor::Type::Vec4, None, false)
+            };
+            keys_written += keep.len();
+            let sampler = json::Index::new(samplers.len() as u32);
+            samplers.push(json::animation::Sampler {
+                extensions: None,
+                extras: Default::default(),
+                input,
+                interpolation: Checked::Valid(json::animation::Interpolation::Linear),
+                output,
+            });
+            channels.push(json::animation::Channel {
+                sampler,
+                target: json::animation::Target {
+                    extensions: None,
+                    extras: Default::default(),
+                    node: *node,
+                    path: Checked::Valid(property),
+                },
+                extensions: None,
+                extras: Default::default(),
+            });
+        }
+    }
+    b.root.push(json::Animation {
+        extensions: None,
+        extras: Default::default(),
+        channels,
+        name: Some(options.name.clone()),
+        samplers,
+    });
+    while b.bin.len() % 4 != 0 {
+        b.bin.push(0);
+    }
+    b.root.push(json::Buffer {
+        byte_length: USize64::from(b.bin.len()),
+        name: None,
+        uri: None,
+        extensions: None,
+        extras: Default::default(),
+    });
+    let json_text = json::serialize::to_vec(&b.root)
+        .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header {
+            magic: *b"glTF",
+            version: 2,
+            length: 0,
+        },
+        json: std::borrow::Cow::Owned(json_text),
+        bin: Some(std::borrow::Cow::Owned(b.bin)),
+    }
+    .to_vec()
+    .map_err(|e| refuse(format!("writing the GLB container failed: {e}")))?;
+    Ok(ExportSummary {
+        glb,
+        duration_s: *times.last().unwrap_or(&0.0),
+        frames: times.len(),
+        keys_written,
+        keys_sampled: times.len() * 2 * parts.len(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parts() -> Vec<PartShape> {
+        vec![
+            PartShape {
+                name: "body".into(),
+                shape: ShapeInfo::Box {
+                    size: [0.4, 0.1, 0.3],
+                },
+                colour: "#d9822b".into(),
+            },
+            PartShape {
+                name: "leg".into(),
+                shape: ShapeInfo::Capsule {
+                    radius: 0.03,
+                    length: 0.2,
+                },
+                colour: "#4f8fd9".into(),
+            },
+            PartShape {
+                name: "head".into(),
+                shape: ShapeInfo::Sphere { radius: 0.05 },
+                colour: "not a colour".into(),
+            },
+        ]
+    }
+
+    #[test]
+    fn colours_parse_or_fall_back() {
+        assert_eq!(parse_colour("#d9822b"), [0xd9, 0x82, 0x2b]);
+        assert_eq!(parse_colour("#d9822"), [0xa0, 0xa8, 0xb4]);
+        assert_eq!(parse_colour("#zz822b"), [0xa0, 0xa8, 0xb4]);
+        assert_eq!(parse_colour("é#d9822b"), [0xa0, 0xa8, 0xb4]);
+    }
+
+    /// A recording: the body slides along x, the leg swings about z, the head rests.
+    fn recording(frames: usize, dt: f64) -> Vec<f32> {
+        let mut poses = Vec::new();
+        for f in 0..frames {
+            let t = f as f64 * dt;
+            let a = 0.6 * libm::sin(2.0 * std::f64::consts::PI * t);
+            poses.extend([t as f32 * 0.5, 0.3, 0.0, 0.0, 0.0, 0.0, 1.0]);
+            let (s, c) = (libm::sin(a / 2.0), libm::cos(a / 2.0));
+            poses.extend([0.1, 0.2, 0.0, 0.0, 0.0, s as f32, c as f32]);
+            poses.extend([0.25, 0.35, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        }
+        poses
+    }
+
+    #[test]
+    fn writes_a_glb_that_gltf_reads_back() {
+        let dt = 1.0 / 60.0;
+        let poses = recording(121, dt);
+        let s = export_animation(&parts(), &poses, dt, &ExportOptions::default()).expect("export");
+        assert_eq!(&s.glb[..4], b"glTF");
+        assert!((s.duration_s - 2.0).abs() < 1e-9);
+        let g = gltf::Gltf::from_slice(&s.glb).expect("valid glTF");
+        assert_eq!(g.nodes().count(), 4);
+        assert_eq!(g.animations().count(), 1);
+        assert_eq!(g.animations().next().map(|a| a.channels().count()), Some(6));
+        // The resting head keeps only its first and last keys; the swinging leg keeps more.
+        assert!(s.keys_written < s.keys_sampled / 2, "{} of {}", s.keys_written, s.keys_sampled);
+    }
+
+    #[test]
+    fn reduction_stays_within_tolerance_at_every_frame() {
+        let dt = 1.0 / 60.0;
+        let poses = recording(241, dt);
+        let p = parts();
+        let times = key_times(241, dt, None);
+        let tracks = sample_tracks(&p, &poses, 241, dt, &times).expect("tracks");
+        let tol = 0.5f64.to_radians();
+        let leg = &tracks[1];
+        let keep = reduce(&times, &leg.rotations, tol, slerp, angle_between);
+        assert!(keep.len() < 241 && keep.len() > 10, "{}", keep.len());
+        // Every frame's rotation, interpolated from the kept keys, within 0.5 degrees.
+        for (k, actual) in leg.rotations.iter().enumerate() {
+            let j = keep.partition_point(|&i| i <= k).min(keep.len() - 1);
+            let (a, b) = (keep[j.saturating_sub(1)], keep[j]);
+            let got = if a == b {
+                leg.rotations[a]
+            } else {
+                slerp(&leg.rotations[a], &leg.rotations[b], (times[k] - times[a]) / (times[b] - times[a]))
+            };
+            assert!(angle_between(&got, actual) <= tol + 1e-9, "frame {k}");
+        }
+        // Zero tolerance keeps every key.
+        let all = reduce(&times, &leg.rotations, 0.0, slerp, angle_between);
+        assert_eq!(all.len(), 241);
+    }
+
+    #[test]
+    fn resamples_to_a_lower_rate() {
+        let dt = 1.0 / 60.0;
+        let poses = recording(601, dt);
+        let o = ExportOptions {
+            fps: Some(30.0),
+            max_position_error_m: 0.0,
+            max_rotation_error_deg: 0.0,
+            ..ExportOptions::default()
+        };
+        let s = export_animation(&parts(), &poses, dt, &o).expect("export");
+        assert_eq!(s.frames, 301);
+        assert_eq!(s.keys_written, 301 * 6);
+    }
+
+    #[test]
+    fn bad_input_is_refused() {
+        let dt = 1.0 / 60.0;
+        let o = ExportOptions::default();
+        let msg = |r: Result<ExportSummary, ExportError>| r.expect_err("refused").to_string();
+        assert!(msg(export_animation(&[], &[], dt, &o)).contains("no parts"));
+        assert!(msg(export_animation(&parts(), &[0.0; 7], dt, &o)).contains("not a whole number"));
+        let mut poses = recording(10, dt);
+        poses[7 * 3 * 4 + 1] = f32::NAN;
+        assert!(msg(export_animation(&parts(), &poses, dt, &o)).contains("frame 4, part 'body'"));
+        let fast = ExportOptions { fps: Some(1000.0), ..o.clone() };
+        assert!(msg(export_animation(&parts(), &recording(10, dt), dt, &fast)).contains("frame rate"));
+    }
+
+    #[test]
+    fn rotations_stay_in_one_hemisphere() {
+        // A recording whose quaternion flips sign between frames (same rotation).
+        let dt = 1.0 / 60.0;
+        let mut poses = Vec::new();
+        for f in 0..20 {
+            let s = if f % 2 == 0 { 1.0f32 } else { -1.0 };
+            for _ in 0..3 {
+                poses.extend([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s]);
+            }
+        }
+        let times = key_times(20, dt, None);
+        let tracks = sample_tracks(&parts(), &poses, 20, dt, &times).expect("tracks");
+        for w in tracks[0].rotations.windows(2) {
+            assert!(dot4(&w[0], &w[1]) >= 0.0);
+        }
+    }
+}
