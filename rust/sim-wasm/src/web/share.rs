@@ -3,10 +3,13 @@
 //! and the animation export. Thin: the work is in `crate::shared`,
 //! `crate::share_link` and `crate::gltf_animation`.
 
-use super::{js, SimEnvironment};
+use super::{config_with, js, load_task, seed_from_js, SimEnvironment};
+use crate::evaluate::check_genome;
+use crate::evolution::Evolution;
 use crate::gltf_animation::{export_animation, ExportOptions};
 use crate::share_link::{FileRef, ShareLink};
 use crate::shared::{builtin_names, champion_link, open_link, OpenedLink, RunFiles};
+use neat::{Genome, Population};
 use wasm_bindgen::prelude::*;
 
 fn non_empty(s: &str) -> Option<&str> {
@@ -29,6 +32,30 @@ fn options(fps: f64, max_error_mm: f64, max_error_deg: f64, name: &str) -> Expor
 
 #[wasm_bindgen]
 impl SimEnvironment {
+    /// A new run whose first population is `genome` (a shared champion, in
+    /// the binary genome format) plus copies of it with mutated weights, the
+    /// innovation counters starting above its ids (*Evolve from this*). The
+    /// task may be another one than the genome's, as long as the input and
+    /// output counts fit. Throws an Error saying what does not fit.
+    #[wasm_bindgen(js_name = fromChampion)]
+    pub fn from_champion(
+        task_json: &str,
+        creature_json: &str,
+        genome: &[u8],
+        seed: f64,
+        overrides_json: &str,
+    ) -> Result<SimEnvironment, JsError> {
+        let task = load_task(task_json, creature_json)?;
+        let seed = seed_from_js(seed)?;
+        let cfg = config_with(&task, overrides_json)?;
+        let genome = Genome::from_bytes(genome).map_err(js)?;
+        check_genome(&genome, &task).map_err(js)?;
+        let pop = Population::from_genome(cfg, &genome, seed).map_err(js)?;
+        let mut evo = Evolution::from_parts(task, pop, seed);
+        evo.set_keep_history(false);
+        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+    }
+
     /// The share link payload (base64url text for `#/play?c=`) of the last
     /// evaluated generation's champion. `taskJson`/`creatureJson` are the
     /// files this environment was made from; `taskBuiltin`/`creatureBuiltin`
