@@ -17,6 +17,7 @@ const init: EnvInit = {
   helpers: 2,
   mode: 'turbo',
   visible: true,
+  from: null,
 };
 
 const report: GenerationReport = {
@@ -54,6 +55,14 @@ describe('main ↔ environment messages', () => {
     expect(isMainToEnv({ type: 'env/evaluator', source: 'fitness += 1' })).toBe(true);
     expect(isMainToEnv({ type: 'env/neat', overridesJson: '{"add_node_prob":0.1}' })).toBe(true);
     expect(isMainToEnv({ type: 'env/view', visible: false })).toBe(true);
+    expect(isMainToEnv({ type: 'env/share', requestId: 1, taskBuiltin: 'quadbot-stand', creatureBuiltin: 'quadbot' })).toBe(true);
+    expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 30 })).toBe(true);
+    expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 24 })).toBe(false);
+    expect(isEnvInit({ ...init, from: { payload: 7 } })).toBe(false);
+    expect(isEnvInit({ ...init, from: { payload: 'AAAA', builtinTaskJson: '{}', builtinCreatureJson: '{}' } })).toBe(true);
+    expect(isEnvToMain({ type: 'env/share-result', envId: 1, requestId: 1, payload: 'abc', generation: 0, error: '' })).toBe(true);
+    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, error: '' })).toBe(true);
+    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: [1], generation: 0, error: '' })).toBe(false);
   });
 
   it('bounds what an environment starts from', () => {

@@ -8,7 +8,7 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, EnvToMain } from '../protocol/env';
+import type { ChampionReplay, EnvToMain, ExportFps } from '../protocol/env';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
@@ -39,6 +39,20 @@ export interface EnvSettings {
   evaluator: string;
   helpers: number;
   mode: SpeedMode;
+  /** *Evolve from this*: a share-link payload seeding the first population ('' for none). */
+  fromLink: string;
+}
+
+/** A finished Share or Export request. */
+export interface TakeHomeAnswer<T> {
+  value: T;
+  /** The generation whose champion it is. */
+  generation: number;
+}
+
+interface PendingRequest {
+  resolve(answer: TakeHomeAnswer<string | Uint8Array>): void;
+  reject(err: Error): void;
 }
 
 export class EnvController {
@@ -63,6 +77,8 @@ export class EnvController {
   private client: EnvClient | null = null;
   private visible = false;
   private activeHelpers = 0;
+  private nextRequest = 1;
+  private readonly pending = new Map<number, PendingRequest>();
 
   constructor(
     readonly id: number,
@@ -125,6 +141,7 @@ export class EnvController {
         helpers: s.helpers,
         mode: s.mode,
         visible,
+        from: s.fromLink ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
       },
       (msg) => this.receive(msg),
     );
@@ -135,6 +152,43 @@ export class EnvController {
   stop(): void {
     this.client?.terminate();
     this.client = null;
+    for (const p of this.pending.values()) p.reject(new Error('the environment was stopped'));
+    this.pending.clear();
+  }
+
+  /**
+   * The share-link payload of the last evaluated generation's champion. The
+   * task text names the built-in file only while it is the unchanged
+   * fetched file (population or episode overrides rewrite it; then the link
+   * embeds it); the farm never changes the creature file.
+   */
+  share(): Promise<TakeHomeAnswer<string>> {
+    const f = this.settings.files;
+    const taskBuiltin = this.taskJson === f.taskJson ? f.id : '';
+    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin: f.defaults.creature })) as Promise<TakeHomeAnswer<string>>;
+  }
+
+  /** The last evaluated generation's champion replay as `.glb` bytes. */
+  exportAnimation(fps: ExportFps): Promise<TakeHomeAnswer<Uint8Array>> {
+    return this.request((requestId) => ({ type: 'env/export', requestId, fps })) as Promise<TakeHomeAnswer<Uint8Array>>;
+  }
+
+  private request(message: (requestId: number) => Parameters<EnvClient['send']>[0]): Promise<TakeHomeAnswer<string | Uint8Array>> {
+    const client = this.client;
+    if (!client) return Promise.reject(new Error('the environment is not running'));
+    const requestId = this.nextRequest++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(requestId, { resolve, reject });
+      client.send(message(requestId));
+    });
+  }
+
+  private settle(requestId: number, error: string, answer: TakeHomeAnswer<string | Uint8Array>): void {
+    const p = this.pending.get(requestId);
+    if (!p) return;
+    this.pending.delete(requestId);
+    if (error) p.reject(new Error(error));
+    else p.resolve(answer);
   }
 
   run(): void {
@@ -257,6 +311,12 @@ export class EnvController {
       case 'env/neat-result':
         this.neatStatus = { error: msg.error, fromGeneration: msg.fromGeneration };
         this.notify(this, 'neat');
+        break;
+      case 'env/share-result':
+        this.settle(msg.requestId, msg.error, { value: msg.payload, generation: msg.generation });
+        break;
+      case 'env/export-result':
+        this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation });
         break;
       case 'env/error':
         m.applyError(msg.during, msg.message, msg.fatal);

@@ -13,10 +13,12 @@
  *   envs=2               environments side by side at start (1 to 4)
  *   start=1              start evolving as soon as the page is ready
  *   view=off             3D view off (slow machines; the benchmark measures evaluation alone with it)
+ *   from=<payload>       *Evolve from this*: a share link's champion seeds the first population
  *
  * Unknown keys and bad values are reported (the page shows them), never fatal.
  */
 import { MAX_HELPERS, type SpeedMode } from '../protocol/views';
+import { isPayloadText } from '../share/share-url';
 import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from './task-file';
 import { isCreatureTaskId, type CreatureTaskId } from './tasks';
 
@@ -35,6 +37,8 @@ export interface FarmUrlOptions {
   start: boolean;
   /** False when the URL switches the 3D view off. */
   view: boolean;
+  /** A share-link payload whose champion seeds the run. */
+  from?: string;
 }
 
 function numberIn(text: string, min: number, max: number, integer: boolean): number | null {
@@ -101,8 +105,12 @@ export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems:
         else if (value === 'on' || value === '1' || value === 'true') options.view = true;
         else bad(key, value, 'on or off');
         break;
+      case 'from':
+        if (isPayloadText(value)) options.from = value;
+        else bad(key, value, 'a share link’s payload (base64url)');
+        break;
       default:
-        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view)`);
+        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, from)`);
     }
   }
   return { options, problems };

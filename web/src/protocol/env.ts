@@ -73,7 +73,32 @@ export interface EnvInit {
   mode: SpeedMode;
   /** Whether this environment is on screen (watch mode streams poses only then). */
   visible: boolean;
+  /** *Evolve from this*: the shared champion seeding the first population, or null for a fresh run. */
+  from: FromLink | null;
 }
+
+/**
+ * A share link whose champion seeds a run (`SimEnvironment.fromChampion`):
+ * the payload and the page's unchanged copies of the built-in files of the
+ * farm's task (the worker hands them to `SharedCreature` where the link
+ * names built-ins rather than embedding its files).
+ */
+export interface FromLink {
+  payload: string;
+  builtinTaskJson: string;
+  builtinCreatureJson: string;
+}
+
+function isFromLink(v: unknown): v is FromLink {
+  return isObject(v) && isText(v.payload, MAX_LINK_CHARS) && isText(v.builtinTaskJson, MAX_FILE_CHARS) && isText(v.builtinCreatureJson, MAX_FILE_CHARS);
+}
+
+/** Most characters of a share-link payload any channel carries. */
+export const MAX_LINK_CHARS = 1 << 20;
+/** Frame rates *Export animation* offers: 0 = the physics rate. */
+export type ExportFps = 0 | 30;
+/** Keyframe reduction tolerances offered by default (mm, degrees). */
+export const EXPORT_TOLERANCE = { mm: 1, deg: 0.5 } as const;
 
 /** Main thread → environment worker. */
 export type MainToEnv =
@@ -90,7 +115,15 @@ export type MainToEnv =
    * shares the cores among the environments running, so two environments
    * on two cores do not fight over them (and over the page's own thread).
    */
-  | { type: 'env/helpers'; active: number };
+  | { type: 'env/helpers'; active: number }
+  /**
+   * The link payload of the last evaluated generation's champion; the names
+   * are the built-in files when the texts the environment runs are
+   * unchanged built-ins, else '' (the link embeds the text).
+   */
+  | { type: 'env/share'; requestId: number; taskBuiltin: string; creatureBuiltin: string }
+  /** The last evaluated generation's champion replay as a `.glb`. */
+  | { type: 'env/export'; requestId: number; fps: ExportFps };
 
 /** What the environment reports once its population exists. */
 export interface EnvInfo {
@@ -168,7 +201,11 @@ export type EnvToMain =
   | { type: 'env/evaluator-result'; envId: number; source: string; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
   /** `error`: '' when the NEAT values were accepted (they apply from `fromGeneration`), else the engine's message. */
   | { type: 'env/neat-result'; envId: number; error: string; fromGeneration: number }
-  | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean };
+  | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean }
+  /** Answer to `env/share`: `payload` ('' on failure, then `error` says why). */
+  | { type: 'env/share-result'; envId: number; requestId: number; payload: string; generation: number; error: string }
+  /** Answer to `env/export`: the `.glb` bytes (empty on failure, then `error` says why). */
+  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; error: string };
 
 /** A champion's recorded episode, replayed in a loop by the page. */
 export interface ChampionReplay {
@@ -210,7 +247,8 @@ export function isEnvInit(v: unknown): v is EnvInit {
     isText(v.neatOverridesJson, MAX_FILE_CHARS) &&
     isInt(v.helpers, 0, MAX_HELPERS) &&
     isSpeedMode(v.mode) &&
-    typeof v.visible === 'boolean'
+    typeof v.visible === 'boolean' &&
+    (v.from === null || isFromLink(v.from))
   );
 }
 
@@ -234,6 +272,10 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
       return typeof v.visible === 'boolean';
     case 'env/helpers':
       return isInt(v.active, 1, MAX_HELPERS);
+    case 'env/share':
+      return isCount(v.requestId) && isText(v.taskBuiltin, 40) && isText(v.creatureBuiltin, 40);
+    case 'env/export':
+      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30);
     default:
       return false;
   }
@@ -340,6 +382,10 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       return typeof v.error === 'string' && isCount(v.fromGeneration);
     case 'env/error':
       return isFailure(v);
+    case 'env/share-result':
+      return isCount(v.requestId) && isText(v.payload, MAX_LINK_CHARS) && isCount(v.generation) && typeof v.error === 'string';
+    case 'env/export-result':
+      return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && typeof v.error === 'string';
     default:
       return false;
   }

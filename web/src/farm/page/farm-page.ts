@@ -36,6 +36,7 @@ import { parametersPanel } from './parameters';
 import { scenePanel } from './scene-panel';
 import { Signal } from './signal';
 import { statsPanel } from './stats';
+import { takeHomePanel } from './take-home';
 import { toolbarPanel } from './toolbar';
 
 function mount(container: HTMLElement): () => void {
@@ -86,6 +87,7 @@ function mount(container: HTMLElement): () => void {
   const tabs = envTabsPanel(ctx);
   const charts = chartsPanel(ctx);
   const evaluator = evaluatorPanel(ctx);
+  const takeHome = takeHomePanel(ctx);
 
   const view = h(
     'section',
@@ -100,6 +102,7 @@ function mount(container: HTMLElement): () => void {
         { class: 'card farm-side' },
         toolbar.element,
         stats,
+        takeHome,
         params.element,
         h('p', { class: 'shortcuts' }, ...SHORTCUTS.flatMap(([k, what]) => [h('kbd', {}, k), ` ${what}  `])),
       ),
@@ -138,6 +141,7 @@ function mount(container: HTMLElement): () => void {
       evaluator: f.defaults.evaluator,
       helpers: defaultHelpers,
       mode: url.mode ?? 'watch',
+      fromLink: '',
     };
   }
 
@@ -342,7 +346,7 @@ function mount(container: HTMLElement): () => void {
       ctx.signals.started.dispatch({ evaluator: f.defaults.evaluator });
       const count = Math.max(1, Math.min(MAX_URL_ENVS, url.envs ?? 1));
       const seed0 = url.seed ?? 1;
-      for (let i = 0; i < count; i += 1) addEnv(defaultSettings(f, (seed0 + i) % 0x1_0000_0000), i === 0);
+      for (let i = 0; i < count; i += 1) addEnv({ ...defaultSettings(f, (seed0 + i) % 0x1_0000_0000), fromLink: url.from ?? '' }, i === 0);
       if (ctx.selected) selectEnv(ctx.selected);
     } catch (err) {
       scene.setOverlayText('Could not start');

@@ -10,6 +10,7 @@ import { parseDiagnosticsJson } from '../diagnostics-json';
 import { instantiate, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { Environment } from './environment';
+import { answerExport, answerShare, environmentFromLink } from './take-home';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -20,6 +21,8 @@ function post(msg: EnvToMain, transfer: Transferable[] = []): void {
 // ------------------------------------------------------------ message loop
 
 let environment: Environment | null = null;
+/** The engine and its start settings, for Share and Export (`take-home.ts`). */
+let sim: { env: SimEnvironment; init: EnvInit } | null = null;
 let envId = 0;
 let dead = false;
 
@@ -41,7 +44,9 @@ async function boot(init: EnvInit): Promise<void> {
   let frames: number;
   let dtSeconds: number;
   try {
-    env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
+    env = init.from
+      ? environmentFromLink(init, init.from)
+      : new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
     // The episode's timing is the loaded task's (Rust's), not re-read here.
     frames = env.frames();
     dtSeconds = env.dtSeconds();
@@ -56,6 +61,7 @@ async function boot(init: EnvInit): Promise<void> {
     return;
   }
   environment = new Environment(env, init, post, frames, dtSeconds);
+  sim = { env, init };
   try {
     await environment.start();
   } catch (err) {
@@ -102,6 +108,12 @@ self.onmessage = (event: MessageEvent<unknown>) => {
         break;
       case 'env/helpers':
         e.setActiveHelpers(msg.active);
+        break;
+      case 'env/share':
+        if (sim) answerShare(sim.env, sim.init, post, msg.requestId, msg.taskBuiltin, msg.creatureBuiltin);
+        break;
+      case 'env/export':
+        if (sim) answerExport(sim.env, sim.init, post, msg.requestId, msg.fps);
         break;
     }
   } catch (err) {

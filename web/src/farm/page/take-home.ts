@@ -1,0 +1,109 @@
+/**
+ * The farm's "Take it home" card (issue 9): *Share* asks the selected
+ * environment for the link payload of its last evaluated champion, copies
+ * the link (`#/play?c=…`) to the clipboard and also shows it in a read-only
+ * field with its length, for where the clipboard is refused; *Export
+ * animation* downloads that champion's replay as `<task>-gen<N>.glb` at
+ * the physics rate or 30 fps. Both are enabled once a generation is done.
+ */
+import type { ExportFps } from '../../protocol/env';
+import { championFileStem, shareUrl } from '../../share/share-url';
+import { h } from '../../ui/dom';
+import { downloadFile } from '../../ui/download';
+import { setText, type FarmContext } from './context';
+
+export function takeHomePanel(ctx: FarmContext): HTMLElement {
+  const shareBtn = h('button', { class: 'btn', testid: 'farm-share', attrs: { type: 'button', title: 'Copy a link that replays the last champion' } }, 'Share');
+  const exportBtn = h('button', { class: 'btn', testid: 'farm-export', attrs: { type: 'button', title: 'Download the last champion’s replay as a glTF (.glb) animation' } }, 'Export animation');
+  const fpsSelect = h(
+    'select',
+    { testid: 'farm-export-fps', attrs: { 'aria-label': 'Animation frame rate' } },
+    h('option', { attrs: { value: '0' } }, 'physics rate'),
+    h('option', { attrs: { value: '30' } }, '30 fps'),
+  );
+  const linkField = h('input', { class: 'share-link', testid: 'farm-share-link', attrs: { type: 'text', readonly: '', 'aria-label': 'Share link', placeholder: 'the link appears here' } });
+  const note = h('p', { class: 'take-home-note', testid: 'farm-share-note', attrs: { 'aria-live': 'polite' } });
+  linkField.addEventListener('focus', () => linkField.select());
+
+  const element = h(
+    'div',
+    { class: 'take-home', testid: 'farm-take-home' },
+    h('h3', { class: 'panel-title' }, 'Take it home'),
+    h('div', { class: 'button-row' }, shareBtn, exportBtn, fpsSelect),
+    linkField,
+    note,
+  );
+
+  const usable = (): boolean => {
+    const m = ctx.selected?.model;
+    return Boolean(m && m.last && m.status !== 'failed' && m.status !== 'loading');
+  };
+  const update = (): void => {
+    shareBtn.disabled = !usable();
+    exportBtn.disabled = !usable();
+  };
+  ctx.signals.selectedEvent.add((what) => {
+    if (what === 'generation' || what === 'status' || what === 'error' || what === 'ready') update();
+  });
+  ctx.signals.selection.add(() => {
+    linkField.value = '';
+    setText(note, '');
+    update();
+  });
+  update();
+
+  const fail = (what: string, err: unknown): void => {
+    setText(note, `${what} failed: ${err instanceof Error ? err.message : String(err)}`);
+    note.dataset.state = 'error';
+  };
+
+  shareBtn.addEventListener('click', () => {
+    const env = ctx.selected;
+    if (!env) return;
+    shareBtn.disabled = true;
+    env.share().then(
+      async ({ value, generation }) => {
+        const link = shareUrl(location.href, value);
+        linkField.value = link;
+        note.dataset.state = 'ok';
+        let copied = false;
+        try {
+          await navigator.clipboard.writeText(link);
+          copied = true;
+        } catch {
+          copied = false;
+        }
+        const where = copied ? 'Copied to the clipboard' : 'The clipboard was refused: copy it from the field';
+        setText(note, `${where} — champion of generation ${generation}, ${link.length} characters.`);
+        linkField.dataset.length = String(link.length);
+        update();
+      },
+      (err: unknown) => {
+        fail('Share', err);
+        update();
+      },
+    );
+  });
+
+  exportBtn.addEventListener('click', () => {
+    const env = ctx.selected;
+    if (!env) return;
+    const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
+    exportBtn.disabled = true;
+    env.exportAnimation(fps).then(
+      ({ value, generation }) => {
+        const name = `${championFileStem(env.settings.files.id, generation)}.glb`;
+        downloadFile(name, value, 'model/gltf-binary');
+        note.dataset.state = 'ok';
+        setText(note, `Downloaded ${name} (${value.length} bytes).`);
+        update();
+      },
+      (err: unknown) => {
+        fail('Export', err);
+        update();
+      },
+    );
+  });
+
+  return element;
+}
