@@ -7,10 +7,11 @@ import './ui/theme.css';
 import { h, setChildren } from './ui/dom';
 import { pageForHash, type PageDefinition } from './ui/page';
 import { farmPage } from './farm/page/farm-page';
+import { playPage } from './play/play-page';
 import { xorPage } from './xor/xor-page';
 
 /** Every page, in navigation order; the first is the default. */
-const PAGES: readonly PageDefinition[] = [farmPage, xorPage];
+const PAGES: readonly PageDefinition[] = [farmPage, xorPage, playPage];
 
 function start(): void {
   const app = document.getElementById('app');
@@ -46,7 +47,7 @@ function start(): void {
     currentHash = key;
     setChildren(
       nav,
-      ...PAGES.map((p) =>
+      ...PAGES.filter((p) => p.inNav !== false).map((p) =>
         h('a', { class: p === page ? 'nav-link active' : 'nav-link', attrs: { href: `#/${p.path}`, ...(p === page ? { 'aria-current': 'page' } : {}) } }, p.title),
       ),
     );

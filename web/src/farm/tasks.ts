@@ -59,11 +59,15 @@ function safeName(name: string): string {
   return name;
 }
 
+/** Fetches one built-in file (`<name>.task.json` or `<name>.creature.json`) from `creatures/`. */
+export function loadBuiltinFile(name: string, kind: 'task' | 'creature', base = 'creatures/'): Promise<string> {
+  return fetchText(`${base}${safeName(name)}.${kind}.json`);
+}
+
 /** Fetches a task and its creature from `creatures/` (relative to the page). */
 export async function loadTaskFiles(id: CreatureTaskId, base = 'creatures/'): Promise<LoadedTaskFiles> {
-  const taskFile = `${safeName(id)}.task.json`;
-  const taskJson = await fetchText(`${base}${taskFile}`);
-  const defaults = readTaskDefaults(taskJson, taskFile);
-  const creatureJson = await fetchText(`${base}${safeName(defaults.creature)}.creature.json`);
+  const taskJson = await loadBuiltinFile(id, 'task', base);
+  const defaults = readTaskDefaults(taskJson, `${id}.task.json`);
+  const creatureJson = await loadBuiltinFile(defaults.creature, 'creature', base);
   return { id, taskJson, creatureJson, defaults };
 }

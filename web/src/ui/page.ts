@@ -9,6 +9,8 @@ export interface PageDefinition {
   path: string;
   /** Navigation label. */
   title: string;
+  /** False for pages reached only by links (the shared creature view): not in the navigation. */
+  inNav?: boolean;
   /** Builds the page into `container`; returns its cleanup. */
   mount: (container: HTMLElement) => () => void;
 }

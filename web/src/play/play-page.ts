@@ -1,0 +1,191 @@
+/**
+ * The shared creature view (`#/play?c=<payload>`, issue 9): opens a share
+ * link in its own worker (`workers/play-client.ts`) against this site's
+ * copies of the built-in files the link names, replays the champion in the
+ * 3D view at once, and shows the task, generation, stored and recomputed
+ * fitness with a verdict (identical bits, or a visible mismatch) and a
+ * notice when the built-in files changed. *Download* saves the champion as
+ * a genome file, *Export animation* its replay as `.glb`, *Evolve from this*
+ * opens the farm with a run seeded from it. A link that cannot be opened
+ * (bad base64, truncated, wrong version, a genome that does not fit, a
+ * decompression bomb…) is said in the page with Rust's message; nothing
+ * else is affected.
+ */
+import type { ExportFps } from '../protocol/env';
+import type { SharedView } from '../protocol/play';
+import { SceneView } from '../scene/scene-view';
+import { championFileStem, evolveFromHash, parsePlayHash } from '../share/share-url';
+import { verdictOf } from '../share/verdict';
+import { h, setChildren } from '../ui/dom';
+import { downloadFile } from '../ui/download';
+import type { PageDefinition } from '../ui/page';
+import { PlayClient } from '../workers/play-client';
+import { compiledModule } from '../workers/wasm-module';
+import { parsePartShapes } from '../farm/part-shapes';
+import { isCreatureTaskId, loadBuiltinFile } from '../farm/tasks';
+import { playHooks, type PlayState } from './play-hooks';
+
+const message = (err: unknown): string => (err instanceof Error ? err.message : String(err));
+
+function mount(container: HTMLElement): () => void {
+  let disposed = false;
+  let client: PlayClient | null = null;
+  let scene: SceneView | null = null;
+  const request = parsePlayHash(location.hash);
+
+  const status = h('p', { class: 'play-status', testid: 'play-status' }, 'Opening the link…');
+  const problem = h('p', { class: 'play-problem', testid: 'play-problem', hidden: true, attrs: { role: 'alert' } });
+  const task = h('span', { testid: 'play-task' }, '–');
+  const generation = h('span', { testid: 'play-generation' }, '–');
+  const stored = h('span', { testid: 'play-stored' }, '–');
+  const recomputed = h('span', { testid: 'play-recomputed' }, '–');
+  const verdict = h('p', { class: 'play-verdict', testid: 'play-verdict' });
+  const notes = h('div', { class: 'play-warning', testid: 'play-notes' });
+  const downloadBtn = h('button', { class: 'btn', testid: 'play-download', attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' } }, 'Download');
+  const exportBtn = h('button', { class: 'btn', testid: 'play-export', attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' } }, 'Export animation');
+  const fpsSelect = h('select', { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } }, h('option', { attrs: { value: '0' } }, 'physics rate'), h('option', { attrs: { value: '30' } }, '30 fps'));
+  const evolveLink = h('a', { class: 'btn btn-primary', testid: 'play-evolve', hidden: true, attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' } }, 'Evolve from this');
+  const actionNote = h('p', { class: 'take-home-note', testid: 'play-action-note', attrs: { 'aria-live': 'polite' } });
+  const details = h(
+    'div',
+    { class: 'play-details', hidden: true },
+    h('dl', { class: 'play-facts' }, h('dt', {}, 'Task'), h('dd', {}, task), h('dt', {}, 'Generation'), h('dd', {}, generation), h('dt', {}, 'Stored fitness'), h('dd', {}, stored), h('dt', {}, 'Recomputed here'), h('dd', {}, recomputed)),
+    verdict,
+    notes,
+    h('div', { class: 'button-row' }, downloadBtn, exportBtn, fpsSelect),
+    h('div', { class: 'button-row' }, evolveLink),
+    actionNote,
+  );
+  const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
+  const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
+  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, caption);
+  setChildren(
+    container,
+    h('section', { class: 'page page-play', testid: 'play-page' }, h('div', { class: 'play-grid' }, h('aside', { class: 'card' }, h('h2', {}, 'Shared creature'), status, problem, details), view)),
+  );
+
+  const hooks = playHooks(() => scene);
+  const setState = (s: PlayState): void => {
+    hooks.state = s;
+    container.dataset.playState = s;
+  };
+  setState('loading');
+
+  function fail(text: string): void {
+    if (disposed) return;
+    setState('problem');
+    status.hidden = true;
+    problem.hidden = false;
+    problem.textContent = text;
+  }
+
+  async function show(v: SharedView, payload: string): Promise<void> {
+    task.textContent = v.taskName;
+    generation.textContent = String(v.generation);
+    stored.textContent = String(v.storedFitness);
+    recomputed.textContent = String(v.recomputedFitness);
+    const verdictShown = verdictOf(v);
+    verdict.textContent = verdictShown.text;
+    verdict.dataset.state = verdictShown.state;
+    setChildren(notes, ...verdictShown.notes.map((n) => h('p', { testid: 'play-note' }, n)));
+    if (isCreatureTaskId(v.taskName)) {
+      evolveLink.hidden = false;
+      evolveLink.setAttribute('href', evolveFromHash(v.taskName, payload));
+    }
+    status.textContent = `Champion of generation ${v.generation}, run seed ${v.runSeed}.`;
+    details.hidden = false;
+    view.hidden = false;
+    const shapes = parsePartShapes(v.partShapesJson);
+    const s = await SceneView.create(sceneHost);
+    if (disposed) {
+      s.dispose();
+      return;
+    }
+    scene = s;
+    s.onError = (m) => (actionNote.textContent = `The 3D view failed: ${m}`);
+    s.setCreature(shapes, 1, v.taskName === 'spider-walk');
+    s.setBudget('turbo');
+    s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0 });
+    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · replay`;
+    setState('shown');
+
+    const stem = championFileStem(v.taskName, v.generation);
+    downloadBtn.addEventListener('click', () => {
+      client?.genomeJson().then(
+        (json) => {
+          downloadFile(`${stem}.genome.json`, json, 'application/json');
+          actionNote.textContent = `Downloaded ${stem}.genome.json.`;
+        },
+        (err: unknown) => (actionNote.textContent = `Download failed: ${message(err)}`),
+      );
+    });
+    exportBtn.addEventListener('click', () => {
+      const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
+      client?.exportAnimation(fps).then(
+        (bytes) => {
+          downloadFile(`${stem}.glb`, bytes, 'model/gltf-binary');
+          actionNote.textContent = `Downloaded ${stem}.glb (${bytes.length} bytes).`;
+        },
+        (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
+      );
+    });
+  }
+
+  void (async () => {
+    if (request.kind === 'problem') return fail(request.message);
+    if (request.kind === 'file') return fail('Opening a genome file from src= is not supported yet; open a share link (#/play?c=…) instead.');
+    const payload = request.payload;
+    let module: WebAssembly.Module;
+    try {
+      module = await compiledModule();
+    } catch (err) {
+      return fail(`Could not load the WebAssembly module: ${message(err)}`);
+    }
+    if (disposed) return;
+    client = new PlayClient(module);
+    let description;
+    try {
+      description = await client.describe(payload);
+    } catch (err) {
+      return fail(`This link cannot be opened: ${message(err)}`);
+    }
+    let taskJson = '';
+    let creatureJson = '';
+    try {
+      if (description.taskBuiltin) taskJson = await loadBuiltinFile(description.taskBuiltin, 'task');
+      if (description.creatureBuiltin) creatureJson = await loadBuiltinFile(description.creatureBuiltin, 'creature');
+    } catch (err) {
+      return fail(`The link names built-in files this site cannot give: ${message(err)}`);
+    }
+    if (disposed) return;
+    status.textContent = `Replaying generation ${description.generation} and recomputing its fitness…`;
+    let opened: SharedView;
+    try {
+      opened = await client.open(payload, taskJson, creatureJson);
+    } catch (err) {
+      return fail(`This link cannot be opened: ${message(err)}`);
+    }
+    if (disposed) return;
+    try {
+      await show(opened, payload);
+    } catch (err) {
+      fail(`The shared creature cannot be shown: ${message(err)}`);
+    }
+  })();
+
+  return () => {
+    disposed = true;
+    client?.terminate();
+    scene?.dispose();
+    hooks.remove();
+    delete container.dataset.playState;
+  };
+}
+
+/** The page's entry in the app's page list (reached by links; not in the navigation). */
+export const playPage: PageDefinition = {
+  path: 'play',
+  title: 'Shared creature',
+  inNav: false,
+  mount,
+};
