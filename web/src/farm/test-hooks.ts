@@ -31,6 +31,8 @@ export interface FarmHooks {
     /** The last generations' timings (evaluation, advance, arrival time). */
     recent: RecentGeneration[];
     error: string | null;
+    /** Started from a shared champion (*Evolve from this*). */
+    seeded: boolean;
   }>;
   readonly chartPoints: number;
   readonly scene: SceneStats;

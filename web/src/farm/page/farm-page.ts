@@ -94,6 +94,7 @@ function mount(container: HTMLElement): () => void {
     { class: 'page page-farm' },
     banner.element,
     urlProblemsNote(urlProblems),
+    url.from ? h('p', { class: 'take-home-note', testid: 'farm-seeded' }, 'Evolve from this: the first population is the shared champion and mutated copies of it (Reset starts from it again; another task starts from scratch).') : null,
     h(
       'div',
       { class: 'farm-grid' },
@@ -317,6 +318,7 @@ function mount(container: HTMLElement): () => void {
         lastWorkers: e.model.last ? e.model.last.workers : null,
         recent: e.model.recent.map((r) => ({ ...r })),
         error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
+        seeded: e.settings.fromLink !== '',
       }));
     },
     get chartPoints() {
