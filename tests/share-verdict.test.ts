@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parseShareDescription } from '../web/src/protocol/play';
+import { isMainToPlay, isPlayToMain, parseShareDescription } from '../web/src/protocol/play';
 import { exactNumber, verdictOf } from '../web/src/share/verdict';
 
 describe('shared creature verdict', () => {
@@ -31,5 +31,27 @@ describe('shared creature verdict', () => {
     expect(d).toEqual({ taskBuiltin: 'quadbot-stand', creatureBuiltin: null, generation: 3, runSeed: 1, fitness: 2.5, evaluatorEdited: false, inputs: 10, outputs: 8 });
     expect(() => parseShareDescription('{"task":{"builtin":"../x"},"creature":{"embedded":true}}')).toThrow(/no task/);
     expect(() => parseShareDescription('[]')).toThrow();
+  });
+});
+
+describe('play channel guards', () => {
+  const replay = { generation: 1, species: 0, frameCount: 2, partCount: 1, poses: new Float32Array(14), activations: new Float32Array(0), activationNodes: [], network: null };
+  const view = { taskName: 'quadbot-stand', generation: 1, runSeed: 1, storedFitness: 2, recomputedFitness: 2, fitnessMatches: true, filesMatch: true, evaluatorEdited: false, partShapesJson: '[]', dtSeconds: 1 / 60, replay };
+
+  it('accepts well-formed requests and answers', () => {
+    expect(isMainToPlay({ type: 'play/describe', id: 1, payload: 'abc' })).toBe(true);
+    expect(isMainToPlay({ type: 'play/open', id: 2, payload: 'abc', taskJson: '', creatureJson: '' })).toBe(true);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 30 })).toBe(true);
+    expect(isPlayToMain({ type: 'play/opened', id: 2, view })).toBe(true);
+    expect(isPlayToMain({ type: 'play/export', id: 3, bytes: new Uint8Array(1) })).toBe(true);
+    expect(isPlayToMain({ type: 'play/failed', id: 3, during: 'x', message: 'y', fatal: false })).toBe(true);
+  });
+
+  it('refuses malformed ones', () => {
+    expect(isMainToPlay({ type: 'play/describe', payload: 'abc' })).toBe(false);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 24 })).toBe(false);
+    expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, replay: { ...replay, poses: new Float32Array(13) } } })).toBe(false);
+    expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, dtSeconds: 0 } })).toBe(false);
+    expect(isPlayToMain({ type: 'play/nope', id: 1 })).toBe(false);
   });
 });

@@ -52,7 +52,8 @@ function mount(container: HTMLElement): () => void {
     h('dl', { class: 'play-facts' }, h('dt', {}, 'Task'), h('dd', {}, task), h('dt', {}, 'Generation'), h('dd', {}, generation), h('dt', {}, 'Stored fitness'), h('dd', {}, stored), h('dt', {}, 'Recomputed here'), h('dd', {}, recomputed)),
     verdict,
     notes,
-    h('div', { class: 'button-row' }, downloadBtn, exportBtn, fpsSelect),
+    h('div', { class: 'button-row' }, downloadBtn, exportBtn),
+    h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
     h('div', { class: 'button-row' }, evolveLink),
     actionNote,
   );

@@ -29,7 +29,8 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     'div',
     { class: 'take-home', testid: 'farm-take-home' },
     h('h3', { class: 'panel-title' }, 'Take it home'),
-    h('div', { class: 'button-row' }, shareBtn, exportBtn, fpsSelect),
+    h('div', { class: 'button-row' }, shareBtn, exportBtn),
+    h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
     linkField,
     note,
   );
