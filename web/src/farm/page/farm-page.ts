@@ -36,6 +36,7 @@ import { parametersPanel } from './parameters';
 import { scenePanel } from './scene-panel';
 import { Signal } from './signal';
 import { statsPanel } from './stats';
+import { takeHomePanel } from './take-home';
 import { toolbarPanel } from './toolbar';
 
 function mount(container: HTMLElement): () => void {
@@ -86,12 +87,14 @@ function mount(container: HTMLElement): () => void {
   const tabs = envTabsPanel(ctx);
   const charts = chartsPanel(ctx);
   const evaluator = evaluatorPanel(ctx);
+  const takeHome = takeHomePanel(ctx);
 
   const view = h(
     'section',
     { class: 'page page-farm' },
     banner.element,
     urlProblemsNote(urlProblems),
+    url.from ? h('p', { class: 'take-home-note', testid: 'farm-seeded' }, 'Evolve from this: the first population is the shared champion and mutated copies of it (Reset starts from it again; another task starts from scratch).') : null,
     h(
       'div',
       { class: 'farm-grid' },
@@ -100,6 +103,7 @@ function mount(container: HTMLElement): () => void {
         { class: 'card farm-side' },
         toolbar.element,
         stats,
+        takeHome,
         params.element,
         h('p', { class: 'shortcuts' }, ...SHORTCUTS.flatMap(([k, what]) => [h('kbd', {}, k), ` ${what}  `])),
       ),
@@ -138,6 +142,7 @@ function mount(container: HTMLElement): () => void {
       evaluator: f.defaults.evaluator,
       helpers: defaultHelpers,
       mode: url.mode ?? 'watch',
+      fromLink: '',
     };
   }
 
@@ -313,6 +318,7 @@ function mount(container: HTMLElement): () => void {
         lastWorkers: e.model.last ? e.model.last.workers : null,
         recent: e.model.recent.map((r) => ({ ...r })),
         error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
+        seeded: e.settings.fromLink !== '',
       }));
     },
     get chartPoints() {
@@ -342,7 +348,7 @@ function mount(container: HTMLElement): () => void {
       ctx.signals.started.dispatch({ evaluator: f.defaults.evaluator });
       const count = Math.max(1, Math.min(MAX_URL_ENVS, url.envs ?? 1));
       const seed0 = url.seed ?? 1;
-      for (let i = 0; i < count; i += 1) addEnv(defaultSettings(f, (seed0 + i) % 0x1_0000_0000), i === 0);
+      for (let i = 0; i < count; i += 1) addEnv({ ...defaultSettings(f, (seed0 + i) % 0x1_0000_0000), fromLink: url.from ?? '' }, i === 0);
       if (ctx.selected) selectEnv(ctx.selected);
     } catch (err) {
       scene.setOverlayText('Could not start');
