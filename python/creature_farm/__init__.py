@@ -1,0 +1,171 @@
+"""Creature Farm's native core from Python: tasks, evaluation, evolution, run files.
+
+A thin typed layer over the Rust extension ``creature_farm._core``; nothing
+is computed here. The split is the one the browser's helper workers use:
+the driver owns an :class:`Evolution` and hands contiguous slices of its
+generation, as binary genome lists (``bytes``), to :func:`evaluate`
+anywhere (a Ray actor, another machine); the slices' results go back to
+:meth:`Evolution.advance` in genome order. Evaluation is a pure function of
+(task, genome, seed), so the run is bit-identical to ``npm run evolve``
+with the same task and seed however the slices were spread.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+from . import _core
+from ._core import CreatureFarmError, Task, genome_count
+
+__all__ = [
+    "CreatureFarmError",
+    "EvaluationResult",
+    "Evolution",
+    "Task",
+    "evaluate",
+    "genome_count",
+]
+
+#: Flag bits of an evaluation (``EvaluationResult.flags``), as in the core.
+SOLVED = 1
+BROKEN = 2
+ENDED_EARLY = 4
+SCORE_NON_FINITE = 8
+
+
+@dataclass(frozen=True)
+class EvaluationResult:
+    """Raw scores of a contiguous slice of a generation, one entry per genome.
+
+    ``fitness`` is the evaluator's total before the broken-creature penalty
+    (the driver's ``advance`` applies it, which needs ``flags``); the
+    behaviour descriptors end up in the run file's species champions.
+    """
+
+    fitness: list[float]
+    flags: bytes
+    behaviours: list[list[float]]
+    creature_steps: int
+
+    def __len__(self) -> int:
+        return len(self.fitness)
+
+    @property
+    def solved_count(self) -> int:
+        return sum(1 for f in self.flags if f & SOLVED)
+
+    @property
+    def broken_count(self) -> int:
+        return sum(1 for f in self.flags if f & BROKEN)
+
+    @staticmethod
+    def concat(parts: Sequence[EvaluationResult]) -> EvaluationResult:
+        """The slices joined in the order given (chunk order = genome order)."""
+        fitness: list[float] = []
+        flags = bytearray()
+        behaviours: list[list[float]] = []
+        steps = 0
+        for p in parts:
+            fitness.extend(p.fitness)
+            flags.extend(p.flags)
+            behaviours.extend(p.behaviours)
+            steps += p.creature_steps
+        return EvaluationResult(fitness, bytes(flags), behaviours, steps)
+
+
+def evaluate(task: Task, genomes: bytes, seed: int, first_index: int = 0) -> EvaluationResult:
+    """Evaluates a binary genome list with episode seed ``seed`` on this thread.
+
+    ``first_index`` only names genomes in errors (their index in the generation).
+    """
+    fitness, flags, behaviours, steps = _core.evaluate(task, genomes, seed, first_index)
+    return EvaluationResult(fitness, flags, behaviours, steps)
+
+
+class Evolution:
+    """One evolution run: NEAT population, solved record, history.
+
+    ``overrides`` is a dict (or JSON text) of NEAT settings on top of the
+    task's, as the playground's parameter panel sends them.
+    """
+
+    def __init__(self, task: Task, seed: int, overrides: dict[str, Any] | str | None = None) -> None:
+        text = overrides if isinstance(overrides, str) else json.dumps(overrides) if overrides else ""
+        self.task = task
+        self._run = _core.Evolution(task, seed, text)
+
+    @classmethod
+    def resume(cls, task: Task, checkpoint: bytes) -> Evolution:
+        """Continues a run saved by :meth:`checkpoint` on the same task, bit for bit."""
+        evolution = cls.__new__(cls)
+        evolution.task = task
+        evolution._run = _core.Evolution.resume(task, checkpoint)
+        return evolution
+
+    def checkpoint(self) -> bytes:
+        """The run as bytes (the playground's checkpoint format), for :meth:`resume`."""
+        return self._run.checkpoint()
+
+    @property
+    def seed(self) -> int:
+        return self._run.seed
+
+    @property
+    def generation(self) -> int:
+        """The generation awaiting evaluation."""
+        return self._run.generation
+
+    @property
+    def evaluation_seed(self) -> int:
+        """The episode seed every genome of this generation is evaluated with."""
+        return self._run.evaluation_seed
+
+    @property
+    def population_size(self) -> int:
+        return self._run.population_size
+
+    @property
+    def first_solved_generation(self) -> int | None:
+        return self._run.first_solved_generation
+
+    @property
+    def best_fitness(self) -> float | None:
+        """The run's best fitness so far (after the broken-creature penalty)."""
+        return self._run.best_fitness
+
+    def genomes(self, start: int = 0, end: int | None = None) -> bytes:
+        """Genomes ``start..end`` of the current generation as a binary genome list."""
+        return self._run.genomes(start, end)
+
+    def advance(
+        self, result: EvaluationResult | Sequence[EvaluationResult], wall_seconds: float = 0.0
+    ) -> dict[str, Any]:
+        """Advances with the whole generation's results (one, or slices in order).
+
+        Returns the generation report (the run file's ``statistics`` entry).
+        """
+        whole = result if isinstance(result, EvaluationResult) else EvaluationResult.concat(result)
+        text = self._run.advance(
+            whole.fitness, whole.flags, whole.behaviours, whole.creature_steps, wall_seconds
+        )
+        report: dict[str, Any] = json.loads(text)
+        return report
+
+    def step(self, threads: int = 1) -> dict[str, Any]:
+        """Evaluates and advances one generation in this process."""
+        report: dict[str, Any] = json.loads(self._run.step(threads))
+        return report
+
+    def run_file_json(self, wall_seconds: float = 0.0) -> str:
+        """The run file ``evolve`` writes for this run (JSON text)."""
+        return self._run.run_file_json(wall_seconds)
+
+    def write_run_file(self, path: str | Path, wall_seconds: float = 0.0) -> Path:
+        """Writes the run file (creating folders); returns its path."""
+        out = Path(path)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(self.run_file_json(wall_seconds), encoding="utf-8")
+        return out

@@ -1,0 +1,323 @@
+//! The one file of the bindings that uses the `sim` and `neat` crates.
+//!
+//! Everything Python can do goes through the plain-Rust facade below (no
+//! pyo3 here), so a change of module paths in the core is fixed in the `use`
+//! lines of this file alone. Every function returns the core's own error
+//! message as a `String`; `lib.rs` raises it as `CreatureFarmError`.
+//!
+//! No second implementation: tasks load with the CLI's `load_task_arg`,
+//! genomes cross as the browser helpers' binary genome lists, evaluation is
+//! the core's `Evaluator`, a generation advances with `Evolution::advance`,
+//! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
+
+use neat::NeatConfig;
+use sim::checkpoint;
+use sim::cli::{load_task_arg, with_threads};
+use sim::files::{creatures_dir, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
+use sim::genome_list;
+use sim::{Evaluator, Evolution, EvolutionTask, RunFile, TaskError};
+use std::path::{Path, PathBuf};
+
+/// A task's two files as text, with the names errors use: what a task is
+/// rebuilt from on another process or machine (no file system needed there).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TaskSource {
+    /// The task file's JSON.
+    pub task_json: String,
+    /// Its file name (`quadbot-stand.task.json`).
+    pub task_file: String,
+    /// The creature file's JSON.
+    pub creature_json: String,
+    /// Its file name (`quadbot.creature.json`).
+    pub creature_file: String,
+}
+
+/// A task ready to evaluate and evolve, with the text it was built from.
+#[derive(Debug, Clone)]
+pub struct Task {
+    source: TaskSource,
+    task: EvolutionTask,
+}
+
+/// The message the CLI prints for a task that cannot be evolved.
+fn task_error(e: TaskError) -> String {
+    match e {
+        TaskError::Evaluator(ev) => ev.render(),
+        other => other.to_string(),
+    }
+}
+
+/// The task file `load_task_arg` read for `arg` (it has succeeded).
+fn task_file_path(arg: &str) -> PathBuf {
+    let builtin = creatures_dir().join(format!("{arg}{TASK_SUFFIX}"));
+    let is_name = !(arg.contains('/') || arg.contains('\\') || arg.ends_with(".json"));
+    if is_name {
+        builtin
+    } else {
+        PathBuf::from(arg)
+    }
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+impl Task {
+    /// A built-in task by name (`web/public/creatures/<name>.task.json`) or a
+    /// path to a `.task.json` file whose creature file lies next to it: the
+    /// same rule and messages as `evolve --task`.
+    pub fn load(arg: &str) -> Result<Task, String> {
+        let loaded = load_task_arg(arg).map_err(|e| e.to_string())?;
+        let task_path = task_file_path(arg);
+        let dir = task_path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let creature_path = dir.join(format!("{}{CREATURE_SUFFIX}", loaded.task().creature));
+        let source = TaskSource {
+            task_json: read_bounded(&task_path).map_err(|e| e.to_string())?,
+            task_file: file_name(&task_path),
+            creature_json: read_bounded(&creature_path).map_err(|e| e.to_string())?,
+            creature_file: file_name(&creature_path),
+        };
+        // Built from the texts read, so this object is what `from_source`
+        // rebuilds elsewhere, bit for bit.
+        Task::from_source(source)
+    }
+
+    /// A task from its files' text (names used in errors).
+    pub fn from_source(source: TaskSource) -> Result<Task, String> {
+        let task = EvolutionTask::from_json(
+            &source.task_json,
+            &source.task_file,
+            &source.creature_json,
+            &source.creature_file,
+        )
+        .map_err(task_error)?;
+        Ok(Task { source, task })
+    }
+
+    /// The texts this task was built from.
+    pub fn source(&self) -> &TaskSource {
+        &self.source
+    }
+
+    /// The task's name.
+    pub fn name(&self) -> &str {
+        self.task.name()
+    }
+
+    /// Genomes per generation (the task's population).
+    pub fn population(&self) -> usize {
+        self.task.neat_config().population_size
+    }
+
+    /// Physics frames per episode.
+    pub fn frames(&self) -> u32 {
+        self.task.loaded().frames()
+    }
+
+    /// Seconds per physics frame.
+    pub fn dt(&self) -> f64 {
+        f64::from(self.task.loaded().dt())
+    }
+
+    /// Network inputs.
+    pub fn input_count(&self) -> usize {
+        self.task.loaded().input_count()
+    }
+
+    /// Network outputs.
+    pub fn output_count(&self) -> usize {
+        self.task.loaded().output_count()
+    }
+
+    /// The task's NEAT config as JSON (before user overrides).
+    pub fn neat_config_json(&self) -> String {
+        self.task.neat_config().to_json()
+    }
+}
+
+/// What an evaluation of a list of genomes returns, one entry per genome.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scored {
+    /// Raw fitness (before the broken-creature penalty).
+    pub fitness: Vec<f64>,
+    /// Flag bits (1 solved, 2 broken, 4 ended early, 8 non-finite score).
+    pub flags: Vec<u8>,
+    /// Behaviour descriptors (species champions keep theirs in run files).
+    pub behaviours: Vec<Vec<f64>>,
+    /// Physics steps simulated, all genomes together.
+    pub creature_steps: u64,
+}
+
+/// Number of genomes in a binary genome list (validated).
+pub fn genome_count(genome_list: &[u8]) -> Result<usize, String> {
+    genome_list::decode(genome_list)
+        .map(|g| g.len())
+        .map_err(|e| e.to_string())
+}
+
+/// Evaluates a binary genome list on `task` with episode seed `seed`, one
+/// genome after another on this thread (a Ray actor is one CPU). Errors name
+/// a genome by `first_index` + its position, as the browser's helpers do.
+pub fn evaluate(
+    task: &Task,
+    genome_list: &[u8],
+    seed: u64,
+    first_index: usize,
+) -> Result<Scored, String> {
+    let genomes = genome_list::decode(genome_list).map_err(|e| e.to_string())?;
+    let mut evaluator = Evaluator::new(&task.task);
+    let mut out = Scored {
+        fitness: Vec::with_capacity(genomes.len()),
+        flags: Vec::with_capacity(genomes.len()),
+        behaviours: Vec::with_capacity(genomes.len()),
+        creature_steps: 0,
+    };
+    for (i, g) in genomes.iter().enumerate() {
+        let e = evaluator
+            .evaluate(g, seed, false)
+            .map_err(|e| format!("genome {}: {e}", first_index + i))?;
+        out.fitness.push(e.fitness);
+        out.flags.push(e.flags);
+        out.creature_steps += u64::from(e.frames);
+        out.behaviours.push(e.behaviour);
+    }
+    Ok(out)
+}
+
+/// One evolution run on the driver: the population, and the wall time of
+/// each generation as the caller measured it (for the run file).
+#[derive(Debug, Clone)]
+pub struct Run {
+    evo: Evolution,
+    walls: Vec<f64>,
+    overrides: String,
+}
+
+impl Run {
+    /// A new run of `task` seeded `seed`, with the task's NEAT config plus
+    /// `overrides` (a JSON object; empty for none).
+    pub fn new(task: &Task, seed: u64, overrides: &str) -> Result<Run, String> {
+        let mut cfg: NeatConfig = task.task.neat_config().clone();
+        if !overrides.trim().is_empty() {
+            cfg.apply_overrides_json(overrides)
+                .map_err(|e| e.to_string())?;
+        }
+        let evo =
+            Evolution::with_config(task.task.clone(), cfg, seed).map_err(|e| e.to_string())?;
+        Ok(Run {
+            evo,
+            walls: Vec::new(),
+            overrides: overrides.to_string(),
+        })
+    }
+
+    /// The run as checkpoint bytes (the playground's `CFSE` format): seed,
+    /// population, overrides, solved record; not the history.
+    pub fn checkpoint(&self) -> Vec<u8> {
+        checkpoint::write(
+            &self.evo,
+            self.evo.task().evaluator_source(),
+            &self.overrides,
+        )
+    }
+
+    /// Continues a run from [`Run::checkpoint`]'s bytes on the same task;
+    /// the generations after it behave bit for bit as if it never stopped.
+    /// Run files written later hold only the generations run since.
+    pub fn resume(task: &Task, bytes: &[u8]) -> Result<Run, String> {
+        let restored = checkpoint::read(bytes, task.task.clone()).map_err(|e| e.to_string())?;
+        let mut evo = restored.evolution;
+        evo.set_keep_history(true);
+        Ok(Run {
+            evo,
+            walls: Vec::new(),
+            overrides: restored.overrides,
+        })
+    }
+
+    /// The run seed.
+    pub fn seed(&self) -> u64 {
+        self.evo.seed()
+    }
+
+    /// The generation awaiting evaluation.
+    pub fn generation(&self) -> u64 {
+        self.evo.generation()
+    }
+
+    /// Its episode seed (every genome of the generation uses it).
+    pub fn evaluation_seed(&self) -> u64 {
+        self.evo.evaluation_seed()
+    }
+
+    /// Genomes per generation.
+    pub fn population_size(&self) -> usize {
+        self.evo.population().size()
+    }
+
+    /// The first generation whose champion met the solved criterion.
+    pub fn first_solved_generation(&self) -> Option<u64> {
+        self.evo.first_solved().map(|f| f.generation)
+    }
+
+    /// Best fitness of the run so far (after the broken-creature penalty).
+    pub fn best_fitness(&self) -> Option<f64> {
+        self.evo.population().champion_record().map(|c| c.fitness)
+    }
+
+    /// Genomes `start..end` of the generation awaiting evaluation as a
+    /// binary genome list.
+    pub fn genomes(&self, start: usize, end: usize) -> Result<Vec<u8>, String> {
+        let genomes = self.evo.genomes_in(start, end).map_err(|e| e.to_string())?;
+        Ok(genome_list::encode(genomes))
+    }
+
+    /// Advances with the whole generation's scores (genome order): the
+    /// broken-creature penalty, species champions, the solved record and
+    /// NEAT's reproduction. Returns the generation report as JSON (the run
+    /// file's `statistics` entry), with `wall_seconds` as given.
+    pub fn advance(&mut self, scored: &Scored, wall_seconds: f64) -> Result<String, String> {
+        let n = self.population_size();
+        if scored.behaviours.len() != n {
+            return Err(format!(
+                "expected {n} behaviour descriptors (one per genome), got {}",
+                scored.behaviours.len()
+            ));
+        }
+        let mut report = self
+            .evo
+            .advance(
+                &scored.fitness,
+                &scored.flags,
+                Some(&scored.behaviours),
+                scored.creature_steps,
+            )
+            .map_err(|e| e.to_string())?;
+        report.wall_seconds = wall_seconds;
+        self.walls.push(wall_seconds);
+        serde_json::to_string(&report).map_err(|e| e.to_string())
+    }
+
+    /// Evaluates and advances one generation here, on `threads` threads
+    /// (results do not depend on it). Returns the report as JSON.
+    pub fn step(&mut self, threads: usize) -> Result<String, String> {
+        let generation = self.evo.generation();
+        let report = with_threads(threads.max(1), || self.evo.step())?
+            .map_err(|e| format!("generation {generation}: {e}"))?;
+        self.walls.push(report.wall_seconds);
+        serde_json::to_string(&report).map_err(|e| e.to_string())
+    }
+
+    /// The run file `evolve` writes for this run (pretty JSON), with the
+    /// generations' wall times as measured by the caller.
+    pub fn run_file_json(&self, wall_seconds: f64) -> Result<String, String> {
+        let mut file =
+            RunFile::from_evolution(&self.evo, wall_seconds).map_err(|e| e.to_string())?;
+        for (entry, wall) in file.statistics.iter_mut().zip(&self.walls) {
+            entry.wall_seconds = *wall;
+        }
+        Ok(file.to_json())
+    }
+}
