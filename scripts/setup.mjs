@@ -6,10 +6,11 @@
 //   - rustfmt and clippy (--test only; rustup's minimal profile lacks them),
 //   - the wasm-bindgen CLI of exactly the version pinned in rust/Cargo.toml,
 //   - npm packages (`npm ci` when node_modules is missing or older than the lock),
-//   - Debian's Chromium for the browser tests (--test only, apt-get).
+//   - Debian's Chromium for the browser tests (--test only, apt-get),
+//   - the Python .venv with the Ray bindings (--test or --python; lib/python-env.mjs).
 //
 // npm runs this before node_modules exists, so it uses Node built-ins only.
-// Usage: node scripts/setup.mjs [--test]
+// Usage: node scripts/setup.mjs [--test] [--python]
 
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
@@ -30,6 +31,7 @@ import {
   parseWasmBindgenVersion,
   pinnedWasmBindgenVersion,
 } from './lib/toolchain.mjs';
+import { ensurePythonEnv } from './lib/python-env.mjs';
 
 const WASM_TARGET = 'wasm32-unknown-unknown';
 /** Where the browser tests expect Chromium (Debian's package puts it here). */
@@ -38,6 +40,7 @@ const CHROMIUM = '/usr/bin/chromium';
 const NPM_STAMP = join(ROOT, 'node_modules', '.creature-farm-setup.json');
 
 const forTests = process.argv.includes('--test');
+const forPython = forTests || process.argv.includes('--python');
 
 function ensureRust() {
   if (probe('cargo', ['--version']) === null) {
@@ -180,6 +183,7 @@ await runMain('setup', async () => {
   ensureWasmBindgen();
   ensureNodeModules();
   if (forTests) ensureChromium();
+  if (forPython) ensurePythonEnv(aptInstall);
   if (!findCargoTool('wasm-bindgen')) warn('wasm-bindgen is not runnable; the WASM build will fail');
   info(`setup done in ${formatSeconds(Date.now() - started)}`);
 });

@@ -9,7 +9,7 @@
 // the tools are in place.
 //
 // Usage: node scripts/test.mjs [group...]
-//   groups: rust (fmt, clippy, cargo test), typecheck, unit, browser; default all.
+//   groups: rust (fmt, clippy, cargo test), typecheck, unit, browser, python; default all.
 
 import { join } from 'node:path';
 import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
@@ -77,6 +77,12 @@ const SECTIONS = [
     groups: ['browser'],
     needs: ['web-build'],
     cmd: [bin('playwright'), ['test']],
+  },
+  {
+    id: 'python',
+    title: 'Python: pytest (creature_farm bindings, Ray)',
+    groups: ['python'],
+    cmd: node('scripts/pytest.mjs'),
   },
 ];
 
