@@ -118,7 +118,9 @@ def start_ray(address: str | None, cpus: int | None) -> None:
 
 
 def cluster_cpus() -> int:
-    return max(1, int(ray.cluster_resources().get("CPU", 1)))
+    """CPUs of the whole cluster (every node)."""
+    resources: dict[str, float] = ray.cluster_resources()  # type: ignore[no-untyped-call]
+    return max(1, int(resources.get("CPU", 1)))
 
 
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
@@ -158,6 +160,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _main(args: argparse.Namespace) -> int:
     task = Task.load(args.task)
+    Evolution(task, args.seed, args.overrides)  # bad overrides fail before Ray starts
     start_ray(args.address, args.actors)
     actors = args.actors or cluster_cpus()
     print(
