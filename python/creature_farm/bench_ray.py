@@ -19,6 +19,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import sys
 import tempfile
 import time
@@ -28,7 +29,7 @@ from typing import Any, Sequence
 
 import ray
 
-from . import Task, native
+from . import Evolution, Task, evaluate, native
 from .compare import same_run
 from .ray_evolve import run_evolution, start_ray
 from .ray_sweep import run_sweep
@@ -56,6 +57,24 @@ def measure(task: Task, args: argparse.Namespace, tmp: Path) -> tuple[float, lis
     return native_seconds, seconds, identical, moved
 
 
+def cpu_ratio(task: Task, args: argparse.Namespace, tmp: Path) -> float:
+    """CPU seconds of generation 0 evaluated by the bindings in this process
+    over those of ``evolve --threads 1`` for the same generation (whole
+    process: loading and reproduction too). CPU time, unlike wall time, is
+    barely moved by other work on the machine, so this says whether an
+    actor evaluates as fast as the native CLI even when the machine is busy."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    native.evolve(args.task, 1, args.seed, tmp / "native-1.run.json", threads=1)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    native_cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    evolution = Evolution(task, args.seed)
+    t0 = time.process_time()
+    evaluate(task, evolution.genomes(), evolution.evaluation_seed)
+    ours = time.process_time() - t0
+    print(f"CPU seconds of generation 0: bindings {ours:.3f}, native evolve --threads 1 {native_cpu:.3f}")
+    return ours / native_cpu
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m creature_farm.bench_ray", description=__doc__)
     p.add_argument("--task", default="spider-walk")
@@ -70,6 +89,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     start_ray(None, 2)
     task = Task.load(args.task)
     rounds = [measure(task, args, tmp) for _ in range(max(1, args.repeat))]
+    ratio = cpu_ratio(task, args, tmp)
     native_seconds = min(r[0] for r in rounds)
     seconds = [min(r[1][i] for r in rounds) for i in range(2)]
     identical = all(r[2] for r in rounds)
@@ -100,6 +120,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "generations": args.generations,
             "seed": args.seed,
             "rounds": len(rounds),
+            "evaluator_cpu_seconds_vs_native": round(ratio, 3),
             "native_threads_2_seconds_per_generation": round(native_seconds, 3),
             "sweep": f"{len(seeds)} seeds x {args.sweep_generations} generation(s), 2 CPUs",
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
