@@ -11,11 +11,11 @@
 //! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
 
 use neat::NeatConfig;
-use sim::checkpoint;
 use sim::cli::{load_task_arg, with_threads};
-use sim::files::{creatures_dir, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
-use sim::genome_list;
-use sim::{Evaluator, Evolution, EvolutionTask, RunFile, TaskError};
+use sim::evolution::{
+    read_checkpoint, write_checkpoint, Evaluator, Evolution, EvolutionTask, RunFile, TaskError,
+};
+use sim::files::{creatures_dir, genome_list, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
 use std::path::{Path, PathBuf};
 
 /// A task's two files as text, with the names errors use: what a task is
@@ -216,7 +216,7 @@ impl Run {
     /// The run as checkpoint bytes (the playground's `CFSE` format): seed,
     /// population, overrides, solved record; not the history.
     pub fn checkpoint(&self) -> Vec<u8> {
-        checkpoint::write(
+        write_checkpoint(
             &self.evo,
             self.evo.task().evaluator_source(),
             &self.overrides,
@@ -227,7 +227,7 @@ impl Run {
     /// the generations after it behave bit for bit as if it never stopped.
     /// Run files written later hold only the generations run since.
     pub fn resume(task: &Task, bytes: &[u8]) -> Result<Run, String> {
-        let restored = checkpoint::read(bytes, task.task.clone()).map_err(|e| e.to_string())?;
+        let restored = read_checkpoint(bytes, task.task.clone()).map_err(|e| e.to_string())?;
         let mut evo = restored.evolution;
         evo.set_keep_history(true);
         Ok(Run {
