@@ -36,14 +36,15 @@ beforeAll(async () => {
 describe('the environment API', () => {
   it('gives the episode timing of the loaded task', () => {
     const quad = new SimEnvironment(QUAD_TASK, QUAD, 1, OVERRIDES);
-    // quadbot-stand: 5 s at the default 1/60 s step (the physics runs in f32).
-    expect(quad.dtSeconds()).toBe(Math.fround(1 / 60));
+    // quadbot-stand: 5 s at the default 1/60 s step, as the task file gives it
+    // (f64, so frames × dt is the episode; the physics steps with its f32).
+    expect(quad.dtSeconds()).toBe(1 / 60);
     expect(quad.frames()).toBe(300);
     quad.free();
     const spiderTask = creatures('spider-walk.task.json');
     const spiderFile = JSON.parse(spiderTask) as { creature: string; episode_seconds: number; dt_seconds: number };
     const spider = new SimEnvironment(spiderTask, creatures(`${spiderFile.creature}.creature.json`), 1, OVERRIDES);
-    expect(spider.dtSeconds()).toBe(Math.fround(spiderFile.dt_seconds));
+    expect(spider.dtSeconds()).toBe(spiderFile.dt_seconds);
     expect(spider.frames()).toBe(Math.round(spiderFile.episode_seconds / spiderFile.dt_seconds));
     spider.free();
   });

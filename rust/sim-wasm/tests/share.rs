@@ -31,17 +31,28 @@ fn run(task: &str, creature: &str, generations: u32) -> (String, String, Evoluti
     (task_json, creature_json, evo)
 }
 
+/// The link of `evo`'s last champion, scored by its task in force.
+fn link_of(
+    evo: &Evolution,
+    task_json: &str,
+    creature_json: &str,
+    creature_builtin: Option<&str>,
+    overrides: &str,
+) -> ShareLink {
+    let champion = evo.last_champion().expect("champion").clone();
+    let files = RunFiles {
+        task_json,
+        creature_json,
+        task_builtin: None,
+        creature_builtin,
+    };
+    champion_link(files, evo.task(), overrides, evo.seed(), &champion).expect("link")
+}
+
 #[test]
 fn a_champion_link_replays_with_the_stored_fitness_bits() {
     let (task_json, creature_json, evo) = run("quadbot-stand", "quadbot", 2);
-    let champion = evo.last_champion().expect("champion").clone();
-    let files = RunFiles {
-        task_json: &task_json,
-        creature_json: &creature_json,
-        task_builtin: None,
-        creature_builtin: Some("quadbot"),
-    };
-    let link = champion_link(files, evo.task(), "", evo.seed(), &champion).expect("link");
+    let link = link_of(&evo, &task_json, &creature_json, Some("quadbot"), "");
     assert!(matches!(link.task, FileRef::Embedded(_)));
     assert!(matches!(link.creature, FileRef::Builtin { .. }));
     assert_eq!(link.evaluator, None);
@@ -86,21 +97,13 @@ fn an_edited_evaluator_travels_with_the_link() {
         .expect("compiles");
     evo.set_task(edited).expect("same task");
     evo.step().expect("generation");
-    let champion = evo.last_champion().expect("champion").clone();
-    let files = RunFiles {
-        task_json: &task_json,
-        creature_json: &creature_json,
-        task_builtin: None,
-        creature_builtin: None,
-    };
-    let link = champion_link(
-        files,
-        evo.task(),
+    let link = link_of(
+        &evo,
+        &task_json,
+        &creature_json,
+        None,
         "{\"weight_mutate_prob\": 0.5}",
-        evo.seed(),
-        &champion,
-    )
-    .expect("link");
+    );
     assert_eq!(
         link.evaluator.as_deref(),
         Some("fitness += body.y * time * 2")
@@ -117,14 +120,7 @@ fn an_edited_evaluator_travels_with_the_link() {
 #[test]
 fn links_that_do_not_fit_their_task_are_refused_with_a_reason() {
     let (task_json, creature_json, evo) = run("quadbot-stand", "quadbot", 1);
-    let champion = evo.last_champion().expect("champion").clone();
-    let files = RunFiles {
-        task_json: &task_json,
-        creature_json: &creature_json,
-        task_builtin: None,
-        creature_builtin: None,
-    };
-    let good = champion_link(files, evo.task(), "", evo.seed(), &champion).expect("link");
+    let good = link_of(&evo, &task_json, &creature_json, None, "");
 
     // A genome for another task (31 inputs): refused, naming the counts.
     let mut other = good.clone();
@@ -155,14 +151,7 @@ fn links_that_do_not_fit_their_task_are_refused_with_a_reason() {
 #[test]
 fn the_replay_exports_as_an_animation() {
     let (task_json, creature_json, evo) = run("spider-walk", "spider", 1);
-    let champion = evo.last_champion().expect("champion").clone();
-    let files = RunFiles {
-        task_json: &task_json,
-        creature_json: &creature_json,
-        task_builtin: None,
-        creature_builtin: Some("spider"),
-    };
-    let link = champion_link(files, evo.task(), "", evo.seed(), &champion).expect("link");
+    let link = link_of(&evo, &task_json, &creature_json, Some("spider"), "");
     let opened = open_link(link, "", &creature_json).expect("opens");
     let loaded = opened.task.loaded();
     let s = export_animation(
