@@ -4,7 +4,7 @@
 //! with the longest time and the most memory one input took.
 //!
 //! `cargo run --release -p sim-wasm --bin fuzz_decoders -- --iterations 1000000`
-//! splits the iterations evenly over the targets. Seeds are real inputs: the
+//! splits the iterations evenly over the targets (rounding up). Seeds are real inputs: the
 //! built-in creature and task files, and a short run of `quadbot-stand`
 //! (its champion's link, genome and run file, and the environment
 //! checkpoint). The last line is one JSON object:
@@ -235,7 +235,7 @@ fn main() -> ExitCode {
             decode: Box::new(|b: &[u8]| read_checkpoint(b, base.clone()).is_ok()),
         },
     ];
-    let per = (args.iterations / targets.len() as u64).max(1);
+    let per = args.iterations.div_ceil(targets.len() as u64).max(1);
     let probe = MemoryProbe {
         reset: reset_peak,
         peak,
