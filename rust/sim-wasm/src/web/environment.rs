@@ -31,7 +31,10 @@ pub struct SimEnvironment {
 }
 
 impl SimEnvironment {
-    fn around(evo: Evolution, overrides: String) -> SimEnvironment {
+    /// Wraps a run. The page keeps its own charts, so the run keeps no
+    /// history (memory stays flat over a long session).
+    fn around(mut evo: Evolution, overrides: String) -> SimEnvironment {
+        evo.set_keep_history(false);
         SimEnvironment {
             evaluator: Evaluator::new(evo.task()),
             evo,
@@ -76,8 +79,7 @@ impl SimEnvironment {
         let task = load_task(task_json, creature_json)?;
         let seed = seed_from_js(seed)?;
         let cfg = config_with(&task, overrides_json)?;
-        let mut evo = Evolution::with_config(task, cfg, seed).map_err(js)?;
-        evo.set_keep_history(false);
+        let evo = Evolution::with_config(task, cfg, seed).map_err(js)?;
         Ok(SimEnvironment::around(evo, overrides_json.to_string()))
     }
 
@@ -361,8 +363,7 @@ impl SimEnvironment {
         let genome = Genome::from_bytes(genome).map_err(js)?;
         check_genome(&genome, &task).map_err(js)?;
         let pop = Population::from_genome(cfg, &genome, seed).map_err(js)?;
-        let mut evo = Evolution::from_parts(task, pop, seed);
-        evo.set_keep_history(false);
+        let evo = Evolution::from_parts(task, pop, seed);
         Ok(SimEnvironment::around(evo, overrides_json.to_string()))
     }
 
