@@ -1,0 +1,137 @@
+//! `bench_share`: how long the share links of real champions are.
+//!
+//! For each built-in task (or `--tasks a,b`) it evolves `--generations`
+//! generations (default 30) from `--seed` (default 1) on `--threads` threads
+//! and makes the link of the last champion twice: naming the built-in task
+//! and creature files (what the page's *Share* gives for an unchanged task),
+//! and embedding both texts (what a custom creature or an edited task gives).
+//! Issue 9 sets the limits: 4,000 characters for the first, 16,000 for the
+//! second. `--out DIR` writes each link as `DIR/<task>.link` and
+//! `DIR/<task>.embedded.link` (the fixtures `tests/link_sizes.rs` pins, and
+//! the input of `npm run bench:share`'s export and replay checks).
+//!
+//! Progress goes to stderr; the **last line** is one JSON object:
+//! `{"generations":30,"seed":1,"links":{"<task>":chars,...},"embedded":{"<task>":chars,...},"custom_creature":max}`.
+
+use clap::Parser;
+use sim::cli::with_threads;
+use sim::evolution::{champion_link, load_files, Evolution, RunFiles};
+use sim::files::{creatures_dir, list_tasks, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// Evolves each built-in task and measures its champion's share link.
+#[derive(Debug, Parser)]
+#[command(name = "bench_share")]
+struct Args {
+    /// Generations to evolve before taking the champion
+    #[arg(long, value_name = "N", default_value_t = 30,
+          value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    generations: u64,
+    /// Run seed
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Comma-separated built-in task names (default: every built-in task)
+    #[arg(long, value_name = "A,B")]
+    tasks: Option<String>,
+    /// Worker threads
+    #[arg(long, value_name = "T", default_value_t = 2,
+          value_parser = clap::value_parser!(u64).range(1..=1024))]
+    threads: u64,
+    /// Folder to write the links into (`<task>.link`, `<task>.embedded.link`)
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+/// The two links of one task's champion.
+struct Links {
+    builtin: String,
+    embedded: String,
+}
+
+fn text(name: &str) -> Result<String, String> {
+    read_bounded(&creatures_dir().join(name)).map_err(|e| e.to_string())
+}
+
+fn links_of(task_name: &str, args: &Args) -> Result<Links, String> {
+    let task_json = text(&format!("{task_name}{TASK_SUFFIX}"))?;
+    let def: serde_json::Value = serde_json::from_str(&task_json).map_err(|e| e.to_string())?;
+    let creature_name = def["creature"]
+        .as_str()
+        .ok_or_else(|| format!("{task_name}: no creature name"))?
+        .to_string();
+    let creature_json = text(&format!("{creature_name}{CREATURE_SUFFIX}"))?;
+    let task = load_files(&task_json, task_name, &creature_json, &creature_name)?;
+    let mut evo = Evolution::new(task, args.seed).map_err(|e| e.to_string())?;
+    for g in 0..args.generations {
+        with_threads(args.threads as usize, || evo.step())?
+            .map_err(|e| format!("{task_name} generation {g}: {e}"))?;
+    }
+    let champion = evo.last_champion().ok_or("no champion")?.clone();
+    let link = |builtin: bool| {
+        let files = RunFiles {
+            task_json: &task_json,
+            creature_json: &creature_json,
+            task_builtin: builtin.then_some(task_name),
+            creature_builtin: builtin.then_some(creature_name.as_str()),
+        };
+        champion_link(files, evo.task(), "", evo.seed(), &champion).map(|l| l.encode())
+    };
+    Ok(Links {
+        builtin: link(true)?,
+        embedded: link(false)?,
+    })
+}
+
+fn run(args: &Args) -> Result<(), String> {
+    let tasks: Vec<String> = match &args.tasks {
+        Some(list) => list.split(',').map(|s| s.trim().to_string()).collect(),
+        None => list_tasks(&creatures_dir()),
+    };
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let mut builtin = BTreeMap::new();
+    let mut embedded = BTreeMap::new();
+    for name in &tasks {
+        let started = Instant::now();
+        let links = links_of(name, args)?;
+        eprintln!(
+            "{name}: {} characters naming the built-in files, {} embedding them ({:.1} s)",
+            links.builtin.len(),
+            links.embedded.len(),
+            started.elapsed().as_secs_f64()
+        );
+        if let Some(dir) = &args.out {
+            for (suffix, link) in [("link", &links.builtin), ("embedded.link", &links.embedded)] {
+                let path = dir.join(format!("{name}.{suffix}"));
+                std::fs::write(&path, format!("{link}\n"))
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+            }
+        }
+        builtin.insert(name.clone(), links.builtin.len());
+        embedded.insert(name.clone(), links.embedded.len());
+    }
+    let custom = embedded.values().copied().max().unwrap_or(0);
+    let summary = serde_json::json!({
+        "generations": args.generations,
+        "seed": args.seed,
+        "links": builtin,
+        "embedded": embedded,
+        "custom_creature": custom,
+    });
+    println!("{summary}");
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(&Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("bench_share: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

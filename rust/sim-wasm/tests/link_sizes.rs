@@ -1,0 +1,105 @@
+//! Link size is part of the design (issue 9): the share link of each built-in
+//! task's champion after 30 generations (seed 1) stays within 4,000
+//! characters when it names the built-in files, and within 16,000 when it
+//! embeds the task and creature texts (a custom creature or an edited task).
+//!
+//! The links in `tests/links/` were made by
+//! `cargo run --release -p sim-wasm --bin bench_share -- --out DIR` (30
+//! generations, seed 1; copy `DIR/<task>.link`). They are real shared links:
+//! besides their sizes, this test opens each against today's built-in files
+//! and requires the recomputed fitness to have the stored bits, so a link
+//! shared today still replays the same champion later (or the test says
+//! which task's results moved and the fixtures are made again).
+
+use sim::evolution::{builtin_names, open_link};
+use sim::files::{creatures_dir, list_tasks, FileRef, ShareLink, CREATURE_SUFFIX, TASK_SUFFIX};
+use std::path::PathBuf;
+
+/// Limit for a link naming the built-in files, in characters.
+const BUILTIN_LINK_MAX_CHARS: usize = 4_000;
+/// Limit for a link embedding the task and creature files, in characters.
+const EMBEDDED_LINK_MAX_CHARS: usize = 16_000;
+/// The paper's tasks, which must each have a fixture.
+const PAPER_TASKS: [&str; 4] = [
+    "quadbot-stand",
+    "spiderbot-stand",
+    "humanoid-arm",
+    "spider-walk",
+];
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/links")
+}
+
+fn builtin(file: &str) -> String {
+    std::fs::read_to_string(creatures_dir().join(file)).unwrap_or_else(|e| panic!("{file}: {e}"))
+}
+
+#[test]
+fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
+    let tasks = list_tasks(&creatures_dir());
+    let mut checked = Vec::new();
+    for task in &tasks {
+        let path = fixtures().join(format!("{task}.link"));
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            assert!(
+                !PAPER_TASKS.contains(&task.as_str()),
+                "no fixture {}",
+                path.display()
+            );
+            continue;
+        };
+        let text = text.trim();
+        assert!(
+            text.len() <= BUILTIN_LINK_MAX_CHARS,
+            "{task}: {} characters",
+            text.len()
+        );
+        let link = ShareLink::decode(text).unwrap_or_else(|e| panic!("{task}: {e}"));
+        assert_eq!(
+            link.generation, 29,
+            "{task}: the 30th generation's champion"
+        );
+        assert_eq!(link.encode(), text, "{task}: encoding is stable");
+        let (Some(task_name), Some(creature_name)) = builtin_names(&link) else {
+            panic!("{task}: the fixture names its built-in files");
+        };
+        let task_json = builtin(&format!("{task_name}{TASK_SUFFIX}"));
+        let creature_json = builtin(&format!("{creature_name}{CREATURE_SUFFIX}"));
+
+        let mut embedded = link.clone();
+        embedded.task = FileRef::Embedded(task_json.clone());
+        embedded.creature = FileRef::Embedded(creature_json.clone());
+        let embedded_text = embedded.encode();
+        assert!(
+            embedded_text.len() <= EMBEDDED_LINK_MAX_CHARS,
+            "{task} embedded: {} characters",
+            embedded_text.len()
+        );
+
+        let opened = open_link(link, &task_json, &creature_json).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            opened.files_match,
+            "{task}: the built-in files changed since the fixture was made"
+        );
+        assert!(
+            opened.fitness_matches(),
+            "{task}: stored fitness {} but the replay gives {}",
+            opened.link.fitness,
+            opened.replay.fitness
+        );
+        let reopened = open_link(ShareLink::decode(&embedded_text).expect("decodes"), "", "")
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            reopened.replay.fitness.to_bits(),
+            opened.replay.fitness.to_bits()
+        );
+        checked.push(task.clone());
+    }
+    for paper in PAPER_TASKS {
+        assert!(
+            checked.iter().any(|t| t == paper),
+            "{paper} was not checked"
+        );
+    }
+}
