@@ -1,0 +1,101 @@
+#!/usr/bin/env node
+// `npm run bench:share` (issue 9's benchmark): what taking a result home
+// costs and whether it stays exact. Prints progress, then one JSON object as
+// its last line:
+//
+//   links        characters of the share link of each built-in task's
+//                champion after --generations generations (seed 1), naming
+//                the built-in files; custom_creature: the longest link that
+//                embeds its task and creature texts (native `bench_share`)
+//   export       the Khronos validator's errors over every task's exported
+//                champion GLB, its bytes, and the largest pose and rotation
+//                error of three.js's playback against the recorded replay
+//                (the WASM build in Node opens each link, as the page does)
+//   fuzz         inputs fed to every decoder and the panics (`fuzz_decoders`)
+//
+// Usage: node scripts/bench-share.mjs [--generations N] [--tasks A,B] [--fuzz-iterations N]
+// Limits (issue 9): links <= 4,000 characters, embedded <= 16,000; 0
+// validator errors; 0 panics over >= 10^6 inputs.
+
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { loadGlb, poseErrors, validatorErrors } from './lib/gltf-check.mjs';
+import { ROOT, StepError, info, runMain, section } from './lib/run.mjs';
+import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
+
+const CREATURES = join(ROOT, 'web', 'public', 'creatures');
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(name);
+  if (i < 0) return fallback;
+  const v = Number(process.argv[i + 1]);
+  if (!Number.isInteger(v) || v < 1) throw new StepError(`${name} takes a whole number`);
+  return v;
+}
+
+function textOption(name) {
+  const i = process.argv.indexOf(name);
+  return i < 0 ? undefined : process.argv[i + 1];
+}
+
+/** Runs a release binary of sim-wasm and returns the JSON object of its last stdout line. */
+function cargoJson(bin, args) {
+  const all = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', bin, '--', ...args];
+  info(`$ cargo ${all.join(' ')}`);
+  const r = spawnSync('cargo', all, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
+  const last = (r.stdout ?? '').trim().split('\n').pop() ?? '';
+  if (r.status !== 0 && !last.startsWith('{')) throw new StepError(`${bin} failed (exit ${r.status})`);
+  return JSON.parse(last);
+}
+
+/** Opens each `<task>.link` in `dir` with the WASM build and checks its exported animation. */
+async function checkExports(dir) {
+  const pkg = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
+  pkg.initSync({ module: readFileSync(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm_bg.wasm')) });
+  const out = { validator_errors: 0, bytes: {}, max_pose_error_mm: 0, max_rotation_error_deg: 0, replays_identical: true };
+  for (const file of readdirSync(dir).filter((f) => f.endsWith('.link') && !f.endsWith('.embedded.link')).sort()) {
+    const task = file.slice(0, -'.link'.length);
+    const payload = readFileSync(join(dir, file), 'utf8').trim();
+    const names = JSON.parse(pkg.describeShareLink(payload));
+    const text = (kind, name) => (name ? readFileSync(join(CREATURES, `${name}.${kind}.json`), 'utf8') : '');
+    const shared = new pkg.SharedCreature(payload, text('task', names.task?.builtin), text('creature', names.creature?.builtin));
+    out.replays_identical &&= shared.fitnessMatches;
+    const glb = shared.exportAnimation(0, 1, 0.5);
+    const report = await validatorErrors(glb);
+    const e = await poseErrors(await loadGlb(glb), shared.poses(), shared.partCount, shared.dtSeconds, 1);
+    info(`${task}: ${glb.length} bytes, ${report.count} validator errors, ${e.mm.toFixed(3)} mm / ${e.deg.toFixed(3)}° over ${e.samples} samples, replay ${shared.fitnessMatches ? 'identical' : 'DIFFERS'}`);
+    out.validator_errors += report.count;
+    out.bytes[task] = glb.length;
+    out.max_pose_error_mm = Math.max(out.max_pose_error_mm, Number(e.mm.toFixed(3)));
+    out.max_rotation_error_deg = Math.max(out.max_rotation_error_deg, Number(e.deg.toFixed(3)));
+    shared.free();
+  }
+  return out;
+}
+
+await runMain('bench:share', async () => {
+  const generations = option('--generations', 30);
+  const fuzzIterations = option('--fuzz-iterations', 1_000_000);
+  const tasks = textOption('--tasks');
+  const dir = mkdtempSync(join(tmpdir(), 'bench-share-'));
+
+  section(`links: every built-in task's champion after ${generations} generations, seed 1`);
+  const links = cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks ? ['--tasks', tasks] : [])]);
+
+  section('export: each champion opened from its link in the WASM build, exported, validated, played back');
+  const exported = await checkExports(dir);
+
+  section(`fuzz: ${fuzzIterations} inputs over every decoder`);
+  const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
+
+  console.log(
+    JSON.stringify({
+      links: { ...links.links, custom_creature: links.custom_creature },
+      export: exported,
+      fuzz: { inputs: fuzz.inputs, panics: fuzz.panics },
+    }),
+  );
+});

@@ -1,0 +1,20 @@
+import type { GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+
+/** A validator message of severity 0 (an error). */
+export interface ValidatorMessage {
+  code: string;
+  message: string;
+  severity: number;
+  pointer?: string;
+}
+
+export function validatorErrors(bytes: Uint8Array): Promise<{ errors: ValidatorMessage[]; count: number }>;
+export function rotationAngle(a: import('three').Quaternion, b: import('three').Quaternion): number;
+export function loadGlb(bytes: Uint8Array): Promise<GLTF>;
+export function poseErrors(
+  gltf: GLTF,
+  poses: Float32Array,
+  parts: number,
+  dt: number,
+  stride: number,
+): Promise<{ mm: number; deg: number; samples: number }>;
