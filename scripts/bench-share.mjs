@@ -14,6 +14,8 @@
 //   fuzz         inputs fed to every decoder and the panics (`fuzz_decoders`)
 //
 // Usage: node scripts/bench-share.mjs [--generations N] [--tasks A,B] [--fuzz-iterations N]
+//   [--links DIR]: measure the links a `bench_share --out DIR` wrote (or the
+//   fixtures in rust/sim-wasm/tests/links) instead of evolving again.
 // Limits (issue 9): links <= 4,000 characters, embedded <= 16,000; 0
 // validator errors; 0 panics over >= 10^6 inputs.
 
@@ -51,6 +53,18 @@ function cargoJson(bin, args) {
   return JSON.parse(last);
 }
 
+/** The link lengths of a folder `bench_share --out` wrote (`<task>.link`, `<task>.embedded.link`). */
+function measuredLinks(dir) {
+  const links = {};
+  let custom = 0;
+  for (const file of readdirSync(dir).sort()) {
+    const chars = readFileSync(join(dir, file), 'utf8').trim().length;
+    if (file.endsWith('.embedded.link')) custom = Math.max(custom, chars);
+    else if (file.endsWith('.link')) links[file.slice(0, -'.link'.length)] = chars;
+  }
+  return { links, custom_creature: custom };
+}
+
 /** Opens each `<task>.link` in `dir` with the WASM build and checks its exported animation. */
 async function checkExports(dir) {
   const pkg = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
@@ -80,10 +94,13 @@ await runMain('bench:share', async () => {
   const generations = option('--generations', 30);
   const fuzzIterations = option('--fuzz-iterations', 1_000_000);
   const tasks = textOption('--tasks');
-  const dir = mkdtempSync(join(tmpdir(), 'bench-share-'));
+  const given = textOption('--links');
+  const dir = given ?? mkdtempSync(join(tmpdir(), 'bench-share-'));
 
-  section(`links: every built-in task's champion after ${generations} generations, seed 1`);
-  const links = cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks ? ['--tasks', tasks] : [])]);
+  section(given ? `links: measured in ${given}` : `links: every built-in task's champion after ${generations} generations, seed 1`);
+  const links = given
+    ? measuredLinks(given)
+    : cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks ? ['--tasks', tasks] : [])]);
 
   section('export: each champion opened from its link in the WASM build, exported, validated, played back');
   const exported = await checkExports(dir);
