@@ -13,7 +13,7 @@
 use neat::NeatConfig;
 use sim::cli::{load_task_arg, with_threads};
 use sim::evolution::{
-    read_checkpoint, write_checkpoint, Evaluator, Evolution, EvolutionTask, RunFile, TaskError,
+    read_checkpoint, write_checkpoint, Continuation, Evaluator, Evolution, EvolutionTask, RunFile, TaskError,
 };
 use sim::files::{creatures_dir, genome_list, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
 use std::path::{Path, PathBuf};
@@ -313,8 +313,12 @@ impl Run {
     /// The run file `evolve` writes for this run (pretty JSON), with the
     /// generations' wall times as measured by the caller.
     pub fn run_file_json(&self, wall_seconds: f64) -> Result<String, String> {
-        let mut file =
-            RunFile::from_evolution(&self.evo, wall_seconds).map_err(|e| e.to_string())?;
+        let continuation = Continuation {
+            evaluator_source: self.evo.task().evaluator_source(),
+            neat_overrides: &self.overrides,
+        };
+        let mut file = RunFile::from_evolution(&self.evo, wall_seconds, continuation)
+            .map_err(|e| e.to_string())?;
         for (entry, wall) in file.statistics.iter_mut().zip(&self.walls) {
             entry.wall_seconds = *wall;
         }

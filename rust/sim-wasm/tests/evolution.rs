@@ -5,7 +5,7 @@
 
 use neat::{Genome, Population};
 use sim::evolution::evaluate_genomes;
-use sim::evolution::{evaluate, flags, Evolution, EvolutionTask, RunFile, TaskError};
+use sim::evolution::{evaluate, flags, Continuation, Evolution, EvolutionTask, RunFile, TaskError};
 use sim::files;
 
 fn builtin(name: &str) -> EvolutionTask {
@@ -305,7 +305,11 @@ fn run_files_round_trip_and_are_validated() {
     for _ in 0..2 {
         ev.step().expect("step");
     }
-    let run = RunFile::from_evolution(&ev, 1.5).expect("run file");
+    let continuation = Continuation {
+        evaluator_source: ev.task().evaluator_source(),
+        neat_overrides: "",
+    };
+    let run = RunFile::from_evolution(&ev, 1.5, continuation).expect("run file");
     let json = run.to_json();
     let back = RunFile::from_json(&json, "x.run.json").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(back.to_json(), json);

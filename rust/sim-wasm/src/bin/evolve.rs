@@ -13,7 +13,7 @@ use clap::Parser;
 use sim::cli::{
     generation_line, load_task_arg, progress_bar, variety_summary, with_threads, MappingArg,
 };
-use sim::evolution::{Evolution, EvolutionTask, RunFile};
+use sim::evolution::{Continuation, Evolution, EvolutionTask, RunFile};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -113,7 +113,12 @@ fn run(args: &Args) -> Result<(), String> {
         println!("{report}");
     }
     print!("{}", variety_summary(&evolution));
-    let file = RunFile::from_evolution(&evolution, wall).map_err(|e| e.to_string())?;
+    let continuation = Continuation {
+        evaluator_source: evolution.task().evaluator_source(),
+        neat_overrides: "",
+    };
+    let file =
+        RunFile::from_evolution(&evolution, wall, continuation).map_err(|e| e.to_string())?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

@@ -6,15 +6,16 @@
 //! `cargo run --release -p sim-wasm --bin fuzz_decoders -- --iterations 1000000`
 //! splits the iterations evenly over the targets (rounding up). Seeds are real inputs: the
 //! built-in creature and task files, and a short run of `quadbot-stand`
-//! (its champion's link, genome and run file, and the environment
-//! checkpoint). The last line is one JSON object:
+//! (its champion's link, genome, run file in versions 2 and 1, and the
+//! environment checkpoint). The last line is one JSON object:
 //! `{"inputs", "panics", "targets": [{"name", "inputs", "accepted", "panics",
 //! "max_ms", "max_memory_bytes"}...]}`. Exit code 1 when anything panicked.
 
 use clap::Parser;
 use sim::cli::{run_target, MemoryProbe, Target};
 use sim::evolution::{
-    champion_link, load_files, read_checkpoint, write_checkpoint, Evolution, RunFile, RunFiles,
+    champion_link, load_files, read_checkpoint, write_checkpoint, Continuation, Evolution, RunFile,
+    RunFiles,
 };
 use sim::files::{creatures_dir, genome_list, read_bounded, CreatureDef, ShareLink, TaskDef};
 use sim::model::BodyPlan;
@@ -84,7 +85,7 @@ struct Seeds {
     genome_json: String,
     genome_bin: Vec<u8>,
     genome_list: Vec<u8>,
-    run_file: String,
+    run_files: Vec<String>,
     checkpoint: Vec<u8>,
     task_json: String,
     creature_json: String,
@@ -129,7 +130,15 @@ fn seeds() -> Result<Seeds, String> {
         creature_builtin: Some("quadbot"),
     };
     let link = champion_link(files, evo.task(), "", evo.seed(), &champion)?.encode();
-    let run = RunFile::from_evolution(&evo, 0.0).map_err(|e| e.to_string())?;
+    let continuation = Continuation {
+        evaluator_source: evo.task().evaluator_source(),
+        neat_overrides: r#"{"population_size": 8}"#,
+    };
+    let run = RunFile::from_evolution(&evo, 0.0, continuation).map_err(|e| e.to_string())?;
+    // Version 2 (with the population checkpoint) and the same run as version 1.
+    let mut v1 = run.clone();
+    v1.version = sim::evolution::RUN_VERSION_LOOK_ONLY;
+    v1.resume = None;
     Ok(Seeds {
         tasks,
         creatures,
@@ -137,7 +146,7 @@ fn seeds() -> Result<Seeds, String> {
         genome_json: champion.genome.to_json(),
         genome_bin: champion.genome.to_bytes(),
         genome_list: genome_list::encode(evo.population().genomes()),
-        run_file: run.to_json(),
+        run_files: vec![run.to_json(), v1.to_json()],
         checkpoint: write_checkpoint(&evo, evo.task().evaluator_source(), ""),
         task_json,
         creature_json,
@@ -202,7 +211,7 @@ fn main() -> ExitCode {
         },
         Target {
             name: "run file",
-            seeds: vec![s.run_file.clone().into_bytes()],
+            seeds: s.run_files.iter().map(|t| t.clone().into_bytes()).collect(),
             text: true,
             decode: Box::new(|b: &[u8]| {
                 text(b).is_some_and(|t| RunFile::from_json(t, "fuzz.run.json").is_ok())

@@ -10,10 +10,12 @@
 //! made), the replay still runs and [`OpenedLink::files_match`] says so, so a
 //! mismatch is shown, never hidden.
 
-use super::evolution_loop::LastChampion;
+use super::evolution_loop::{evaluation_seed, LastChampion};
 use super::evolution_task::EvolutionTask;
-use super::genome_evaluator::{check_genome, evaluate, Evaluation};
+use super::genome_evaluator::{check_genome, evaluate, flags, Evaluation};
+use super::run_file::RunFile;
 use crate::files::{content_hash, FileRef, ShareLink, CREATURE_SUFFIX, TASK_SUFFIX};
+use neat::Genome;
 
 /// The files a run was made from, as the page knows them.
 #[derive(Debug, Clone, Copy)]
@@ -103,12 +105,35 @@ pub struct OpenedLink {
     pub replay: Evaluation,
     /// Whether every built-in file has the hash the link was made with.
     pub files_match: bool,
+    /// The fitness stored with the champion (a link's or a run file's);
+    /// `None` for a plain genome file, which stores none.
+    pub stored_fitness: Option<f64>,
 }
 
 impl OpenedLink {
-    /// Whether the recomputed fitness has exactly the stored bits.
+    /// Whether the recomputed fitness has exactly the stored bits (false
+    /// when nothing was stored).
     pub fn fitness_matches(&self) -> bool {
-        self.replay.fitness.to_bits() == self.link.fitness.to_bits()
+        self.stored_fitness
+            .is_some_and(|f| self.replay.fitness.to_bits() == f.to_bits())
+    }
+
+    /// The check in words, as the shared creature view shows it.
+    pub fn verdict(&self) -> String {
+        let now = self.replay.fitness;
+        match self.stored_fitness {
+            None => format!(
+                "a genome file stores no fitness: recomputed here {now} (nothing to compare)"
+            ),
+            Some(_) if self.fitness_matches() => {
+                format!("the recomputed fitness {now} equals the stored one bit for bit")
+            }
+            Some(f) => format!(
+                "MISMATCH: stored fitness {f}, recomputed here {now} (bits {:#018x} vs {:#018x})",
+                f.to_bits(),
+                now.to_bits()
+            ),
+        }
     }
 }
 
@@ -143,6 +168,7 @@ pub fn open_link(
             FileRef::Embedded(text) => (text.clone(), "shared".to_string()),
         }
     };
+    let stored_fitness = Some(link.fitness);
     let (task_json, task_name) = pick(&link.task, builtin_task);
     let (creature_json, creature_name) = pick(&link.creature, builtin_creature);
     let mut task = load_files(&task_json, &task_name, &creature_json, &creature_name)
@@ -170,5 +196,66 @@ pub fn open_link(
         task,
         replay,
         files_match,
+        stored_fitness,
     })
+}
+
+/// Opens a run file's champion like a link: its task and creature embedded,
+/// the evaluator and NEAT overrides of its `resume` state (version 2; the
+/// task file's for version 1), scored on its generation's episode seed; its
+/// stored fitness is the run file's.
+pub fn open_run_champion(run: &RunFile) -> Result<OpenedLink, String> {
+    let champion = &run.champion;
+    let episode_seed = run
+        .statistics
+        .iter()
+        .find(|s| s.neat.generation == champion.generation)
+        .map_or_else(
+            || evaluation_seed(run.seed, champion.generation),
+            |s| s.evaluation_seed,
+        );
+    let resume = run.resume.as_ref();
+    let link = ShareLink {
+        task: FileRef::Embedded(run.task_json()),
+        creature: FileRef::Embedded(run.creature_json()),
+        evaluator: resume
+            .map(|r| r.evaluator_source.clone())
+            .filter(|e| *e != run.task_definition.evaluator),
+        neat_overrides: resume.map_or_else(String::new, |r| r.neat_overrides.clone()),
+        run_seed: run.seed,
+        generation: champion.generation,
+        episode_seed,
+        fitness: champion.fitness,
+        flags: if champion.solved { flags::SOLVED } else { 0 },
+        genome: champion.genome.0.clone(),
+    };
+    open_link(link, "", "").map_err(|e| e.replacen("the link's", "the run's", 1))
+}
+
+/// Opens a plain NEAT genome file on a task: the replay on `episode_seed`,
+/// no stored fitness to compare (the verdict says so).
+pub fn open_genome(
+    genome_json: &str,
+    task_json: &str,
+    creature_json: &str,
+    episode_seed: u64,
+) -> Result<OpenedLink, String> {
+    let genome = Genome::from_json(genome_json).map_err(|e| format!("the genome file: {e}"))?;
+    let link = ShareLink {
+        task: FileRef::Embedded(task_json.to_string()),
+        creature: FileRef::Embedded(creature_json.to_string()),
+        evaluator: None,
+        neat_overrides: String::new(),
+        run_seed: 0,
+        generation: 0,
+        episode_seed,
+        // Not stored: `stored_fitness` is `None` below and nothing reads this.
+        fitness: f64::NAN,
+        flags: 0,
+        genome,
+    };
+    let mut opened =
+        open_link(link, "", "").map_err(|e| e.replacen("the link's", "the genome's", 1))?;
+    opened.stored_fitness = None;
+    Ok(opened)
 }

@@ -39,7 +39,8 @@ fn err(e: impl fmt::Display) -> CheckpointError {
 /// A run restored from checkpoint bytes.
 #[derive(Debug)]
 pub struct Restored {
-    /// The run, as it was when saved (history not kept).
+    /// The run, as it was when saved (its history empty: the checkpoint does
+    /// not carry the statistics; a run file does).
     pub evolution: Evolution,
     /// The user's NEAT overrides JSON at the time.
     pub overrides: String,
@@ -113,7 +114,6 @@ pub fn read_checkpoint(bytes: &[u8], base: EvolutionTask) -> Result<Restored, Ch
         )));
     }
     let mut evo = Evolution::from_parts(task, pop, seed);
-    evo.set_keep_history(false);
     evo.set_champion_flags(champion_flags);
     if r.bool("first_solved").map_err(err)? {
         let generation = r.varint("first_solved.generation").map_err(err)?;

@@ -199,9 +199,17 @@ impl Evolution {
         evaluation_seed(self.seed, self.pop.generation())
     }
 
-    /// Reports of the generations evaluated by this object.
+    /// Reports of the generations evaluated in this run (those of a run file
+    /// it continues included).
     pub fn history(&self) -> &[GenerationReport] {
         &self.history
+    }
+
+    /// Restores the reports of the generations evaluated before (from a run
+    /// file), so a continued run writes the whole run's statistics.
+    pub fn set_history(&mut self, history: Vec<GenerationReport>) {
+        self.history = history;
+        self.history.iter_mut().for_each(compact);
     }
 
     /// The champion of the first solved generation, if any.
@@ -367,7 +375,9 @@ impl Evolution {
             wall_seconds: 0.0,
         };
         if self.keep_history {
-            self.history.push(report.clone());
+            let mut kept = report.clone();
+            compact(&mut kept);
+            self.history.push(kept);
         }
         Ok(report)
     }
@@ -400,6 +410,13 @@ impl Evolution {
         }
         report
     }
+}
+
+/// Frees a kept report's spare capacity (its species list), so the history
+/// costs what it holds: 184 bytes plus 32 per species a generation (0.5 KiB
+/// on quadbot-stand, docs/run-files.md).
+fn compact(report: &mut GenerationReport) {
+    report.neat.species.shrink_to_fit();
 }
 
 /// Why a generation could not be run.

@@ -11,10 +11,12 @@ mod evolution_task;
 mod genome_evaluator;
 mod report;
 mod run_file;
+mod run_resume;
 mod watch;
 
 pub use champion_link::{
-    builtin_names, champion_link, load_files, open_link, OpenedLink, RunFiles,
+    builtin_names, champion_link, load_files, open_genome, open_link, open_run_champion,
+    OpenedLink, RunFiles,
 };
 pub use checkpoint::{read_checkpoint, write_checkpoint, CheckpointError, Restored};
 pub use evolution_loop::{
@@ -28,6 +30,7 @@ pub use genome_evaluator::{
 pub use report::{GenerationReport, ReportView, SpeciesView};
 pub use run_file::{
     species_variety, BehaviourSummary, ChampionEntry, GenomeJson, NoGenerations, RunFile,
-    SpeciesEntry, MAX_RUN_FILE_BYTES, RUN_FORMAT, RUN_VERSION,
+    SpeciesEntry, MAX_RUN_FILE_BYTES, RUN_FORMAT, RUN_VERSION, RUN_VERSION_LOOK_ONLY,
 };
+pub use run_resume::{Continuation, ResumeError, ResumeState};
 pub use watch::Watch;

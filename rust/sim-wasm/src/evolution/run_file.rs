@@ -1,21 +1,28 @@
 //! Run files (`<task>-seed<seed>.run.json`): one whole evolution run, written
 //! by the `evolve` command and opened later by the browser.
 //!
-//! Versioned JSON (`"format": "creature-farm/run"`, `"version": 1`) holding
-//! everything needed to look at, replay or continue from a run without the
+//! Versioned JSON (`"format": "creature-farm/run"`, `"version": 2`) holding
+//! everything needed to look at, replay or continue a run without the
 //! original files: the task and creature definitions as used (motor mapping
 //! applied), the NEAT config, the seed, the champion genome, the champion of
 //! the first solved generation, per-generation statistics, each final
-//! species' champion with its behaviour descriptor, and the variety between
-//! those behaviours. Genomes are embedded as NEAT genome-file objects.
+//! species' champion with its behaviour descriptor, the variety between
+//! those behaviours, and (version 2, `resume`) the whole population
+//! checkpoint with the evaluator and NEAT overrides in force, so the run
+//! continues bit for bit ([`RunFile::continue_run`]). Version 1 files still
+//! open for looking and replays; continuing one says why it cannot. Genomes
+//! are embedded as NEAT genome-file objects. The CLI, the browser and Python
+//! write the same format through [`RunFile::from_evolution`].
 //!
 //! Loading treats the file as hostile like every other file: bounded size,
 //! unknown keys refused, the task and creature re-validated, every genome
 //! validated and checked against the task's input and output counts; errors
 //! name the field path and line:column.
 
+use super::checkpoint::Restored;
 use super::evolution_loop::Evolution;
 use super::report::GenerationReport;
+use super::run_resume::{continue_run, Continuation, ResumeError, ResumeState, RunParts};
 use crate::files::CreatureDef;
 use crate::files::{parse_json_bounded, Issue, LoadError, Source};
 use crate::files::{MotorMapping, TaskDef};
@@ -26,8 +33,10 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// `format` value of run files.
 pub const RUN_FORMAT: &str = "creature-farm/run";
-/// Current version.
-pub const RUN_VERSION: u32 = 1;
+/// Current version (2: with `resume`, the population to continue from).
+pub const RUN_VERSION: u32 = 2;
+/// The version before `resume`: opens for looking and replays only.
+pub const RUN_VERSION_LOOK_ONLY: u32 = 1;
 /// Largest run file accepted, in bytes.
 pub const MAX_RUN_FILE_BYTES: usize = 64 << 20;
 
@@ -130,6 +139,9 @@ pub struct RunFile {
     pub species_champions: Vec<SpeciesEntry>,
     /// Behaviour layout and variety.
     pub behaviour: BehaviourSummary,
+    /// What continuing needs (version 2; absent in version 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resume: Option<ResumeState>,
 }
 
 /// Reasons a run cannot be written yet.
@@ -148,10 +160,13 @@ pub fn species_variety(evolution: &Evolution) -> Variety {
 }
 
 impl RunFile {
-    /// Collects a run from an evolution that evaluated at least one generation.
+    /// Collects a run from an evolution that evaluated at least one
+    /// generation; `continuation` is the evaluator in force for the next
+    /// generation and the user's NEAT overrides.
     pub fn from_evolution(
         evolution: &Evolution,
         wall_seconds: f64,
+        continuation: Continuation<'_>,
     ) -> Result<RunFile, NoGenerations> {
         let task = evolution.task().loaded();
         let pop = evolution.population();
@@ -198,7 +213,56 @@ impl RunFile {
                 components: task.behaviour_spec().names().to_vec(),
                 variety: species_variety(evolution),
             },
+            resume: Some(ResumeState::of(evolution, continuation)),
         })
+    }
+
+    /// Whether this file can continue (version 2), or why not.
+    pub fn can_continue(&self) -> Result<(), ResumeError> {
+        match &self.resume {
+            Some(_) => Ok(()),
+            None => Err(ResumeError {
+                path: "version".to_string(),
+                message: format!(
+                    "this is a version {} run file: it holds the champion and the statistics \
+                     but not the population, so it can be looked at and replayed but not \
+                     continued (run files of version {RUN_VERSION} can); start a new run from \
+                     its champion instead (evolve --from)",
+                    self.version
+                ),
+            }),
+        }
+    }
+
+    /// The run, ready to evaluate generation [`RunFile::generations`] bit for
+    /// bit as the uninterrupted run would (its statistics as history).
+    pub fn continue_run(&self) -> Result<Restored, ResumeError> {
+        self.can_continue()?;
+        let Some(resume) = &self.resume else {
+            return Err(ResumeError {
+                path: "resume".to_string(),
+                message: "missing".to_string(),
+            });
+        };
+        continue_run(RunParts {
+            task: &self.task_definition,
+            creature: &self.creature_definition,
+            seed: self.seed,
+            generations: self.generations,
+            statistics: &self.statistics,
+            resume,
+        })
+    }
+
+    /// The embedded task definition as task-file JSON (what the page and
+    /// `load_files` read).
+    pub fn task_json(&self) -> String {
+        serde_json::to_string_pretty(&self.task_definition).unwrap_or_default()
+    }
+
+    /// The embedded creature definition as creature-file JSON.
+    pub fn creature_json(&self) -> String {
+        serde_json::to_string_pretty(&self.creature_definition).unwrap_or_default()
     }
 
     /// The run as pretty JSON.
@@ -220,14 +284,30 @@ impl RunFile {
                 format!("expected \"{RUN_FORMAT}\", got \"{}\"", run.format),
             ));
         }
-        if run.version != RUN_VERSION {
+        if run.version != RUN_VERSION && run.version != RUN_VERSION_LOOK_ONLY {
             return Err(err(
                 "version",
                 format!(
-                    "unsupported version {} (this build reads version {RUN_VERSION})",
+                    "unsupported version {} (this build reads versions \
+                     {RUN_VERSION_LOOK_ONLY} and {RUN_VERSION})",
                     run.version
                 ),
             ));
+        }
+        match (run.version, run.resume.is_some()) {
+            (RUN_VERSION, false) => {
+                return Err(err(
+                    "version",
+                    format!("a version {RUN_VERSION} run file needs `resume` (the population to continue from)"),
+                ))
+            }
+            (RUN_VERSION_LOOK_ONLY, true) => {
+                return Err(err(
+                    "resume",
+                    format!("only version {RUN_VERSION} run files have this field"),
+                ))
+            }
+            _ => {}
         }
         // The embedded definitions are checked like files of their own, with
         // errors located in this file under their field.
@@ -277,6 +357,10 @@ impl RunFile {
         }
         for (k, s) in run.species_champions.iter().enumerate() {
             check(format!("species_champions[{k}].genome"), &s.genome.0)?;
+        }
+        if run.resume.is_some() {
+            // Continuing must work for a file that opens: decode it once here.
+            run.continue_run().map_err(|e| err(&e.path, e.message))?;
         }
         Ok(run)
     }

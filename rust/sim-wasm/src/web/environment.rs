@@ -7,8 +7,8 @@ use super::batch::EvaluationBatch;
 use super::convert::{config_with, diagnostics_json, js, load_task, seed_from_js, whole_from_js};
 use super::share::export_options;
 use crate::evolution::{
-    champion_link, check_genome, read_checkpoint, write_checkpoint, Evaluation, Evaluator,
-    Evolution, EvolutionTask, ReportView, RunFiles, Watch,
+    champion_link, check_genome, read_checkpoint, write_checkpoint, Continuation, Evaluation,
+    Evaluator, Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
 };
 use crate::export::export_animation;
 use crate::files::genome_list;
@@ -31,10 +31,10 @@ pub struct SimEnvironment {
 }
 
 impl SimEnvironment {
-    /// Wraps a run. The page keeps its own charts, so the run keeps no
-    /// history (memory stays flat over a long session).
-    fn around(mut evo: Evolution, overrides: String) -> SimEnvironment {
-        evo.set_keep_history(false);
+    /// Wraps a run. The run keeps its statistics history (compact: about
+    /// 0.5 KiB a generation on quadbot-stand, docs/run-files.md) so
+    /// `runFile()` can write the whole run.
+    fn around(evo: Evolution, overrides: String) -> SimEnvironment {
         SimEnvironment {
             evaluator: Evaluator::new(evo.task()),
             evo,
@@ -341,6 +341,46 @@ impl SimEnvironment {
             restored.evolution,
             restored.overrides,
         ))
+    }
+
+    /// The run as version 2 run-file text, the format `npm run evolve`
+    /// writes (statistics of every generation, the population to continue
+    /// from, the evaluator in force for the next generation and the NEAT
+    /// overrides). Throws before the first `advance`. Wall time is not
+    /// measured here (0).
+    #[wasm_bindgen(js_name = runFile)]
+    pub fn run_file(&self) -> Result<String, JsError> {
+        let task = self.pending.as_ref().unwrap_or(self.evo.task());
+        let c = Continuation {
+            evaluator_source: task.evaluator_source(),
+            neat_overrides: &self.overrides,
+        };
+        Ok(RunFile::from_evolution(&self.evo, 0.0, c)
+            .map_err(js)?
+            .to_json())
+    }
+
+    /// Continues a run file (version 2) from its last generation: the next
+    /// `beginGeneration` evaluates generation `generations` bit for bit as
+    /// the uninterrupted run would, on the file's own task and creature.
+    /// Throws an Error with the decoder's message (file, field,
+    /// line:column), or saying why a version 1 file cannot continue.
+    #[wasm_bindgen(js_name = fromRunFile)]
+    pub fn from_run_file(text: &str) -> Result<SimEnvironment, JsError> {
+        let run = RunFile::from_json(text, "run.json").map_err(js)?;
+        let restored = run.continue_run().map_err(js)?;
+        Ok(SimEnvironment::around(
+            restored.evolution,
+            restored.overrides,
+        ))
+    }
+
+    /// Every generation's report so far (those of a run file it continues
+    /// included), as a JSON array of what `advance` returns, for the charts.
+    #[wasm_bindgen(js_name = historyJson)]
+    pub fn history_json(&self) -> String {
+        let views: Vec<ReportView> = self.evo.history().iter().map(ReportView::from).collect();
+        serde_json::to_string(&views).unwrap_or_else(|_| "[]".to_string())
     }
 
     // ------------------------------------------------------------ taking it home

@@ -8,7 +8,10 @@
 //! - `SimEvaluator` (helper workers): evaluates binary genome lists.
 //! - `EvaluationBatch`: what an evaluation returns (fitness and flags).
 //! - `checkEvaluator`, `builtinFunctionsJson`, `slotNamesJson`: the editor.
-//! - `describeShareLink`, `SharedCreature`: the shared creature view.
+//! - `describeShareLink`, `SharedCreature`: the shared creature view (a
+//!   link, a run file's champion or a genome file).
+//! - `describeRunFile`: a run file described before it is continued
+//!   (`SimEnvironment.fromRunFile`; `runFile()` writes one).
 //! - `NeatPopulation` and `xorConfigJson` are re-exported from NEAT's own
 //!   bindings, so the one module the browser loads has both.
 //!
@@ -24,6 +27,7 @@ mod convert;
 mod editor;
 mod environment;
 mod helper;
+mod runs;
 mod share;
 
 pub use batch::EvaluationBatch;
@@ -31,6 +35,7 @@ pub use editor::{builtin_functions_json, check_evaluator, slot_names_json};
 pub use environment::SimEnvironment;
 pub use helper::SimEvaluator;
 pub use neat::web::{xor_config_json, NeatPopulation};
+pub use runs::describe_run_file;
 pub use share::{describe_share_link, SharedCreature};
 
 use wasm_bindgen::prelude::*;

@@ -6,7 +6,10 @@
 //! `SimEnvironment.shareLink`.)
 
 use super::convert::js;
-use crate::evolution::{builtin_names, open_link, OpenedLink};
+use super::convert::seed_from_js;
+use crate::evolution::{
+    builtin_names, open_genome, open_link, open_run_champion, OpenedLink, RunFile,
+};
 use crate::export::{export_animation, ExportOptions};
 use crate::files::{FileRef, ShareLink};
 use wasm_bindgen::prelude::*;
@@ -90,10 +93,49 @@ impl SharedCreature {
         Ok(SharedCreature { opened })
     }
 
-    /// The fitness stored in the link.
+    /// Opens a run file's champion (`#/play?src=….run.json`): replayed on
+    /// its generation's episode with the run's evaluator, its stored fitness
+    /// checked like a link's. Throws an Error naming the field and
+    /// line:column of a bad file.
+    #[wasm_bindgen(js_name = fromRunFile)]
+    pub fn from_run_file(text: &str) -> Result<SharedCreature, JsError> {
+        let run = RunFile::from_json(text, "run.json").map_err(js)?;
+        let opened = open_run_champion(&run).map_err(|e| JsError::new(&e))?;
+        Ok(SharedCreature { opened })
+    }
+
+    /// Opens a plain NEAT genome file (`#/play?src=….genome.json`) on a
+    /// task, replayed on episode `seed`. A genome file stores no fitness:
+    /// `hasStoredFitness` is false and `verdict` says so.
+    #[wasm_bindgen(js_name = fromGenome)]
+    pub fn from_genome(
+        genome_json: &str,
+        task_json: &str,
+        creature_json: &str,
+        seed: f64,
+    ) -> Result<SharedCreature, JsError> {
+        let seed = seed_from_js(seed)?;
+        let opened = open_genome(genome_json, task_json, creature_json, seed)
+            .map_err(|e| JsError::new(&e))?;
+        Ok(SharedCreature { opened })
+    }
+
+    /// The fitness stored with the champion (NaN when none was: a genome file).
     #[wasm_bindgen(getter, js_name = storedFitness)]
     pub fn stored_fitness(&self) -> f64 {
-        self.opened.link.fitness
+        self.opened.stored_fitness.unwrap_or(f64::NAN)
+    }
+
+    /// Whether a fitness was stored to compare with (false for a genome file).
+    #[wasm_bindgen(getter, js_name = hasStoredFitness)]
+    pub fn has_stored_fitness(&self) -> bool {
+        self.opened.stored_fitness.is_some()
+    }
+
+    /// The stored-versus-recomputed check in words (a mismatch is said).
+    #[wasm_bindgen(getter)]
+    pub fn verdict(&self) -> String {
+        self.opened.verdict()
     }
 
     /// The fitness recomputed in this page.
@@ -102,7 +144,7 @@ impl SharedCreature {
         self.opened.replay.fitness
     }
 
-    /// Whether the two have the same bits.
+    /// Whether the two have the same bits (false when nothing was stored).
     #[wasm_bindgen(getter, js_name = fitnessMatches)]
     pub fn fitness_matches(&self) -> bool {
         self.opened.fitness_matches()
