@@ -7,14 +7,24 @@
 //! descriptors and the distances between them. The run file
 //! (`runs/<task>-seed<seed>.run.json` unless `--out`) holds the task, config,
 //! seed, champion genome, per-generation statistics and species champions
-//! (`sim::evolution::RunFile`). Results do not depend on `--threads`.
+//! (`sim::evolution::RunFile`, version 2: it can continue). Results do not
+//! depend on `--threads`.
+//!
+//! `--resume FILE.run.json --generations 5` continues a run file for 5 more
+//! generations, bit for bit as the uninterrupted run (and writes the whole
+//! run again); `--from FILE` (a run file, a genome file or a share link's
+//! text) or `--from-link TEXT` starts a new run on `--task` whose first
+//! population is that champion plus mutated copies; `--neat JSON` overrides
+//! NEAT settings (kept in the run file, so a continued run keeps them).
 
 use clap::Parser;
 use sim::cli::{
-    generation_line, load_task_arg, progress_bar, variety_summary, with_threads, MappingArg,
+    champion_from_file, champion_from_link, generation_line, load_task_arg, progress_bar,
+    variety_summary, with_threads, MappingArg, SavedChampion,
 };
-use sim::evolution::{Continuation, Evolution, EvolutionTask, RunFile};
-use std::path::PathBuf;
+use sim::evolution::{Continuation, Evolution, EvolutionTask, RunFile, MAX_RUN_FILE_BYTES};
+use sim::files::read_bounded_to;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -23,14 +33,14 @@ use std::time::Instant;
 #[command(name = "evolve")]
 struct Args {
     /// Built-in task name (quadbot-stand, spiderbot-stand, spider-walk, humanoid-arm) or a .task.json path
-    #[arg(long, value_name = "NAME|PATH")]
-    task: String,
-    /// Generations to run at most
+    #[arg(long, value_name = "NAME|PATH", required_unless_present = "resume")]
+    task: Option<String>,
+    /// Generations to run at most (with --resume: generations more)
     #[arg(long, value_name = "N", default_value_t = 60,
           value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
     generations: u64,
-    /// Run seed, a whole number
-    #[arg(long, value_name = "S", default_value_t = 1)]
+    /// Run seed, a whole number (with --resume: the file's)
+    #[arg(long, value_name = "S", default_value_t = 1, conflicts_with = "resume")]
     seed: u64,
     /// Worker threads (default: all cores); results do not depend on it
     #[arg(long, value_name = "T", value_parser = clap::value_parser!(u64).range(1..=1024))]
@@ -45,25 +55,110 @@ struct Args {
     #[arg(long)]
     until_solved: bool,
     /// Motor mapping: paper = 6 outputs per joint (eq. 1), compact = 2 per DOF (default: the task's)
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, conflicts_with = "resume")]
     mapping: Option<MappingArg>,
+    /// NEAT overrides on top of the task's config, a JSON object (e.g. '{"population_size": 30}'); kept in the run file
+    #[arg(long, value_name = "JSON", conflicts_with = "resume")]
+    neat: Option<String>,
+    /// Continue a version 2 run file from its last generation (its task, seed, evaluator and overrides)
+    #[arg(long, value_name = "FILE.run.json", conflicts_with_all = ["task", "from", "from_link"])]
+    resume: Option<PathBuf>,
+    /// Start from a saved champion plus mutated copies: a run file, a genome file or a file holding a share link
+    #[arg(long, value_name = "FILE", conflicts_with = "from_link")]
+    from: Option<PathBuf>,
+    /// Start from the champion of a share link (the URL or the payload after c=)
+    #[arg(long, value_name = "TEXT")]
+    from_link: Option<String>,
 }
 
-fn run(args: &Args) -> Result<(), String> {
-    let seed = args.seed;
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let threads = args.threads.unwrap_or(cores) as usize;
-    let generations = args.generations;
-    let loaded = load_task_arg(&args.task).map_err(|e| e.to_string())?;
-    let mut task = EvolutionTask::new(loaded).map_err(|e| match e {
+/// A run ready to evaluate its next generation, with what its file keeps.
+struct Started {
+    evolution: Evolution,
+    /// The user's NEAT overrides JSON ("" for none).
+    overrides: String,
+    /// Wall seconds of the generations before (a continued run file's).
+    wall_before: f64,
+}
+
+/// The task `--task` names, with `--mapping` applied.
+fn task_of(args: &Args, name: &str) -> Result<EvolutionTask, String> {
+    let loaded = load_task_arg(name).map_err(|e| e.to_string())?;
+    let task = EvolutionTask::new(loaded).map_err(|e| match e {
         sim::evolution::TaskError::Evaluator(ev) => ev.render(),
         other => other.to_string(),
     })?;
-    if let Some(mapping) = args.mapping {
-        task = task
-            .with_mapping(mapping.into())
-            .map_err(|e| e.to_string())?;
+    match args.mapping {
+        Some(mapping) => task.with_mapping(mapping.into()).map_err(|e| e.to_string()),
+        None => Ok(task),
     }
+}
+
+/// Continues the run file at `path`.
+fn resumed(path: &Path) -> Result<Started, String> {
+    let text = read_bounded_to(path, MAX_RUN_FILE_BYTES).map_err(|e| e.to_string())?;
+    let shown = path.display().to_string();
+    let run = RunFile::from_json(&text, &shown).map_err(|e| e.to_string())?;
+    let restored = run
+        .continue_run()
+        .map_err(|e| format!("{shown}: cannot continue: {e}"))?;
+    println!(
+        "continuing {shown}: generation {} of task {}, seed {}",
+        run.generations, run.task, run.seed
+    );
+    Ok(Started {
+        evolution: restored.evolution,
+        overrides: restored.overrides,
+        wall_before: run.wall_seconds,
+    })
+}
+
+/// A new run of `--task`, from scratch or from a saved champion.
+fn fresh(args: &Args, name: &str) -> Result<Started, String> {
+    let task = task_of(args, name)?;
+    let overrides = args.neat.clone().unwrap_or_default();
+    let mut cfg = task.neat_config().clone();
+    if !overrides.trim().is_empty() {
+        cfg.apply_overrides_json(&overrides)
+            .map_err(|e| format!("--neat: {e}"))?;
+    }
+    let saved: Option<SavedChampion> = match (&args.from, &args.from_link) {
+        (Some(path), _) => Some(champion_from_file(path)?),
+        (None, Some(text)) => {
+            Some(champion_from_link(text).map_err(|e| format!("--from-link: {e}"))?)
+        }
+        (None, None) => None,
+    };
+    let evolution = match saved {
+        Some(saved) => {
+            println!("starting from {} plus mutated copies", saved.origin);
+            Evolution::from_champion(task, cfg, &saved.genome, args.seed)
+                .map_err(|e| format!("--from: {e}"))?
+        }
+        None => Evolution::with_config(task, cfg, args.seed).map_err(|e| e.to_string())?,
+    };
+    Ok(Started {
+        evolution,
+        overrides,
+        wall_before: 0.0,
+    })
+}
+
+fn run(args: &Args) -> Result<(), String> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+    let threads = args.threads.unwrap_or(cores) as usize;
+    let generations = args.generations;
+    let started = match (&args.resume, &args.task) {
+        (Some(path), _) => resumed(path)?,
+        (None, Some(name)) => fresh(args, name)?,
+        (None, None) => return Err("give --task (or --resume FILE)".to_string()),
+    };
+    let Started {
+        mut evolution,
+        overrides,
+        wall_before,
+    } = started;
+    let seed = evolution.seed();
+    let task = evolution.task();
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-seed{seed}.run.json", task.name()))
     });
@@ -74,20 +169,20 @@ fn run(args: &Args) -> Result<(), String> {
         loaded.creature().name,
         loaded.input_count(),
         loaded.output_count(),
-        task.neat_config().population_size,
+        evolution.population().size(),
         loaded.frames(),
         loaded.task().motor_mapping,
     );
     println!("solved when: {}", loaded.task().solved.description);
-    let mut evolution = Evolution::new(task, seed).map_err(|e| e.to_string())?;
-    let started = Instant::now();
+    let clock = Instant::now();
     let bar = progress_bar(generations);
-    bar.set_message("evaluating generation 0");
-    for g in 0..generations {
+    bar.set_message(format!("evaluating generation {}", evolution.generation()));
+    for k in 0..generations {
+        let g = evolution.generation();
         let report = with_threads(threads, || evolution.step())?
             .map_err(|e| format!("generation {g}: {e}"))?;
         bar.suspend(|| println!("{}", generation_line(&report)));
-        bar.set_position(g + 1);
+        bar.set_position(k + 1);
         bar.set_message(format!(
             "best {:.3}, {} species",
             report.neat.best_fitness, report.neat.species_count
@@ -97,16 +192,16 @@ fn run(args: &Args) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
-    let wall = started.elapsed().as_secs_f64();
+    let wall = clock.elapsed().as_secs_f64();
     match evolution.first_solved() {
         Some(f) => println!(
             "solved in generation {} (after {} generations evaluated, {wall:.1} s)",
             f.generation,
-            evolution.history().len()
+            evolution.generation()
         ),
         None => println!(
             "not solved in {} generations ({wall:.1} s)",
-            evolution.history().len()
+            evolution.generation()
         ),
     }
     if let Some(report) = champion_report(&evolution) {
@@ -115,10 +210,10 @@ fn run(args: &Args) -> Result<(), String> {
     print!("{}", variety_summary(&evolution));
     let continuation = Continuation {
         evaluator_source: evolution.task().evaluator_source(),
-        neat_overrides: "",
+        neat_overrides: &overrides,
     };
-    let file =
-        RunFile::from_evolution(&evolution, wall, continuation).map_err(|e| e.to_string())?;
+    let file = RunFile::from_evolution(&evolution, wall_before + wall, continuation)
+        .map_err(|e| e.to_string())?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

@@ -127,6 +127,24 @@ impl Evolution {
         Ok(Evolution::from_parts(task, pop, seed))
     }
 
+    /// A new run whose first population is `genome` (a saved or shared
+    /// champion) plus copies of it with mutated weights, the innovation
+    /// counters above its ids (*Evolve from this*, `evolve --from`). The task
+    /// may differ from the genome's as long as the input and output counts
+    /// fit; the error says what does not.
+    pub fn from_champion(
+        task: EvolutionTask,
+        cfg: NeatConfig,
+        genome: &Genome,
+        seed: u64,
+    ) -> Result<Evolution, EvaluateError> {
+        super::genome_evaluator::check_genome(genome, &task)?;
+        let pop = Population::from_genome(cfg, genome, seed).map_err(|e| EvaluateError {
+            message: e.to_string(),
+        })?;
+        Ok(Evolution::from_parts(task, pop, seed))
+    }
+
     /// Resumes a run from a population (e.g. a checkpoint).
     pub fn from_parts(task: EvolutionTask, pop: Population, seed: u64) -> Evolution {
         Evolution {

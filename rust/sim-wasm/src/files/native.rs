@@ -22,17 +22,23 @@ pub fn creatures_dir() -> PathBuf {
 
 /// Reads a file's text, refusing anything above [`MAX_FILE_BYTES`].
 pub fn read_bounded(path: &Path) -> Result<String, LoadError> {
+    read_bounded_to(path, MAX_FILE_BYTES)
+}
+
+/// Reads a file's text, refusing anything above `max_bytes` (run files have
+/// their own, larger bound).
+pub fn read_bounded_to(path: &Path, max_bytes: usize) -> Result<String, LoadError> {
     let shown = path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
     );
     let meta = std::fs::metadata(path)
         .map_err(|e| LoadError::whole_file(&shown, format!("cannot read file: {e}")))?;
-    if meta.len() > MAX_FILE_BYTES as u64 {
+    if meta.len() > max_bytes as u64 {
         return Err(LoadError::whole_file(
             &shown,
             format!(
-                "file is {} bytes, more than the {MAX_FILE_BYTES} allowed",
+                "file is {} bytes, more than the {max_bytes} allowed",
                 meta.len()
             ),
         ));

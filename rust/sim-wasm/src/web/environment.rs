@@ -7,12 +7,12 @@ use super::batch::EvaluationBatch;
 use super::convert::{config_with, diagnostics_json, js, load_task, seed_from_js, whole_from_js};
 use super::share::export_options;
 use crate::evolution::{
-    champion_link, check_genome, read_checkpoint, write_checkpoint, Continuation, Evaluation,
-    Evaluator, Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
+    champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluation, Evaluator,
+    Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
 };
 use crate::export::export_animation;
 use crate::files::genome_list;
-use neat::{Genome, Population};
+use neat::Genome;
 use wasm_bindgen::prelude::*;
 
 /// One evolution environment: a population evolving on a task.
@@ -401,9 +401,7 @@ impl SimEnvironment {
         let seed = seed_from_js(seed)?;
         let cfg = config_with(&task, overrides_json)?;
         let genome = Genome::from_bytes(genome).map_err(js)?;
-        check_genome(&genome, &task).map_err(js)?;
-        let pop = Population::from_genome(cfg, &genome, seed).map_err(js)?;
-        let evo = Evolution::from_parts(task, pop, seed);
+        let evo = Evolution::from_champion(task, cfg, &genome, seed).map_err(js)?;
         Ok(SimEnvironment::around(evo, overrides_json.to_string()))
     }
 

@@ -1,0 +1,233 @@
+//! The `evolve` command end to end: a run stopped after 10 generations and
+//! continued with `--resume` for 5 more gives the champion fitness bits, the
+//! statistics and the population of 15 uninterrupted generations (other
+//! thread counts, too); `--from` starts a new run from a run file's or a
+//! genome file's champion; a version 1 file is refused by `--resume` with the
+//! reason.
+
+use sim::evolution::{evaluate, evaluation_seed, GenerationReport, RunFile};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const NEAT: &str = r#"{"population_size": 12}"#;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cf-evolve-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Runs `evolve` with `args`; returns (success, stdout + stderr).
+fn evolve(args: &[&str]) -> (bool, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_evolve"))
+        .args(args)
+        .output()
+        .expect("evolve runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+fn ok(args: &[&str]) -> String {
+    let (success, text) = evolve(args);
+    assert!(success, "evolve {args:?} failed:\n{text}");
+    text
+}
+
+fn read(path: &Path) -> RunFile {
+    let text = std::fs::read_to_string(path).expect("run file written");
+    RunFile::from_json(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn unclocked(stats: &[GenerationReport]) -> Vec<GenerationReport> {
+    stats
+        .iter()
+        .cloned()
+        .map(|mut r| {
+            r.wall_seconds = 0.0;
+            r
+        })
+        .collect()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+#[test]
+fn ten_then_five_more_equals_fifteen() {
+    let dir = scratch("resume");
+    let (first, more, whole) = (
+        dir.join("a.run.json"),
+        dir.join("b.run.json"),
+        dir.join("c.run.json"),
+    );
+    let common = ["--task", "quadbot-stand", "--neat", NEAT, "--seed", "3"];
+    ok(&[
+        &common[..],
+        &["--generations", "10", "--threads", "1", "--out", s(&first)],
+    ]
+    .concat());
+    let log = ok(&[
+        "--resume",
+        s(&first),
+        "--generations",
+        "5",
+        "--threads",
+        "2",
+        "--out",
+        s(&more),
+    ]);
+    assert!(log.contains("continuing"), "{log}");
+    ok(&[&common[..], &["--generations", "15", "--out", s(&whole)]].concat());
+
+    let (b, c) = (read(&more), read(&whole));
+    assert_eq!(b.generations, 15);
+    assert_eq!(
+        b.champion.fitness.to_bits(),
+        c.champion.fitness.to_bits(),
+        "champion fitness bits"
+    );
+    assert_eq!(b.champion, c.champion);
+    assert_eq!(unclocked(&b.statistics), unclocked(&c.statistics));
+    assert_eq!(b.resume, c.resume, "the same population to continue from");
+    assert_eq!(b.species_champions, c.species_champions);
+    assert_eq!(
+        b.resume.as_ref().map(|r| r.neat_overrides.as_str()),
+        Some(NEAT)
+    );
+    assert!(
+        b.wall_seconds >= read(&first).wall_seconds,
+        "wall times add up"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn from_starts_a_new_run_on_a_saved_champion() {
+    let dir = scratch("from");
+    let (source, seeded, genome, from_genome) = (
+        dir.join("a.run.json"),
+        dir.join("b.run.json"),
+        dir.join("champion.genome.json"),
+        dir.join("c.run.json"),
+    );
+    ok(&[
+        "--task",
+        "quadbot-stand",
+        "--neat",
+        NEAT,
+        "--seed",
+        "5",
+        "--generations",
+        "3",
+        "--out",
+        s(&source),
+    ]);
+    let a = read(&source);
+    let champion = &a.champion.genome.0;
+    let log = ok(&[
+        "--task",
+        "quadbot-stand",
+        "--neat",
+        NEAT,
+        "--seed",
+        "9",
+        "--generations",
+        "1",
+        "--from",
+        s(&source),
+        "--out",
+        s(&seeded),
+    ]);
+    assert!(
+        log.contains("starting from the champion of run file"),
+        "{log}"
+    );
+    let b = read(&seeded);
+    // Generation 0 is the champion and copies with other weights: the same
+    // structure, and at least as fit as the exact copy among them.
+    let first = &b.statistics[0].neat;
+    assert_eq!(first.champion_nodes, champion.nodes().len());
+    let task = sim::evolution::EvolutionTask::new(
+        sim::model::load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}")),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let copy = evaluate(champion, &task, evaluation_seed(9, 0), false).expect("evaluates");
+    assert!(
+        first.best_fitness >= copy.fitness,
+        "{} < {}",
+        first.best_fitness,
+        copy.fitness
+    );
+    // A plain genome file works the same way.
+    std::fs::write(&genome, champion.to_json()).expect("genome file");
+    let log = ok(&[
+        "--task",
+        "quadbot-stand",
+        "--neat",
+        NEAT,
+        "--seed",
+        "9",
+        "--generations",
+        "1",
+        "--from",
+        s(&genome),
+        "--out",
+        s(&from_genome),
+    ]);
+    assert!(log.contains("starting from the genome file"), "{log}");
+    assert_eq!(
+        unclocked(&read(&from_genome).statistics),
+        unclocked(&b.statistics),
+        "the same champion and seed give the same run"
+    );
+    // A genome that does not fit the task is refused with the counts.
+    let (success, text) = evolve(&[
+        "--task",
+        "spider-walk",
+        "--generations",
+        "1",
+        "--from",
+        s(&genome),
+        "--out",
+        s(&dir.join("x.run.json")),
+    ]);
+    assert!(!success);
+    assert!(
+        text.contains("inputs and") && text.contains("outputs"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn resume_refuses_a_version_1_file_with_the_reason() {
+    let dir = scratch("v1");
+    let path = dir.join("a.run.json");
+    ok(&[
+        "--task",
+        "quadbot-stand",
+        "--neat",
+        NEAT,
+        "--generations",
+        "1",
+        "--out",
+        s(&path),
+    ]);
+    let mut value: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("file")).expect("json");
+    value["version"] = serde_json::json!(1);
+    value.as_object_mut().expect("object").remove("resume");
+    std::fs::write(&path, value.to_string()).expect("write");
+    let (success, text) = evolve(&["--resume", s(&path), "--generations", "1"]);
+    assert!(!success);
+    assert!(
+        text.contains("version 1 run file") && text.contains("evolve --from"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
