@@ -5,11 +5,16 @@
 //! genome file's champion; a version 1 file is refused by `--resume` with the
 //! reason.
 
-use sim::evolution::{evaluate, evaluation_seed, GenerationReport, RunFile};
+mod support;
+
+use sim::evolution::{evaluate, evaluation_seed, RunFile};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use support::unclocked;
 
 const NEAT: &str = r#"{"population_size": 12}"#;
+/// The small quadbot-stand run every test evolves.
+const STAND: [&str; 4] = ["--task", "quadbot-stand", "--neat", NEAT];
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("cf-evolve-cli-{}-{name}", std::process::id()));
@@ -42,15 +47,22 @@ fn read(path: &Path) -> RunFile {
     RunFile::from_json(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn unclocked(stats: &[GenerationReport]) -> Vec<GenerationReport> {
-    stats
-        .iter()
-        .cloned()
-        .map(|mut r| {
-            r.wall_seconds = 0.0;
-            r
-        })
-        .collect()
+/// One generation of quadbot-stand (seed 9) started from the champion in `from`.
+fn seeded_from(from: &Path, out: &Path) -> String {
+    ok(&[
+        &STAND[..],
+        &[
+            "--seed",
+            "9",
+            "--generations",
+            "1",
+            "--from",
+            s(from),
+            "--out",
+            s(out),
+        ],
+    ]
+    .concat())
 }
 
 fn s(p: &Path) -> &str {
@@ -65,7 +77,7 @@ fn ten_then_five_more_equals_fifteen() {
         dir.join("b.run.json"),
         dir.join("c.run.json"),
     );
-    let common = ["--task", "quadbot-stand", "--neat", NEAT, "--seed", "3"];
+    let common = [&STAND[..], &["--seed", "3"]].concat();
     ok(&[
         &common[..],
         &["--generations", "10", "--threads", "1", "--out", s(&first)],
@@ -116,33 +128,13 @@ fn from_starts_a_new_run_on_a_saved_champion() {
         dir.join("c.run.json"),
     );
     ok(&[
-        "--task",
-        "quadbot-stand",
-        "--neat",
-        NEAT,
-        "--seed",
-        "5",
-        "--generations",
-        "3",
-        "--out",
-        s(&source),
-    ]);
+        &STAND[..],
+        &["--seed", "5", "--generations", "3", "--out", s(&source)],
+    ]
+    .concat());
     let a = read(&source);
     let champion = &a.champion.genome.0;
-    let log = ok(&[
-        "--task",
-        "quadbot-stand",
-        "--neat",
-        NEAT,
-        "--seed",
-        "9",
-        "--generations",
-        "1",
-        "--from",
-        s(&source),
-        "--out",
-        s(&seeded),
-    ]);
+    let log = seeded_from(&source, &seeded);
     assert!(
         log.contains("starting from the champion of run file"),
         "{log}"
@@ -165,20 +157,7 @@ fn from_starts_a_new_run_on_a_saved_champion() {
     );
     // A plain genome file works the same way.
     std::fs::write(&genome, champion.to_json()).expect("genome file");
-    let log = ok(&[
-        "--task",
-        "quadbot-stand",
-        "--neat",
-        NEAT,
-        "--seed",
-        "9",
-        "--generations",
-        "1",
-        "--from",
-        s(&genome),
-        "--out",
-        s(&from_genome),
-    ]);
+    let log = seeded_from(&genome, &from_genome);
     assert!(log.contains("starting from the genome file"), "{log}");
     assert_eq!(
         unclocked(&read(&from_genome).statistics),

@@ -5,10 +5,12 @@
 //! the field and line:column, and a run file's champion and a plain genome
 //! opened like a share link.
 
+mod support;
+
 use sim::evolution::{
-    open_genome, open_run_champion, Continuation, Evolution, EvolutionTask, GenerationReport,
-    RunFile, RUN_VERSION,
+    open_genome, open_run_champion, Continuation, Evolution, EvolutionTask, RunFile, RUN_VERSION,
 };
+use support::unclocked;
 
 const OVERRIDES: &str = r#"{"population_size": 8}"#;
 
@@ -34,18 +36,6 @@ fn file_of(evo: &Evolution) -> RunFile {
         neat_overrides: OVERRIDES,
     };
     RunFile::from_evolution(evo, 0.0, c).unwrap_or_else(|e| panic!("{e}"))
-}
-
-/// Statistics without the measured wall times (the rest must be identical).
-fn unclocked(stats: &[GenerationReport]) -> Vec<GenerationReport> {
-    stats
-        .iter()
-        .cloned()
-        .map(|mut r| {
-            r.wall_seconds = 0.0;
-            r
-        })
-        .collect()
 }
 
 fn v1_text(json: &str) -> String {

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use sim::episode::Episode;
+use sim::evolution::GenerationReport;
 use sim::files::{CreatureDef, TaskDef};
 use sim::model::LoadedTask;
 
@@ -62,4 +63,17 @@ pub fn inputs(ep: &Episode) -> Vec<f32> {
     let mut v = vec![f32::NAN; ep.input_count()];
     ep.read_sensors(&mut v);
     v
+}
+
+/// Generation reports without their measured wall times (all else must be
+/// identical between a continued run and an uninterrupted one).
+pub fn unclocked(stats: &[GenerationReport]) -> Vec<GenerationReport> {
+    stats
+        .iter()
+        .cloned()
+        .map(|mut r| {
+            r.wall_seconds = 0.0;
+            r
+        })
+        .collect()
 }
