@@ -9,7 +9,19 @@
 //! meshopt) are refused; the rest only concern materials and are ignored.
 
 use crate::error::{ErrorKind, ImportError, Result};
+use base64::engine::general_purpose::{GeneralPurpose, GeneralPurposeConfig};
+use base64::engine::DecodePaddingMode;
+use base64::Engine as _;
 use gltf::json;
+
+/// `data:` URI payloads: the standard alphabet (RFC 4648 §4), with or without
+/// the trailing `=` padding, since exporters differ on it. (`gltf`'s own
+/// decoding sits behind its `import` feature, which also brings image
+/// decoding and file access that an importer of untrusted bytes must not have.)
+const DATA_URI_BASE64: GeneralPurpose = GeneralPurpose::new(
+    &base64::alphabet::STANDARD,
+    GeneralPurposeConfig::new().with_decode_padding_mode(DecodePaddingMode::Indifferent),
+);
 
 /// Largest input accepted, in bytes.
 pub const MAX_FILE_BYTES: usize = 64 * 1024 * 1024;
@@ -220,8 +232,8 @@ fn load_buffers(root: &json::Root, blob: Option<Vec<u8>>) -> Result<Vec<Vec<u8>>
                 if !uri[..comma].ends_with(";base64") {
                     return Err(err(ErrorKind::BadData, format!("buffer {i}: data: URI is not base64-encoded")));
                 }
-                crate::base64::decode(&uri[comma + 1..]).ok_or_else(|| {
-                    err(ErrorKind::BadData, format!("buffer {i}: the data: URI is not valid base64"))
+                DATA_URI_BASE64.decode(&uri[comma + 1..]).map_err(|e| {
+                    err(ErrorKind::BadData, format!("buffer {i}: the data: URI is not valid base64 ({e})"))
                 })?
             }
             Some(uri) => {

@@ -37,7 +37,7 @@ fn vec(v: V3) -> Value {
 }
 
 /// Serialises `doll` (built from `model`) into the import result.
-pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult {
+pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions, file: &[u8]) -> ImportResult {
     let root_centre = doll.bodies.first().map_or(V3::ZERO, |b| b.fit.centre);
     let centre = |k: usize| doll.bodies[k].fit.centre - root_centre;
     let rot = |k: usize| doll.bodies[k].fit.rot;
@@ -112,9 +112,34 @@ pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult
         doll.joints.len(),
         doll.scale_reason
     );
+    let sources = part_sources(model, doll, root_centre);
+    let parts: Vec<Value> = parts
+        .into_iter()
+        .zip(&sources)
+        .map(|(mut part, src)| {
+            part["bone"] = bone_json(src);
+            part
+        })
+        .collect();
+    let model_transform = ModelTransform {
+        scale: doll.unit_scale,
+        rotation: doll.facing.to_quat(),
+        translation: (-root_centre).arr(),
+    };
+    let q = model_transform.rotation;
     let creature = json!({
         "name": naming::file_name(&opts.name),
         "description": description.chars().take(4000).collect::<String>(),
+        "source": {
+            "file": opts.file_name,
+            "bytes": file.len(),
+            "hash": format!("{:016x}", crate::content_hash(file)),
+            "unit_scale": model_transform.scale,
+            "transform": {
+                "rotation": [r6(q[0]), r6(q[1]), r6(q[2]), r6(q[3])],
+                "translation": vec(-root_centre),
+            },
+        },
         "self_collision": if doll.self_collision { "non_adjacent" } else { "none" },
         "motor": default_motor,
         "parts": parts,
@@ -123,6 +148,14 @@ pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult
     let order = [
         "name",
         "description",
+        "source",
+        "file",
+        "bytes",
+        "hash",
+        "unit_scale",
+        "transform",
+        "rotation",
+        "translation",
         "self_collision",
         "motor",
         "parts",
@@ -135,6 +168,11 @@ pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult
         "radius",
         "length",
         "density",
+        "bone",
+        "node",
+        "offset",
+        "scale",
+        "merged",
         "parent_anchor",
         "child_anchor",
         "axis",
@@ -153,8 +191,35 @@ pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult
     write_json(&creature, &order, 0, &mut creature_json);
     creature_json.push('\n');
 
-    let sources = doll
-        .bodies
+    let mass_kg = doll.bodies.iter().map(|b| b.fit.volume() * b.density).sum();
+    let report = ImportReport {
+        bones: model.bones.len(),
+        weighted_bones: weighted,
+        parts: doll.bodies.len(),
+        joints: doll.joints.len(),
+        hinges,
+        skinned: model.skin.is_some(),
+        unit_scale: doll.unit_scale,
+        scale_reason: doll.scale_reason.clone(),
+        size_m: doll.size_m,
+        thresholds: doll.thresholds,
+        mass_kg,
+        vertices: model.verts.len(),
+        warnings: doll.warnings.clone(),
+    };
+    ImportResult {
+        creature_json,
+        parts: sources,
+        model_transform,
+        report,
+    }
+}
+
+/// The bone each body follows and its bind offsets (`boneWorld = body · offset`).
+fn part_sources(model: &Model, doll: &Ragdoll, root_centre: V3) -> Vec<PartSource> {
+    let centre = |k: usize| doll.bodies[k].fit.centre - root_centre;
+    let rot = |k: usize| doll.bodies[k].fit.rot;
+    doll.bodies
         .iter()
         .enumerate()
         .map(|(k, b)| {
@@ -180,33 +245,28 @@ pub fn emit(model: &Model, doll: &Ragdoll, opts: &ImportOptions) -> ImportResult
                 bone_world_scale: bone.world.m.c.map(|c| c.length()),
             }
         })
+        .collect()
+}
+
+/// A part's `bone` object of the creature format.
+fn bone_json(s: &PartSource) -> Value {
+    let t = s.bone_offset_translation;
+    let q = s.bone_offset_rotation;
+    let merged: Vec<Value> = s
+        .merged
+        .iter()
+        .map(|(node, name)| json!({"node": node, "name": name}))
         .collect();
-    let mass_kg = doll.bodies.iter().map(|b| b.fit.volume() * b.density).sum();
-    let report = ImportReport {
-        bones: model.bones.len(),
-        weighted_bones: weighted,
-        parts: doll.bodies.len(),
-        joints: doll.joints.len(),
-        hinges,
-        skinned: model.skin.is_some(),
-        unit_scale: doll.unit_scale,
-        scale_reason: doll.scale_reason.clone(),
-        size_m: doll.size_m,
-        thresholds: doll.thresholds,
-        mass_kg,
-        vertices: model.verts.len(),
-        warnings: doll.warnings.clone(),
-    };
-    ImportResult {
-        creature_json,
-        parts: sources,
-        model_transform: ModelTransform {
-            scale: doll.unit_scale,
-            rotation: doll.facing.to_quat(),
-            translation: (-root_centre).arr(),
+    json!({
+        "node": s.bone_node,
+        "name": s.bone_name,
+        "offset": {
+            "translation": [r6(t[0]), r6(t[1]), r6(t[2])],
+            "rotation": [r6(q[0]), r6(q[1]), r6(q[2]), r6(q[3])],
         },
-        report,
-    }
+        "scale": s.bone_world_scale.map(r6),
+        "merged": merged,
+    })
 }
 
 /// Writes `v` as pretty JSON with object keys in `order` (the order of the

@@ -110,6 +110,19 @@ pub fn build_joints(
     joints
 }
 
+/// Limits `[lower, upper]` (degrees from rest, `lower ≤ 0 ≤ upper`) scaled
+/// by `scale` (the page's joint-limit slider), kept within ±180° and never
+/// narrower than [`MIN_RANGE_DEG`] in total.
+pub fn scale_limits([lo, hi]: [f64; 2], scale: f64) -> [f64; 2] {
+    let (mut lo, mut hi) = ((lo * scale).max(-180.0), (hi * scale).min(180.0));
+    let short = MIN_RANGE_DEG - (hi - lo);
+    if short > 0.0 {
+        lo = (lo - 0.5 * short).max(-180.0);
+        hi = (hi + 0.5 * short).min(180.0);
+    }
+    [lo, hi]
+}
+
 fn long_axis(f: &Fitted) -> V3 {
     match f.shape {
         ShapeKind::Capsule { .. } => f.rot.c[1],

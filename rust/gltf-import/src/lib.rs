@@ -12,13 +12,14 @@
 //! skinned mesh from the bodies come back beside it in [`ImportResult::parts`]
 //! (the creature format has no field for them yet).
 //!
-//! The crate depends on no simulation code so it can move into the sim crate
-//! without a dependency cycle; tests validate its output with the real loader.
+//! The crate depends on no simulation code: the sim crate depends on it (the
+//! CLI `import`, the page's `importGltf` binding and the fuzzer all call this
+//! one importer), and its integration tests live in `rust/sim-wasm/tests`
+//! (`import_*.rs`), where they validate the output with the real loader.
 
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 pub mod accessor;
-mod base64;
 pub mod container;
 pub mod emit;
 pub mod error;
@@ -54,6 +55,13 @@ pub struct ImportOptions {
     /// Most bodies (the creature format allows 64); thresholds are raised
     /// until the significant bones fit.
     pub max_parts: usize,
+    /// Every joint limit is multiplied by this (1 = the importer's limits;
+    /// 0.25 to 4), then kept within ±180° and at least
+    /// [`joints::MIN_RANGE_DEG`] wide.
+    pub limit_scale: f64,
+    /// The model's file name as the user gave it (`hero.glb`), written to the
+    /// creature's `source.file` so the page can pair the two again.
+    pub file_name: String,
 }
 
 impl Default for ImportOptions {
@@ -64,6 +72,8 @@ impl Default for ImportOptions {
             density_kg_m3: 1000.0,
             name: "imported".to_string(),
             max_parts: 64,
+            limit_scale: 1.0,
+            file_name: "model.glb".to_string(),
         }
     }
 }
@@ -156,7 +166,19 @@ pub fn import_gltf(bytes: &[u8], options: &ImportOptions) -> Result<ImportResult
     let scene = scene::build(&container.root)?;
     let model = source::extract(&container, &scene)?;
     let doll = ragdoll::build(&model, options)?;
-    Ok(emit::emit(&model, &doll, options))
+    Ok(emit::emit(&model, &doll, options, bytes))
+}
+
+/// 64-bit FNV-1a of `bytes`: the content hash of a model in the creature's
+/// `source.hash` (and of the built-in files in share links, which call this
+/// one). Not a security measure: it tells whether a model is the one a
+/// creature was imported from.
+pub fn content_hash(bytes: &[u8]) -> u64 {
+    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ u64::from(b)).wrapping_mul(PRIME))
 }
 
 fn check_options(o: &ImportOptions) -> Result<(), ImportError> {
@@ -177,6 +199,21 @@ fn check_options(o: &ImportOptions) -> Result<(), ImportError> {
         return bad(format!(
             "density {} kg/m³ must be within 10 to 20000",
             o.density_kg_m3
+        ));
+    }
+    if !(0.25..=4.0).contains(&o.limit_scale) {
+        return bad(format!(
+            "limit_scale {} must be within 0.25 to 4",
+            o.limit_scale
+        ));
+    }
+    if o.file_name.is_empty()
+        || o.file_name.len() > 256
+        || o.file_name.chars().any(char::is_control)
+    {
+        return bad(format!(
+            "file name '{}' must be 1 to 256 bytes without control characters",
+            o.file_name.escape_debug()
         ));
     }
     if !(1..=64).contains(&o.max_parts) {

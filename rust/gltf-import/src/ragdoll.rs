@@ -309,7 +309,7 @@ pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
         .iter()
         .map(|&b| sel.words[b].as_slice())
         .collect();
-    let joints = joints::build_joints(
+    let mut joints = joints::build_joints(
         &fits,
         &anchors,
         &parent_body,
@@ -318,6 +318,11 @@ pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
         &names,
         &mut taken,
     );
+    for j in &mut joints {
+        for l in &mut j.limits {
+            *l = joints::scale_limits(*l, opts.limit_scale);
+        }
+    }
 
     let bodies = (0..nbody)
         .map(|k| Body {

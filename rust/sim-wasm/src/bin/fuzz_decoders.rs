@@ -1,23 +1,27 @@
 //! `fuzz_decoders`: feeds random and mutated inputs to every decoder of
 //! untrusted input (share links, genome files, genome lists, run files,
-//! creature and task files, environment checkpoints) and counts panics,
+//! creature and task files, environment checkpoints, rigged glTF models for
+//! the importer) and counts panics,
 //! with the longest time and the most memory one input took.
 //!
 //! `cargo run --release -p sim-wasm --bin fuzz_decoders -- --iterations 1000000`
 //! splits the iterations evenly over the targets (rounding up). Seeds are real inputs: the
 //! built-in creature and task files, and a short run of `quadbot-stand`
 //! (its champion's link, genome and run file, and the environment
-//! checkpoint). The last line is one JSON object:
+//! checkpoint), and the glTF models in `--models` (default `../shared/models`:
+//! every `.glb`/`.gltf` there; an import that succeeds must also load as a
+//! creature, or it counts as a panic). Inputs are never cut below the largest
+//! seed, so a model is mutated, not just truncated. The last line is one JSON object:
 //! `{"inputs", "panics", "targets": [{"name", "inputs", "accepted", "panics",
 //! "max_ms", "max_memory_bytes"}...]}`. Exit code 1 when anything panicked.
 
 use clap::Parser;
-use sim::cli::{run_target, MemoryProbe, Target};
+use sim::cli::{read_models, run_target, shared_models_dir, MemoryProbe, Target};
 use sim::evolution::{
     champion_link, load_files, read_checkpoint, write_checkpoint, Evolution, RunFile, RunFiles,
 };
 use sim::files::{creatures_dir, genome_list, read_bounded, CreatureDef, ShareLink, TaskDef};
-use sim::model::BodyPlan;
+use sim::model::{import_creature, BodyPlan, ImportFailure, ImportOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -74,6 +78,9 @@ struct Args {
     /// Longest input fed, in bytes
     #[arg(long, value_name = "BYTES", default_value_t = 1 << 16)]
     max_len: usize,
+    /// Folder of `.glb`/`.gltf` models seeding the importer target
+    #[arg(long, value_name = "DIR")]
+    models: Option<std::path::PathBuf>,
 }
 
 /// The real inputs the mutations start from.
@@ -164,6 +171,21 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    let models_dir = args.models.clone().unwrap_or_else(shared_models_dir);
+    let models = match read_models(&models_dir) {
+        Ok(m) if !m.is_empty() => m,
+        Ok(_) => {
+            eprintln!(
+                "fuzz_decoders: no .glb/.gltf models in {} (pass --models DIR)",
+                models_dir.display()
+            );
+            return ExitCode::from(2);
+        }
+        Err(e) => {
+            eprintln!("fuzz_decoders: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let link_record = ShareLink::decode(&s.link)
         .map(|l| l.to_record())
         .unwrap_or_default();
@@ -234,6 +256,22 @@ fn main() -> ExitCode {
             text: false,
             decode: Box::new(|b: &[u8]| read_checkpoint(b, base.clone()).is_ok()),
         },
+        Target {
+            name: "glTF model (import)",
+            seeds: models.into_iter().map(|(_, bytes)| bytes).collect(),
+            text: false,
+            decode: Box::new(|b: &[u8]| {
+                // An accepted import must be a valid creature: a failure here
+                // is the importer's bug, so it is counted as a panic.
+                match import_creature(b, &ImportOptions::default()) {
+                    Ok(_) => true,
+                    Err(ImportFailure::Import(_)) => false,
+                    Err(ImportFailure::Invalid(e)) => {
+                        panic!("import gave an invalid creature: {e}")
+                    }
+                }
+            }),
+        },
     ];
     let per = args.iterations.div_ceil(targets.len() as u64).max(1);
     let probe = MemoryProbe {
@@ -245,11 +283,12 @@ fn main() -> ExitCode {
     let mut rows = Vec::new();
     let (mut inputs, mut panics) = (0u64, 0u64);
     for (i, t) in targets.iter().enumerate() {
+        let longest_seed = t.seeds.iter().map(Vec::len).max().unwrap_or(0);
         let r = run_target(
             t,
             per,
             args.seed.wrapping_add(i as u64),
-            args.max_len,
+            args.max_len.max(longest_seed),
             Some(probe),
         );
         println!(

@@ -9,6 +9,7 @@ mod creature_world;
 mod episode_run;
 mod motors;
 mod physics;
+mod rest_hold;
 mod scripted;
 
 pub use brain::Brain;
@@ -16,4 +17,5 @@ pub use creature_world::{
     Broken, Episode, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S, SPAWN_CLEARANCE_M,
 };
 pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
+pub use rest_hold::{hold_rest, RestHold};
 pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain};

@@ -11,6 +11,7 @@
 use super::bounds::*;
 use super::check;
 use super::errors::{parse_json, Issue, LoadError, Source};
+use super::model_source::{BoneDef, ModelSourceDef};
 use serde::{Deserialize, Serialize};
 
 /// A parsed and validated creature file.
@@ -22,6 +23,9 @@ pub struct CreatureDef {
     /// What the creature is, for people.
     #[serde(default)]
     pub description: String,
+    /// The model an imported creature came from (`source` in the file).
+    #[serde(default, rename = "source", skip_serializing_if = "Option::is_none")]
+    pub model_source: Option<ModelSourceDef>,
     /// Which of the creature's own parts collide with each other.
     #[serde(default)]
     pub self_collision: SelfCollision,
@@ -64,6 +68,9 @@ pub struct PartDef {
     /// Render colour hint `#rrggbb`.
     #[serde(default)]
     pub colour: Option<String>,
+    /// The model bone this part follows (imported creatures).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bone: Option<BoneDef>,
 }
 
 fn default_density() -> f64 {
@@ -292,7 +299,11 @@ impl CreatureDef {
                 format!("{} joints; at most {MAX_JOINTS} allowed", self.joints.len()),
             ));
         }
+        if let Some(src) = &self.model_source {
+            src.check("source")?;
+        }
         let mut names: Vec<(&str, String)> = Vec::new();
+        let mut bone_nodes = Vec::new();
         for (i, p) in self.parts.iter().enumerate() {
             let at = format!("parts[{i}]");
             check::identifier(&format!("{at}.name"), &p.name)?;
@@ -314,6 +325,15 @@ impl CreatureDef {
             )?;
             if let Some(c) = &p.colour {
                 check::colour(&format!("{at}.colour"), c)?;
+            }
+            if let Some(b) = &p.bone {
+                if self.model_source.is_none() {
+                    return Err(Issue::new(
+                        format!("{at}.bone"),
+                        "a part's bone refers to a model: the creature needs a top-level \"source\"",
+                    ));
+                }
+                b.check(&format!("{at}.bone"), &mut bone_nodes)?;
             }
         }
         let mut parent_of: Vec<Option<usize>> = vec![None; self.parts.len()];

@@ -14,6 +14,7 @@ mod creature;
 mod errors;
 pub mod genome_list;
 mod locate;
+mod model_source;
 mod names;
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
@@ -27,6 +28,10 @@ pub use creature::{
 };
 pub(crate) use errors::parse_json_bounded;
 pub use errors::{Issue, LoadError, Source};
+pub use model_source::{
+    BoneDef, MergedBoneDef, ModelSourceDef, RigidTransformDef, MAX_BONE_NODE, MAX_MERGED_BONES,
+    MAX_SOURCE_FILE_BYTES, MAX_SOURCE_NAME_BYTES, SCALE_RANGE, UNIT_QUATERNION_TOLERANCE,
+};
 #[cfg(not(target_arch = "wasm32"))]
 pub(crate) use names::checked_name;
 pub use names::{file_name_for, CREATURE_SUFFIX, TASK_SUFFIX};

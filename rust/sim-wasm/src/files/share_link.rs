@@ -124,13 +124,11 @@ impl From<neat::FormatError> for LinkError {
 }
 
 /// The content hash that pins a built-in file: 64-bit FNV-1a of its UTF-8
-/// text. Not a security measure (a link can embed any file); it tells the
-/// page whether its copy of the file is the one the link was made with.
+/// text (the importer's, which also pins a creature's source model). Not a
+/// security measure (a link can embed any file); it tells the page whether
+/// its copy of the file is the one the link was made with.
 pub fn content_hash(text: &str) -> u64 {
-    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
-    const PRIME: u64 = 0x0000_0100_0000_01b3;
-    text.bytes()
-        .fold(OFFSET, |h, b| (h ^ u64::from(b)).wrapping_mul(PRIME))
+    gltf_import::content_hash(text.as_bytes())
 }
 
 fn write_file_ref(w: &mut ByteWriter, f: &FileRef) {

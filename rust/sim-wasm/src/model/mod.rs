@@ -5,11 +5,14 @@
 //!
 //! The cross-file checks live here: joint and part names, slot names, and
 //! the body plan's geometry ([`BodyPlan::of`], reported at the creature
-//! file's position). Native loading of a task by name is here too
+//! file's position). Bringing your own creature is here too: a glTF model
+//! through the importer into a validated creature ([`import_creature`]), and
+//! task templates for any creature ([`task_templates`]). Native loading of a task by name is here too
 //! ([`load_task`]), since its result is a model, not a file.
 
 mod behaviour_spec;
 mod body_plan;
+mod imported;
 mod loaded_task;
 mod settings;
 mod shapes;
@@ -17,10 +20,15 @@ mod slots;
 mod solved_criterion;
 #[cfg(not(target_arch = "wasm32"))]
 mod task_files;
+mod task_templates;
 mod world;
 
 pub use behaviour_spec::{BehaviourSpec, FIXED_COMPONENTS};
 pub use body_plan::{BodyPlan, JointPlan, MotorPlan, PartPlan, Shape};
+pub use imported::{
+    import_creature, ImportError, ImportFailure, ImportOptions, ImportReport, ImportResult,
+    ImportedCreature, PartSource,
+};
 pub use loaded_task::LoadedTask;
 pub(crate) use loaded_task::{Sensor, TaskModel};
 pub use settings::{JointBackend, PhysicsSettings};
@@ -30,6 +38,9 @@ pub(crate) use solved_criterion::Condition;
 pub use solved_criterion::SolvedCriterion;
 #[cfg(not(target_arch = "wasm32"))]
 pub use task_files::{load_builtin_task, load_task};
+pub use task_templates::{
+    default_raise_part, task_template, task_templates, TaskTemplate, TemplateKind,
+};
 pub use world::{
     static_boxes, StaticBox, StaticBoxShape, GROUND_HALF_EXTENT_M, GROUND_HALF_THICKNESS_M,
     SLOPE_THICKNESS_M,

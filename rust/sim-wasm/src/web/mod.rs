@@ -9,6 +9,8 @@
 //! - `EvaluationBatch`: what an evaluation returns (fitness and flags).
 //! - `checkEvaluator`, `builtinFunctionsJson`, `slotNamesJson`: the editor.
 //! - `describeShareLink`, `SharedCreature`: the shared creature view.
+//! - `importGltf` (import worker): a rigged glTF model as a creature, with
+//!   its report, rest pose and task templates.
 //! - `NeatPopulation` and `xorConfigJson` are re-exported from NEAT's own
 //!   bindings, so the one module the browser loads has both.
 //!
@@ -24,12 +26,14 @@ mod convert;
 mod editor;
 mod environment;
 mod helper;
+mod import;
 mod share;
 
 pub use batch::EvaluationBatch;
 pub use editor::{builtin_functions_json, check_evaluator, slot_names_json};
 pub use environment::SimEnvironment;
 pub use helper::SimEvaluator;
+pub use import::import_gltf;
 pub use neat::web::{xor_config_json, NeatPopulation};
 pub use share::{describe_share_link, SharedCreature};
 

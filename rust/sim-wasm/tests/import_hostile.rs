@@ -1,11 +1,11 @@
 //! Bad input: each case gives an `ImportError` of the right kind with a
 //! message naming the problem, and a fuzz loop over the real files never panics.
 
-mod util;
+mod import_util;
 
 use gltf_import::{import_gltf, ErrorKind, ImportOptions};
+use import_util::*;
 use serde_json::json;
-use util::*;
 
 fn opts() -> ImportOptions {
     ImportOptions::default()
@@ -65,7 +65,11 @@ fn gltf_with_data_uri_imports_like_the_glb() {
     let text = serde_json::to_vec(&json).expect("json");
     let a = import_gltf(&glb, &opts()).expect("glb");
     let b = import_gltf(&text, &opts()).expect("gltf");
-    assert_eq!(a.creature_json, b.creature_json);
+    // The same creature; only the source file's size and hash differ.
+    assert_eq!(
+        without_source(&a.creature_json),
+        without_source(&b.creature_json)
+    );
 }
 
 #[test]

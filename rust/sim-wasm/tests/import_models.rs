@@ -4,8 +4,8 @@
 use gltf_import::{import_gltf, ImportOptions, ImportResult};
 use sim::files::CreatureDef;
 
-mod util;
-use util::rest_max_speed;
+mod import_util;
+use import_util::rest_max_speed;
 
 const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models");
 
@@ -184,7 +184,7 @@ fn bone_offsets_drive_bones_to_their_rest_pose() {
         let bytes = load(file);
         let (r, _) = import(file, name);
         let c = CreatureDef::from_json(&r.creature_json, "c.creature.json").expect("loads");
-        let task = util::stand_task(&c);
+        let task = import_util::stand_task(&c);
         let poses = task.body_plan().rest_poses();
         let container = gltf_import::container::parse(&bytes).expect("parse");
         let scene = gltf_import::scene::build(&container.root).expect("scene");

@@ -3,16 +3,22 @@
 #![allow(dead_code)]
 
 use serde_json::{json, Value};
-use sim::episode::ConstantBrain;
-use sim::episode::{run_episode_with, RunOptions};
+use sim::episode::hold_rest;
 use sim::files::{CreatureDef, TaskDef};
 use sim::model::LoadedTask;
-use sim::scoring::Scorer;
 
 pub const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models");
 
 pub fn model(file: &str) -> Vec<u8> {
     std::fs::read(format!("{MODELS}/{file}")).unwrap_or_else(|e| panic!("{file}: {e}"))
+}
+
+/// A creature text as JSON without its `source` (which must be there).
+pub fn without_source(text: &str) -> Value {
+    let mut v: Value = serde_json::from_str(text).expect("creature JSON");
+    let source = v.as_object_mut().and_then(|o| o.remove("source"));
+    assert!(source.is_some(), "an imported creature names its source");
+    v
 }
 
 /// GLB → (JSON, BIN).
@@ -168,16 +174,6 @@ impl Rng {
     }
 }
 
-pub struct NoScore;
-impl Scorer for NoScore {
-    fn step(&mut self, _cur: &[f64], _last: &[f64]) -> bool {
-        false
-    }
-    fn fitness(&self) -> f64 {
-        0.0
-    }
-}
-
 /// A minimal stand task for any creature: 1 s, motors holding rest.
 pub fn stand_task(creature: &CreatureDef) -> LoadedTask {
     let root = &creature.parts[0].name;
@@ -198,38 +194,18 @@ pub fn stand_task(creature: &CreatureDef) -> LoadedTask {
     LoadedTask::new(task, creature.clone()).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Largest body speed (m/s) over the episode, measured from recorded poses.
+/// Largest body speed (m/s) over 1 s holding rest, and whether it broke.
 pub fn rest_max_speed(creature: &CreatureDef) -> (f64, bool) {
     let task = stand_task(creature);
-    let mut brain = ConstantBrain::hold_rest(&task);
-    let opts = RunOptions {
-        record_poses: true,
-        record_activations: false,
-    };
-    let r = run_episode_with(&task, &mut brain, &mut NoScore, 1, opts);
-    let parts = creature.parts.len();
-    let frame = parts * 7;
-    let dt = task.dt() as f64;
-    let mut max = 0.0f64;
-    let frames = r.poses.len() / frame;
-    for f in 1..frames {
-        for p in 0..parts {
-            let a = &r.poses[(f - 1) * frame + p * 7..(f - 1) * frame + p * 7 + 3];
-            let b = &r.poses[f * frame + p * 7..f * frame + p * 7 + 3];
-            let d = ((b[0] - a[0]) as f64)
-                .hypot((b[1] - a[1]) as f64)
-                .hypot((b[2] - a[2]) as f64);
-            max = max.max(d / dt);
-        }
-    }
+    let r = hold_rest(&task, 1);
     assert_eq!(
-        frames as u32,
-        task.frames() + 1,
+        r.frames,
+        task.frames(),
         "episode ran {} frames: {:?}",
-        frames,
-        r.broken_reason
+        r.frames,
+        r.broken
     );
-    (max, r.broken)
+    (r.max_speed_m_s, r.broken.is_some())
 }
 
 /// A synthetic Mixamo-style humanoid: `mixamorig:` names, bones in

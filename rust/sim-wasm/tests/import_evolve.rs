@@ -1,7 +1,7 @@
 //! The imported figure and spider can evolve *stand* (hold standing) for a
 //! few generations without a physics blow-up.
 
-mod util;
+mod import_util;
 
 use gltf_import::{import_gltf, ImportOptions};
 use sim::evolution::{Evolution, EvolutionTask};
@@ -26,7 +26,7 @@ fn stand_json(creature: &CreatureDef, seconds: f64, population: u32) -> String {
 }
 
 fn evolve(file: &str, name: &str) {
-    let bytes = util::model(file);
+    let bytes = import_util::model(file);
     let r = import_gltf(
         &bytes,
         &ImportOptions {

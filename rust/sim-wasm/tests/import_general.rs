@@ -1,13 +1,13 @@
 //! Beyond the three files: centimetre units and node scales, rigid mesh
 //! hierarchies without a skin, unweighted IK/helper bones, unused skins.
 
-mod util;
+mod import_util;
 
 use gltf_import::{import_gltf, ImportOptions};
-use serde_json::json;
 #[allow(unused_imports)]
-use util::rest_max_speed;
-use util::*;
+use import_util::rest_max_speed;
+use import_util::*;
+use serde_json::json;
 
 fn opts(name: &str) -> ImportOptions {
     ImportOptions {
@@ -138,7 +138,12 @@ fn unused_skin_is_ignored() {
     }
     let r = import_gltf(&join_glb(&json, &bin), &opts("figure")).expect("imports");
     let base = import_gltf(&model("RiggedFigure.glb"), &opts("figure")).expect("base");
-    assert_eq!(r.creature_json, base.creature_json);
+    // The same creature; only the source model's size and hash differ.
+    assert_eq!(
+        without_source(&r.creature_json),
+        without_source(&base.creature_json)
+    );
+    assert_ne!(r.creature_json, base.creature_json);
 }
 
 #[test]

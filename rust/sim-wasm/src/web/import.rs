@@ -1,0 +1,98 @@
+//! Bring your own creature: `importGltf` runs the importer on a dropped
+//! model (in the page's import worker, never on the main thread) and returns
+//! everything the panel shows. Thin: the work is in `crate::model`
+//! (`import_creature`, `task_templates`).
+
+use super::convert::js;
+use crate::files::TaskDef;
+use crate::model::{
+    default_raise_part, import_creature, task_templates, ImportOptions, LoadedTask,
+};
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+/// The panel's options (every field optional; the importer's defaults otherwise).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct PageImportOptions {
+    name: Option<String>,
+    file_name: Option<String>,
+    merge_threshold: Option<f64>,
+    density: Option<f64>,
+    limit_scale: Option<f64>,
+    raise_part: Option<String>,
+}
+
+/// Imports a `.glb` / self-contained `.gltf` as a creature. `optionsJson`:
+/// `{"name", "fileName", "mergeThreshold", "density", "limitScale",
+/// "raisePart"}` (all optional; a raise part the creature lacks, or its
+/// root, falls back to the default). Returns JSON `{"creature": text, "report":
+/// {bones, weightedBones, parts, joints, hinges, skinned, unitScale,
+/// scaleReason, sizeM, massKg, vertices, warnings}, "partShapes": [...],
+/// "restPoses": [x, y, z, qx, qy, qz, qw per part, standing on y = 0],
+/// "lift": metres the creature was raised to stand, "templates": [{kind,
+/// name, json}], "raisePart", "partNames"}`. Throws an Error with the
+/// importer's message for a refused file.
+#[wasm_bindgen(js_name = importGltf)]
+pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> {
+    let o: PageImportOptions =
+        serde_json::from_str(options_json).map_err(|e| js(format!("import options: {e}")))?;
+    let d = ImportOptions::default();
+    let options = ImportOptions {
+        name: o.name.unwrap_or(d.name),
+        file_name: o.file_name.unwrap_or(d.file_name),
+        min_weight_share: o.merge_threshold.unwrap_or(d.min_weight_share),
+        density_kg_m3: o.density.unwrap_or(d.density_kg_m3),
+        limit_scale: o.limit_scale.unwrap_or(d.limit_scale),
+        ..d
+    };
+    let imported = import_creature(bytes, &options).map_err(js)?;
+    let (creature, plan) = (&imported.creature, &imported.plan);
+    // A part chosen before a re-import may be gone (merged): then the default.
+    let raise = o
+        .raise_part
+        .filter(|p| creature.part_index(p).is_some_and(|i| i > 0))
+        .unwrap_or_else(|| default_raise_part(creature, plan));
+    let templates = task_templates(creature, plan, Some(&raise)).map_err(js)?;
+    let stand = templates.first().ok_or_else(|| js("no task template"))?;
+    let task = TaskDef::from_json(&stand.json, "stand.task.json").map_err(js)?;
+    let loaded = LoadedTask::new(task, creature.clone()).map_err(js)?;
+    let poses = plan.rest_poses();
+    let lift = -plan.lowest_y(&poses);
+    let rest: Vec<f32> = poses
+        .iter()
+        .flat_map(|p| {
+            let (t, q) = (p.translation, p.rotation);
+            [t.x, t.y + lift, t.z, q.x, q.y, q.z, q.w]
+        })
+        .collect();
+    let r = &imported.result.report;
+    Ok(serde_json::json!({
+        "creature": imported.result.creature_json,
+        "report": {
+            "bones": r.bones,
+            "weightedBones": r.weighted_bones,
+            "parts": r.parts,
+            "joints": r.joints,
+            "hinges": r.hinges,
+            "skinned": r.skinned,
+            "unitScale": r.unit_scale,
+            "scaleReason": r.scale_reason,
+            "sizeM": r.size_m,
+            "massKg": r.mass_kg,
+            "vertices": r.vertices,
+            "warnings": r.warnings,
+        },
+        "partShapes": loaded.part_shapes(),
+        "restPoses": rest,
+        "lift": lift,
+        "templates": templates.iter().map(|t| serde_json::json!({
+            "kind": t.kind.key(),
+            "name": t.name,
+            "json": t.json,
+        })).collect::<Vec<_>>(),
+        "raisePart": raise,
+        "partNames": creature.parts.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(),
+    })
+    .to_string())
+}

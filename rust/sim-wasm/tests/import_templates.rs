@@ -1,0 +1,134 @@
+//! Task templates for imported creatures: for each shared model, the stand,
+//! walk and raise templates load as ordinary task files and evolve for 3
+//! generations without a broken episode (physics blow-up).
+
+mod import_util;
+
+use sim::evolution::{Evolution, EvolutionTask};
+use sim::model::{
+    default_raise_part, import_creature, task_template, task_templates, ImportOptions,
+    ImportedCreature, TemplateKind,
+};
+
+fn imported(file: &str, name: &str) -> ImportedCreature {
+    import_creature(
+        &import_util::model(file),
+        &ImportOptions {
+            name: name.to_string(),
+            file_name: file.to_string(),
+            ..ImportOptions::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{file}: {e}"))
+}
+
+/// Every template of `file`'s creature, 3 generations of population 12.
+fn evolve_templates(file: &str, name: &str) {
+    let c = imported(file, name);
+    let templates = task_templates(&c.creature, &c.plan, None).expect("templates");
+    assert_eq!(templates.len(), 3);
+    for t in &templates {
+        assert!(t.name.starts_with(name), "{}", t.name);
+        let mut v: serde_json::Value = serde_json::from_str(&t.json).expect("task JSON");
+        v["population"] = serde_json::json!(12);
+        let task = EvolutionTask::from_json(
+            &v.to_string(),
+            &format!("{}.task.json", t.name),
+            &c.result.creature_json,
+            &format!("{name}.creature.json"),
+        )
+        .unwrap_or_else(|e| panic!("{}: {e:?}", t.name));
+        let mut evo = Evolution::new(task, 5).expect("evolution");
+        let mut broken = 0;
+        for _ in 0..3 {
+            let rep = evo.step().expect("generation");
+            assert!(rep.neat.best_fitness.is_finite(), "{}", t.name);
+            broken += rep.broken_count;
+        }
+        assert_eq!(broken, 0, "{}: {broken} broken episodes", t.name);
+    }
+}
+
+#[test]
+fn simple_templates_evolve() {
+    evolve_templates("RiggedSimple.glb", "simple");
+}
+
+#[test]
+fn figure_templates_evolve() {
+    evolve_templates("RiggedFigure.glb", "figure");
+}
+
+#[test]
+fn spider_templates_evolve() {
+    evolve_templates("spider-animations.glb", "spider");
+}
+
+#[test]
+fn templates_follow_the_creature() {
+    let c = imported("RiggedFigure.glb", "figure");
+    let root = &c.creature.parts[0].name;
+    let stand = task_template(TemplateKind::Stand, &c.creature, &c.plan, None).expect("stand");
+    assert!(stand.json.contains(&format!("fitness += {root}.y * time")));
+    // The raise template drives exactly the joints from the root to the part.
+    let part = default_raise_part(&c.creature, &c.plan);
+    assert_ne!(&part, root);
+    let raise =
+        task_template(TemplateKind::Raise, &c.creature, &c.plan, Some(&part)).expect("raise");
+    let v: serde_json::Value = serde_json::from_str(&raise.json).expect("json");
+    let chain = v["controlled_joints"]
+        .as_array()
+        .expect("controlled joints");
+    assert!(!chain.is_empty() && chain.len() < c.creature.joints.len());
+    let last = chain.last().and_then(|j| j.as_str()).expect("joint name");
+    let j = c.creature.joint_index(last).expect("a real joint");
+    assert_eq!(c.creature.joints[j].child, part);
+    // Unknown and root parts are refused with the reason.
+    let e = task_template(TemplateKind::Raise, &c.creature, &c.plan, Some("tail")).unwrap_err();
+    assert!(e.contains("no part named 'tail'"), "{e}");
+    let e = task_template(TemplateKind::Raise, &c.creature, &c.plan, Some(root)).unwrap_err();
+    assert!(e.contains("is the root"), "{e}");
+}
+
+#[test]
+fn imported_creature_names_its_model_and_bones() {
+    let c = imported("RiggedFigure.glb", "figure");
+    let src = c.creature.model_source.as_ref().expect("source");
+    assert_eq!(src.file, "RiggedFigure.glb");
+    assert_eq!(
+        src.bytes,
+        import_util::model("RiggedFigure.glb").len() as u64
+    );
+    assert_eq!(src.hash.len(), 16);
+    for (p, s) in c.creature.parts.iter().zip(&c.result.parts) {
+        let bone = p.bone.as_ref().expect("every imported part follows a bone");
+        assert_eq!(bone.node as usize, s.bone_node);
+        assert_eq!(bone.name, s.bone_name);
+        assert_eq!(bone.merged.len(), s.merged.len());
+    }
+}
+
+#[test]
+fn limit_scale_widens_and_narrows_the_limits() {
+    let range = |scale: f64| {
+        let c = import_creature(
+            &import_util::model("RiggedFigure.glb"),
+            &ImportOptions {
+                limit_scale: scale,
+                ..ImportOptions::default()
+            },
+        )
+        .expect("imports");
+        c.creature
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(j, _)| {
+                let l = c.creature.joints[j].limit_deg(0).expect("x is free");
+                l[1] - l[0]
+            })
+            .sum::<f64>()
+    };
+    let (narrow, base, wide) = (range(0.5), range(1.0), range(2.0));
+    assert!(narrow < base && base < wide, "{narrow} {base} {wide}");
+}
