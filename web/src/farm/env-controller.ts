@@ -164,8 +164,9 @@ export class EnvController {
    */
   share(): Promise<TakeHomeAnswer<string>> {
     const f = this.settings.files;
-    const taskBuiltin = this.taskJson === f.taskJson ? f.id : '';
-    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin: f.defaults.creature })) as Promise<TakeHomeAnswer<string>>;
+    const taskBuiltin = f.builtin && this.taskJson === f.taskJson ? f.id : '';
+    const creatureBuiltin = f.builtin ? f.defaults.creature : '';
+    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin })) as Promise<TakeHomeAnswer<string>>;
   }
 
   /** The last evaluated generation's champion replay as `.glb` bytes. */

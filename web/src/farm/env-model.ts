@@ -10,7 +10,6 @@ import { FitnessHistoryRecorder } from '../neat/fitness-history';
 import type { EnvInfo, GenerationReport } from '../protocol/env';
 import type { EvaluatorDiagnostic, SpeedMode } from '../protocol/views';
 import { SpeciesHistory } from './species-history';
-import type { CreatureTaskId } from './tasks';
 
 /** Where an environment is. */
 /** `pausing`: paused, but the generation under way still runs to its end (turbo). */
@@ -18,7 +17,8 @@ export type EnvStatus = 'loading' | 'ready' | 'running' | 'pausing' | 'paused' |
 
 /** What an environment was started with (shown on its tab). */
 export interface EnvSetup {
-  task: CreatureTaskId;
+  /** The task's name (a built-in id, or an imported creature's template). */
+  task: string;
   seed: number;
   population: number;
   episodeSeconds: number;

@@ -36,7 +36,10 @@ export function isCreatureTaskId(id: string): id is CreatureTaskId {
 
 /** A task with both of its files loaded and its defaults read. */
 export interface LoadedTaskFiles {
-  id: CreatureTaskId;
+  /** The task's name: a built-in task's id, or an imported creature's template (`figure-stand`). */
+  id: string;
+  /** Both files are the fetched built-ins (share links name them), not an import (links embed them). */
+  builtin: boolean;
   taskJson: string;
   creatureJson: string;
   defaults: TaskDefaults;
@@ -69,5 +72,5 @@ export async function loadTaskFiles(id: CreatureTaskId, base = 'creatures/'): Pr
   const taskJson = await loadBuiltinFile(id, 'task', base);
   const defaults = readTaskDefaults(taskJson, `${id}.task.json`);
   const creatureJson = await loadBuiltinFile(defaults.creature, 'creature', base);
-  return { id, taskJson, creatureJson, defaults };
+  return { id, builtin: true, taskJson, creatureJson, defaults };
 }

@@ -20,7 +20,8 @@ const SPHERE_V_SEGMENTS = 10;
 /** How much of a part's own colour shows through the species colour (0–1). */
 const PART_COLOUR_SHARE = 0.35;
 
-function geometryFor(shape: PartShape): THREE.BufferGeometry {
+/** The three.js geometry of one part shape, centred on the part's origin (capsules along y). */
+export function geometryFor(shape: PartShape): THREE.BufferGeometry {
   switch (shape.kind) {
     case 'box':
       return new THREE.BoxGeometry(shape.size[0], shape.size[1], shape.size[2]);

@@ -11,13 +11,14 @@ import init, {
   builtinFunctionsJson,
   checkEvaluator,
   describeShareLink,
+  importGltf,
   SharedCreature,
   SimEnvironment,
   SimEvaluator,
   slotNamesJson,
 } from '../wasm/pkg/creature_farm.js';
 
-export { builtinFunctionsJson, checkEvaluator, describeShareLink, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
+export { builtinFunctionsJson, checkEvaluator, describeShareLink, importGltf, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {

@@ -10,7 +10,7 @@
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
-import type { CreatureTaskId } from '../tasks';
+import type { CreatureTaskId, LoadedTaskFiles } from '../tasks';
 import type { FarmUrlOptions } from '../url-options';
 import type { DrawScheduler } from './draw-scheduler';
 import type { Signal } from './signal';
@@ -35,6 +35,8 @@ export interface FarmActions {
   setMode(mode: SpeedMode): void;
   /** Loads `id`'s files and restarts the selected environment with them. */
   changeTask(id: CreatureTaskId): void;
+  /** Restarts the selected environment with these files (an imported creature's template). */
+  evolveFiles(files: LoadedTaskFiles): void;
   showError(title: string, message: string): void;
 }
 

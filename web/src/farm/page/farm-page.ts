@@ -31,6 +31,7 @@ import { DrawScheduler } from './draw-scheduler';
 import { envTabsPanel, MAX_ENVS } from './env-tabs';
 import { errorBanner, urlProblemsNote } from './error-banner';
 import { evaluatorPanel } from './evaluator';
+import { importPanel } from './import-panel';
 import { networkPanel } from './network';
 import { parametersPanel } from './parameters';
 import { scenePanel } from './scene-panel';
@@ -62,6 +63,7 @@ function mount(container: HTMLElement): () => void {
     reset,
     setMode,
     changeTask,
+    evolveFiles: useFiles,
     showError: (title, message) => banner.show(title, message),
   };
   const ctx: FarmContext = {
@@ -88,6 +90,7 @@ function mount(container: HTMLElement): () => void {
   const charts = chartsPanel(ctx);
   const evaluator = evaluatorPanel(ctx);
   const takeHome = takeHomePanel(ctx);
+  const byo = importPanel(ctx);
 
   const view = h(
     'section',
@@ -104,6 +107,7 @@ function mount(container: HTMLElement): () => void {
         toolbar.element,
         stats,
         takeHome,
+        byo.element,
         params.element,
         h('p', { class: 'shortcuts' }, ...SHORTCUTS.flatMap(([k, what]) => [h('kbd', {}, k), ` ${what}  `])),
       ),
@@ -249,12 +253,18 @@ function mount(container: HTMLElement): () => void {
     void files(id).then(
       (f) => {
         if (ctx.disposed) return;
-        env.settings = { ...defaultSettings(f, env.settings.seed), helpers: env.settings.helpers, mode: env.settings.mode };
-        env.start(true);
-        showSelected('task');
+        useFiles(f, env);
       },
       (err: unknown) => banner.show(`Could not load the task ${id}`, err instanceof Error ? err.message : String(err)),
     );
+  }
+
+  /** Restarts `env` (the selected one) from scratch on `f`: its defaults, the same seed, helpers and speed. */
+  function useFiles(f: LoadedTaskFiles, env = ctx.selected): void {
+    if (!env || ctx.disposed) return;
+    env.settings = { ...defaultSettings(f, env.settings.seed), helpers: env.settings.helpers, mode: env.settings.mode };
+    env.start(true);
+    showSelected('task');
   }
 
   const onKey = (e: KeyboardEvent): void => {
@@ -364,6 +374,7 @@ function mount(container: HTMLElement): () => void {
     ctx.lint?.terminate();
     evaluator.destroy();
     params.destroy();
+    byo.destroy();
     scene.dispose();
     charts.destroy();
     container.classList.remove('content-wide');

@@ -1,0 +1,184 @@
+/**
+ * The farm's "Bring your own creature" card (issue 10): pick or drop a
+ * rigged `.glb` / self-contained `.gltf`; the import worker turns it into a
+ * creature (never on the main thread), the preview draws the bodies over the
+ * original mesh, the report says what was built. Merge threshold, density
+ * and joint-limit scale re-import on change; *Download creature file* saves
+ * the creature; *Evolve* starts the selected environment on a task template
+ * (stand, walk forward, raise a part). A refused file shows the importer's
+ * message and the page keeps working.
+ *
+ * The card's drop zone handles its own drops (preventDefault +
+ * stopPropagation), so a page-level file drop handler never sees them.
+ */
+import { MAX_MODEL_BYTES } from '../../protocol/import';
+import { ImportPreview } from '../../scene/import-preview';
+import { h } from '../../ui/dom';
+import { downloadFile } from '../../ui/download';
+import { ImportClient } from '../../workers/import-client';
+import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature } from '../imported-creature';
+import { setText, type FarmContext } from './context';
+
+function numberField(label: string, testid: string, value: number, min: number, max: number, step: number, title: string): { label: HTMLLabelElement; input: HTMLInputElement } {
+  const input = h('input', { testid, attrs: { type: 'number', min: String(min), max: String(max), step: String(step), value: String(value), title } });
+  return { label: h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input), input };
+}
+
+export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy(): void } {
+  const fileInput = h('input', { testid: 'import-file', attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json', 'aria-label': 'Choose a rigged glTF model' } });
+  const drop = h('div', { class: 'import-drop', testid: 'import-drop' }, h('span', {}, 'Drop a rigged .glb or .gltf here, or '), fileInput);
+  const merge = numberField('Merge threshold', 'import-merge', 0.02, 0, 0.5, 0.005, 'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent');
+  const density = numberField('Density kg/m³', 'import-density', 1000, 10, 20000, 50, 'Density of every body');
+  const limits = numberField('Joint-limit scale', 'import-limits', 1, 0.25, 4, 0.05, 'Multiplies every joint limit of the import');
+  const raiseSelect = h('select', { testid: 'import-raise', attrs: { 'aria-label': 'Part the raise template lifts' } });
+  const note = h('p', { class: 'import-note', testid: 'import-note', attrs: { 'aria-live': 'polite' } }, 'No model yet.');
+  const warnings = h('ul', { class: 'import-warnings', testid: 'import-warnings' });
+  const canvas = h('canvas', { class: 'import-preview', testid: 'import-preview' });
+  const meshBox = h('input', { testid: 'import-show-mesh', attrs: { type: 'checkbox', checked: '' } });
+  const bodiesBox = h('input', { testid: 'import-show-bodies', attrs: { type: 'checkbox', checked: '' } });
+  const templateSelect = h('select', { testid: 'import-template', attrs: { 'aria-label': 'Task template' } });
+  const evolveBtn = h('button', { class: 'btn btn-primary', testid: 'import-evolve', attrs: { type: 'button', title: 'Start the selected environment on this creature and template' } }, 'Evolve');
+  const downloadBtn = h('button', { class: 'btn', testid: 'import-download', attrs: { type: 'button' } }, 'Download creature file');
+  const result = h(
+    'div',
+    { class: 'import-result', hidden: true },
+    canvas,
+    h('div', { class: 'check-row' }, h('label', { class: 'check' }, meshBox, 'Model'), h('label', { class: 'check' }, bodiesBox, 'Bodies')),
+    h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Template'), templateSelect),
+    h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Raise part'), raiseSelect),
+    h('div', { class: 'button-row' }, evolveBtn, downloadBtn),
+  );
+  const element = h(
+    'div',
+    { class: 'import-panel', testid: 'farm-import' },
+    h('h3', { class: 'panel-title' }, 'Bring your own creature'),
+    drop,
+    h('div', { class: 'import-options' }, merge.label, density.label, limits.label),
+    note,
+    warnings,
+    result,
+  );
+
+  let client: ImportClient | null = null;
+  let preview: ImportPreview | null = null;
+  let model: { name: string; bytes: ArrayBuffer } | null = null;
+  let imported: ImportedCreature | null = null;
+  let serial = 0;
+
+  const fail = (message: string): void => {
+    note.dataset.state = 'error';
+    setText(note, message);
+    warnings.replaceChildren();
+  };
+
+  const optionsJson = (fileName: string): string => {
+    const n = (input: HTMLInputElement, fallback: number): number => (Number.isFinite(input.valueAsNumber) ? input.valueAsNumber : fallback);
+    const raise = imported && raiseSelect.value && imported.partNames.includes(raiseSelect.value) ? raiseSelect.value : undefined;
+    return JSON.stringify({ name: creatureNameFor(fileName), fileName, mergeThreshold: n(merge.input, 0.02), density: n(density.input, 1000), limitScale: n(limits.input, 1), raisePart: raise });
+  };
+
+  async function runImport(): Promise<void> {
+    if (!model) return;
+    if (!ctx.module) {
+      fail('The simulation module is still loading; try again in a moment.');
+      return;
+    }
+    client ??= new ImportClient(ctx.module);
+    const mine = ++serial;
+    note.dataset.state = 'busy';
+    setText(note, `Importing ${model.name}…`);
+    let c: ImportedCreature;
+    try {
+      // The worker takes its own copy (transferred); the preview keeps `model.bytes`.
+      c = parseImportResult(await client.run(model.bytes.slice(0), optionsJson(model.name)));
+    } catch (err) {
+      if (mine !== serial) return;
+      imported = null;
+      result.hidden = true;
+      fail(`${model.name}: ${err instanceof Error ? err.message : String(err)}`);
+      return;
+    }
+    if (mine !== serial || ctx.disposed) return;
+    imported = c;
+    const r = c.report;
+    note.dataset.state = 'ok';
+    note.dataset.parts = String(r.parts);
+    setText(note, `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`);
+    warnings.replaceChildren(...r.warnings.map((w) => h('li', {}, w)));
+    const chosenTemplate = templateSelect.value;
+    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind } }, `${t.kind === 'stand' ? 'Stand' : t.kind === 'walk' ? 'Walk forward' : `Raise ${c.raisePart}`} (${t.name})`)));
+    if (chosenTemplate) templateSelect.value = chosenTemplate;
+    raiseSelect.replaceChildren(...c.partNames.slice(1).map((p) => h('option', { attrs: { value: p } }, p)));
+    raiseSelect.value = c.raisePart;
+    result.hidden = false;
+    try {
+      preview ??= new ImportPreview(canvas);
+      await preview.show(c, model.bytes);
+      if (!preview.meshShown) setText(note, `${note.textContent ?? ''} (three.js could not draw the model itself; the bodies are shown)`);
+    } catch (err) {
+      // No WebGL: the report and the buttons still work.
+      canvas.hidden = true;
+      setText(note, `${note.textContent ?? ''} (no preview: ${err instanceof Error ? err.message : String(err)})`);
+    }
+  }
+
+  function takeFile(file: File | undefined): void {
+    if (!file) return;
+    if (file.size > MAX_MODEL_BYTES) {
+      fail(`${file.name}: ${(file.size / 2 ** 20).toFixed(1)} MiB; models over 64 MiB are refused`);
+      return;
+    }
+    void file.arrayBuffer().then(
+      (bytes) => {
+        model = { name: file.name, bytes };
+        imported = null;
+        void runImport();
+      },
+      (err: unknown) => fail(`${file.name}: could not be read (${err instanceof Error ? err.message : String(err)})`),
+    );
+  }
+
+  fileInput.addEventListener('change', () => {
+    takeFile(fileInput.files?.[0]);
+    fileInput.value = '';
+  });
+  drop.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    e.stopPropagation();
+    drop.classList.add('drag-over');
+  });
+  drop.addEventListener('dragleave', () => drop.classList.remove('drag-over'));
+  drop.addEventListener('drop', (e) => {
+    e.preventDefault();
+    e.stopPropagation();
+    drop.classList.remove('drag-over');
+    takeFile(e.dataTransfer?.files[0]);
+  });
+  for (const input of [merge.input, density.input, limits.input]) input.addEventListener('change', () => void runImport());
+  raiseSelect.addEventListener('change', () => void runImport());
+  const toggles = (): void => preview?.setVisible(meshBox.checked, bodiesBox.checked);
+  meshBox.addEventListener('change', toggles);
+  bodiesBox.addEventListener('change', toggles);
+
+  downloadBtn.addEventListener('click', () => {
+    if (imported) downloadFile(`${imported.name}.creature.json`, imported.creatureJson, 'application/json');
+  });
+  evolveBtn.addEventListener('click', () => {
+    const c = imported;
+    const t = c?.templates.find((x) => x.kind === templateSelect.value) ?? c?.templates[0];
+    if (!c || !t) return;
+    try {
+      ctx.actions.evolveFiles(templateTaskFiles(c, t));
+    } catch (err) {
+      fail(`${t.name}: ${err instanceof Error ? err.message : String(err)}`);
+    }
+  });
+
+  return {
+    element,
+    destroy() {
+      client?.terminate();
+      preview?.dispose();
+    },
+  };
+}
