@@ -7,6 +7,7 @@
 //   - the wasm-bindgen CLI of exactly the version pinned in rust/Cargo.toml,
 //   - npm packages (`npm ci` when node_modules is missing or older than the lock),
 //   - Debian's Chromium for the browser tests (--test only, apt-get),
+//   - openssl for the browser tests' HTTPS server (--test only, apt-get),
 //   - the Python .venv with the Ray bindings (--test or --python; lib/python-env.mjs).
 //
 // npm runs this before node_modules exists, so it uses Node built-ins only.
@@ -170,6 +171,16 @@ function ensureChromium() {
   if (!existsSync(CHROMIUM)) throw new StepError(`apt-get installed chromium but ${CHROMIUM} is still missing`);
 }
 
+/** openssl makes the throw-away TLS certificate of the cross-origin server in playwright/play-src.spec.ts. */
+function ensureOpenssl() {
+  if (probe('openssl', ['version']) !== null) {
+    info('openssl: present');
+    return;
+  }
+  info('openssl: missing, installing Debian\'s package');
+  aptInstall(['openssl']);
+}
+
 await runMain('setup', async () => {
   const started = Date.now();
   section(forTests ? 'setup (for tests)' : 'setup');
@@ -183,6 +194,7 @@ await runMain('setup', async () => {
   ensureWasmBindgen();
   ensureNodeModules();
   if (forTests) ensureChromium();
+  if (forTests) ensureOpenssl();
   if (forPython) ensurePythonEnv(aptInstall);
   if (!findCargoTool('wasm-bindgen')) warn('wasm-bindgen is not runnable; the WASM build will fail');
   info(`setup done in ${formatSeconds(Date.now() - started)}`);

@@ -12,6 +12,8 @@
 //!   link, a run file's champion or a genome file).
 //! - `describeRunFile`: a run file described before it is continued
 //!   (`SimEnvironment.fromRunFile`; `runFile()` writes one).
+//! - `importGltf` (import worker): a rigged glTF model as a creature, with
+//!   its report, rest pose and task templates.
 //! - `NeatPopulation` and `xorConfigJson` are re-exported from NEAT's own
 //!   bindings, so the one module the browser loads has both.
 //!
@@ -27,6 +29,7 @@ mod convert;
 mod editor;
 mod environment;
 mod helper;
+mod import;
 mod runs;
 mod share;
 
@@ -34,6 +37,7 @@ pub use batch::EvaluationBatch;
 pub use editor::{builtin_functions_json, check_evaluator, slot_names_json};
 pub use environment::SimEnvironment;
 pub use helper::SimEvaluator;
+pub use import::import_gltf;
 pub use neat::web::{xor_config_json, NeatPopulation};
 pub use runs::describe_run_file;
 pub use share::{describe_share_link, SharedCreature};
