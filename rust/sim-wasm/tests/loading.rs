@@ -50,7 +50,7 @@ fn builtin_tasks_have_the_papers_counts() {
 fn slot_names_cover_parts_joints_contacts_and_inputs() {
     let t = load_builtin_task("quadbot-stand").expect("loads");
     let names = t.slot_names();
-    assert_eq!(&names[..3], ["time", "dt", "frame"]);
+    assert_eq!(&names[..5], ["time", "dt", "frame", "effort", "frame_effort"]);
     for n in [
         "body.x",
         "body.y",
@@ -58,12 +58,15 @@ fn slot_names_cover_parts_joints_contacts_and_inputs() {
         "body.up_y",
         "body.fwd_x",
         "shin_fr.contact",
+        "shin_fr.since_contact",
         "knee_bl.angle_x",
+        "knee_bl.torque_x",
+        "knee_bl.power_z",
         "input_0",
     ] {
         assert!(t.slot_index(n).is_some(), "missing slot {n}");
     }
-    assert_eq!(names.len(), 3 + 9 * 13 + 8 * 3 + 1);
+    assert_eq!(names.len(), 5 + 9 * 14 + 8 * 9 + 1);
     assert!(t.slot_index("input_1").is_none());
 }
 

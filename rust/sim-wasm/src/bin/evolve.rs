@@ -11,7 +11,8 @@
 
 use clap::Parser;
 use sim::cli::{
-    generation_line, load_task_arg, progress_bar, variety_summary, with_threads, MappingArg,
+    gait_summary, generation_line, load_task_arg, progress_bar, variety_summary, with_threads,
+    MappingArg,
 };
 use sim::evolution::{Evolution, EvolutionTask, RunFile};
 use std::path::PathBuf;
@@ -146,10 +147,11 @@ fn champion_report(evolution: &Evolution) -> Option<String> {
         .map(|(c, met)| format!("{} {}", c.summary(), if *met { "met" } else { "NOT met" }))
         .collect();
     Some(format!(
-        "champion (generation {}, fitness {:.3}): {}",
+        "champion (generation {}, fitness {:.3}): {}\n{}",
         champion.generation,
         e.fitness,
-        conditions.join("; ")
+        conditions.join("; "),
+        gait_summary(&e.gait)
     ))
 }
 

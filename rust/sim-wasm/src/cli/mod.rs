@@ -13,5 +13,5 @@ mod tasks;
 pub use args::{with_threads, MappingArg};
 pub use fuzz::{mutate, run_target, MemoryProbe, Target, TargetReport};
 pub use progress::progress_bar;
-pub use summaries::{generation_line, variety_summary};
+pub use summaries::{gait_summary, generation_line, variety_summary};
 pub use tasks::load_task_arg;

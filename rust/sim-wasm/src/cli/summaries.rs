@@ -2,6 +2,30 @@
 //! champions' behaviours and the distances between them at the end.
 
 use crate::evolution::{flags, species_variety, Evolution, GenerationReport};
+use crate::scoring::Gait;
+
+/// A champion's gait in a few lines: the creature's figures, then one line per foot.
+pub fn gait_summary(g: &Gait) -> String {
+    let cot = g
+        .cost_of_transport
+        .map_or_else(|| "n/a (did not move)".to_string(), |c| format!("{c:.3}"));
+    let mut out = format!(
+        "gait: step frequency {:.2} Hz (max over {} feet), duty factor {:.2} (mean), mean speed {:.3} m/s over {:.2} m, effort {:.1} J, cost of transport {cot}",
+        g.step_frequency_hz,
+        g.feet.len(),
+        g.duty_factor,
+        g.mean_speed_m_s,
+        g.distance_m,
+        g.effort_j,
+    );
+    for f in &g.feet {
+        out.push_str(&format!(
+            "\n  {:<16} {:>6.2} Hz  duty {:.2}",
+            f.part, f.step_frequency_hz, f.duty_factor
+        ));
+    }
+    out
+}
 
 /// One line of statistics for a generation.
 pub fn generation_line(r: &GenerationReport) -> String {

@@ -5,13 +5,15 @@
 //! are detected after every step ([`Episode::is_broken`]); a broken episode
 //! stops stepping and the caller gives it the worst fitness.
 
+use super::broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
+use super::motor_effort::{joint_spin, pd_torque, solved_torque, MotorEffort};
 use super::motors::targets;
 use super::physics::{build, JointHandle, ANG_AXES};
 use crate::files::AngleScale;
 use crate::math::SplitMix64;
 use crate::math::{axis_angle, deg_to_rad, joint_angles};
-use crate::model::PART_FIELDS;
 use crate::model::{LoadedTask, Sensor, TaskModel};
+use crate::model::{JOINT_FIELDS, JOINT_POWER, JOINT_TORQUE, PART_FIELDS};
 use rapier3d::dynamics::RigidBodyHandle;
 use rapier3d::geometry::{ColliderHandle, Ray};
 use rapier3d::math::{Pose, Vector};
@@ -22,58 +24,6 @@ use std::sync::Arc;
 
 /// Gap (m) left under the creature's lowest point when it is placed.
 pub const SPAWN_CLEARANCE_M: f32 = 0.005;
-/// A part farther than this from the origin has flown off (m).
-pub const MAX_DISTANCE_M: f32 = 10_000.0;
-/// A part faster than this has exploded (m/s).
-pub const MAX_SPEED_M_S: f32 = 100.0;
-/// A part spinning faster than this has exploded (rad/s).
-pub const MAX_SPIN_RAD_S: f32 = 1000.0;
-
-/// Why an episode was stopped as broken.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Broken {
-    /// A part's pose or velocity became NaN/infinite (or Rapier quarantined it).
-    NonFinite {
-        /// Part name.
-        part: String,
-    },
-    /// A part moved faster than [`MAX_SPEED_M_S`] or spun faster than [`MAX_SPIN_RAD_S`].
-    TooFast {
-        /// Part name.
-        part: String,
-    },
-    /// A part flew farther than [`MAX_DISTANCE_M`].
-    TooFar {
-        /// Part name.
-        part: String,
-    },
-    /// A joint's two anchors drifted apart (the constraint gave way).
-    TornApart {
-        /// Joint name.
-        joint: String,
-    },
-    /// The controller produced a NaN output (motors would read it as the
-    /// middle of the range, hiding a broken network).
-    NonFiniteOutput {
-        /// Index of the first NaN output.
-        output: usize,
-    },
-}
-
-impl core::fmt::Display for Broken {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            Broken::NonFinite { part } => write!(f, "part '{part}' reached a non-finite state"),
-            Broken::TooFast { part } => write!(f, "part '{part}' moved or spun impossibly fast"),
-            Broken::TooFar { part } => write!(f, "part '{part}' flew off the world"),
-            Broken::TornApart { joint } => write!(f, "joint '{joint}' was torn apart"),
-            Broken::NonFiniteOutput { output } => {
-                write!(f, "the network's output {output} was NaN")
-            }
-        }
-    }
-}
-
 /// A running episode of one creature in its own physics world.
 pub struct Episode {
     task: Arc<TaskModel>,
@@ -84,6 +34,13 @@ pub struct Episode {
     angle_offsets: Vec<[f32; 3]>,
     frame: u32,
     broken: Option<Broken>,
+    /// Motor targets, torques, powers and effort (see `motor_effort.rs`).
+    effort: MotorEffort,
+    /// Per part: whether it touches the world after the last step (read
+    /// once per step: the sensors, slots and gait all see the same value).
+    contacts: Vec<bool>,
+    /// Per part: the last frame it touched the world (0 before any touch).
+    last_touch_frame: Vec<u32>,
 }
 
 impl Episode {
@@ -118,6 +75,7 @@ impl Episode {
             axis_angle(Vector::Y, deg_to_rad(s.yaw_deg) as f32),
         );
         let built = build(&m, placement, &initial, &rest);
+        let parts = built.bodies.len();
         Episode {
             task: m,
             world: built.world,
@@ -127,6 +85,10 @@ impl Episode {
             angle_offsets: built.angle_offsets,
             frame: 0,
             broken: None,
+            effort: MotorEffort::new(&rest),
+            // Before the first step there are no contacts (see `physics::build`).
+            contacts: vec![false; parts],
+            last_touch_frame: vec![0; parts],
         }
     }
 
@@ -197,6 +159,78 @@ impl Episode {
 
     /// Whether part `i` touches world geometry (ground or objects) now.
     pub fn part_contact(&self, i: usize) -> bool {
+        self.contacts.get(i).copied().unwrap_or(false)
+    }
+
+    /// Seconds since part `i` last touched the world (0 while it touches;
+    /// before its first touch, since the episode start).
+    pub fn since_contact(&self, i: usize) -> f32 {
+        let last = self.last_touch_frame.get(i).copied().unwrap_or(0);
+        self.frame.saturating_sub(last) as f32 * self.task.dt
+    }
+
+    /// Effort so far (J): Σ |torque · angular velocity| · dt over joints and frames.
+    pub fn effort_j(&self) -> f64 {
+        self.effort.effort_j
+    }
+
+    /// Effort of the last step (J).
+    pub fn frame_effort_j(&self) -> f64 {
+        self.effort.frame_effort_j
+    }
+
+    /// The positive work the motors did so far (J): Σ max(torque · angular
+    /// velocity, 0) · dt, the energy they put into the creature.
+    pub fn motor_work_j(&self) -> f64 {
+        self.effort.positive_work_j
+    }
+
+    /// The torque (N·m) joint `j`'s motor applied per axis in the last step.
+    pub fn joint_torque(&self, j: usize) -> [f32; 3] {
+        self.effort.torque.get(j).copied().unwrap_or([0.0; 3])
+    }
+
+    /// The power (W) joint `j`'s motor delivered per axis in the last step.
+    pub fn joint_power(&self, j: usize) -> [f32; 3] {
+        self.effort.power.get(j).copied().unwrap_or([0.0; 3])
+    }
+
+    /// The creature's mechanical energy (J): kinetic (linear and rotational)
+    /// plus gravitational potential (zero at y = 0) over all parts, as Rapier
+    /// computes them from its mass properties.
+    pub fn mechanical_energy_j(&self) -> f64 {
+        let g = self.world.gravity;
+        let dt = self.task.dt;
+        self.bodies
+            .iter()
+            .filter_map(|h| self.world.bodies.get(*h))
+            .map(|b| {
+                f64::from(b.kinetic_energy()) + f64::from(b.gravitational_potential_energy(dt, g))
+            })
+            .sum()
+    }
+
+    /// The creature's total mass (kg), as the physics computed it from the parts' densities.
+    pub fn total_mass_kg(&self) -> f32 {
+        self.bodies
+            .iter()
+            .filter_map(|h| self.world.bodies.get(*h))
+            .map(|b| b.mass())
+            .sum()
+    }
+
+    /// The child's angular velocity relative to the parent about joint `j`'s
+    /// three axes (the parent's joint frame), rad/s.
+    pub fn joint_spin(&self, j: usize) -> [f32; 3] {
+        self.task
+            .plan
+            .joints
+            .get(j)
+            .map_or([0.0; 3], |jp| joint_spin(&self.world, &self.bodies, jp))
+    }
+
+    /// Reads part `i`'s contacts from the narrow phase.
+    fn touches_world(&self, i: usize) -> bool {
         let Some(&ch) = self.colliders.get(i) else {
             return false;
         };
@@ -334,6 +368,52 @@ impl Episode {
                 }
             }
         }
+        if let Some(t) = self.effort.targets.get_mut(j) {
+            *t = (angle, vel);
+        }
+    }
+
+    /// Before a step: each joint's spin, and for multibody joints (Rapier
+    /// does not report their motor impulses) the torque the motor's PD law
+    /// commands for the state the step starts from.
+    fn command_torques(&mut self) {
+        for j in 0..self.task.plan.joints.len() {
+            let spin = self.joint_spin(j);
+            self.effort.spin_before[j] = spin;
+            if matches!(self.joints[j], JointHandle::Impulse(_)) {
+                continue;
+            }
+            let angles = self.joint_angles(j);
+            let jp = &self.task.plan.joints[j];
+            let (target, target_vel) = self.effort.targets[j];
+            let mut torque = [0.0f32; 3];
+            for i in (0..3).filter(|&i| jp.free[i]) {
+                torque[i] = pd_torque(&jp.motor, target[i], angles[i], target_vel[i], spin[i]);
+            }
+            self.effort.torque[j] = torque;
+        }
+    }
+
+    /// After a step: motor torques, powers and effort, contacts and touch-down times.
+    fn book_step(&mut self) {
+        let substep_s = self.task.dt / self.task.settings.solver_iterations.max(1) as f32;
+        for j in 0..self.task.plan.joints.len() {
+            let jp = &self.task.plan.joints[j];
+            if let Some(t) = solved_torque(&self.world, self.joints[j], jp, substep_s) {
+                self.effort.torque[j] = t;
+            }
+            let (before, after) = (self.effort.spin_before[j], self.joint_spin(j));
+            let torque = self.effort.torque[j];
+            self.effort.power[j] = [0, 1, 2].map(|i| torque[i] * 0.5 * (before[i] + after[i]));
+        }
+        self.effort.settle(self.task.dt);
+        for i in 0..self.contacts.len() {
+            let touch = self.touches_world(i);
+            self.contacts[i] = touch;
+            if touch {
+                self.last_touch_frame[i] = self.frame;
+            }
+        }
     }
 
     /// Advances one physics step (no-op once broken), then checks for explosions.
@@ -341,8 +421,10 @@ impl Episode {
         if self.broken.is_some() {
             return;
         }
+        self.command_torques();
         self.world.step();
         self.frame += 1;
+        self.book_step();
         self.broken = self.check_broken();
     }
 
@@ -418,19 +500,40 @@ impl Episode {
             let fwd = b.rotation() * Vector::X;
             let contact = if self.part_contact(i) { 1.0 } else { 0.0 };
             let vals = [
-                p.x, p.y, p.z, v.x, v.y, v.z, up.x, up.y, up.z, fwd.x, fwd.y, fwd.z, contact,
+                p.x,
+                p.y,
+                p.z,
+                v.x,
+                v.y,
+                v.z,
+                up.x,
+                up.y,
+                up.z,
+                fwd.x,
+                fwd.y,
+                fwd.z,
+                contact,
+                self.since_contact(i),
             ];
             debug_assert_eq!(vals.len(), PART_FIELDS.len());
             for (k, val) in vals.iter().enumerate() {
                 put(base + k, *val as f64);
             }
         }
+        put(crate::model::EFFORT_SLOT, self.effort.effort_j);
+        put(crate::model::FRAME_EFFORT_SLOT, self.effort.frame_effort_j);
         for j in 0..layout.joints {
             let a = self.joint_angles(j);
             let base = layout.joint_base(j);
             for (k, val) in a.iter().enumerate() {
                 put(base + k, *val as f64);
             }
+            let (torque, power) = (self.joint_torque(j), self.joint_power(j));
+            for k in 0..3 {
+                put(base + JOINT_TORQUE + k, torque[k] as f64);
+                put(base + JOINT_POWER + k, power[k] as f64);
+            }
+            debug_assert_eq!(JOINT_POWER + 3, JOINT_FIELDS.len());
         }
         // Sensor values are written through a small stack buffer in chunks so
         // this stays allocation-free for any input count.

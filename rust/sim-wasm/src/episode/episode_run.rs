@@ -10,11 +10,12 @@
 //! what it scores in a batch evaluation.
 
 use super::brain::Brain;
-use super::creature_world::{Broken, Episode};
+use super::broken::Broken;
+use super::creature_world::Episode;
 use crate::model::LoadedTask;
 use crate::scoring::BehaviourTracker;
 use crate::scoring::Scorer;
-use crate::scoring::SolvedTracker;
+use crate::scoring::{Gait, SolvedTracker};
 use serde::Serialize;
 
 /// What to keep of an episode besides its verdict.
@@ -61,6 +62,9 @@ pub struct EpisodeResult {
     pub scorer_non_finite: u32,
     /// The behaviour descriptor ([`crate::model::BehaviourSpec`]).
     pub behaviour: Vec<f64>,
+    /// The gait descriptors ([`crate::scoring::Gait`]): step frequency and
+    /// duty factor per foot, speed, effort, cost of transport.
+    pub gait: Gait,
     /// When recording poses: 7 floats per part per recorded frame (frame 0 =
     /// start), else empty.
     pub poses: Vec<f32>,
@@ -237,6 +241,14 @@ impl EpisodeRun {
         }
         let completed = self.ep.done() && !self.ep.is_broken() && !self.ended_early;
         let outcome = self.tracker.finish(self.task.solved_criterion(), completed);
+        let names: Vec<&str> = self
+            .task
+            .creature()
+            .parts
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect();
+        let gait = self.tracker.gait(self.task.solved_criterion(), &names);
         EpisodeResult {
             fitness: scorer.fitness(),
             frames: self.ep.frame(),
@@ -247,6 +259,7 @@ impl EpisodeRun {
             conditions_met: outcome.met,
             scorer_non_finite: scorer.non_finite_count(),
             behaviour: self.behaviour.finish(self.task.behaviour_spec()),
+            gait,
             poses: self.poses,
             activations: self.activations,
             activation_width: self.activation_width,

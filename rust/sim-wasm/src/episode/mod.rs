@@ -5,15 +5,16 @@
 //! trackers, so watch mode and batch evaluation are the same code.
 
 mod brain;
+mod broken;
 mod creature_world;
 mod episode_run;
+mod motor_effort;
 mod motors;
 mod physics;
 mod scripted;
 
 pub use brain::Brain;
-pub use creature_world::{
-    Broken, Episode, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S, SPAWN_CLEARANCE_M,
-};
+pub use broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
+pub use creature_world::{Episode, SPAWN_CLEARANCE_M};
 pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
-pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain};
+pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain, SquareBrain};

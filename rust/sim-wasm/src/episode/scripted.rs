@@ -76,6 +76,46 @@ impl Brain for ConstantBrain {
     }
 }
 
+/// Alternates between two output vectors: `first` for the first half of
+/// every period, `second` for the rest (a known step pattern for gait tests).
+#[derive(Debug, Clone)]
+pub struct SquareBrain {
+    /// Outputs of the first half period.
+    pub first: Vec<f32>,
+    /// Outputs of the second half period.
+    pub second: Vec<f32>,
+    /// Frames per period (at least 2).
+    pub period_frames: u32,
+    frame: u32,
+}
+
+impl SquareBrain {
+    /// Switches every `period_frames / 2` frames, starting with `first`.
+    pub fn new(first: Vec<f32>, second: Vec<f32>, period_frames: u32) -> Self {
+        SquareBrain {
+            first,
+            second,
+            period_frames: period_frames.max(2),
+            frame: 0,
+        }
+    }
+}
+
+impl Brain for SquareBrain {
+    fn activate(&mut self, _inputs: &[f32], outputs: &mut [f32]) {
+        let phase = self.frame % self.period_frames;
+        let src = if phase < self.period_frames / 2 {
+            &self.first
+        } else {
+            &self.second
+        };
+        for (o, v) in outputs.iter_mut().zip(src) {
+            *o = *v;
+        }
+        self.frame += 1;
+    }
+}
+
 /// Output `i` is `0.5 + amplitude · sin(2π · frequency · t + i)`, t counted in frames.
 #[derive(Debug, Clone)]
 pub struct SineBrain {

@@ -12,7 +12,7 @@
 
 use super::evolution_task::EvolutionTask;
 use crate::episode::{run_episode, EpisodeResult};
-use crate::scoring::ProgramScorer;
+use crate::scoring::{Gait, ProgramScorer};
 use fitness_lang::ProgramState;
 use neat::{Genome, Network};
 
@@ -44,6 +44,8 @@ pub struct Evaluation {
     pub conditions_met: Vec<bool>,
     /// The behaviour descriptor ([`crate::model::BehaviourSpec`]).
     pub behaviour: Vec<f64>,
+    /// The gait descriptors (step frequency, duty factor, cost of transport).
+    pub gait: Gait,
     /// When recording: 7 floats per part per frame (frame 0 = start).
     pub poses: Vec<f32>,
     /// When recording: the network's node values per frame, in the genome's
@@ -86,6 +88,7 @@ impl Evaluation {
             broken_reason: r.broken_reason,
             conditions_met: r.conditions_met,
             behaviour: r.behaviour,
+            gait: r.gait,
             poses: r.poses,
             activations: r.activations,
             activation_width: r.activation_width,

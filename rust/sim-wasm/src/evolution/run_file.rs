@@ -20,7 +20,7 @@ use crate::files::CreatureDef;
 use crate::files::{parse_json_bounded, Issue, LoadError, Source};
 use crate::files::{MotorMapping, TaskDef};
 use crate::model::LoadedTask;
-use crate::scoring::Variety;
+use crate::scoring::{Gait, Variety};
 use neat::{Genome, NeatConfig};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -64,6 +64,10 @@ pub struct ChampionEntry {
     pub solved: bool,
     /// The genome.
     pub genome: GenomeJson,
+    /// Its gait in the episode it was judged on (step frequency, duty
+    /// factor, speed, effort, cost of transport); absent in older files.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gait: Option<Gait>,
 }
 
 /// A species' champion in the last generation.
@@ -137,6 +141,19 @@ pub struct RunFile {
 #[error("no generation was evaluated, so there is no champion to save")]
 pub struct NoGenerations;
 
+/// The gait of `genome` re-run in generation `generation`'s episode (the
+/// seed it was judged with); `None` when that generation is not in the history.
+fn champion_gait(evolution: &Evolution, genome: &Genome, generation: u64) -> Option<Gait> {
+    let seed = evolution
+        .history()
+        .iter()
+        .find(|r| r.neat.generation == generation)?
+        .evaluation_seed;
+    super::genome_evaluator::evaluate(genome, evolution.task(), seed, false)
+        .ok()
+        .map(|e| e.gait)
+}
+
 /// Pairwise behaviour distances among species champions.
 pub fn species_variety(evolution: &Evolution) -> Variety {
     let descriptors: Vec<&[f64]> = evolution
@@ -157,6 +174,7 @@ impl RunFile {
         let pop = evolution.population();
         let champion = pop.champion_record().ok_or(NoGenerations)?;
         let solved = |f: u8| f & super::genome_evaluator::flags::SOLVED != 0;
+        let gait = |genome: &Genome, generation: u64| champion_gait(evolution, genome, generation);
         Ok(RunFile {
             format: RUN_FORMAT.to_string(),
             version: RUN_VERSION,
@@ -174,12 +192,14 @@ impl RunFile {
                 fitness: champion.fitness,
                 solved: solved(evolution.champion_flags()),
                 genome: GenomeJson(champion.genome.clone()),
+                gait: gait(&champion.genome, champion.generation),
             },
             first_solved: evolution.first_solved().map(|f| ChampionEntry {
                 generation: f.generation,
                 fitness: f.fitness,
                 solved: true,
                 genome: GenomeJson(f.genome.clone()),
+                gait: gait(&f.genome, f.generation),
             }),
             statistics: evolution.history().to_vec(),
             species_champions: evolution
@@ -271,9 +291,19 @@ impl RunFile {
                 Ok(())
             }
         };
+        let parts = run.creature_definition.parts.len();
+        let check_gait = |path: &str, g: &Option<Gait>| match g {
+            Some(g) if g.feet.len() > parts => Err(err(
+                &format!("{path}.gait.feet"),
+                format!("{} feet for a creature of {parts} parts", g.feet.len()),
+            )),
+            _ => Ok(()),
+        };
         check("champion.genome".to_string(), &run.champion.genome.0)?;
+        check_gait("champion", &run.champion.gait)?;
         if let Some(f) = &run.first_solved {
             check("first_solved.genome".to_string(), &f.genome.0)?;
+            check_gait("first_solved", &f.gait)?;
         }
         for (k, s) in run.species_champions.iter().enumerate() {
             check(format!("species_champions[{k}].genome"), &s.genome.0)?;

@@ -35,7 +35,7 @@ pub use native::{creatures_dir, list_tasks, load_creature, read_bounded};
 pub use share_link::{
     content_hash, FileRef, LinkError, ShareLink, LINK_VERSION, MAX_INFLATED_BYTES, MAX_LINK_CHARS,
 };
-pub use solved::{ConditionDef, SolvedDef};
+pub use solved::{ConditionDef, GaitMeasure, SolvedDef};
 pub use task::{
     AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, WorldDef, WorldObjectDef,
 };

@@ -98,6 +98,54 @@ pub enum ConditionDef {
         /// Window at the end of the episode, seconds.
         last_seconds: f64,
     },
+    /// A gait descriptor of the whole episode is at most `value` (e.g. step
+    /// frequency ≤ 3 Hz: a walk, not a scurry).
+    GaitAtMost {
+        /// Which descriptor.
+        measure: GaitMeasure,
+        /// Upper bound, in the measure's unit.
+        value: f64,
+    },
+    /// A gait descriptor of the whole episode is at least `value`.
+    GaitAtLeast {
+        /// Which descriptor.
+        measure: GaitMeasure,
+        /// Lower bound, in the measure's unit.
+        value: f64,
+    },
+}
+
+/// A gait descriptor of a whole episode (`scoring::Gait`), as solved
+/// conditions name it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GaitMeasure {
+    /// Touch-downs per second, the largest over the foot-like parts (Hz).
+    StepFrequencyHz,
+    /// Fraction of frames a foot touches the world, mean over the feet (0…1).
+    DutyFactor,
+    /// The root's horizontal displacement over the episode's seconds (m/s).
+    #[serde(rename = "mean_speed_m_s")]
+    MeanSpeedMS,
+    /// Effort / (mass · g · distance), dimensionless; undefined (the
+    /// condition fails) when the root moved less than 1 cm.
+    CostOfTransport,
+    /// Σ |motor torque · joint angular velocity| · dt over the episode (J).
+    #[serde(rename = "effort_j")]
+    EffortJ,
+}
+
+impl GaitMeasure {
+    /// The measure's name as task files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            GaitMeasure::StepFrequencyHz => "step_frequency_hz",
+            GaitMeasure::DutyFactor => "duty_factor",
+            GaitMeasure::MeanSpeedMS => "mean_speed_m_s",
+            GaitMeasure::CostOfTransport => "cost_of_transport",
+            GaitMeasure::EffortJ => "effort_j",
+        }
+    }
 }
 
 impl ConditionDef {
@@ -131,6 +179,12 @@ impl ConditionDef {
                 at_least,
                 last_seconds,
             } => format!("{slot} gains >= {at_least} in the last {last_seconds} s"),
+            ConditionDef::GaitAtMost { measure, value } => {
+                format!("{} <= {value} over the episode", measure.name())
+            }
+            ConditionDef::GaitAtLeast { measure, value } => {
+                format!("{} >= {value} over the episode", measure.name())
+            }
         }
     }
 }
@@ -218,6 +272,10 @@ impl SolvedDef {
                 } => {
                     num("at_least", *at_least)?;
                     window(*last_seconds)?;
+                }
+                ConditionDef::GaitAtMost { value, .. }
+                | ConditionDef::GaitAtLeast { value, .. } => {
+                    num("value", *value)?;
                 }
             }
         }

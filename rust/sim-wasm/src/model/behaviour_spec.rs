@@ -39,6 +39,47 @@ pub const FIXED_COMPONENTS: [&str; 7] = [
     "limbs.duty",
 ];
 
+/// What the gait descriptors need besides the slots: computed once per task.
+///
+/// Gait descriptors (`scoring::Gait`): for every *foot-like* part (a part
+/// other than the root that touches the world at least once in the
+/// episode) its step frequency (touch-downs per second) and duty factor
+/// (fraction of frames in contact); for the creature its mean speed, its
+/// effort and its cost of transport `effort / (mass · g · distance)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaitSpec {
+    /// Where the part and global slots are.
+    pub layout: SlotLayout,
+    /// Physics step, s.
+    pub dt_s: f64,
+    /// Gravity, m/s² (magnitude).
+    pub gravity_m_s2: f64,
+    /// The creature's mass, kg (Σ density × volume over the parts).
+    pub mass_kg: f64,
+}
+
+impl GaitSpec {
+    /// The gait inputs of a creature with `plan` in a world with `gravity_m_s2`.
+    pub(crate) fn new(
+        layout: SlotLayout,
+        plan: &BodyPlan,
+        dt_s: f64,
+        gravity_m_s2: f64,
+    ) -> GaitSpec {
+        let mass_kg = plan
+            .parts
+            .iter()
+            .map(|p| f64::from(p.density) * p.shape.volume_m3())
+            .sum();
+        GaitSpec {
+            layout,
+            dt_s,
+            gravity_m_s2,
+            mass_kg,
+        }
+    }
+}
+
 /// One controlled free axis: its slot and the limits that scale it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct AxisSpec {

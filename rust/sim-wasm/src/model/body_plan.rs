@@ -35,6 +35,23 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// The shape's volume (m³), the one the physics multiplies by density:
+    /// a capsule is its cylinder plus one whole sphere.
+    pub fn volume_m3(&self) -> f64 {
+        let sphere = |r: f64| 4.0 / 3.0 * core::f64::consts::PI * r * r * r;
+        match *self {
+            Shape::Box { half } => 8.0 * f64::from(half.x * half.y * half.z),
+            Shape::Capsule {
+                half_height,
+                radius,
+            } => {
+                let (h, r) = (f64::from(half_height), f64::from(radius));
+                core::f64::consts::PI * r * r * 2.0 * h + sphere(r)
+            }
+            Shape::Sphere { radius } => sphere(f64::from(radius)),
+        }
+    }
+
     fn from_def(def: &ShapeDef) -> Shape {
         match *def {
             ShapeDef::Box { size } => Shape::Box {

@@ -5,7 +5,7 @@
 //! part or joint its creature lacks is an error in the *task* file, located at
 //! the offending field.
 
-use super::behaviour_spec::BehaviourSpec;
+use super::behaviour_spec::{BehaviourSpec, GaitSpec};
 use super::body_plan::BodyPlan;
 use super::settings::PhysicsSettings;
 use super::shapes::{PartShape, ShapeInfo, DEFAULT_PALETTE};
@@ -84,6 +84,8 @@ pub(crate) struct TaskModel {
     pub tear_distance: Vec<f32>,
     /// The behaviour descriptor's layout (from the slot layout and the body plan).
     pub behaviour: BehaviourSpec,
+    /// What the gait descriptors need (layout, step, gravity, mass).
+    pub gait: GaitSpec,
 }
 
 /// A validated task with its creature, shared cheaply between episodes.
@@ -211,9 +213,16 @@ impl LoadedTask {
         let joint_names: Vec<&str> = creature.joints.iter().map(|j| j.name.as_str()).collect();
         let slot_names = layout.names(&part_names, &joint_names);
         let frames = task.frames();
-        let solved =
-            SolvedCriterion::resolve(&task.solved, "solved", &slot_names, task.dt_seconds, frames)
-                .map_err(terr)?;
+        let gait = GaitSpec::new(layout, &plan, task.dt_seconds, task.world.gravity);
+        let solved = SolvedCriterion::resolve(
+            &task.solved,
+            "solved",
+            &slot_names,
+            task.dt_seconds,
+            frames,
+            gait,
+        )
+        .map_err(terr)?;
         let statics = static_boxes(&task.world);
         let tear_distance = plan
             .joints
@@ -244,6 +253,7 @@ impl LoadedTask {
                 settings: PhysicsSettings::default(),
                 tear_distance,
                 behaviour,
+                gait,
             }),
         })
     }
@@ -261,6 +271,11 @@ impl LoadedTask {
     /// once per task, not per episode.
     pub fn behaviour_spec(&self) -> &BehaviourSpec {
         &self.inner.behaviour
+    }
+
+    /// What the gait descriptors of this task's episodes need.
+    pub fn gait_spec(&self) -> &GaitSpec {
+        &self.inner.gait
     }
 
     /// Network inputs per frame (the sensors' total width).

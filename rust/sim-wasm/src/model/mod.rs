@@ -19,13 +19,16 @@ mod solved_criterion;
 mod task_files;
 mod world;
 
-pub use behaviour_spec::{BehaviourSpec, FIXED_COMPONENTS};
+pub use behaviour_spec::{BehaviourSpec, GaitSpec, FIXED_COMPONENTS};
 pub use body_plan::{BodyPlan, JointPlan, MotorPlan, PartPlan, Shape};
 pub use loaded_task::LoadedTask;
 pub(crate) use loaded_task::{Sensor, TaskModel};
 pub use settings::{JointBackend, PhysicsSettings};
 pub use shapes::{PartShape, ShapeInfo, DEFAULT_PALETTE};
-pub use slots::{SlotLayout, GLOBAL_SLOTS, JOINT_FIELDS, PART_FIELDS};
+pub use slots::{
+    SlotLayout, EFFORT_SLOT, FRAME_EFFORT_SLOT, GLOBAL_SLOTS, JOINT_FIELDS, JOINT_POWER,
+    JOINT_TORQUE, PART_FIELDS,
+};
 pub(crate) use solved_criterion::Condition;
 pub use solved_criterion::SolvedCriterion;
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,20 +1,66 @@
 //! Slot names: the per-frame values an evaluator (and a solved criterion) may read.
 //!
-//! Layout, fixed for a task: `time`, `dt`, `frame`; then per part in creature
-//! order `<part>.x .y .z` (centre, m), `.vx .vy .vz` (m/s), `.up_x .up_y .up_z`
-//! (the part's local +y in the world), `.fwd_x .fwd_y .fwd_z` (local +x in the
-//! world) and `.contact` (1 touching the world, else 0); then per joint
-//! `<joint>.angle_x .angle_y .angle_z` (radians, Rapier's convention); then
-//! `input_0 …` (the network inputs, as the sensors read them this frame).
+//! Layout, fixed for a task: `time` (s), `dt` (s), `frame`, `effort` (J) and
+//! `frame_effort` (J); then per part in creature order `<part>.x .y .z`
+//! (centre, m), `.vx .vy .vz` (m/s), `.up_x .up_y .up_z` (the part's local +y
+//! in the world), `.fwd_x .fwd_y .fwd_z` (local +x in the world), `.contact`
+//! (1 touching the world, else 0) and `.since_contact` (s); then per joint
+//! `<joint>.angle_x .angle_y .angle_z` (radians, Rapier's convention),
+//! `.torque_x .torque_y .torque_z` (N·m) and `.power_x .power_y .power_z` (W);
+//! then `input_0 …` (the network inputs, as the sensors read them this frame).
+//!
+//! The effort slots (computed in `episode/motor_effort.rs`):
+//! - `<joint>.torque_<axis>`: the torque the joint's motor applies about that
+//!   free axis this frame, N·m: the motor's PD law `stiffness · (target angle −
+//!   angle) + damping · (target velocity − angular velocity)` on the state the
+//!   step starts from, clamped to `±max_torque`. It is the law Rapier's
+//!   force-based motor solves (implicitly, per substep); the solver's own
+//!   motor impulse is not used because Rapier writes it back only for impulse
+//!   joints and only for the last substep, so it would neither cover the
+//!   multibody backend nor the whole step. 0 on locked axes.
+//! - `<joint>.power_<axis>`: torque × the child's angular velocity relative
+//!   to the parent about that axis after the step, W (positive: the motor
+//!   drives the motion, negative: it brakes it).
+//! - `effort`: Σ over frames, joints and free axes of |power| · dt so far, J;
+//!   `frame_effort` the same for this frame only. Both 0 at frame 0.
+//! - `<part>.since_contact`: seconds since the part last touched the world
+//!   (0 while it touches). Before its first touch the clock runs from the
+//!   episode start, as if it had touched at t = 0, so the value is always a
+//!   plain, growing duration (the `contact` slot says whether it ever did).
 
 /// Slots before the per-part block.
-pub const GLOBAL_SLOTS: [&str; 3] = ["time", "dt", "frame"];
+pub const GLOBAL_SLOTS: [&str; 5] = ["time", "dt", "frame", "effort", "frame_effort"];
+/// Index of the `effort` slot (J so far).
+pub const EFFORT_SLOT: usize = 3;
+/// Index of the `frame_effort` slot (J this frame).
+pub const FRAME_EFFORT_SLOT: usize = 4;
 /// Fields of each part, in slot order.
-pub const PART_FIELDS: [&str; 13] = [
-    "x", "y", "z", "vx", "vy", "vz", "up_x", "up_y", "up_z", "fwd_x", "fwd_y", "fwd_z", "contact",
+pub const PART_FIELDS: [&str; 14] = [
+    "x",
+    "y",
+    "z",
+    "vx",
+    "vy",
+    "vz",
+    "up_x",
+    "up_y",
+    "up_z",
+    "fwd_x",
+    "fwd_y",
+    "fwd_z",
+    "contact",
+    "since_contact",
 ];
-/// Fields of each joint, in slot order.
-pub const JOINT_FIELDS: [&str; 3] = ["angle_x", "angle_y", "angle_z"];
+/// Fields of each joint, in slot order: angles (rad), motor torques (N·m),
+/// motor powers (W), each per joint axis x, y, z.
+pub const JOINT_FIELDS: [&str; 9] = [
+    "angle_x", "angle_y", "angle_z", "torque_x", "torque_y", "torque_z", "power_x", "power_y",
+    "power_z",
+];
+/// Offset of `torque_x` inside a joint's block.
+pub const JOINT_TORQUE: usize = 3;
+/// Offset of `power_x` inside a joint's block.
+pub const JOINT_POWER: usize = 6;
 
 /// Where each block of slots starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

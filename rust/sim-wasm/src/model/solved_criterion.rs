@@ -3,7 +3,8 @@
 //! indices and windows into frames, so checking them per frame is cheap
 //! (`scoring::SolvedTracker`).
 
-use crate::files::{ConditionDef, Issue, SolvedDef};
+use super::behaviour_spec::GaitSpec;
+use crate::files::{ConditionDef, GaitMeasure, Issue, SolvedDef};
 
 /// A condition resolved against a slot layout. The file's `gain` and
 /// `always` are special cases: a `GainOver` whose window is the whole
@@ -32,6 +33,12 @@ pub(crate) enum Condition {
         at_least: f64,
         window_frames: u32,
     },
+    /// A gait descriptor of the whole episode within `[min, max]`.
+    Gait {
+        measure: GaitMeasure,
+        min: f64,
+        max: f64,
+    },
 }
 
 /// A solved criterion with slot names resolved to indices.
@@ -40,16 +47,21 @@ pub struct SolvedCriterion {
     pub(crate) conditions: Vec<Condition>,
     pub(crate) slot_count: usize,
     pub(crate) frames: u32,
+    /// What the gait conditions need besides the slots.
+    pub(crate) gait: GaitSpec,
 }
 
 impl SolvedCriterion {
-    /// Resolves `def` against `slot_names`; `dt_s` and `frames` give the window lengths.
+    /// Resolves `def` against `slot_names`; `dt_s` and `frames` give the
+    /// window lengths, `gait` the creature's mass and layout for the gait
+    /// conditions.
     pub fn resolve(
         def: &SolvedDef,
         at: &str,
         slot_names: &[String],
         dt_s: f64,
         frames: u32,
+        gait: GaitSpec,
     ) -> Result<Self, Issue> {
         let find = |i: usize, field: &str, name: &str| {
             slot_names.iter().position(|s| s == name).ok_or_else(|| {
@@ -118,12 +130,23 @@ impl SolvedCriterion {
                     at_least: *at_least,
                     window_frames: window(*last_seconds),
                 },
+                ConditionDef::GaitAtMost { measure, value } => Condition::Gait {
+                    measure: *measure,
+                    min: f64::NEG_INFINITY,
+                    max: *value,
+                },
+                ConditionDef::GaitAtLeast { measure, value } => Condition::Gait {
+                    measure: *measure,
+                    min: *value,
+                    max: f64::INFINITY,
+                },
             });
         }
         Ok(SolvedCriterion {
             conditions,
             slot_count: slot_names.len(),
             frames,
+            gait,
         })
     }
 

@@ -2,6 +2,7 @@
 //! sees every frame's slot values without allocating and gives the verdict
 //! at the end; [`check_series`] does the same over recorded values.
 
+use super::gait_tracker::{gait_value, Gait, GaitTracker};
 use crate::model::{Condition, SolvedCriterion};
 use serde::Serialize;
 
@@ -23,6 +24,7 @@ pub struct SolvedTracker {
     ever_failed: Vec<bool>,
     frames_seen: u32,
     last_frame: u32,
+    gait: GaitTracker,
 }
 
 impl SolvedTracker {
@@ -36,6 +38,7 @@ impl SolvedTracker {
             ever_failed: vec![false; n],
             frames_seen: 0,
             last_frame: 0,
+            gait: GaitTracker::new(&crit.gait),
         }
     }
 
@@ -71,19 +74,36 @@ impl SolvedTracker {
                     self.latest[k] = v;
                     v.is_finite()
                 }
+                // Judged on the whole episode in `finish`.
+                Condition::Gait { .. } => true,
             };
             if !ok {
                 self.last_fail[k] = Some(frame);
                 self.ever_failed[k] = true;
             }
         }
+        self.gait.observe(&crit.gait, slots);
         self.frames_seen += 1;
         self.last_frame = frame;
+    }
+
+    /// The gait descriptors of the frames seen (`part_names` in creature order).
+    pub fn gait(&self, crit: &SolvedCriterion, part_names: &[&str]) -> Gait {
+        self.gait.finish(&crit.gait, part_names)
     }
 
     /// The verdict after the last frame.
     pub fn finish(&self, crit: &SolvedCriterion, completed: bool) -> SolvedOutcome {
         let complete = completed && self.frames_seen > 0 && self.last_frame >= crit.frames;
+        let has_gait = crit
+            .conditions
+            .iter()
+            .any(|c| matches!(c, Condition::Gait { .. }));
+        let gait = if has_gait {
+            self.gait(crit, &[])
+        } else {
+            Gait::default()
+        };
         let met: Vec<bool> = crit
             .conditions
             .iter()
@@ -99,6 +119,10 @@ impl SolvedTracker {
                         Condition::AlwaysRange { .. } => !self.ever_failed[k],
                         Condition::GainOver { at_least, .. } => {
                             !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
+                        }
+                        Condition::Gait { measure, min, max } => {
+                            let v = gait_value(measure, &gait);
+                            v >= min && v <= max
                         }
                     }
             })
@@ -127,11 +151,26 @@ pub fn check_series(crit: &SolvedCriterion, series: &[f64], completed: bool) -> 
 mod tests {
     use super::*;
     use crate::files::SolvedDef;
+    use crate::model::{GaitSpec, SlotLayout};
+
+    /// A layout with no parts: the gait conditions see no feet.
+    fn no_gait() -> GaitSpec {
+        GaitSpec {
+            layout: SlotLayout {
+                parts: 0,
+                joints: 0,
+                inputs: 0,
+            },
+            dt_s: 0.5,
+            gravity_m_s2: 9.81,
+            mass_kg: 1.0,
+        }
+    }
 
     fn crit(json: &str, frames: u32) -> SolvedCriterion {
         let def: SolvedDef = serde_json::from_str(json).expect("valid json");
         let names: Vec<String> = ["a", "b"].iter().map(|s| s.to_string()).collect();
-        SolvedCriterion::resolve(&def, "solved", &names, 0.5, frames).expect("resolves")
+        SolvedCriterion::resolve(&def, "solved", &names, 0.5, frames, no_gait()).expect("resolves")
     }
 
     #[test]
@@ -230,7 +269,8 @@ mod tests {
         let def: SolvedDef =
             serde_json::from_str(r#"{"all":[{"type":"gain","slot":"zz","at_least":1}]}"#)
                 .expect("json");
-        let e = SolvedCriterion::resolve(&def, "solved", &["a".to_string()], 0.1, 10).unwrap_err();
+        let e = SolvedCriterion::resolve(&def, "solved", &["a".to_string()], 0.1, 10, no_gait())
+            .unwrap_err();
         assert_eq!(e.path, "solved.all[0].slot");
         assert!(e.reason.contains("'zz'"));
     }
