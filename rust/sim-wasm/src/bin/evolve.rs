@@ -19,8 +19,8 @@
 
 use clap::Parser;
 use sim::cli::{
-    champion_from_file, champion_from_link, generation_line, load_task_arg, progress_bar,
-    variety_summary, with_threads, MappingArg, SavedChampion,
+    champion_from_file, champion_from_link, gait_summary, generation_line, load_task_arg,
+    progress_bar, variety_summary, with_threads, MappingArg, SavedChampion,
 };
 use sim::evolution::{Continuation, Evolution, EvolutionTask, RunFile, MAX_RUN_FILE_BYTES};
 use sim::files::read_bounded_to;
@@ -246,10 +246,11 @@ fn champion_report(evolution: &Evolution) -> Option<String> {
         .map(|(c, met)| format!("{} {}", c.summary(), if *met { "met" } else { "NOT met" }))
         .collect();
     Some(format!(
-        "champion (generation {}, fitness {:.3}): {}",
+        "champion (generation {}, fitness {:.3}): {}\n{}",
         champion.generation,
         e.fitness,
-        conditions.join("; ")
+        conditions.join("; "),
+        gait_summary(&e.gait)
     ))
 }
 

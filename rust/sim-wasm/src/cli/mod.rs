@@ -18,5 +18,5 @@ pub use champions::{champion_from_file, champion_from_link, SavedChampion};
 pub use fuzz::{mutate, run_target, MemoryProbe, Target, TargetReport};
 pub use models::{read_model, read_models, shared_models_dir};
 pub use progress::progress_bar;
-pub use summaries::{generation_line, variety_summary};
+pub use summaries::{gait_summary, generation_line, variety_summary};
 pub use tasks::load_task_arg;
