@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { clampTaskOverrides, readTaskDefaults, taskTextWithOverrides } from '../web/src/farm/task-file';
-import { CREATURE_TASK_IDS } from '../web/src/farm/tasks';
+import { CREATURE_TASK_IDS, TASKS } from '../web/src/farm/tasks';
 
 const read = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}`, import.meta.url), 'utf8');
 
@@ -15,6 +15,21 @@ describe('task files', () => {
       expect(d.evaluator).toContain('fitness');
       expect(() => JSON.parse(read(`${d.creature}.creature.json`))).not.toThrow();
     }
+  });
+
+  it('puts every task in the picker group its file names, with a solved description', () => {
+    const groups = new Set<string>();
+    for (const t of TASKS) {
+      if (t.id === 'xor') continue;
+      const d = readTaskDefaults(read(`${t.id}.task.json`), `${t.id}.task.json`);
+      expect(d.group, t.id).toBe(t.group);
+      expect(d.solvedDescription.length, t.id).toBeGreaterThan(20);
+      groups.add(d.group);
+    }
+    expect([...groups].sort()).toEqual(['challenge', 'paper']);
+    expect(() => readTaskDefaults('{"name":"x","group":"fun","creature":"y","population":3,"episode_seconds":5,"evaluator":"e"}', 'g.task.json')).toThrow(
+      /g\.task\.json: field "group"/,
+    );
   });
 
   it('reads the paper setups’ sizes', () => {

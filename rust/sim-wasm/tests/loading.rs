@@ -3,7 +3,7 @@
 mod support;
 
 use sim::files::{creatures_dir, list_tasks, load_creature};
-use sim::files::{CreatureDef, MotorMapping, TaskDef};
+use sim::files::{CreatureDef, MotorMapping, TaskDef, TaskGroup};
 use sim::model::load_builtin_task;
 use sim::model::LoadedTask;
 
@@ -16,8 +16,13 @@ fn builtin_tasks_have_the_papers_counts() {
         ("spider-walk", 10, 31, 60, 84, 4),
         ("spiderbot-stand", 16, 1, 96, 77, 2),
     ];
+    // The paper's four; the challenge tasks are checked in tests/challenge_tasks.rs.
+    let paper: Vec<String> = list_tasks(&creatures_dir())
+        .into_iter()
+        .filter(|n| load_builtin_task(n).is_ok_and(|t| t.task().group == TaskGroup::Paper))
+        .collect();
     assert_eq!(
-        list_tasks(&creatures_dir()),
+        paper,
         expected.iter().map(|e| e.0.to_string()).collect::<Vec<_>>()
     );
     for (name, joints, inputs, outputs, population, conditions) in expected {

@@ -21,6 +21,8 @@ export interface TaskDefaults {
   /** The file's `neat` overrides object (may be empty). */
   neat: Record<string, unknown>;
   solvedDescription: string;
+  /** The picker group the file says it belongs to (`paper` when absent). */
+  group: 'paper' | 'challenge';
 }
 
 /** Bounds the page enforces on its own task parameters (the Rust loader's). */
@@ -63,6 +65,8 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
   if (!isObject(neat)) throw new Error(`${file}: field "neat" must be an object`);
   const solved = o.solved;
   const solvedDescription = isObject(solved) && typeof solved.description === 'string' ? solved.description : '';
+  const group = str(o, 'group', file, 'paper');
+  if (group !== 'paper' && group !== 'challenge') throw new Error(`${file}: field "group" must be "paper" or "challenge", not "${group}"`);
   const population = num(o, 'population', file);
   if (!Number.isInteger(population)) throw new Error(`${file}: field "population" must be a whole number`);
   return {
@@ -74,6 +78,7 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
     evaluator: str(o, 'evaluator', file),
     neat: { ...neat },
     solvedDescription,
+    group,
   };
 }
 

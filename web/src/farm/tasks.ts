@@ -1,33 +1,61 @@
 /**
- * The tasks the playground offers: the four creature tasks of the paper
- * (files in `public/creatures/`) and the XOR teaching demo (its own page).
+ * The tasks the playground offers, in the picker's two groups: the paper's
+ * four creature tasks (its reproduction) and challenge tasks whose first
+ * generation does not solve them, so evolution's progress is visible (files
+ * in `public/creatures/`, each with a `group` field the tests check against
+ * this list), plus the XOR teaching demo (its own page).
  * Loading a task fetches its task file and the creature file it names,
  * relative to the page, so the site works from any folder of any host.
  */
 import { readTaskDefaults, type TaskDefaults } from './task-file';
 
 /** Identifiers of the creature tasks, as in their file names. */
-export type CreatureTaskId = 'spider-walk' | 'humanoid-arm' | 'quadbot-stand' | 'spiderbot-stand';
+export type CreatureTaskId =
+  | 'spider-walk'
+  | 'humanoid-arm'
+  | 'quadbot-stand'
+  | 'spiderbot-stand'
+  | 'quadbot-walk'
+  | 'spiderbot-walk'
+  | 'spider-walk-smooth'
+  | 'spider-steps'
+  | 'humanoid-stand';
+
+/** The picker's groups, as in the task files' `group` field; `demo` is for pages that are not task files. */
+export type TaskGroup = 'paper' | 'challenge' | 'demo';
+
+/** Headings of the picker's groups, in order. */
+export const TASK_GROUP_TITLES: Readonly<Record<TaskGroup, string>> = {
+  paper: 'Paper experiments',
+  challenge: 'Challenges (need evolution)',
+  demo: 'Demos',
+};
 
 /** One entry of the task picker. */
 export interface TaskEntry {
   id: CreatureTaskId | 'xor';
   title: string;
+  group: TaskGroup;
   /** Which section of the paper it reproduces, or what it teaches. */
   blurb: string;
 }
 
 /** The picker's entries, in order. */
 export const TASKS: readonly TaskEntry[] = [
-  { id: 'quadbot-stand', title: 'Quad bot: stand up', blurb: 'Paper §5.3 — from lying folded to standing.' },
-  { id: 'spider-walk', title: 'Spider: walk forward', blurb: 'Paper §5.1 — the 84 walking spiders.' },
-  { id: 'spiderbot-stand', title: 'Spider bot: stand up', blurb: 'Paper §5.4 — eight legs, 16 hinges.' },
-  { id: 'humanoid-arm', title: 'Humanoid: raise an arm', blurb: 'Paper §5.2 — only the right arm is driven.' },
-  { id: 'xor', title: 'XOR teaching demo', blurb: 'NEAT grows a hidden node to compute XOR.' },
+  { id: 'quadbot-stand', group: 'paper', title: 'Quad bot: stand up', blurb: 'Paper §5.3 — from lying folded to standing.' },
+  { id: 'spider-walk', group: 'paper', title: 'Spider: walk forward', blurb: 'Paper §5.1 — the 84 walking spiders.' },
+  { id: 'spiderbot-stand', group: 'paper', title: 'Spider bot: stand up', blurb: 'Paper §5.4 — eight legs, 16 hinges.' },
+  { id: 'humanoid-arm', group: 'paper', title: 'Humanoid: raise an arm', blurb: 'Paper §5.2 — only the right arm is driven.' },
+  { id: 'quadbot-walk', group: 'challenge', title: 'Quad bot: walk 3 m', blurb: 'Challenge — get up and walk a 1 m lane.' },
+  { id: 'spiderbot-walk', group: 'challenge', title: 'Spider bot: walk 3 m', blurb: 'Challenge — eight legs down a 1 m lane.' },
+  { id: 'spider-walk-smooth', group: 'challenge', title: 'Spider: walk, not scurry', blurb: 'Challenge — 2 m in slow steps.' },
+  { id: 'spider-steps', group: 'challenge', title: 'Spider: climb the steps', blurb: 'Challenge — five low steps onto a landing.' },
+  { id: 'humanoid-stand', group: 'challenge', title: 'Humanoid: keep balance', blurb: 'Challenge — every joint driven, perturbed start.' },
+  { id: 'xor', group: 'demo', title: 'XOR teaching demo', blurb: 'NEAT grows a hidden node to compute XOR.' },
 ];
 
-/** The creature task ids. */
-export const CREATURE_TASK_IDS: readonly CreatureTaskId[] = ['quadbot-stand', 'spider-walk', 'spiderbot-stand', 'humanoid-arm'];
+/** The creature task ids, in picker order. */
+export const CREATURE_TASK_IDS: readonly CreatureTaskId[] = TASKS.flatMap((t) => (t.id === 'xor' ? [] : [t.id]));
 
 /** Is `id` one of the creature tasks? */
 export function isCreatureTaskId(id: string): id is CreatureTaskId {

@@ -37,5 +37,6 @@ pub use share_link::{
 };
 pub use solved::{ConditionDef, SolvedDef};
 pub use task::{
-    AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, WorldDef, WorldObjectDef,
+    AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, TaskGroup, WorldDef,
+    WorldObjectDef,
 };

@@ -23,6 +23,9 @@ pub struct TaskDef {
     /// What the task asks for, for people.
     #[serde(default)]
     pub description: String,
+    /// Which list of the task picker shows it (default `paper`).
+    #[serde(default)]
+    pub group: TaskGroup,
     /// Name of the creature file (`quadbot` → `quadbot.creature.json`).
     pub creature: String,
     /// Episode length in seconds of simulated time.
@@ -69,6 +72,18 @@ fn default_hidden() -> u32 {
 }
 fn empty_object() -> serde_json::Value {
     serde_json::Value::Object(serde_json::Map::new())
+}
+
+/// Which group of the task picker a task belongs to: the paper's
+/// reproductions, or challenges that need evolution to be solved.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TaskGroup {
+    /// One of the NEATAnim paper's experiments, reproduced.
+    #[default]
+    Paper,
+    /// A task whose generation-0 champion does not solve it: progress is visible.
+    Challenge,
 }
 
 /// How network outputs (each in `[0, 1]`) drive the controlled joints.

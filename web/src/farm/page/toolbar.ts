@@ -1,12 +1,13 @@
 /**
- * The farm's controls (the side card's top): task, Start/Step/Reset, speed,
+ * The farm's controls (the side card's top): task (grouped: paper, challenge,
+ * demo), Start/Step/Reset, speed,
  * "follow the champion" and "3D view", the status pill with the solved note,
  * and the generation's progress. Draws the 'head' (task blurb), 'controls'
  * and 'progress' views and the solved note of 'stats'.
  */
 import { h } from '../../ui/dom';
 import type { EnvStatus } from '../env-model';
-import { isCreatureTaskId, TASKS } from '../tasks';
+import { isCreatureTaskId, TASK_GROUP_TITLES, TASKS, type TaskGroup } from '../tasks';
 import { setText, type FarmContext } from './context';
 
 const STATUS_TEXT: Record<EnvStatus, string> = {
@@ -33,7 +34,17 @@ export interface Toolbar {
 export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
   const { actions, draw } = ctx;
   const taskSelect = h('select', { testid: 'farm-task', attrs: { 'aria-label': 'Task' } });
-  for (const t of TASKS) taskSelect.append(h('option', { attrs: { value: t.id } }, t.title));
+  // One <optgroup> per group (paper, challenge, demo), in the list's order.
+  const groups = new Map<TaskGroup, HTMLElement>();
+  for (const t of TASKS) {
+    let group = groups.get(t.group);
+    if (!group) {
+      group = h('optgroup', { attrs: { label: TASK_GROUP_TITLES[t.group] } });
+      groups.set(t.group, group);
+      taskSelect.append(group);
+    }
+    group.append(h('option', { attrs: { value: t.id, title: t.blurb } }, t.title));
+  }
   const taskBlurb = h('p', { class: 'task-blurb', testid: 'farm-task-blurb' });
   const startBtn = h('button', { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } }, 'Start');
   const stepBtn = h('button', { class: 'btn', testid: 'farm-step', attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' } }, 'Step');

@@ -1,0 +1,179 @@
+//! The challenge tasks (`group: challenge`): each file loads with its
+//! creature, and its solved criterion says yes to a recorded series a person
+//! would call solved and no to one that breaks a single condition.
+//!
+//! The series are written frame by frame from a description of the motion
+//! (a walk at constant speed, a climb, a stand): every slot a condition reads
+//! is set, all others are 0.
+
+use sim::files::{list_tasks, TaskGroup};
+use sim::model::{load_builtin_task, LoadedTask};
+use sim::scoring::check_series;
+
+/// The challenge tasks with their (inputs, outputs, solved conditions).
+const CHALLENGES: [(&str, usize, usize, usize); 5] = [
+    ("humanoid-stand", 25, 60, 2),
+    ("quadbot-walk", 27, 16, 5),
+    ("spider-steps", 33, 56, 4),
+    ("spider-walk-smooth", 33, 56, 4),
+    ("spiderbot-walk", 51, 32, 5),
+];
+
+/// Slot rows for `task`: row `f` (time `f · dt`) from `value(time, slot name)`,
+/// 0 for the slots it leaves out.
+fn series(task: &LoadedTask, value: impl Fn(f64, &str) -> Option<f64>) -> Vec<f64> {
+    let names = task.slot_names();
+    let dt = task.dt() as f64;
+    let mut rows = Vec::with_capacity((task.frames() as usize + 1) * names.len());
+    for f in 0..=task.frames() {
+        let t = f as f64 * dt;
+        rows.extend(names.iter().map(|n| value(t, n).unwrap_or(0.0)));
+    }
+    rows
+}
+
+fn solved(task: &LoadedTask, rows: &[f64]) -> Vec<bool> {
+    let out = check_series(task.solved_criterion(), rows, true);
+    assert_eq!(out.solved, out.met.iter().all(|m| *m));
+    out.met
+}
+
+fn load(name: &str) -> LoadedTask {
+    load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn challenge_files_load_in_their_group() {
+    let all = list_tasks(&sim::files::creatures_dir());
+    for (name, inputs, outputs, conditions) in CHALLENGES {
+        assert!(
+            all.iter().any(|n| n == name),
+            "{name} is not a built-in task"
+        );
+        let t = load(name);
+        assert_eq!(t.task().group, TaskGroup::Challenge, "{name} group");
+        assert_eq!(t.input_count(), inputs, "{name} inputs");
+        assert_eq!(t.output_count(), outputs, "{name} outputs");
+        assert_eq!(t.solved_criterion().len(), conditions, "{name} conditions");
+        assert!(
+            t.task().solved.description.len() > 40,
+            "{name} says when it is solved"
+        );
+        sim::evolution::EvolutionTask::new(t).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    for paper in [
+        "humanoid-arm",
+        "quadbot-stand",
+        "spider-walk",
+        "spiderbot-stand",
+    ] {
+        assert_eq!(load(paper).task().group, TaskGroup::Paper, "{paper} group");
+    }
+}
+
+/// A bot that is up from 0.5 s on and walks `speed` m/s from 1 s on, at `z`, tilted to `up_y`.
+fn bot_walk(t: f64, slot: &str, speed: f64, z: f64, up_y: f64) -> Option<f64> {
+    match slot {
+        "body.x" => Some(speed * (t - 1.0).max(0.0)),
+        "body.y" => Some(if t < 0.5 { 0.15 } else { 0.28 }),
+        "body.z" => Some(z),
+        "body.up_y" => Some(up_y),
+        _ => None,
+    }
+}
+
+#[test]
+fn bot_walks_pass_only_when_far_straight_and_upright() {
+    for name in ["quadbot-walk", "spiderbot-walk"] {
+        let t = load(name);
+        let walk = |speed: f64, z: f64, up_y: f64| {
+            solved(&t, &series(&t, |time, s| bot_walk(time, s, speed, z, up_y)))
+        };
+        assert_eq!(
+            walk(0.4, 0.1, 0.97),
+            [true; 5],
+            "{name}: 3.6 m, straight, level"
+        );
+        assert!(!walk(0.3, 0.1, 0.97)[0], "{name}: 2.7 m is too short");
+        assert!(!walk(0.4, 0.6, 0.97)[2], "{name}: outside the lane");
+        assert!(!walk(0.4, 0.1, 0.8)[4], "{name}: tilted 37°");
+        // A lunge: 3.2 m in the first 5 s, then standing still.
+        let lunge = series(&t, |time, s| match s {
+            "body.x" => Some(0.8 * time.min(4.0)),
+            _ => bot_walk(time, s, 0.0, 0.0, 1.0),
+        });
+        assert_eq!(
+            solved(&t, &lunge),
+            [true, false, true, true, true],
+            "{name}: stopped"
+        );
+        // Crawling on the belly (body centre 0.15 m) the whole way.
+        let crawl = series(&t, |time, s| match s {
+            "body.y" => Some(0.15),
+            _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+        });
+        assert!(!solved(&t, &crawl)[3], "{name}: never got up");
+    }
+}
+
+#[test]
+fn smooth_spider_needs_two_metres_on_its_feet() {
+    let t = load("spider-walk-smooth");
+    let walk = |speed: f64, up_y: f64| {
+        series(&t, move |time, s| match s {
+            "thorax.x" => Some(speed * time),
+            "thorax.y" => Some(0.25),
+            "thorax.up_y" => Some(up_y),
+            _ => None,
+        })
+    };
+    assert!(solved(&t, &walk(0.25, 0.95)).iter().all(|m| *m));
+    assert!(!solved(&t, &walk(0.15, 0.95))[0], "1.5 m is too short");
+    assert!(!solved(&t, &walk(0.25, 0.4))[3], "tipped over");
+}
+
+#[test]
+fn spider_on_the_steps_must_end_on_the_landing() {
+    let t = load("spider-steps");
+    // Climbs at 0.25 m/s, rising with the 0.2 m of steps between x = 0.5 and 1.75 m.
+    let climb = |speed: f64, stand_m: f64| {
+        series(&t, move |time, s| {
+            let x = (speed * time).min(2.4);
+            let floor = ((x - 0.5) / 0.25).clamp(0.0, 5.0).floor() * 0.04;
+            match s {
+                "thorax.x" => Some(x),
+                "thorax.y" => Some(floor + stand_m),
+                "thorax.up_y" => Some(0.95),
+                _ => None,
+            }
+        })
+    };
+    assert!(solved(&t, &climb(0.25, 0.2)).iter().all(|m| *m));
+    assert!(
+        !solved(&t, &climb(0.12, 0.2))[0],
+        "still on the steps at 10 s"
+    );
+    // Wedged against the steps: far enough in x, but the thorax low.
+    assert!(
+        !solved(&t, &climb(0.25, 0.05))[1],
+        "not standing on the landing"
+    );
+}
+
+#[test]
+fn humanoid_must_stay_up_the_whole_time() {
+    let t = load("humanoid-stand");
+    let stand = |fall_at: f64| {
+        series(&t, move |time, s| match s {
+            "pelvis.y" => Some(if time < fall_at { 0.95 } else { 0.3 }),
+            "torso.up_y" => Some(if time < fall_at { 0.99 } else { 0.1 }),
+            _ => None,
+        })
+    };
+    assert_eq!(solved(&t, &stand(f64::INFINITY)), [true, true]);
+    assert_eq!(
+        solved(&t, &stand(9.5)),
+        [false, false],
+        "fell before the end"
+    );
+}
