@@ -11,8 +11,9 @@ use sim::model::{load_builtin_task, LoadedTask};
 use sim::scoring::check_series;
 
 /// The challenge tasks with their (inputs, outputs, solved conditions).
-const CHALLENGES: [(&str, usize, usize, usize); 5] = [
+const CHALLENGES: [(&str, usize, usize, usize); 6] = [
     ("humanoid-stand", 25, 60, 2),
+    ("quadbot-jump", 33, 16, 4),
     ("quadbot-walk", 27, 16, 5),
     ("spider-steps", 33, 56, 4),
     ("spider-walk-smooth", 33, 56, 4),
@@ -175,5 +176,49 @@ fn humanoid_must_stay_up_the_whole_time() {
         solved(&t, &stand(9.5)),
         [false, false],
         "fell before the end"
+    );
+}
+
+#[test]
+fn quadbot_jump_needs_the_whole_bot_up_at_once_and_a_landing() {
+    let t = load("quadbot-jump");
+    // Stands at 0.3 m with its shin centres at 0.15 m; between 1.0 and 1.4 s
+    // everything rises by `hop` m, the back shins `shin_lag` s later.
+    let jump = |hop: f64, shin_lag: f64, lands: bool| {
+        series(&t, move |time, s| {
+            let lift = |start: f64| {
+                let u = (time - start) / 0.4;
+                if (0.0..=1.0).contains(&u) {
+                    hop * 4.0 * u * (1.0 - u)
+                } else {
+                    0.0
+                }
+            };
+            let fallen = !lands && time > 2.0;
+            match s {
+                "body.y" => Some(if fallen { 0.15 } else { 0.3 + lift(1.0) }),
+                "body.up_y" => Some(if fallen { 0.5 } else { 1.0 }),
+                "body.contact" => Some(if fallen { 1.0 } else { 0.0 }),
+                _ if s.starts_with("thigh_") && s.ends_with(".y") => Some(0.3 + lift(1.0)),
+                _ if s.starts_with("shin_b") && s.ends_with(".y") => {
+                    Some(0.15 + lift(1.0 + shin_lag))
+                }
+                _ if s.starts_with("shin_f") && s.ends_with(".y") => Some(0.15 + lift(1.0)),
+                _ => None,
+            }
+        })
+    };
+    assert_eq!(solved(&t, &jump(0.15, 0.0, true)), [true; 4]);
+    // 8 cm up: the shins' centres reach 0.23 m, short of 0.24 m.
+    assert!(!solved(&t, &jump(0.08, 0.0, true))[0], "too low");
+    // The front feet come down before the back feet leave: never all up at once.
+    assert!(
+        !solved(&t, &jump(0.15, 0.4, true))[0],
+        "not all up together"
+    );
+    assert_eq!(
+        solved(&t, &jump(0.15, 0.0, false)),
+        [true, false, false, false],
+        "jumped, then fell"
     );
 }

@@ -19,7 +19,8 @@ export type CreatureTaskId =
   | 'spiderbot-walk'
   | 'spider-walk-smooth'
   | 'spider-steps'
-  | 'humanoid-stand';
+  | 'humanoid-stand'
+  | 'quadbot-jump';
 
 /** The picker's groups, as in the task files' `group` field; `demo` is for pages that are not task files. */
 export type TaskGroup = 'paper' | 'challenge' | 'demo';
@@ -50,6 +51,7 @@ export const TASKS: readonly TaskEntry[] = [
   { id: 'spiderbot-walk', group: 'challenge', title: 'Spider bot: walk 3 m', blurb: 'Challenge — eight legs down a 1 m lane.' },
   { id: 'spider-walk-smooth', group: 'challenge', title: 'Spider: walk, not scurry', blurb: 'Challenge — 2 m in slow steps.' },
   { id: 'spider-steps', group: 'challenge', title: 'Spider: climb the steps', blurb: 'Challenge — five low steps onto a landing.' },
+  { id: 'quadbot-jump', group: 'challenge', title: 'Quad bot: jump', blurb: 'Challenge — all four feet off the ground, land standing.' },
   { id: 'humanoid-stand', group: 'challenge', title: 'Humanoid: keep balance', blurb: 'Challenge — every joint driven, perturbed start.' },
   { id: 'xor', group: 'demo', title: 'XOR teaching demo', blurb: 'NEAT grows a hidden node to compute XOR.' },
 ];

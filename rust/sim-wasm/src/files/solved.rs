@@ -98,7 +98,18 @@ pub enum ConditionDef {
         /// Window at the end of the episode, seconds.
         last_seconds: f64,
     },
+    /// At some frame every listed slot is at least `value` at once (a jump:
+    /// every part's centre high enough that the whole creature is off the ground).
+    EverAbove {
+        /// Slot names, 1 to [`MAX_EVER_SLOTS`].
+        slots: Vec<String>,
+        /// Threshold.
+        value: f64,
+    },
 }
+
+/// Most slots one `ever_above` condition may list.
+pub const MAX_EVER_SLOTS: usize = 64;
 
 impl ConditionDef {
     /// The condition in a few words (`thorax.x gains >= 1.3`), for logs.
@@ -131,6 +142,9 @@ impl ConditionDef {
                 at_least,
                 last_seconds,
             } => format!("{slot} gains >= {at_least} in the last {last_seconds} s"),
+            ConditionDef::EverAbove { slots, value } => {
+                format!("{} >= {value} at once, at some frame", slots.join(", "))
+            }
         }
     }
 }
@@ -218,6 +232,15 @@ impl SolvedDef {
                 } => {
                     num("at_least", *at_least)?;
                     window(*last_seconds)?;
+                }
+                ConditionDef::EverAbove { slots, value } => {
+                    num("value", *value)?;
+                    if slots.is_empty() || slots.len() > MAX_EVER_SLOTS {
+                        return Err(Issue::new(
+                            format!("{p}.slots"),
+                            format!("{} slots; list 1 to {MAX_EVER_SLOTS}", slots.len()),
+                        ));
+                    }
                 }
             }
         }

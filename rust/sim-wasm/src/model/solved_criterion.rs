@@ -32,6 +32,11 @@ pub(crate) enum Condition {
         at_least: f64,
         window_frames: u32,
     },
+    /// Every listed slot `>= threshold` on one same frame, at least once.
+    EverAbove {
+        slots: Vec<usize>,
+        threshold: f64,
+    },
 }
 
 /// A solved criterion with slot names resolved to indices.
@@ -117,6 +122,14 @@ impl SolvedCriterion {
                     slot: find(i, "slot", slot)?,
                     at_least: *at_least,
                     window_frames: window(*last_seconds),
+                },
+                ConditionDef::EverAbove { slots, value } => Condition::EverAbove {
+                    slots: slots
+                        .iter()
+                        .enumerate()
+                        .map(|(k, s)| find(i, &format!("slots[{k}]"), s))
+                        .collect::<Result<_, _>>()?,
+                    threshold: *value,
                 },
             });
         }

@@ -21,6 +21,8 @@ pub struct SolvedTracker {
     latest: Vec<f64>,
     last_fail: Vec<Option<u32>>,
     ever_failed: Vec<bool>,
+    /// Per condition: an `EverAbove` has been met on some frame.
+    reached: Vec<bool>,
     frames_seen: u32,
     last_frame: u32,
 }
@@ -34,6 +36,7 @@ impl SolvedTracker {
             latest: vec![0.0; n],
             last_fail: vec![None; n],
             ever_failed: vec![false; n],
+            reached: vec![false; n],
             frames_seen: 0,
             last_frame: 0,
         }
@@ -43,8 +46,8 @@ impl SolvedTracker {
     pub fn observe(&mut self, crit: &SolvedCriterion, frame: u32, slots: &[f64]) {
         let get = |i: usize| slots.get(i).copied().unwrap_or(f64::NAN);
         for (k, c) in crit.conditions.iter().enumerate() {
-            let ok = match *c {
-                Condition::Hold {
+            let ok = match c {
+                &Condition::Hold {
                     slot,
                     other,
                     threshold,
@@ -53,12 +56,19 @@ impl SolvedTracker {
                     let base = other.map_or(0.0, get);
                     get(slot) >= base + threshold
                 }
-                Condition::HoldRange { slot, min, max, .. }
-                | Condition::AlwaysRange { slot, min, max } => {
+                &Condition::HoldRange { slot, min, max, .. }
+                | &Condition::AlwaysRange { slot, min, max } => {
                     let v = get(slot);
                     v >= min && v <= max
                 }
-                Condition::GainOver {
+                Condition::EverAbove { slots, threshold } => {
+                    // Never a failure: it only has to happen once.
+                    if slots.iter().all(|&s| get(s) >= *threshold) {
+                        self.reached[k] = true;
+                    }
+                    true
+                }
+                &Condition::GainOver {
                     slot,
                     window_frames,
                     ..
@@ -100,6 +110,7 @@ impl SolvedTracker {
                         Condition::GainOver { at_least, .. } => {
                             !self.ever_failed[k] && self.latest[k] - self.initial[k] >= at_least
                         }
+                        Condition::EverAbove { .. } => self.reached[k],
                     }
             })
             .collect();
@@ -223,6 +234,26 @@ mod tests {
         assert!(!check_series(&c, &[0.0, 0.0, 0.0, 0.0, 1.05, 1.0], true).solved);
         // NaN never satisfies a condition.
         assert!(!check_series(&c, &[0.0, 0.0, 0.0, 0.0, f64::NAN, 1.0], true).solved);
+    }
+
+    #[test]
+    fn ever_above_needs_every_slot_high_on_one_frame() {
+        let c = crit(
+            r#"{"all":[{"type":"ever_above","slots":["a","b"],"value":1.0}]}"#,
+            3,
+        );
+        // Frame 2: both at least 1 at once (after a and b were high on different frames).
+        assert!(check_series(&c, &[0.0, 0.0, 1.5, 0.5, 1.0, 1.2, 0.0, 0.0], true).solved);
+        // a and b high, but never together.
+        assert!(!check_series(&c, &[0.0, 0.0, 1.5, 0.5, 0.5, 1.5, 0.0, 0.0], true).solved);
+        assert!(!check_series(&c, &[0.0, 0.0, 1.5, f64::NAN, 0.5, 1.5, 0.0, 0.0], true).solved);
+        let empty: SolvedDef =
+            serde_json::from_str(r#"{"all":[{"type":"ever_above","slots":[],"value":1}]}"#)
+                .expect("json");
+        assert_eq!(
+            empty.check("solved", 10.0).unwrap_err().path,
+            "solved.all[0].slots"
+        );
     }
 
     #[test]
