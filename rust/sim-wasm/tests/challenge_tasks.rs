@@ -14,10 +14,10 @@ use sim::scoring::check_series;
 const CHALLENGES: [(&str, usize, usize, usize); 6] = [
     ("humanoid-stand", 25, 60, 2),
     ("quadbot-jump", 33, 16, 4),
-    ("quadbot-walk", 27, 16, 5),
+    ("quadbot-walk", 27, 16, 6),
     ("spider-steps", 33, 56, 4),
-    ("spider-walk-smooth", 33, 56, 4),
-    ("spiderbot-walk", 51, 32, 5),
+    ("spider-walk-smooth", 33, 56, 6),
+    ("spiderbot-walk", 51, 32, 6),
 ];
 
 /// Slot rows for `task`: row `f` (time `f · dt`) from `value(time, slot name)`,
@@ -72,9 +72,11 @@ fn challenge_files_load_in_their_group() {
     }
 }
 
-/// A bot that is up from 0.5 s on and walks `speed` m/s from 1 s on, at `z`, tilted to `up_y`.
+/// A bot that is up from 0.5 s on and walks `speed` m/s from 1 s on, at `z`,
+/// tilted to `up_y`, its front right shin stepping at 1 Hz (down 0.6 s of each second).
 fn bot_walk(t: f64, slot: &str, speed: f64, z: f64, up_y: f64) -> Option<f64> {
     match slot {
+        "shin_fr.contact" => Some(if t.fract() < 0.6 { 1.0 } else { 0.0 }),
         "body.x" => Some(speed * (t - 1.0).max(0.0)),
         "body.y" => Some(if t < 0.5 { 0.15 } else { 0.28 }),
         "body.z" => Some(z),
@@ -92,7 +94,7 @@ fn bot_walks_pass_only_when_far_straight_and_upright() {
         };
         assert_eq!(
             walk(0.4, 0.1, 0.97),
-            [true; 5],
+            [true; 6],
             "{name}: 3.6 m, straight, level"
         );
         assert!(!walk(0.3, 0.1, 0.97)[0], "{name}: 2.7 m is too short");
@@ -105,8 +107,22 @@ fn bot_walks_pass_only_when_far_straight_and_upright() {
         });
         assert_eq!(
             solved(&t, &lunge),
-            [true, false, true, true, true],
+            [true, false, true, true, true, true],
             "{name}: stopped"
+        );
+        // The same walk with a back shin chattering on the ground (down every 4th frame: 15 Hz).
+        let chatter = series(&t, |time, s| match s {
+            "shin_br.contact" => Some(if (time * 60.0).round() as u64 % 4 == 0 {
+                1.0
+            } else {
+                0.0
+            }),
+            _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+        });
+        assert_eq!(
+            solved(&t, &chatter),
+            [true, true, true, true, true, false],
+            "{name}: a 15 Hz foot is a scurry"
         );
         // Crawling on the belly (body centre 0.15 m) the whole way.
         let crawl = series(&t, |time, s| match s {

@@ -3,7 +3,8 @@
 //! indices and windows into frames, so checking them per frame is cheap
 //! (`scoring::SolvedTracker`).
 
-use crate::files::{ConditionDef, Issue, SolvedDef};
+use super::behaviour_spec::GaitSpec;
+use crate::files::{ConditionDef, GaitMeasure, Issue, SolvedDef};
 
 /// A condition resolved against a slot layout. The file's `gain` and
 /// `always` are special cases: a `GainOver` whose window is the whole
@@ -37,6 +38,12 @@ pub(crate) enum Condition {
         slots: Vec<usize>,
         threshold: f64,
     },
+    /// A gait descriptor of the whole episode within `[min, max]`.
+    Gait {
+        measure: GaitMeasure,
+        min: f64,
+        max: f64,
+    },
 }
 
 /// A solved criterion with slot names resolved to indices.
@@ -45,16 +52,21 @@ pub struct SolvedCriterion {
     pub(crate) conditions: Vec<Condition>,
     pub(crate) slot_count: usize,
     pub(crate) frames: u32,
+    /// What the gait conditions need besides the slots.
+    pub(crate) gait: GaitSpec,
 }
 
 impl SolvedCriterion {
-    /// Resolves `def` against `slot_names`; `dt_s` and `frames` give the window lengths.
+    /// Resolves `def` against `slot_names`; `dt_s` and `frames` give the
+    /// window lengths, `gait` the creature's mass and layout for the gait
+    /// conditions.
     pub fn resolve(
         def: &SolvedDef,
         at: &str,
         slot_names: &[String],
         dt_s: f64,
         frames: u32,
+        gait: GaitSpec,
     ) -> Result<Self, Issue> {
         let find = |i: usize, field: &str, name: &str| {
             slot_names.iter().position(|s| s == name).ok_or_else(|| {
@@ -131,12 +143,23 @@ impl SolvedCriterion {
                         .collect::<Result<_, _>>()?,
                     threshold: *value,
                 },
+                ConditionDef::GaitAtMost { measure, value } => Condition::Gait {
+                    measure: *measure,
+                    min: f64::NEG_INFINITY,
+                    max: *value,
+                },
+                ConditionDef::GaitAtLeast { measure, value } => Condition::Gait {
+                    measure: *measure,
+                    min: *value,
+                    max: f64::INFINITY,
+                },
             });
         }
         Ok(SolvedCriterion {
             conditions,
             slot_count: slot_names.len(),
             frames,
+            gait,
         })
     }
 
