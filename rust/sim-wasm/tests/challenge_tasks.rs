@@ -13,11 +13,11 @@ use sim::scoring::check_series;
 /// The challenge tasks with their (inputs, outputs, solved conditions).
 const CHALLENGES: [(&str, usize, usize, usize); 6] = [
     ("humanoid-stand", 25, 60, 2),
-    ("quadbot-jump", 33, 16, 4),
-    ("quadbot-walk", 27, 16, 6),
+    ("quadbot-jump", 33, 16, 8),
+    ("quadbot-walk", 27, 16, 11),
     ("spider-steps", 33, 56, 4),
     ("spider-walk-smooth", 33, 56, 6),
-    ("spiderbot-walk", 51, 32, 6),
+    ("spiderbot-walk", 51, 32, 15),
 ];
 
 /// Slot rows for `task`: row `f` (time `f · dt`) from `value(time, slot name)`,
@@ -85,32 +85,49 @@ fn bot_walk(t: f64, slot: &str, speed: f64, z: f64, up_y: f64) -> Option<f64> {
     }
 }
 
+/// The indices of the conditions that did not hold.
+fn failed(met: &[bool]) -> Vec<usize> {
+    (0..met.len()).filter(|&k| !met[k]).collect()
+}
+
 #[test]
-fn bot_walks_pass_only_when_far_straight_and_upright() {
+fn bot_walks_pass_only_when_far_straight_upright_and_stepping() {
+    // Conditions in file order: 0 gain, 1 gain in the last 5 s, 2 lane, 3 height,
+    // 4 level, 5 step frequency, 6 duty factor, 7.. each foot down every 1.5 s.
     for name in ["quadbot-walk", "spiderbot-walk"] {
         let t = load(name);
         let walk = |speed: f64, z: f64, up_y: f64| {
             solved(&t, &series(&t, |time, s| bot_walk(time, s, speed, z, up_y)))
         };
         assert_eq!(
-            walk(0.4, 0.1, 0.97),
-            [true; 6],
+            failed(&walk(0.4, 0.1, 0.97)),
+            [0usize; 0],
             "{name}: 3.6 m, straight, level"
         );
-        assert!(!walk(0.3, 0.1, 0.97)[0], "{name}: 2.7 m is too short");
-        assert!(!walk(0.4, 0.6, 0.97)[2], "{name}: outside the lane");
-        assert!(!walk(0.4, 0.1, 0.8)[4], "{name}: tilted 37°");
+        assert_eq!(
+            failed(&walk(0.3, 0.1, 0.97)),
+            [0],
+            "{name}: 2.7 m is too short"
+        );
+        assert_eq!(
+            failed(&walk(0.4, 0.6, 0.97)),
+            [2],
+            "{name}: outside the lane"
+        );
+        assert_eq!(failed(&walk(0.4, 0.1, 0.8)), [4], "{name}: tilted 37°");
         // A lunge: 3.2 m in the first 5 s, then standing still.
         let lunge = series(&t, |time, s| match s {
             "body.x" => Some(0.8 * time.min(4.0)),
             _ => bot_walk(time, s, 0.0, 0.0, 1.0),
         });
-        assert_eq!(
-            solved(&t, &lunge),
-            [true, false, true, true, true, true],
-            "{name}: stopped"
-        );
-        // The same walk with a back shin chattering on the ground (down every 4th frame: 15 Hz).
+        assert_eq!(failed(&solved(&t, &lunge)), [1], "{name}: stopped");
+        // Crawling on the belly (body centre 0.15 m) the whole way.
+        let crawl = series(&t, |time, s| match s {
+            "body.y" => Some(0.15),
+            _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+        });
+        assert_eq!(failed(&solved(&t, &crawl)), [3], "{name}: never got up");
+        // A back shin chattering on the ground (down every 4th frame: 15 Hz).
         let chatter = series(&t, |time, s| match s {
             "shin_br.contact" => Some(if (time * 60.0).round() as u64 % 4 == 0 {
                 1.0
@@ -120,16 +137,34 @@ fn bot_walks_pass_only_when_far_straight_and_upright() {
             _ => bot_walk(time, s, 0.4, 0.0, 1.0),
         });
         assert_eq!(
-            solved(&t, &chatter),
-            [true, true, true, true, true, false],
+            failed(&solved(&t, &chatter)),
+            [5],
             "{name}: a 15 Hz foot is a scurry"
         );
-        // Crawling on the belly (body centre 0.15 m) the whole way.
-        let crawl = series(&t, |time, s| match s {
-            "body.y" => Some(0.15),
+        // Sliding: a second foot that never leaves the ground.
+        let slide = series(&t, |time, s| match s {
+            "shin_bl.contact" => Some(if time > 0.0 { 1.0 } else { 0.0 }),
             _ => bot_walk(time, s, 0.4, 0.0, 1.0),
         });
-        assert!(!solved(&t, &crawl)[3], "{name}: never got up");
+        assert_eq!(
+            failed(&solved(&t, &slide)),
+            [6],
+            "{name}: feet dragged, not lifted"
+        );
+        // A leg held up for the last 5 s.
+        let held = series(&t, |time, s| match s {
+            "shin_fl.since_contact" => Some((time - 5.0).max(0.0)),
+            _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+        });
+        let fl = 7 + t
+            .task()
+            .solved
+            .all
+            .iter()
+            .skip(7)
+            .position(|c| c.summary().starts_with("0 <= shin_fl.since_contact"))
+            .expect("a condition on shin_fl");
+        assert_eq!(failed(&solved(&t, &held)), [fl], "{name}: a leg held up");
     }
 }
 
@@ -215,6 +250,10 @@ fn quadbot_jump_needs_the_whole_bot_up_at_once_and_a_landing() {
                 "body.y" => Some(if fallen { 0.15 } else { 0.3 + lift(1.0) }),
                 "body.up_y" => Some(if fallen { 0.5 } else { 1.0 }),
                 "body.contact" => Some(if fallen { 1.0 } else { 0.0 }),
+                _ if s.starts_with("shin_") && s.ends_with(".contact") => {
+                    let down = !fallen && lift(1.0) == 0.0 && lift(1.0 + shin_lag) == 0.0;
+                    Some(if down { 1.0 } else { 0.0 })
+                }
                 _ if s.starts_with("thigh_") && s.ends_with(".y") => Some(0.3 + lift(1.0)),
                 _ if s.starts_with("shin_b") && s.ends_with(".y") => {
                     Some(0.15 + lift(1.0 + shin_lag))
@@ -224,17 +263,17 @@ fn quadbot_jump_needs_the_whole_bot_up_at_once_and_a_landing() {
             }
         })
     };
-    assert_eq!(solved(&t, &jump(0.15, 0.0, true)), [true; 4]);
-    // 8 cm up: the shins' centres reach 0.23 m, short of 0.24 m.
-    assert!(!solved(&t, &jump(0.08, 0.0, true))[0], "too low");
+    assert_eq!(solved(&t, &jump(0.35, 0.0, true)), [true; 8]);
+    // 25 cm up: the shins' centres reach 0.40 m, short of 0.44 m.
+    assert!(!solved(&t, &jump(0.25, 0.0, true))[0], "too low");
     // The front feet come down before the back feet leave: never all up at once.
     assert!(
-        !solved(&t, &jump(0.15, 0.4, true))[0],
+        !solved(&t, &jump(0.35, 0.4, true))[0],
         "not all up together"
     );
     assert_eq!(
-        solved(&t, &jump(0.15, 0.0, false)),
-        [true, false, false, false],
+        solved(&t, &jump(0.35, 0.0, false)),
+        [true, false, false, false, false, false, false, false],
         "jumped, then fell"
     );
 }
