@@ -33,6 +33,11 @@ pub(crate) enum Condition {
         at_least: f64,
         window_frames: u32,
     },
+    /// Every listed slot `>= threshold` on one same frame, at least once.
+    EverAbove {
+        slots: Vec<usize>,
+        threshold: f64,
+    },
     /// A gait descriptor of the whole episode within `[min, max]`.
     Gait {
         measure: GaitMeasure,
@@ -129,6 +134,14 @@ impl SolvedCriterion {
                     slot: find(i, "slot", slot)?,
                     at_least: *at_least,
                     window_frames: window(*last_seconds),
+                },
+                ConditionDef::EverAbove { slots, value } => Condition::EverAbove {
+                    slots: slots
+                        .iter()
+                        .enumerate()
+                        .map(|(k, s)| find(i, &format!("slots[{k}]"), s))
+                        .collect::<Result<_, _>>()?,
+                    threshold: *value,
                 },
                 ConditionDef::GaitAtMost { measure, value } => Condition::Gait {
                     measure: *measure,
