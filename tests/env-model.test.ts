@@ -91,3 +91,28 @@ describe('environment model', () => {
     expect(m.status).toBe('failed');
   });
 });
+
+function modelWith(generations: number): EnvModel {
+  const m = new EnvModel(1, setup, 'turbo', 'e');
+  for (let g = 0; g < generations; g += 1) m.applyGeneration(report(g, g === 2 ? 1 : 0));
+  return m;
+}
+
+describe('saved run history', () => {
+  it('a restored history draws the same series and numbers as the run it was saved from', () => {
+    const original = modelWith(5);
+    const resumed = new EnvModel(2, setup, 'turbo', 'e');
+    resumed.restoreHistory(structuredClone(original.history()));
+    expect(resumed.fitness.snapshot()).toEqual(original.fitness.snapshot());
+    expect(resumed.species.stacked(12)).toEqual(original.species.stacked(12));
+    expect(resumed.solvedAt).toBe(1);
+    expect(resumed.last).toEqual(original.last);
+    expect(resumed.generation).toBe(5);
+    expect(resumed.generationsDone).toBe(0);
+    // Continuing both gives the same series.
+    for (const m of [original, resumed]) m.applyGeneration(report(5));
+    expect(resumed.fitness.snapshot()).toEqual(original.fitness.snapshot());
+    expect(resumed.species.stacked(12)).toEqual(original.species.stacked(12));
+  });
+
+});

@@ -18,6 +18,7 @@ const init: EnvInit = {
   mode: 'turbo',
   visible: true,
   from: null,
+  restore: null,
 };
 
 const report: GenerationReport = {
@@ -60,9 +61,15 @@ describe('main ↔ environment messages', () => {
     expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 24 })).toBe(false);
     expect(isEnvInit({ ...init, from: { payload: 7 } })).toBe(false);
     expect(isEnvInit({ ...init, from: { payload: 'AAAA', builtinTaskJson: '{}', builtinCreatureJson: '{}' } })).toBe(true);
+    expect(isEnvInit({ ...init, restore: new Uint8Array([67, 70, 83, 69]) })).toBe(true);
+    expect(isEnvInit({ ...init, restore: [67, 70, 83, 69] })).toBe(false);
+    expect(isEnvInit({ ...init, restore: undefined })).toBe(false);
     expect(isEnvToMain({ type: 'env/share-result', envId: 1, requestId: 1, payload: 'abc', generation: 0, error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: [1], generation: 0, error: '' })).toBe(false);
+    expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: new Uint8Array(4), error: '' })).toBe(true);
+    expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: -1, bytes: new Uint8Array(4), error: '' })).toBe(false);
+    expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: 'AAAA', error: '' })).toBe(false);
   });
 
   it('bounds what an environment starts from', () => {

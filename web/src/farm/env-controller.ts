@@ -10,9 +10,10 @@
 import { EnvClient } from '../workers/env-client';
 import type { ChampionReplay, EnvToMain, ExportFps } from '../protocol/env';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
-import { EnvModel } from './env-model';
+import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from './part-shapes';
+import { newRunId } from './saved-runs';
 import { taskTextWithOverrides, type TaskOverrides } from './task-file';
 import type { LoadedTaskFiles } from './tasks';
 
@@ -28,7 +29,9 @@ export type EnvEvent =
   | 'evaluator'
   | 'neat'
   | 'error'
-  | 'ready';
+  | 'ready'
+  /** A new checkpoint (after every generation), for the page to save. */
+  | 'checkpoint';
 
 /** Settings an environment is (re)started with. */
 export interface EnvSettings {
@@ -41,6 +44,17 @@ export interface EnvSettings {
   mode: SpeedMode;
   /** *Evolve from this*: a share-link payload seeding the first population ('' for none). */
   fromLink: string;
+  /** *Resume run*: a saved run to continue instead of starting from the seed (null for none). */
+  resume: ResumeFrom | null;
+}
+
+/** A saved run to continue: its checkpoint, the texts it ran on, its charts' history. */
+export interface ResumeFrom {
+  runId: string;
+  checkpoint: Uint8Array;
+  taskJson: string;
+  creatureJson: string;
+  history: RunHistory;
 }
 
 /** A finished Share or Export request. */
@@ -72,6 +86,13 @@ export class EnvController {
   initial: { generation: number; species: Uint32Array; poses: Float32Array } | null = null;
   replay: ChampionReplay | null = null;
   network: NetworkView | null = null;
+  /**
+   * The run's id in the saved runs: new for every start from the seed, the
+   * saved one's when resumed, so its saves overwrite the same record.
+   */
+  runId = '';
+  /** The last checkpoint (awaiting `generation`); `error` when the worker could not write it. */
+  checkpoint: { generation: number; bytes: Uint8Array; error: string } | null = null;
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
   neatStatus: { error: string; fromGeneration: number } | null = null;
   private client: EnvClient | null = null;
@@ -121,10 +142,13 @@ export class EnvController {
     this.network = null;
     this.shapes = null;
     this.neatStatus = null;
+    this.checkpoint = null;
     const s = this.settings;
+    this.runId = s.resume?.runId ?? newRunId();
+    if (s.resume) this.model.restoreHistory(s.resume.history);
     let taskJson: string;
     try {
-      taskJson = this.taskJson;
+      taskJson = s.resume ? s.resume.taskJson : this.taskJson;
     } catch (err) {
       this.model.applyError('preparing the task file', err instanceof Error ? err.message : String(err), true);
       this.notify(this, 'error');
@@ -134,14 +158,15 @@ export class EnvController {
       {
         envId: this.id,
         module: this.module,
-        task: { name: s.files.id, taskJson, creatureJson: s.files.creatureJson },
+        task: { name: s.files.id, taskJson, creatureJson: s.resume ? s.resume.creatureJson : s.files.creatureJson },
         seed: s.seed,
         evaluator: s.evaluator,
         neatOverridesJson: neatOverridesJson(s.files.defaults.neat, s.neat),
         helpers: s.helpers,
         mode: s.mode,
         visible,
-        from: s.fromLink ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
+        from: s.fromLink && !s.resume ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
+        restore: s.resume ? s.resume.checkpoint : null,
       },
       (msg) => this.receive(msg),
     );
@@ -317,6 +342,10 @@ export class EnvController {
         break;
       case 'env/export-result':
         this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation });
+        break;
+      case 'env/checkpoint':
+        this.checkpoint = { generation: msg.generation, bytes: msg.bytes, error: msg.error };
+        this.notify(this, 'checkpoint');
         break;
       case 'env/error':
         m.applyError(msg.during, msg.message, msg.fatal);

@@ -8,8 +8,8 @@
  */
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
 import type { EnvInfo, GenerationReport } from '../protocol/env';
-import type { EvaluatorDiagnostic, SpeedMode } from '../protocol/views';
-import { SpeciesHistory } from './species-history';
+import type { EvaluatorDiagnostic, FitnessHistory, SpeedMode } from '../protocol/views';
+import { SpeciesHistory, type SpeciesSizes } from './species-history';
 import type { CreatureTaskId } from './tasks';
 
 /** Where an environment is. */
@@ -51,6 +51,18 @@ export interface RecentGeneration {
   workers: number;
   /** performance.now() when the report reached the page (ms). */
   at: number;
+}
+
+/**
+ * What the charts and numbers of a run are drawn from, as saved with its
+ * checkpoint: a resumed run shows its whole past, not only what follows.
+ */
+export interface RunHistory {
+  fitness: FitnessHistory;
+  species: SpeciesSizes[];
+  solvedAt: number | null;
+  /** The last finished generation's report (the stats tiles), null before the first. */
+  last: GenerationReport | null;
 }
 
 export class EnvModel {
@@ -139,6 +151,25 @@ export class EnvModel {
       workers: r.workers,
     };
     this.progress = 0;
+  }
+
+  /** The run's history, for saving it (copies of the series; reports are never changed once received). */
+  history(): RunHistory {
+    return { fitness: this.fitness.snapshot(), species: this.species.snapshot(), solvedAt: this.solvedAt, last: this.last };
+  }
+
+  /**
+   * Takes a saved run's history before its environment reports ready, so
+   * the charts continue it; `generationsDone` stays at 0 (none were run by
+   * this page).
+   */
+  restoreHistory(h: RunHistory): void {
+    const { generations, best, mean } = h.fitness;
+    generations.forEach((g, i) => this.fitness.push(g, best[i] as number, mean[i] as number));
+    for (const e of h.species) this.species.pushSizes(e);
+    this.solvedAt = h.solvedAt;
+    this.last = h.last;
+    if (h.last) this.generation = h.last.generation + 1;
   }
 
   /** The result of handing an evaluator to the environment. */

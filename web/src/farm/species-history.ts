@@ -9,11 +9,14 @@
 import type { SpeciesReport } from '../protocol/views';
 import type { StackedBand, StackedSpecies } from '../ui/charts';
 
-interface Entry {
+/** One generation's species sizes (what a saved run keeps of them). */
+export interface SpeciesSizes {
   generation: number;
   /** [species id, size] pairs. */
   sizes: Array<[number, number]>;
 }
+
+type Entry = SpeciesSizes;
 
 export class SpeciesHistory {
   private entries: Entry[] = [];
@@ -24,7 +27,12 @@ export class SpeciesHistory {
 
   /** Adds one generation's species. */
   push(generation: number, species: readonly SpeciesReport[]): void {
-    this.entries.push({ generation, sizes: species.map((s) => [s.id, s.size]) });
+    this.pushSizes({ generation, sizes: species.map((s) => [s.id, s.size]) });
+  }
+
+  /** Adds one generation's sizes as `snapshot` gave them (a resumed run's history). */
+  pushSizes(entry: SpeciesSizes): void {
+    this.entries.push({ generation: entry.generation, sizes: entry.sizes.map(([id, size]) => [id, size]) });
     if (this.entries.length > this.capacity) {
       const n = this.entries.length;
       this.entries = this.entries.filter((_, i) => (n - 1 - i) % 2 === 0);
@@ -33,6 +41,11 @@ export class SpeciesHistory {
 
   get length(): number {
     return this.entries.length;
+  }
+
+  /** A copy of what is kept, oldest first (for saving the run). */
+  snapshot(): SpeciesSizes[] {
+    return this.entries.map((e) => ({ generation: e.generation, sizes: e.sizes.map(([id, size]) => [id, size]) }));
   }
 
   /** Stacked bands with at most `maxBands` species of their own (by total members over the kept run). */

@@ -4,7 +4,7 @@
  * can change the page's state.
  */
 import type { SceneStats } from '../protocol/render';
-import type { SpeedMode } from '../protocol/views';
+import type { FitnessHistory, SpeedMode } from '../protocol/views';
 import type { EnvStatus, RecentGeneration } from './env-model';
 
 /** The browser tests' and the benchmark's read-only view of the page. */
@@ -33,6 +33,10 @@ export interface FarmHooks {
     error: string | null;
     /** Started from a shared champion (*Evolve from this*). */
     seeded: boolean;
+    /** The run's id in the saved runs. */
+    runId: string;
+    /** Best and mean fitness per generation as the chart has them (a resumed run's past included). */
+    history: FitnessHistory;
   }>;
   readonly chartPoints: number;
   readonly scene: SceneStats;

@@ -22,7 +22,8 @@
  *                `env/poses` (watch mode: one transferable Float32Array per frame
  *                holding every creature's parts), `env/replay` (turbo: the last
  *                finished generation's champion, recorded frames), the answers
- *                `env/evaluator-result` and `env/neat-result`, and `env/error`.
+ *                `env/evaluator-result` and `env/neat-result`, `env/checkpoint` (after
+ *                every generation: the run's bytes, saved by the page), and `env/error`.
  *
  * Poses are 7 floats per part (x, y, z, qx, qy, qz, qw; metres, unit quaternion),
  * parts in creature order, creatures in genome order. Resetting an
@@ -75,6 +76,11 @@ export interface EnvInit {
   visible: boolean;
   /** *Evolve from this*: the shared champion seeding the first population, or null for a fresh run. */
   from: FromLink | null;
+  /**
+   * *Resume run*: `SimEnvironment.checkpoint()` bytes saved by an earlier
+   * page (the run continues bit for bit with `task`'s texts), or null.
+   */
+  restore: Uint8Array | null;
 }
 
 /**
@@ -92,6 +98,9 @@ export interface FromLink {
 function isFromLink(v: unknown): v is FromLink {
   return isObject(v) && isText(v.payload, MAX_LINK_CHARS) && isText(v.builtinTaskJson, MAX_FILE_CHARS) && isText(v.builtinCreatureJson, MAX_FILE_CHARS);
 }
+
+/** Most bytes of an environment checkpoint any channel carries (a population of 10 000 large genomes fits). */
+export const MAX_CHECKPOINT_BYTES = 256 << 20;
 
 /** Most characters of a share-link payload any channel carries. */
 export const MAX_LINK_CHARS = 1 << 20;
@@ -205,7 +214,13 @@ export type EnvToMain =
   /** Answer to `env/share`: `payload` ('' on failure, then `error` says why). */
   | { type: 'env/share-result'; envId: number; requestId: number; payload: string; generation: number; error: string }
   /** Answer to `env/export`: the `.glb` bytes (empty on failure, then `error` says why). */
-  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; error: string };
+  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; error: string }
+  /**
+   * After every finished generation (right after its `env/generation`): the
+   * whole run as `checkpoint()` bytes, awaiting `generation`, for the page
+   * to save (resume after reload). Empty bytes with `error` when it failed.
+   */
+  | { type: 'env/checkpoint'; envId: number; generation: number; bytes: Uint8Array; error: string };
 
 /** A champion's recorded episode, replayed in a loop by the page. */
 export interface ChampionReplay {
@@ -248,7 +263,8 @@ export function isEnvInit(v: unknown): v is EnvInit {
     isInt(v.helpers, 0, MAX_HELPERS) &&
     isSpeedMode(v.mode) &&
     typeof v.visible === 'boolean' &&
-    (v.from === null || isFromLink(v.from))
+    (v.from === null || isFromLink(v.from)) &&
+    (v.restore === null || (v.restore instanceof Uint8Array && v.restore.length <= MAX_CHECKPOINT_BYTES))
   );
 }
 
@@ -386,6 +402,8 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       return isCount(v.requestId) && isText(v.payload, MAX_LINK_CHARS) && isCount(v.generation) && typeof v.error === 'string';
     case 'env/export-result':
       return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && typeof v.error === 'string';
+    case 'env/checkpoint':
+      return isCount(v.generation) && v.bytes instanceof Uint8Array && v.bytes.length <= MAX_CHECKPOINT_BYTES && typeof v.error === 'string';
     default:
       return false;
   }

@@ -10,6 +10,7 @@
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
+import type { SavedRun } from '../saved-runs';
 import type { CreatureTaskId } from '../tasks';
 import type { FarmUrlOptions } from '../url-options';
 import type { DrawScheduler } from './draw-scheduler';
@@ -36,6 +37,8 @@ export interface FarmActions {
   /** Loads `id`'s files and restarts the selected environment with them. */
   changeTask(id: CreatureTaskId): void;
   showError(title: string, message: string): void;
+  /** Continues a saved run in the selected environment (its task, settings and history); settles once it is started. */
+  resumeRun(run: SavedRun): Promise<void>;
 }
 
 export interface FarmContext {
@@ -55,6 +58,8 @@ export interface FarmContext {
     readonly selection: Signal<SelectionChange>;
     /** The WASM module and the lint worker are there (the editor can start; `evaluator`: its first text). */
     readonly started: Signal<{ evaluator: string }>;
+    /** Any environment (shown or not) has a new checkpoint to save. */
+    readonly checkpoint: Signal<EnvController>;
   };
   readonly actions: FarmActions;
 }

@@ -19,6 +19,7 @@ import type { PageDefinition } from '../../ui/page';
 import { LintClient } from '../../workers/lint-client';
 import { compiledModule } from '../../workers/wasm-module';
 import { EnvController, type EnvEvent, type EnvSettings } from '../env-controller';
+import type { SavedRun } from '../saved-runs';
 import { taskNeatDefaults } from '../neat-params';
 import { shortcutFor, SHORTCUTS } from '../shortcuts';
 import { clampTaskOverrides } from '../task-file';
@@ -33,6 +34,7 @@ import { errorBanner, urlProblemsNote } from './error-banner';
 import { evaluatorPanel } from './evaluator';
 import { networkPanel } from './network';
 import { parametersPanel } from './parameters';
+import { savedRunsPanel } from './saved-runs-panel';
 import { scenePanel } from './scene-panel';
 import { Signal } from './signal';
 import { statsPanel } from './stats';
@@ -63,6 +65,7 @@ function mount(container: HTMLElement): () => void {
     setMode,
     changeTask,
     showError: (title, message) => banner.show(title, message),
+    resumeRun,
   };
   const ctx: FarmContext = {
     url,
@@ -73,7 +76,12 @@ function mount(container: HTMLElement): () => void {
     lint: null,
     disposed: false,
     draw: new DrawScheduler(),
-    signals: { selectedEvent: new Signal<EnvEvent>(), selection: new Signal<SelectionChange>(), started: new Signal<{ evaluator: string }>() },
+    signals: {
+      selectedEvent: new Signal<EnvEvent>(),
+      selection: new Signal<SelectionChange>(),
+      started: new Signal<{ evaluator: string }>(),
+      checkpoint: new Signal<EnvController>(),
+    },
     actions,
   };
   const { envs } = ctx;
@@ -88,6 +96,7 @@ function mount(container: HTMLElement): () => void {
   const charts = chartsPanel(ctx);
   const evaluator = evaluatorPanel(ctx);
   const takeHome = takeHomePanel(ctx);
+  const savedRuns = savedRunsPanel(ctx);
 
   const view = h(
     'section',
@@ -104,6 +113,7 @@ function mount(container: HTMLElement): () => void {
         toolbar.element,
         stats,
         takeHome,
+        savedRuns.element,
         params.element,
         h('p', { class: 'shortcuts' }, ...SHORTCUTS.flatMap(([k, what]) => [h('kbd', {}, k), ` ${what}  `])),
       ),
@@ -143,6 +153,7 @@ function mount(container: HTMLElement): () => void {
       helpers: defaultHelpers,
       mode: url.mode ?? 'watch',
       fromLink: '',
+      resume: null,
     };
   }
 
@@ -168,7 +179,7 @@ function mount(container: HTMLElement): () => void {
     const base = ctx.selected;
     if (!base) return;
     const maxSeed = Math.max(...envs.map((e) => e.settings.seed));
-    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator }, true);
+    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator, resume: null }, true);
   }
 
   function removeEnv(env: EnvController): void {
@@ -201,6 +212,10 @@ function mount(container: HTMLElement): () => void {
 
   function onEnvEvent(env: EnvController, what: EnvEvent): void {
     if (ctx.disposed) return;
+    if (what === 'checkpoint') {
+      ctx.signals.checkpoint.dispatch(env);
+      return;
+    }
     if (what === 'status' || what === 'ready' || what === 'error') shareCores();
     if (what === 'status' || what === 'generation' || what === 'error' || what === 'ready') ctx.draw.invalidate('tabs');
     if (what === 'ready') {
@@ -238,6 +253,8 @@ function mount(container: HTMLElement): () => void {
     if (!env) return;
     const wasRunning = env.model.status === 'running';
     banner.hide();
+    // Reset is a new run from the seed, also after *Resume run*.
+    env.settings = { ...env.settings, resume: null };
     env.start(true);
     if (wasRunning) pendingAutostart.add(env);
     showSelected('reset');
@@ -254,6 +271,22 @@ function mount(container: HTMLElement): () => void {
         showSelected('task');
       },
       (err: unknown) => banner.show(`Could not load the task ${id}`, err instanceof Error ? err.message : String(err)),
+    );
+  }
+
+  function resumeRun(run: SavedRun): Promise<void> {
+    const env = ctx.selected;
+    if (!env) return Promise.resolve();
+    return files(run.task).then(
+      (f) => {
+        if (ctx.disposed) return;
+        const resume = { runId: run.id, checkpoint: run.checkpoint, taskJson: run.taskJson, creatureJson: run.creatureJson, history: run.history };
+        env.settings = { ...defaultSettings(f, run.seed), task: { ...run.overrides }, neat: { ...run.neat }, evaluator: run.evaluator, mode: run.mode, helpers: env.settings.helpers, resume };
+        banner.hide();
+        env.start(true);
+        showSelected('task');
+      },
+      (err: unknown) => banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
     );
   }
 
@@ -319,6 +352,8 @@ function mount(container: HTMLElement): () => void {
         recent: e.model.recent.map((r) => ({ ...r })),
         error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
         seeded: e.settings.fromLink !== '',
+        runId: e.runId,
+        history: e.model.fitness.snapshot(),
       }));
     },
     get chartPoints() {
@@ -364,6 +399,7 @@ function mount(container: HTMLElement): () => void {
     ctx.lint?.terminate();
     evaluator.destroy();
     params.destroy();
+    savedRuns.dispose();
     scene.dispose();
     charts.destroy();
     container.classList.remove('content-wide');

@@ -10,7 +10,7 @@ import { parseDiagnosticsJson } from '../diagnostics-json';
 import { instantiate, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { Environment } from './environment';
-import { answerExport, answerShare, environmentFromLink } from './take-home';
+import { answerExport, answerShare, environmentFromLink, postCheckpoint } from './take-home';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -44,9 +44,9 @@ async function boot(init: EnvInit): Promise<void> {
   let frames: number;
   let dtSeconds: number;
   try {
-    env = init.from
-      ? environmentFromLink(init, init.from)
-      : new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
+    if (init.restore) env = SimEnvironment.restore(init.restore, init.task.taskJson, init.task.creatureJson);
+    else if (init.from) env = environmentFromLink(init, init.from);
+    else env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
     // The episode's timing is the loaded task's (Rust's), not re-read here.
     frames = env.frames();
     dtSeconds = env.dtSeconds();
@@ -57,10 +57,11 @@ async function boot(init: EnvInit): Promise<void> {
     }
   } catch (err) {
     // The files or settings were refused: nothing to run, the page says why.
-    reportFatal(`creating the ${init.task.name} environment`, err);
+    reportFatal(`${init.restore ? 'restoring' : 'creating'} the ${init.task.name} environment`, err);
     return;
   }
-  environment = new Environment(env, init, post, frames, dtSeconds);
+  const made = env;
+  environment = new Environment(made, init, post, frames, dtSeconds, () => postCheckpoint(made, init.envId, post));
   sim = { env, init };
   try {
     await environment.start();

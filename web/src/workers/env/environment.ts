@@ -76,6 +76,8 @@ export class Environment {
     private readonly post: PostToMain,
     frames: number,
     dtSeconds: number,
+    /** Called after every finished generation's report (the worker posts the checkpoint). */
+    private readonly afterGeneration: () => void = () => {},
   ) {
     this.mode = init.mode;
     this.visible = init.visible;
@@ -485,6 +487,12 @@ export class Environment {
       this.lastChampionSpecies = species[s.championIndex] ?? 0;
     } catch (err) {
       this.fail('reading the generation statistics', err);
+      return;
+    }
+    try {
+      this.afterGeneration();
+    } catch (err) {
+      this.fail('saving the checkpoint', err);
       return;
     }
     if (this.stepOnce) {

@@ -2,7 +2,8 @@
  * What leaves an environment worker for good (issue 9, "Take it home"):
  * the share-link payload and the `.glb` animation of the last evaluated
  * generation's champion, both written by Rust (`shareLink`,
- * `exportAnimation`). Kept apart from `environment.ts`, which runs the
+ * `exportAnimation`), and the checkpoint the page saves after every
+ * generation (resume after reload). Kept apart from `environment.ts`, which runs the
  * generations; a refusal becomes the answer's `error`, a trap is thrown on
  * so the worker reports it as fatal.
  */
@@ -44,6 +45,23 @@ export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, req
     error = d.message;
   }
   post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), error }, [bytes.buffer]);
+}
+
+/**
+ * Posts the run's checkpoint (the bytes are transferred). A refusal is said
+ * in `error` and evolution goes on; a trap is thrown on.
+ */
+export function postCheckpoint(env: SimEnvironment, envId: number, post: Post): void {
+  let bytes: Uint8Array = new Uint8Array(0);
+  let error = '';
+  try {
+    bytes = env.checkpoint();
+  } catch (err) {
+    const d = describeFailure(err);
+    if (d.fatal) throw err;
+    error = d.message;
+  }
+  post({ type: 'env/checkpoint', envId, generation: env.generation(), bytes, error }, [bytes.buffer]);
 }
 
 /**
