@@ -5,12 +5,41 @@
  */
 import type { SceneStats } from '../protocol/render';
 import type { SceneView } from '../scene/scene-view';
+import type { KinematicView } from './kinematic-view';
 
 export type PlayState = 'loading' | 'shown' | 'problem';
+
+/** The kinematic replay (exported clip, no physics) as the tests read it. */
+export interface KinematicHooks {
+  /** Clip seconds now, and the clip's length. */
+  time: number;
+  duration: number;
+  /** Whether WebGL draws it, and frames drawn so far. */
+  drawing: boolean;
+  framesDrawn: number;
+}
 
 export interface PlayHooks {
   state: PlayState;
   readonly scene: SceneStats | null;
+  /** Physics replay frames shown so far (the 3D view's replay clock moves). */
+  physicsFrames: number;
+  /** Seconds per physics frame of the replay (0 until shown). */
+  dtSeconds: number;
+  /** `'loading'`, `'shown'`, or the reason the kinematic replay is missing. */
+  kinematicState: string;
+  readonly kinematic: KinematicHooks | null;
+  /** The physics replay's recorded poses of `frame` (7 floats per part), null when out of range. */
+  physicsPose(frame: number): number[] | null;
+  /** The kinematic clip's poses at `t` seconds, null until it is loaded. */
+  kinematicPose(t: number): number[] | null;
+}
+
+/** What the hooks read from the page. */
+export interface PlaySources {
+  scene(): SceneView | null;
+  kinematic(): KinematicView | null;
+  replay(): { poses: Float32Array; partCount: number; frameCount: number } | null;
 }
 
 declare global {
@@ -20,11 +49,27 @@ declare global {
 }
 
 /** Installs the hooks; `remove` takes them down with the page. */
-export function playHooks(scene: () => SceneView | null): PlayHooks & { remove(): void } {
+export function playHooks(src: PlaySources): PlayHooks & { remove(): void } {
   const hooks = {
     state: 'loading' as PlayState,
+    physicsFrames: 0,
+    dtSeconds: 0,
+    kinematicState: 'loading',
     get scene() {
-      return scene()?.info ?? null;
+      return src.scene()?.info ?? null;
+    },
+    get kinematic() {
+      const k = src.kinematic();
+      return k ? { time: k.time, duration: k.duration, drawing: k.drawing, framesDrawn: k.framesDrawn } : null;
+    },
+    physicsPose(frame: number) {
+      const r = src.replay();
+      if (!r || !Number.isInteger(frame) || frame < 0 || frame >= r.frameCount) return null;
+      return Array.from(r.poses.subarray(frame * r.partCount * 7, (frame + 1) * r.partCount * 7));
+    },
+    kinematicPose(t: number) {
+      const k = src.kinematic();
+      return k ? Array.from(k.sample(t)) : null;
     },
     remove() {
       if (window.__play === hooks) delete window.__play;

@@ -23,6 +23,7 @@ import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../farm/part-shapes';
 import { isCreatureTaskId, loadBuiltinFile } from '../farm/tasks';
+import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayState } from './play-hooks';
 
 const message = (err: unknown): string => (err instanceof Error ? err.message : String(err));
@@ -31,6 +32,8 @@ function mount(container: HTMLElement): () => void {
   let disposed = false;
   let client: PlayClient | null = null;
   let scene: SceneView | null = null;
+  let kinematic: KinematicView | null = null;
+  let replay: SharedView['replay'] | null = null;
   const request = parsePlayHash(location.hash);
 
   const status = h('p', { class: 'play-status', testid: 'play-status' }, 'Opening the link…');
@@ -60,12 +63,19 @@ function mount(container: HTMLElement): () => void {
   const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
   const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, caption);
+  const kinematicHost = h('div', { class: 'scene-host', testid: 'kinematic' });
+  const kinematicCaption = h('div', { class: 'scene-caption', testid: 'kinematic-caption' }, 'Kinematic replay: loading the exported clip…');
+  const kinematicCard = h('div', { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true }, kinematicHost, kinematicCaption);
   setChildren(
     container,
-    h('section', { class: 'page page-play', testid: 'play-page' }, h('div', { class: 'play-grid' }, h('aside', { class: 'card' }, h('h2', {}, 'Shared creature'), status, problem, details), view)),
+    h(
+      'section',
+      { class: 'page page-play', testid: 'play-page' },
+      h('div', { class: 'play-grid' }, h('aside', { class: 'card' }, h('h2', {}, 'Shared creature'), status, problem, details), h('div', { class: 'play-pair' }, view, kinematicCard)),
+    ),
   );
 
-  const hooks = playHooks(() => scene);
+  const hooks = playHooks({ scene: () => scene, kinematic: () => kinematic, replay: () => replay });
   const setState = (s: PlayState): void => {
     hooks.state = s;
     container.dataset.playState = s;
@@ -106,9 +116,13 @@ function mount(container: HTMLElement): () => void {
     s.onError = (m) => (actionNote.textContent = `The 3D view failed: ${m}`);
     s.setCreature(shapes, 1, v.taskName === 'spider-walk');
     s.setBudget('turbo');
+    replay = v.replay;
+    hooks.dtSeconds = v.dtSeconds;
+    s.onReplayFrame = () => (hooks.physicsFrames += 1);
     s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0 });
-    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · replay`;
+    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · physics replay (Rapier, recomputed here)`;
     setState('shown');
+    void showKinematic(v);
 
     const stem = championFileStem(v.taskName, v.generation);
     downloadBtn.addEventListener('click', () => {
@@ -130,6 +144,31 @@ function mount(container: HTMLElement): () => void {
         (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
       );
     });
+  }
+
+  /** The exported clip played without physics beside the physics replay (issue 9 §4). */
+  async function showKinematic(v: SharedView): Promise<void> {
+    kinematicCard.hidden = false;
+    const say = (text: string, state: string): void => {
+      kinematicCaption.textContent = text;
+      hooks.kinematicState = state;
+    };
+    try {
+      const bytes = await client?.exportAnimation(0);
+      if (!bytes) return;
+      const { KinematicView } = await import('./kinematic-view');
+      if (disposed) return;
+      const k = await KinematicView.create(kinematicHost, bytes, v.replay.partCount);
+      if (disposed) {
+        k.dispose();
+        return;
+      }
+      kinematic = k;
+      const drawn = k.drawing ? '' : ' (not drawn: this browser gives no WebGL here)';
+      say(`${v.taskName} · kinematic replay: the exported .glb clip (${bytes.length} bytes), keyframes only, no physics${drawn}`, 'shown');
+    } catch (err) {
+      say(`The kinematic replay could not be shown: ${message(err)}`, message(err));
+    }
   }
 
   void (async () => {
@@ -178,6 +217,7 @@ function mount(container: HTMLElement): () => void {
     disposed = true;
     client?.terminate();
     scene?.dispose();
+    kinematic?.dispose();
     hooks.remove();
     delete container.dataset.playState;
   };
