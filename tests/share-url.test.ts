@@ -18,8 +18,13 @@ describe('share links', () => {
   });
 
   it('reads a file request with its task', () => {
-    expect(parsePlayHash('#/play?src=https%3A%2F%2Fx.org%2Fa.genome.json&task=quadbot-stand')).toEqual({ kind: 'file', src: 'https://x.org/a.genome.json', task: 'quadbot-stand' });
-    expect(parsePlayHash('#/play?src=https://x.org/a.genome.json').kind).toBe('problem');
+    expect(parsePlayHash('#/play?src=https%3A%2F%2Fx.org%2Fa.genome.json&task=quadbot-stand')).toEqual({ kind: 'file', src: 'https://x.org/a.genome.json', task: 'quadbot-stand', seed: 0 });
+    expect(parsePlayHash('#/play?src=https%3A%2F%2Fx.org%2Fa.genome.json&task=quadbot-stand&seed=7')).toEqual({ kind: 'file', src: 'https://x.org/a.genome.json', task: 'quadbot-stand', seed: 7 });
+    // A run file names its task; a genome file without one is said once it is fetched.
+    expect(parsePlayHash('#/play?src=https://x.org/a.run.json')).toEqual({ kind: 'file', src: 'https://x.org/a.run.json', task: '', seed: 0 });
+    expect(parsePlayHash('#/play?src=https://x.org/a.genome.json&task=../x').kind).toBe('problem');
+    expect(parsePlayHash('#/play?src=https://x.org/a.genome.json&task=quadbot-stand&seed=-1').kind).toBe('problem');
+    expect(parsePlayHash('#/play?src=https://x.org/a.genome.json&task=quadbot-stand&seed=4294967296').kind).toBe('problem');
     expect(parsePlayHash('#/play?src=javascript:alert(1)&task=quadbot-stand').kind).toBe('problem');
     expect(parsePlayHash('#/play?src=%E0%A4%A&task=x').kind).toBe('problem');
   });

@@ -20,6 +20,13 @@ describe('shared creature verdict', () => {
     expect(v.text).not.toMatch(/identical/);
   });
 
+  it('says there is nothing to compare when no fitness was stored (a genome file)', () => {
+    const v = verdictOf({ ...base, storedFitness: Number.NaN, recomputedFitness: 3.25, fitnessMatches: false, hasStoredFitness: false });
+    expect(v.state).toBe('recomputed');
+    expect(v.text).toContain('3.25');
+    expect(v.text).toMatch(/stores no fitness/);
+  });
+
   it('notes changed built-in files and an edited evaluator', () => {
     expect(verdictOf({ ...base, filesMatch: false, evaluatorEdited: true }).notes).toHaveLength(2);
     expect(exactNumber(Number.NaN)).toBe('NaN');
@@ -36,12 +43,14 @@ describe('shared creature verdict', () => {
 
 describe('play channel guards', () => {
   const replay = { generation: 1, species: 0, frameCount: 2, partCount: 1, poses: new Float32Array(14), activations: new Float32Array(0), activationNodes: [], network: null };
-  const view = { taskName: 'quadbot-stand', generation: 1, runSeed: 1, storedFitness: 2, recomputedFitness: 2, fitnessMatches: true, filesMatch: true, evaluatorEdited: false, partShapesJson: '[]', dtSeconds: 1 / 60, replay };
+  const view = { taskName: 'quadbot-stand', generation: 1, runSeed: 1, storedFitness: 2, recomputedFitness: 2, fitnessMatches: true, filesMatch: true, hasStoredFitness: true, evaluatorEdited: false, partShapesJson: '[]', dtSeconds: 1 / 60, replay };
 
   it('accepts well-formed requests and answers', () => {
     expect(isMainToPlay({ type: 'play/describe', id: 1, payload: 'abc' })).toBe(true);
     expect(isMainToPlay({ type: 'play/open', id: 2, payload: 'abc', taskJson: '', creatureJson: '' })).toBe(true);
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 30 })).toBe(true);
+    expect(isMainToPlay({ type: 'play/open-run', id: 4, text: '{}' })).toBe(true);
+    expect(isMainToPlay({ type: 'play/open-genome', id: 5, genomeJson: '{}', taskJson: '{}', creatureJson: '{}', seed: 0 })).toBe(true);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view })).toBe(true);
     expect(isPlayToMain({ type: 'play/export', id: 3, bytes: new Uint8Array(1) })).toBe(true);
     expect(isPlayToMain({ type: 'play/failed', id: 3, during: 'x', message: 'y', fatal: false })).toBe(true);
@@ -50,6 +59,9 @@ describe('play channel guards', () => {
   it('refuses malformed ones', () => {
     expect(isMainToPlay({ type: 'play/describe', payload: 'abc' })).toBe(false);
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 24 })).toBe(false);
+    expect(isMainToPlay({ type: 'play/open-run', id: 4, text: 7 })).toBe(false);
+    expect(isMainToPlay({ type: 'play/open-genome', id: 5, genomeJson: '{}', taskJson: '{}', creatureJson: '{}', seed: -1 })).toBe(false);
+    expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, hasStoredFitness: undefined } })).toBe(false);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, replay: { ...replay, poses: new Float32Array(13) } } })).toBe(false);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, dtSeconds: 0 } })).toBe(false);
     expect(isPlayToMain({ type: 'play/nope', id: 1 })).toBe(false);

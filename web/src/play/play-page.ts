@@ -1,6 +1,7 @@
 /**
  * The shared creature view (`#/play?c=<payload>`, issue 9): opens a share
- * link in its own worker (`workers/play-client.ts`) against this site's
+ * link — or a run or genome file fetched from `#/play?src=<URL>`
+ * (size-bounded, `share/fetch-file.ts`) — in its own worker (`workers/play-client.ts`) against this site's
  * copies of the built-in files the link names, replays the champion in the
  * 3D view at once, and shows the task, generation, stored and recomputed
  * fitness with a verdict (identical bits, or a visible mismatch) and a
@@ -14,6 +15,7 @@
 import type { ExportFps } from '../protocol/env';
 import type { SharedView } from '../protocol/play';
 import { SceneView } from '../scene/scene-view';
+import { fetchBounded, srcFileKind } from '../share/fetch-file';
 import { championFileStem, evolveFromHash, parsePlayHash } from '../share/share-url';
 import { verdictOf } from '../share/verdict';
 import { h, setChildren } from '../ui/dom';
@@ -22,7 +24,7 @@ import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../farm/part-shapes';
-import { isCreatureTaskId, loadBuiltinFile } from '../farm/tasks';
+import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles } from '../farm/tasks';
 import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayState } from './play-hooks';
 
@@ -90,7 +92,8 @@ function mount(container: HTMLElement): () => void {
     problem.textContent = text;
   }
 
-  async function show(v: SharedView, payload: string): Promise<void> {
+  /** `payload`: the share link's, for *Evolve from this* (null for a fetched file). */
+  async function show(v: SharedView, payload: string | null): Promise<void> {
     task.textContent = v.taskName;
     generation.textContent = String(v.generation);
     stored.textContent = String(v.storedFitness);
@@ -99,11 +102,11 @@ function mount(container: HTMLElement): () => void {
     verdict.textContent = verdictShown.text;
     verdict.dataset.state = verdictShown.state;
     setChildren(notes, ...verdictShown.notes.map((n) => h('p', { testid: 'play-note' }, n)));
-    if (isCreatureTaskId(v.taskName)) {
+    if (payload !== null && isCreatureTaskId(v.taskName)) {
       evolveLink.hidden = false;
       evolveLink.setAttribute('href', evolveFromHash(v.taskName, payload));
     }
-    status.textContent = `Champion of generation ${v.generation}, run seed ${v.runSeed}.`;
+    status.textContent = payload === null && !v.hasStoredFitness ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.` : `Champion of generation ${v.generation}, run seed ${v.runSeed}.`;
     details.hidden = false;
     view.hidden = false;
     const shapes = parsePartShapes(v.partShapesJson);
@@ -171,21 +174,11 @@ function mount(container: HTMLElement): () => void {
     }
   }
 
-  void (async () => {
-    if (request.kind === 'problem') return fail(request.message);
-    if (request.kind === 'file') return fail('Opening a genome file from src= is not supported yet; open a share link (#/play?c=…) instead.');
-    const payload = request.payload;
-    let module: WebAssembly.Module;
-    try {
-      module = await compiledModule();
-    } catch (err) {
-      return fail(`Could not load the WebAssembly module: ${message(err)}`);
-    }
-    if (disposed) return;
-    client = new PlayClient(module);
+  /** A share link: described, its built-in files fetched, then opened in the worker. */
+  async function openLink(c: PlayClient, payload: string): Promise<void> {
     let description;
     try {
-      description = await client.describe(payload);
+      description = await c.describe(payload);
     } catch (err) {
       return fail(`This link cannot be opened: ${message(err)}`);
     }
@@ -201,16 +194,67 @@ function mount(container: HTMLElement): () => void {
     status.textContent = `Replaying generation ${description.generation} and recomputing its fitness…`;
     let opened: SharedView;
     try {
-      opened = await client.open(payload, taskJson, creatureJson);
+      opened = await c.open(payload, taskJson, creatureJson);
     } catch (err) {
       return fail(`This link cannot be opened: ${message(err)}`);
     }
+    if (!disposed) await showOrFail(opened, payload);
+  }
+
+  /** `#/play?src=`: a run file opens its champion; a genome file needs `task=` (and takes `seed=`). */
+  async function openFile(c: PlayClient, src: string, task: string, seed: number): Promise<void> {
+    status.textContent = `Fetching ${src}…`;
+    let text: string;
+    let kind;
+    try {
+      text = await fetchBounded(src);
+      kind = srcFileKind(src, text);
+    } catch (err) {
+      return fail(`Could not open the file: ${message(err)}`);
+    }
     if (disposed) return;
+    let opened: SharedView;
+    if (kind === 'run') {
+      status.textContent = 'Replaying the run file’s champion and recomputing its fitness…';
+      try {
+        opened = await c.openRun(text);
+      } catch (err) {
+        return fail(`This run file cannot be opened: ${message(err)}`);
+      }
+    } else {
+      if (!task) return fail(`${src} is a genome file, which does not say its task: add &task=<name> to the link (${CREATURE_TASK_IDS.join(', ')}).`);
+      if (!isCreatureTaskId(task)) return fail(`task=${task} is not a built-in task: use one of ${CREATURE_TASK_IDS.join(', ')}.`);
+      status.textContent = `Replaying the genome file on ${task}…`;
+      try {
+        const files = await loadTaskFiles(task);
+        opened = await c.openGenome(text, files.taskJson, files.creatureJson, seed);
+      } catch (err) {
+        return fail(`This genome file cannot be replayed on ${task}: ${message(err)}`);
+      }
+    }
+    if (!disposed) await showOrFail(opened, null);
+  }
+
+  async function showOrFail(opened: SharedView, payload: string | null): Promise<void> {
     try {
       await show(opened, payload);
     } catch (err) {
       fail(`The shared creature cannot be shown: ${message(err)}`);
     }
+  }
+
+  void (async () => {
+    if (request.kind === 'problem') return fail(request.message);
+    let module: WebAssembly.Module;
+    try {
+      module = await compiledModule();
+    } catch (err) {
+      return fail(`Could not load the WebAssembly module: ${message(err)}`);
+    }
+    if (disposed) return;
+    client = new PlayClient(module);
+    if (request.kind === 'file') await openFile(client, request.src, request.task, request.seed);
+    else await openLink(client, request.payload);
   })();
 
   return () => {

@@ -8,7 +8,10 @@
  *               `play/open` (opens it against the page's built-in files: records
  *               the replay and recomputes the fitness — physics, so never on
  *               the page), `play/genome` (the champion's genome-file JSON),
- *               `play/export` (its replay as `.glb`).
+ *               `play/export` (its replay as `.glb`); `play/open-run` and
+ *               `play/open-genome` open a fetched file (`#/play?src=…`) the way
+ *               `play/open` opens a link: a run file's champion, or a genome file on
+ *               a built-in task.
  * play → main   one answer per request with the same id, or `play/failed`
  *               (`fatal`: the worker's WASM instance trapped and must be replaced).
  *
@@ -18,6 +21,9 @@
 import { isCount, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
 import { isChampionReplay, MAX_LINK_CHARS, type ChampionReplay, type ExportFps } from './env';
 import { MAX_FILE_CHARS } from './views';
+
+/** Most characters of a fetched run or genome file the channel carries (the fetch stops at 16 MiB). */
+export const MAX_SRC_CHARS = 16 * 1024 * 1024;
 
 /** What `describeShareLink` says of a payload, as the page uses it. */
 export interface ShareDescription {
@@ -44,6 +50,8 @@ export interface SharedView {
   fitnessMatches: boolean;
   /** The built-in files are those the link was made with (always true for embedded files). */
   filesMatch: boolean;
+  /** Whether a fitness was stored to compare with (a genome file stores none). */
+  hasStoredFitness: boolean;
   evaluatorEdited: boolean;
   partShapesJson: string;
   dtSeconds: number;
@@ -55,7 +63,9 @@ export type MainToPlay =
   | { type: 'play/describe'; id: number; payload: string }
   | { type: 'play/open'; id: number; payload: string; taskJson: string; creatureJson: string }
   | { type: 'play/genome'; id: number }
-  | { type: 'play/export'; id: number; fps: ExportFps };
+  | { type: 'play/export'; id: number; fps: ExportFps }
+  | { type: 'play/open-run'; id: number; text: string }
+  | { type: 'play/open-genome'; id: number; genomeJson: string; taskJson: string; creatureJson: string; seed: number };
 
 export type PlayToMain =
   | { type: 'play/described'; id: number; description: ShareDescription }
@@ -122,6 +132,7 @@ function isSharedView(v: unknown): v is SharedView {
     isNumber(v.recomputedFitness) &&
     typeof v.fitnessMatches === 'boolean' &&
     typeof v.filesMatch === 'boolean' &&
+    typeof v.hasStoredFitness === 'boolean' &&
     typeof v.evaluatorEdited === 'boolean' &&
     isText(v.partShapesJson, MAX_FILE_CHARS) &&
     isFiniteNumber(v.dtSeconds) &&
@@ -144,6 +155,10 @@ export function isMainToPlay(v: unknown): v is MainToPlay {
       return true;
     case 'play/export':
       return v.fps === 0 || v.fps === 30;
+    case 'play/open-run':
+      return isText(v.text, MAX_SRC_CHARS);
+    case 'play/open-genome':
+      return isText(v.genomeJson, MAX_SRC_CHARS) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS) && isInt(v.seed, 0, 0xffff_ffff);
     default:
       return false;
   }

@@ -1,8 +1,8 @@
 /**
  * The addresses of "Take it home" (issue 9): a share link is the page's own
  * address with everything in the fragment (nothing reaches a server):
- * `#/play?c=<payload>` opens the shared creature view, `#/play?src=<URL>&task=<name>`
- * replays a genome file from elsewhere, and `#/farm?task=<name>&from=<payload>`
+ * `#/play?c=<payload>` opens the shared creature view, `#/play?src=<URL>` a
+ * run file's champion from elsewhere (`&task=<name>[&seed=N]` for a genome file), and `#/farm?task=<name>&from=<payload>`
  * starts a run seeded from a shared champion. Building and reading them is
  * pure, so it is unit-tested; the payload itself is Rust's (base64url).
  */
@@ -34,7 +34,8 @@ export function evolveFromHash(task: string, payload: string): string {
 /** What a `#/play?…` fragment asks for. */
 export type PlayRequest =
   | { kind: 'link'; payload: string }
-  | { kind: 'file'; src: string; task: string }
+  /** `task`: '' when not given (a run file names its own); `seed`: the genome file's episode seed (0 by default). */
+  | { kind: 'file'; src: string; task: string; seed: number }
   | { kind: 'problem'; message: string };
 
 /**
@@ -66,14 +67,18 @@ export function parsePlayHash(hash: string): PlayRequest {
     } catch {
       return { kind: 'problem', message: 'The src= address is not properly encoded.' };
     }
-    if (!/^https?:\/\//i.test(url) && !url.startsWith('/') && !url.startsWith('.')) {
+    // blob: is a file dropped on the farm (the page made the address; another site's cannot be read).
+    if (!/^(https?:\/\/|blob:https?:\/\/)/i.test(url) && !url.startsWith('/') && !url.startsWith('.')) {
       return { kind: 'problem', message: `src= must be an http(s) address or a path on this site, not "${url.slice(0, 60)}".` };
     }
     const task = raw.get('task') ?? '';
-    if (!task) return { kind: 'problem', message: 'A genome file needs the task it was evolved on: add task=<name> (e.g. task=quadbot-stand).' };
-    return { kind: 'file', src: url, task: decodeURIComponent(task) };
+    if (!/^[a-z0-9-]{0,40}$/.test(task)) return { kind: 'problem', message: `task=${task.slice(0, 40)} is not a built-in task name (e.g. task=quadbot-stand).` };
+    const seedText = raw.get('seed') ?? '0';
+    const seed = /^\d{1,10}$/.test(seedText) ? Number(seedText) : Number.NaN;
+    if (!(seed <= 0xffff_ffff)) return { kind: 'problem', message: `seed=${seedText.slice(0, 20)} is not a whole number from 0 to 4294967295.` };
+    return { kind: 'file', src: url, task, seed };
   }
-  return { kind: 'problem', message: 'Nothing to show: open a share link (#/play?c=…) or a genome file (#/play?src=…&task=…).' };
+  return { kind: 'problem', message: 'Nothing to show: open a share link (#/play?c=…), a run file (#/play?src=…) or a genome file (#/play?src=…&task=…).' };
 }
 
 /** The stem of every file about one champion: `<task>-gen<N>`. */

@@ -12,10 +12,13 @@ export interface VerdictInput {
   fitnessMatches: boolean;
   filesMatch: boolean;
   evaluatorEdited: boolean;
+  /** False for a genome file, which stores no fitness: there is nothing to compare. */
+  hasStoredFitness?: boolean;
 }
 
 export interface Verdict {
-  state: 'identical' | 'mismatch';
+  /** `recomputed`: nothing was stored to compare with (a genome file). */
+  state: 'identical' | 'mismatch' | 'recomputed';
   text: string;
   /** Notes to show next to it (files changed, evaluator edited). */
   notes: string[];
@@ -30,6 +33,9 @@ export function verdictOf(v: VerdictInput): Verdict {
   const notes: string[] = [];
   if (!v.filesMatch) notes.push('The built-in task or creature files changed since this link was made: the replay uses this site’s current files, so it may differ.');
   if (v.evaluatorEdited) notes.push('The link carries its own evaluator (edited by its author), used here instead of the task’s.');
+  if (v.hasStoredFitness === false) {
+    return { state: 'recomputed', text: `Fitness computed here: ${exactNumber(v.recomputedFitness)} (a genome file stores no fitness to compare with).`, notes };
+  }
   if (v.fitnessMatches) {
     return { state: 'identical', text: `Fitness recomputed here: identical bits (${exactNumber(v.recomputedFitness)}).`, notes };
   }

@@ -30,6 +30,20 @@ export class PlayClient {
     return a.view;
   }
 
+  /** Opens a fetched run file's champion. */
+  async openRun(text: string): Promise<SharedView> {
+    const a = await this.request({ type: 'play/open-run', text });
+    if (a.type !== 'play/opened') throw new Error('unexpected answer');
+    return a.view;
+  }
+
+  /** Opens a fetched genome file on a task's files, replayed on episode `seed`. */
+  async openGenome(genomeJson: string, taskJson: string, creatureJson: string, seed: number): Promise<SharedView> {
+    const a = await this.request({ type: 'play/open-genome', genomeJson, taskJson, creatureJson, seed });
+    if (a.type !== 'play/opened') throw new Error('unexpected answer');
+    return a.view;
+  }
+
   async genomeJson(): Promise<string> {
     const a = await this.request({ type: 'play/genome' });
     if (a.type !== 'play/genome') throw new Error('unexpected answer');

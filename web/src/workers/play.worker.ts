@@ -31,10 +31,11 @@ function network(s: SharedCreature): NetworkView | null {
   }
 }
 
-function open(payload: string, taskJson: string, creatureJson: string, evaluatorEdited: boolean): SharedView {
+/** Opens a link or file with `make`, keeping it for Download and Export (the last one open is freed). */
+function open(make: () => SharedCreature, evaluatorEdited: boolean): SharedView {
   shared?.free();
   shared = null;
-  const s = new SharedCreature(payload, taskJson, creatureJson);
+  const s = make();
   shared = s;
   const partCount = s.partCount;
   const all = s.poses();
@@ -48,6 +49,7 @@ function open(payload: string, taskJson: string, creatureJson: string, evaluator
     recomputedFitness: s.recomputedFitness,
     fitnessMatches: s.fitnessMatches,
     filesMatch: s.filesMatch,
+    hasStoredFitness: s.hasStoredFitness,
     evaluatorEdited,
     partShapesJson: s.partShapesJson(),
     dtSeconds: s.dtSeconds,
@@ -62,7 +64,17 @@ function answer(msg: Exclude<MainToPlay, { type: 'play/init' }>): void {
       return;
     case 'play/open': {
       const evaluatorEdited = parseShareDescription(describeShareLink(msg.payload)).evaluatorEdited;
-      const view = open(msg.payload, msg.taskJson, msg.creatureJson, evaluatorEdited);
+      const view = open(() => new SharedCreature(msg.payload, msg.taskJson, msg.creatureJson), evaluatorEdited);
+      post({ type: 'play/opened', id: msg.id, view }, [view.replay.poses.buffer]);
+      return;
+    }
+    case 'play/open-run': {
+      const view = open(() => SharedCreature.fromRunFile(msg.text), false);
+      post({ type: 'play/opened', id: msg.id, view }, [view.replay.poses.buffer]);
+      return;
+    }
+    case 'play/open-genome': {
+      const view = open(() => SharedCreature.fromGenome(msg.genomeJson, msg.taskJson, msg.creatureJson, msg.seed), false);
       post({ type: 'play/opened', id: msg.id, view }, [view.replay.poses.buffer]);
       return;
     }
@@ -84,6 +96,8 @@ const DURING: Record<Exclude<MainToPlay, { type: 'play/init' }>['type'], string>
   'play/open': 'opening the link',
   'play/genome': 'writing the genome file',
   'play/export': 'exporting the animation',
+  'play/open-run': 'opening the run file',
+  'play/open-genome': 'opening the genome file',
 };
 
 self.onmessage = async (event: MessageEvent<unknown>) => {
