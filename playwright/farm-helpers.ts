@@ -4,9 +4,9 @@
  * short episode keep each generation well under a second on 2 cores), and
  * read the page's read-only test hooks (`window.__farm`).
  */
-import type { Page } from '@playwright/test';
+import type { Browser, Page } from '@playwright/test';
 import type { FarmHooks } from '../web/src/farm/test-hooks';
-import { expect } from './fixtures';
+import { expect, watchBrowserProblems } from './fixtures';
 
 /** What the tests read of one environment. */
 export type EnvSnapshot = FarmHooks['envs'][number];
@@ -42,4 +42,40 @@ export async function firstEnv(page: Page): Promise<EnvSnapshot> {
 export async function shownGeneration(page: Page): Promise<number> {
   const text = (await page.getByTestId('farm-generation').textContent()) ?? '';
   return Number(text.replace(/\s/g, ''));
+}
+
+/** Presses Step until the first environment awaits `generation` (one generation a press, each waited for). */
+export async function stepTo(page: Page, generation: number): Promise<void> {
+  for (;;) {
+    const before = (await firstEnv(page)).generation;
+    if (before >= generation) return;
+    await page.getByTestId('farm-step').click();
+    await expect
+      .poll(async () => {
+        const e = await firstEnv(page);
+        if (e.error) throw new Error(e.error);
+        return e.generation > before && e.status !== 'running' && e.status !== 'pausing';
+      }, { timeout: 60_000 })
+      .toBe(true);
+  }
+}
+
+/**
+ * The reference a continued run is compared with: `generations` generations
+ * of `#/farm?<query>` in one go, in a fresh browser context (its own
+ * storage); the best and mean fitness per generation.
+ */
+export async function uninterruptedHistory(browser: Browser, query: string, generations: number): Promise<EnvSnapshot['history']> {
+  const context = await browser.newContext();
+  try {
+    const page = await context.newPage();
+    const problems = watchBrowserProblems(page);
+    await openFarm(page, query);
+    await stepTo(page, generations);
+    const history = (await firstEnv(page)).history;
+    expect(problems, 'console errors in the reference run').toEqual([]);
+    return history;
+  } finally {
+    await context.close();
+  }
 }

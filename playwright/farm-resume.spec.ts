@@ -7,26 +7,10 @@
  * context, so it shares no storage). Saved runs can be deleted.
  */
 import type { Page } from '@playwright/test';
-import { envStates, firstEnv, openFarm, shownGeneration } from './farm-helpers';
+import { envStates, firstEnv, openFarm, shownGeneration, stepTo, uninterruptedHistory } from './farm-helpers';
 import { expect, test, watchBrowserProblems } from './fixtures';
 
 const QUERY = 'task=quadbot-stand&mode=turbo&pop=8&episode=1&seed=3';
-
-/** Presses Step until the first environment awaits `generation`. */
-async function stepTo(page: Page, generation: number): Promise<void> {
-  for (;;) {
-    const before = (await firstEnv(page)).generation;
-    if (before >= generation) return;
-    await page.getByTestId('farm-step').click();
-    await expect
-      .poll(async () => {
-        const e = await firstEnv(page);
-        if (e.error) throw new Error(e.error);
-        return e.generation > before && e.status !== 'running' && e.status !== 'pausing';
-      }, { timeout: 60_000 })
-      .toBe(true);
-  }
-}
 
 async function historyOf(page: Page): Promise<{ generations: number[]; best: number[]; mean: number[] }> {
   return (await firstEnv(page)).history;
@@ -34,16 +18,8 @@ async function historyOf(page: Page): Promise<{ generations: number[]; best: num
 
 test('a reloaded page resumes the saved run and continues exactly as an uninterrupted one', async ({ page, browser }) => {
   test.setTimeout(240_000);
-  // The reference: 8 generations in one go, in its own storage.
-  const other = await browser.newContext();
-  const ref = await other.newPage();
-  const refProblems = watchBrowserProblems(ref);
-  await openFarm(ref, QUERY);
-  await stepTo(ref, 8);
-  const uninterrupted = await historyOf(ref);
+  const uninterrupted = await uninterruptedHistory(browser, QUERY, 8);
   expect(uninterrupted.generations).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
-  expect(refProblems).toEqual([]);
-  await other.close();
 
   await openFarm(page, QUERY);
   await expect(page.getByTestId('farm-saved-card')).toHaveAttribute('data-count', '0');

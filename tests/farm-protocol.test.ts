@@ -19,6 +19,7 @@ const init: EnvInit = {
   visible: true,
   from: null,
   restore: null,
+  runFile: null,
 };
 
 const report: GenerationReport = {
@@ -64,12 +65,21 @@ describe('main ↔ environment messages', () => {
     expect(isEnvInit({ ...init, restore: new Uint8Array([67, 70, 83, 69]) })).toBe(true);
     expect(isEnvInit({ ...init, restore: [67, 70, 83, 69] })).toBe(false);
     expect(isEnvInit({ ...init, restore: undefined })).toBe(false);
+    expect(isEnvInit({ ...init, runFile: '{"format":"creature-farm/run"}' })).toBe(true);
+    expect(isEnvInit({ ...init, runFile: 7 })).toBe(false);
     expect(isEnvToMain({ type: 'env/share-result', envId: 1, requestId: 1, payload: 'abc', generation: 0, error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: [1], generation: 0, error: '' })).toBe(false);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: new Uint8Array(4), error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: -1, bytes: new Uint8Array(4), error: '' })).toBe(false);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: 'AAAA', error: '' })).toBe(false);
+    expect(isEnvToMain({ type: 'env/run-file-result', envId: 1, requestId: 2, text: '{}', generation: 3, error: '' })).toBe(true);
+    const opened = { taskJson: '{}', creatureJson: '{}', evaluator: 'e', neatOverrides: '', populationSize: 8, generation: 3, history: { generations: [0, 1, 2], best: [1, 2, 3], mean: [0, 1, 1], species: [{ generation: 0, sizes: [[1, 8]] }], solvedAt: null } };
+    expect(isEnvToMain({ type: 'env/run-opened', envId: 1, run: opened })).toBe(true);
+    expect(isEnvToMain({ type: 'env/run-opened', envId: 1, run: { ...opened, history: { ...opened.history, best: [1] } } })).toBe(false);
+    expect(isEnvToMain({ type: 'env/run-opened', envId: 1, run: { ...opened, history: { ...opened.history, species: [{ generation: 0, sizes: [[1]] }] } } })).toBe(false);
+    expect(isMainToEnv({ type: 'env/run-file', requestId: 1 })).toBe(true);
+    expect(isMainToEnv({ type: 'env/run-file' })).toBe(false);
   });
 
   it('bounds what an environment starts from', () => {

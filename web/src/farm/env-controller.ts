@@ -8,7 +8,7 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, EnvToMain, ExportFps } from '../protocol/env';
+import type { ChampionReplay, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
@@ -46,6 +46,8 @@ export interface EnvSettings {
   fromLink: string;
   /** *Resume run*: a saved run to continue instead of starting from the seed (null for none). */
   resume: ResumeFrom | null;
+  /** *Open run*: a `.run.json` text to continue from its last generation (null for none). */
+  runFile: string | null;
 }
 
 /** A saved run to continue: its checkpoint, the texts it ran on, its charts' history. */
@@ -91,6 +93,11 @@ export class EnvController {
    * saved one's when resumed, so its saves overwrite the same record.
    */
   runId = '';
+  /**
+   * What an opened run file holds (its texts, evaluator, settings), once
+   * the worker has read it; null for other runs.
+   */
+  opened: OpenedRun | null = null;
   /** The last checkpoint (awaiting `generation`); `error` when the worker could not write it. */
   checkpoint: { generation: number; bytes: Uint8Array; error: string } | null = null;
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
@@ -143,6 +150,7 @@ export class EnvController {
     this.shapes = null;
     this.neatStatus = null;
     this.checkpoint = null;
+    this.opened = null;
     const s = this.settings;
     this.runId = s.resume?.runId ?? newRunId();
     if (s.resume) this.model.restoreHistory(s.resume.history);
@@ -167,10 +175,22 @@ export class EnvController {
         visible,
         from: s.fromLink && !s.resume ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
         restore: s.resume ? s.resume.checkpoint : null,
+        runFile: s.resume ? null : s.runFile,
       },
       (msg) => this.receive(msg),
     );
     this.notify(this, 'status');
+  }
+
+  /**
+   * The task and creature texts the engine runs on: a resumed or opened
+   * run's own, else the task's files with the page's overrides written in.
+   */
+  get engineTexts(): { taskJson: string; creatureJson: string } {
+    const s = this.settings;
+    if (this.opened) return { taskJson: this.opened.taskJson, creatureJson: this.opened.creatureJson };
+    if (s.resume) return { taskJson: s.resume.taskJson, creatureJson: s.resume.creatureJson };
+    return { taskJson: this.taskJson, creatureJson: s.files.creatureJson };
   }
 
   /** Stops the worker; the model keeps what it showed. */
@@ -196,6 +216,11 @@ export class EnvController {
   /** The last evaluated generation's champion replay as `.glb` bytes. */
   exportAnimation(fps: ExportFps): Promise<TakeHomeAnswer<Uint8Array>> {
     return this.request((requestId) => ({ type: 'env/export', requestId, fps })) as Promise<TakeHomeAnswer<Uint8Array>>;
+  }
+
+  /** The whole run as `.run.json` text; `generation`: the one it continues from. */
+  runFile(): Promise<TakeHomeAnswer<string>> {
+    return this.request((requestId) => ({ type: 'env/run-file', requestId })) as Promise<TakeHomeAnswer<string>>;
   }
 
   private request(message: (requestId: number) => Parameters<EnvClient['send']>[0]): Promise<TakeHomeAnswer<string | Uint8Array>> {
@@ -343,6 +368,21 @@ export class EnvController {
       case 'env/export-result':
         this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation });
         break;
+      case 'env/run-file-result':
+        this.settle(msg.requestId, msg.error, { value: msg.text, generation: msg.generation });
+        break;
+      case 'env/run-opened': {
+        // The file's own settings are what runs: the page shows them and saves them.
+        const r = msg.run;
+        this.opened = r;
+        m.restoreHistory({ fitness: { generations: r.history.generations, best: r.history.best, mean: r.history.mean }, species: r.history.species, solvedAt: r.history.solvedAt, last: null });
+        m.generation = r.generation;
+        this.settings.evaluator = r.evaluator;
+        m.evaluatorInForce = r.evaluator;
+        m.evaluatorDraft = r.evaluator;
+        this.settings.task = { ...this.settings.task, population: r.populationSize };
+        break;
+      }
       case 'env/checkpoint':
         this.checkpoint = { generation: msg.generation, bytes: msg.bytes, error: msg.error };
         this.notify(this, 'checkpoint');

@@ -11,7 +11,7 @@
  * an Error whose message says so, and the page goes on without saving.
  */
 import { isCount, isInt, isObject, isText } from '../protocol/checks';
-import { isGenerationReport, MAX_CHECKPOINT_BYTES } from '../protocol/env';
+import { isGenerationReport, isSpeciesSizes, MAX_CHECKPOINT_BYTES } from '../protocol/env';
 import { isFitnessHistory, isSpeedMode, MAX_EVALUATOR_CHARS, MAX_FILE_CHARS, type SpeedMode } from '../protocol/views';
 import type { RunHistory } from './env-model';
 import type { TaskOverrides } from './task-file';
@@ -63,10 +63,7 @@ function isRunHistory(v: unknown): v is RunHistory {
     isObject(v) &&
     isFitnessHistory(v.fitness) &&
     Array.isArray(v.species) &&
-    v.species.every(
-      (e: unknown) =>
-        isObject(e) && isCount(e.generation) && Array.isArray(e.sizes) && e.sizes.every((p: unknown) => Array.isArray(p) && p.length === 2 && isCount(p[0]) && isCount(p[1])),
-    ) &&
+    v.species.every(isSpeciesSizes) &&
     (v.solvedAt === null || isCount(v.solvedAt)) &&
     (v.last === null || isGenerationReport(v.last))
   );

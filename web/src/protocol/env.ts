@@ -31,7 +31,7 @@
  * Any `*error` with `fatal: true` means that worker's WASM instance trapped
  * (a Rust panic): the worker stops and must be replaced; nothing else is affected.
  */
-import { isCount, isFailure, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
+import { isCount, isFailure, isFiniteNumber, isInt, isModule, isNumber, isNumberArray, isObject, isText } from './checks';
 import {
   isDiagnostics,
   isNetworkView,
@@ -81,6 +81,8 @@ export interface EnvInit {
    * page (the run continues bit for bit with `task`'s texts), or null.
    */
   restore: Uint8Array | null;
+  /** *Open run*: a `.run.json` text to continue from its last generation (`SimEnvironment.fromRunFile`), or null. */
+  runFile: string | null;
 }
 
 /**
@@ -101,6 +103,9 @@ function isFromLink(v: unknown): v is FromLink {
 
 /** Most bytes of an environment checkpoint any channel carries (a population of 10 000 large genomes fits). */
 export const MAX_CHECKPOINT_BYTES = 256 << 20;
+
+/** Most characters of a run file the page opens or writes (a 16 MiB file). */
+export const MAX_RUN_FILE_CHARS = 16 * 1024 * 1024;
 
 /** Most characters of a share-link payload any channel carries. */
 export const MAX_LINK_CHARS = 1 << 20;
@@ -132,7 +137,9 @@ export type MainToEnv =
    */
   | { type: 'env/share'; requestId: number; taskBuiltin: string; creatureBuiltin: string }
   /** The last evaluated generation's champion replay as a `.glb`. */
-  | { type: 'env/export'; requestId: number; fps: ExportFps };
+  | { type: 'env/export'; requestId: number; fps: ExportFps }
+  /** The whole run as a `.run.json` (the CLI's format, with the population checkpoint). */
+  | { type: 'env/run-file'; requestId: number };
 
 /** What the environment reports once its population exists. */
 export interface EnvInfo {
@@ -220,7 +227,51 @@ export type EnvToMain =
    * whole run as `checkpoint()` bytes, awaiting `generation`, for the page
    * to save (resume after reload). Empty bytes with `error` when it failed.
    */
-  | { type: 'env/checkpoint'; envId: number; generation: number; bytes: Uint8Array; error: string };
+  | { type: 'env/checkpoint'; envId: number; generation: number; bytes: Uint8Array; error: string }
+  /** Answer to `env/run-file`: the text ('' on failure, then `error` says why), `generation` the one it continues from. */
+  | { type: 'env/run-file-result'; envId: number; requestId: number; text: string; generation: number; error: string }
+  /** Sent once before `env/ready` when the environment continues an opened run file: what the file holds. */
+  | { type: 'env/run-opened'; envId: number; run: OpenedRun };
+
+/** What an opened run file brings to the page: the texts it runs on, its evaluator and settings, and its charts. */
+export interface OpenedRun {
+  taskJson: string;
+  creatureJson: string;
+  evaluator: string;
+  /** NEAT overrides JSON ('' for none). */
+  neatOverrides: string;
+  populationSize: number;
+  /** The generation it continues from. */
+  generation: number;
+  /** Best and mean fitness and species sizes of every generation the file holds. */
+  history: { generations: number[]; best: number[]; mean: number[]; species: Array<{ generation: number; sizes: Array<[number, number]> }>; solvedAt: number | null };
+}
+
+/** Checks one generation's species sizes ([id, size] pairs), as the charts' history keeps them. */
+export function isSpeciesSizes(e: unknown): e is { generation: number; sizes: Array<[number, number]> } {
+  return isObject(e) && isCount(e.generation) && Array.isArray(e.sizes) && e.sizes.every((p: unknown) => Array.isArray(p) && p.length === 2 && isCount(p[0]) && isCount(p[1]));
+}
+
+function isOpenedRun(v: unknown): v is OpenedRun {
+  if (!isObject(v) || !isObject(v.history)) return false;
+  const h = v.history;
+  return (
+    isText(v.taskJson, MAX_FILE_CHARS) &&
+    isText(v.creatureJson, MAX_FILE_CHARS) &&
+    isText(v.evaluator, MAX_EVALUATOR_CHARS) &&
+    isText(v.neatOverrides, MAX_FILE_CHARS) &&
+    isCount(v.populationSize) &&
+    isCount(v.generation) &&
+    isNumberArray(h.generations) &&
+    isNumberArray(h.best) &&
+    isNumberArray(h.mean) &&
+    h.best.length === h.generations.length &&
+    h.mean.length === h.generations.length &&
+    Array.isArray(h.species) &&
+    h.species.every(isSpeciesSizes) &&
+    (h.solvedAt === null || isCount(h.solvedAt))
+  );
+}
 
 /** A champion's recorded episode, replayed in a loop by the page. */
 export interface ChampionReplay {
@@ -264,7 +315,8 @@ export function isEnvInit(v: unknown): v is EnvInit {
     isSpeedMode(v.mode) &&
     typeof v.visible === 'boolean' &&
     (v.from === null || isFromLink(v.from)) &&
-    (v.restore === null || (v.restore instanceof Uint8Array && v.restore.length <= MAX_CHECKPOINT_BYTES))
+    (v.restore === null || (v.restore instanceof Uint8Array && v.restore.length <= MAX_CHECKPOINT_BYTES)) &&
+    (v.runFile === null || isText(v.runFile, MAX_RUN_FILE_CHARS))
   );
 }
 
@@ -292,6 +344,8 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
       return isCount(v.requestId) && isText(v.taskBuiltin, 40) && isText(v.creatureBuiltin, 40);
     case 'env/export':
       return isCount(v.requestId) && (v.fps === 0 || v.fps === 30);
+    case 'env/run-file':
+      return isCount(v.requestId);
     default:
       return false;
   }
@@ -404,6 +458,10 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
       return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && typeof v.error === 'string';
     case 'env/checkpoint':
       return isCount(v.generation) && v.bytes instanceof Uint8Array && v.bytes.length <= MAX_CHECKPOINT_BYTES && typeof v.error === 'string';
+    case 'env/run-file-result':
+      return isCount(v.requestId) && isText(v.text, MAX_RUN_FILE_CHARS) && isCount(v.generation) && typeof v.error === 'string';
+    case 'env/run-opened':
+      return isOpenedRun(v.run);
     default:
       return false;
   }

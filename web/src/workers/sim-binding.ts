@@ -10,6 +10,7 @@
 import init, {
   builtinFunctionsJson,
   checkEvaluator,
+  describeRunFile,
   describeShareLink,
   SharedCreature,
   SimEnvironment,
@@ -17,7 +18,7 @@ import init, {
   slotNamesJson,
 } from '../wasm/pkg/creature_farm.js';
 
-export { builtinFunctionsJson, checkEvaluator, describeShareLink, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
+export { builtinFunctionsJson, checkEvaluator, describeRunFile, describeShareLink, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {

@@ -39,6 +39,8 @@ export interface FarmActions {
   showError(title: string, message: string): void;
   /** Continues a saved run in the selected environment (its task, settings and history); settles once it is started. */
   resumeRun(run: SavedRun): Promise<void>;
+  /** *Open run*: continues a `.run.json` in the selected environment from its last generation; settles once it is started (or refused, said in the banner). */
+  openRunFile(file: File): Promise<void>;
 }
 
 export interface FarmContext {

@@ -19,11 +19,12 @@ import type { PageDefinition } from '../../ui/page';
 import { LintClient } from '../../workers/lint-client';
 import { compiledModule } from '../../workers/wasm-module';
 import { EnvController, type EnvEvent, type EnvSettings } from '../env-controller';
+import { droppedKind, MAX_RUN_FILE_BYTES, peekRunFile } from '../run-files';
 import type { SavedRun } from '../saved-runs';
 import { taskNeatDefaults } from '../neat-params';
 import { shortcutFor, SHORTCUTS } from '../shortcuts';
 import { clampTaskOverrides } from '../task-file';
-import { loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
+import { CREATURE_TASK_IDS, isCreatureTaskId, loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
 import type { FarmHooks } from '../test-hooks';
 import { MAX_URL_ENVS, parseFarmUrl } from '../url-options';
 import { chartsPanel } from './charts';
@@ -66,6 +67,7 @@ function mount(container: HTMLElement): () => void {
     changeTask,
     showError: (title, message) => banner.show(title, message),
     resumeRun,
+    openRunFile,
   };
   const ctx: FarmContext = {
     url,
@@ -154,6 +156,7 @@ function mount(container: HTMLElement): () => void {
       mode: url.mode ?? 'watch',
       fromLink: '',
       resume: null,
+      runFile: null,
     };
   }
 
@@ -179,7 +182,7 @@ function mount(container: HTMLElement): () => void {
     const base = ctx.selected;
     if (!base) return;
     const maxSeed = Math.max(...envs.map((e) => e.settings.seed));
-    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator, resume: null }, true);
+    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator, resume: null, runFile: null }, true);
   }
 
   function removeEnv(env: EnvController): void {
@@ -254,7 +257,7 @@ function mount(container: HTMLElement): () => void {
     const wasRunning = env.model.status === 'running';
     banner.hide();
     // Reset is a new run from the seed, also after *Resume run*.
-    env.settings = { ...env.settings, resume: null };
+    env.settings = { ...env.settings, resume: null, runFile: null };
     env.start(true);
     if (wasRunning) pendingAutostart.add(env);
     showSelected('reset');
@@ -289,6 +292,49 @@ function mount(container: HTMLElement): () => void {
       (err: unknown) => banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
     );
   }
+
+  async function openRunFile(file: File): Promise<void> {
+    const env = ctx.selected;
+    if (!env) return;
+    const refuse = (why: string): void => banner.show(`Could not open ${file.name}`, why);
+    if (file.size > MAX_RUN_FILE_BYTES) return refuse(`it is ${(file.size / 2 ** 20).toFixed(1)} MiB; run files of at most ${MAX_RUN_FILE_BYTES / 2 ** 20} MiB are opened.`);
+    let peek: { task: string; seed: number };
+    let text: string;
+    let f: LoadedTaskFiles;
+    try {
+      text = await file.text();
+      peek = peekRunFile(file.name, text);
+      if (!isCreatureTaskId(peek.task)) return refuse(`it is a run of "${peek.task.slice(0, 40)}"; the farm continues runs of ${CREATURE_TASK_IDS.join(', ')}.`);
+      f = await files(peek.task);
+    } catch (err) {
+      return refuse(err instanceof Error ? err.message : String(err));
+    }
+    if (ctx.disposed) return;
+    // The engine reads the whole file (and says what is wrong with it); the page shows its task's panels.
+    env.settings = { ...defaultSettings(f, peek.seed), helpers: env.settings.helpers, mode: env.settings.mode, runFile: text };
+    banner.hide();
+    env.start(true);
+    showSelected('task');
+  }
+
+  /** A file dropped anywhere on the page, unless a nested drop zone took it: a run continues here, a genome file replays in the play view. */
+  const onDragOver = (e: DragEvent): void => {
+    if (!e.defaultPrevented && e.dataTransfer?.types.includes('Files')) e.preventDefault();
+  };
+  const onDrop = (e: DragEvent): void => {
+    if (e.defaultPrevented) return;
+    const file = e.dataTransfer?.files[0];
+    if (!file) return;
+    e.preventDefault();
+    const kind = droppedKind(file.name);
+    if (kind === 'run') void openRunFile(file);
+    else if (kind === 'genome') {
+      const task = ctx.selected?.settings.files.id ?? 'quadbot-stand';
+      location.hash = `#/play?src=${encodeURIComponent(URL.createObjectURL(file))}&task=${task}`;
+    } else banner.show(`Could not open ${file.name}`, 'drop a .run.json (the run continues here) or a .genome.json (it replays in the shared creature view).');
+  };
+  container.addEventListener('dragover', onDragOver);
+  container.addEventListener('drop', onDrop);
 
   const onKey = (e: KeyboardEvent): void => {
     const target = e.target instanceof HTMLElement ? e.target : null;
@@ -395,6 +441,8 @@ function mount(container: HTMLElement): () => void {
     ctx.disposed = true;
     ctx.draw.dispose();
     window.removeEventListener('keydown', onKey);
+    container.removeEventListener('dragover', onDragOver);
+    container.removeEventListener('drop', onDrop);
     for (const e of envs) e.stop();
     ctx.lint?.terminate();
     evaluator.destroy();

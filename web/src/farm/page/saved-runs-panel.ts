@@ -97,13 +97,14 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
       return;
     }
     const s = env.settings;
+    const texts = env.engineTexts;
     const run: SavedRun = {
       version: SAVED_RUN_VERSION,
       id: env.runId,
       savedAt: Date.now(),
       task: s.files.id,
-      taskJson: s.resume ? s.resume.taskJson : env.taskJson,
-      creatureJson: s.resume ? s.resume.creatureJson : s.files.creatureJson,
+      taskJson: texts.taskJson,
+      creatureJson: texts.creatureJson,
       seed: s.seed,
       overrides: { ...s.task },
       neat: { ...s.neat },

@@ -4,17 +4,25 @@
  * the link (`#/play?c=…`) to the clipboard and also shows it in a read-only
  * field with its length, for where the clipboard is refused; *Export
  * animation* downloads that champion's replay as `<task>-gen<N>.glb` at
- * the physics rate or 30 fps. Both are enabled once a generation is done.
+ * the physics rate or 30 fps; *Download run* writes the whole run as
+ * `<task>-seed<S>-gen<N>.run.json` (the CLI's format, with the population
+ * checkpoint), all three enabled once a generation is done. *Open run…*
+ * picks a `.run.json` and continues it in the selected environment (as
+ * dropping one on the page does).
  */
 import type { ExportFps } from '../../protocol/env';
 import { championFileStem, shareUrl } from '../../share/share-url';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
+import { runFileName } from '../run-files';
 import { setText, type FarmContext } from './context';
 
 export function takeHomePanel(ctx: FarmContext): HTMLElement {
   const shareBtn = h('button', { class: 'btn', testid: 'farm-share', attrs: { type: 'button', title: 'Copy a link that replays the last champion' } }, 'Share');
   const exportBtn = h('button', { class: 'btn', testid: 'farm-export', attrs: { type: 'button', title: 'Download the last champion’s replay as a glTF (.glb) animation' } }, 'Export animation');
+  const downloadRunBtn = h('button', { class: 'btn', testid: 'farm-download-run', attrs: { type: 'button', title: 'Save the whole run (population included) as a .run.json that can be continued here or with the CLI' } }, 'Download run');
+  const openRunInput = h('input', { testid: 'farm-open-run-input', hidden: true, attrs: { type: 'file', accept: '.json,application/json' } });
+  const openRunBtn = h('button', { class: 'btn', testid: 'farm-open-run', attrs: { type: 'button', title: 'Continue a .run.json from its last generation (or drop one on the page)' } }, 'Open run…');
   const fpsSelect = h(
     'select',
     { testid: 'farm-export-fps', attrs: { 'aria-label': 'Animation frame rate' } },
@@ -30,6 +38,7 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     { class: 'take-home', testid: 'farm-take-home' },
     h('h3', { class: 'panel-title' }, 'Take it home'),
     h('div', { class: 'button-row' }, shareBtn, exportBtn),
+    h('div', { class: 'button-row' }, downloadRunBtn, openRunBtn, openRunInput),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
     linkField,
     note,
@@ -42,6 +51,7 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
   const update = (): void => {
     shareBtn.disabled = !usable();
     exportBtn.disabled = !usable();
+    downloadRunBtn.disabled = !usable();
   };
   ctx.signals.selectedEvent.add((what) => {
     if (what === 'generation' || what === 'status' || what === 'error' || what === 'ready') update();
@@ -104,6 +114,32 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
         update();
       },
     );
+  });
+
+  downloadRunBtn.addEventListener('click', () => {
+    const env = ctx.selected;
+    if (!env) return;
+    downloadRunBtn.disabled = true;
+    env.runFile().then(
+      ({ value, generation }) => {
+        const name = runFileName(env.settings.files.id, env.settings.seed, generation);
+        downloadFile(name, value, 'application/json');
+        note.dataset.state = 'ok';
+        setText(note, `Downloaded ${name} (${value.length} characters): Open run continues it here, \`npm run evolve -- --resume\` natively.`);
+        update();
+      },
+      (err: unknown) => {
+        fail('Download run', err);
+        update();
+      },
+    );
+  });
+
+  openRunBtn.addEventListener('click', () => openRunInput.click());
+  openRunInput.addEventListener('change', () => {
+    const file = openRunInput.files?.[0];
+    openRunInput.value = '';
+    if (file) void ctx.actions.openRunFile(file);
   });
 
   return element;

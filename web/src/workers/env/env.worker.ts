@@ -10,7 +10,7 @@ import { parseDiagnosticsJson } from '../diagnostics-json';
 import { instantiate, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { Environment } from './environment';
-import { answerExport, answerShare, environmentFromLink, postCheckpoint } from './take-home';
+import { answerExport, answerRunFile, answerShare, environmentFromLink, environmentFromRunFile, postCheckpoint } from './take-home';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -32,7 +32,8 @@ function reportFatal(during: string, err: unknown): void {
   post({ type: 'env/error', envId, during, message: d.message, fatal: true });
 }
 
-async function boot(init: EnvInit): Promise<void> {
+async function boot(given: EnvInit): Promise<void> {
+  let init = given;
   envId = init.envId;
   try {
     await instantiate(init.module);
@@ -45,7 +46,12 @@ async function boot(init: EnvInit): Promise<void> {
   let dtSeconds: number;
   try {
     if (init.restore) env = SimEnvironment.restore(init.restore, init.task.taskJson, init.task.creatureJson);
-    else if (init.from) env = environmentFromLink(init, init.from);
+    else if (init.runFile) {
+      const r = environmentFromRunFile(init, init.runFile);
+      env = r.env;
+      init = r.init;
+      post({ type: 'env/run-opened', envId: init.envId, run: r.opened });
+    } else if (init.from) env = environmentFromLink(init, init.from);
     else env = new SimEnvironment(init.task.taskJson, init.task.creatureJson, init.seed, init.neatOverridesJson);
     // The episode's timing is the loaded task's (Rust's), not re-read here.
     frames = env.frames();
@@ -57,7 +63,7 @@ async function boot(init: EnvInit): Promise<void> {
     }
   } catch (err) {
     // The files or settings were refused: nothing to run, the page says why.
-    reportFatal(`${init.restore ? 'restoring' : 'creating'} the ${init.task.name} environment`, err);
+    reportFatal(`${init.restore ? 'restoring' : init.runFile ? 'opening the run file of' : 'creating'} the ${init.task.name} environment`, err);
     return;
   }
   const made = env;
@@ -115,6 +121,9 @@ self.onmessage = (event: MessageEvent<unknown>) => {
         break;
       case 'env/export':
         if (sim) answerExport(sim.env, sim.init, post, msg.requestId, msg.fps);
+        break;
+      case 'env/run-file':
+        if (sim) answerRunFile(sim.env, sim.init, post, msg.requestId);
         break;
     }
   } catch (err) {

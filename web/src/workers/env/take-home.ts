@@ -3,14 +3,16 @@
  * the share-link payload and the `.glb` animation of the last evaluated
  * generation's champion, both written by Rust (`shareLink`,
  * `exportAnimation`), and the checkpoint the page saves after every
- * generation (resume after reload). Kept apart from `environment.ts`, which runs the
+ * generation (resume after reload), the run file (*Download run*) and
+ * continuing one (*Open run*). Kept apart from `environment.ts`, which runs the
  * generations; a refusal becomes the answer's `error`, a trap is thrown on
  * so the worker reports it as fatal.
  */
-import type { EnvInit, EnvToMain, ExportFps, FromLink } from '../../protocol/env';
+import type { EnvInit, EnvToMain, ExportFps, FromLink, OpenedRun } from '../../protocol/env';
 import { EXPORT_TOLERANCE } from '../../protocol/env';
-import { describeShareLink, SharedCreature, SimEnvironment } from '../sim-binding';
+import { describeRunFile, describeShareLink, SharedCreature, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
+import { parseSimGenerationStats } from './sim-stats';
 
 type Post = (msg: EnvToMain, transfer?: Transferable[]) => void;
 
@@ -19,31 +21,26 @@ function lastEvaluated(env: SimEnvironment): number {
   return Math.max(0, env.generation() - 1);
 }
 
-/** Answers `env/share`. */
-export function answerShare(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, taskBuiltin: string, creatureBuiltin: string): void {
-  let payload = '';
-  let error = '';
+/** Runs `make`: a refusal becomes `error` (and `empty` the value), a trap is thrown on. */
+function attempt<T>(make: () => T, empty: T): { value: T; error: string } {
   try {
-    payload = env.shareLink(init.task.taskJson, init.task.creatureJson, taskBuiltin, creatureBuiltin);
+    return { value: make(), error: '' };
   } catch (err) {
     const d = describeFailure(err);
     if (d.fatal) throw err;
-    error = d.message;
+    return { value: empty, error: d.message };
   }
+}
+
+/** Answers `env/share`. */
+export function answerShare(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, taskBuiltin: string, creatureBuiltin: string): void {
+  const { value: payload, error } = attempt(() => env.shareLink(init.task.taskJson, init.task.creatureJson, taskBuiltin, creatureBuiltin), '');
   post({ type: 'env/share-result', envId: init.envId, requestId, payload, generation: lastEvaluated(env), error });
 }
 
 /** Answers `env/export` (the bytes are transferred). */
 export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps): void {
-  let bytes: Uint8Array = new Uint8Array(0);
-  let error = '';
-  try {
-    bytes = env.exportAnimation(fps, EXPORT_TOLERANCE.mm, EXPORT_TOLERANCE.deg);
-  } catch (err) {
-    const d = describeFailure(err);
-    if (d.fatal) throw err;
-    error = d.message;
-  }
+  const { value: bytes, error } = attempt(() => env.exportAnimation(fps, EXPORT_TOLERANCE.mm, EXPORT_TOLERANCE.deg), new Uint8Array(0));
   post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), error }, [bytes.buffer]);
 }
 
@@ -52,16 +49,76 @@ export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, req
  * in `error` and evolution goes on; a trap is thrown on.
  */
 export function postCheckpoint(env: SimEnvironment, envId: number, post: Post): void {
-  let bytes: Uint8Array = new Uint8Array(0);
-  let error = '';
-  try {
-    bytes = env.checkpoint();
-  } catch (err) {
-    const d = describeFailure(err);
-    if (d.fatal) throw err;
-    error = d.message;
-  }
+  const { value: bytes, error } = attempt(() => env.checkpoint(), new Uint8Array(0));
   post({ type: 'env/checkpoint', envId, generation: env.generation(), bytes, error }, [bytes.buffer]);
+}
+
+/** Answers `env/run-file`: the run as `.run.json` text. */
+export function answerRunFile(env: SimEnvironment, init: EnvInit, post: Post, requestId: number): void {
+  const { value: text, error } = attempt(() => env.runFile(), '');
+  post({ type: 'env/run-file-result', envId: init.envId, requestId, text, generation: env.generation(), error });
+}
+
+/** The fields of `describeRunFile`'s JSON the page uses. */
+interface RunDescription {
+  taskJson: string;
+  creatureJson: string;
+  evaluatorSource: string;
+  neatOverrides: string;
+  populationSize: number;
+  canContinue: boolean;
+  cannotContinueReason: string | null;
+}
+
+function readDescription(json: string): RunDescription {
+  const v = JSON.parse(json) as Partial<RunDescription>;
+  const text = (k: keyof RunDescription): string => {
+    const x = v[k];
+    if (typeof x !== 'string') throw new Error(`describeRunFile: "${k}" is not text`);
+    return x;
+  };
+  return {
+    taskJson: text('taskJson'),
+    creatureJson: text('creatureJson'),
+    evaluatorSource: text('evaluatorSource'),
+    neatOverrides: text('neatOverrides'),
+    populationSize: typeof v.populationSize === 'number' ? v.populationSize : 0,
+    canContinue: v.canContinue === true,
+    cannotContinueReason: typeof v.cannotContinueReason === 'string' ? v.cannotContinueReason : null,
+  };
+}
+
+/**
+ * *Open run*: the environment continuing `text` from its last generation,
+ * the start settings with the file's own texts and evaluator (the helpers
+ * evaluate with them), and what the page shows of it. Throws an Error with
+ * the decoder's message (file, field, line:column), or why a version 1
+ * file cannot continue.
+ */
+export function environmentFromRunFile(init: EnvInit, text: string): { env: SimEnvironment; init: EnvInit; opened: OpenedRun } {
+  const d = readDescription(describeRunFile(text));
+  if (!d.canContinue) throw new Error(d.cannotContinueReason ?? 'this run file cannot be continued');
+  const env = SimEnvironment.fromRunFile(text);
+  const history: OpenedRun['history'] = { generations: [], best: [], mean: [], species: [], solvedAt: null };
+  const reports: unknown = JSON.parse(env.historyJson());
+  for (const r of Array.isArray(reports) ? reports : []) {
+    const s = parseSimGenerationStats(JSON.stringify(r));
+    history.generations.push(s.generation);
+    history.best.push(s.best);
+    history.mean.push(s.mean);
+    history.species.push({ generation: s.generation, sizes: s.species.map((x) => [x.id, x.size]) });
+    if (history.solvedAt === null && s.firstSolvedGeneration !== null) history.solvedAt = s.firstSolvedGeneration;
+  }
+  const opened: OpenedRun = {
+    taskJson: d.taskJson,
+    creatureJson: d.creatureJson,
+    evaluator: d.evaluatorSource,
+    neatOverrides: d.neatOverrides,
+    populationSize: d.populationSize || env.populationSize(),
+    generation: env.generation(),
+    history,
+  };
+  return { env, init: { ...init, task: { ...init.task, taskJson: d.taskJson, creatureJson: d.creatureJson }, evaluator: d.evaluatorSource }, opened };
 }
 
 /**

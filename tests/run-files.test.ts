@@ -1,0 +1,24 @@
+import { describe, expect, it } from 'vitest';
+import { droppedKind, peekRunFile, runFileName } from '../web/src/farm/run-files';
+
+describe('run files on the farm page', () => {
+  it('names a download by task, seed and the generation it continues from', () => {
+    expect(runFileName('quadbot-stand', 3, 10)).toBe('quadbot-stand-seed3-gen10.run.json');
+    expect(runFileName('../x y', -1, 2.7)).toBe('___x_y-seed0-gen2.run.json');
+  });
+
+  it('tells a dropped run file from a genome file by its name', () => {
+    expect(droppedKind('quadbot-stand-seed1-gen3.run.json')).toBe('run');
+    expect(droppedKind('CHAMP.GENOME.JSON')).toBe('genome');
+    expect(droppedKind('notes.json')).toBe('other');
+  });
+
+  it('reads the task and seed before the engine reads the rest', () => {
+    expect(peekRunFile('a.run.json', '{"format":"creature-farm/run","version":2,"task":"spider-walk","seed":7}')).toEqual({ task: 'spider-walk', seed: 7 });
+    expect(peekRunFile('a.run.json', '{"format":"creature-farm/run","task":"spider-walk","seed":4294967297}').seed).toBe(1);
+    expect(() => peekRunFile('a.run.json', '{"format":"x","task":"spider-walk"}')).toThrow(/not a run file/);
+    expect(() => peekRunFile('a.run.json', '{"format":"creature-farm/run","task":3}')).toThrow(/"task"/);
+    expect(() => peekRunFile('a.run.json', '[]')).toThrow(/not a run file/);
+    expect(() => peekRunFile('a.run.json', '{"format":')).toThrow(/not JSON/);
+  });
+});

@@ -1,0 +1,49 @@
+/**
+ * Run files on the farm page (issue 9 §2): the name *Download run* gives a
+ * `.run.json`, the two fields the page reads from one before the engine
+ * reads the rest (which task's panels to show, and its seed), and which kind
+ * of file was dropped on the page. Decoding and checking the file is Rust's
+ * (`SimEnvironment.fromRunFile`, with file, field and line:column errors);
+ * this only routes it. Pure, so it is unit-tested.
+ */
+import { MAX_RUN_FILE_CHARS } from '../protocol/env';
+
+/** What a dropped or picked file is, by its name. */
+export type DroppedKind = 'run' | 'genome' | 'other';
+
+/** `<task>-seed<seed>-gen<N>.run.json`: N is the generation the file continues from. */
+export function runFileName(task: string, seed: number, generation: number): string {
+  const safe = task.replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 60) || 'run';
+  return `${safe}-seed${Math.max(0, Math.floor(seed))}-gen${Math.max(0, Math.floor(generation))}.run.json`;
+}
+
+export function droppedKind(name: string): DroppedKind {
+  const n = name.toLowerCase();
+  if (n.endsWith('.run.json')) return 'run';
+  if (n.endsWith('.genome.json')) return 'genome';
+  return 'other';
+}
+
+/** Largest run file opened (bytes of the file; the text is then at most as many characters). */
+export const MAX_RUN_FILE_BYTES = MAX_RUN_FILE_CHARS;
+
+/**
+ * The task name and seed of a run file's text, so the page can load that
+ * task's panels; throws an Error saying what is missing. The seed is
+ * reduced to the page's 32-bit seeds (it only numbers the tab and the next
+ * environment; the run continues with the file's own).
+ */
+export function peekRunFile(name: string, text: string): { task: string; seed: number } {
+  let v: unknown;
+  try {
+    v = JSON.parse(text);
+  } catch (err) {
+    throw new Error(`${name} is not JSON: ${err instanceof Error ? err.message : String(err)}`);
+  }
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) throw new Error(`${name} is not a run file (not a JSON object)`);
+  const o = v as Record<string, unknown>;
+  if (o.format !== 'creature-farm/run') throw new Error(`${name} is not a run file: its "format" is not "creature-farm/run"`);
+  if (typeof o.task !== 'string') throw new Error(`${name}: "task" must be the task's name`);
+  const seed = typeof o.seed === 'number' && Number.isInteger(o.seed) && o.seed >= 0 ? o.seed % 0x1_0000_0000 : 0;
+  return { task: o.task, seed };
+}
