@@ -4,12 +4,14 @@
  * and a drop on the page — a DataTransfer dispatched in the page) continues
  * the run from generation 3, and its next generations have the same best
  * and mean fitness, bit for bit, as a run never interrupted (in a fresh
- * context). A drop a nested drop zone already handled is left alone.
+ * context). A drop a nested drop zone already handled is left alone; a
+ * dropped `.genome.json` replays in the shared creature view.
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { firstEnv, openFarm, stepTo, uninterruptedHistory } from './farm-helpers';
 import { expect, test } from './fixtures';
+import { srcFixtures } from './src-server';
 
 const QUERY = 'task=quadbot-stand&mode=turbo&pop=8&episode=1&seed=3';
 
@@ -95,4 +97,13 @@ test('a file that is not a run is refused with a message and the farm goes on', 
   await stepTo(page, 1);
   expect(await dropFile(page, 'scene-canvas', 'notes.txt', 'hello')).toBe(true);
   await expect(page.getByTestId('error-message')).toHaveText(/drop a \.run\.json/);
+});
+
+test('a genome file dropped on the farm replays in the shared creature view', async ({ page }) => {
+  const { genomeJson } = await srcFixtures();
+  await openFarm(page, QUERY);
+  expect(await dropFile(page, 'scene-canvas', 'champion.genome.json', genomeJson)).toBe(true);
+  await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'recomputed', { timeout: 60_000 });
+  await expect(page.getByTestId('play-task')).toHaveText('quadbot-stand');
+  expect(page.url()).toMatch(/#\/play\?src=blob%3A.*&task=quadbot-stand$/);
 });

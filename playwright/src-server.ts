@@ -46,8 +46,8 @@ function certificate(): { key: Buffer; cert: Buffer } {
   }
 }
 
-/** Evolves the fixtures and starts the server. */
-export async function serveSrcFiles(): Promise<SrcFiles> {
+/** The files: a two-generation quadbot-stand run (seed 2, population 6) and its champion. */
+export async function srcFixtures(): Promise<Pick<SrcFiles, 'runFile' | 'genomeJson' | 'champion'>> {
   await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
   const env = new SimEnvironment(file('quadbot-stand.task.json'), file('quadbot.creature.json'), 2, '{"population_size": 6}');
   for (let g = 0; g < 2; g += 1) {
@@ -60,7 +60,12 @@ export async function serveSrcFiles(): Promise<SrcFiles> {
   const genomeJson = env.championJson();
   env.free();
   const champion = (JSON.parse(runFile) as { champion: { generation: number; fitness: number } }).champion;
+  return { runFile, genomeJson, champion };
+}
 
+/** Makes the files and starts the server. */
+export async function serveSrcFiles(): Promise<SrcFiles> {
+  const { runFile, genomeJson, champion } = await srcFixtures();
   const server: Server = createServer(certificate(), (req, res) => {
     const path = req.url ?? '/';
     if (path.startsWith('/cors/')) res.setHeader('Access-Control-Allow-Origin', '*');

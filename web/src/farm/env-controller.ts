@@ -203,14 +203,17 @@ export class EnvController {
 
   /**
    * The share-link payload of the last evaluated generation's champion. The
-   * task text names the built-in file only while it is the unchanged
-   * fetched file (population or episode overrides rewrite it; then the link
-   * embeds it); the farm never changes the creature file.
+   * texts the engine runs on name the built-in files only while they are
+   * the unchanged fetched files (population or episode overrides rewrite
+   * the task; an opened or resumed run brings its own); else the link
+   * embeds them.
    */
   share(): Promise<TakeHomeAnswer<string>> {
     const f = this.settings.files;
-    const taskBuiltin = this.taskJson === f.taskJson ? f.id : '';
-    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin: f.defaults.creature })) as Promise<TakeHomeAnswer<string>>;
+    const texts = this.engineTexts;
+    const taskBuiltin = texts.taskJson === f.taskJson ? f.id : '';
+    const creatureBuiltin = texts.creatureJson === f.creatureJson ? f.defaults.creature : '';
+    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin })) as Promise<TakeHomeAnswer<string>>;
   }
 
   /** The last evaluated generation's champion replay as `.glb` bytes. */
