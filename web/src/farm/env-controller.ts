@@ -8,11 +8,12 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, EnvToMain, ExportFps } from '../protocol/env';
+import type { ChampionReplay, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
-import { EnvModel } from './env-model';
+import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from './part-shapes';
+import { newRunId } from './saved-runs';
 import { taskTextWithOverrides, type TaskOverrides } from './task-file';
 import type { LoadedTaskFiles } from './tasks';
 
@@ -28,7 +29,9 @@ export type EnvEvent =
   | 'evaluator'
   | 'neat'
   | 'error'
-  | 'ready';
+  | 'ready'
+  /** A new checkpoint (after every generation), for the page to save. */
+  | 'checkpoint';
 
 /** Settings an environment is (re)started with. */
 export interface EnvSettings {
@@ -41,6 +44,19 @@ export interface EnvSettings {
   mode: SpeedMode;
   /** *Evolve from this*: a share-link payload seeding the first population ('' for none). */
   fromLink: string;
+  /** *Resume run*: a saved run to continue instead of starting from the seed (null for none). */
+  resume: ResumeFrom | null;
+  /** *Open run*: a `.run.json` text to continue from its last generation (null for none). */
+  runFile: string | null;
+}
+
+/** A saved run to continue: its checkpoint, the texts it ran on, its charts' history. */
+export interface ResumeFrom {
+  runId: string;
+  checkpoint: Uint8Array;
+  taskJson: string;
+  creatureJson: string;
+  history: RunHistory;
 }
 
 /** A finished Share or Export request. */
@@ -72,6 +88,18 @@ export class EnvController {
   initial: { generation: number; species: Uint32Array; poses: Float32Array } | null = null;
   replay: ChampionReplay | null = null;
   network: NetworkView | null = null;
+  /**
+   * The run's id in the saved runs: new for every start from the seed, the
+   * saved one's when resumed, so its saves overwrite the same record.
+   */
+  runId = '';
+  /**
+   * What an opened run file holds (its texts, evaluator, settings), once
+   * the worker has read it; null for other runs.
+   */
+  opened: OpenedRun | null = null;
+  /** The last checkpoint (awaiting `generation`); `error` when the worker could not write it. */
+  checkpoint: { generation: number; bytes: Uint8Array; error: string } | null = null;
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
   neatStatus: { error: string; fromGeneration: number } | null = null;
   private client: EnvClient | null = null;
@@ -121,10 +149,14 @@ export class EnvController {
     this.network = null;
     this.shapes = null;
     this.neatStatus = null;
+    this.checkpoint = null;
+    this.opened = null;
     const s = this.settings;
+    this.runId = s.resume?.runId ?? newRunId();
+    if (s.resume) this.model.restoreHistory(s.resume.history);
     let taskJson: string;
     try {
-      taskJson = this.taskJson;
+      taskJson = s.resume ? s.resume.taskJson : this.taskJson;
     } catch (err) {
       this.model.applyError('preparing the task file', err instanceof Error ? err.message : String(err), true);
       this.notify(this, 'error');
@@ -134,18 +166,31 @@ export class EnvController {
       {
         envId: this.id,
         module: this.module,
-        task: { name: s.files.id, taskJson, creatureJson: s.files.creatureJson },
+        task: { name: s.files.id, taskJson, creatureJson: s.resume ? s.resume.creatureJson : s.files.creatureJson },
         seed: s.seed,
         evaluator: s.evaluator,
         neatOverridesJson: neatOverridesJson(s.files.defaults.neat, s.neat),
         helpers: s.helpers,
         mode: s.mode,
         visible,
-        from: s.fromLink ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
+        from: s.fromLink && !s.resume ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
+        restore: s.resume ? s.resume.checkpoint : null,
+        runFile: s.resume ? null : s.runFile,
       },
       (msg) => this.receive(msg),
     );
     this.notify(this, 'status');
+  }
+
+  /**
+   * The task and creature texts the engine runs on: a resumed or opened
+   * run's own, else the task's files with the page's overrides written in.
+   */
+  get engineTexts(): { taskJson: string; creatureJson: string } {
+    const s = this.settings;
+    if (this.opened) return { taskJson: this.opened.taskJson, creatureJson: this.opened.creatureJson };
+    if (s.resume) return { taskJson: s.resume.taskJson, creatureJson: s.resume.creatureJson };
+    return { taskJson: this.taskJson, creatureJson: s.files.creatureJson };
   }
 
   /** Stops the worker; the model keeps what it showed. */
@@ -158,20 +203,27 @@ export class EnvController {
 
   /**
    * The share-link payload of the last evaluated generation's champion. The
-   * task text names the built-in file only while it is the unchanged
-   * fetched file (population or episode overrides rewrite it; then the link
-   * embeds it); the farm never changes the creature file.
+   * texts the engine runs on name the built-in files only while they are
+   * the unchanged fetched files (population or episode overrides rewrite
+   * the task; an opened or resumed run brings its own); else the link
+   * embeds them.
    */
   share(): Promise<TakeHomeAnswer<string>> {
     const f = this.settings.files;
-    const taskBuiltin = f.builtin && this.taskJson === f.taskJson ? f.id : '';
-    const creatureBuiltin = f.builtin ? f.defaults.creature : '';
+    const texts = this.engineTexts;
+    const taskBuiltin = f.builtin && texts.taskJson === f.taskJson ? f.id : '';
+    const creatureBuiltin = f.builtin && texts.creatureJson === f.creatureJson ? f.defaults.creature : '';
     return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin })) as Promise<TakeHomeAnswer<string>>;
   }
 
   /** The last evaluated generation's champion replay as `.glb` bytes. */
   exportAnimation(fps: ExportFps): Promise<TakeHomeAnswer<Uint8Array>> {
     return this.request((requestId) => ({ type: 'env/export', requestId, fps })) as Promise<TakeHomeAnswer<Uint8Array>>;
+  }
+
+  /** The whole run as `.run.json` text; `generation`: the one it continues from. */
+  runFile(): Promise<TakeHomeAnswer<string>> {
+    return this.request((requestId) => ({ type: 'env/run-file', requestId })) as Promise<TakeHomeAnswer<string>>;
   }
 
   private request(message: (requestId: number) => Parameters<EnvClient['send']>[0]): Promise<TakeHomeAnswer<string | Uint8Array>> {
@@ -318,6 +370,25 @@ export class EnvController {
         break;
       case 'env/export-result':
         this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation });
+        break;
+      case 'env/run-file-result':
+        this.settle(msg.requestId, msg.error, { value: msg.text, generation: msg.generation });
+        break;
+      case 'env/run-opened': {
+        // The file's own settings are what runs: the page shows them and saves them.
+        const r = msg.run;
+        this.opened = r;
+        m.restoreHistory({ fitness: { generations: r.history.generations, best: r.history.best, mean: r.history.mean }, species: r.history.species, solvedAt: r.history.solvedAt, last: null });
+        m.generation = r.generation;
+        this.settings.evaluator = r.evaluator;
+        m.evaluatorInForce = r.evaluator;
+        m.evaluatorDraft = r.evaluator;
+        this.settings.task = { ...this.settings.task, population: r.populationSize };
+        break;
+      }
+      case 'env/checkpoint':
+        this.checkpoint = { generation: msg.generation, bytes: msg.bytes, error: msg.error };
+        this.notify(this, 'checkpoint');
         break;
       case 'env/error':
         m.applyError(msg.during, msg.message, msg.fatal);

@@ -10,6 +10,7 @@
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
+import type { SavedRun } from '../saved-runs';
 import type { CreatureTaskId, LoadedTaskFiles } from '../tasks';
 import type { FarmUrlOptions } from '../url-options';
 import type { DrawScheduler } from './draw-scheduler';
@@ -38,6 +39,10 @@ export interface FarmActions {
   /** Restarts the selected environment with these files (an imported creature's template). */
   evolveFiles(files: LoadedTaskFiles): void;
   showError(title: string, message: string): void;
+  /** Continues a saved run in the selected environment (its task, settings and history); settles once it is started. */
+  resumeRun(run: SavedRun): Promise<void>;
+  /** *Open run*: continues a `.run.json` in the selected environment from its last generation; settles once it is started (or refused, said in the banner). */
+  openRunFile(file: File): Promise<void>;
 }
 
 export interface FarmContext {
@@ -57,6 +62,8 @@ export interface FarmContext {
     readonly selection: Signal<SelectionChange>;
     /** The WASM module and the lint worker are there (the editor can start; `evaluator`: its first text). */
     readonly started: Signal<{ evaluator: string }>;
+    /** Any environment (shown or not) has a new checkpoint to save. */
+    readonly checkpoint: Signal<EnvController>;
   };
   readonly actions: FarmActions;
 }

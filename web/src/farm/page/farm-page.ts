@@ -19,10 +19,12 @@ import type { PageDefinition } from '../../ui/page';
 import { LintClient } from '../../workers/lint-client';
 import { compiledModule } from '../../workers/wasm-module';
 import { EnvController, type EnvEvent, type EnvSettings } from '../env-controller';
+import { droppedKind, MAX_RUN_FILE_BYTES, peekRunFile } from '../run-files';
+import type { SavedRun } from '../saved-runs';
 import { taskNeatDefaults } from '../neat-params';
 import { shortcutFor, SHORTCUTS } from '../shortcuts';
-import { clampTaskOverrides } from '../task-file';
-import { loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
+import { clampTaskOverrides, readTaskDefaults } from '../task-file';
+import { CREATURE_TASK_IDS, isCreatureTaskId, loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
 import type { FarmHooks } from '../test-hooks';
 import { MAX_URL_ENVS, parseFarmUrl } from '../url-options';
 import { chartsPanel } from './charts';
@@ -34,6 +36,7 @@ import { evaluatorPanel } from './evaluator';
 import { importPanel } from './import-panel';
 import { networkPanel } from './network';
 import { parametersPanel } from './parameters';
+import { savedRunsPanel } from './saved-runs-panel';
 import { scenePanel } from './scene-panel';
 import { Signal } from './signal';
 import { statsPanel } from './stats';
@@ -65,6 +68,8 @@ function mount(container: HTMLElement): () => void {
     changeTask,
     evolveFiles: useFiles,
     showError: (title, message) => banner.show(title, message),
+    resumeRun,
+    openRunFile,
   };
   const ctx: FarmContext = {
     url,
@@ -75,7 +80,12 @@ function mount(container: HTMLElement): () => void {
     lint: null,
     disposed: false,
     draw: new DrawScheduler(),
-    signals: { selectedEvent: new Signal<EnvEvent>(), selection: new Signal<SelectionChange>(), started: new Signal<{ evaluator: string }>() },
+    signals: {
+      selectedEvent: new Signal<EnvEvent>(),
+      selection: new Signal<SelectionChange>(),
+      started: new Signal<{ evaluator: string }>(),
+      checkpoint: new Signal<EnvController>(),
+    },
     actions,
   };
   const { envs } = ctx;
@@ -91,6 +101,7 @@ function mount(container: HTMLElement): () => void {
   const evaluator = evaluatorPanel(ctx);
   const takeHome = takeHomePanel(ctx);
   const byo = importPanel(ctx);
+  const savedRuns = savedRunsPanel(ctx);
 
   const view = h(
     'section',
@@ -108,6 +119,7 @@ function mount(container: HTMLElement): () => void {
         stats,
         takeHome,
         byo.element,
+        savedRuns.element,
         params.element,
         h('p', { class: 'shortcuts' }, ...SHORTCUTS.flatMap(([k, what]) => [h('kbd', {}, k), ` ${what}  `])),
       ),
@@ -147,6 +159,8 @@ function mount(container: HTMLElement): () => void {
       helpers: defaultHelpers,
       mode: url.mode ?? 'watch',
       fromLink: '',
+      resume: null,
+      runFile: null,
     };
   }
 
@@ -172,7 +186,7 @@ function mount(container: HTMLElement): () => void {
     const base = ctx.selected;
     if (!base) return;
     const maxSeed = Math.max(...envs.map((e) => e.settings.seed));
-    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator }, true);
+    addEnv({ ...base.settings, task: { ...base.settings.task }, neat: { ...base.settings.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: base.settings.evaluator, resume: null, runFile: null }, true);
   }
 
   function removeEnv(env: EnvController): void {
@@ -205,6 +219,10 @@ function mount(container: HTMLElement): () => void {
 
   function onEnvEvent(env: EnvController, what: EnvEvent): void {
     if (ctx.disposed) return;
+    if (what === 'checkpoint') {
+      ctx.signals.checkpoint.dispatch(env);
+      return;
+    }
     if (what === 'status' || what === 'ready' || what === 'error') shareCores();
     if (what === 'status' || what === 'generation' || what === 'error' || what === 'ready') ctx.draw.invalidate('tabs');
     if (what === 'ready') {
@@ -242,6 +260,8 @@ function mount(container: HTMLElement): () => void {
     if (!env) return;
     const wasRunning = env.model.status === 'running';
     banner.hide();
+    // Reset is a new run from the seed, also after *Resume run*.
+    env.settings = { ...env.settings, resume: null, runFile: null };
     env.start(true);
     if (wasRunning) pendingAutostart.add(env);
     showSelected('reset');
@@ -266,6 +286,69 @@ function mount(container: HTMLElement): () => void {
     env.start(true);
     showSelected('task');
   }
+
+  function resumeRun(run: SavedRun): Promise<void> {
+    const env = ctx.selected;
+    if (!env) return Promise.resolve();
+    // A built-in task shows its own files' panels; an imported creature's run carries its files.
+    const loaded = isCreatureTaskId(run.task)
+      ? files(run.task)
+      : Promise.resolve<LoadedTaskFiles>({ id: run.task, builtin: false, taskJson: run.taskJson, creatureJson: run.creatureJson, defaults: readTaskDefaults(run.taskJson, `${run.task}.task.json`) });
+    return loaded.then(
+      (f) => {
+        if (ctx.disposed) return;
+        const resume = { runId: run.id, checkpoint: run.checkpoint, taskJson: run.taskJson, creatureJson: run.creatureJson, history: run.history };
+        env.settings = { ...defaultSettings(f, run.seed), task: { ...run.overrides }, neat: { ...run.neat }, evaluator: run.evaluator, mode: run.mode, helpers: env.settings.helpers, resume };
+        banner.hide();
+        env.start(true);
+        showSelected('task');
+      },
+      (err: unknown) => banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
+    );
+  }
+
+  async function openRunFile(file: File): Promise<void> {
+    const env = ctx.selected;
+    if (!env) return;
+    const refuse = (why: string): void => banner.show(`Could not open ${file.name}`, why);
+    if (file.size > MAX_RUN_FILE_BYTES) return refuse(`it is ${(file.size / 2 ** 20).toFixed(1)} MiB; run files of at most ${MAX_RUN_FILE_BYTES / 2 ** 20} MiB are opened.`);
+    let peek: { task: string; seed: number };
+    let text: string;
+    let f: LoadedTaskFiles;
+    try {
+      text = await file.text();
+      peek = peekRunFile(file.name, text);
+      if (!isCreatureTaskId(peek.task)) return refuse(`it is a run of "${peek.task.slice(0, 40)}"; the farm continues runs of ${CREATURE_TASK_IDS.join(', ')}.`);
+      f = await files(peek.task);
+    } catch (err) {
+      return refuse(err instanceof Error ? err.message : String(err));
+    }
+    if (ctx.disposed) return;
+    // The engine reads the whole file (and says what is wrong with it); the page shows its task's panels.
+    env.settings = { ...defaultSettings(f, peek.seed), helpers: env.settings.helpers, mode: env.settings.mode, runFile: text };
+    banner.hide();
+    env.start(true);
+    showSelected('task');
+  }
+
+  /** A file dropped anywhere on the page, unless a nested drop zone took it: a run continues here, a genome file replays in the play view. */
+  const onDragOver = (e: DragEvent): void => {
+    if (!e.defaultPrevented && e.dataTransfer?.types.includes('Files')) e.preventDefault();
+  };
+  const onDrop = (e: DragEvent): void => {
+    if (e.defaultPrevented) return;
+    const file = e.dataTransfer?.files[0];
+    if (!file) return;
+    e.preventDefault();
+    const kind = droppedKind(file.name);
+    if (kind === 'run') void openRunFile(file);
+    else if (kind === 'genome') {
+      const task = ctx.selected?.settings.files.id ?? 'quadbot-stand';
+      location.hash = `#/play?src=${encodeURIComponent(URL.createObjectURL(file))}&task=${task}`;
+    } else banner.show(`Could not open ${file.name}`, 'drop a .run.json (the run continues here) or a .genome.json (it replays in the shared creature view).');
+  };
+  container.addEventListener('dragover', onDragOver);
+  container.addEventListener('drop', onDrop);
 
   const onKey = (e: KeyboardEvent): void => {
     const target = e.target instanceof HTMLElement ? e.target : null;
@@ -329,6 +412,8 @@ function mount(container: HTMLElement): () => void {
         recent: e.model.recent.map((r) => ({ ...r })),
         error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
         seeded: e.settings.fromLink !== '',
+        runId: e.runId,
+        history: e.model.fitness.snapshot(),
       }));
     },
     get chartPoints() {
@@ -370,11 +455,14 @@ function mount(container: HTMLElement): () => void {
     ctx.disposed = true;
     ctx.draw.dispose();
     window.removeEventListener('keydown', onKey);
+    container.removeEventListener('dragover', onDragOver);
+    container.removeEventListener('drop', onDrop);
     for (const e of envs) e.stop();
     ctx.lint?.terminate();
     evaluator.destroy();
     params.destroy();
     byo.destroy();
+    savedRuns.dispose();
     scene.dispose();
     charts.destroy();
     container.classList.remove('content-wide');
