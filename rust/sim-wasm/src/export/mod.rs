@@ -5,9 +5,11 @@
 mod gltf_animation;
 mod keyframes;
 mod part_meshes;
+mod replay_export;
 
 pub use gltf_animation::{
     export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
     MAX_ROTATION_ERROR_DEG,
 };
 pub use keyframes::{ExportError, POSE_FLOATS};
+pub use replay_export::export_replay;

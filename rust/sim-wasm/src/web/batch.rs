@@ -24,4 +24,11 @@ impl EvaluationBatch {
     pub fn flags(&self) -> Vec<u8> {
         self.scores.flags.clone()
     }
+
+    /// Physics steps the evaluation took (the episodes' frames summed), what
+    /// `advance` records as the generation's `creatureSteps`, as `evolve` does.
+    #[wasm_bindgen(getter, js_name = creatureSteps)]
+    pub fn creature_steps(&self) -> f64 {
+        self.scores.creature_steps as f64
+    }
 }

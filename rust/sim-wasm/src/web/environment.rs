@@ -10,7 +10,7 @@ use crate::evolution::{
     champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluation, Evaluator,
     Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
 };
-use crate::export::export_animation;
+use crate::export::export_replay;
 use crate::files::genome_list;
 use neat::Genome;
 use wasm_bindgen::prelude::*;
@@ -442,13 +442,13 @@ impl SimEnvironment {
         max_error_mm: f64,
         max_error_deg: f64,
     ) -> Result<Vec<u8>, JsError> {
-        let name = self.evo.task().name().to_string();
-        let dt = f64::from(self.evo.task().loaded().dt());
-        let parts = self.evo.task().loaded().part_shapes();
+        let o = export_options(fps, max_error_mm, max_error_deg, self.evo.task().name());
+        // The task that scored the champion's generation, as `record` replays it.
+        let task = self
+            .replay_task
+            .clone()
+            .unwrap_or_else(|| self.evo.task().clone());
         let replay = self.record()?;
-        let o = export_options(fps, max_error_mm, max_error_deg, &name);
-        Ok(export_animation(&parts, &replay.poses, dt, &o)
-            .map_err(js)?
-            .glb)
+        Ok(export_replay(&task, &replay.poses, &o).map_err(js)?.glb)
     }
 }

@@ -10,7 +10,7 @@ use super::convert::seed_from_js;
 use crate::evolution::{
     builtin_names, open_genome, open_link, open_run_champion, OpenedLink, RunFile,
 };
-use crate::export::{export_animation, ExportOptions};
+use crate::export::{export_replay, ExportOptions};
 use crate::files::{FileRef, ShareLink};
 use wasm_bindgen::prelude::*;
 
@@ -21,16 +21,12 @@ pub(super) fn export_options(
     max_error_deg: f64,
     name: &str,
 ) -> ExportOptions {
-    ExportOptions {
-        fps: (fps > 0.0).then_some(fps),
-        max_position_error_m: max_error_mm / 1000.0,
-        max_rotation_error_deg: max_error_deg,
-        name: if name.trim().is_empty() {
-            "creature".to_string()
-        } else {
-            name.to_string()
-        },
-    }
+    ExportOptions::from_units(
+        (fps > 0.0).then_some(fps),
+        max_error_mm,
+        max_error_deg,
+        name,
+    )
 }
 
 /// What a link says before anything is loaded, so the page knows which
@@ -261,15 +257,11 @@ impl SharedCreature {
         max_error_mm: f64,
         max_error_deg: f64,
     ) -> Result<Vec<u8>, JsError> {
-        let loaded = self.opened.task.loaded();
         let o = export_options(fps, max_error_mm, max_error_deg, self.opened.task.name());
-        Ok(export_animation(
-            &loaded.part_shapes(),
-            &self.opened.replay.poses,
-            f64::from(loaded.dt()),
-            &o,
+        Ok(
+            export_replay(&self.opened.task, &self.opened.replay.poses, &o)
+                .map_err(js)?
+                .glb,
         )
-        .map_err(js)?
-        .glb)
     }
 }

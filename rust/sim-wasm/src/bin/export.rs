@@ -1,0 +1,104 @@
+//! `export`: a run file's champion as a glTF 2.0 animation (`.glb`) that
+//! plays without the physics (Blender, game engines, three.js).
+//!
+//! `npm run export -- --run runs/quadbot-stand-seed1.run.json --out champion.glb`
+//! (= `cargo run --release -p sim-wasm --bin export -- ...`). The champion is
+//! replayed on its generation's episode with the run's evaluator (its fitness
+//! checked against the stored one, as a share link's), then written by the
+//! same code as the page's *Export animation* (`sim::export::export_replay`):
+//! one node per part with its mesh, one clip sampled at the physics rate or
+//! `--fps`, keys dropped while the clip stays within `--max-error-mm` and
+//! `--max-error-deg` of the recording (0 keeps every key).
+
+use clap::Parser;
+use sim::evolution::{open_run_champion, RunFile, MAX_RUN_FILE_BYTES};
+use sim::export::{export_replay, ExportOptions, FPS_RANGE};
+use sim::files::read_bounded_to;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Writes a run file's champion as a .glb animation clip.
+#[derive(Debug, Parser)]
+#[command(name = "export")]
+struct Args {
+    /// The run file (version 1 or 2)
+    #[arg(long, value_name = "FILE.run.json")]
+    run: PathBuf,
+    /// The .glb to write (default: the run file's name with .glb)
+    #[arg(long, value_name = "FILE.glb")]
+    out: Option<PathBuf>,
+    /// Clip frame rate: a number of frames per second, or `physics` for the physics rate
+    #[arg(long, value_name = "N|physics", default_value = "physics", value_parser = parse_fps)]
+    fps: Fps,
+    /// Largest position error a dropped key may leave, in millimetres (0 keeps every key)
+    #[arg(long, value_name = "MM", default_value_t = 1.0)]
+    max_error_mm: f64,
+    /// Largest rotation error a dropped key may leave, in degrees (0 keeps every key)
+    #[arg(long, value_name = "DEG", default_value_t = 0.5)]
+    max_error_deg: f64,
+}
+
+/// `--fps`: `None` is the physics rate.
+#[derive(Debug, Clone, Copy)]
+struct Fps(Option<f64>);
+
+fn parse_fps(text: &str) -> Result<Fps, String> {
+    if text == "physics" {
+        return Ok(Fps(None));
+    }
+    let fps: f64 = text
+        .parse()
+        .map_err(|_| format!("`{text}` is neither a number nor `physics`"))?;
+    if !(FPS_RANGE.0..=FPS_RANGE.1).contains(&fps) {
+        return Err(format!(
+            "{fps} frames per second is outside {} to {}",
+            FPS_RANGE.0, FPS_RANGE.1
+        ));
+    }
+    Ok(Fps(Some(fps)))
+}
+
+fn run(args: &Args) -> Result<(), String> {
+    let text = read_bounded_to(&args.run, MAX_RUN_FILE_BYTES).map_err(|e| e.to_string())?;
+    let shown = args.run.display().to_string();
+    let run = RunFile::from_json(&text, &shown).map_err(|e| e.to_string())?;
+    let opened = open_run_champion(&run)?;
+    println!(
+        "champion of {shown}: generation {}, {}",
+        run.champion.generation,
+        opened.verdict()
+    );
+    let options = ExportOptions::from_units(
+        args.fps.0,
+        args.max_error_mm,
+        args.max_error_deg,
+        opened.task.name(),
+    );
+    let summary =
+        export_replay(&opened.task, &opened.replay.poses, &options).map_err(|e| e.to_string())?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(shown.trim_end_matches(".run.json")).with_extension("glb")
+    });
+    std::fs::write(&out, &summary.glb)
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    println!(
+        "{}: {} bytes, {:.2} s, {} frames, {} of {} keys kept",
+        out.display(),
+        summary.glb.len(),
+        summary.duration_s,
+        summary.frames,
+        summary.keys_written,
+        summary.keys_sampled
+    );
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(&Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("export: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! A champion's recorded episode as a `.glb`, the one entry point the page
+//! (`SimEnvironment.exportAnimation`, `SharedCreature.exportAnimation`) and
+//! the `export` command share: the task gives the part shapes, the physics
+//! step and the clip's name; the options come in the units people type.
+
+use super::gltf_animation::{export_animation, ExportOptions, ExportSummary};
+use super::keyframes::ExportError;
+use crate::evolution::EvolutionTask;
+
+impl ExportOptions {
+    /// Options as the page and the CLI take them: `fps` `None` keeps the
+    /// physics rate; errors in millimetres and degrees (0 keeps every key);
+    /// a blank `name` becomes "creature".
+    pub fn from_units(fps: Option<f64>, max_error_mm: f64, max_error_deg: f64, name: &str) -> Self {
+        ExportOptions {
+            fps,
+            max_position_error_m: max_error_mm / 1000.0,
+            max_rotation_error_deg: max_error_deg,
+            name: if name.trim().is_empty() {
+                "creature".to_string()
+            } else {
+                name.to_string()
+            },
+        }
+    }
+}
+
+/// The `.glb` of `poses` (a recorded episode on `task`: frames × parts × 7
+/// floats, frame 0 the start), one node per part and one animation clip.
+pub fn export_replay(
+    task: &EvolutionTask,
+    poses: &[f32],
+    options: &ExportOptions,
+) -> Result<ExportSummary, ExportError> {
+    let loaded = task.loaded();
+    export_animation(
+        &loaded.part_shapes(),
+        poses,
+        f64::from(loaded.dt()),
+        options,
+    )
+}
