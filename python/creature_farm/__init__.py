@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Sequence, overload
 
 from . import _core
 from ._core import CreatureFarmError, Task, genome_count
@@ -97,12 +97,31 @@ class Evolution:
         self.task = task
         self._run = _core.Evolution(task, seed, text)
 
+    @overload
     @classmethod
-    def resume(cls, task: Task, checkpoint: bytes) -> Evolution:
-        """Continues a run saved by :meth:`checkpoint` on the same task, bit for bit."""
+    def resume(cls, run_file_text: str) -> Evolution: ...
+
+    @overload
+    @classmethod
+    def resume(cls, run_file_text: Task, checkpoint: bytes) -> Evolution: ...
+
+    @classmethod
+    def resume(cls, run_file_text: str | Task, checkpoint: bytes | None = None) -> Evolution:
+        """Continues a run bit for bit: from a version 2 run file's text (written
+        by ``npm run evolve``, the browser's *Download run* or
+        :meth:`write_run_file`; its task is the file's own, its statistics stay
+        the run's history), or from :meth:`checkpoint` bytes on the same task.
+        """
         evolution = cls.__new__(cls)
-        evolution.task = task
-        evolution._run = _core.Evolution.resume(task, checkpoint)
+        if isinstance(run_file_text, str):
+            if checkpoint is not None:
+                raise TypeError("resume(run_file_text) takes no checkpoint")
+            evolution._run, evolution.task = _core.Evolution.from_run_file(run_file_text)
+        else:
+            if checkpoint is None:
+                raise TypeError("resume(task, checkpoint) needs the checkpoint bytes")
+            evolution.task = run_file_text
+            evolution._run = _core.Evolution.resume(run_file_text, checkpoint)
         return evolution
 
     def checkpoint(self) -> bytes:
@@ -160,8 +179,15 @@ class Evolution:
         return report
 
     def run_file_json(self, wall_seconds: float = 0.0) -> str:
-        """The run file ``evolve`` writes for this run (JSON text)."""
+        """The run file ``evolve`` writes for this run (JSON text, version 2:
+        :meth:`resume` continues it); ``wall_seconds`` adds to a continued
+        file's wall time."""
         return self._run.run_file_json(wall_seconds)
+
+    def share_link(self) -> str:
+        """The share link payload of the last generation's champion: open it as
+        ``<page>/#/play?c=<payload>``; the page replays it and checks its fitness."""
+        return self._run.share_link(self.task)
 
     def write_run_file(self, path: str | Path, wall_seconds: float = 0.0) -> Path:
         """Writes the run file (creating folders); returns its path."""

@@ -65,13 +65,16 @@ def run_evolution(
     until_solved: bool = False,
     hook: Callable[[int], Hook | None] | None = None,
     log: Callable[[str], None] | None = None,
+    resume: Evolution | None = None,
 ) -> RayRun:
     """Runs ``generations`` generations on ``actors`` actors (Ray must be up).
 
     ``hook(generation)`` may return a callback run once that generation's
-    first chunks are out (tests kill an actor there).
+    first chunks are out (tests kill an actor there). ``resume`` continues
+    that run (from :meth:`Evolution.resume`) instead of starting one; its
+    ``seed`` and ``overrides`` are its own, ``task`` must be its task.
     """
-    evolution = Evolution(task, seed, overrides)
+    evolution = resume if resume is not None else Evolution(task, seed, overrides)
     size = chunk or default_chunk(evolution.population_size, actors)
     pool = EvaluatorPool(task, actors)
     reports: list[dict[str, Any]] = []
@@ -128,7 +131,12 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
         prog="python -m creature_farm.ray_evolve",
         description="Evolves a creature controller with NEAT, evaluating each generation on Ray actors.",
     )
-    p.add_argument("--task", required=True, help="built-in task name or a .task.json path")
+    p.add_argument("--task", help="built-in task name or a .task.json path")
+    p.add_argument(
+        "--resume",
+        metavar="FILE.run.json",
+        help="continue a version 2 run file from its last generation (its task, seed, evaluator and overrides)",
+    )
     p.add_argument("--generations", type=int, default=60, help="generations to run at most (default 60)")
     p.add_argument("--seed", type=int, default=1, help="run seed (default 1)")
     p.add_argument("--address", help="Ray cluster to join (`auto`, or host:port); default: start a local Ray")
@@ -138,6 +146,10 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     p.add_argument("--until-solved", action="store_true", help="stop at the first solved generation")
     p.add_argument("--out", help="run file (default runs/<task>-seed<seed>.run.json)")
     args = p.parse_args(argv)
+    if (args.task is None) == (args.resume is None):
+        p.error("give --task or --resume FILE (not both)")
+    if args.resume and args.overrides:
+        p.error("--overrides cannot change a resumed run (the file keeps its own)")
     if args.generations < 1:
         p.error("--generations must be at least 1")
     if args.seed < 0:
@@ -159,18 +171,30 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(args: argparse.Namespace) -> int:
-    task = Task.load(args.task)
-    Evolution(task, args.seed, args.overrides)  # bad overrides fail before Ray starts
+    resumed: Evolution | None = None
+    if args.resume:
+        try:
+            text = Path(args.resume).read_text(encoding="utf-8")
+        except OSError as e:
+            print(f"ray_evolve: cannot read {args.resume}: {e}", file=sys.stderr)
+            return 1
+        resumed = Evolution.resume(text)
+        task, seed = resumed.task, resumed.seed
+        print(f"continuing {args.resume}: generation {resumed.generation}")
+    else:
+        task, seed = Task.load(args.task), args.seed
+        Evolution(task, seed, args.overrides)  # bad overrides fail before Ray starts
     start_ray(args.address, args.actors)
     actors = args.actors or cluster_cpus()
+    population = resumed.population_size if resumed else task.population
     print(
-        f"task {task.name}: population {task.population}, {task.frames} frames per episode, "
-        f"seed {args.seed}, {actors} Ray actor(s), Ray {ray.__version__}"
+        f"task {task.name}: population {population}, {task.frames} frames per episode, "
+        f"seed {seed}, {actors} Ray actor(s), Ray {ray.__version__}"
     )
     run = run_evolution(
-        task, args.generations, args.seed, actors, args.chunk, args.overrides, args.until_solved, log=print
+        task, args.generations, seed, actors, args.chunk, args.overrides, args.until_solved, log=print, resume=resumed
     )
-    out = Path(args.out or f"runs/{task.name}-seed{args.seed}.run.json")
+    out = Path(args.out or f"runs/{task.name}-seed{seed}.run.json")
     run.evolution.write_run_file(out, run.wall_seconds)
     solved = run.evolution.first_solved_generation
     print("not solved" if solved is None else f"solved in generation {solved}", f"({run.wall_seconds:.1f} s)")
@@ -180,7 +204,7 @@ def _main(args: argparse.Namespace) -> int:
         json.dumps(
             {
                 "task": task.name,
-                "seed": args.seed,
+                "seed": seed,
                 "generations": len(run.reports),
                 "actors": actors,
                 "chunk": run.chunk,

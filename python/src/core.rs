@@ -13,7 +13,8 @@
 use neat::NeatConfig;
 use sim::cli::{load_task_arg, with_threads};
 use sim::evolution::{
-    read_checkpoint, write_checkpoint, Continuation, Evaluator, Evolution, EvolutionTask, RunFile, TaskError,
+    champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluator, Evolution,
+    EvolutionTask, RunFile, RunFiles, TaskError,
 };
 use sim::files::{creatures_dir, genome_list, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
 use std::path::{Path, PathBuf};
@@ -193,6 +194,8 @@ pub struct Run {
     evo: Evolution,
     walls: Vec<f64>,
     overrides: String,
+    /// Wall seconds of the generations before (a continued run file's).
+    wall_before: f64,
 }
 
 impl Run {
@@ -210,6 +213,7 @@ impl Run {
             evo,
             walls: Vec::new(),
             overrides: overrides.to_string(),
+            wall_before: 0.0,
         })
     }
 
@@ -234,7 +238,35 @@ impl Run {
             evo,
             walls: Vec::new(),
             overrides: restored.overrides,
+            wall_before: 0.0,
         })
+    }
+
+    /// Continues a version 2 run file (written by `evolve`, the browser or
+    /// this package) from its last generation, bit for bit as the
+    /// uninterrupted run; its statistics stay the run's history. Returns the
+    /// task to evaluate it on: the file's own definitions with the evaluator
+    /// in force, so Ray actors rebuild exactly that task.
+    pub fn from_run_file(text: &str) -> Result<(Run, Task), String> {
+        let file = RunFile::from_json(text, "run.json").map_err(|e| e.to_string())?;
+        let restored = file.continue_run().map_err(|e| e.to_string())?;
+        let evo = restored.evolution;
+        let mut def = file.task_definition.clone();
+        def.evaluator = evo.task().evaluator_source().to_string();
+        let task = Task::from_source(TaskSource {
+            task_json: serde_json::to_string_pretty(&def).map_err(|e| e.to_string())?,
+            task_file: format!("{}{TASK_SUFFIX}", def.name),
+            creature_json: file.creature_json(),
+            creature_file: format!("{}{CREATURE_SUFFIX}", def.creature),
+        })?;
+        let walls = file.statistics.iter().map(|s| s.wall_seconds).collect();
+        let run = Run {
+            evo,
+            walls,
+            overrides: restored.overrides,
+            wall_before: file.wall_seconds,
+        };
+        Ok((run, task))
     }
 
     /// The run seed.
@@ -310,15 +342,54 @@ impl Run {
         serde_json::to_string(&report).map_err(|e| e.to_string())
     }
 
-    /// The run file `evolve` writes for this run (pretty JSON), with the
-    /// generations' wall times as measured by the caller.
+    /// The share link payload (the text after `#/play?c=`) of the last
+    /// evaluated generation's champion, as the page's *Share* makes it: a
+    /// file of `task` that is an unchanged built-in travels as its name and
+    /// hash, any other as its text.
+    pub fn share_link(&self, task: &Task) -> Result<String, String> {
+        let champion = self
+            .evo
+            .last_champion()
+            .ok_or("no generation has been evaluated yet: nothing to share")?;
+        let source = task.source();
+        let builtin = |text: &str, file: &str, suffix: &str| -> Option<String> {
+            let name = file.strip_suffix(suffix)?;
+            let shipped = read_bounded(&creatures_dir().join(file)).ok()?;
+            (shipped == text).then(|| name.to_string())
+        };
+        let task_builtin = builtin(&source.task_json, &source.task_file, TASK_SUFFIX);
+        let creature_builtin = builtin(
+            &source.creature_json,
+            &source.creature_file,
+            CREATURE_SUFFIX,
+        );
+        let files = RunFiles {
+            task_json: &source.task_json,
+            creature_json: &source.creature_json,
+            task_builtin: task_builtin.as_deref(),
+            creature_builtin: creature_builtin.as_deref(),
+        };
+        let link = champion_link(
+            files,
+            self.evo.task(),
+            &self.overrides,
+            self.evo.seed(),
+            champion,
+        )?;
+        Ok(link.encode())
+    }
+
+    /// The run file `evolve` writes for this run (pretty JSON, version 2: it
+    /// can continue), with the generations' wall times as measured by the
+    /// caller; `wall_seconds` adds to a continued file's.
     pub fn run_file_json(&self, wall_seconds: f64) -> Result<String, String> {
         let continuation = Continuation {
             evaluator_source: self.evo.task().evaluator_source(),
             neat_overrides: &self.overrides,
         };
-        let mut file = RunFile::from_evolution(&self.evo, wall_seconds, continuation)
-            .map_err(|e| e.to_string())?;
+        let mut file =
+            RunFile::from_evolution(&self.evo, self.wall_before + wall_seconds, continuation)
+                .map_err(|e| e.to_string())?;
         for (entry, wall) in file.statistics.iter_mut().zip(&self.walls) {
             entry.wall_seconds = *wall;
         }

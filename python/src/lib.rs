@@ -184,6 +184,15 @@ impl Evolution {
             .map_err(err)
     }
 
+    /// Continues a version 2 run file from its last generation; returns the
+    /// run and the task (the file's definitions, evaluator in force) to
+    /// evaluate it on.
+    #[staticmethod]
+    fn from_run_file(py: Python<'_>, text: &str) -> PyResult<(Evolution, Task)> {
+        let (run, task) = py.detach(|| core::Run::from_run_file(text)).map_err(err)?;
+        Ok((Evolution { inner: run }, Task { inner: task }))
+    }
+
     /// The run as checkpoint bytes (population, seed, overrides, solved record).
     fn checkpoint<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
         PyBytes::new(py, &self.inner.checkpoint())
@@ -259,6 +268,12 @@ impl Evolution {
     fn step(&mut self, py: Python<'_>, threads: usize) -> PyResult<String> {
         let inner = &mut self.inner;
         py.detach(|| inner.step(threads)).map_err(err)
+    }
+
+    /// The share link payload (after `#/play?c=`) of the last generation's
+    /// champion on `task` (this run's task), as the page's Share makes it.
+    fn share_link(&self, task: &Bound<'_, Task>) -> PyResult<String> {
+        self.inner.share_link(&task.get().inner).map_err(err)
     }
 
     /// The run file JSON `evolve` writes for this run.

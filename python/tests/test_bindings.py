@@ -108,3 +108,36 @@ def test_a_checkpoint_resumes_bit_for_bit(quadbot: Task) -> None:
     assert resumed.genomes() == whole.genomes() and resumed.best_fitness == whole.best_fitness
     with pytest.raises(CreatureFarmError, match="magic"):
         Evolution.resume(quadbot, b"nope")
+
+
+def test_a_run_file_resumes_bit_for_bit(quadbot: Task) -> None:
+    whole = Evolution(quadbot, 6, SMALL)
+    for _ in range(3):
+        whole.step()
+    first = Evolution(quadbot, 6, SMALL)
+    for _ in range(2):
+        first.step()
+    text = first.run_file_json(1.5)
+    assert json.loads(text)["version"] == 2
+    resumed = Evolution.resume(text)
+    assert resumed.generation == 2 and resumed.seed == 6
+    assert resumed.task.name == "quadbot-stand"
+    resumed.step()
+    assert same_run(resumed.run_file_json(), whole.run_file_json())
+    assert json.loads(resumed.run_file_json(0.5))["wall_seconds"] == 2.0
+    old = json.loads(text)
+    old["version"] = 1
+    del old["resume"]
+    with pytest.raises(CreatureFarmError, match="version 1 run file"):
+        Evolution.resume(json.dumps(old))
+    with pytest.raises(CreatureFarmError, match=r"run\.json:\d+:\d+"):
+        Evolution.resume(text[: len(text) // 2])
+
+
+def test_a_share_link_opens_with_the_stored_fitness(quadbot: Task) -> None:
+    evo = Evolution(quadbot, 2, SMALL)
+    with pytest.raises(CreatureFarmError, match="nothing to share"):
+        evo.share_link()
+    evo.step()
+    link = evo.share_link()
+    assert 0 < len(link) < 4000 and link.isascii() and "=" not in link

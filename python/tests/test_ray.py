@@ -67,6 +67,23 @@ def test_cli_writes_the_native_run_file(native: str, tmp_path: Path, capsys: pyt
 
 
 @pytest.mark.usefixtures("local_ray")
+def test_resume_continues_a_run_file_bit_for_bit(
+    native_runs: dict[Any, str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    first, more = tmp_path / "first.run.json", tmp_path / "more.run.json"
+    common = ["--actors", "2", "--chunk", "10"]
+    assert ray_evolve.main(["--task", TASK, "--generations", "3", "--seed", str(SEED), *common, "--out", str(first)]) == 0
+    assert ray_evolve.main(["--resume", str(first), "--generations", "2", *common, "--out", str(more)]) == 0
+    assert "continuing" in capsys.readouterr().out
+    whole = native_run(native_runs, tmp_path, TASK, 5, SEED)
+    ours = more.read_text(encoding="utf-8")
+    assert fitness_bits(ours) == fitness_bits(whole)
+    assert same_run(ours, whole)
+    with pytest.raises(SystemExit):
+        ray_evolve.main(["--resume", str(first), "--task", TASK])
+
+
+@pytest.mark.usefixtures("local_ray")
 def test_a_tiny_sweep(native_runs: dict[Any, str], tmp_path: Path) -> None:
     out = tmp_path / "sweep"
     assert ray_sweep.main(["--tasks", TASK, "--seeds", "1-2", "--generations", "2", "--out", str(out)]) == 0
