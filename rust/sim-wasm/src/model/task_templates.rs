@@ -93,9 +93,10 @@ fn rest_figures(creature: &CreatureDef, plan: &BodyPlan) -> RestFigures {
     }
 }
 
-/// The part the *raise* template lifts when none is chosen: the highest leaf
-/// part at least two joints from the root (a hand, the head), else the
-/// highest leaf.
+/// The part the *raise* template lifts when none is chosen: of the leaf parts
+/// at least two joints from the root, the one resting nearest the root's
+/// height (a hand rather than the head or a foot; a spider's leg tip), else
+/// the nearest leaf.
 pub fn default_raise_part(creature: &CreatureDef, plan: &BodyPlan) -> String {
     let f = rest_figures(creature, plan);
     let depth = |mut part: usize| {
@@ -109,11 +110,12 @@ pub fn default_raise_part(creature: &CreatureDef, plan: &BodyPlan) -> String {
     let leaves: Vec<usize> = (1..creature.parts.len())
         .filter(|&i| !plan.joints.iter().any(|j| j.parent == i))
         .collect();
-    let highest = |list: &mut dyn Iterator<Item = usize>| {
-        list.max_by(|&a, &b| f.part_heights_m[a].total_cmp(&f.part_heights_m[b]))
+    let off = |i: usize| (f.part_heights_m[i] - f.root_height_m).abs();
+    let nearest = |list: &mut dyn Iterator<Item = usize>| {
+        list.min_by(|&a, &b| off(a).total_cmp(&off(b)).then(b.cmp(&a)))
     };
-    highest(&mut leaves.iter().copied().filter(|&i| depth(i) >= 2))
-        .or_else(|| highest(&mut leaves.iter().copied()))
+    nearest(&mut leaves.iter().copied().filter(|&i| depth(i) >= 2))
+        .or_else(|| nearest(&mut leaves.iter().copied()))
         .map_or_else(
             || creature.parts[0].name.clone(),
             |i| creature.parts[i].name.clone(),
