@@ -67,9 +67,17 @@ fn bench(file: &str, bytes: &[u8], args: &Args) -> Result<serde_json::Value, Str
         None,
     )?;
     let task_file = format!("{}{TASK_SUFFIX}", stand.name);
-    let mut first_second =
-        TaskDef::from_json(&stand.json, &task_file).map_err(|e| e.to_string())?;
-    first_second.episode_seconds = 1.0;
+    // The stand task cut to its first second (its solved windows with it).
+    let mut cut: serde_json::Value =
+        serde_json::from_str(&stand.json).map_err(|e| e.to_string())?;
+    cut["episode_seconds"] = serde_json::json!(1);
+    if let Some(all) = cut["solved"]["all"].as_array_mut() {
+        for c in all.iter_mut().filter(|c| c.get("last_seconds").is_some()) {
+            c["last_seconds"] = serde_json::json!(1);
+        }
+    }
+    let first_second =
+        TaskDef::from_json(&cut.to_string(), &task_file).map_err(|e| e.to_string())?;
     let rest_task =
         LoadedTask::new(first_second, imported.creature.clone()).map_err(|e| e.to_string())?;
     let rest = hold_rest(&rest_task, args.seed);

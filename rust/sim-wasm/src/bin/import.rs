@@ -78,7 +78,7 @@ fn main() -> ExitCode {
     };
     let r = &imported.result.report;
     println!(
-        "{}: {} bones ({} weighted{}) -> {} parts, {} joints ({} hinges); {:.2} m tall, {:.1} kg; units: {}",
+        "{}: {} bones ({} weighted{}) -> {} parts, {} joints ({} hinges); {:.2} m across, {:.1} kg; units: {}",
         args.model.display(),
         r.bones,
         r.weighted_bones,
