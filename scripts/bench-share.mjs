@@ -11,6 +11,11 @@
 //                champion GLB, its bytes, and the largest pose and rotation
 //                error of three.js's playback against the recorded replay
 //                (the WASM build in Node opens each link, as the page does)
+//   resume       a quadbot-stand run (seed 1) evolved 10 generations in the
+//                WASM build and continued 5 by the native `evolve --resume`,
+//                and the other way (10 native, 5 in WASM via fromRunFile):
+//                whether each gives the champion fitness bits, statistics and
+//                population of 15 uninterrupted native generations
 //   fuzz         inputs fed to every decoder and the panics (`fuzz_decoders`)
 //
 // Usage: node scripts/bench-share.mjs [--generations N] [--tasks A,B] [--fuzz-iterations N]
@@ -20,7 +25,7 @@
 // validator errors; 0 panics over >= 10^6 inputs.
 
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -43,14 +48,14 @@ function textOption(name) {
   return i < 0 ? undefined : process.argv[i + 1];
 }
 
-/** Runs a release binary of sim-wasm and returns the JSON object of its last stdout line. */
-function cargoJson(bin, args) {
+/** Runs a release binary of sim-wasm and returns the JSON object of its last stdout line (`json` false: nothing). */
+function cargoJson(bin, args, json = true) {
   const all = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', bin, '--', ...args];
   info(`$ cargo ${all.join(' ')}`);
   const r = spawnSync('cargo', all, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
   const last = (r.stdout ?? '').trim().split('\n').pop() ?? '';
-  if (r.status !== 0 && !last.startsWith('{')) throw new StepError(`${bin} failed (exit ${r.status})`);
-  return JSON.parse(last);
+  if (r.status !== 0 && !(json && last.startsWith('{'))) throw new StepError(`${bin} failed (exit ${r.status})`);
+  return json ? JSON.parse(last) : undefined;
 }
 
 /** The link lengths of a folder `bench_share --out` wrote (`<task>.link`, `<task>.embedded.link`). */
@@ -65,10 +70,65 @@ function measuredLinks(dir) {
   return { links, custom_creature: custom };
 }
 
+/** Loads the WASM build into Node (once). */
+let wasm;
+async function wasmPackage() {
+  if (!wasm) {
+    wasm = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
+    wasm.initSync({ module: readFileSync(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm_bg.wasm')) });
+  }
+  return wasm;
+}
+
+/** A run file's parts that must match between a continued and an uninterrupted run (wall times aside). */
+function comparable(text) {
+  const run = JSON.parse(text);
+  return JSON.stringify({
+    generations: run.generations,
+    champion: run.champion,
+    statistics: run.statistics.map((r) => ({ ...r, wall_seconds: 0 })),
+    checkpoint: run.resume?.checkpoint,
+  });
+}
+
+/** Run files continued across the WASM build and the native CLI, both ways, against 15 native generations. */
+async function checkResume(dir) {
+  const pkg = await wasmPackage();
+  const task = 'quadbot-stand';
+  const seed = '1';
+  const file = (name) => join(dir, `${name}.run.json`);
+  const evolve = (args) => cargoJson('evolve', args, false);
+  evolve(['--task', task, '--seed', seed, '--generations', '15', '--out', file('native-15')]);
+  evolve(['--task', task, '--seed', seed, '--generations', '10', '--out', file('native-10')]);
+  const whole = comparable(readFileSync(file('native-15'), 'utf8'));
+  const step = (env, n) => {
+    for (let g = 0; g < n; g += 1) {
+      env.beginGeneration();
+      const batch = env.evaluateRange(0, env.populationSize());
+      const { fitness, flags, creatureSteps } = batch;
+      batch.free();
+      env.advance(fitness, flags, creatureSteps);
+    }
+  };
+  const taskJson = readFileSync(join(CREATURES, `${task}.task.json`), 'utf8');
+  const creatureJson = readFileSync(join(CREATURES, 'quadbot.creature.json'), 'utf8');
+  const browser = new pkg.SimEnvironment(taskJson, creatureJson, Number(seed), '');
+  step(browser, 10);
+  writeFileSync(file('browser-10'), browser.runFile());
+  browser.free();
+  evolve(['--resume', file('browser-10'), '--generations', '5', '--out', file('browser-10-native-5')]);
+  const toNative = comparable(readFileSync(file('browser-10-native-5'), 'utf8')) === whole;
+  const continued = pkg.SimEnvironment.fromRunFile(readFileSync(file('native-10'), 'utf8'));
+  step(continued, 5);
+  const toBrowser = comparable(continued.runFile()) === whole;
+  continued.free();
+  info(`browser 10 + native 5 ${toNative ? '==' : '!='} native 15; native 10 + browser 5 ${toBrowser ? '==' : '!='} native 15`);
+  return { browser_to_native_identical: toNative, native_to_browser_identical: toBrowser };
+}
+
 /** Opens each `<task>.link` in `dir` with the WASM build and checks its exported animation. */
 async function checkExports(dir) {
-  const pkg = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
-  pkg.initSync({ module: readFileSync(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm_bg.wasm')) });
+  const pkg = await wasmPackage();
   const out = { validator_errors: 0, bytes: {}, max_pose_error_mm: 0, max_rotation_error_deg: 0, replays_identical: true };
   for (const file of readdirSync(dir).filter((f) => f.endsWith('.link') && !f.endsWith('.embedded.link')).sort()) {
     const task = file.slice(0, -'.link'.length);
@@ -105,6 +165,9 @@ await runMain('bench:share', async () => {
   section('export: each champion opened from its link in the WASM build, exported, validated, played back');
   const exported = await checkExports(dir);
 
+  section('resume: run files continued across the WASM build and the native CLI');
+  const resume = await checkResume(dir);
+
   section(`fuzz: ${fuzzIterations} inputs over every decoder`);
   const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
 
@@ -112,6 +175,7 @@ await runMain('bench:share', async () => {
     JSON.stringify({
       links: { ...links.links, custom_creature: links.custom_creature },
       export: exported,
+      resume,
       fuzz: { inputs: fuzz.inputs, panics: fuzz.panics },
     }),
   );
