@@ -18,6 +18,7 @@ const REPORT = {
   evaluations: 385,
   solvedCount: 2,
   brokenCount: 1,
+  energyFlaggedCount: 1,
   championSolved: true,
   firstSolvedGeneration: 3,
   evaluationSeed: 12345,

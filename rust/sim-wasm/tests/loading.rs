@@ -50,7 +50,10 @@ fn builtin_tasks_have_the_papers_counts() {
 fn slot_names_cover_parts_joints_contacts_and_inputs() {
     let t = load_builtin_task("quadbot-stand").expect("loads");
     let names = t.slot_names();
-    assert_eq!(&names[..5], ["time", "dt", "frame", "effort", "frame_effort"]);
+    assert_eq!(
+        &names[..5],
+        ["time", "dt", "frame", "effort", "frame_effort"]
+    );
     for n in [
         "body.x",
         "body.y",

@@ -101,6 +101,7 @@ fn the_web_report_has_the_shape_the_page_reads() {
         "evaluations",
         "solvedCount",
         "brokenCount",
+        "energyFlaggedCount",
         "championSolved",
         "firstSolvedGeneration",
         "evaluationSeed",

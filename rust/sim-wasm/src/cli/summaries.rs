@@ -36,7 +36,12 @@ pub fn generation_line(r: &GenerationReport) -> String {
     } else {
         "no".to_string()
     };
-    let broken = if r.broken_count > 0 {
+    let broken = if r.energy_flagged_count > 0 {
+        format!(
+            "  broken {} ({} free energy)",
+            r.broken_count, r.energy_flagged_count
+        )
+    } else if r.broken_count > 0 {
         format!("  broken {}", r.broken_count)
     } else {
         String::new()

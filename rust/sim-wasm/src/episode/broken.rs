@@ -9,7 +9,7 @@ pub const MAX_SPEED_M_S: f32 = 100.0;
 pub const MAX_SPIN_RAD_S: f32 = 1000.0;
 
 /// Why an episode was stopped as broken.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Broken {
     /// A part's pose or velocity became NaN/infinite (or Rapier quarantined it).
     NonFinite {
@@ -31,6 +31,17 @@ pub enum Broken {
         /// Joint name.
         joint: String,
     },
+    /// The creature's mechanical energy exceeded its starting energy plus
+    /// the motors' positive work by more than the tolerance
+    /// (`energy_audit.rs`): free energy from a hole in the physics.
+    FreeEnergy {
+        /// Energy beyond start + motor work, J.
+        excess_j: f64,
+        /// The positive motor work so far, J.
+        motor_work_j: f64,
+        /// Seconds into the episode.
+        at_s: f32,
+    },
     /// The controller produced a NaN output (motors would read it as the
     /// middle of the range, hiding a broken network).
     NonFiniteOutput {
@@ -46,6 +57,14 @@ impl core::fmt::Display for Broken {
             Broken::TooFast { part } => write!(f, "part '{part}' moved or spun impossibly fast"),
             Broken::TooFar { part } => write!(f, "part '{part}' flew off the world"),
             Broken::TornApart { joint } => write!(f, "joint '{joint}' was torn apart"),
+            Broken::FreeEnergy {
+                excess_j,
+                motor_work_j,
+                at_s,
+            } => write!(
+                f,
+                "free energy at {at_s:.2} s: the creature gained {excess_j:.1} J more than its motors put in ({motor_work_j:.1} J), a physics glitch"
+            ),
             Broken::NonFiniteOutput { output } => {
                 write!(f, "the network's output {output} was NaN")
             }

@@ -6,6 +6,7 @@
 //! stops stepping and the caller gives it the worst fitness.
 
 use super::broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
+use super::energy_audit::{EnergyAudit, STANDARD_GRAVITY_M_S2};
 use super::motor_effort::{joint_spin, pd_torque, solved_torque, MotorEffort};
 use super::motors::targets;
 use super::physics::{build, JointHandle, ANG_AXES};
@@ -41,6 +42,8 @@ pub struct Episode {
     contacts: Vec<bool>,
     /// Per part: the last frame it touched the world (0 before any touch).
     last_touch_frame: Vec<u32>,
+    /// The no-free-energy check (see `energy_audit.rs`).
+    audit: EnergyAudit,
 }
 
 impl Episode {
@@ -76,7 +79,7 @@ impl Episode {
         );
         let built = build(&m, placement, &initial, &rest);
         let parts = built.bodies.len();
-        Episode {
+        let mut ep = Episode {
             task: m,
             world: built.world,
             bodies: built.bodies,
@@ -89,7 +92,25 @@ impl Episode {
             // Before the first step there are no contacts (see `physics::build`).
             contacts: vec![false; parts],
             last_touch_frame: vec![0; parts],
-        }
+            audit: EnergyAudit::new(0.0, 0.0, 0.0, 0.0),
+        };
+        // The energy scale is the weight at the task's gravity, but at least
+        // at Earth's: without gravity the solver's corrections still exist.
+        let g = ep.task.task.world.gravity.max(STANDARD_GRAVITY_M_S2);
+        let weight_n = f64::from(ep.total_mass_kg()) * g;
+        let dt_s = f64::from(ep.task.dt);
+        ep.audit = EnergyAudit::new(ep.mechanical_energy_j(), weight_n, ep.task.size_m, dt_s);
+        ep
+    }
+
+    /// The largest energy gain beyond the motors' work seen so far (J; see `energy_audit.rs`).
+    pub fn worst_energy_excess_j(&self) -> f64 {
+        self.audit.worst_excess_j
+    }
+
+    /// The energy gain beyond the motors' work that the audit lets pass in the current window (J).
+    pub fn energy_tolerance_j(&self) -> f64 {
+        self.audit.tolerance_j()
     }
 
     /// Number of slots [`Self::fill_slots`] writes.
@@ -426,6 +447,16 @@ impl Episode {
         self.frame += 1;
         self.book_step();
         self.broken = self.check_broken();
+        if self.broken.is_none() {
+            let work = self.effort.positive_work_j;
+            if let Some(excess_j) = self.audit.check(self.mechanical_energy_j(), work) {
+                self.broken = Some(Broken::FreeEnergy {
+                    excess_j,
+                    motor_work_j: work,
+                    at_s: self.time(),
+                });
+            }
+        }
     }
 
     fn check_broken(&self) -> Option<Broken> {

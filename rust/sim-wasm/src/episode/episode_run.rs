@@ -52,6 +52,9 @@ pub struct EpisodeResult {
     pub broken: bool,
     /// Why, when broken.
     pub broken_reason: Option<String>,
+    /// Broken by the energy audit: the creature gained energy its motors
+    /// did not give it (a physics glitch; see `energy_audit.rs`).
+    pub free_energy: bool,
     /// The scorer ended the episode before its full length.
     pub ended_early: bool,
     /// The task's solved criterion held (requires a full, unbroken episode).
@@ -254,6 +257,7 @@ impl EpisodeRun {
             frames: self.ep.frame(),
             broken: self.ep.is_broken(),
             broken_reason: self.ep.broken_reason().map(|b| b.to_string()),
+            free_energy: matches!(self.ep.broken_reason(), Some(Broken::FreeEnergy { .. })),
             ended_early: self.ended_early,
             solved: outcome.solved,
             conditions_met: outcome.met,

@@ -7,6 +7,7 @@
 mod brain;
 mod broken;
 mod creature_world;
+mod energy_audit;
 mod episode_run;
 mod motor_effort;
 mod motors;
@@ -16,5 +17,6 @@ mod scripted;
 pub use brain::Brain;
 pub use broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
 pub use creature_world::{Episode, SPAWN_CLEARANCE_M};
+pub use energy_audit::{AUDIT_WINDOW_S, TOLERANCE_BODY_LIFTS, TOLERANCE_WORK_FRACTION};
 pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
 pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain, SquareBrain};

@@ -360,6 +360,10 @@ impl Evolution {
                 .iter()
                 .filter(|f| *f & flags::BROKEN != 0)
                 .count(),
+            energy_flagged_count: flag_bytes
+                .iter()
+                .filter(|f| *f & flags::FREE_ENERGY != 0)
+                .count(),
             champion_solved,
             first_solved_generation: self.first_solved.as_ref().map(|f| f.generation),
             evaluation_seed: seed,

@@ -27,6 +27,9 @@ pub mod flags {
     pub const ENDED_EARLY: u8 = 4;
     /// The evaluator caught (and skipped) a non-finite value.
     pub const SCORE_NON_FINITE: u8 = 8;
+    /// The energy audit broke the episode (always with [`BROKEN`]): the
+    /// creature gained energy its motors did not give it.
+    pub const FREE_ENERGY: u8 = 16;
 }
 
 /// One genome's evaluation.
@@ -80,6 +83,9 @@ impl Evaluation {
         }
         if r.scorer_non_finite > 0 {
             f |= flags::SCORE_NON_FINITE;
+        }
+        if r.free_energy {
+            f |= flags::FREE_ENERGY;
         }
         Evaluation {
             fitness: r.fitness,

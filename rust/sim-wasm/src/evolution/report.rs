@@ -14,8 +14,11 @@ pub struct GenerationReport {
     pub neat: GenerationStats,
     /// Genomes that met the solved criterion.
     pub solved_count: usize,
-    /// Genomes whose creature broke (exploded, NaN).
+    /// Genomes whose creature broke (exploded, NaN, free energy).
     pub broken_count: usize,
+    /// Of those, the ones the energy audit flagged (absent in older run files).
+    #[serde(default)]
+    pub energy_flagged_count: usize,
     /// Whether the generation's champion met the solved criterion.
     pub champion_solved: bool,
     /// The first generation whose champion met it, so far in the run.
@@ -58,6 +61,8 @@ pub struct ReportView {
     pub solved_count: usize,
     /// Genomes whose creature broke.
     pub broken_count: usize,
+    /// Of those, the ones the energy audit flagged (free energy).
+    pub energy_flagged_count: usize,
     /// Whether the champion met the solved criterion.
     pub champion_solved: bool,
     /// The first generation whose champion met it, so far (`null`: not yet).
@@ -106,6 +111,7 @@ impl From<&GenerationReport> for ReportView {
             evaluations: n.evaluations,
             solved_count: r.solved_count,
             broken_count: r.broken_count,
+            energy_flagged_count: r.energy_flagged_count,
             champion_solved: r.champion_solved,
             first_solved_generation: r.first_solved_generation,
             evaluation_seed: r.evaluation_seed,

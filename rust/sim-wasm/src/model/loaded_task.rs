@@ -86,6 +86,9 @@ pub(crate) struct TaskModel {
     pub behaviour: BehaviourSpec,
     /// What the gait descriptors need (layout, step, gravity, mass).
     pub gait: GaitSpec,
+    /// The creature's size (m): the largest distance from the root's centre
+    /// to a part's surface in the rest pose (the energy audit's length scale).
+    pub size_m: f64,
 }
 
 /// A validated task with its creature, shared cheaply between episodes.
@@ -234,6 +237,15 @@ impl LoadedTask {
             .collect();
         let dt = task.dt_seconds as f32;
         let behaviour = BehaviourSpec::new(layout, &plan, &creature, &controlled);
+        let rest = plan.rest_poses();
+        let size_m = rest
+            .iter()
+            .zip(&creature.parts)
+            .map(|(pose, part)| {
+                let d = pose.translation - rest[0].translation;
+                f64::from(d.length()) + part.shape.bounding_radius()
+            })
+            .fold(0.0, f64::max);
         Ok(LoadedTask {
             inner: Arc::new(TaskModel {
                 task,
@@ -254,6 +266,7 @@ impl LoadedTask {
                 tear_distance,
                 behaviour,
                 gait,
+                size_m,
             }),
         })
     }

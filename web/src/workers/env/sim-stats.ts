@@ -22,8 +22,10 @@ export interface SimGenerationStats {
   evaluations: number;
   /** Genomes of this generation that met the task's solved criterion. */
   solvedCount: number;
-  /** Creatures whose physics broke (exploded, NaN). */
+  /** Creatures whose physics broke (exploded, NaN, free energy). */
   brokenCount: number;
+  /** Of those, the ones the energy audit flagged (gained energy no motor gave). */
+  energyFlaggedCount: number;
   /** Whether the generation's champion met the solved criterion. */
   championSolved: boolean;
   /** The first generation whose champion met it, so far in the run (null: not yet). */
@@ -49,6 +51,7 @@ const REPORT_KEYS = [
   'evaluations',
   'solvedCount',
   'brokenCount',
+  'energyFlaggedCount',
   'championSolved',
   'firstSolvedGeneration',
   'evaluationSeed',
@@ -115,6 +118,7 @@ export function parseSimGenerationStats(text: string): SimGenerationStats {
     evaluations: count(value, 'evaluations'),
     solvedCount: count(value, 'solvedCount'),
     brokenCount: count(value, 'brokenCount'),
+    energyFlaggedCount: count(value, 'energyFlaggedCount'),
     championSolved: value.championSolved,
     firstSolvedGeneration: first,
     evaluationSeed: count(value, 'evaluationSeed'),
