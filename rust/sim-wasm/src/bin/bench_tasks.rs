@@ -18,12 +18,28 @@
 //! champion first met the criterion (0 = the initial random population), or
 //! `null` when the cap was reached. Steps per second per core = creature
 //! physics steps of the whole benchmark / wall seconds / threads.
+//!
+//! Also per task (issue 12): `gen0_solved` (seeds whose generation-0
+//! champion already met the criterion), `best_fitness_at` (the run's best
+//! fitness so far at generations 0, 10, 25, 50, 100, mean over the seeds
+//! that got there; `null` where none did: runs stop at the first solve
+//! unless `--full`), `step_frequency_hz` and `cost_of_transport` (the last
+//! champion's gait, mean over seeds; `null` when undefined for every seed),
+//! `wall_seconds_to_solve` (mean over solved seeds) and
+//! `energy_flagged_episodes` (episodes the energy audit broke, all
+//! generations of all seeds). A learning curve per task (best fitness so far
+//! per generation, one line per seed) is written as plain SVG to
+//! `<svg-dir>/learning-curve-<task>.svg` (default `docs/`).
 
 use clap::Parser;
 use serde::Serialize;
 use sim::cli::{load_task_arg, with_threads};
-use sim::evolution::{Evolution, EvolutionTask};
+use sim::evolution::{evaluate, Evolution, EvolutionTask};
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+/// Generations at which `best_fitness_at` samples the learning curve.
+const CURVE_POINTS: [u64; 5] = [0, 10, 25, 50, 100];
 
 /// The built-in tasks and the generations the paper needed (section 5).
 const TASKS: [(&str, Option<u64>); 4] = [
@@ -57,6 +73,12 @@ struct Args {
     /// Generation cap for every task (default: the paper's, else 100; --quick 20)
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
     generations: Option<u64>,
+    /// Run every seed to the cap instead of stopping at the first solve (full learning curves)
+    #[arg(long)]
+    full: bool,
+    /// Folder for the learning-curve SVGs
+    #[arg(long, value_name = "DIR", default_value = "docs")]
+    svg_dir: PathBuf,
 }
 
 /// One line of the final JSON.
@@ -69,6 +91,59 @@ struct TaskResult {
     paper_generations: Option<u64>,
     creature_steps_per_second_per_core: f64,
     wall_seconds_per_generation: f64,
+    gen0_solved: usize,
+    best_fitness_at: std::collections::BTreeMap<String, Option<f64>>,
+    step_frequency_hz: Option<f64>,
+    cost_of_transport: Option<f64>,
+    wall_seconds_to_solve: Option<f64>,
+    energy_flagged_episodes: usize,
+}
+
+/// The mean of the present values (`None` when there are none).
+fn mean(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    let v: Vec<f64> = values.flatten().filter(|x| x.is_finite()).collect();
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+/// A plain SVG of best-fitness-so-far curves, one polyline per seed.
+fn learning_curve_svg(task: &str, curves: &[Vec<f64>]) -> String {
+    let (w, h, pad) = (640.0f64, 360.0f64, 48.0f64);
+    let longest = curves.iter().map(Vec::len).max().unwrap_or(1).max(2) as f64 - 1.0;
+    let values = curves.iter().flatten().copied().filter(|v| v.is_finite());
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else {
+        (0.0, 1.0)
+    };
+    let x = |g: usize| pad + (g as f64 / longest) * (w - 2.0 * pad);
+    let y = |v: f64| h - pad - (v - lo) / (hi - lo) * (h - 2.0 * pad);
+    let colours = [
+        "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+    ];
+    let mut out = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{pad}\" y=\"20\">{task}: best fitness so far per generation, one line per seed (npm run bench:tasks)</text>\n<line x1=\"{pad}\" y1=\"{b}\" x2=\"{r}\" y2=\"{b}\" stroke=\"black\"/>\n<line x1=\"{pad}\" y1=\"{pad}\" x2=\"{pad}\" y2=\"{b}\" stroke=\"black\"/>\n<text x=\"{pad}\" y=\"{lb}\">0</text><text x=\"{r}\" y=\"{lb}\" text-anchor=\"end\">generation {longest}</text>\n<text x=\"4\" y=\"{b}\">{lo:.0}</text><text x=\"4\" y=\"{pad}\">{hi:.0}</text>\n",
+        b = h - pad,
+        r = w - pad,
+        lb = h - pad + 16.0,
+    );
+    for (k, curve) in curves.iter().enumerate() {
+        let points: Vec<String> = curve
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .map(|(g, v)| format!("{:.1},{:.1}", x(g), y(*v)))
+            .collect();
+        out.push_str(&format!(
+            "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\" points=\"{}\"/>\n",
+            colours[k % colours.len()],
+            points.join(" ")
+        ));
+    }
+    out.push_str("</svg>\n");
+    out
 }
 
 #[derive(Serialize)]
@@ -105,20 +180,38 @@ fn run(args: &Args) -> Result<(), String> {
         }
         let (mut steps, mut wall, mut generations) = (0u64, 0.0f64, 0u64);
         let mut solved_at = Vec::new();
+        let (mut curves, mut gaits, mut solve_walls) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut gen0_solved, mut flagged) = (0usize, 0usize);
         for seed in 1..=seeds {
             let mut evolution = Evolution::new(task.clone(), seed).map_err(|e| e.to_string())?;
             let mut solved = None;
+            let (mut curve, mut seed_wall) = (Vec::new(), 0.0f64);
             for g in 0..cap {
                 let report = with_threads(threads, || evolution.step())?
                     .map_err(|e| format!("{name} seed {seed} generation {g}: {e}"))?;
                 steps += report.creature_steps;
                 wall += report.wall_seconds;
+                seed_wall += report.wall_seconds;
                 generations += 1;
-                if report.champion_solved {
+                flagged += report.energy_flagged_count;
+                curve.push(report.neat.best_ever_fitness);
+                if report.champion_solved && solved.is_none() {
                     solved = Some(report.neat.generation);
-                    break;
+                    solve_walls.push(seed_wall);
+                    if report.neat.generation == 0 {
+                        gen0_solved += 1;
+                    }
+                    if !args.full {
+                        break;
+                    }
                 }
             }
+            if let Some(champion) = evolution.last_champion() {
+                let e = evaluate(&champion.genome, evolution.task(), champion.seed, false)
+                    .map_err(|e| e.to_string())?;
+                gaits.push(e.gait);
+            }
+            curves.push(curve);
             eprintln!(
                 "{name} seed {seed}: {} ({} generations, {:.1} s so far)",
                 solved.map_or_else(
@@ -130,7 +223,28 @@ fn run(args: &Args) -> Result<(), String> {
             );
             solved_at.push(solved);
         }
+        std::fs::create_dir_all(&args.svg_dir)
+            .map_err(|e| format!("cannot create {}: {e}", args.svg_dir.display()))?;
+        let svg = args
+            .svg_dir
+            .join(format!("learning-curve-{}.svg", task.name()));
+        std::fs::write(&svg, learning_curve_svg(task.name(), &curves))
+            .map_err(|e| format!("cannot write {}: {e}", svg.display()))?;
+        eprintln!("learning curve written to {}", svg.display());
+        let best_fitness_at = CURVE_POINTS
+            .iter()
+            .map(|&g| {
+                let at = curves.iter().map(|c| c.get(g as usize).copied());
+                (g.to_string(), mean(at))
+            })
+            .collect();
         results.push(TaskResult {
+            gen0_solved,
+            best_fitness_at,
+            step_frequency_hz: mean(gaits.iter().map(|g| Some(g.step_frequency_hz))),
+            cost_of_transport: mean(gaits.iter().map(|g| g.cost_of_transport)),
+            wall_seconds_to_solve: mean(solve_walls.iter().map(|w| Some(*w))),
+            energy_flagged_episodes: flagged,
             task: task.name().to_string(),
             seeds,
             solved: solved_at.iter().filter(|s| s.is_some()).count(),
