@@ -6,7 +6,7 @@
 //! stops stepping and the caller gives it the worst fitness.
 
 use super::broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
-use super::energy_audit::{EnergyAudit, STANDARD_GRAVITY_M_S2};
+use super::energy_audit::{mechanical_energy_j, EnergyAudit, STANDARD_GRAVITY_M_S2};
 use super::motor_effort::{joint_spin, pd_torque, solved_torque, MotorEffort};
 use super::motors::targets;
 use super::physics::{build, JointHandle, ANG_AXES};
@@ -220,15 +220,7 @@ impl Episode {
     /// plus gravitational potential (zero at y = 0) over all parts, as Rapier
     /// computes them from its mass properties.
     pub fn mechanical_energy_j(&self) -> f64 {
-        let g = self.world.gravity;
-        let dt = self.task.dt;
-        self.bodies
-            .iter()
-            .filter_map(|h| self.world.bodies.get(*h))
-            .map(|b| {
-                f64::from(b.kinetic_energy()) + f64::from(b.gravitational_potential_energy(dt, g))
-            })
-            .sum()
+        mechanical_energy_j(&self.world, &self.bodies, self.task.dt)
     }
 
     /// The creature's total mass (kg), as the physics computed it from the parts' densities.

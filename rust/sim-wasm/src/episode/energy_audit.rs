@@ -26,6 +26,9 @@
 //! `energy_audit` test and docs/tasks.md): at most about 1.1 weight × 0.3 m
 //! in one window; the reproduction in issue 12 gains about 17.
 
+use rapier3d::dynamics::RigidBodyHandle;
+use rapier3d::pipeline::PhysicsWorld;
+
 /// Earth's gravity (m/s²): the weight in the tolerance uses at least this,
 /// so a world without gravity still has a tolerance for the solver's work.
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
@@ -35,6 +38,23 @@ pub const AUDIT_WINDOW_S: f64 = 0.25;
 pub const TOLERANCE_BODY_LIFTS: f64 = 2.0;
 /// Allowed free energy as a fraction of the motors' positive work in the window.
 pub const TOLERANCE_WORK_FRACTION: f64 = 0.1;
+
+/// Kinetic (linear and rotational) plus gravitational potential energy
+/// (zero at y = 0) of `bodies` (J), from Rapier's mass properties.
+pub(crate) fn mechanical_energy_j(
+    world: &PhysicsWorld,
+    bodies: &[RigidBodyHandle],
+    dt_s: f32,
+) -> f64 {
+    let g = world.gravity;
+    bodies
+        .iter()
+        .filter_map(|h| world.bodies.get(*h))
+        .map(|b| {
+            f64::from(b.kinetic_energy()) + f64::from(b.gravitational_potential_energy(dt_s, g))
+        })
+        .sum()
+}
 
 /// The audit's state for one episode.
 #[derive(Debug, Clone, PartialEq)]
