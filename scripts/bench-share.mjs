@@ -166,7 +166,7 @@ await runMain('bench:share', async () => {
   const exported = await checkExports(dir);
 
   section('resume: run files continued across the WASM build and the native CLI');
-  const resume = await checkResume(dir);
+  const resume = await checkResume(mkdtempSync(join(tmpdir(), 'bench-share-runs-')));
 
   section(`fuzz: ${fuzzIterations} inputs over every decoder`);
   const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
