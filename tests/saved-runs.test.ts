@@ -28,12 +28,16 @@ function savedRun(): SavedRun {
 describe('saved runs', () => {
   it('accepts a whole record as storage gives it back', () => {
     expect(isSavedRun(structuredClone(savedRun()))).toBe(true);
+    // An imported creature's run carries its template's name (and its own files).
+    expect(isSavedRun({ ...savedRun(), task: 'figure-stand' })).toBe(true);
   });
 
   it('refuses records of another version or with a damaged field', () => {
     const r = savedRun();
     expect(isSavedRun({ ...r, version: 2 })).toBe(false);
     expect(isSavedRun({ ...r, task: 'xor' })).toBe(false);
+    expect(isSavedRun({ ...r, task: '../quadbot-stand' })).toBe(false);
+    expect(isSavedRun({ ...r, task: '' })).toBe(false);
     expect(isSavedRun({ ...r, seed: -1 })).toBe(false);
     expect(isSavedRun({ ...r, checkpoint: [1, 2, 3] })).toBe(false);
     expect(isSavedRun({ ...r, checkpoint: new Uint8Array(0) })).toBe(false);

@@ -69,6 +69,15 @@ function isRunHistory(v: unknown): v is RunHistory {
   );
 }
 
+/**
+ * A task name a saved run may carry: a creature task's file name (a built-in
+ * id, or an imported creature's template such as `figure-stand`), never the
+ * XOR demo, which has no environment to resume.
+ */
+function isTaskName(v: unknown): v is string {
+  return typeof v === 'string' && /^[a-z0-9][a-z0-9_-]{0,63}$/.test(v) && v !== 'xor';
+}
+
 /** Checks a record read back from storage field by field. */
 export function isSavedRun(v: unknown): v is SavedRun {
   return (
@@ -77,7 +86,7 @@ export function isSavedRun(v: unknown): v is SavedRun {
     isText(v.id, 100) &&
     typeof v.savedAt === 'number' &&
     Number.isFinite(v.savedAt) &&
-    isText(v.task, 100) &&
+    isTaskName(v.task) &&
     isText(v.taskJson, MAX_FILE_CHARS) &&
     isText(v.creatureJson, MAX_FILE_CHARS) &&
     isInt(v.seed, 0, 0xffff_ffff) &&
