@@ -14,6 +14,8 @@ import { expect, test } from './fixtures';
 import { srcFixtures } from './src-server';
 
 const QUERY = 'task=quadbot-stand&mode=turbo&pop=8&episode=1&seed=3';
+/** Another page's parameters: opening the file must replace them by the file's own. */
+const OTHER_QUERY = 'task=quadbot-stand&mode=turbo&pop=12&episode=2&seed=5';
 
 /** Waits until the first environment continues the opened run at `generation`. */
 async function continuesAt(page: Page, generation: number, runId: string): Promise<void> {
@@ -54,12 +56,17 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
   expect(JSON.parse(text)).toMatchObject({ format: 'creature-farm/run', task: 'quadbot-stand', seed: 3, generations: 3 });
   await expect(page.getByTestId('farm-share-note')).toHaveText(/Downloaded quadbot-stand-seed3-gen3\.run\.json/);
 
-  // The file picker, in a fresh page.
-  await page.reload();
-  await openFarm(page, QUERY);
+  // The file picker, in a fresh page whose own run parameters differ from the file's.
+  await page.goto('about:blank');
+  await openFarm(page, OTHER_QUERY);
   let runId = (await firstEnv(page)).runId;
   await page.getByTestId('farm-open-run-input').setInputFiles({ name: 'quadbot-stand-seed3-gen3.run.json', mimeType: 'application/json', buffer: Buffer.from(text) });
   await continuesAt(page, 3, runId);
+  // The parameters panel shows what the file runs with, not the page's defaults.
+  const runField = (name: string) => page.getByTestId('farm-gui').locator('.lil-controller').filter({ hasText: name }).locator('input').first();
+  await expect(runField('population')).toHaveValue('8');
+  await expect(runField('episode')).toHaveValue('1');
+  await expect(page.getByTestId('farm-params-note')).not.toHaveText(/Run parameters changed/);
   const opened = (await firstEnv(page)).history;
   expect(opened.generations).toEqual([0, 1, 2]);
   expect(opened.best).toEqual(uninterrupted.best.slice(0, 3));

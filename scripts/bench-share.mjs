@@ -16,13 +16,22 @@
 //                and the other way (10 native, 5 in WASM via fromRunFile):
 //                whether each gives the champion fitness bits, statistics and
 //                population of 15 uninterrupted native generations
+//   incremental  generations to solve the two-stage quadbot-wave from the
+//                30-generation quadbot-stand champion (evolve --from) and from
+//                scratch, seeds 1..5 (null: not solved within
+//                --wave-generations), their means (unsolved counted as that
+//                limit), and how many seeded wave champions still meet the
+//                stand criterion while waving
 //   fuzz         inputs fed to every decoder and the panics (`fuzz_decoders`)
 //
 // Usage: node scripts/bench-share.mjs [--generations N] [--tasks A,B] [--fuzz-iterations N]
+//   [--wave-seeds N] [--wave-generations N]
 //   [--links DIR]: measure the links a `bench_share --out DIR` wrote (or the
-//   fixtures in rust/sim-wasm/tests/links) instead of evolving again.
+//   fixtures in rust/sim-wasm/tests/links, `<task>.link` and
+//   `<task>.embedded.link`) instead of evolving again.
 // Limits (issue 9): links <= 4,000 characters, embedded <= 16,000; 0
-// validator errors; 0 panics over >= 10^6 inputs.
+// validator errors; 0 panics over >= 10^6 inputs; the seeded wave solved in
+// fewer mean generations than from scratch.
 
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
@@ -30,6 +39,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { loadGlb, poseErrors, validatorErrors } from './lib/gltf-check.mjs';
+import { comparableRun, evolveWasm } from './lib/run-compare.mjs';
 import { ROOT, StepError, info, runMain, section } from './lib/run.mjs';
 import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
@@ -80,17 +90,6 @@ async function wasmPackage() {
   return wasm;
 }
 
-/** A run file's parts that must match between a continued and an uninterrupted run (wall times aside). */
-function comparable(text) {
-  const run = JSON.parse(text);
-  return JSON.stringify({
-    generations: run.generations,
-    champion: run.champion,
-    statistics: run.statistics.map((r) => ({ ...r, wall_seconds: 0 })),
-    checkpoint: run.resume?.checkpoint,
-  });
-}
-
 /** Run files continued across the WASM build and the native CLI, both ways, against 15 native generations. */
 async function checkResume(dir) {
   const pkg = await wasmPackage();
@@ -100,30 +99,62 @@ async function checkResume(dir) {
   const evolve = (args) => cargoJson('evolve', args, false);
   evolve(['--task', task, '--seed', seed, '--generations', '15', '--out', file('native-15')]);
   evolve(['--task', task, '--seed', seed, '--generations', '10', '--out', file('native-10')]);
-  const whole = comparable(readFileSync(file('native-15'), 'utf8'));
-  const step = (env, n) => {
-    for (let g = 0; g < n; g += 1) {
-      env.beginGeneration();
-      const batch = env.evaluateRange(0, env.populationSize());
-      const { fitness, flags, creatureSteps } = batch;
-      batch.free();
-      env.advance(fitness, flags, creatureSteps);
-    }
-  };
+  const whole = JSON.stringify(comparableRun(readFileSync(file('native-15'), 'utf8')));
   const taskJson = readFileSync(join(CREATURES, `${task}.task.json`), 'utf8');
   const creatureJson = readFileSync(join(CREATURES, 'quadbot.creature.json'), 'utf8');
   const browser = new pkg.SimEnvironment(taskJson, creatureJson, Number(seed), '');
-  step(browser, 10);
+  evolveWasm(browser, 10);
   writeFileSync(file('browser-10'), browser.runFile());
   browser.free();
   evolve(['--resume', file('browser-10'), '--generations', '5', '--out', file('browser-10-native-5')]);
-  const toNative = comparable(readFileSync(file('browser-10-native-5'), 'utf8')) === whole;
+  const toNative = JSON.stringify(comparableRun(readFileSync(file('browser-10-native-5'), 'utf8'))) === whole;
   const continued = pkg.SimEnvironment.fromRunFile(readFileSync(file('native-10'), 'utf8'));
-  step(continued, 5);
-  const toBrowser = comparable(continued.runFile()) === whole;
+  evolveWasm(continued, 5);
+  const toBrowser = JSON.stringify(comparableRun(continued.runFile())) === whole;
   continued.free();
   info(`browser 10 + native 5 ${toNative ? '==' : '!='} native 15; native 10 + browser 5 ${toBrowser ? '==' : '!='} native 15`);
   return { browser_to_native_identical: toNative, native_to_browser_identical: toBrowser };
+}
+
+/**
+ * Evolving on top of old behaviour (issue 9 §5): generations to solve the
+ * two-stage `quadbot-wave` from the 30-generation `quadbot-stand` champion
+ * (seed 1; `evolve --from`) against from scratch, on seeds 1..`seeds`, each
+ * stopped at the first solve or after `maxGenerations` (null: not solved).
+ * The means count an unsolved run as `maxGenerations`. `standing_retained`:
+ * how many seeded wave champions also meet quadbot-stand's solved
+ * criterion in their own wave episode (the genome replayed on the wave task
+ * with the stand's criterion, in the WASM build).
+ */
+async function checkIncremental(dir, seeds, maxGenerations) {
+  const pkg = await wasmPackage();
+  const file = (name) => join(dir, `${name}.run.json`);
+  const read = (name) => JSON.parse(readFileSync(file(name), 'utf8'));
+  const evolve = (args) => cargoJson('evolve', args, false);
+  evolve(['--task', 'quadbot-stand', '--seed', '1', '--generations', '30', '--out', file('stand')]);
+  const waveJson = readFileSync(join(CREATURES, 'quadbot-wave.task.json'), 'utf8');
+  const standJson = readFileSync(join(CREATURES, 'quadbot-stand.task.json'), 'utf8');
+  const creatureJson = readFileSync(join(CREATURES, 'quadbot.creature.json'), 'utf8');
+  const standCriterionOnWave = JSON.stringify({ ...JSON.parse(waveJson), solved: JSON.parse(standJson).solved });
+  const out = { seeded_generations: [], scratch_generations: [], standing_retained: 0, seeds, max_generations: maxGenerations };
+  for (let seed = 1; seed <= seeds; seed += 1) {
+    const common = ['--task', 'quadbot-wave', '--seed', String(seed), '--generations', String(maxGenerations), '--until-solved'];
+    evolve([...common, '--from', file('stand'), '--out', file(`seeded-${seed}`)]);
+    evolve([...common, '--out', file(`scratch-${seed}`)]);
+    const seeded = read(`seeded-${seed}`);
+    out.seeded_generations.push(seeded.solved_generation ?? null);
+    out.scratch_generations.push(read(`scratch-${seed}`).solved_generation ?? null);
+    const episodeSeed = seeded.statistics[seeded.champion.generation].evaluation_seed;
+    const replay = pkg.SharedCreature.fromGenome(JSON.stringify(seeded.champion.genome), standCriterionOnWave, creatureJson, episodeSeed);
+    const standing = (replay.flags & 1) === 1;
+    replay.free();
+    if (standing && seeded.solved_generation !== null) out.standing_retained += 1;
+    info(`seed ${seed}: seeded solved at ${out.seeded_generations.at(-1) ?? 'never'}, from scratch at ${out.scratch_generations.at(-1) ?? 'never'}; seeded champion ${standing ? 'still meets' : 'no longer meets'} the stand criterion`);
+  }
+  const mean = (xs) => xs.reduce((a, g) => a + (g ?? maxGenerations), 0) / xs.length;
+  out.seeded_mean = mean(out.seeded_generations);
+  out.scratch_mean = mean(out.scratch_generations);
+  return out;
 }
 
 /** Opens each `<task>.link` in `dir` with the WASM build and checks its exported animation. */
@@ -153,6 +184,8 @@ async function checkExports(dir) {
 await runMain('bench:share', async () => {
   const generations = option('--generations', 30);
   const fuzzIterations = option('--fuzz-iterations', 1_000_000);
+  const waveSeeds = option('--wave-seeds', 5);
+  const waveGenerations = option('--wave-generations', 60);
   const tasks = textOption('--tasks');
   const given = textOption('--links');
   const dir = given ?? mkdtempSync(join(tmpdir(), 'bench-share-'));
@@ -168,6 +201,9 @@ await runMain('bench:share', async () => {
   section('resume: run files continued across the WASM build and the native CLI');
   const resume = await checkResume(mkdtempSync(join(tmpdir(), 'bench-share-runs-')));
 
+  section(`incremental: quadbot-wave from a quadbot-stand champion and from scratch, ${waveSeeds} seeds, at most ${waveGenerations} generations`);
+  const incremental = await checkIncremental(mkdtempSync(join(tmpdir(), 'bench-share-wave-')), waveSeeds, waveGenerations);
+
   section(`fuzz: ${fuzzIterations} inputs over every decoder`);
   const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
 
@@ -176,6 +212,7 @@ await runMain('bench:share', async () => {
       links: { ...links.links, custom_creature: links.custom_creature },
       export: exported,
       resume,
+      incremental,
       fuzz: { inputs: fuzz.inputs, panics: fuzz.panics },
     }),
   );

@@ -61,7 +61,7 @@ describe('main ↔ environment messages', () => {
     expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 30 })).toBe(true);
     expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 24 })).toBe(false);
     expect(isEnvInit({ ...init, from: { payload: 7 } })).toBe(false);
-    expect(isEnvInit({ ...init, from: { payload: 'AAAA', builtinTaskJson: '{}', builtinCreatureJson: '{}' } })).toBe(true);
+    expect(isEnvInit({ ...init, from: { payload: 'AAAA' } })).toBe(true);
     expect(isEnvInit({ ...init, restore: new Uint8Array([67, 70, 83, 69]) })).toBe(true);
     expect(isEnvInit({ ...init, restore: [67, 70, 83, 69] })).toBe(false);
     expect(isEnvInit({ ...init, restore: undefined })).toBe(false);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { droppedKind, peekRunFile, runFileName } from '../web/src/farm/run-files';
+import { NEAT_DEFAULTS } from '../web/src/farm/neat-params';
+import { droppedKind, openedRunSettings, peekRunFile, runFileName } from '../web/src/farm/run-files';
 
 describe('run files on the farm page', () => {
   it('names a download by task, seed and the generation it continues from', () => {
@@ -20,5 +21,18 @@ describe('run files on the farm page', () => {
     expect(() => peekRunFile('a.run.json', '{"format":"creature-farm/run","task":3}')).toThrow(/"task"/);
     expect(() => peekRunFile('a.run.json', '[]')).toThrow(/not a run file/);
     expect(() => peekRunFile('a.run.json', '{"format":')).toThrow(/not JSON/);
+  });
+
+  it('shows an opened run with its own population, episode and NEAT values', () => {
+    const taskJson = JSON.stringify({ name: 'quadbot-stand', creature: 'quadbot', episode_seconds: 1.5, population: 8, neat: { add_node_prob: 0.2 }, evaluator: 'fitness += 1' });
+    const run = { taskJson, creatureJson: '{}', evaluator: 'fitness += 1', neatOverrides: '{"elitism":3,"population_size":9}', populationSize: 9, generation: 3, history: { generations: [], best: [], mean: [], species: [], solvedAt: null } };
+    const got = openedRunSettings(run, 'a.run.json');
+    expect(got?.task).toEqual({ population: 9, episodeSeconds: 1.5 });
+    expect(got?.neat.add_node_prob).toBe(0.2);
+    expect(got?.neat.elitism).toBe(3);
+    expect(got?.neat.weight_mutate_prob).toBe(NEAT_DEFAULTS.weight_mutate_prob);
+    expect(openedRunSettings({ ...run, neatOverrides: '' }, 'a.run.json')?.neat.elitism).toBe(NEAT_DEFAULTS.elitism);
+    // Texts the panels cannot read leave them as they were.
+    expect(openedRunSettings({ ...run, taskJson: '{' }, 'a.run.json')).toBeNull();
   });
 });

@@ -17,6 +17,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import init, { SharedCreature, SimEnvironment, describeRunFile } from '../web/src/wasm/pkg/creature_farm.js';
+import { comparableRun, evolveWasm } from '../scripts/lib/run-compare.mjs';
 import { NATIVE_BUILD_TIMEOUT_MS, ROOT, buildNativeTools, runNative } from './support/native-cli';
 
 const TASK = 'quadbot-stand';
@@ -60,34 +61,16 @@ function nativeRun(generations: number): string {
   return text;
 }
 
-/** Evaluates and advances `n` generations in WASM, as the page's turbo mode does. */
-function evolveWasm(env: SimEnvironment, n: number): void {
-  for (let g = 0; g < n; g += 1) {
-    env.beginGeneration();
-    const batch = env.evaluateRange(0, env.populationSize());
-    const { fitness, flags, creatureSteps } = batch;
-    batch.free();
-    env.advance(fitness, flags, creatureSteps);
-  }
-}
-
 function bits(x: number): string {
   const view = new DataView(new ArrayBuffer(8));
   view.setFloat64(0, x, true);
   return view.getBigUint64(0, true).toString(16);
 }
 
-/** The statistics without measured wall times (everything else must match). */
-function unclocked(run: Run): Report[] {
-  return run.statistics.map((r) => ({ ...r, wall_seconds: 0 }));
-}
-
 function expectSameRun(continued: Run, whole: Run): void {
   expect(continued.generations).toBe(15);
   expect(bits(continued.champion.fitness)).toBe(bits(whole.champion.fitness));
-  expect(continued.champion).toEqual(whole.champion);
-  expect(unclocked(continued)).toEqual(unclocked(whole));
-  expect(continued.resume?.checkpoint).toBe(whole.resume?.checkpoint);
+  expect(comparableRun(continued)).toEqual(comparableRun(whole));
 }
 
 beforeAll(async () => {

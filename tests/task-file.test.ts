@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { clampTaskOverrides, readTaskDefaults, taskTextWithOverrides } from '../web/src/farm/task-file';
-import { CREATURE_TASK_IDS, TASKS } from '../web/src/farm/tasks';
+import { CREATURE_TASK_IDS, TASKS, tasksOfCreature } from '../web/src/farm/tasks';
 
 const read = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}`, import.meta.url), 'utf8');
 
@@ -23,10 +23,12 @@ describe('task files', () => {
       if (t.id === 'xor') continue;
       const d = readTaskDefaults(read(`${t.id}.task.json`), `${t.id}.task.json`);
       expect(d.group, t.id).toBe(t.group);
+      expect(d.creature, t.id).toBe(t.creature);
       expect(d.solvedDescription.length, t.id).toBeGreaterThan(20);
       groups.add(d.group);
     }
-    expect([...groups].sort()).toEqual(['challenge', 'paper']);
+    expect([...groups].sort()).toEqual(['challenge', 'paper', 'two_stage']);
+    expect(tasksOfCreature('quadbot')).toEqual(['quadbot-stand', 'quadbot-walk', 'quadbot-jump', 'quadbot-wave']);
     expect(() => readTaskDefaults('{"name":"x","group":"fun","creature":"y","population":3,"episode_seconds":5,"evaluator":"e"}', 'g.task.json')).toThrow(
       /g\.task\.json: field "group"/,
     );

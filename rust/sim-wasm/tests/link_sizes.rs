@@ -5,7 +5,8 @@
 //!
 //! The links in `tests/links/` were made by
 //! `cargo run --release -p sim-wasm --bin bench_share -- --out DIR` (30
-//! generations, seed 1; copy `DIR/<task>.link`). They are real shared links:
+//! generations, seed 1; copy `DIR/<task>.link` and `DIR/<task>.embedded.link`;
+//! `npm run bench:share -- --links` measures these files). They are real shared links:
 //! besides their sizes, this test opens each against today's built-in files
 //! and requires the recomputed fitness to have the stored bits, so a link
 //! shared today still replays the same champion later (or the test says
@@ -71,6 +72,14 @@ fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
         embedded.task = FileRef::Embedded(task_json.clone());
         embedded.creature = FileRef::Embedded(creature_json.clone());
         let embedded_text = embedded.encode();
+        let embedded_path = fixtures().join(format!("{task}.embedded.link"));
+        let embedded_fixture = std::fs::read_to_string(&embedded_path)
+            .unwrap_or_else(|e| panic!("{}: {e}", embedded_path.display()));
+        assert_eq!(
+            embedded_fixture.trim(),
+            embedded_text,
+            "{task}: the embedded fixture is the same link with today's built-in files inside"
+        );
         assert!(
             embedded_text.len() <= EMBEDDED_LINK_MAX_CHARS,
             "{task} embedded: {} characters",

@@ -13,6 +13,7 @@ import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/vi
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from './part-shapes';
+import { openedRunSettings } from './run-files';
 import { newRunId } from './saved-runs';
 import { taskTextWithOverrides, type TaskOverrides } from './task-file';
 import type { LoadedTaskFiles } from './tasks';
@@ -31,7 +32,9 @@ export type EnvEvent =
   | 'error'
   | 'ready'
   /** A new checkpoint (after every generation), for the page to save. */
-  | 'checkpoint';
+  | 'checkpoint'
+  /** An opened run file's own settings replaced the page's (the panels show them). */
+  | 'opened';
 
 /** Settings an environment is (re)started with. */
 export interface EnvSettings {
@@ -173,7 +176,7 @@ export class EnvController {
         helpers: s.helpers,
         mode: s.mode,
         visible,
-        from: s.fromLink && !s.resume ? { payload: s.fromLink, builtinTaskJson: s.files.taskJson, builtinCreatureJson: s.files.creatureJson } : null,
+        from: s.fromLink && !s.resume ? { payload: s.fromLink } : null,
         restore: s.resume ? s.resume.checkpoint : null,
         runFile: s.resume ? null : s.runFile,
       },
@@ -383,7 +386,13 @@ export class EnvController {
         this.settings.evaluator = r.evaluator;
         m.evaluatorInForce = r.evaluator;
         m.evaluatorDraft = r.evaluator;
-        this.settings.task = { ...this.settings.task, population: r.populationSize };
+        const ran = openedRunSettings(r, `${this.settings.files.id}.run.json`);
+        if (ran) {
+          this.settings.task = ran.task;
+          this.settings.neat = ran.neat;
+          m.setup = { ...m.setup, population: ran.task.population, episodeSeconds: ran.task.episodeSeconds };
+        }
+        this.notify(this, 'opened');
         break;
       }
       case 'env/checkpoint':

@@ -95,7 +95,8 @@ export class EnvModel {
 
   constructor(
     readonly id: number,
-    readonly setup: EnvSetup,
+    /** What the run started with (an opened run file's own, once the worker has read it). */
+    public setup: EnvSetup,
     mode: SpeedMode,
     evaluator: string,
   ) {

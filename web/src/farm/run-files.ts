@@ -6,7 +6,9 @@
  * (`SimEnvironment.fromRunFile`, with file, field and line:column errors);
  * this only routes it. Pure, so it is unit-tested.
  */
-import { MAX_RUN_FILE_CHARS } from '../protocol/env';
+import { MAX_RUN_FILE_CHARS, type OpenedRun } from '../protocol/env';
+import { taskNeatDefaults } from './neat-params';
+import { clampTaskOverrides, readTaskDefaults, type TaskOverrides } from './task-file';
 
 /** What a dropped or picked file is, by its name. */
 export type DroppedKind = 'run' | 'genome' | 'other';
@@ -46,4 +48,25 @@ export function peekRunFile(name: string, text: string): { task: string; seed: n
   if (typeof o.task !== 'string') throw new Error(`${name}: "task" must be the task's name`);
   const seed = typeof o.seed === 'number' && Number.isInteger(o.seed) && o.seed >= 0 ? o.seed % 0x1_0000_0000 : 0;
   return { task: o.task, seed };
+}
+
+/**
+ * The run parameters and NEAT values an opened run file continues with (its
+ * own task text, population and NEAT overrides, which the engine has already
+ * accepted), so the panels show what runs rather than the built-in task's
+ * defaults; null when the texts cannot be read that way (the panels then
+ * keep what they had).
+ */
+export function openedRunSettings(run: OpenedRun, file: string): { task: TaskOverrides; neat: Record<string, number> } | null {
+  try {
+    const defaults = readTaskDefaults(run.taskJson, file);
+    const parsed: unknown = run.neatOverrides ? JSON.parse(run.neatOverrides) : {};
+    const overrides = typeof parsed === 'object' && parsed !== null && !Array.isArray(parsed) ? (parsed as Record<string, unknown>) : {};
+    return {
+      task: clampTaskOverrides({ population: run.populationSize, episodeSeconds: defaults.episodeSeconds }),
+      neat: taskNeatDefaults({ ...defaults.neat, ...overrides }),
+    };
+  } catch {
+    return null;
+  }
 }

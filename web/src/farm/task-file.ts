@@ -10,6 +10,14 @@
  */
 import { MAX_FILE_CHARS } from '../protocol/views';
 
+/** The task files' `group` values (rust/sim-wasm/src/files/task.rs, `TaskGroup`). */
+export const TASK_FILE_GROUPS = ['paper', 'challenge', 'two_stage'] as const;
+export type TaskFileGroup = (typeof TASK_FILE_GROUPS)[number];
+
+function isTaskFileGroup(g: string): g is TaskFileGroup {
+  return (TASK_FILE_GROUPS as readonly string[]).includes(g);
+}
+
 /** The task fields the page uses. */
 export interface TaskDefaults {
   name: string;
@@ -22,7 +30,7 @@ export interface TaskDefaults {
   neat: Record<string, unknown>;
   solvedDescription: string;
   /** The picker group the file says it belongs to (`paper` when absent). */
-  group: 'paper' | 'challenge';
+  group: TaskFileGroup;
 }
 
 /** Bounds the page enforces on its own task parameters (the Rust loader's). */
@@ -66,7 +74,7 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
   const solved = o.solved;
   const solvedDescription = isObject(solved) && typeof solved.description === 'string' ? solved.description : '';
   const group = str(o, 'group', file, 'paper');
-  if (group !== 'paper' && group !== 'challenge') throw new Error(`${file}: field "group" must be "paper" or "challenge", not "${group}"`);
+  if (!isTaskFileGroup(group)) throw new Error(`${file}: field "group" must be one of ${TASK_FILE_GROUPS.map((g) => `"${g}"`).join(', ')}, not "${group}"`);
   const population = num(o, 'population', file);
   if (!Number.isInteger(population)) throw new Error(`${file}: field "population" must be a whole number`);
   return {

@@ -7,7 +7,8 @@
  * fitness with a verdict (identical bits, or a visible mismatch) and a
  * notice when the built-in files changed. *Download* saves the champion as
  * a genome file, *Export animation* its replay as `.glb`, *Evolve from this*
- * opens the farm with a run seeded from it. A link that cannot be opened
+ * opens the farm with a run seeded from it, on the link's task or another
+ * task of the same creature (the paper's evolving on top of old behaviour). A link that cannot be opened
  * (bad base64, truncated, wrong version, a genome that does not fit, a
  * decompression bomb…) is said in the page with Rust's message; nothing
  * else is affected.
@@ -24,7 +25,7 @@ import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../farm/part-shapes';
-import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles } from '../farm/tasks';
+import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../farm/tasks';
 import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayState } from './play-hooks';
 
@@ -50,6 +51,9 @@ function mount(container: HTMLElement): () => void {
   const exportBtn = h('button', { class: 'btn', testid: 'play-export', attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' } }, 'Export animation');
   const fpsSelect = h('select', { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } }, h('option', { attrs: { value: '0' } }, 'physics rate'), h('option', { attrs: { value: '30' } }, '30 fps'));
   const evolveLink = h('a', { class: 'btn btn-primary', testid: 'play-evolve', hidden: true, attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' } }, 'Evolve from this');
+  // On the link's task or another task of the same creature (e.g. a stand champion goes on to quadbot-wave).
+  const evolveTask = h('select', { testid: 'play-evolve-task', attrs: { 'aria-label': 'Task to evolve on' } });
+  const evolveTaskField = h('label', { class: 'field', hidden: true }, h('span', { class: 'field-label' }, 'Evolve on task'), evolveTask);
   const actionNote = h('p', { class: 'take-home-note', testid: 'play-action-note', attrs: { 'aria-live': 'polite' } });
   const details = h(
     'div',
@@ -59,6 +63,7 @@ function mount(container: HTMLElement): () => void {
     notes,
     h('div', { class: 'button-row' }, downloadBtn, exportBtn),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
+    evolveTaskField,
     h('div', { class: 'button-row' }, evolveLink),
     actionNote,
   );
@@ -103,8 +108,15 @@ function mount(container: HTMLElement): () => void {
     verdict.dataset.state = verdictShown.state;
     setChildren(notes, ...verdictShown.notes.map((n) => h('p', { testid: 'play-note' }, n)));
     if (payload !== null && isCreatureTaskId(v.taskName)) {
+      const linkPayload = payload;
+      const creature = TASKS.find((t) => t.id === v.taskName)?.creature ?? '';
+      setChildren(evolveTask, ...tasksOfCreature(creature).map((id) => h('option', { attrs: { value: id } }, id)));
+      evolveTask.value = v.taskName;
+      const point = (): void => evolveLink.setAttribute('href', evolveFromHash(evolveTask.value, linkPayload));
+      evolveTask.addEventListener('change', point);
+      point();
+      evolveTaskField.hidden = false;
       evolveLink.hidden = false;
-      evolveLink.setAttribute('href', evolveFromHash(v.taskName, payload));
     }
     status.textContent = payload === null && !v.hasStoredFitness ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.` : `Champion of generation ${v.generation}, run seed ${v.runSeed}.`;
     details.hidden = false;

@@ -85,20 +85,13 @@ export interface EnvInit {
   runFile: string | null;
 }
 
-/**
- * A share link whose champion seeds a run (`SimEnvironment.fromChampion`):
- * the payload and the page's unchanged copies of the built-in files of the
- * farm's task (the worker hands them to `SharedCreature` where the link
- * names built-ins rather than embedding its files).
- */
+/** A share link whose champion seeds a run (`SimEnvironment.fromChampion`) on the farm's task. */
 export interface FromLink {
   payload: string;
-  builtinTaskJson: string;
-  builtinCreatureJson: string;
 }
 
 function isFromLink(v: unknown): v is FromLink {
-  return isObject(v) && isText(v.payload, MAX_LINK_CHARS) && isText(v.builtinTaskJson, MAX_FILE_CHARS) && isText(v.builtinCreatureJson, MAX_FILE_CHARS);
+  return isObject(v) && isText(v.payload, MAX_LINK_CHARS);
 }
 
 /** Most bytes of an environment checkpoint any channel carries (a population of 10 000 large genomes fits). */

@@ -84,6 +84,10 @@ pub enum TaskGroup {
     Paper,
     /// A task whose generation-0 champion does not solve it: progress is visible.
     Challenge,
+    /// A task meant to be evolved on top of another task's champion
+    /// (*Evolve from this*, `evolve --from`): the paper's second item of
+    /// future work, new behaviour built on old.
+    TwoStage,
 }
 
 /// How network outputs (each in `[0, 1]`) drive the controlled joints.

@@ -62,6 +62,29 @@ impl SimEnvironment {
             .as_ref()
             .ok_or_else(|| JsError::new("no replay recorded"))
     }
+
+    /// What `new` and `fromChampion` share: the texts loaded, the seed and
+    /// overrides checked, then a population from the seed or from the
+    /// champion's bytes (`Some`) and mutated copies of it.
+    fn start(
+        task_json: &str,
+        creature_json: &str,
+        seed: f64,
+        overrides_json: &str,
+        champion: Option<&[u8]>,
+    ) -> Result<SimEnvironment, JsError> {
+        let task = load_task(task_json, creature_json)?;
+        let seed = seed_from_js(seed)?;
+        let cfg = config_with(&task, overrides_json)?;
+        let evo = match champion {
+            None => Evolution::with_config(task, cfg, seed).map_err(js)?,
+            Some(bytes) => {
+                let genome = Genome::from_bytes(bytes).map_err(js)?;
+                Evolution::from_champion(task, cfg, &genome, seed).map_err(js)?
+            }
+        };
+        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+    }
 }
 
 #[wasm_bindgen]
@@ -76,11 +99,7 @@ impl SimEnvironment {
         seed: f64,
         overrides_json: &str,
     ) -> Result<SimEnvironment, JsError> {
-        let task = load_task(task_json, creature_json)?;
-        let seed = seed_from_js(seed)?;
-        let cfg = config_with(&task, overrides_json)?;
-        let evo = Evolution::with_config(task, cfg, seed).map_err(js)?;
-        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+        SimEnvironment::start(task_json, creature_json, seed, overrides_json, None)
     }
 
     /// Network inputs per frame.
@@ -397,12 +416,7 @@ impl SimEnvironment {
         seed: f64,
         overrides_json: &str,
     ) -> Result<SimEnvironment, JsError> {
-        let task = load_task(task_json, creature_json)?;
-        let seed = seed_from_js(seed)?;
-        let cfg = config_with(&task, overrides_json)?;
-        let genome = Genome::from_bytes(genome).map_err(js)?;
-        let evo = Evolution::from_champion(task, cfg, &genome, seed).map_err(js)?;
-        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+        SimEnvironment::start(task_json, creature_json, seed, overrides_json, Some(genome))
     }
 
     /// The share link payload (base64url text for `#/play?c=`) of the last

@@ -55,6 +55,16 @@ pub fn describe_share_link(payload: &str) -> Result<String, JsError> {
     .to_string())
 }
 
+/// The champion of a link in the binary genome format, without opening its
+/// task: *Evolve from this* seeds a run on the farm's task, which may be
+/// another one than the link's (`SimEnvironment.fromChampion` says when the
+/// input and output counts do not fit). Throws an Error saying what is wrong
+/// with a bad link.
+#[wasm_bindgen(js_name = linkChampionBytes)]
+pub fn link_champion_bytes(payload: &str) -> Result<Vec<u8>, JsError> {
+    Ok(ShareLink::decode(payload).map_err(js)?.genome.to_bytes())
+}
+
 /// A shared champion opened in the page: its task, its recorded replay and
 /// the check of its stored fitness against the one recomputed here.
 #[wasm_bindgen]

@@ -279,12 +279,18 @@ function mount(container: HTMLElement): () => void {
     );
   }
 
+  /** Restarts `env` on `f` with `f`'s defaults and `seed`, keeping its helpers and speed unless `changes` say otherwise. */
+  function restart(env: EnvController, f: LoadedTaskFiles, seed: number, changes: Partial<EnvSettings> = {}): void {
+    env.settings = { ...defaultSettings(f, seed), helpers: env.settings.helpers, mode: env.settings.mode, ...changes };
+    banner.hide();
+    env.start(true);
+    showSelected('task');
+  }
+
   /** Restarts `env` (the selected one) from scratch on `f`: its defaults, the same seed, helpers and speed. */
   function useFiles(f: LoadedTaskFiles, env = ctx.selected): void {
     if (!env || ctx.disposed) return;
-    env.settings = { ...defaultSettings(f, env.settings.seed), helpers: env.settings.helpers, mode: env.settings.mode };
-    env.start(true);
-    showSelected('task');
+    restart(env, f, env.settings.seed);
   }
 
   function resumeRun(run: SavedRun): Promise<void> {
@@ -298,10 +304,7 @@ function mount(container: HTMLElement): () => void {
       (f) => {
         if (ctx.disposed) return;
         const resume = { runId: run.id, checkpoint: run.checkpoint, taskJson: run.taskJson, creatureJson: run.creatureJson, history: run.history };
-        env.settings = { ...defaultSettings(f, run.seed), task: { ...run.overrides }, neat: { ...run.neat }, evaluator: run.evaluator, mode: run.mode, helpers: env.settings.helpers, resume };
-        banner.hide();
-        env.start(true);
-        showSelected('task');
+        restart(env, f, run.seed, { task: { ...run.overrides }, neat: { ...run.neat }, evaluator: run.evaluator, mode: run.mode, resume });
       },
       (err: unknown) => banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
     );
@@ -325,10 +328,7 @@ function mount(container: HTMLElement): () => void {
     }
     if (ctx.disposed) return;
     // The engine reads the whole file (and says what is wrong with it); the page shows its task's panels.
-    env.settings = { ...defaultSettings(f, peek.seed), helpers: env.settings.helpers, mode: env.settings.mode, runFile: text };
-    banner.hide();
-    env.start(true);
-    showSelected('task');
+    restart(env, f, peek.seed, { runFile: text });
   }
 
   /** A file dropped anywhere on the page, unless a nested drop zone took it: a run continues here, a genome file replays in the play view. */

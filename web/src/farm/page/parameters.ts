@@ -133,6 +133,10 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
     if (what === 'ready' || what === 'generation' || what === 'neat') ctx.draw.invalidate('params');
   });
   ctx.signals.selection.add(() => buildGui());
+  // An opened run file's own population, episode and NEAT values replace the defaults shown so far.
+  ctx.signals.selectedEvent.add((what) => {
+    if (what === 'opened') buildGui();
+  });
 
   return {
     element: h('div', {}, paramsHost, paramsNote),

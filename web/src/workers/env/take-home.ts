@@ -10,7 +10,7 @@
  */
 import type { EnvInit, EnvToMain, ExportFps, FromLink, OpenedRun } from '../../protocol/env';
 import { EXPORT_TOLERANCE } from '../../protocol/env';
-import { describeRunFile, describeShareLink, SharedCreature, SimEnvironment } from '../sim-binding';
+import { describeRunFile, linkChampionBytes, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { parseSimGenerationStats } from './sim-stats';
 
@@ -123,20 +123,11 @@ export function environmentFromRunFile(init: EnvInit, text: string): { env: SimE
 
 /**
  * *Evolve from this*: a new environment whose first population is the
- * shared champion and mutated copies of it. The link is opened as the play
- * page opens it (`SharedCreature`, one recorded episode) to get the genome
- * bytes; the run then uses the farm's task texts (with its overrides).
+ * shared champion and mutated copies of it, on the farm's task texts (with
+ * its overrides), which may be another task than the link's: the stand
+ * champion seeding `quadbot-wave` is the paper's evolving on top of old
+ * behaviour. The engine refuses a genome whose inputs or outputs do not fit.
  */
 export function environmentFromLink(init: EnvInit, from: FromLink): SimEnvironment {
-  const described = JSON.parse(describeShareLink(from.payload)) as { task?: { builtin?: string }; creature?: { builtin?: string } };
-  const shared = new SharedCreature(
-    from.payload,
-    described.task?.builtin ? from.builtinTaskJson : '',
-    described.creature?.builtin ? from.builtinCreatureJson : '',
-  );
-  try {
-    return SimEnvironment.fromChampion(init.task.taskJson, init.task.creatureJson, shared.championBytes(), init.seed, init.neatOverridesJson);
-  } finally {
-    shared.free();
-  }
+  return SimEnvironment.fromChampion(init.task.taskJson, init.task.creatureJson, linkChampionBytes(from.payload), init.seed, init.neatOverridesJson);
 }
