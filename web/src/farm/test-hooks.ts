@@ -3,7 +3,7 @@
  * tests and the benchmark read instead of scraping the page. Nothing here
  * can change the page's state.
  */
-import type { SceneStats } from '../protocol/render';
+import type { SceneStats, SkinProbePart } from '../protocol/render';
 import type { FitnessHistory, SpeedMode } from '../protocol/views';
 import type { EnvStatus, RecentGeneration } from './env-model';
 
@@ -42,6 +42,12 @@ export interface FarmHooks {
   readonly scene: SceneStats;
   /** Screen positions (canvas CSS px) of the first `n` drawn creatures. */
   probe(n: number): Promise<Array<[number, number]>>;
+  /**
+   * The first drawn creature's bodies against its skinned mesh (bone world
+   * poses and one skinned vertex per bone, as three.js skins them); null
+   * unless an imported creature is drawn as its model.
+   */
+  skinProbe(): Promise<SkinProbePart[] | null>;
 }
 
 declare global {

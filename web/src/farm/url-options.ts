@@ -13,6 +13,7 @@
  *   envs=2               environments side by side at start (1 to 4)
  *   start=1              start evolving as soon as the page is ready
  *   view=off             3D view off (slow machines; the benchmark measures evaluation alone with it)
+ *   skin=off             imported creatures drawn as their bodies, not as their model's mesh
  *   from=<payload>       *Evolve from this*: a share link's champion seeds the first population
  *
  * Unknown keys and bad values are reported (the page shows them), never fatal.
@@ -37,6 +38,8 @@ export interface FarmUrlOptions {
   start: boolean;
   /** False when the URL switches the 3D view off. */
   view: boolean;
+  /** False when imported creatures are to be drawn as bodies rather than as their model. */
+  skin: boolean;
   /** A share-link payload whose champion seeds the run. */
   from?: string;
 }
@@ -52,7 +55,7 @@ function numberIn(text: string, min: number, max: number, integer: boolean): num
 export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems: string[] } {
   const q = hash.indexOf('?');
   const params = new URLSearchParams(q >= 0 ? hash.slice(q + 1) : '');
-  const options: FarmUrlOptions = { start: false, view: true };
+  const options: FarmUrlOptions = { start: false, view: true, skin: true };
   const problems: string[] = [];
   const bad = (key: string, value: string, want: string): void => {
     problems.push(`URL option ${key}=${value.slice(0, 40)}: expected ${want}`);
@@ -105,12 +108,17 @@ export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems:
         else if (value === 'on' || value === '1' || value === 'true') options.view = true;
         else bad(key, value, 'on or off');
         break;
+      case 'skin':
+        if (value === 'off' || value === '0' || value === 'false') options.skin = false;
+        else if (value === 'on' || value === '1' || value === 'true') options.skin = true;
+        else bad(key, value, 'on or off');
+        break;
       case 'from':
         if (isPayloadText(value)) options.from = value;
         else bad(key, value, 'a share link’s payload (base64url)');
         break;
       default:
-        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, from)`);
+        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, skin, from)`);
     }
   }
   return { options, problems };

@@ -8,15 +8,24 @@
  *
  * main → render  `render/init` (first, with the canvas), `render/size`, `render/event`,
  *                `render/creature`, `render/farm`, `render/poses`, `render/replay`,
- *                `render/follow`, `render/frame-view`, `render/budget`, `render/enabled`, `render/probe`.
+ *                `render/skin`, `render/skin-shown`, `render/follow`, `render/frame-view`,
+ *                `render/budget`, `render/enabled`, `render/probe`, `render/skin-probe`.
  * render → main  `render/ready`, `render/stats`, `render/replay-frame`,
- *                `render/probe-result`, `render/cursor`, `render/error`.
+ *                `render/probe-result`, `render/skin-probe-result`, `render/cursor`, `render/error`.
  */
-import { isCount, isFiniteNumber, isInt, isObject } from './checks';
+import { isCount, isFiniteNumber, isInt, isNumberArray, isObject } from './checks';
 import { isSpeedMode, type SpeedMode } from './views';
 
 /** What the view shows, as it reports it. */
 export type SceneContent = 'empty' | 'farm' | 'single';
+
+/**
+ * The original model of an imported creature in the view: `none` (no model
+ * given: bodies as shapes), `loading`, `shown` (the skinned mesh follows the
+ * bodies), `hidden` (loaded, but the bodies-as-shapes toggle is on),
+ * `failed` (three.js could not use the model; `skinNote` says why).
+ */
+export type SkinState = 'none' | 'loading' | 'shown' | 'hidden' | 'failed';
 
 /** Read-only numbers of the 3D view for the status line and the tests. */
 export interface SceneStats {
@@ -28,6 +37,48 @@ export interface SceneStats {
   renderMs: number;
   /** Whether WebGL runs on the CPU (fewer pixels, lower frame rate, see scene/farm-scene.ts). */
   software: boolean;
+  skin: SkinState;
+  /** Why the model is not drawn when `skin` is `failed` (empty otherwise). */
+  skinNote: string;
+  /** Mean time of posing every shown skeleton from one pose update (ms). */
+  skinMs: number;
+}
+
+/** Most bones one part may carry along (the creature format's limit of merged bones). */
+export const MAX_MERGED_BONES = 256;
+/** Largest glTF node index a binding may name (the creature format's limit). */
+export const MAX_BONE_NODE = 100_000;
+
+/** The bone one creature part drives (the part's `bone` in the creature file, docs/creatures.md). */
+export interface SkinBone {
+  /** glTF node index of the bone. */
+  node: number;
+  /** Nodes merged into the part: they ride with it at their rest pose relative to `node`. */
+  merged: number[];
+  /** The bone's rest pose in the part's frame (`boneWorld = part · offset`): metres… */
+  translation: [number, number, number];
+  /** …and a unit quaternion [x, y, z, w]. */
+  rotation: [number, number, number, number];
+  /** The bone's world scale in the file (bodies carry none; the renderer restores it, times `unitScale`). */
+  scale: [number, number, number];
+}
+
+/** How an imported creature's original skeleton follows its bodies. */
+export interface SkinBinding {
+  /** File units to metres (0.01 for a centimetre model). */
+  unitScale: number;
+  /** Per creature part, in creature order: the bone it drives, or null. */
+  parts: Array<SkinBone | null>;
+}
+
+/** One part of the skinned-view probe (tests): what the body says and what the mesh shows. */
+export interface SkinProbePart {
+  /** The body's pose as drawn (grid offset included): x, y, z, qx, qy, qz, qw. */
+  body: number[];
+  /** The followed bone's world pose as three.js skins with it (same layout), null without a bone. */
+  bone: number[] | null;
+  /** World position of one skinned vertex this bone moves alone (weight ≥ 0.9), null if none. */
+  vertex: number[] | null;
 }
 
 /** A pointer or wheel event of the canvas, coordinates relative to the canvas (CSS px). */
@@ -63,12 +114,18 @@ export type MainToRender =
   | { type: 'render/farm'; count: number; species: Uint32Array }
   | { type: 'render/poses'; poses: Float32Array }
   | { type: 'render/replay'; poses: Float32Array; frameCount: number; partCount: number; dtSeconds: number; species: number }
+  /** The original model for the current creature (after `render/creature`); null clears it (bodies as shapes). */
+  | { type: 'render/skin'; model: ArrayBuffer | null; binding: SkinBinding | null }
+  /** Whether the model (true) or the bodies as shapes (false) are drawn when a model is loaded. */
+  | { type: 'render/skin-shown'; on: boolean }
   | { type: 'render/follow'; on: boolean }
   | { type: 'render/frame-view' }
   | { type: 'render/budget'; mode: SpeedMode }
   /** Switches drawing on or off (off: no frames at all, for slow machines and for measuring evaluation alone). */
   | { type: 'render/enabled'; on: boolean }
-  | { type: 'render/probe'; id: number; n: number };
+  | { type: 'render/probe'; id: number; n: number }
+  /** The first creature's bodies against its skinned mesh (tests). */
+  | { type: 'render/skin-probe'; id: number };
 
 /** Render worker → main thread. */
 export type RenderToMain =
@@ -76,6 +133,7 @@ export type RenderToMain =
   | { type: 'render/stats'; stats: SceneStats }
   | { type: 'render/replay-frame'; frame: number }
   | { type: 'render/probe-result'; id: number; points: Array<[number, number]> }
+  | { type: 'render/skin-probe-result'; id: number; parts: SkinProbePart[] | null }
   | { type: 'render/cursor'; cursor: string }
   | { type: 'render/error'; message: string };
 
@@ -107,6 +165,38 @@ function isForwardedEvent(v: unknown): v is ForwardedEvent {
   );
 }
 
+const isFiniteList = (v: unknown, n: number): boolean => Array.isArray(v) && v.length === n && v.every(isFiniteNumber);
+
+function isSkinBone(v: unknown): v is SkinBone {
+  return (
+    isObject(v) &&
+    isInt(v.node, 0, MAX_BONE_NODE) &&
+    Array.isArray(v.merged) &&
+    v.merged.length <= MAX_MERGED_BONES &&
+    v.merged.every((m) => isInt(m, 0, MAX_BONE_NODE)) &&
+    isFiniteList(v.translation, 3) &&
+    isFiniteList(v.rotation, 4) &&
+    isFiniteList(v.scale, 3)
+  );
+}
+
+/** Is `v` a skin binding the renderer can use (sizes bounded, numbers finite)? */
+export function isSkinBinding(v: unknown): v is SkinBinding {
+  return (
+    isObject(v) &&
+    isFiniteNumber(v.unitScale) &&
+    (v.unitScale as number) > 0 &&
+    Array.isArray(v.parts) &&
+    v.parts.length > 0 &&
+    v.parts.length <= 64 &&
+    v.parts.every((p) => p === null || isSkinBone(p))
+  );
+}
+
+function isSkinProbePart(v: unknown): v is SkinProbePart {
+  return isObject(v) && isNumberArray(v.body) && (v.bone === null || isNumberArray(v.bone)) && (v.vertex === null || isNumberArray(v.vertex));
+}
+
 const isSize = (v: Record<string, unknown>): boolean =>
   isFiniteNumber(v.width) && isFiniteNumber(v.height) && isFiniteNumber(v.pixelRatio) && (v.width as number) >= 0 && (v.height as number) >= 0 && (v.pixelRatio as number) > 0;
 
@@ -128,6 +218,10 @@ export function isMainToRender(v: unknown): v is MainToRender {
       return v.poses instanceof Float32Array;
     case 'render/replay':
       return v.poses instanceof Float32Array && isCount(v.frameCount) && isInt(v.partCount, 1, 64) && isFiniteNumber(v.dtSeconds) && (v.dtSeconds as number) > 0 && isCount(v.species) && v.poses.length >= (v.frameCount as number) * (v.partCount as number) * 7;
+    case 'render/skin':
+      return (v.model === null && v.binding === null) || (v.model instanceof ArrayBuffer && isSkinBinding(v.binding));
+    case 'render/skin-shown':
+      return typeof v.on === 'boolean';
     case 'render/follow':
       return typeof v.on === 'boolean';
     case 'render/frame-view':
@@ -138,6 +232,8 @@ export function isMainToRender(v: unknown): v is MainToRender {
       return typeof v.on === 'boolean';
     case 'render/probe':
       return isCount(v.id) && isInt(v.n, 0, 10_000);
+    case 'render/skin-probe':
+      return isCount(v.id);
     default:
       return false;
   }
@@ -151,7 +247,10 @@ function isSceneStats(v: unknown): v is SceneStats {
     isCount(v.framesRendered) &&
     isCount(v.poseUpdates) &&
     isFiniteNumber(v.renderMs) &&
-    typeof v.software === 'boolean'
+    typeof v.software === 'boolean' &&
+    (v.skin === 'none' || v.skin === 'loading' || v.skin === 'shown' || v.skin === 'hidden' || v.skin === 'failed') &&
+    typeof v.skinNote === 'string' &&
+    isFiniteNumber(v.skinMs)
   );
 }
 
@@ -167,6 +266,8 @@ export function isRenderToMain(v: unknown): v is RenderToMain {
       return isCount(v.frame);
     case 'render/probe-result':
       return isCount(v.id) && Array.isArray(v.points) && v.points.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber));
+    case 'render/skin-probe-result':
+      return isCount(v.id) && (v.parts === null || (Array.isArray(v.parts) && v.parts.length <= 64 && v.parts.every(isSkinProbePart)));
     case 'render/cursor':
       return typeof v.cursor === 'string' && v.cursor.length < 40;
     case 'render/error':

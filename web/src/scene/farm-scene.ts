@@ -5,6 +5,10 @@
  * themselves (`CreatureInstances`). It renders on demand: only when poses,
  * the camera or the size changed, so an idle or paused farm costs nothing.
  *
+ * An imported creature whose model the page has is drawn as that model,
+ * its skeleton following the bodies (`SkinnedCreatures`); a toggle shows
+ * the bodies as shapes instead.
+ *
  * Two ways to show creatures: the farm (a whole generation on a grid, watch
  * mode, fed pose by pose) and a champion replay (one creature, recorded
  * frames played here at real time in a loop, turbo mode).
@@ -19,9 +23,10 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../farm/farm-layout';
 import { boundingRadius, type PartShape } from '../farm/part-shapes';
 import { replayFrameAt } from '../farm/replay';
-import type { SceneStats } from '../protocol/render';
+import type { SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
+import { MAX_SKINNED_CREATURES, SkinnedCreatures } from './skinned-creatures';
 
 /** Shadow map size in texels (GPU, and software WebGL where every texel costs CPU). */
 const SHADOW_MAP_PX = 2048;
@@ -104,6 +109,10 @@ export class FarmScene {
   private readonly sun = new THREE.DirectionalLight(0xfff1dc, 2.4);
   private readonly material: THREE.Material;
   private creatures: CreatureInstances | null = null;
+  private skin: SkinnedCreatures | null = null;
+  /** Bumped with every creature or model change, so a model that finishes loading late is dropped. */
+  private skinSerial = 0;
+  private skinWanted = true;
   private grid: FarmGrid | null = null;
   private offsets: Float32Array = new Float32Array(0);
   private dirty = true;
@@ -134,7 +143,7 @@ export class FarmScene {
     controlsElement: ControlsElement,
     readonly software: boolean,
   ) {
-    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software };
+    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0 };
     // Lambert shading costs fewer operations per pixel than PBR: on a CPU rasteriser that is the frame rate.
     this.material = software ? new THREE.MeshLambertMaterial({ color: 0xffffff }) : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, powerPreference: 'high-performance' });
@@ -241,6 +250,7 @@ export class FarmScene {
     }
     this.creatures = new CreatureInstances(shapes, capacity, this.material);
     this.scene.add(this.creatures.object);
+    this.setSkin(null, null);
     this.walking = walking;
     this.grid = null;
     this.replay = null;
@@ -256,6 +266,7 @@ export class FarmScene {
     this.replay = null;
     this.creatures.setCreatures(count, species);
     this.stats.content = 'farm';
+    this.showSkin();
     if (!sameGrid) this.grid = null;
     this.lastPoses = null;
     this.dirty = true;
@@ -280,6 +291,7 @@ export class FarmScene {
     const fresh = this.stats.content !== 'single';
     c.setCreatures(1, [replay.species]);
     this.stats.content = 'single';
+    this.showSkin();
     this.grid = null;
     this.offsets = new Float32Array(0);
     this.replay = { ...replay, startedAt: performance.now(), shown: -1 };
@@ -287,10 +299,79 @@ export class FarmScene {
     this.dirty = true;
   }
 
+  /**
+   * Draws the current creature as its original model (`model`, the bytes
+   * the importer accepted, bound by `binding`), or as shapes again with
+   * nulls. Loads asynchronously; a failure is reported in the statistics
+   * (`skin: 'failed'`, `skinNote`) and the shapes stay.
+   */
+  setSkin(model: ArrayBuffer | null, binding: SkinBinding | null): void {
+    const serial = ++this.skinSerial;
+    if (this.skin) {
+      this.scene.remove(this.skin.object);
+      this.skin.dispose();
+      this.skin = null;
+    }
+    this.stats.skinNote = '';
+    this.stats.skinMs = 0;
+    this.stats.skin = model && binding ? 'loading' : 'none';
+    this.showSkin();
+    if (!model || !binding) return;
+    const fail = (why: string): void => {
+      this.stats.skin = 'failed';
+      this.stats.skinNote = why.slice(0, 300);
+    };
+    if (binding.parts.length !== this.creatures?.partCount) return fail(`the model binds ${binding.parts.length} parts; the creature has ${this.creatures?.partCount ?? 0}`);
+    SkinnedCreatures.load(model, binding).then(
+      (skin) => {
+        if (serial !== this.skinSerial || this.disposed) return skin.dispose();
+        this.skin = skin;
+        this.scene.add(skin.object);
+        this.showSkin();
+      },
+      (err: unknown) => {
+        if (serial === this.skinSerial) fail(`three.js could not use the model: ${err instanceof Error ? err.message : String(err)}`);
+      },
+    );
+  }
+
+  /** Model (true) or bodies as shapes (false), when a model is loaded. */
+  setSkinShown(on: boolean): void {
+    this.skinWanted = on;
+    this.showSkin();
+  }
+
+  /** Chooses between the model and the shapes for what is shown now, and poses the one that appears. */
+  private showSkin(): void {
+    const c = this.creatures;
+    const skin = this.skin;
+    this.dirty = true;
+    if (!c) return;
+    if (!skin) {
+      c.object.visible = true;
+      return;
+    }
+    const fits = c.creatures <= MAX_SKINNED_CREATURES;
+    const on = this.skinWanted && fits;
+    this.stats.skin = on ? 'shown' : 'hidden';
+    this.stats.skinNote = fits ? '' : `more than ${MAX_SKINNED_CREATURES} creatures: drawn as bodies`;
+    skin.object.visible = on;
+    c.object.visible = !on;
+    if (!on) return;
+    skin.setCreatures(c.creatures);
+    if (this.lastPoses) skin.setPoses(this.lastPoses, this.offsets);
+  }
+
   private place(poses: Float32Array): void {
     const c = this.creatures;
     if (!c) return;
     c.setPoses(poses, this.offsets);
+    if (this.skin?.object.visible) {
+      const t0 = performance.now();
+      this.skin.setPoses(poses, this.offsets);
+      const ms = performance.now() - t0;
+      this.stats.skinMs = this.stats.skinMs === 0 ? ms : this.stats.skinMs * 0.9 + ms * 0.1;
+    }
     this.lastPoses = poses;
     this.stats.poseUpdates += 1;
     if (this.frame0) {
@@ -372,6 +453,13 @@ export class FarmScene {
       out.push([((v.x + 1) / 2) * this.cssWidth, ((1 - v.y) / 2) * this.cssHeight]);
     }
     return out;
+  }
+
+  /** The first creature's bodies against its skinned mesh (null unless the model is shown); for tests. */
+  skinProbe(): SkinProbePart[] | null {
+    const skin = this.skin;
+    if (!skin?.object.visible || !this.lastPoses) return null;
+    return skin.probe(this.lastPoses, this.offsets[0] ?? 0, this.offsets[1] ?? 0);
   }
 
   /** Read-only numbers for status and tests. */
@@ -457,6 +545,7 @@ export class FarmScene {
     cancelAnimationFrame(this.frameHandle);
     this.controls.dispose();
     this.creatures?.dispose();
+    this.skin?.dispose();
     this.material.dispose();
     this.scene.traverse((o) => {
       if (o instanceof THREE.Mesh) {

@@ -151,6 +151,15 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       case 'render/replay':
         s.playReplay(msg);
         break;
+      case 'render/skin':
+        s.setSkin(msg.model, msg.binding);
+        break;
+      case 'render/skin-shown':
+        s.setSkinShown(msg.on);
+        break;
+      case 'render/skin-probe':
+        post({ type: 'render/skin-probe-result', id: msg.id, parts: s.skinProbe() });
+        break;
       case 'render/follow':
         s.setFollow(msg.on);
         break;

@@ -6,12 +6,13 @@
  * the page itself, behind the same methods, so the page does not care
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
-import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats } from '../protocol/render';
+import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../farm/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
 
-const EMPTY_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false };
+/** The statistics before the view reports any. */
+export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0 };
 
 function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
   const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
@@ -37,8 +38,9 @@ export class SceneView {
   readonly canvas: HTMLCanvasElement;
   private worker: Worker | null = null;
   private local: FarmScene | null = null;
-  private stats: SceneStats = EMPTY_STATS;
+  private stats: SceneStats = EMPTY_SCENE_STATS;
   private probes = new Map<number, (points: Array<[number, number]>) => void>();
+  private skinProbes = new Map<number, (parts: SkinProbePart[] | null) => void>();
   private nextProbe = 1;
   private readonly resizeObserver: ResizeObserver;
   private readonly removers: Array<() => void> = [];
@@ -112,6 +114,10 @@ export class SceneView {
       case 'render/probe-result':
         this.probes.get(data.id)?.(data.points);
         this.probes.delete(data.id);
+        break;
+      case 'render/skin-probe-result':
+        this.skinProbes.get(data.id)?.(data.parts);
+        this.skinProbes.delete(data.id);
         break;
       case 'render/cursor':
         this.canvas.style.cursor = data.cursor;
@@ -191,6 +197,35 @@ export class SceneView {
     this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species }, [poses.buffer]);
   }
 
+  /**
+   * Draws the current creature as its original model (after `setCreature`;
+   * `model` is copied, the caller keeps it), or as shapes with nulls.
+   */
+  setSkin(model: ArrayBuffer | null, binding: SkinBinding | null): void {
+    if (this.local) {
+      this.local.setSkin(model, binding);
+      return;
+    }
+    const copy = model ? model.slice(0) : null;
+    this.post({ type: 'render/skin', model: copy, binding }, copy ? [copy] : []);
+  }
+
+  /** Model (true) or bodies as shapes (false), when a model is loaded. */
+  setSkinShown(on: boolean): void {
+    if (this.local) this.local.setSkinShown(on);
+    else this.post({ type: 'render/skin-shown', on });
+  }
+
+  /** The first creature's bodies against its skinned mesh, null unless the model is shown (tests). */
+  skinProbe(): Promise<SkinProbePart[] | null> {
+    if (this.local) return Promise.resolve(this.local.skinProbe());
+    const id = this.nextProbe++;
+    return new Promise((resolve) => {
+      this.skinProbes.set(id, resolve);
+      this.post({ type: 'render/skin-probe', id });
+    });
+  }
+
   setFollow(on: boolean): void {
     if (this.local) this.local.setFollow(on);
     else this.post({ type: 'render/follow', on });
@@ -234,6 +269,8 @@ export class SceneView {
     this.local?.dispose();
     for (const resolve of this.probes.values()) resolve([]);
     this.probes.clear();
+    for (const resolve of this.skinProbes.values()) resolve(null);
+    this.skinProbes.clear();
     this.canvas.remove();
   }
 }

@@ -10,6 +10,7 @@
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
+import type { ModelStore } from '../model-store';
 import type { SavedRun } from '../saved-runs';
 import type { CreatureTaskId, LoadedTaskFiles } from '../tasks';
 import type { FarmUrlOptions } from '../url-options';
@@ -53,6 +54,8 @@ export interface FarmContext {
   selected: EnvController | null;
   module: WebAssembly.Module | null;
   lint: LintClient | null;
+  /** The models imported in this page (the 3D view draws their creatures as the model). */
+  readonly models: ModelStore;
   disposed: boolean;
   readonly draw: DrawScheduler;
   readonly signals: {

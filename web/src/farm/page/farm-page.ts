@@ -26,6 +26,7 @@ import { shortcutFor, SHORTCUTS } from '../shortcuts';
 import { clampTaskOverrides, readTaskDefaults } from '../task-file';
 import { CREATURE_TASK_IDS, isCreatureTaskId, loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
 import type { FarmHooks } from '../test-hooks';
+import { ModelStore } from '../model-store';
 import { MAX_URL_ENVS, parseFarmUrl } from '../url-options';
 import { chartsPanel } from './charts';
 import type { FarmActions, FarmContext, SelectionChange } from './context';
@@ -78,6 +79,7 @@ function mount(container: HTMLElement): () => void {
     selected: null,
     module: null,
     lint: null,
+    models: new ModelStore(),
     disposed: false,
     draw: new DrawScheduler(),
     signals: {
@@ -424,6 +426,9 @@ function mount(container: HTMLElement): () => void {
     },
     probe(n: number) {
       return scene.probe(n);
+    },
+    skinProbe() {
+      return scene.skinProbe();
     },
   };
   window.__farm = hooks;

@@ -17,6 +17,7 @@ import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { ImportClient } from '../../workers/import-client';
 import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature } from '../imported-creature';
+import { readSkinSource } from '../skin-binding';
 import { setText, type FarmContext } from './context';
 
 function numberField(label: string, testid: string, value: number, min: number, max: number, step: number, title: string): { label: HTMLLabelElement; input: HTMLInputElement } {
@@ -100,6 +101,13 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     }
     if (mine !== serial || ctx.disposed) return;
     imported = c;
+    // The 3D view draws this creature as its model whenever an environment runs it.
+    try {
+      const source = readSkinSource(c.creatureJson);
+      if (source) ctx.models.put(source.hash, model.name, model.bytes);
+    } catch {
+      // A binding the view cannot read: the creature is drawn as bodies, and the view says why.
+    }
     const r = c.report;
     note.dataset.state = 'ok';
     note.dataset.parts = String(r.parts);

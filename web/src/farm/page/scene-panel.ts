@@ -3,11 +3,15 @@
  * `scene/`): chooses what it shows (the generation at rest before Start, the
  * farm live in watch mode, the last champion's replay in turbo), with the
  * caption saying which, the start-up overlay and the "3D view off" note.
+ * An imported creature is drawn as its original model when the page has the
+ * model's bytes (imported in this page: `ctx.models`), its skeleton
+ * following the bodies; the skin note says so, or why it is drawn as bodies.
  */
-import type { SceneStats } from '../../protocol/render';
-import { SceneView } from '../../scene/scene-view';
+import type { SceneStats, SkinProbePart } from '../../protocol/render';
+import { EMPTY_SCENE_STATS, SceneView } from '../../scene/scene-view';
 import { h } from '../../ui/dom';
 import type { EnvController } from '../env-controller';
+import { readSkinSource } from '../skin-binding';
 import { setText, type FarmContext } from './context';
 
 export interface ScenePanel {
@@ -16,14 +20,20 @@ export interface ScenePanel {
   refresh(): void;
   setFollow(on: boolean): void;
   setEnabled(on: boolean): void;
+  /** Imported creatures as their model (true) or as bodies (false). */
+  setSkinShown(on: boolean): void;
   frameView(): void;
   setOverlayText(text: string): void;
   /** Creates the view's worker; resolves false if the page went away meanwhile. */
   create(): Promise<boolean>;
   readonly info: SceneStats;
   probe(n: number): Promise<Array<[number, number]>>;
+  skinProbe(): Promise<SkinProbePart[] | null>;
   dispose(): void;
 }
+
+/** How often the skin note re-reads the view's model state while it loads (ms). */
+const SKIN_NOTE_MS = 400;
 
 /** What the view shows now, so the page hands it a replay or a farm once, not on every event. */
 interface Shown {
@@ -40,18 +50,78 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
   const hint = h('div', { class: 'scene-hint' }, 'drag to orbit · wheel to zoom · right-drag to pan');
   const viewOff = h('div', { class: 'scene-off', testid: 'scene-off', hidden: true }, '3D view off — every core evolves. Tick “3D view” to draw again.');
-  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, hint, viewOff);
+  const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true });
+  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, skinNote, hint, viewOff);
   let scene: SceneView | null = null;
   let follow = false;
   let enabled = ctx.url.view;
+  let skinShown = ctx.url.skin;
+  /** The selected environment's model, as far as the page knows: what the note says until the view reports. */
+  let skinModel: { file: string; why: string } | null = null;
   let shown: Shown = { env: null, kind: 'none', replay: null, farmGeneration: -1 };
 
   const forget = (env: EnvController | null): void => {
     shown = { env, kind: 'none', replay: null, farmGeneration: -1 };
   };
   function setCreature(env: EnvController): void {
-    if (scene && env.shapes) scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.id === 'spider-walk');
+    if (!scene || !env.shapes) return;
+    scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.id === 'spider-walk');
+    setSkin(env);
   }
+
+  /** Hands the view `env`'s model if the creature has one and the page holds its bytes. */
+  function setSkin(env: EnvController): void {
+    skinModel = null;
+    let source;
+    try {
+      source = readSkinSource(env.settings.files.creatureJson);
+    } catch (err) {
+      skinModel = { file: 'its model', why: `its bone binding cannot be read (${err instanceof Error ? err.message : String(err)})` };
+    }
+    const model = source ? ctx.models.get(source.hash) : null;
+    if (source && model) {
+      scene?.setSkin(model.bytes, source.binding);
+      skinModel = { file: source.file, why: '' };
+    } else {
+      scene?.setSkin(null, null);
+      if (source) skinModel = { file: source.file, why: `${source.file} is not loaded in this page; import it under “Bring your own creature” to see its mesh` };
+    }
+    scene?.setSkinShown(skinShown);
+    updateSkinNote();
+  }
+
+  /** The note under the caption: drawn as the model, or as bodies and why. */
+  function updateSkinNote(): void {
+    const info = scene?.info;
+    let text = '';
+    if (skinModel && skinModel.why) text = `Drawn as bodies: ${skinModel.why}.`;
+    else if (skinModel && info) {
+      if (!skinShown) text = `Drawn as bodies (“Model mesh” is off); the model is ${skinModel.file}.`;
+      else if (info.skin === 'failed') text = `Drawn as bodies: ${info.skinNote}.`;
+      else if (info.skin === 'shown') text = `Drawn as ${skinModel.file}, its skeleton following the bodies.`;
+      else if (info.skin === 'hidden' && info.skinNote) text = `Drawn as bodies: ${info.skinNote}.`;
+      else text = `Loading ${skinModel.file}…`;
+    }
+    skinNote.hidden = text === '';
+    skinNote.dataset.state = !skinModel ? 'none' : skinModel.why || info?.skin === 'failed' ? 'fallback' : (info?.skin ?? 'loading');
+    setText(skinNote, text);
+  }
+  const skinTimer = setInterval(() => {
+    if (skinModel && !skinModel.why) updateSkinNote();
+  }, SKIN_NOTE_MS);
+  ctx.models.listen((hash) => {
+    const env = ctx.selected;
+    if (!env || !env.shapes) return;
+    try {
+      if (readSkinSource(env.settings.files.creatureJson)?.hash !== hash) return;
+    } catch {
+      return;
+    }
+    // The model of the creature on view just arrived: draw it now, on the same content.
+    setCreature(env);
+    forget(env);
+    refresh();
+  });
 
   /** Shows `env`'s generation on the farm grid (once per generation). */
   function showFarm(env: EnvController): void {
@@ -158,6 +228,11 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       scene?.setFollow(on);
     },
     setEnabled,
+    setSkinShown(on) {
+      skinShown = on;
+      scene?.setSkinShown(on);
+      updateSkinNote();
+    },
     frameView() {
       scene?.frameView();
     },
@@ -177,12 +252,16 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       return true;
     },
     get info() {
-      return scene ? scene.info : { content: 'empty' as const, creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false };
+      return scene ? scene.info : EMPTY_SCENE_STATS;
     },
     probe(n) {
       return scene ? scene.probe(n) : Promise.resolve([]);
     },
+    skinProbe() {
+      return scene ? scene.skinProbe() : Promise.resolve(null);
+    },
     dispose() {
+      clearInterval(skinTimer);
       scene?.dispose();
     },
   };

@@ -19,10 +19,11 @@ const STATUS_TEXT: Record<EnvStatus, string> = {
   failed: 'Stopped by an error',
 };
 
-/** What the 3D view panel does for the toolbar's two check boxes. */
+/** What the 3D view panel does for the toolbar's check boxes. */
 export interface ViewSwitches {
   setFollow(on: boolean): void;
   setEnabled(on: boolean): void;
+  setSkinShown(on: boolean): void;
 }
 
 export interface Toolbar {
@@ -54,6 +55,8 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
   const followBox = h('input', { testid: 'farm-follow', attrs: { type: 'checkbox' } });
   const viewBox = h('input', { testid: 'farm-view-on', attrs: { type: 'checkbox' } });
   viewBox.checked = ctx.url.view;
+  const skinBox = h('input', { testid: 'farm-skin', attrs: { type: 'checkbox' } });
+  skinBox.checked = ctx.url.skin;
   const progressFill = h('div', { class: 'progress-fill' });
   const progressBar = h('div', { class: 'progress', testid: 'farm-progress', attrs: { role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' } }, progressFill);
   const progressText = h('span', { class: 'progress-text', testid: 'farm-progress-text' });
@@ -67,7 +70,9 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     taskBlurb,
     h('div', { class: 'button-row' }, startBtn, stepBtn, resetBtn),
     h('div', { class: 'seg-row' }, h('span', { class: 'field-label' }, 'Speed'), h('div', { class: 'segmented', attrs: { role: 'group', 'aria-label': 'Speed' } }, watchBtn, turboBtn)),
-    h('div', { class: 'check-row' }, h('label', { class: 'check' }, followBox, 'Follow the champion'), h('label', { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' }, viewBox, '3D view')),
+    h('div', { class: 'check-row' }, h('label', { class: 'check' }, followBox, 'Follow the champion'), h('label', { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' }, viewBox, '3D view'),
+      h('label', { class: 'check', title: 'Imported creatures: draw the original model, its skeleton following the bodies (off: the bodies as shapes; URL option skin=off)' }, skinBox, 'Model mesh'),
+    ),
     h('div', { class: 'status-row' }, statePill, solvedNote),
     progressBar,
     progressText,
@@ -124,6 +129,7 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
   turboBtn.addEventListener('click', () => actions.setMode('turbo'));
   followBox.addEventListener('change', () => view.setFollow(followBox.checked));
   viewBox.addEventListener('change', () => view.setEnabled(viewBox.checked));
+  skinBox.addEventListener('change', () => view.setSkinShown(skinBox.checked));
   taskSelect.addEventListener('change', () => {
     const id = taskSelect.value;
     if (id === 'xor') {
