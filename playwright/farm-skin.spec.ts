@@ -12,6 +12,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
+import type { PlayHooks } from '../web/src/play/play-hooks';
 import type { SkinProbePart } from '../web/src/protocol/render';
 import { envStates, openFarm } from './farm-helpers';
 import { expect, test } from './fixtures';
@@ -25,6 +26,16 @@ const VERTEX_TOLERANCE_M = 5e-3;
 
 type V3 = [number, number, number];
 type Q = [number, number, number, number];
+
+/** Each followed bone at `body · offset` (the creature file's offsets); throws naming the part otherwise. */
+function expectBonesOnBodies(probe: SkinProbePart[], creature: { parts: Array<{ bone: { offset: { translation: V3 } } }> }): void {
+  probe.forEach((part, k) => {
+    const t = creature.parts[k]!.bone.offset.translation;
+    const r = rotate(part.body.slice(3, 7) as Q, t);
+    const gap = dist(part.bone!, [part.body[0]! + r[0], part.body[1]! + r[1], part.body[2]! + r[2]]);
+    expect(gap, `part ${k}'s bone is ${gap} m from body · offset`).toBeLessThan(BONE_TOLERANCE_M);
+  });
+}
 
 function rotate(q: Q, v: V3): V3 {
   const [x, y, z, w] = q;
@@ -75,14 +86,7 @@ test('the imported figure is drawn as its mesh, bones following the bodies; the 
   expect(second).toHaveLength(15);
   let moved = 0;
   let vertices = 0;
-  for (const probe of [first!, second!]) {
-    probe.forEach((part, k) => {
-      // The bone where the creature file says: body · offset.
-      const t = creature.parts[k]!.bone.offset.translation;
-      const r = rotate(part.body.slice(3, 7) as Q, t);
-      expect(dist(part.bone!, [part.body[0]! + r[0], part.body[1]! + r[1], part.body[2]! + r[2]])).toBeLessThan(BONE_TOLERANCE_M);
-    });
-  }
+  for (const probe of [first!, second!]) expectBonesOnBodies(probe, creature);
   first!.forEach((a, k) => {
     const b = second![k]!;
     if (dist(a.body, b.body) > 0.02) moved += 1;
@@ -103,6 +107,15 @@ test('the imported figure is drawn as its mesh, bones following the bodies; the 
   await page.getByTestId('farm-skin').check();
   await expect.poll(() => skinState(page)).toBe('shown');
   expect(await skinProbe(page)).toHaveLength(15);
+
+  // Turbo: the champion's replay is drawn as the mesh too.
+  await page.getByTestId('farm-speed-turbo').click();
+  await expect.poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 }).not.toBeNull();
+  await expect.poll(() => page.evaluate(() => window.__farm?.scene.content)).toBe('single');
+  await expect.poll(() => skinState(page)).toBe('shown');
+  const replayed = await skinProbe(page);
+  expect(replayed).toHaveLength(15);
+  expectBonesOnBodies(replayed!, creature);
 });
 
 test('a resumed run without its model is drawn as bodies and says why, until the model is imported again', async ({ page }) => {
@@ -129,4 +142,21 @@ test('a resumed run without its model is drawn as bodies and says why, until the
   await importFigure(page);
   await expect.poll(() => skinState(page), { timeout: 30_000 }).toBe('shown');
   await expect(note).toHaveText(/Drawn as RiggedFigure\.glb/);
+});
+
+test('a share link of an imported creature says why the play view draws bodies', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=4&episode=1&seed=6');
+  await importFigure(page);
+  await page.getByTestId('import-template').selectOption('stand');
+  await page.getByTestId('import-evolve').click();
+  await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
+  await page.getByTestId('farm-step').click();
+  await expect.poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 }).not.toBeNull();
+  await page.getByTestId('farm-share').click();
+  const link = page.getByTestId('farm-share-link');
+  await expect(link).toHaveValue(/#\/play\?c=/, { timeout: 30_000 });
+  await page.goto(await link.inputValue());
+  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
+  await expect(page.getByTestId('scene-skin-note')).toHaveText(/Drawn as bodies: this link carries the creature file but not the model/);
 });

@@ -64,7 +64,8 @@ function mount(container: HTMLElement): () => void {
   );
   const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
-  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, caption);
+  const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true, attrs: { 'data-state': 'fallback' } });
+  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, caption, skinNote);
   const kinematicHost = h('div', { class: 'scene-host', testid: 'kinematic' });
   const kinematicCaption = h('div', { class: 'scene-caption', testid: 'kinematic-caption' }, 'Kinematic replay: loading the exported clip…');
   const kinematicCard = h('div', { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true }, kinematicHost, kinematicCaption);
@@ -92,8 +93,12 @@ function mount(container: HTMLElement): () => void {
     problem.textContent = text;
   }
 
-  /** `payload`: the share link's, for *Evolve from this* (null for a fetched file). */
-  async function show(v: SharedView, payload: string | null): Promise<void> {
+  /**
+   * `payload`: the share link's, for *Evolve from this* (null for a fetched
+   * file); `embeddedCreature`: the link carries its own creature file (an
+   * imported creature), whose model it does not carry.
+   */
+  async function show(v: SharedView, payload: string | null, embeddedCreature = false): Promise<void> {
     task.textContent = v.taskName;
     generation.textContent = String(v.generation);
     stored.textContent = String(v.storedFitness);
@@ -124,6 +129,11 @@ function mount(container: HTMLElement): () => void {
     s.onReplayFrame = () => (hooks.physicsFrames += 1);
     s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0 });
     caption.textContent = `${v.taskName} · champion of generation ${v.generation} · physics replay (Rapier, recomputed here)`;
+    if (embeddedCreature) {
+      // The farm draws an imported creature as its mesh only with the model the user imported there.
+      skinNote.hidden = false;
+      skinNote.textContent = 'Drawn as bodies: this link carries the creature file but not the model it was imported from, so the original mesh cannot be shown here.';
+    }
     setState('shown');
     void showKinematic(v);
 
@@ -198,7 +208,7 @@ function mount(container: HTMLElement): () => void {
     } catch (err) {
       return fail(`This link cannot be opened: ${message(err)}`);
     }
-    if (!disposed) await showOrFail(opened, payload);
+    if (!disposed) await showOrFail(opened, payload, description.creatureBuiltin === null);
   }
 
   /** `#/play?src=`: a run file opens its champion; a genome file needs `task=` (and takes `seed=`). */
@@ -235,9 +245,9 @@ function mount(container: HTMLElement): () => void {
     if (!disposed) await showOrFail(opened, null);
   }
 
-  async function showOrFail(opened: SharedView, payload: string | null): Promise<void> {
+  async function showOrFail(opened: SharedView, payload: string | null, embeddedCreature = false): Promise<void> {
     try {
-      await show(opened, payload);
+      await show(opened, payload, embeddedCreature);
     } catch (err) {
       fail(`The shared creature cannot be shown: ${message(err)}`);
     }
