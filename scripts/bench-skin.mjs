@@ -3,7 +3,8 @@
 // (Debian's /usr/bin/chromium) against the production build in web/dist, and
 // prints, as its last line, one JSON object:
 //
-//   {"creatures": 64, "seconds": S, "runs": [{model, view, drawn,
+//   {"creatures": 64, "seconds": S, "load_average": [before, after], "runs": [{model, view, drawn,
+//     main_frames, main_frames_over_50ms,
 //     main_frame_ms_p50, main_frame_ms_p95, main_frame_ms_max,
 //     main_longest_task_ms, main_long_tasks, render_fps, render_ms,
 //     pose_updates_per_s, skin_ms}...],
@@ -16,7 +17,8 @@
 //
 //   main_frame_ms_*      intervals between the page's animation frames (its
 //                        main thread: a frame later than 50 ms is a frame the
-//                        page could not draw in time)
+//                        page could not draw in time); main_frames_over_50ms
+//                        counts those among main_frames
 //   main_longest_task_ms the longest 'longtask' entry (tasks ≥ 50 ms; 0: none)
 //   render_fps, render_ms frames the 3D view drew per second and the mean CPU
 //                        time of one render call (the view's own thread); it
@@ -34,6 +36,7 @@
 // Usage: node scripts/bench-skin.mjs [--seconds S] [--models figure,spider] [--views worker,page]
 
 import { existsSync, readFileSync } from 'node:fs';
+import { availableParallelism, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from '@playwright/test';
 import { preview } from 'vite';
@@ -75,6 +78,17 @@ function quantile(values, q) {
 function probe() {
   window.__frames = [];
   window.__longTasks = [];
+  window.__loafs = [];
+  // Long animation frames (Chrome 123+): what the longest script in each was, to say where a late frame went.
+  if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) {
+        if (window.__measureFrom === undefined || e.startTime < window.__measureFrom) continue;
+        const top = [...(e.scripts ?? [])].sort((a, b) => b.duration - a.duration)[0];
+        window.__loafs.push({ duration: e.duration, blocking: e.blockingDuration, script: top ? `${top.invokerType} ${top.invoker} ${Math.round(top.duration)} ms` : 'no script' });
+      }
+    }).observe({ type: 'long-animation-frame', buffered: true });
+  }
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) if (window.__measureFrom !== undefined && e.startTime >= window.__measureFrom) window.__longTasks.push(e.duration);
   }).observe({ type: 'longtask', buffered: true });
@@ -113,7 +127,7 @@ async function measure(browser, url, file, view, skin, seconds) {
   const before = await page.evaluate(() => ({ ...window.__farm.scene, at: performance.now() }));
   await page.evaluate(() => (window.__measureFrom = performance.now()));
   await page.waitForTimeout(seconds * 1000);
-  const r = await page.evaluate(() => ({ frames: window.__frames, long: window.__longTasks, scene: { ...window.__farm.scene }, at: performance.now(), env: window.__farm.envs[0] }));
+  const r = await page.evaluate(() => ({ frames: window.__frames, long: window.__longTasks, loafs: window.__loafs, scene: { ...window.__farm.scene }, at: performance.now(), env: window.__farm.envs[0] }));
   await page.close();
   if (r.env.error) throw new StepError(`${file} (${view}, skin=${skin}): ${r.env.error}`);
   if (problems.length > 0) throw new StepError(`${file} (${view}, skin=${skin}): page errors: ${problems.join('; ')}`);
@@ -122,6 +136,8 @@ async function measure(browser, url, file, view, skin, seconds) {
     model: file,
     view,
     drawn: skin === 'on' ? 'mesh' : 'bodies',
+    main_frames: r.frames.length,
+    main_frames_over_50ms: r.frames.filter((f) => f > 50).length,
     main_frame_ms_p50: round(quantile(r.frames, 0.5)),
     main_frame_ms_p95: round(quantile(r.frames, 0.95)),
     main_frame_ms_max: round(Math.max(...r.frames)),
@@ -132,7 +148,9 @@ async function measure(browser, url, file, view, skin, seconds) {
     pose_updates_per_s: round(((r.scene.poseUpdates - before.poseUpdates) * 1000) / (r.at - before.at)),
     skin_ms: round(r.scene.skinMs, 3),
   };
-  info(`${file}, ${view}, ${run.drawn}: main frames p50 ${run.main_frame_ms_p50} ms, p95 ${run.main_frame_ms_p95} ms, max ${run.main_frame_ms_max} ms; ${run.main_long_tasks} long tasks (longest ${run.main_longest_task_ms} ms); view ${run.render_fps} fps, render ${run.render_ms} ms, skeletons ${run.skin_ms} ms`);
+  info(`${file}, ${view}, ${run.drawn}: ${run.main_frames} main frames, ${run.main_frames_over_50ms} over 50 ms, p50 ${run.main_frame_ms_p50} ms, p95 ${run.main_frame_ms_p95} ms, max ${run.main_frame_ms_max} ms; ${run.main_long_tasks} long tasks (longest ${run.main_longest_task_ms} ms); view ${run.render_fps} fps, render ${run.render_ms} ms, skeletons ${run.skin_ms} ms`);
+  const worst = [...r.loafs].sort((a, b) => b.duration - a.duration)[0];
+  if (worst) info(`  longest animation frame ${Math.round(worst.duration)} ms (blocking ${Math.round(worst.blocking)} ms), its longest script: ${worst.script}`);
   return run;
 }
 
@@ -149,6 +167,8 @@ await runMain('bench-skin', async () => {
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
   const runs = [];
   const ratios = [];
+  // The machine is shared: its load says how much of a late frame is the page's doing.
+  const loadBefore = round(loadavg()[0], 2);
   try {
     for (const m of models) {
       for (const view of views) {
@@ -168,5 +188,7 @@ await runMain('bench-skin', async () => {
     await browser.close();
     await server.close();
   }
-  console.log(JSON.stringify({ creatures: CREATURES, seconds, runs, ratios }));
+  const loadAfter = round(loadavg()[0], 2);
+  info(`1-minute load average: ${loadBefore} before, ${loadAfter} after (${availableParallelism()} cores)`);
+  console.log(JSON.stringify({ creatures: CREATURES, seconds, load_average: [loadBefore, loadAfter], runs, ratios }));
 });

@@ -266,7 +266,8 @@ export class SkinnedCreatures {
     const free = (o: THREE.Object3D): void => {
       if (!(o instanceof THREE.Mesh)) return;
       const mats: THREE.Material[] = Array.isArray(o.material) ? o.material : [o.material];
-      for (const x of [o.geometry, ...mats]) {
+      const textures = mats.flatMap((m) => Object.values(m).filter((v): v is THREE.Texture => v instanceof THREE.Texture));
+      for (const x of [o.geometry, ...mats, ...textures]) {
         if (seen.has(x)) continue;
         seen.add(x);
         x.dispose();
