@@ -6,8 +6,11 @@
  * offsets from the downloaded creature file, computed here), a vertex its
  * bone moves alone keeps its place in that body's frame while the bodies
  * move, and the "Model mesh" toggle switches to the bodies as shapes and
- * back. A reloaded page that resumes the run without the model says why
- * it draws bodies, and draws the mesh once the model is imported again.
+ * back; the turbo replay is drawn as the mesh too, and so is the farm when
+ * the page renders the view itself (no OffscreenCanvas). A reloaded page
+ * that resumes the run without the model says why it draws bodies, and
+ * draws the mesh once the model is imported again; a share link's play view
+ * says why it draws bodies.
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -116,6 +119,24 @@ test('the imported figure is drawn as its mesh, bones following the bodies; the 
   const replayed = await skinProbe(page);
   expect(replayed).toHaveLength(15);
   expectBonesOnBodies(replayed!, creature);
+});
+
+test('without OffscreenCanvas the page draws the mesh itself, bones on the bodies', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.addInitScript(() => {
+    delete (HTMLCanvasElement.prototype as { transferControlToOffscreen?: unknown }).transferControlToOffscreen;
+  });
+  await openFarm(page, QUERY);
+  const creature = await importFigure(page);
+  await page.getByTestId('import-template').selectOption('stand');
+  await page.getByTestId('import-evolve').click();
+  await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
+  await expect.poll(() => skinState(page), { timeout: 30_000 }).toBe('shown');
+  await page.getByTestId('farm-start').click();
+  await expect.poll(async () => (await envStates(page))[0]?.posesReceived ?? 0, { timeout: 60_000 }).toBeGreaterThan(20);
+  const probe = await skinProbe(page);
+  expect(probe).toHaveLength(15);
+  expectBonesOnBodies(probe!, creature);
 });
 
 test('a resumed run without its model is drawn as bodies and says why, until the model is imported again', async ({ page }) => {

@@ -4,6 +4,7 @@
  * null; the probe's answer and the statistics' skin fields are checked.
  */
 import { describe, expect, it } from 'vitest';
+import { MAX_MODEL_BYTES } from '../web/src/protocol/import';
 import { isMainToRender, isRenderToMain, isSkinBinding, MAX_MERGED_BONES, type SkinBinding } from '../web/src/protocol/render';
 
 const bone = { node: 3, merged: [4, 5], translation: [0, -0.1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] };
@@ -32,6 +33,7 @@ describe('skin binding guard', () => {
     expect(isMainToRender({ type: 'render/skin', model: new ArrayBuffer(8), binding: null })).toBe(false);
     expect(isMainToRender({ type: 'render/skin', model: null, binding })).toBe(false);
     expect(isMainToRender({ type: 'render/skin', model: 'bytes', binding })).toBe(false);
+    expect(isMainToRender({ type: 'render/skin', model: new ArrayBuffer(MAX_MODEL_BYTES + 1), binding })).toBe(false);
   });
 });
 

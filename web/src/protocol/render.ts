@@ -14,6 +14,7 @@
  *                `render/probe-result`, `render/skin-probe-result`, `render/cursor`, `render/error`.
  */
 import { isCount, isFiniteNumber, isInt, isNumberArray, isObject } from './checks';
+import { MAX_MODEL_BYTES } from './import';
 import { isSpeedMode, type SpeedMode } from './views';
 
 /** What the view shows, as it reports it. */
@@ -219,7 +220,7 @@ export function isMainToRender(v: unknown): v is MainToRender {
     case 'render/replay':
       return v.poses instanceof Float32Array && isCount(v.frameCount) && isInt(v.partCount, 1, 64) && isFiniteNumber(v.dtSeconds) && (v.dtSeconds as number) > 0 && isCount(v.species) && v.poses.length >= (v.frameCount as number) * (v.partCount as number) * 7;
     case 'render/skin':
-      return (v.model === null && v.binding === null) || (v.model instanceof ArrayBuffer && isSkinBinding(v.binding));
+      return (v.model === null && v.binding === null) || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES && isSkinBinding(v.binding));
     case 'render/skin-shown':
       return typeof v.on === 'boolean';
     case 'render/follow':
