@@ -70,17 +70,28 @@ async function importFigure(page: Page): Promise<{ parts: Array<{ bone: { offset
   return JSON.parse(readFileSync(await (await download).path(), 'utf8'));
 }
 
-test('the imported figure is drawn as its mesh, bones following the bodies; the toggle shows the bodies', async ({ page }) => {
-  test.setTimeout(180_000);
-  await openFarm(page, QUERY);
+/** Imports the figure and *Evolve*s its stand template; resolves with the creature file once the environment is ready. */
+async function evolveFigure(page: Page): Promise<Awaited<ReturnType<typeof importFigure>>> {
   const creature = await importFigure(page);
   await page.getByTestId('import-template').selectOption('stand');
   await page.getByTestId('import-evolve').click();
   await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
+  return creature;
+}
+
+/** Starts watch mode with the mesh shown; resolves once poses flow. */
+async function watchMesh(page: Page): Promise<void> {
   await expect.poll(() => skinState(page), { timeout: 30_000 }).toBe('shown');
-  await expect(page.getByTestId('scene-skin-note')).toHaveText(/Drawn as RiggedFigure\.glb, its skeleton following the bodies/);
   await page.getByTestId('farm-start').click();
   await expect.poll(async () => (await envStates(page))[0]?.posesReceived ?? 0, { timeout: 60_000 }).toBeGreaterThan(20);
+}
+
+test('the imported figure is drawn as its mesh, bones following the bodies; the toggle shows the bodies', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openFarm(page, QUERY);
+  const creature = await evolveFigure(page);
+  await watchMesh(page);
+  await expect(page.getByTestId('scene-skin-note')).toHaveText(/Drawn as RiggedFigure\.glb, its skeleton following the bodies/);
 
   const first = await skinProbe(page);
   expect(first).toHaveLength(15);
@@ -127,13 +138,8 @@ test('without OffscreenCanvas the page draws the mesh itself, bones on the bodie
     delete (HTMLCanvasElement.prototype as { transferControlToOffscreen?: unknown }).transferControlToOffscreen;
   });
   await openFarm(page, QUERY);
-  const creature = await importFigure(page);
-  await page.getByTestId('import-template').selectOption('stand');
-  await page.getByTestId('import-evolve').click();
-  await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
-  await expect.poll(() => skinState(page), { timeout: 30_000 }).toBe('shown');
-  await page.getByTestId('farm-start').click();
-  await expect.poll(async () => (await envStates(page))[0]?.posesReceived ?? 0, { timeout: 60_000 }).toBeGreaterThan(20);
+  const creature = await evolveFigure(page);
+  await watchMesh(page);
   const probe = await skinProbe(page);
   expect(probe).toHaveLength(15);
   expectBonesOnBodies(probe!, creature);
@@ -142,10 +148,7 @@ test('without OffscreenCanvas the page draws the mesh itself, bones on the bodie
 test('a resumed run without its model is drawn as bodies and says why, until the model is imported again', async ({ page }) => {
   test.setTimeout(180_000);
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=4&episode=1&seed=5&skin=on');
-  await importFigure(page);
-  await page.getByTestId('import-template').selectOption('stand');
-  await page.getByTestId('import-evolve').click();
-  await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
+  await evolveFigure(page);
   await page.getByTestId('farm-step').click();
   await expect(page.getByTestId('farm-saved-note')).toHaveAttribute('data-generation', '1', { timeout: 60_000 });
 
@@ -168,10 +171,7 @@ test('a resumed run without its model is drawn as bodies and says why, until the
 test('a share link of an imported creature says why the play view draws bodies', async ({ page }) => {
   test.setTimeout(180_000);
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=4&episode=1&seed=6');
-  await importFigure(page);
-  await page.getByTestId('import-template').selectOption('stand');
-  await page.getByTestId('import-evolve').click();
-  await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
+  await evolveFigure(page);
   await page.getByTestId('farm-step').click();
   await expect.poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 }).not.toBeNull();
   await page.getByTestId('farm-share').click();
