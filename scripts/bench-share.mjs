@@ -6,7 +6,10 @@
 //   links        characters of the share link of each built-in task's
 //                champion after --generations generations (seed 1), naming
 //                the built-in files; custom_creature: the longest link that
-//                embeds its task and creature texts (native `bench_share`)
+//                embeds its task and creature texts: the built-in tasks' and
+//                that of a real custom creature, ../shared/models'
+//                RiggedFigure imported with its stand template (native
+//                `bench_share --custom`)
 //   export       the Khronos validator's errors over every task's exported
 //                champion GLB, its bytes, and the largest pose and rotation
 //                error of three.js's playback against the recorded replay
@@ -34,7 +37,7 @@
 // fewer mean generations than from scratch.
 
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -78,6 +81,22 @@ function measuredLinks(dir) {
     else if (file.endsWith('.link')) links[file.slice(0, -'.link'.length)] = chars;
   }
   return { links, custom_creature: custom };
+}
+
+/**
+ * A real custom creature for the embedded-link limit: the rigged
+ * RiggedFigure model of `../shared/models` imported by `npm run import`
+ * with its task templates; `bench_share --custom` evolves its stand task.
+ * Empty (and said) when the model is not there.
+ */
+function customTasks(dir) {
+  const model = join(ROOT, '..', 'shared', 'models', 'RiggedFigure.glb');
+  if (!existsSync(model)) {
+    info(`no ${model}: the custom creature is measured with the built-in files embedded only`);
+    return [];
+  }
+  cargoJson('import', [model, '--out', join(dir, 'figure.creature.json'), '--task-templates'], false);
+  return ['--custom', join(dir, 'figure-stand.task.json')];
 }
 
 /** Loads the WASM build into Node (once). */
@@ -193,7 +212,7 @@ await runMain('bench:share', async () => {
   section(given ? `links: measured in ${given}` : `links: every built-in task's champion after ${generations} generations, seed 1`);
   const links = given
     ? measuredLinks(given)
-    : cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks ? ['--tasks', tasks] : [])]);
+    : cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks !== undefined ? ['--tasks', tasks] : []), ...customTasks(dir)]);
 
   section('export: each champion opened from its link in the WASM build, exported, validated, played back');
   const exported = await checkExports(dir);

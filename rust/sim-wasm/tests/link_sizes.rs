@@ -112,3 +112,54 @@ fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
         );
     }
 }
+
+/// The custom creatures' fixtures: `<task>.embedded.link` files of tasks
+/// that are not built in (made by `bench_share --custom`, e.g. RiggedFigure
+/// imported with `npm run import -- --task-templates`, its stand template
+/// evolved 30 generations). A link of an imported creature always embeds
+/// both texts; it must fit the embedded limit and replay on its own texts
+/// with its stored fitness bits.
+#[test]
+fn a_custom_creatures_link_fits_the_embedded_limit_and_replays_from_itself() {
+    let builtins = list_tasks(&creatures_dir());
+    let mut checked = 0;
+    for entry in std::fs::read_dir(fixtures()).expect("fixtures") {
+        let path = entry.expect("entry").path();
+        let Some(task) = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .and_then(|n| n.strip_suffix(".embedded.link"))
+        else {
+            continue;
+        };
+        if builtins.iter().any(|b| b == task) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("reads");
+        let text = text.trim();
+        assert!(
+            text.len() <= EMBEDDED_LINK_MAX_CHARS,
+            "{task}: {} characters",
+            text.len()
+        );
+        let link = ShareLink::decode(text).unwrap_or_else(|e| panic!("{task}: {e}"));
+        assert_eq!(
+            builtin_names(&link),
+            (None, None),
+            "{task}: embeds its files"
+        );
+        let opened = open_link(link, "", "").unwrap_or_else(|e| panic!("{task}: {e}"));
+        assert!(
+            opened.fitness_matches(),
+            "{task}: stored fitness {} but the replay gives {}",
+            opened.link.fitness,
+            opened.replay.fitness
+        );
+        checked += 1;
+    }
+    assert!(
+        checked >= 1,
+        "no custom creature fixture in {}",
+        fixtures().display()
+    );
+}

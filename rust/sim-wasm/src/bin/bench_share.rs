@@ -10,15 +10,22 @@
 //! `DIR/<task>.embedded.link` (the fixtures `tests/link_sizes.rs` pins, and
 //! the input of `npm run bench:share`'s export and replay checks).
 //!
+//! `--custom PATH.task.json` (repeatable) adds a task of a custom creature,
+//! its creature file beside it (e.g. what `npm run import -- --task-templates`
+//! writes for a rigged model): its link always embeds both texts, as the
+//! page's *Share* does for an imported creature, and is written as
+//! `DIR/<task>.embedded.link`.
+//!
 //! Progress goes to stderr; the **last line** is one JSON object:
-//! `{"generations":30,"seed":1,"links":{"<task>":chars,...},"embedded":{"<task>":chars,...},"custom_creature":max}`.
+//! `{"generations":30,"seed":1,"links":{"<task>":chars,...},"embedded":{"<task>":chars,...},"custom":{"<task>":chars,...},"custom_creature":max}`
+//! (`custom_creature`: the longest embedded link, built-in or custom).
 
 use clap::Parser;
 use sim::cli::with_threads;
 use sim::evolution::{champion_link, load_files, Evolution, RunFiles};
 use sim::files::{creatures_dir, list_tasks, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -33,7 +40,7 @@ struct Args {
     /// Run seed
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// Comma-separated built-in task names (default: every built-in task)
+    /// Comma-separated built-in task names (default: every built-in task; "" for none)
     #[arg(long, value_name = "A,B")]
     tasks: Option<String>,
     /// Worker threads
@@ -43,6 +50,9 @@ struct Args {
     /// Folder to write the links into (`<task>.link`, `<task>.embedded.link`)
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// A custom creature's task file (its creature file in the same folder); repeatable
+    #[arg(long, value_name = "PATH")]
+    custom: Vec<PathBuf>,
 }
 
 /// The two links of one task's champion.
@@ -51,18 +61,20 @@ struct Links {
     embedded: String,
 }
 
-fn text(name: &str) -> Result<String, String> {
-    read_bounded(&creatures_dir().join(name)).map_err(|e| e.to_string())
+fn text(path: &Path) -> Result<String, String> {
+    read_bounded(path).map_err(|e| e.to_string())
 }
 
-fn links_of(task_name: &str, args: &Args) -> Result<Links, String> {
-    let task_json = text(&format!("{task_name}{TASK_SUFFIX}"))?;
+/// The links of the champion of the task file `dir/<task_name>.task.json`,
+/// its creature file beside it.
+fn links_of(dir: &Path, task_name: &str, args: &Args) -> Result<Links, String> {
+    let task_json = text(&dir.join(format!("{task_name}{TASK_SUFFIX}")))?;
     let def: serde_json::Value = serde_json::from_str(&task_json).map_err(|e| e.to_string())?;
     let creature_name = def["creature"]
         .as_str()
         .ok_or_else(|| format!("{task_name}: no creature name"))?
         .to_string();
-    let creature_json = text(&format!("{creature_name}{CREATURE_SUFFIX}"))?;
+    let creature_json = text(&dir.join(format!("{creature_name}{CREATURE_SUFFIX}")))?;
     let task = load_files(&task_json, task_name, &creature_json, &creature_name)?;
     let mut evo = Evolution::new(task, args.seed).map_err(|e| e.to_string())?;
     for g in 0..args.generations {
@@ -87,40 +99,71 @@ fn links_of(task_name: &str, args: &Args) -> Result<Links, String> {
 
 fn run(args: &Args) -> Result<(), String> {
     let tasks: Vec<String> = match &args.tasks {
-        Some(list) => list.split(',').map(|s| s.trim().to_string()).collect(),
+        // `--tasks ""`: none (only `--custom` files).
+        Some(list) => list
+            .split(',')
+            .map(|s| s.trim().to_string())
+            .filter(|s| !s.is_empty())
+            .collect(),
         None => list_tasks(&creatures_dir()),
     };
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
+    let write = |name: &str, suffix: &str, link: &str| -> Result<(), String> {
+        let Some(dir) = &args.out else { return Ok(()) };
+        let path = dir.join(format!("{name}.{suffix}"));
+        std::fs::write(&path, format!("{link}\n")).map_err(|e| format!("{}: {e}", path.display()))
+    };
     let mut builtin = BTreeMap::new();
     let mut embedded = BTreeMap::new();
     for name in &tasks {
         let started = Instant::now();
-        let links = links_of(name, args)?;
+        let links = links_of(&creatures_dir(), name, args)?;
         eprintln!(
             "{name}: {} characters naming the built-in files, {} embedding them ({:.1} s)",
             links.builtin.len(),
             links.embedded.len(),
             started.elapsed().as_secs_f64()
         );
-        if let Some(dir) = &args.out {
-            for (suffix, link) in [("link", &links.builtin), ("embedded.link", &links.embedded)] {
-                let path = dir.join(format!("{name}.{suffix}"));
-                std::fs::write(&path, format!("{link}\n"))
-                    .map_err(|e| format!("{}: {e}", path.display()))?;
-            }
-        }
+        write(name, "link", &links.builtin)?;
+        write(name, "embedded.link", &links.embedded)?;
         builtin.insert(name.clone(), links.builtin.len());
         embedded.insert(name.clone(), links.embedded.len());
     }
-    let custom = embedded.values().copied().max().unwrap_or(0);
+    let mut custom = BTreeMap::new();
+    for path in &args.custom {
+        let started = Instant::now();
+        let file = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
+        let name = file
+            .strip_suffix(TASK_SUFFIX)
+            .ok_or_else(|| format!("{}: not a {TASK_SUFFIX} file", path.display()))?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let links = links_of(dir, name, args)?;
+        eprintln!(
+            "{name} (custom creature): {} characters embedding its files ({:.1} s)",
+            links.embedded.len(),
+            started.elapsed().as_secs_f64()
+        );
+        write(name, "embedded.link", &links.embedded)?;
+        custom.insert(name.to_string(), links.embedded.len());
+    }
+    let longest = embedded
+        .values()
+        .chain(custom.values())
+        .copied()
+        .max()
+        .unwrap_or(0);
     let summary = serde_json::json!({
         "generations": args.generations,
         "seed": args.seed,
         "links": builtin,
         "embedded": embedded,
-        "custom_creature": custom,
+        "custom": custom,
+        "custom_creature": longest,
     });
     println!("{summary}");
     Ok(())
