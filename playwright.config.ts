@@ -8,8 +8,11 @@
  */
 import { defineConfig } from '@playwright/test';
 
-/** Not 4173, so a running `npm start` is never mistaken for the test server. */
-const PORT = 4174;
+/**
+ * Not 4173, so a running `npm start` is never mistaken for the test server;
+ * `PLAYWRIGHT_PORT` moves it, so two checkouts can run their browser tests side by side.
+ */
+const PORT = Number(process.env.PLAYWRIGHT_PORT ?? 4174);
 const isCI = Boolean(process.env.CI);
 
 export default defineConfig({
