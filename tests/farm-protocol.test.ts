@@ -101,7 +101,13 @@ describe('main ↔ environment messages', () => {
     expect(isEnvToMain({ type: 'env/state', envId, running: false, mode: 'turbo', generation: 3, finishing: true })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3 })).toBe(false);
     expect(isEnvToMain({ type: 'env/progress', envId, phase: 'evaluate', done: 40, total: 77 })).toBe(true);
-    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(true);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null, gait: null })).toBe(true);
+    const gait = { generation: 3, feet: [{ part: 'shin_fr', stepFrequencyHz: 1.2, dutyFactor: 0.6 }], stepFrequencyHz: 1.2, dutyFactor: 0.6, distanceM: 3.1, meanSpeedMS: 0.31, effortJ: 812.5, costOfTransport: 2.4 };
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null, gait })).toBe(true);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null, gait: { ...gait, costOfTransport: null } })).toBe(true);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null, gait: { ...gait, effortJ: Number.NaN } })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null, gait: { ...gait, feet: [{ part: 'shin_fr' }] } })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report, network: null })).toBe(false);
     expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 2, species: new Uint32Array([1, 2]) })).toBe(true);
     expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(14) })).toBe(true);
     expect(isEnvToMain({ type: 'env/replay', envId, replay })).toBe(true);
@@ -114,8 +120,8 @@ describe('main ↔ environment messages', () => {
     const envId = 1;
     expect(isEnvToMain({ type: 'env/state', running: true, mode: 'turbo', generation: 3 })).toBe(false);
     expect(isEnvToMain({ type: 'env/progress', envId, phase: 'evaluate', done: 80, total: 77 })).toBe(false);
-    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, workers: 0 }, network: null })).toBe(false);
-    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, workers: 0 }, network: null, gait: null })).toBe(false);
+    expect(isEnvToMain({ type: 'env/generation', envId, report: { ...report, species: [{ id: 1 }] }, network: null, gait: null })).toBe(false);
     expect(isEnvToMain({ type: 'env/watch-begin', envId, creatures: 3, species: new Uint32Array(2) })).toBe(false);
     expect(isEnvToMain({ type: 'env/poses', envId, poses: new Float32Array(10) })).toBe(false);
     expect(isEnvToMain({ type: 'env/evaluator-result', envId, diagnostics: [], fromGeneration: 4 })).toBe(false);

@@ -9,6 +9,7 @@
  */
 import { EnvClient } from '../workers/env-client';
 import type { ChampionReplay, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
+import type { ChampionGait } from '../protocol/gait';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
@@ -88,6 +89,8 @@ export class EnvController {
   initial: { generation: number; species: Uint32Array; poses: Float32Array } | null = null;
   replay: ChampionReplay | null = null;
   network: NetworkView | null = null;
+  /** The last finished generation's champion's gait (null before the first, or when it could not be measured). */
+  gait: ChampionGait | null = null;
   /**
    * The run's id in the saved runs: new for every start from the seed, the
    * saved one's when resumed, so its saves overwrite the same record.
@@ -147,6 +150,7 @@ export class EnvController {
     this.initial = null;
     this.replay = null;
     this.network = null;
+    this.gait = null;
     this.shapes = null;
     this.neatStatus = null;
     this.checkpoint = null;
@@ -333,6 +337,7 @@ export class EnvController {
       case 'env/generation':
         m.applyGeneration(msg.report, performance.now());
         if (msg.network) this.network = msg.network;
+        this.gait = msg.gait;
         this.notify(this, 'generation');
         break;
       case 'env/watch-begin':

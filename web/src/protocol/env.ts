@@ -45,6 +45,7 @@ import {
   type SpeciesReport,
   type SpeedMode,
 } from './views';
+import { isChampionGait, type ChampionGait } from './gait';
 
 /** The two files of a task, as text: the Rust side parses and validates them. */
 export interface TaskFiles {
@@ -196,8 +197,12 @@ export type EnvToMain =
    */
   | { type: 'env/state'; envId: number; running: boolean; mode: SpeedMode; generation: number; finishing: boolean }
   | { type: 'env/progress'; envId: number; phase: ProgressPhase; done: number; total: number }
-  /** A finished generation; `network` is the run's champion so far, for the diagram (null if unreadable). */
-  | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null }
+  /**
+   * A finished generation; `network` is the run's champion so far, for the
+   * diagram (null if unreadable); `gait` the generation champion's gait, for
+   * the gait table (null if it could not be measured).
+   */
+  | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null; gait: ChampionGait | null }
   | {
       type: 'env/watch-begin';
       envId: number;
@@ -425,7 +430,7 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
         (v.done as number) <= (v.total as number)
       );
     case 'env/generation':
-      return isGenerationReport(v.report) && (v.network === null || isNetworkView(v.network));
+      return isGenerationReport(v.report) && (v.network === null || isNetworkView(v.network)) && (v.gait === null || isChampionGait(v.gait));
     case 'env/watch-begin':
       return (
         isCount(v.creatures) &&

@@ -303,6 +303,16 @@ impl SimEnvironment {
         Ok(self.record()?.activations.clone())
     }
 
+    /// The gait of the champion `recordChampion` replays (the same episode,
+    /// recorded once for both): step frequency and duty factor per foot,
+    /// mean speed, effort and cost of transport, as JSON in the run files'
+    /// `champion.gait` shape (snake_case, `cost_of_transport` null when it
+    /// barely moved). Throws before the first `advance`.
+    #[wasm_bindgen(js_name = championGaitJson)]
+    pub fn champion_gait_json(&mut self) -> Result<String, JsError> {
+        serde_json::to_string(&self.record()?.gait).map_err(js)
+    }
+
     /// The last evaluated generation's champion as genome-file JSON (the
     /// genome `recordChampion` replays); `"null"` before the first `advance`.
     #[wasm_bindgen(js_name = championJson)]

@@ -1,11 +1,13 @@
 /**
  * The charts card: best and mean fitness with the solved marker, the task's
- * solved criterion, and species sizes stacked in the species' colours.
- * Draws 'fitness', 'species' and its share of 'head'.
+ * solved criterion, species sizes stacked in the species' colours, and the
+ * champion's gait table under them (`gait-table.ts`). Draws 'fitness',
+ * 'species' and its share of 'head'.
  */
 import { FitnessChart, SpeciesChart } from '../../ui/charts';
 import { h } from '../../ui/dom';
 import type { FarmContext } from './context';
+import { gaitTable } from './gait-table';
 
 /** Species drawn as bands of their own in the species chart (the rest are one "other" band). */
 const SPECIES_BANDS = 12;
@@ -31,6 +33,7 @@ export function chartsPanel(ctx: FarmContext): ChartsPanel {
     solvedCriterion,
     h('div', { class: 'chart-head' }, h('h2', {}, 'Species'), h('span', { class: 'legend-inline' }, 'members per species, stacked; colours as in the view')),
     speciesHost,
+    gaitTable(ctx),
   );
   // The charts measure their container: they are made once it is in the page.
   let fitnessChart: FitnessChart | null = null;

@@ -17,6 +17,7 @@
  */
 import { networkViewFromJson } from '../../neat/genome-view';
 import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
+import { championGaitFromJson, type ChampionGait } from '../../protocol/gait';
 import type { NetworkView, SpeedMode } from '../../protocol/views';
 import { parseDiagnosticsJson } from '../diagnostics-json';
 import type { SimEnvironment } from '../sim-binding';
@@ -465,6 +466,14 @@ export class Environment {
         network = null;
       }
       this.championNetwork = network;
+      let gait: ChampionGait | null = null;
+      try {
+        // One more episode, the champion's, recorded once for this and its replay.
+        gait = championGaitFromJson(this.env.championGaitJson(), s.generation);
+      } catch {
+        // A gait that cannot be measured does not stop evolution; the table shows none.
+        gait = null;
+      }
       this.post({
         type: 'env/generation',
         envId: this.init.envId,
@@ -483,6 +492,7 @@ export class Environment {
           mode,
         },
         network,
+        gait,
       });
       this.lastChampionSpecies = species[s.championIndex] ?? 0;
     } catch (err) {
