@@ -4,6 +4,8 @@
 //! browser.
 //!
 //! `cargo run --release -p sim-wasm --example inspect_run -- runs/spider-walk-seed1.run.json [--first-solved] [--every 0.25]`
+//! (`--genome FILE.genome.json --seed S`: that genome on the run's task and
+//! episode seed `S` instead, e.g. an episode `evolve --flagged-genomes` saved).
 
 use clap::Parser;
 use sim::episode::Episode;
@@ -23,6 +25,12 @@ struct Args {
     /// Seconds between two printed frames
     #[arg(long, value_name = "SECONDS", default_value_t = 0.5)]
     every: f64,
+    /// Show this genome file on the run's task instead (e.g. one `evolve --flagged-genomes` saved)
+    #[arg(long, value_name = "FILE.genome.json", requires = "seed")]
+    genome: Option<String>,
+    /// The episode seed to run `--genome` on (the saved file's name says it)
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
 }
 
 fn main() {
@@ -34,7 +42,20 @@ fn main() {
     let loaded = LoadedTask::new(run.task_definition.clone(), run.creature_definition.clone())
         .unwrap_or_else(|e| panic!("{e}"));
     let task = EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"));
-    let entry = if args.first_solved {
+    let (genome, generation, seed) = match (&args.genome, args.seed) {
+        (Some(file), Some(seed)) => {
+            let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file}: {e}"));
+            let genome = neat::Genome::from_json(&text).unwrap_or_else(|e| panic!("{file}: {e}"));
+            (genome, None, seed)
+        }
+        _ => champion_of(&run, args.first_solved),
+    };
+    show(&task, &genome, generation, seed, every);
+}
+
+/// The run's champion (or first solved one), its generation and episode seed.
+fn champion_of(run: &RunFile, first_solved: bool) -> (neat::Genome, Option<u64>, u64) {
+    let entry = if first_solved {
         run.first_solved
             .clone()
             .unwrap_or_else(|| panic!("the run was never solved"))
@@ -46,10 +67,21 @@ fn main() {
         .iter()
         .find(|s| s.neat.generation == entry.generation)
         .map_or(0, |s| s.evaluation_seed);
-    let e = evaluate(&entry.genome.0, &task, seed, true).unwrap_or_else(|e| panic!("{e}"));
+    (entry.genome.0, Some(entry.generation), seed)
+}
+
+/// Prints the episode of `genome` on `task` with episode seed `seed`.
+fn show(
+    task: &EvolutionTask,
+    genome: &neat::Genome,
+    generation: Option<u64>,
+    seed: u64,
+    every: f64,
+) {
+    let e = evaluate(genome, task, seed, true).unwrap_or_else(|e| panic!("{e}"));
     println!(
         "generation {} fitness {:.3} solved {} frames {} conditions {:?} broken {:?}",
-        entry.generation,
+        generation.map_or_else(|| "-".to_string(), |g| g.to_string()),
         e.fitness,
         e.solved(),
         e.frames,
@@ -64,7 +96,7 @@ fn main() {
     println!("contact columns: {}", names.join(" "));
     // Contacts are not in the poses; re-run the episode frame by frame.
     let mut ep = Episode::new(task.loaded(), seed);
-    let mut net = neat::Network::from_genome(&entry.genome.0).unwrap_or_else(|e| panic!("{e}"));
+    let mut net = neat::Network::from_genome(genome).unwrap_or_else(|e| panic!("{e}"));
     let mut inputs = vec![0.0f32; ep.input_count()];
     let mut outputs = vec![0.5f32; ep.output_count()];
     let frames = e.poses.len() / (parts * 7);

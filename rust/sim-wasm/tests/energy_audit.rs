@@ -1,10 +1,12 @@
 //! The energy audit: honest motor work passes within the tolerance, energy
 //! from nowhere (a kick no motor gave, as a physics glitch would) stops the
-//! episode as broken with the free-energy reason.
+//! episode as broken with the free-energy reason, and a glitch evolution
+//! found in issue 12's long reproduction run stays flagged.
 
 mod support;
 
 use sim::episode::{run_episode, Broken, ConstantBrain, Episode};
+use sim::evolution::{evaluate, evaluation_seed, flags, EvolutionTask};
 use sim::model::load_builtin_task;
 use sim::scoring::ValueTimesTime;
 use support::{pendulum, scene, step_with, task};
@@ -92,5 +94,61 @@ fn the_built_in_tasks_hold_and_scripted_flailing_pass_the_audit() {
             let r = run_episode(&t, &mut brain, &mut ValueTimesTime::new(0), 0, false);
             assert!(!r.free_energy, "{name} sine {f} Hz: {:?}", r.broken_reason);
         }
+    }
+}
+
+/// The first episode the audit flagged in issue 12's reproduction
+/// (`evolve --task quadbot-stand --seed 1 --generations 945
+/// --flagged-genomes DIR`): genome 66 of generation 115. It throws itself
+/// 0.69 m up, lands on its side and at 1.15 s gains 379 J more than its
+/// motors put in (214.5 J in the whole episode so far), about three times
+/// the bot's tolerance; without the audit it would have been scored like
+/// any other episode.
+const GLITCH_GENOME: &str =
+    include_str!("fixtures/quadbot-stand-seed1-gen115-free-energy.genome.json");
+
+#[test]
+fn the_glitch_evolution_found_in_the_long_run_is_flagged_as_free_energy() {
+    let task =
+        EvolutionTask::new(load_builtin_task("quadbot-stand").unwrap_or_else(|e| panic!("{e}")))
+            .unwrap_or_else(|e| panic!("{e}"));
+    let genome = neat::Genome::from_json(GLITCH_GENOME).unwrap_or_else(|e| panic!("{e}"));
+    let seed = evaluation_seed(1, 115);
+    assert_eq!(
+        seed, 715_906_005_767_701,
+        "the episode the run evaluated it on"
+    );
+    let e = evaluate(&genome, &task, seed, false).unwrap_or_else(|e| panic!("{e}"));
+    assert_ne!(
+        e.flags & flags::FREE_ENERGY,
+        0,
+        "flagged: {:?}",
+        e.broken_reason
+    );
+    assert!(e.broken() && !e.solved());
+    let reason = e.broken_reason.unwrap_or_default();
+    assert!(reason.starts_with("free energy at 1.15 s"), "{reason}");
+    // Stopped where the energy appeared, not 5 s later.
+    assert_eq!(e.frames, 69);
+    // Replayed step by step: the excess is far beyond the tolerance, not a borderline case.
+    let mut ep = Episode::new(task.loaded(), seed);
+    let mut net = neat::Network::from_genome(&genome).unwrap_or_else(|e| panic!("{e}"));
+    let (mut inputs, mut outputs) = (
+        vec![0.0f32; ep.input_count()],
+        vec![0.5f32; ep.output_count()],
+    );
+    while !ep.is_broken() && ep.frame() < 300 {
+        ep.read_sensors(&mut inputs);
+        neat::Network::activate(&mut net, &inputs, &mut outputs);
+        ep.apply_outputs(&outputs);
+        ep.step();
+    }
+    match ep.broken_reason() {
+        Some(Broken::FreeEnergy { excess_j, .. }) => assert!(
+            *excess_j > 2.0 * ep.energy_tolerance_j(),
+            "{excess_j} J over, tolerance {} J",
+            ep.energy_tolerance_j()
+        ),
+        other => panic!("expected free energy, got {other:?}"),
     }
 }

@@ -16,13 +16,20 @@
 //! text) or `--from-link TEXT` starts a new run on `--task` whose first
 //! population is that champion plus mutated copies; `--neat JSON` overrides
 //! NEAT settings (kept in the run file, so a continued run keeps them).
+//! `--flagged-genomes DIR` saves, per generation, the first genome whose
+//! episode the energy audit broke (free energy) as a genome file, so the
+//! glitch can be replayed (`inspect_run RUN --genome FILE --seed S`, or the
+//! page's `#/play?src=FILE&task=T&seed=S`).
 
 use clap::Parser;
+use neat::Genome;
 use sim::cli::{
     champion_from_file, champion_from_link, gait_summary, generation_line, load_task_arg,
     progress_bar, variety_summary, with_threads, MappingArg, SavedChampion,
 };
-use sim::evolution::{Continuation, Evolution, EvolutionTask, RunFile, MAX_RUN_FILE_BYTES};
+use sim::evolution::{
+    flags, Continuation, Evaluation, Evolution, EvolutionTask, RunFile, MAX_RUN_FILE_BYTES,
+};
 use sim::files::read_bounded_to;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -69,6 +76,9 @@ struct Args {
     /// Start from the champion of a share link (the URL or the payload after c=)
     #[arg(long, value_name = "TEXT")]
     from_link: Option<String>,
+    /// Save the first episode per generation the energy audit flagged: its genome file in DIR, named with generation, index and episode seed
+    #[arg(long, value_name = "DIR")]
+    flagged_genomes: Option<PathBuf>,
 }
 
 /// A run ready to evaluate its next generation, with what its file keeps.
@@ -179,9 +189,31 @@ fn run(args: &Args) -> Result<(), String> {
     bar.set_message(format!("evaluating generation {}", evolution.generation()));
     for k in 0..generations {
         let g = evolution.generation();
-        let report = with_threads(threads, || evolution.step())?
-            .map_err(|e| format!("generation {g}: {e}"))?;
+        let episode_seed = evolution.evaluation_seed();
+        let mut flagged = None;
+        let report = with_threads(threads, || {
+            evolution.step_inspecting(|genomes, results| {
+                flagged = first_flagged(genomes, results);
+            })
+        })?
+        .map_err(|e| format!("generation {g}: {e}"))?;
         bar.suspend(|| println!("{}", generation_line(&report)));
+        if let (Some(dir), Some((index, genome, reason))) = (&args.flagged_genomes, flagged) {
+            let name = format!(
+                "{}-seed{seed}-gen{g}-genome{index}-episode{episode_seed}.genome.json",
+                evolution.task().name()
+            );
+            let path = dir.join(name);
+            std::fs::create_dir_all(dir)
+                .and_then(|()| std::fs::write(&path, genome.to_json()))
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            bar.suspend(|| {
+                println!(
+                    "  flagged: genome {index} of generation {g} ({reason}), saved to {}; episode seed {episode_seed}",
+                    path.display()
+                )
+            });
+        }
         bar.set_position(k + 1);
         bar.set_message(format!(
             "best {:.3}, {} species",
@@ -222,6 +254,16 @@ fn run(args: &Args) -> Result<(), String> {
         .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     println!("run written to {}", out.display());
     Ok(())
+}
+
+/// The first genome of a generation whose episode the energy audit broke:
+/// its index, the genome and the reason.
+fn first_flagged(genomes: &[Genome], results: &[Evaluation]) -> Option<(usize, Genome, String)> {
+    let i = results
+        .iter()
+        .position(|e| e.flags & flags::FREE_ENERGY != 0)?;
+    let reason = results[i].broken_reason.clone().unwrap_or_default();
+    Some((i, genomes.get(i)?.clone(), reason))
 }
 
 /// Which solved conditions the run's champion met (one re-run of its episode).

@@ -406,9 +406,20 @@ impl Evolution {
 
     /// Evaluates and advances one generation; natively also times it.
     pub fn step(&mut self) -> Result<GenerationReport, StepError> {
+        self.step_inspecting(|_, _| {})
+    }
+
+    /// [`Self::step`], showing `inspect` the generation's genomes and their
+    /// evaluations (same order) before NEAT replaces them: how `evolve
+    /// --flagged-genomes` saves the episodes the energy audit broke.
+    pub fn step_inspecting(
+        &mut self,
+        inspect: impl FnOnce(&[Genome], &[Evaluation]),
+    ) -> Result<GenerationReport, StepError> {
         #[cfg(not(target_arch = "wasm32"))]
         let t0 = std::time::Instant::now();
         let results = self.evaluate().map_err(StepError::Evaluate)?;
+        inspect(self.pop.genomes(), &results);
         let raw: Vec<f64> = results.iter().map(|e| e.fitness).collect();
         let fl: Vec<u8> = results.iter().map(|e| e.flags).collect();
         let steps: u64 = results.iter().map(|e| e.frames as u64).sum();
