@@ -14,7 +14,7 @@ use sim::scoring::check_series;
 const CHALLENGES: [(&str, usize, usize, usize); 6] = [
     ("humanoid-stand", 25, 60, 2),
     ("quadbot-jump", 33, 16, 8),
-    ("quadbot-walk", 27, 16, 11),
+    ("quadbot-walk", 27, 16, 12),
     ("spider-steps", 33, 56, 4),
     ("spider-walk-smooth", 33, 56, 6),
     ("spiderbot-walk", 51, 32, 15),
@@ -74,9 +74,19 @@ fn challenge_files_load_in_their_group() {
 
 /// A bot that is up from 0.5 s on and walks `speed` m/s from 1 s on, at `z`,
 /// tilted to `up_y`, its front right shin stepping at 1 Hz (down 0.6 s of each second).
+/// A foot stepping once a second, down for `duty` of each second.
+fn stepping(t: f64, duty: f64) -> f64 {
+    if t > 0.0 && t.fract() < duty {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// A walk: every shin steps once a second (down 60 % of the time).
 fn bot_walk(t: f64, slot: &str, speed: f64, z: f64, up_y: f64) -> Option<f64> {
     match slot {
-        "shin_fr.contact" => Some(if t.fract() < 0.6 { 1.0 } else { 0.0 }),
+        s if s.starts_with("shin") && s.ends_with(".contact") => Some(stepping(t, 0.6)),
         "body.x" => Some(speed * (t - 1.0).max(0.0)),
         "body.y" => Some(if t < 0.5 { 0.15 } else { 0.28 }),
         "body.z" => Some(z),
@@ -141,14 +151,20 @@ fn bot_walks_pass_only_when_far_straight_upright_and_stepping() {
             [5],
             "{name}: a 15 Hz foot is a scurry"
         );
-        // Sliding: a second foot that never leaves the ground.
+        // Sliding: feet that never leave the ground (the quad bot's feet also
+        // never step, condition 11).
         let slide = series(&t, |time, s| match s {
-            "shin_bl.contact" => Some(if time > 0.0 { 1.0 } else { 0.0 }),
+            s if s.starts_with("shin") && s.ends_with(".contact") => Some(stepping(time, 1.0)),
             _ => bot_walk(time, s, 0.4, 0.0, 1.0),
         });
+        let dragged: &[usize] = if name == "quadbot-walk" {
+            &[6, 11]
+        } else {
+            &[6]
+        };
         assert_eq!(
             failed(&solved(&t, &slide)),
-            [6],
+            dragged,
             "{name}: feet dragged, not lifted"
         );
         // A leg held up for the last 5 s.
@@ -166,6 +182,34 @@ fn bot_walks_pass_only_when_far_straight_upright_and_stepping() {
             .expect("a condition on shin_fl");
         assert_eq!(failed(&solved(&t, &held)), [fl], "{name}: a leg held up");
     }
+}
+
+#[test]
+fn quadbot_walk_needs_every_foot_to_step() {
+    // The lopsided walk seed 5 found before this condition (docs/tasks.md,
+    // v7): one diagonal pair steps, the other stays planted and slides. Its
+    // mean duty factor (1 + 1 + 0.4 + 0.4) / 4 = 0.7 passes the duty bound;
+    // only the per-foot step frequency (condition 11, ≥ 0.5 Hz) catches it.
+    let t = load("quadbot-walk");
+    let lopsided = series(&t, |time, s| match s {
+        "shin_fr.contact" | "shin_bl.contact" => Some(stepping(time, 1.0)),
+        "shin_br.contact" | "shin_fl.contact" => Some(stepping(time, 0.4)),
+        _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+    });
+    assert_eq!(failed(&solved(&t, &lopsided)), [11]);
+    // The planted pair lifting once every 3 s (0.33 Hz) is still too few steps.
+    let rare = series(&t, |time, s| match s {
+        "shin_fr.contact" | "shin_bl.contact" => Some(stepping(time / 3.0, 0.9)),
+        "shin_br.contact" | "shin_fl.contact" => Some(stepping(time, 0.4)),
+        _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+    });
+    assert_eq!(failed(&solved(&t, &rare)), [11]);
+    // All four stepping once a second at that duty: solved.
+    let even = series(&t, |time, s| match s {
+        s if s.starts_with("shin") && s.ends_with(".contact") => Some(stepping(time, 0.4)),
+        _ => bot_walk(time, s, 0.4, 0.0, 1.0),
+    });
+    assert_eq!(failed(&solved(&t, &even)), [0usize; 0]);
 }
 
 #[test]

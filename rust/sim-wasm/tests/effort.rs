@@ -192,6 +192,38 @@ fn gait_conditions_judge_the_whole_episode() {
     // The base stays put: a cost of transport is undefined, so a bound on it fails.
     let cot = with(r#"{"type": "gait_at_most", "measure": "cost_of_transport", "value": 1e6}"#);
     assert!(!run(&cot).solved);
+    // Per foot: the arm steps at about 0.9 Hz, so at least 0.5 Hz holds and
+    // at least 2 Hz does not; the base (it never touches down) counts 0 Hz.
+    let each = |parts: &str, hz: f64| {
+        with(&format!(
+            r#"{{"type": "gait_each_foot_at_least", "measure": "step_frequency_hz", "parts": {parts}, "value": {hz}}}"#
+        ))
+    };
+    assert!(run(&each(r#"["arm"]"#, 0.5)).solved);
+    assert!(!run(&each(r#"["arm"]"#, 2.0)).solved);
+    assert!(!run(&each(r#"["arm", "base"]"#, 0.5)).solved);
+    let duty = with(
+        r#"{"type": "gait_each_foot_at_least", "measure": "duty_factor", "parts": ["arm"], "value": 0.1}"#,
+    );
+    assert!(run(&duty).solved);
+    // An unknown part is an error naming it, at its index; no parts at all too.
+    let bad_part = task("pendulum", r#"[{"type": "walk"}]"#, "").replace(
+        r#"{"type": "always", "slot": "time", "at_least": 0}"#,
+        r#"{"type": "gait_each_foot_at_least", "measure": "step_frequency_hz", "parts": ["arm", "leg"], "value": 0.5}"#,
+    );
+    let c = sim::files::CreatureDef::from_json(&creature, "test.creature.json")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let t = sim::files::TaskDef::from_json(&bad_part, "bad.task.json")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let e = LoadedTask::new(t, c).unwrap_err();
+    assert!(e.to_string().contains("solved.all[0].parts[1]"), "{e}");
+    assert!(e.to_string().contains("no part is named 'leg'"), "{e}");
+    let no_parts = task("pendulum", r#"[{"type": "walk"}]"#, "").replace(
+        r#"{"type": "always", "slot": "time", "at_least": 0}"#,
+        r#"{"type": "gait_each_foot_at_least", "measure": "step_frequency_hz", "parts": [], "value": 0.5}"#,
+    );
+    let e = sim::files::TaskDef::from_json(&no_parts, "bad.task.json").unwrap_err();
+    assert!(e.to_string().contains("solved.all[0].parts"), "{e}");
     // An unknown measure is an error at its field.
     let bad = task("pendulum", r#"[{"type": "walk"}]"#, "").replace(
         r#"{"type": "always", "slot": "time", "at_least": 0}"#,

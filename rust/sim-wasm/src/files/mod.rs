@@ -40,7 +40,7 @@ pub use native::{creatures_dir, list_tasks, load_creature, read_bounded, read_bo
 pub use share_link::{
     content_hash, FileRef, LinkError, ShareLink, LINK_VERSION, MAX_INFLATED_BYTES, MAX_LINK_CHARS,
 };
-pub use solved::{ConditionDef, GaitMeasure, SolvedDef};
+pub use solved::{ConditionDef, FootMeasure, GaitMeasure, SolvedDef, MAX_FOOT_PARTS};
 pub use task::{
     AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, TaskGroup, WorldDef,
     WorldObjectDef,

@@ -121,7 +121,43 @@ pub enum ConditionDef {
         /// Lower bound, in the measure's unit.
         value: f64,
     },
+    /// Every listed part's own gait measure is at least `value` over the
+    /// episode (e.g. each shin steps at least 0.5 times a second: no foot
+    /// stays planted and slides while the others walk). A listed part that
+    /// never touched the ground counts 0.
+    GaitEachFootAtLeast {
+        /// Which per-foot descriptor.
+        measure: FootMeasure,
+        /// Part names, 1 to [`MAX_FOOT_PARTS`].
+        parts: Vec<String>,
+        /// Lower bound, in the measure's unit.
+        value: f64,
+    },
 }
+
+/// A gait descriptor of one foot (`scoring::FootGait`), as
+/// `gait_each_foot_at_least` names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FootMeasure {
+    /// The foot's touch-downs per second after its first one (Hz).
+    StepFrequencyHz,
+    /// Fraction of frames the foot touches the world (0…1).
+    DutyFactor,
+}
+
+impl FootMeasure {
+    /// The measure's name as task files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            FootMeasure::StepFrequencyHz => "step_frequency_hz",
+            FootMeasure::DutyFactor => "duty_factor",
+        }
+    }
+}
+
+/// Most parts one `gait_each_foot_at_least` condition may list.
+pub const MAX_FOOT_PARTS: usize = 64;
 
 /// A gait descriptor of a whole episode (`scoring::Gait`), as solved
 /// conditions name it.
@@ -199,6 +235,15 @@ impl ConditionDef {
             ConditionDef::GaitAtLeast { measure, value } => {
                 format!("{} >= {value} over the episode", measure.name())
             }
+            ConditionDef::GaitEachFootAtLeast {
+                measure,
+                parts,
+                value,
+            } => format!(
+                "{} >= {value} for each of {} over the episode",
+                measure.name(),
+                parts.join(", ")
+            ),
         }
     }
 }
@@ -299,6 +344,15 @@ impl SolvedDef {
                 ConditionDef::GaitAtMost { value, .. }
                 | ConditionDef::GaitAtLeast { value, .. } => {
                     num("value", *value)?;
+                }
+                ConditionDef::GaitEachFootAtLeast { parts, value, .. } => {
+                    num("value", *value)?;
+                    if parts.is_empty() || parts.len() > MAX_FOOT_PARTS {
+                        return Err(Issue::new(
+                            format!("{p}.parts"),
+                            format!("{} parts; list 1 to {MAX_FOOT_PARTS}", parts.len()),
+                        ));
+                    }
                 }
             }
         }

@@ -4,7 +4,7 @@
 //! (`scoring::SolvedTracker`).
 
 use super::behaviour_spec::GaitSpec;
-use crate::files::{ConditionDef, GaitMeasure, Issue, SolvedDef};
+use crate::files::{ConditionDef, FootMeasure, GaitMeasure, Issue, SolvedDef};
 
 /// A condition resolved against a slot layout. The file's `gain` and
 /// `always` are special cases: a `GainOver` whose window is the whole
@@ -44,6 +44,12 @@ pub(crate) enum Condition {
         min: f64,
         max: f64,
     },
+    /// Each listed part's (by index) own gait measure `>= min`.
+    FootGait {
+        measure: FootMeasure,
+        parts: Vec<usize>,
+        min: f64,
+    },
 }
 
 /// A solved criterion with slot names resolved to indices.
@@ -72,6 +78,22 @@ impl SolvedCriterion {
             slot_names.iter().position(|s| s == name).ok_or_else(|| {
                 Issue::new(format!("{at}.all[{i}].{field}"), format!("no slot is named '{name}' (slots are like 'body.y', 'hip.angle_x', 'time')"))
             })
+        };
+        // A part's slots are named `<part>.<field>`, the part's first slot at `part_base`.
+        let part = |i: usize, k: usize, name: &str| {
+            (0..gait.layout.parts)
+                .find(|&p| {
+                    slot_names
+                        .get(gait.layout.part_base(p))
+                        .and_then(|s| s.strip_prefix(name))
+                        .is_some_and(|rest| rest.starts_with('.'))
+                })
+                .ok_or_else(|| {
+                    Issue::new(
+                        format!("{at}.all[{i}].parts[{k}]"),
+                        format!("no part is named '{name}'"),
+                    )
+                })
         };
         let window = |s: f64| ((s / dt_s).round() as u32).clamp(1, frames.max(1));
         let mut conditions = Vec::with_capacity(def.all.len());
@@ -152,6 +174,19 @@ impl SolvedCriterion {
                     measure: *measure,
                     min: *value,
                     max: f64::INFINITY,
+                },
+                ConditionDef::GaitEachFootAtLeast {
+                    measure,
+                    parts,
+                    value,
+                } => Condition::FootGait {
+                    measure: *measure,
+                    parts: parts
+                        .iter()
+                        .enumerate()
+                        .map(|(k, n)| part(i, k, n))
+                        .collect::<Result<_, _>>()?,
+                    min: *value,
                 },
             });
         }

@@ -25,7 +25,7 @@
 //!   [`MIN_TRANSPORT_DISTANCE_M`] or there is no gravity: a creature that
 //!   stays put has no cost *of transport*.
 
-use crate::files::GaitMeasure;
+use crate::files::{FootMeasure, GaitMeasure};
 use crate::model::{GaitSpec, EFFORT_SLOT};
 use serde::{Deserialize, Serialize};
 
@@ -139,31 +139,52 @@ impl GaitTracker {
         self.frames += 1;
     }
 
+    /// Step frequency (Hz) and duty factor of `foot` over the frames seen;
+    /// `None` when it never touched down.
+    fn rates(&self, spec: &GaitSpec, foot: &FootCounts) -> Option<(f64, f64)> {
+        let last = self.frames.saturating_sub(1);
+        let first = foot.first_touch_down?;
+        let span_s = f64::from(last - first) * spec.dt_s;
+        let step_frequency_hz = if span_s > 0.0 {
+            f64::from(foot.touch_downs - 1) / span_s
+        } else {
+            0.0
+        };
+        let duty_factor = if last > 0 {
+            f64::from(foot.contact_frames) / f64::from(last)
+        } else {
+            0.0
+        };
+        Some((step_frequency_hz, duty_factor))
+    }
+
+    /// Part `part`'s own `measure` over the frames seen (0 for a part that
+    /// never touched the ground or does not exist). Allocation-free.
+    pub fn foot_value(&self, spec: &GaitSpec, part: usize, measure: FootMeasure) -> f64 {
+        let Some((hz, duty)) = self.feet.get(part).and_then(|f| self.rates(spec, f)) else {
+            return 0.0;
+        };
+        match measure {
+            FootMeasure::StepFrequencyHz => hz,
+            FootMeasure::DutyFactor => duty,
+        }
+    }
+
     /// The gait of the frames seen; `part_names` in creature order.
     pub fn finish(&self, spec: &GaitSpec, part_names: &[&str]) -> Gait {
         let last = self.frames.saturating_sub(1);
         let seconds = f64::from(last) * spec.dt_s;
         let mut feet = Vec::new();
         for (p, foot) in self.feet.iter().enumerate().skip(1) {
-            let Some(first) = foot.first_touch_down else {
+            let Some((step_frequency_hz, duty_factor)) = self.rates(spec, foot) else {
                 continue;
-            };
-            let span_s = f64::from(last - first) * spec.dt_s;
-            let step_frequency_hz = if span_s > 0.0 {
-                f64::from(foot.touch_downs - 1) / span_s
-            } else {
-                0.0
             };
             feet.push(FootGait {
                 part: part_names
                     .get(p)
                     .map_or_else(|| format!("part {p}"), |n| n.to_string()),
                 step_frequency_hz,
-                duty_factor: if last > 0 {
-                    f64::from(foot.contact_frames) / f64::from(last)
-                } else {
-                    0.0
-                },
+                duty_factor,
             });
         }
         let (dx, dz) = (self.end[0] - self.start[0], self.end[1] - self.start[1]);

@@ -85,7 +85,7 @@ impl SolvedTracker {
                     v.is_finite()
                 }
                 // Judged on the whole episode in `finish`.
-                Condition::Gait { .. } => true,
+                Condition::Gait { .. } | Condition::FootGait { .. } => true,
             };
             if !ok {
                 self.last_fail[k] = Some(frame);
@@ -135,6 +135,13 @@ impl SolvedTracker {
                             let v = gait_value(measure, &gait);
                             v >= min && v <= max
                         }
+                        Condition::FootGait {
+                            measure,
+                            ref parts,
+                            min,
+                        } => parts
+                            .iter()
+                            .all(|&p| self.gait.foot_value(&crit.gait, p, measure) >= min),
                     }
             })
             .collect();
