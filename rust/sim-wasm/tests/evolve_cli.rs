@@ -3,7 +3,7 @@
 //! statistics and the population of 15 uninterrupted generations (other
 //! thread counts, too); `--from` starts a new run from a run file's or a
 //! genome file's champion; a version 1 file is refused by `--resume` with the
-//! reason.
+//! reason; `--flagged-genomes` saves an episode the energy audit broke.
 
 mod support;
 
@@ -207,6 +207,48 @@ fn resume_refuses_a_version_1_file_with_the_reason() {
     assert!(
         text.contains("version 1 run file") && text.contains("evolve --from"),
         "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn flagged_genomes_saves_the_episode_the_audit_broke() {
+    let dir = scratch("flagged");
+    let saved = dir.join("flagged");
+    // The glitch of tests/energy_audit.rs (quadbot-stand's episode seed does
+    // not change its start, so it breaks in generation 0 too): the first
+    // genome of a population started from it is the genome itself.
+    let glitch = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/quadbot-stand-seed1-gen115-free-energy.genome.json");
+    let text = ok(&[
+        &STAND[..],
+        &[
+            "--seed",
+            "3",
+            "--generations",
+            "1",
+            "--from",
+            s(&glitch),
+            "--flagged-genomes",
+            s(&saved),
+            "--out",
+            s(&dir.join("run.json")),
+        ],
+    ]
+    .concat());
+    let episode = evaluation_seed(3, 0);
+    let name = format!("quadbot-stand-seed3-gen0-genome0-episode{episode}.genome.json");
+    assert!(
+        text.contains("flagged: genome 0 of generation 0 (free energy at 1.15 s"),
+        "{text}"
+    );
+    assert!(text.contains(&name), "{text}");
+    let written = std::fs::read_to_string(saved.join(&name)).expect("genome file written");
+    let genome = neat::Genome::from_json(&written).unwrap_or_else(|e| panic!("{e}"));
+    let fixture = std::fs::read_to_string(&glitch).expect("fixture");
+    assert_eq!(
+        genome,
+        neat::Genome::from_json(&fixture).unwrap_or_else(|e| panic!("{e}"))
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
