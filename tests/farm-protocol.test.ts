@@ -60,6 +60,10 @@ describe('main ↔ environment messages', () => {
     expect(isMainToEnv({ type: 'env/share', requestId: 1, taskBuiltin: 'quadbot-stand', creatureBuiltin: 'quadbot' })).toBe(true);
     expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 30 })).toBe(true);
     expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 24 })).toBe(false);
+    // An imported creature's model rides along for the clip on its rig; bounded like an import.
+    expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 0, model: new ArrayBuffer(8) })).toBe(true);
+    expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 0, model: 'model.glb' })).toBe(false);
+    expect(isMainToEnv({ type: 'env/export', requestId: 2, fps: 0, model: { byteLength: 8 } })).toBe(false);
     expect(isEnvInit({ ...init, from: { payload: 7 } })).toBe(false);
     expect(isEnvInit({ ...init, from: { payload: 'AAAA', builtinTaskJson: '{}', builtinCreatureJson: '{}' } })).toBe(true);
     expect(isEnvInit({ ...init, restore: new Uint8Array([67, 70, 83, 69]) })).toBe(true);

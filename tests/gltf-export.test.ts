@@ -13,6 +13,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadGlb, poseErrors, validatorErrors } from '../scripts/lib/gltf-check.mjs';
+import { evolveHere } from '../scripts/lib/rig-export.mjs';
 import init, { SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
 
 const creatures = (file: string): string => readFileSync(fileURLToPath(new URL(`../web/public/creatures/${file}`, import.meta.url)), 'utf8');
@@ -23,16 +24,7 @@ beforeAll(async () => {
 
 /** A quadbot-stand run of `generations` generations (population 6), evaluated here. */
 function evolved(generations: number): SimEnvironment {
-  const env = new SimEnvironment(creatures('quadbot-stand.task.json'), creatures('quadbot.creature.json'), 1, '{"population_size": 6}');
-  for (let g = 0; g < generations; g += 1) {
-    env.beginGeneration();
-    const batch = env.evaluateRange(0, env.populationSize());
-    const fitness = batch.fitness;
-    const flags = batch.flags;
-    batch.free();
-    env.advance(fitness, flags, fitness.length * env.frames());
-  }
-  return env;
+  return evolveHere(new SimEnvironment(creatures('quadbot-stand.task.json'), creatures('quadbot.creature.json'), 1, '{"population_size": 6}'), generations);
 }
 
 describe('glTF animation export', () => {

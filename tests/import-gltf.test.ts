@@ -31,7 +31,7 @@ describe('importGltf', () => {
     expect(c.restPoses).toHaveLength(parts * 7);
     // Standing on the ground: no part centre below it.
     for (let i = 0; i < parts; i += 1) expect(c.restPoses[i * 7 + 1]).toBeGreaterThan(0);
-    expect(c.templates.map((t) => t.kind)).toEqual(['stand', 'walk', 'raise']);
+    expect(c.templates.map((t) => t.kind)).toEqual(['stand', 'stand-up', 'walk', 'raise']);
     const stand = templateTaskFiles(c, c.templates[0]!);
     expect(stand).toMatchObject({ id: `${creatureNameFor(file)}-stand`, builtin: false });
     expect(stand.defaults.creature).toBe(c.name);
@@ -52,7 +52,7 @@ describe('importGltf', () => {
     expect(coarse.report.parts).toBeLessThan(27);
     const raise = parseImportResult(importGltf(model('RiggedFigure.glb'), opts({ raisePart: 'arm_joint_r_3' })));
     expect(raise.raisePart).toBe('arm_joint_r_3');
-    expect(raise.templates[2]!.json).toContain('arm_joint_r_3.y');
+    expect(raise.templates.find((t) => t.kind === 'raise')!.json).toContain('arm_joint_r_3.y');
     expect(() => importGltf(model('RiggedFigure.glb'), opts({ limitScale: 9 }))).toThrow(/limit_scale/);
   });
 

@@ -59,6 +59,8 @@ describe('play channel guards', () => {
   it('refuses malformed ones', () => {
     expect(isMainToPlay({ type: 'play/describe', payload: 'abc' })).toBe(false);
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 24 })).toBe(false);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, model: new ArrayBuffer(8) })).toBe(true);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, model: new Uint8Array(8) })).toBe(false);
     expect(isMainToPlay({ type: 'play/open-run', id: 4, text: 7 })).toBe(false);
     expect(isMainToPlay({ type: 'play/open-genome', id: 5, genomeJson: '{}', taskJson: '{}', creatureJson: '{}', seed: -1 })).toBe(false);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, hasStoredFitness: undefined } })).toBe(false);

@@ -18,3 +18,15 @@ export function poseErrors(
   dt: number,
   stride: number,
 ): Promise<{ mm: number; deg: number; samples: number }>;
+/** A creature file's part as `rigErrors` reads it (`bone` only on parts that follow one). */
+export interface RigPart {
+  bone?: { node: number; offset: { translation: number[]; rotation: number[] } };
+}
+export function rigErrors(
+  gltf: GLTF,
+  poses: Float32Array,
+  creature: { parts: RigPart[]; source: { unit_scale: number; transform: { rotation: number[]; translation: number[] } } },
+  dt: number,
+  stride: number,
+  clipName: string,
+): Promise<{ deg: number; mm: number; samples: number; bones: number }>;

@@ -13,8 +13,14 @@ export async function validatorErrors(bytes) {
   return { errors: report.issues.messages.filter((m) => m.severity === 0), count: report.issues.numErrors };
 }
 
-/** Loads GLB bytes with three.js's GLTFLoader. */
+/**
+ * Loads GLB bytes with three.js's GLTFLoader. In Node there is no `self`
+ * (GLTFLoader reads `self.URL` for embedded images) and no image decoder:
+ * `self` is pointed at the global object so a model with textures still
+ * loads, its textures left out (GLTFLoader says so on the console).
+ */
 export function loadGlb(bytes) {
+  globalThis.self ??= globalThis;
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
   return new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, reject));
 }
@@ -65,4 +71,73 @@ export async function poseErrors(gltf, poses, parts, dt, stride) {
     });
   }
   return { mm, deg, samples };
+}
+
+/** Hamilton product of quaternions given as [x, y, z, w]. */
+function quatMul(a, b) {
+  return [
+    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+  ];
+}
+
+/** Rotates the vector v by the unit quaternion q ([x, y, z, w]). */
+function quatRotate(q, v) {
+  const p = quatMul(quatMul(q, [v[0], v[1], v[2], 0]), [-q[0], -q[1], -q[2], q[3]]);
+  return [p[0], p[1], p[2]];
+}
+
+/**
+ * For a clip exported on an imported creature's original rig: the largest
+ * error of every followed bone's WORLD rotation (°) and position (mm,
+ * in metres after the unit scale) in the loaded model, played with the clip
+ * named `clipName` at every `stride`-th recorded frame, against the replay's
+ * body pose times the bone's bind offset mapped into file space through the
+ * creature's `source` (`p = R·(s·p_file) + t`). `creature` is the parsed
+ * creature file; part i of the replay is `creature.parts[i]`.
+ */
+export async function rigErrors(gltf, poses, creature, dt, stride, clipName) {
+  const parts = creature.parts.length;
+  const clip = gltf.animations.find((a) => a.name === clipName);
+  if (!clip) throw new Error(`no animation clip named ${clipName}`);
+  const src = creature.source;
+  const inv = [-src.transform.rotation[0], -src.transform.rotation[1], -src.transform.rotation[2], src.transform.rotation[3]];
+  const followed = [];
+  for (let i = 0; i < parts; i += 1) {
+    const bone = creature.parts[i].bone;
+    if (bone) followed.push({ part: i, bone, node: await gltf.parser.getDependency('node', bone.node) });
+  }
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  mixer.clipAction(clip).play();
+  const frames = poses.length / (parts * 7);
+  let deg = 0;
+  let mm = 0;
+  let samples = 0;
+  const q = new THREE.Quaternion();
+  const want = new THREE.Quaternion();
+  const p = new THREE.Vector3();
+  for (let f = 0; f < frames; f += stride) {
+    mixer.setTime(Math.min(f * dt, clip.duration));
+    gltf.scene.updateMatrixWorld(true);
+    for (const { part, bone, node } of followed) {
+      const o = (f * parts + part) * 7;
+      const pq = [poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]];
+      const off = bone.offset;
+      const wc = quatMul(pq, off.rotation);
+      const wf = quatMul(inv, wc);
+      const rp = quatRotate(pq, off.translation);
+      const pc = [poses[o] + rp[0] - src.transform.translation[0], poses[o + 1] + rp[1] - src.transform.translation[1], poses[o + 2] + rp[2] - src.transform.translation[2]];
+      const pf = quatRotate(inv, pc);
+      node.getWorldQuaternion(q);
+      want.set(wf[0], wf[1], wf[2], wf[3]).normalize();
+      deg = Math.max(deg, THREE.MathUtils.radToDeg(rotationAngle(q, want)));
+      node.getWorldPosition(p);
+      const s = src.unit_scale;
+      mm = Math.max(mm, 1000 * Math.hypot(p.x * s - pf[0], p.y * s - pf[1], p.z * s - pf[2]));
+      samples += 1;
+    }
+  }
+  return { deg, mm, samples, bones: followed.length };
 }

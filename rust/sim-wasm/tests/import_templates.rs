@@ -26,7 +26,7 @@ fn imported(file: &str, name: &str) -> ImportedCreature {
 fn evolve_templates(file: &str, name: &str) {
     let c = imported(file, name);
     let templates = task_templates(&c.creature, &c.plan, None).expect("templates");
-    assert_eq!(templates.len(), 3);
+    assert_eq!(templates.len(), TemplateKind::ALL.len());
     for t in &templates {
         assert!(t.name.starts_with(name), "{}", t.name);
         let mut v: serde_json::Value = serde_json::from_str(&t.json).expect("task JSON");
@@ -88,6 +88,53 @@ fn templates_follow_the_creature() {
     assert!(e.contains("no part named 'tail'"), "{e}");
     let e = task_template(TemplateKind::Raise, &c.creature, &c.plan, Some(root)).unwrap_err();
     assert!(e.contains("is the root"), "{e}");
+}
+
+/// The stand-up template starts the creature lying: the figure (taller than
+/// wide) face down, the spider (wider than tall) on its back; either way its
+/// lowest point is 5 mm above the ground and its root far from upright (so
+/// the start does not meet the solved criterion).
+#[test]
+fn stand_up_starts_lying() {
+    use sim::episode::{Episode, SPAWN_CLEARANCE_M};
+    for (file, pitch, roll) in [
+        ("RiggedFigure.glb", -90.0, 0.0),
+        ("spider-animations.glb", 0.0, 180.0),
+    ] {
+        let c = imported(file, "lying");
+        let t = task_template(TemplateKind::StandUp, &c.creature, &c.plan, None).expect("stand-up");
+        let v: serde_json::Value = serde_json::from_str(&t.json).expect("json");
+        assert_eq!(v["start"]["pitch_deg"].as_f64(), Some(pitch), "{file}");
+        assert_eq!(v["start"]["roll_deg"].as_f64(), Some(roll), "{file}");
+        let task = EvolutionTask::from_json(
+            &t.json,
+            &format!("{}.task.json", t.name),
+            &c.result.creature_json,
+            "lying.creature.json",
+        )
+        .expect("task");
+        let loaded = task.loaded();
+        let ep = Episode::new(loaded, 1);
+        let poses: Vec<_> = (0..c.creature.parts.len())
+            .map(|i| ep.part_pose(i).expect("pose"))
+            .collect();
+        let lowest = loaded.body_plan().lowest_y(&poses);
+        assert!(
+            (lowest - SPAWN_CLEARANCE_M).abs() < 1e-4,
+            "{file}: lowest {lowest}"
+        );
+        let up_y = (poses[0].rotation * rapier3d::math::Vector::Y).y;
+        let rest_up_y = (c.plan.rest_poses()[0].rotation * rapier3d::math::Vector::Y).y;
+        // Lying: the root's up axis turned a quarter (face down) or half (on its back) away.
+        assert!(
+            up_y < rest_up_y - 0.6,
+            "{file}: up_y {up_y} at rest {rest_up_y}"
+        );
+        // Not standing by the solved criterion (a spider on its back may
+        // hold its hips high on its arched legs, but upside down).
+        let solved_up = v["solved"]["all"][1]["value"].as_f64().expect("up");
+        assert!(f64::from(up_y) < solved_up, "{file}");
+    }
 }
 
 #[test]

@@ -216,9 +216,14 @@ export class EnvController {
     return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin })) as Promise<TakeHomeAnswer<string>>;
   }
 
-  /** The last evaluated generation's champion replay as `.glb` bytes. */
-  exportAnimation(fps: ExportFps): Promise<TakeHomeAnswer<Uint8Array>> {
-    return this.request((requestId) => ({ type: 'env/export', requestId, fps })) as Promise<TakeHomeAnswer<Uint8Array>>;
+  /**
+   * The last evaluated generation's champion replay as `.glb` bytes; with
+   * `model` (an imported creature's original model) the clip is written on
+   * that model's rig. The worker gets its own copy of the model.
+   */
+  exportAnimation(fps: ExportFps, model?: ArrayBuffer): Promise<TakeHomeAnswer<Uint8Array>> {
+    const copy = model?.slice(0);
+    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}) }), copy ? [copy] : []) as Promise<TakeHomeAnswer<Uint8Array>>;
   }
 
   /** The whole run as `.run.json` text; `generation`: the one it continues from. */
@@ -226,13 +231,13 @@ export class EnvController {
     return this.request((requestId) => ({ type: 'env/run-file', requestId })) as Promise<TakeHomeAnswer<string>>;
   }
 
-  private request(message: (requestId: number) => Parameters<EnvClient['send']>[0]): Promise<TakeHomeAnswer<string | Uint8Array>> {
+  private request(message: (requestId: number) => Parameters<EnvClient['send']>[0], transfer: Transferable[] = []): Promise<TakeHomeAnswer<string | Uint8Array>> {
     const client = this.client;
     if (!client) return Promise.reject(new Error('the environment is not running'));
     const requestId = this.nextRequest++;
     return new Promise((resolve, reject) => {
       this.pending.set(requestId, { resolve, reject });
-      client.send(message(requestId));
+      client.send(message(requestId), transfer);
     });
   }
 

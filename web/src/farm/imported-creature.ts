@@ -24,9 +24,14 @@ export interface ImportReport {
   warnings: string[];
 }
 
+/** The templates `importGltf` writes, in its order. */
+export const TEMPLATE_KINDS = ['stand', 'stand-up', 'walk', 'raise'] as const;
+export type TemplateKind = (typeof TEMPLATE_KINDS)[number];
+const isTemplateKind = (v: unknown): v is TemplateKind => TEMPLATE_KINDS.some((k) => k === v);
+
 /** One generated task file. */
 export interface TaskTemplateFile {
-  kind: 'stand' | 'walk' | 'raise';
+  kind: TemplateKind;
   name: string;
   json: string;
 }
@@ -116,7 +121,7 @@ export function parseImportResult(text: string): ImportedCreature {
       translation: nums(tr.translation, 3, 'source.transform.translation') as [number, number, number],
     },
     templates: templates.map((t: unknown, i: number): TaskTemplateFile => {
-      if (!isObject(t) || (t.kind !== 'stand' && t.kind !== 'walk' && t.kind !== 'raise')) throw new Error(`import result: templates[${i}] has no kind`);
+      if (!isObject(t) || !isTemplateKind(t.kind)) throw new Error(`import result: templates[${i}] has no kind`);
       return { kind: t.kind, name: str(t.name, `templates[${i}].name`), json: str(t.json, `templates[${i}].json`) };
     }),
     raisePart: str(v.raisePart, 'raisePart'),

@@ -13,6 +13,7 @@
  * else is affected.
  */
 import type { ExportFps } from '../protocol/env';
+import { MAX_MODEL_BYTES } from '../protocol/import';
 import type { SharedView } from '../protocol/play';
 import { SceneView } from '../scene/scene-view';
 import { fetchBounded, srcFileKind } from '../share/fetch-file';
@@ -48,6 +49,8 @@ function mount(container: HTMLElement): () => void {
   const notes = h('div', { class: 'play-warning', testid: 'play-notes' });
   const downloadBtn = h('button', { class: 'btn', testid: 'play-download', attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' } }, 'Download');
   const exportBtn = h('button', { class: 'btn', testid: 'play-export', attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' } }, 'Export animation');
+  const rigInput = h('input', { testid: 'play-export-rig-input', hidden: true, attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json' } });
+  const rigBtn = h('button', { class: 'btn', testid: 'play-export-rig', attrs: { type: 'button', title: 'An imported creature: pick the model it was imported from to get the clip on that model’s own rig' } }, 'Export on its model…');
   const fpsSelect = h('select', { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } }, h('option', { attrs: { value: '0' } }, 'physics rate'), h('option', { attrs: { value: '30' } }, '30 fps'));
   const evolveLink = h('a', { class: 'btn btn-primary', testid: 'play-evolve', hidden: true, attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' } }, 'Evolve from this');
   const actionNote = h('p', { class: 'take-home-note', testid: 'play-action-note', attrs: { 'aria-live': 'polite' } });
@@ -57,7 +60,7 @@ function mount(container: HTMLElement): () => void {
     h('dl', { class: 'play-facts' }, h('dt', {}, 'Task'), h('dd', {}, task), h('dt', {}, 'Generation'), h('dd', {}, generation), h('dt', {}, 'Stored fitness'), h('dd', {}, stored), h('dt', {}, 'Recomputed here'), h('dd', {}, recomputed)),
     verdict,
     notes,
-    h('div', { class: 'button-row' }, downloadBtn, exportBtn),
+    h('div', { class: 'button-row' }, downloadBtn, exportBtn, rigBtn, rigInput),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
     h('div', { class: 'button-row' }, evolveLink),
     actionNote,
@@ -146,6 +149,28 @@ function mount(container: HTMLElement): () => void {
         },
         (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
       );
+    });
+    rigBtn.addEventListener('click', () => rigInput.click());
+    rigInput.addEventListener('change', () => {
+      const file = rigInput.files?.[0];
+      rigInput.value = '';
+      if (!file) return;
+      if (file.size > MAX_MODEL_BYTES) {
+        actionNote.textContent = `${file.name}: models over 64 MiB are refused`;
+        return;
+      }
+      const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
+      void file
+        .arrayBuffer()
+        .then((model) => client?.exportAnimation(fps, model))
+        .then(
+          (bytes) => {
+            if (!bytes) return;
+            downloadFile(`${stem}-rig.glb`, bytes, 'model/gltf-binary');
+            actionNote.textContent = `Downloaded ${stem}-rig.glb (${bytes.length} bytes) on the rig of ${file.name}.`;
+          },
+          (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
+        );
     });
   }
 

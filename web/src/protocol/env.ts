@@ -31,6 +31,7 @@
  * Any `*error` with `fatal: true` means that worker's WASM instance trapped
  * (a Rust panic): the worker stops and must be replaced; nothing else is affected.
  */
+import { MAX_MODEL_BYTES } from './import';
 import { isCount, isFailure, isFiniteNumber, isInt, isModule, isNumber, isNumberArray, isObject, isText } from './checks';
 import {
   isDiagnostics,
@@ -136,8 +137,12 @@ export type MainToEnv =
    * unchanged built-ins, else '' (the link embeds the text).
    */
   | { type: 'env/share'; requestId: number; taskBuiltin: string; creatureBuiltin: string }
-  /** The last evaluated generation's champion replay as a `.glb`. */
-  | { type: 'env/export'; requestId: number; fps: ExportFps }
+  /**
+   * The last evaluated generation's champion replay as a `.glb`; with
+   * `model` (an imported creature's original model, as the import panel
+   * read it) the clip drives that model's bones instead of the shapes.
+   */
+  | { type: 'env/export'; requestId: number; fps: ExportFps; model?: ArrayBuffer }
   /** The whole run as a `.run.json` (the CLI's format, with the population checkpoint). */
   | { type: 'env/run-file'; requestId: number };
 
@@ -343,7 +348,7 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
     case 'env/share':
       return isCount(v.requestId) && isText(v.taskBuiltin, 40) && isText(v.creatureBuiltin, 40);
     case 'env/export':
-      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30);
+      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES));
     case 'env/run-file':
       return isCount(v.requestId);
     default:

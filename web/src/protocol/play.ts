@@ -20,6 +20,7 @@
  */
 import { isCount, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
 import { isChampionReplay, MAX_LINK_CHARS, type ChampionReplay, type ExportFps } from './env';
+import { MAX_MODEL_BYTES } from './import';
 import { MAX_FILE_CHARS } from './views';
 
 /** Most characters of a fetched run or genome file the channel carries (the fetch stops at 16 MiB). */
@@ -63,7 +64,8 @@ export type MainToPlay =
   | { type: 'play/describe'; id: number; payload: string }
   | { type: 'play/open'; id: number; payload: string; taskJson: string; creatureJson: string }
   | { type: 'play/genome'; id: number }
-  | { type: 'play/export'; id: number; fps: ExportFps }
+  /** With `model` (an imported creature's original model) the clip drives that model's bones. */
+  | { type: 'play/export'; id: number; fps: ExportFps; model?: ArrayBuffer }
   | { type: 'play/open-run'; id: number; text: string }
   | { type: 'play/open-genome'; id: number; genomeJson: string; taskJson: string; creatureJson: string; seed: number };
 
@@ -154,7 +156,7 @@ export function isMainToPlay(v: unknown): v is MainToPlay {
     case 'play/genome':
       return true;
     case 'play/export':
-      return v.fps === 0 || v.fps === 30;
+      return (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES));
     case 'play/open-run':
       return isText(v.text, MAX_SRC_CHARS);
     case 'play/open-genome':

@@ -40,8 +40,8 @@ export class EnvClient {
   }
 
   /** Sends a command (ignored once terminated). */
-  send(msg: MainToEnv): void {
-    this.worker?.postMessage(msg);
+  send(msg: MainToEnv, transfer: Transferable[] = []): void {
+    this.worker?.postMessage(msg, transfer);
   }
 
   /** Stops the worker and, with it, its helpers. */

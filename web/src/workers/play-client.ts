@@ -50,8 +50,9 @@ export class PlayClient {
     return a.json;
   }
 
-  async exportAnimation(fps: ExportFps): Promise<Uint8Array> {
-    const a = await this.request({ type: 'play/export', fps });
+  /** The replay as `.glb`; with `model` (transferred) on an imported creature's original rig. */
+  async exportAnimation(fps: ExportFps, model?: ArrayBuffer): Promise<Uint8Array> {
+    const a = await this.request({ type: 'play/export', fps, ...(model ? { model } : {}) }, model ? [model] : []);
     if (a.type !== 'play/export') throw new Error('unexpected answer');
     return a.bytes;
   }
@@ -63,12 +64,12 @@ export class PlayClient {
     this.waiting.clear();
   }
 
-  private request(msg: Request): Promise<Answer> {
+  private request(msg: Request, transfer: Transferable[] = []): Promise<Answer> {
     const worker = this.worker ?? this.start();
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.waiting.set(id, { resolve, reject });
-      worker.postMessage({ ...msg, id });
+      worker.postMessage({ ...msg, id }, transfer);
     });
   }
 

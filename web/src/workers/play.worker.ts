@@ -84,7 +84,8 @@ function answer(msg: Exclude<MainToPlay, { type: 'play/init' }>): void {
       return;
     case 'play/export': {
       if (!shared) throw new Error('no link is open');
-      const bytes = shared.exportAnimation(msg.fps, EXPORT_TOLERANCE.mm, EXPORT_TOLERANCE.deg);
+      const { mm, deg } = EXPORT_TOLERANCE;
+      const bytes = msg.model ? shared.exportRigAnimation(new Uint8Array(msg.model), msg.fps, mm, deg) : shared.exportAnimation(msg.fps, mm, deg);
       post({ type: 'play/export', id: msg.id, bytes }, [bytes.buffer]);
       return;
     }

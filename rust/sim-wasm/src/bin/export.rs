@@ -9,10 +9,17 @@
 //! one node per part with its mesh, one clip sampled at the physics rate or
 //! `--fps`, keys dropped while the clip stays within `--max-error-mm` and
 //! `--max-error-deg` of the recording (0 keeps every key).
+//!
+//! For an imported creature, `--model model.glb` writes the ORIGINAL model
+//! (mesh, skin, materials unchanged) with one more clip driving its bones
+//! (`sim::export::export_rig_clip`, the page's *Export animation* on an
+//! imported creature); the model's hash must match the creature's
+//! `source.hash`.
 
 use clap::Parser;
+use sim::cli::read_model;
 use sim::evolution::{open_run_champion, RunFile, MAX_RUN_FILE_BYTES};
-use sim::export::{export_replay, ExportOptions, FPS_RANGE};
+use sim::export::{export_replay, export_rig_clip, ExportOptions, FPS_RANGE};
 use sim::files::read_bounded_to;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -27,6 +34,9 @@ struct Args {
     /// The .glb to write (default: the run file's name with .glb)
     #[arg(long, value_name = "FILE.glb")]
     out: Option<PathBuf>,
+    /// The model an imported creature came from: write the clip on its original rig
+    #[arg(long, value_name = "MODEL.glb")]
+    model: Option<PathBuf>,
     /// Clip frame rate: a number of frames per second, or `physics` for the physics rate
     #[arg(long, value_name = "N|physics", default_value = "physics", value_parser = parse_fps)]
     fps: Fps,
@@ -74,8 +84,15 @@ fn run(args: &Args) -> Result<(), String> {
         args.max_error_deg,
         opened.task.name(),
     );
-    let summary =
-        export_replay(&opened.task, &opened.replay.poses, &options).map_err(|e| e.to_string())?;
+    let summary = match &args.model {
+        Some(path) => {
+            let bytes = read_model(path)?;
+            export_rig_clip(&opened.task, &opened.replay.poses, &bytes, &options)
+                .map_err(|e| format!("{}: {e}", path.display()))?
+        }
+        None => export_replay(&opened.task, &opened.replay.poses, &options)
+            .map_err(|e| e.to_string())?,
+    };
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from(shown.trim_end_matches(".run.json")).with_extension("glb")
     });

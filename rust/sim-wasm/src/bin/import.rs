@@ -5,7 +5,7 @@
 //! [--merge-threshold X] [--density D] [--task-templates] [--raise PART]`
 //!
 //! Prints the report (bones, weighted bones, parts, joints, warnings). With
-//! `--task-templates` it also writes `NAME-stand`, `NAME-walk` and
+//! `--task-templates` it also writes `NAME-stand`, `NAME-stand-up`, `NAME-walk` and
 //! `NAME-raise` task files beside the creature. Exit code 1 when the model
 //! is refused (the message says why), 2 on a usage or file error.
 
@@ -31,7 +31,7 @@ struct Args {
     /// Body density, kg/m³
     #[arg(long, value_name = "D", default_value_t = ImportOptions::default().density_kg_m3)]
     density: f64,
-    /// Also write stand, walk and raise task templates beside the creature
+    /// Also write stand, stand-up (from lying), walk and raise task templates beside the creature
     #[arg(long)]
     task_templates: bool,
     /// The part the raise template lifts (default: the highest leaf part)

@@ -12,7 +12,7 @@ use super::motors::targets;
 use super::physics::{build, JointHandle, ANG_AXES};
 use crate::files::AngleScale;
 use crate::math::SplitMix64;
-use crate::math::{axis_angle, deg_to_rad, joint_angles};
+use crate::math::{deg_to_rad, joint_angles};
 use crate::model::{LoadedTask, Sensor, TaskModel};
 use crate::model::{JOINT_FIELDS, JOINT_POWER, JOINT_TORQUE, PART_FIELDS};
 use rapier3d::dynamics::RigidBodyHandle;
@@ -67,16 +67,7 @@ impl Episode {
         }
         let mut local = Vec::new();
         plan.poses_for(&initial, &mut local);
-        let lowest = plan.lowest_y(&local);
-        let s = &m.task.start;
-        let placement = Pose::from_parts(
-            Vector::new(
-                s.position[0] as f32,
-                s.position[1] as f32 - lowest + SPAWN_CLEARANCE_M,
-                s.position[2] as f32,
-            ),
-            axis_angle(Vector::Y, deg_to_rad(s.yaw_deg) as f32),
-        );
+        let placement = plan.start_placement(&local, &m.task.start, SPAWN_CLEARANCE_M);
         let built = build(&m, placement, &initial, &rest);
         let parts = built.bodies.len();
         let mut ep = Episode {

@@ -22,6 +22,7 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
+use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
     POSE_FLOATS,
@@ -149,14 +150,7 @@ impl Builder {
     ) -> json::Index<json::Accessor> {
         let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
         let (min, max) = if bounds {
-            let mut lo = vec![f32::INFINITY; per];
-            let mut hi = vec![f32::NEG_INFINITY; per];
-            for chunk in values.chunks_exact(per) {
-                for (k, &v) in chunk.iter().enumerate() {
-                    lo[k] = lo[k].min(v);
-                    hi[k] = hi[k].max(v);
-                }
-            }
+            let (lo, hi) = component_bounds(values, per);
             (Some(serde_json::json!(lo)), Some(serde_json::json!(hi)))
         } else {
             (None, None)
@@ -231,25 +225,22 @@ impl Builder {
     }
 }
 
-/// Writes a recording as a `.glb` with one animation clip.
-///
-/// `poses` holds `frames x parts.len() x 7` floats (frame 0 = the start),
-/// `frame_seconds` is the time between recorded frames (the physics step).
-pub fn export_animation(
-    parts: &[PartShape],
-    poses: &[f32],
+/// Refuses a recording or options no clip can be written from: no parts,
+/// not whole frames, a frame time outside (0, 1] s, a rate or tolerances
+/// out of range. Both writers (shapes and the original rig) check with it.
+pub(super) fn check_recording(
+    parts: usize,
+    floats: usize,
     frame_seconds: f64,
     options: &ExportOptions,
-) -> Result<ExportSummary, ExportError> {
-    if parts.is_empty() {
+) -> Result<(), ExportError> {
+    if parts == 0 {
         return Err(refuse("the creature has no parts"));
     }
-    let per_frame = parts.len() * POSE_FLOATS;
-    if poses.len() < 2 * per_frame || poses.len() % per_frame != 0 {
+    let per_frame = parts * POSE_FLOATS;
+    if floats < 2 * per_frame || floats % per_frame != 0 {
         return Err(refuse(format!(
-            "the recording has {} floats, not a whole number (at least 2) of frames of {} parts x 7",
-            poses.len(),
-            parts.len()
+            "the recording has {floats} floats, not a whole number (at least 2) of frames of {parts} parts x 7"
         )));
     }
     if !(frame_seconds.is_finite() && frame_seconds > 0.0 && frame_seconds <= 1.0) {
@@ -277,6 +268,21 @@ pub fn export_animation(
             options.max_rotation_error_deg
         )));
     }
+    Ok(())
+}
+
+/// Writes a recording as a `.glb` with one animation clip.
+///
+/// `poses` holds `frames x parts.len() x 7` floats (frame 0 = the start),
+/// `frame_seconds` is the time between recorded frames (the physics step).
+pub fn export_animation(
+    parts: &[PartShape],
+    poses: &[f32],
+    frame_seconds: f64,
+    options: &ExportOptions,
+) -> Result<ExportSummary, ExportError> {
+    check_recording(parts.len(), poses.len(), frame_seconds, options)?;
+    let per_frame = parts.len() * POSE_FLOATS;
     let frames = poses.len() / per_frame;
     let times = key_times(frames, frame_seconds, options.fps);
     let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
@@ -397,17 +403,7 @@ pub fn export_animation(
     });
     let json_text = json::serialize::to_vec(&b.root)
         .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
-    let glb = gltf::binary::Glb {
-        header: gltf::binary::Header {
-            magic: *b"glTF",
-            version: 2,
-            length: 0,
-        },
-        json: std::borrow::Cow::Owned(json_text),
-        bin: Some(std::borrow::Cow::Owned(b.bin)),
-    }
-    .to_vec()
-    .map_err(|e| refuse(format!("writing the GLB container failed: {e}")))?;
+    let glb = glb_file(json_text, b.bin)?;
     Ok(ExportSummary {
         glb,
         duration_s: *times.last().unwrap_or(&0.0),

@@ -1,11 +1,15 @@
 //! Results as files other tools open: a recorded episode as a glTF 2.0
 //! animation (`.glb`) that plays without the physics (Blender, game engines,
-//! three.js), with keyframe reduction to a stated error.
+//! three.js), with keyframe reduction to a stated error; for an imported
+//! creature, its original model with one more clip that drives its bones.
 
+mod glb_parts;
 mod gltf_animation;
 mod keyframes;
 mod part_meshes;
 mod replay_export;
+mod rig_clip;
+mod rig_pose;
 
 pub use gltf_animation::{
     export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
@@ -13,3 +17,4 @@ pub use gltf_animation::{
 };
 pub use keyframes::{ExportError, POSE_FLOATS};
 pub use replay_export::export_replay;
+pub use rig_clip::{export_rig_clip, model_hash};

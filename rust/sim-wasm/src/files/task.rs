@@ -280,6 +280,14 @@ pub struct StartDef {
     /// Heading about y, degrees (0 faces +x).
     #[serde(default)]
     pub yaw_deg: f64,
+    /// Tilt about the creature's side axis (z), degrees, applied before the
+    /// yaw: +90 lays it on its back (its front faces up), −90 on its front.
+    #[serde(default)]
+    pub pitch_deg: f64,
+    /// Tilt about the creature's forward axis (x), degrees, applied first:
+    /// ±90 lays it on a side.
+    #[serde(default)]
+    pub roll_deg: f64,
     /// Uniform noise (± degrees) added to every rest angle, drawn from the
     /// episode seed; 0 (the default) makes the start identical for every seed.
     #[serde(default)]
@@ -377,6 +385,8 @@ impl TaskDef {
             " m",
         )?;
         check::in_range("start.yaw_deg", self.start.yaw_deg, -360.0, 360.0, "°")?;
+        check::in_range("start.pitch_deg", self.start.pitch_deg, -180.0, 180.0, "°")?;
+        check::in_range("start.roll_deg", self.start.roll_deg, -180.0, 180.0, "°")?;
         check::in_range(
             "start.pose_noise_deg",
             self.start.pose_noise_deg,

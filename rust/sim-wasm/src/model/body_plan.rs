@@ -7,9 +7,9 @@
 //! `a` is `parent · frame1 · R(a) · frame2⁻¹` where `R` is
 //! [`rotation_from_joint_angles`](crate::math::rotation_from_joint_angles).
 
-use crate::files::{CreatureDef, JointKind, ShapeDef};
+use crate::files::{CreatureDef, JointKind, ShapeDef, StartDef};
 use crate::files::{Issue, LoadError};
-use crate::math::{basis_from_axes, deg_to_rad, euler_deg, rotation_from_joint_angles};
+use crate::math::{axis_angle, basis_from_axes, deg_to_rad, euler_deg, rotation_from_joint_angles};
 use rapier3d::math::{Pose, Rotation, Vector};
 
 /// A part's collision shape in its own frame (metres).
@@ -337,5 +337,34 @@ impl BodyPlan {
             .zip(poses)
             .map(|(p, pose)| p.shape.lowest_y(pose))
             .fold(f32::INFINITY, f32::min)
+    }
+
+    /// Where an episode puts the creature posed as `local` (creature frame):
+    /// tilted by the task start's roll (about x) then pitch (about z), turned
+    /// by its yaw (about y), its root at the start's x, z and its lowest
+    /// point `clearance_m` above the start's y. The lowest point is found
+    /// in the tilted pose (the yaw keeps heights); an untilted start keeps
+    /// the exact bits it always had.
+    pub fn start_placement(&self, local: &[Pose], start: &StartDef, clearance_m: f32) -> Pose {
+        let yaw = axis_angle(Vector::Y, deg_to_rad(start.yaw_deg) as f32);
+        let tilt = (start.pitch_deg != 0.0 || start.roll_deg != 0.0).then(|| {
+            axis_angle(Vector::Z, deg_to_rad(start.pitch_deg) as f32)
+                * axis_angle(Vector::X, deg_to_rad(start.roll_deg) as f32)
+        });
+        let (lowest, orientation) = match tilt {
+            None => (self.lowest_y(local), yaw),
+            Some(tilt) => {
+                let tilted: Vec<Pose> = local
+                    .iter()
+                    .map(|p| Pose::from_rotation(tilt) * *p)
+                    .collect();
+                (self.lowest_y(&tilted), yaw * tilt)
+            }
+        };
+        let p = start.position;
+        Pose::from_parts(
+            Vector::new(p[0] as f32, p[1] as f32 - lowest + clearance_m, p[2] as f32),
+            orientation,
+        )
     }
 }

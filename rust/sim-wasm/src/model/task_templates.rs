@@ -1,5 +1,6 @@
 //! Task templates for any creature (an imported one above all): *stand*
-//! (hold standing), *walk forward* and *raise a chosen part*, written as
+//! (hold standing), *stand up* (from lying), *walk forward* and *raise a
+//! chosen part*, written as
 //! ordinary task files from the creature's rest pose and size, so nobody has
 //! to hand-edit slot names or heights before evolving a new model.
 //!
@@ -19,6 +20,9 @@ use serde_json::json;
 pub enum TemplateKind {
     /// Hold standing: the root's height, for the whole episode.
     Stand,
+    /// Stand up from lying: the episode starts with the creature tilted
+    /// onto its front (a tall creature) or its back (a wide one).
+    StandUp,
     /// Walk forward (+x) in a lane, without falling.
     Walk,
     /// Raise one part (a hand, a leg) high, driving only the joints between
@@ -28,13 +32,18 @@ pub enum TemplateKind {
 
 impl TemplateKind {
     /// Every template, in the order the page lists them.
-    pub const ALL: [TemplateKind; 3] =
-        [TemplateKind::Stand, TemplateKind::Walk, TemplateKind::Raise];
+    pub const ALL: [TemplateKind; 4] = [
+        TemplateKind::Stand,
+        TemplateKind::StandUp,
+        TemplateKind::Walk,
+        TemplateKind::Raise,
+    ];
 
     /// The suffix of the task name (`figure-stand`).
     pub fn key(self) -> &'static str {
         match self {
             TemplateKind::Stand => "stand",
+            TemplateKind::StandUp => "stand-up",
             TemplateKind::Walk => "walk",
             TemplateKind::Raise => "raise",
         }
@@ -60,6 +69,8 @@ struct RestFigures {
     root_up_y: f64,
     /// Largest horizontal extent of the part centres plus their bounding radii, m.
     size_m: f64,
+    /// Height of the highest part top above the ground at rest, m.
+    height_m: f64,
     /// Each part's centre above the ground at rest, m.
     part_heights_m: Vec<f64>,
 }
@@ -75,8 +86,10 @@ fn rest_figures(creature: &CreatureDef, plan: &BodyPlan) -> RestFigures {
         .first()
         .map_or(1.0, |p| (p.rotation * Vector::Y).y as f64);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    let mut top = 0.0f64;
     for (p, def) in poses.iter().zip(&creature.parts) {
         let r = def.shape.bounding_radius();
+        top = top.max(p.translation.y as f64 - ground + r);
         for (k, c) in [p.translation.x as f64, p.translation.z as f64]
             .into_iter()
             .enumerate()
@@ -89,6 +102,7 @@ fn rest_figures(creature: &CreatureDef, plan: &BodyPlan) -> RestFigures {
         root_height_m: part_heights_m.first().copied().unwrap_or(0.0),
         root_up_y,
         size_m: (hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.05),
+        height_m: top,
         part_heights_m,
     }
 }
@@ -167,6 +181,46 @@ pub fn task_template(
                 ]
             }
         }),
+        TemplateKind::StandUp => {
+            // A creature taller than it is wide (a biped) lies on its front,
+            // face down (tilted -90 degrees about its side axis); a wide one
+            // (a spider, a quadruped) on its back, legs up (rolled 180).
+            let tall = f.height_m > f.size_m;
+            let (pitch, roll, lying) = if tall {
+                (-90, 0, "on its front (face down)")
+            } else {
+                (0, 180, "on its back (legs up)")
+            };
+            // Height alone would pay a creature lifted on its back: where
+            // the root's up axis is vertical at rest, only its upright share
+            // counts.
+            let (evaluator, pays) = if f.root_up_y >= 0.5 {
+                (
+                    format!("fitness += {root}.y * max(0, {root}.up_y) * time"),
+                    "height times how upright it is (its up axis' vertical part, 0 when tipped past horizontal)",
+                )
+            } else {
+                (format!("fitness += {root}.y * time"), "height")
+            };
+            json!({
+                "name": name,
+                "description": format!("Stand up from lying {lying}: fitness adds '{root}''s {pays} times the elapsed time, so getting up early pays most. The rest pose has '{root}' {:.2} m above the ground. Generated from the creature's rest pose and shape ({:.2} m tall, {:.2} m wide).", h, f.height_m, f.size_m),
+                "creature": creature.name,
+                "episode_seconds": 6,
+                "population": 60,
+                "evaluator": evaluator,
+                "sensors": [{"type": "walk"}, {"type": "up", "part": root}, {"type": "height", "part": root, "scale": mm(h.max(0.05))}, {"type": "joint_orientation", "scale": "limits"}],
+                "motor_mapping": "paper",
+                "start": {"pitch_deg": pitch, "roll_deg": roll},
+                "solved": {
+                    "description": format!("Stood up: for the last 2 s '{root}' stays at or above 80% of its rest height ({:.3} m) and as upright as at rest (up axis at least 85% as vertical).", mm(0.8 * h)),
+                    "all": [
+                        {"type": "hold_above", "slot": format!("{root}.y"), "value": mm(0.8 * h), "last_seconds": 2},
+                        {"type": "hold_above", "slot": format!("{root}.up_y"), "value": up, "last_seconds": 2}
+                    ]
+                }
+            })
+        }
         TemplateKind::Walk => {
             let lane = mm(f.size_m.max(0.5));
             let goal = mm(3.0 * f.size_m);
@@ -244,7 +298,7 @@ pub fn task_template(
     })
 }
 
-/// All three templates for `creature` (see [`task_template`]).
+/// All four templates for `creature` (see [`task_template`]).
 pub fn task_templates(
     creature: &CreatureDef,
     plan: &BodyPlan,

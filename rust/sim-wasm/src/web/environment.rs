@@ -10,7 +10,7 @@ use crate::evolution::{
     champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluation, Evaluator,
     Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
 };
-use crate::export::export_replay;
+use crate::export::{export_replay, export_rig_clip, ExportError, ExportOptions, ExportSummary};
 use crate::files::genome_list;
 use neat::Genome;
 use wasm_bindgen::prelude::*;
@@ -44,6 +44,24 @@ impl SimEnvironment {
             watch: None,
             replay: None,
         }
+    }
+
+    /// The last champion's replay written by `write` (either export), on
+    /// the task that scored the champion's generation, as `record` replays it.
+    fn export_with(
+        &mut self,
+        fps: f64,
+        max_error_mm: f64,
+        max_error_deg: f64,
+        write: impl FnOnce(&EvolutionTask, &[f32], &ExportOptions) -> Result<ExportSummary, ExportError>,
+    ) -> Result<Vec<u8>, JsError> {
+        let o = export_options(fps, max_error_mm, max_error_deg, self.evo.task().name());
+        let task = self
+            .replay_task
+            .clone()
+            .unwrap_or_else(|| self.evo.task().clone());
+        let replay = self.record()?;
+        Ok(write(&task, &replay.poses, &o).map_err(js)?.glb)
     }
 
     fn record(&mut self) -> Result<&Evaluation, JsError> {
@@ -442,13 +460,23 @@ impl SimEnvironment {
         max_error_mm: f64,
         max_error_deg: f64,
     ) -> Result<Vec<u8>, JsError> {
-        let o = export_options(fps, max_error_mm, max_error_deg, self.evo.task().name());
-        // The task that scored the champion's generation, as `record` replays it.
-        let task = self
-            .replay_task
-            .clone()
-            .unwrap_or_else(|| self.evo.task().clone());
-        let replay = self.record()?;
-        Ok(export_replay(&task, &replay.poses, &o).map_err(js)?.glb)
+        self.export_with(fps, max_error_mm, max_error_deg, export_replay)
+    }
+
+    /// For an imported creature: its original model (`model`, the bytes the
+    /// import panel read; its hash must match `source.hash`) with one more
+    /// clip that drives its bones with the last champion's replay (options
+    /// as `exportAnimation`).
+    #[wasm_bindgen(js_name = exportRigAnimation)]
+    pub fn export_rig_animation(
+        &mut self,
+        model: &[u8],
+        fps: f64,
+        max_error_mm: f64,
+        max_error_deg: f64,
+    ) -> Result<Vec<u8>, JsError> {
+        self.export_with(fps, max_error_mm, max_error_deg, |task, poses, o| {
+            export_rig_clip(task, poses, model, o)
+        })
     }
 }

@@ -10,7 +10,7 @@ use super::convert::seed_from_js;
 use crate::evolution::{
     builtin_names, open_genome, open_link, open_run_champion, OpenedLink, RunFile,
 };
-use crate::export::{export_replay, ExportOptions};
+use crate::export::{export_replay, export_rig_clip, ExportOptions};
 use crate::files::{FileRef, ShareLink};
 use wasm_bindgen::prelude::*;
 
@@ -263,5 +263,23 @@ impl SharedCreature {
                 .map_err(js)?
                 .glb,
         )
+    }
+
+    /// For an imported creature: the replay as one more clip on its original
+    /// model (`model`, whose hash must match `source.hash`; options as
+    /// `exportAnimation`).
+    #[wasm_bindgen(js_name = exportRigAnimation)]
+    pub fn export_rig_animation(
+        &self,
+        model: &[u8],
+        fps: f64,
+        max_error_mm: f64,
+        max_error_deg: f64,
+    ) -> Result<Vec<u8>, JsError> {
+        let o = export_options(fps, max_error_mm, max_error_deg, self.opened.task.name());
+        let (task, poses) = (&self.opened.task, &self.opened.replay.poses);
+        export_rig_clip(task, poses, model, &o)
+            .map(|s| s.glb)
+            .map_err(js)
     }
 }

@@ -10,6 +10,7 @@
 import type { SpeedMode } from '../../protocol/views';
 import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
+import type { ImportedModels } from '../imported-models';
 import type { SavedRun } from '../saved-runs';
 import type { CreatureTaskId, LoadedTaskFiles } from '../tasks';
 import type { FarmUrlOptions } from '../url-options';
@@ -55,6 +56,8 @@ export interface FarmContext {
   lint: LintClient | null;
   disposed: boolean;
   readonly draw: DrawScheduler;
+  /** The models the import panel read, for *Export animation* on an imported creature's rig. */
+  readonly models: ImportedModels;
   readonly signals: {
     /** An event of the selected environment (others only update the tabs). */
     readonly selectedEvent: Signal<EnvEvent>;

@@ -19,6 +19,7 @@ import type { PageDefinition } from '../../ui/page';
 import { LintClient } from '../../workers/lint-client';
 import { compiledModule } from '../../workers/wasm-module';
 import { EnvController, type EnvEvent, type EnvSettings } from '../env-controller';
+import { ImportedModels } from '../imported-models';
 import { droppedKind, MAX_RUN_FILE_BYTES, peekRunFile } from '../run-files';
 import type { SavedRun } from '../saved-runs';
 import { taskNeatDefaults } from '../neat-params';
@@ -80,6 +81,7 @@ function mount(container: HTMLElement): () => void {
     lint: null,
     disposed: false,
     draw: new DrawScheduler(),
+    models: new ImportedModels(),
     signals: {
       selectedEvent: new Signal<EnvEvent>(),
       selection: new Signal<SelectionChange>(),

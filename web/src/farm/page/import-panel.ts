@@ -5,7 +5,7 @@
  * original mesh, the report says what was built. Merge threshold, density
  * and joint-limit scale re-import on change; *Download creature file* saves
  * the creature; *Evolve* starts the selected environment on a task template
- * (stand, walk forward, raise a part). A refused file shows the importer's
+ * (stand, stand up from lying, walk forward, raise a part). A refused file shows the importer's
  * message and the page keeps working.
  *
  * The card's drop zone handles its own drops (preventDefault +
@@ -16,7 +16,8 @@ import { ImportPreview } from '../../scene/import-preview';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { ImportClient } from '../../workers/import-client';
-import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature } from '../imported-creature';
+import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature, type TaskTemplateFile } from '../imported-creature';
+import { creatureModelHash } from '../imported-models';
 import { setText, type FarmContext } from './context';
 
 function numberField(label: string, testid: string, value: number, min: number, max: number, step: number, title: string): { label: HTMLLabelElement; input: HTMLInputElement } {
@@ -100,13 +101,17 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     }
     if (mine !== serial || ctx.disposed) return;
     imported = c;
+    // *Export animation* on this creature writes its clip on this model.
+    const hash = creatureModelHash(c.creatureJson);
+    if (hash) ctx.models.add(hash, model);
     const r = c.report;
     note.dataset.state = 'ok';
     note.dataset.parts = String(r.parts);
     setText(note, `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`);
     warnings.replaceChildren(...r.warnings.map((w) => h('li', {}, w)));
     const chosenTemplate = templateSelect.value;
-    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind } }, `${t.kind === 'stand' ? 'Stand' : t.kind === 'walk' ? 'Walk forward' : `Raise ${c.raisePart}`} (${t.name})`)));
+    const label = (t: TaskTemplateFile): string => (t.kind === 'stand' ? 'Stand' : t.kind === 'stand-up' ? 'Stand up from lying' : t.kind === 'walk' ? 'Walk forward' : `Raise ${c.raisePart}`);
+    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind } }, `${label(t)} (${t.name})`)));
     if (chosenTemplate) templateSelect.value = chosenTemplate;
     raiseSelect.replaceChildren(...c.partNames.slice(1).map((p) => h('option', { attrs: { value: p } }, p)));
     raiseSelect.value = c.raisePart;

@@ -4,7 +4,10 @@
  * the link (`#/play?c=…`) to the clipboard and also shows it in a read-only
  * field with its length, for where the clipboard is refused; *Export
  * animation* downloads that champion's replay as `<task>-gen<N>.glb` at
- * the physics rate or 30 fps; *Download run* writes the whole run as
+ * the physics rate or 30 fps — for an imported creature whose model the
+ * import panel has read, `<task>-gen<N>-rig.glb`: the original model with
+ * the clip driving its bones (else the shapes, and the note says why);
+ * *Download run* writes the whole run as
  * `<task>-seed<S>-gen<N>.run.json` (the CLI's format, with the population
  * checkpoint), all three enabled once a generation is done. *Open run…*
  * picks a `.run.json` and continues it in the selected environment (as
@@ -14,6 +17,7 @@ import type { ExportFps } from '../../protocol/env';
 import { championFileStem, shareUrl } from '../../share/share-url';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
+import { creatureModelHash } from '../imported-models';
 import { runFileName } from '../run-files';
 import { setText, type FarmContext } from './context';
 
@@ -100,13 +104,18 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     const env = ctx.selected;
     if (!env) return;
     const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
+    // An imported creature: its clip goes on the original model when the
+    // import panel has read that model this session.
+    const hash = creatureModelHash(env.settings.files.creatureJson);
+    const model = hash ? ctx.models.get(hash) : undefined;
     exportBtn.disabled = true;
-    env.exportAnimation(fps).then(
+    env.exportAnimation(fps, model?.bytes).then(
       ({ value, generation }) => {
-        const name = `${championFileStem(env.settings.files.id, generation)}.glb`;
+        const name = `${championFileStem(env.settings.files.id, generation)}${model ? '-rig' : ''}.glb`;
         downloadFile(name, value, 'model/gltf-binary');
         note.dataset.state = 'ok';
-        setText(note, `Downloaded ${name} (${value.length} bytes).`);
+        const how = model ? ` on the rig of ${model.name}` : hash ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)' : '';
+        setText(note, `Downloaded ${name} (${value.length} bytes)${how}.`);
         update();
       },
       (err: unknown) => {

@@ -38,9 +38,10 @@ export function answerShare(env: SimEnvironment, init: EnvInit, post: Post, requ
   post({ type: 'env/share-result', envId: init.envId, requestId, payload, generation: lastEvaluated(env), error });
 }
 
-/** Answers `env/export` (the bytes are transferred). */
-export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps): void {
-  const { value: bytes, error } = attempt(() => env.exportAnimation(fps, EXPORT_TOLERANCE.mm, EXPORT_TOLERANCE.deg), new Uint8Array(0));
+/** Answers `env/export` (the bytes are transferred): on `model`'s rig when given, else the shapes. */
+export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps, model?: ArrayBuffer): void {
+  const { mm, deg } = EXPORT_TOLERANCE;
+  const { value: bytes, error } = attempt(() => (model ? env.exportRigAnimation(new Uint8Array(model), fps, mm, deg) : env.exportAnimation(fps, mm, deg)), new Uint8Array(0));
   post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), error }, [bytes.buffer]);
 }
 

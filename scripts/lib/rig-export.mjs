@@ -1,0 +1,33 @@
+// A champion to export, made on the WASM build in Node: `evolveHere` runs
+// generations of a `SimEnvironment` in this thread (tests/gltf-export.test.ts),
+// `evolveImportedStand` imports a model with the page's `importGltf` and
+// evolves its *stand* template (tests/gltf-rig-export.test.ts and `npm run
+// bench:rig-export`, which export it on the original rig with
+// `exportRigAnimation`). The caller has initialised the WASM module.
+
+/** Runs `generations` generations of `env`, evaluating every genome in this thread. */
+export function evolveHere(env, generations) {
+  for (let g = 0; g < generations; g += 1) {
+    env.beginGeneration();
+    const batch = env.evaluateRange(0, env.populationSize());
+    const fitness = batch.fitness;
+    const flags = batch.flags;
+    batch.free();
+    env.advance(fitness, flags, fitness.length * env.frames());
+  }
+  return env;
+}
+
+/**
+ * `wasm`: the module's exports ({ importGltf, SimEnvironment }); `bytes`: the
+ * model. Returns the environment (free it), the creature file (text and
+ * parsed), the importer's report, its stand template, the champion's
+ * recorded poses and the physics step.
+ */
+export function evolveImportedStand(wasm, bytes, fileName, { population, generations, seed }) {
+  const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName })));
+  const stand = (c.templates ?? []).find((t) => t.kind === 'stand');
+  if (!stand) throw new Error(`${fileName}: no stand template`);
+  const env = evolveHere(new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify({ population_size: population })), generations);
+  return { env, creatureJson: c.creature, creature: JSON.parse(c.creature), report: c.report, stand, poses: env.recordChampion(), dt: env.dtSeconds() };
+}
