@@ -1,7 +1,8 @@
 /**
  * Bring your own creature on the farm: a rigged glTF picked in the panel is
- * imported in a worker, its parts are reported and drawn, and *Evolve* on
- * the stand template runs a generation of it; bad files show the importer's
+ * imported in a worker, its parts are reported and drawn, *Evolve* on the
+ * stand template runs a generation of it and *Export animation* writes the
+ * clip on the model's own rig; bad files show the importer's
  * message and the page keeps working.
  */
 import { readFileSync } from 'node:fs';
@@ -42,6 +43,16 @@ test('an imported figure evolves the stand template', async ({ page }) => {
       return e?.generationsDone ?? 0;
     }, { timeout: 120_000 })
     .toBeGreaterThanOrEqual(1);
+
+  // Export animation on the imported creature: the clip on the model's own rig.
+  const glb = page.waitForEvent('download');
+  await page.getByTestId('farm-export').click();
+  const exported = await glb;
+  expect(exported.suggestedFilename()).toMatch(/^riggedfigure-stand-gen\d+-rig\.glb$/);
+  const bytes = readFileSync(await exported.path());
+  expect(bytes.subarray(0, 4).toString('latin1')).toBe('glTF');
+  expect(bytes.length).toBeGreaterThan(figure.length);
+  await expect(page.getByTestId('farm-share-note')).toHaveText(/on the rig of RiggedFigure\.glb/);
 });
 
 test('bad files show the importer message and the page keeps working', async ({ page }) => {

@@ -59,8 +59,8 @@ describe('glTF clip on the original rig', () => {
       expect(e.bones).toBe(report.parts);
       expect(e.samples).toBeGreaterThan(e.bones * 100);
       expect(e.deg).toBeLessThanOrEqual(within);
-      // Positions are not what the check is about, but they must follow too.
-      expect(e.mm).toBeLessThan(tolMm === 0 ? 0.1 : 20);
+      // Positions follow too (the reduction also bounds each bone's lever).
+      expect(e.mm).toBeLessThan(tolMm === 0 ? 0.1 : 1.5);
       if (tolMm === 0) {
         // The check sees a wrong rig: without the bind offsets it is far off.
         const noOffsets = { ...creature, parts: creature.parts.map((p) => (p.bone ? { ...p, bone: { ...p.bone, offset: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] } } } : p)) };

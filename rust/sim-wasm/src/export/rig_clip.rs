@@ -16,9 +16,14 @@
 //! Keys: sampled as the shapes writer samples (physics rate or `fps`), then
 //! reduced per channel. A bone's world rotation error is at most the sum of
 //! the local errors along its chain of followed bones, so each rotation
-//! channel gets the tolerance divided by the deepest chain; translations
-//! likewise, in file units. Every frame then stays within the tolerance of
-//! the replay's `body · offset` rotations.
+//! channel gets the tolerance divided by the deepest chain `D`: every frame
+//! stays within the rotation tolerance of the replay's `body · offset`. A
+//! world position error adds, along the chain, each translation error and
+//! each rotation error times its lever (the distance to the farthest
+//! followed bone below); translations get half the position tolerance over
+//! `D` (in the parent's units), rotations at most the other half over `D`
+//! divided by their lever, so positions stay within about the position
+//! tolerance too.
 
 use super::glb_parts::{component_bounds, glb_file};
 use super::gltf_animation::{check_recording, ExportOptions, ExportSummary};
@@ -234,7 +239,7 @@ pub fn export_rig_clip(
     }
 
     let depth = rig.bones.iter().map(|b| b.depth).max().unwrap_or(1) as f64;
-    let rot_tol = options.max_rotation_error_deg.to_radians() / depth;
+    let pos_share_m = options.max_position_error_m / (2.0 * depth);
     let mut app = Appender {
         gltf: &mut gltf,
         bin,
@@ -244,7 +249,11 @@ pub fn export_rig_clip(
     let mut channels = Vec::new();
     let mut keys_written = 0;
     for (b, bone) in rig.bones.iter().enumerate() {
-        let pos_tol = options.max_position_error_m / depth / (rig.unit_scale * bone.parent_scale);
+        let pos_tol = pos_share_m / (rig.unit_scale * bone.parent_scale);
+        let mut rot_tol = options.max_rotation_error_deg.to_radians() / depth;
+        if bone.lever_m > 0.0 {
+            rot_tol = rot_tol.min(pos_share_m / bone.lever_m);
+        }
         let keep_t = reduce(&times, &translations[b], pos_tol, lerp3, distance3);
         let keep_r = reduce(&times, &rotations[b], rot_tol, slerp, angle_between);
         for (keep, path) in [(&keep_t, "translation"), (&keep_r, "rotation")] {
