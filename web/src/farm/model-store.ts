@@ -1,10 +1,12 @@
 /**
  * The models the user imported in this page, by the FNV-1a hash their
  * creature files record (`source.hash`), so the 3D view can draw an
- * imported creature as its original mesh whenever an environment runs it:
- * after *Evolve*, and also for a saved run or a run file of that creature
- * once the model was imported again. Nothing is stored beyond the page's
- * life, and only the last few models are kept (each may be up to 64 MiB).
+ * imported creature as its original mesh whenever an environment runs it
+ * (after *Evolve*, and also for a saved run or a run file of that creature
+ * once the model was imported again), and *Export animation* can write its
+ * clip on the original rig (the creature file names the model, it does not
+ * carry it). Nothing is stored beyond the page's life, and only the last
+ * few models are kept (each may be up to 64 MiB).
  */
 
 /** Most models kept; the oldest goes first. */
@@ -40,5 +42,19 @@ export class ModelStore {
   /** Calls `fn` with the hash of every model put from now on. */
   listen(fn: (hash: string) => void): void {
     this.listeners.add(fn);
+  }
+}
+
+/** The `source.hash` of a creature file's text, or null for a creature not imported from a model. */
+export function creatureModelHash(creatureJson: string): string | null {
+  try {
+    const v: unknown = JSON.parse(creatureJson);
+    if (typeof v !== 'object' || v === null) return null;
+    const src = (v as { source?: unknown }).source;
+    if (typeof src !== 'object' || src === null) return null;
+    const hash = (src as { hash?: unknown }).hash;
+    return typeof hash === 'string' && /^[0-9a-f]{16}$/.test(hash) ? hash : null;
+  } catch {
+    return null;
   }
 }

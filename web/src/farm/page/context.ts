@@ -54,7 +54,7 @@ export interface FarmContext {
   selected: EnvController | null;
   module: WebAssembly.Module | null;
   lint: LintClient | null;
-  /** The models imported in this page (the 3D view draws their creatures as the model). */
+  /** The models imported in this page: the 3D view draws their creatures as the model, *Export animation* writes their clips on its rig. */
   readonly models: ModelStore;
   disposed: boolean;
   readonly draw: DrawScheduler;
