@@ -124,6 +124,21 @@ class Evolution:
             evolution._run = _core.Evolution.resume(run_file_text, checkpoint)
         return evolution
 
+    @classmethod
+    def from_champion(cls, task: Task, saved: str, seed: int, overrides: dict[str, Any] | str | None = None) -> Evolution:
+        """A new run on ``task`` whose first population is a saved champion plus
+        mutated copies of it (``npm run evolve -- --from``, the page's *Evolve
+        from this*): ``saved`` is the text of a run file, a genome file or a
+        share link. The task may be another one than the champion's (a
+        quadbot-stand champion goes on to quadbot-wave) as long as the input
+        and output counts fit; the error says what does not.
+        """
+        text = overrides if isinstance(overrides, str) else json.dumps(overrides) if overrides else ""
+        evolution = cls.__new__(cls)
+        evolution.task = task
+        evolution._run = _core.Evolution.from_champion(task, saved, seed, text)
+        return evolution
+
     def checkpoint(self) -> bytes:
         """The run as bytes (the playground's checkpoint format), for :meth:`resume`."""
         return self._run.checkpoint()

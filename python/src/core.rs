@@ -11,7 +11,7 @@
 //! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
 
 use neat::NeatConfig;
-use sim::cli::{load_task_arg, with_threads};
+use sim::cli::{champion_from_text, load_task_arg, with_threads};
 use sim::evolution::{
     champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluator, Evolution,
     EvolutionTask, RunFile, RunFiles, TaskError,
@@ -198,23 +198,52 @@ pub struct Run {
     wall_before: f64,
 }
 
+/// The task's NEAT config plus `overrides` (a JSON object; empty for none).
+fn config_with(task: &Task, overrides: &str) -> Result<NeatConfig, String> {
+    let mut cfg: NeatConfig = task.task.neat_config().clone();
+    if !overrides.trim().is_empty() {
+        cfg.apply_overrides_json(overrides)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(cfg)
+}
+
 impl Run {
     /// A new run of `task` seeded `seed`, with the task's NEAT config plus
     /// `overrides` (a JSON object; empty for none).
     pub fn new(task: &Task, seed: u64, overrides: &str) -> Result<Run, String> {
-        let mut cfg: NeatConfig = task.task.neat_config().clone();
-        if !overrides.trim().is_empty() {
-            cfg.apply_overrides_json(overrides)
-                .map_err(|e| e.to_string())?;
-        }
+        let cfg = config_with(task, overrides)?;
         let evo =
             Evolution::with_config(task.task.clone(), cfg, seed).map_err(|e| e.to_string())?;
-        Ok(Run {
+        Ok(Run::starting(evo, overrides))
+    }
+
+    /// A run that starts here (no history before it).
+    fn starting(evo: Evolution, overrides: &str) -> Run {
+        Run {
             evo,
             walls: Vec::new(),
             overrides: overrides.to_string(),
             wall_before: 0.0,
-        })
+        }
+    }
+
+    /// A new run of `task` whose first population is a saved champion plus
+    /// mutated copies of it (`evolve --from`, the page's *Evolve from
+    /// this*): `saved` is a run file's, a genome file's or a share link's
+    /// text; the task may be another one than the champion's as long as the
+    /// input and output counts fit (the error says what does not).
+    pub fn from_champion(
+        task: &Task,
+        saved: &str,
+        seed: u64,
+        overrides: &str,
+    ) -> Result<Run, String> {
+        let champion = champion_from_text(saved, "the saved champion")?;
+        let cfg = config_with(task, overrides)?;
+        let evo = Evolution::from_champion(task.task.clone(), cfg, &champion.genome, seed)
+            .map_err(|e| e.to_string())?;
+        Ok(Run::starting(evo, overrides))
     }
 
     /// The run as checkpoint bytes (the playground's `CFSE` format): seed,

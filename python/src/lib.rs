@@ -176,6 +176,21 @@ impl Evolution {
             .map_err(err)
     }
 
+    /// A new run on `task` whose first population is a saved champion (a
+    /// run file's, genome file's or share link's text) plus mutated copies.
+    #[staticmethod]
+    #[pyo3(signature = (task, saved, seed, overrides_json = ""))]
+    fn from_champion(
+        task: &Bound<'_, Task>,
+        saved: &str,
+        seed: u64,
+        overrides_json: &str,
+    ) -> PyResult<Evolution> {
+        core::Run::from_champion(&task.get().inner, saved, seed, overrides_json)
+            .map(|inner| Evolution { inner })
+            .map_err(err)
+    }
+
     /// Continues a run from `checkpoint()`'s bytes on the same task.
     #[staticmethod]
     fn resume(task: &Bound<'_, Task>, checkpoint: &[u8]) -> PyResult<Evolution> {

@@ -141,3 +141,24 @@ def test_a_share_link_opens_with_the_stored_fitness(quadbot: Task) -> None:
     evo.step()
     link = evo.share_link()
     assert 0 < len(link) < 4000 and link.isascii() and "=" not in link
+
+
+def test_a_champion_seeds_a_run_on_another_task(quadbot: Task) -> None:
+    stand = Evolution(quadbot, 3, SMALL)
+    for _ in range(2):
+        stand.step()
+    wave = Task.load("quadbot-wave")
+    seeded = Evolution.from_champion(wave, stand.run_file_json(), 4, SMALL)
+    assert seeded.task.name == "quadbot-wave" and seeded.generation == 0 and seeded.population_size == 8
+    # The same start from the same text and seed; a share link seeds too.
+    assert Evolution.from_champion(wave, stand.run_file_json(), 4, SMALL).genomes() == seeded.genomes()
+    assert Evolution.from_champion(wave, stand.share_link(), 4, SMALL).population_size == 8
+    # The first genome is the champion unchanged, the others mutated copies.
+    champion = seeded.genomes(0, 1)
+    assert seeded.genomes(1, 2) != champion
+    own = evaluate(wave, champion, seeded.evaluation_seed).fitness[0]
+    assert seeded.step()["neat"]["best_fitness"] >= own
+    with pytest.raises(CreatureFarmError, match="inputs"):
+        Evolution.from_champion(Task.load("humanoid-arm"), stand.run_file_json(), 4)
+    with pytest.raises(CreatureFarmError, match="the saved champion"):
+        Evolution.from_champion(wave, "{not a file", 4)

@@ -42,15 +42,27 @@ pub fn champion_from_link(text: &str) -> Result<SavedChampion, String> {
 /// genome file, or a file holding a share link.
 pub fn champion_from_file(path: &Path) -> Result<SavedChampion, String> {
     let text = read_bounded_to(path, MAX_RUN_FILE_BYTES).map_err(|e| e.to_string())?;
-    let shown = path.display().to_string();
-    if !text.trim_start().starts_with('{') {
-        return champion_from_link(&text).map_err(|e| format!("{shown}: {e}"));
+    champion_from_text(&text, &path.display().to_string())
+}
+
+/// The champion in a text that is a run file, a genome file or a share link
+/// (what [`champion_from_file`] reads; Python's `Evolution.from_champion`
+/// takes the text). `shown` names it in messages.
+pub fn champion_from_text(text: &str, shown: &str) -> Result<SavedChampion, String> {
+    if text.len() > MAX_RUN_FILE_BYTES {
+        return Err(format!(
+            "{shown}: {} bytes, more than the {MAX_RUN_FILE_BYTES} read",
+            text.len()
+        ));
     }
-    let format = serde_json::from_str::<serde_json::Value>(&text)
+    if !text.trim_start().starts_with('{') {
+        return champion_from_link(text).map_err(|e| format!("{shown}: {e}"));
+    }
+    let format = serde_json::from_str::<serde_json::Value>(text)
         .ok()
         .and_then(|v| v.get("format").and_then(|f| f.as_str()).map(str::to_string));
     if format.as_deref() == Some(RUN_FORMAT) {
-        let run = RunFile::from_json(&text, &shown).map_err(|e| e.to_string())?;
+        let run = RunFile::from_json(text, shown).map_err(|e| e.to_string())?;
         return Ok(SavedChampion {
             origin: format!(
                 "the champion of run file {shown} (generation {}, fitness {:.3})",
@@ -59,7 +71,7 @@ pub fn champion_from_file(path: &Path) -> Result<SavedChampion, String> {
             genome: run.champion.genome.0,
         });
     }
-    let genome = Genome::from_json(&text).map_err(|e| format!("{shown}: {e}"))?;
+    let genome = Genome::from_json(text).map_err(|e| format!("{shown}: {e}"))?;
     Ok(SavedChampion {
         genome,
         origin: format!("the genome file {shown}"),

@@ -14,7 +14,7 @@ mod summaries;
 mod tasks;
 
 pub use args::{with_threads, MappingArg};
-pub use champions::{champion_from_file, champion_from_link, SavedChampion};
+pub use champions::{champion_from_file, champion_from_link, champion_from_text, SavedChampion};
 pub use fuzz::{mutate, run_target, MemoryProbe, Target, TargetReport};
 pub use models::{read_model, read_models, shared_models_dir};
 pub use progress::progress_bar;
