@@ -1,0 +1,52 @@
+/**
+ * *Export on its model…* in the shared creature view (issue 10 §5): a share
+ * link of an imported creature carries its creature file but not its model,
+ * so the view asks for the model file and writes the clip on that model's
+ * own rig. The link is the fixture `figure-stand.embedded.link` (RiggedFigure
+ * imported with its templates, its stand champion after 30 generations).
+ * Picking RiggedFigure.glb downloads `<task>-gen<N>-rig.glb`: the original
+ * model (its skins and nodes) plus one more clip. Picking another model is
+ * refused with the reason, and the view keeps working.
+ * (`tests/gltf-rig-export.test.ts` validates such files with the Khronos
+ * validator and checks the bones' world rotations.)
+ */
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import type { PlayHooks } from '../web/src/play/play-hooks';
+import { expect, test } from './fixtures';
+
+const MODELS = join(import.meta.dirname, '..', '..', 'shared', 'models');
+const LINK = readFileSync(join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', 'figure-stand.embedded.link'), 'utf8').trim();
+
+/** The JSON chunk of a GLB file. */
+function glbJson(bytes: Buffer): { nodes: unknown[]; skins?: unknown[]; animations?: Array<{ name?: string }> } {
+  expect(bytes.readUInt32LE(0)).toBe(0x46546c67); // "glTF"
+  const length = bytes.readUInt32LE(12);
+  expect(bytes.readUInt32LE(16)).toBe(0x4e4f534a); // "JSON"
+  return JSON.parse(bytes.subarray(20, 20 + length).toString('utf8')) as ReturnType<typeof glbJson>;
+}
+
+test('a shared imported creature exports its clip on the model the user picks', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto(`./#/play?c=${LINK}`);
+  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
+  await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
+
+  const model = readFileSync(join(MODELS, 'RiggedFigure.glb'));
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: model }),
+  ]);
+  expect(download.suggestedFilename()).toMatch(/^figure-stand-gen29-rig\.glb$/);
+  await expect(page.getByTestId('play-action-note')).toHaveText(/on the rig of RiggedFigure\.glb/);
+  const original = glbJson(model);
+  const exported = glbJson(readFileSync(await download.path()));
+  expect(exported.nodes.length).toBe(original.nodes.length);
+  expect(exported.skins?.length).toBe(original.skins?.length);
+  expect(exported.animations?.length).toBe((original.animations?.length ?? 0) + 1);
+
+  // Another model is not this creature's: refused, and said.
+  await page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(join(MODELS, 'RiggedSimple.glb')) });
+  await expect(page.getByTestId('play-action-note')).toHaveText(/Export failed: .*this model \(15104 bytes, hash [0-9a-f]{16}\) is not the one the creature 'figure' was imported from \('RiggedFigure\.glb'/);
+  await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
+});
