@@ -71,7 +71,7 @@ fn a_motor_at_its_torque_limit_does_work_equal_to_the_energy_it_gives() {
 }
 
 #[test]
-fn since_contact_counts_seconds_off_the_ground() {
+fn since_contact_and_contact_seconds_count_seconds_off_and_on_the_ground() {
     let t = scene(
         &pendulum("", support::MOTOR),
         &task("pendulum", r#"[{"type": "walk"}]"#, ""),
@@ -89,6 +89,14 @@ fn since_contact_counts_seconds_off_the_ground() {
     // The arm never touched: the clock runs from the start, 60 frames.
     let expected = 60.0 * f64::from(t.dt());
     assert!((slots[slot(&t, "arm.since_contact")] - expected).abs() < 1e-5);
+    // The other half of the clock: the arm was never down, the base has been
+    // down since it landed (within the first frames).
+    assert_eq!(slots[slot(&t, "arm.contact_seconds")], 0.0);
+    let planted = slots[slot(&t, "base.contact_seconds")];
+    assert!(
+        planted > expected - 0.1 && planted <= expected + 1e-5,
+        "{planted} s"
+    );
 }
 
 #[test]

@@ -67,6 +67,7 @@ fn slot_names_cover_parts_joints_contacts_and_inputs() {
         "body.fwd_x",
         "shin_fr.contact",
         "shin_fr.since_contact",
+        "shin_fr.contact_seconds",
         "knee_bl.angle_x",
         "knee_bl.torque_x",
         "knee_bl.power_z",
@@ -74,7 +75,7 @@ fn slot_names_cover_parts_joints_contacts_and_inputs() {
     ] {
         assert!(t.slot_index(n).is_some(), "missing slot {n}");
     }
-    assert_eq!(names.len(), 5 + 9 * 14 + 8 * 9 + 1);
+    assert_eq!(names.len(), 5 + 9 * 15 + 8 * 9 + 1);
     assert!(t.slot_index("input_1").is_none());
 }
 

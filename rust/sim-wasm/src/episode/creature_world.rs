@@ -42,6 +42,8 @@ pub struct Episode {
     contacts: Vec<bool>,
     /// Per part: the last frame it touched the world (0 before any touch).
     last_touch_frame: Vec<u32>,
+    /// Per part, the last frame it was off the world (0 before any).
+    last_air_frame: Vec<u32>,
     /// The no-free-energy check (see `energy_audit.rs`).
     audit: EnergyAudit,
 }
@@ -83,6 +85,7 @@ impl Episode {
             // Before the first step there are no contacts (see `physics::build`).
             contacts: vec![false; parts],
             last_touch_frame: vec![0; parts],
+            last_air_frame: vec![0; parts],
             audit: EnergyAudit::new(0.0, 0.0, 0.0, 0.0),
         };
         // The energy scale is the weight at the task's gravity, but at least
@@ -178,6 +181,16 @@ impl Episode {
     /// before its first touch, since the episode start).
     pub fn since_contact(&self, i: usize) -> f32 {
         let last = self.last_touch_frame.get(i).copied().unwrap_or(0);
+        self.frame.saturating_sub(last) as f32 * self.task.dt
+    }
+
+    /// Seconds part `i` has touched the world without a break (0 while it
+    /// is off it; touching from the start counts from the episode start).
+    pub fn contact_seconds(&self, i: usize) -> f32 {
+        if !self.part_contact(i) {
+            return 0.0;
+        }
+        let last = self.last_air_frame.get(i).copied().unwrap_or(0);
         self.frame.saturating_sub(last) as f32 * self.task.dt
     }
 
@@ -416,6 +429,8 @@ impl Episode {
             self.contacts[i] = touch;
             if touch {
                 self.last_touch_frame[i] = self.frame;
+            } else {
+                self.last_air_frame[i] = self.frame;
             }
         }
     }
@@ -528,6 +543,7 @@ impl Episode {
                 fwd.z,
                 contact,
                 self.since_contact(i),
+                self.contact_seconds(i),
             ];
             debug_assert_eq!(vals.len(), PART_FIELDS.len());
             for (k, val) in vals.iter().enumerate() {

@@ -4,7 +4,8 @@
 //! `frame_effort` (J); then per part in creature order `<part>.x .y .z`
 //! (centre, m), `.vx .vy .vz` (m/s), `.up_x .up_y .up_z` (the part's local +y
 //! in the world), `.fwd_x .fwd_y .fwd_z` (local +x in the world), `.contact`
-//! (1 touching the world, else 0) and `.since_contact` (s); then per joint
+//! (1 touching the world, else 0), `.since_contact` (s) and
+//! `.contact_seconds` (s); then per joint
 //! `<joint>.angle_x .angle_y .angle_z` (radians, Rapier's convention),
 //! `.torque_x .torque_y .torque_z` (N·m) and `.power_x .power_y .power_z` (W);
 //! then `input_0 …` (the network inputs, as the sensors read them this frame).
@@ -27,6 +28,11 @@
 //!   (0 while it touches). Before its first touch the clock runs from the
 //!   episode start, as if it had touched at t = 0, so the value is always a
 //!   plain, growing duration (the `contact` slot says whether it ever did).
+//! - `<part>.contact_seconds`: the other half of that clock: seconds the part
+//!   has touched the world without a break (0 while it is off it; a part
+//!   touching from the start counts from t = 0). A foot planted for long
+//!   while the others step shows here: what a walk's evaluator or criterion
+//!   needs to rule out dragging a leg.
 
 /// Slots before the per-part block.
 pub const GLOBAL_SLOTS: [&str; 5] = ["time", "dt", "frame", "effort", "frame_effort"];
@@ -35,7 +41,7 @@ pub const EFFORT_SLOT: usize = 3;
 /// Index of the `frame_effort` slot (J this frame).
 pub const FRAME_EFFORT_SLOT: usize = 4;
 /// Fields of each part, in slot order.
-pub const PART_FIELDS: [&str; 14] = [
+pub const PART_FIELDS: [&str; 15] = [
     "x",
     "y",
     "z",
@@ -50,6 +56,7 @@ pub const PART_FIELDS: [&str; 14] = [
     "fwd_z",
     "contact",
     "since_contact",
+    "contact_seconds",
 ];
 /// Fields of each joint, in slot order: angles (rad), motor torques (N·m),
 /// motor powers (W), each per joint axis x, y, z.
