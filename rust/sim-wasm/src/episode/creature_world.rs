@@ -6,6 +6,7 @@
 //! stops stepping and the caller gives it the worst fitness.
 
 use super::broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
+use super::contact_clock::ContactClock;
 use super::energy_audit::{mechanical_energy_j, EnergyAudit, STANDARD_GRAVITY_M_S2};
 use super::motor_effort::{joint_spin, pd_torque, solved_torque, MotorEffort};
 use super::motors::targets;
@@ -37,13 +38,8 @@ pub struct Episode {
     broken: Option<Broken>,
     /// Motor targets, torques, powers and effort (see `motor_effort.rs`).
     effort: MotorEffort,
-    /// Per part: whether it touches the world after the last step (read
-    /// once per step: the sensors, slots and gait all see the same value).
-    contacts: Vec<bool>,
-    /// Per part: the last frame it touched the world (0 before any touch).
-    last_touch_frame: Vec<u32>,
-    /// Per part, the last frame it was off the world (0 before any).
-    last_air_frame: Vec<u32>,
+    /// Which parts touch the world after the last step, and since when.
+    contacts: ContactClock,
     /// The no-free-energy check (see `energy_audit.rs`).
     audit: EnergyAudit,
 }
@@ -83,9 +79,7 @@ impl Episode {
             broken: None,
             effort: MotorEffort::new(&rest),
             // Before the first step there are no contacts (see `physics::build`).
-            contacts: vec![false; parts],
-            last_touch_frame: vec![0; parts],
-            last_air_frame: vec![0; parts],
+            contacts: ContactClock::new(parts),
             audit: EnergyAudit::new(0.0, 0.0, 0.0, 0.0),
         };
         // The energy scale is the weight at the task's gravity, but at least
@@ -174,24 +168,19 @@ impl Episode {
 
     /// Whether part `i` touches world geometry (ground or objects) now.
     pub fn part_contact(&self, i: usize) -> bool {
-        self.contacts.get(i).copied().unwrap_or(false)
+        self.contacts.touching(i)
     }
 
     /// Seconds since part `i` last touched the world (0 while it touches;
     /// before its first touch, since the episode start).
     pub fn since_contact(&self, i: usize) -> f32 {
-        let last = self.last_touch_frame.get(i).copied().unwrap_or(0);
-        self.frame.saturating_sub(last) as f32 * self.task.dt
+        self.contacts.frames_since_contact(i, self.frame) as f32 * self.task.dt
     }
 
     /// Seconds part `i` has touched the world without a break (0 while it
     /// is off it; touching from the start counts from the episode start).
     pub fn contact_seconds(&self, i: usize) -> f32 {
-        if !self.part_contact(i) {
-            return 0.0;
-        }
-        let last = self.last_air_frame.get(i).copied().unwrap_or(0);
-        self.frame.saturating_sub(last) as f32 * self.task.dt
+        self.contacts.frames_in_contact(i, self.frame) as f32 * self.task.dt
     }
 
     /// Effort so far (J): Σ |torque · angular velocity| · dt over joints and frames.
@@ -424,15 +413,10 @@ impl Episode {
             self.effort.power[j] = [0, 1, 2].map(|i| torque[i] * 0.5 * (before[i] + after[i]));
         }
         self.effort.settle(self.task.dt);
-        for i in 0..self.contacts.len() {
-            let touch = self.touches_world(i);
-            self.contacts[i] = touch;
-            if touch {
-                self.last_touch_frame[i] = self.frame;
-            } else {
-                self.last_air_frame[i] = self.frame;
-            }
-        }
+        // Taken out while the narrow phase is read through `self` (an empty clock allocates nothing).
+        let mut contacts = std::mem::replace(&mut self.contacts, ContactClock::new(0));
+        contacts.record(self.frame, |i| self.touches_world(i));
+        self.contacts = contacts;
     }
 
     /// Advances one physics step (no-op once broken), then checks for explosions.

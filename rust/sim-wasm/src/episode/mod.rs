@@ -6,6 +6,7 @@
 
 mod brain;
 mod broken;
+mod contact_clock;
 mod creature_world;
 mod energy_audit;
 mod episode_run;
