@@ -1,7 +1,8 @@
 /**
  * The render worker's guards for the skinned view's messages: a model comes
  * with a binding whose sizes are bounded and numbers finite, or both are
- * null; the probe's answer and the statistics' skin fields are checked.
+ * null; the probe's answer and the statistics' skin fields are checked; a
+ * replay holds only a frame it has.
  */
 import { describe, expect, it } from 'vitest';
 import { MAX_MODEL_BYTES } from '../web/src/protocol/import';
@@ -46,5 +47,18 @@ describe('render → main skin fields', () => {
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: null })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: [0, 0, 0, 0, 0, 0, 1], bone: [0, 1, 0, 0, 0, 0, 1], vertex: null }] })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: 'x', bone: null, vertex: null }] })).toBe(false);
+  });
+});
+
+describe('replay message', () => {
+  const replay = { type: 'render/replay', poses: new Float32Array(3 * 2 * 7), frameCount: 3, partCount: 2, dtSeconds: 1 / 60, species: 0 };
+  it('plays, or holds a recorded frame', () => {
+    expect(isMainToRender(replay)).toBe(true);
+    expect(isMainToRender({ ...replay, holdFrame: 0 })).toBe(true);
+    expect(isMainToRender({ ...replay, holdFrame: 2 })).toBe(true);
+    expect(isMainToRender({ ...replay, holdFrame: 3 })).toBe(false);
+    expect(isMainToRender({ ...replay, holdFrame: -1 })).toBe(false);
+    expect(isMainToRender({ ...replay, holdFrame: 1.5 })).toBe(false);
+    expect(isMainToRender({ ...replay, holdFrame: null })).toBe(false);
   });
 });

@@ -36,6 +36,8 @@ export class KinematicView {
   private raf = 0;
   private last = 0;
   private disposed = false;
+  /** Clip seconds the clip is held at (a still), null while it plays. */
+  private heldAt: number | null = null;
   /** Frames drawn (the tests read that it plays). */
   framesDrawn = 0;
 
@@ -85,7 +87,13 @@ export class KinematicView {
 
   /** Seconds into the clip now. */
   get time(): number {
-    return this.mixer.time % Math.max(1e-9, this.clip.duration);
+    return this.heldAt ?? this.mixer.time % Math.max(1e-9, this.clip.duration);
+  }
+
+  /** Stops the clip at `t` seconds (bounded by the clip) and keeps it there. */
+  hold(t: number): void {
+    this.heldAt = Math.min(Math.max(0, t), this.clip.duration);
+    this.mixer.setTime(this.heldAt);
   }
 
   get duration(): number {
@@ -144,7 +152,7 @@ export class KinematicView {
 
   private tick(now: number): void {
     if (this.disposed) return;
-    this.mixer.update(Math.min(0.1, (now - this.last) / 1000));
+    if (this.heldAt === null) this.mixer.update(Math.min(0.1, (now - this.last) / 1000));
     this.last = now;
     if (this.renderer) {
       this.renderer.render(this.scene, this.camera);

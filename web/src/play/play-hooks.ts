@@ -22,8 +22,12 @@ export interface KinematicHooks {
 export interface PlayHooks {
   state: PlayState;
   readonly scene: SceneStats | null;
-  /** Physics replay frames shown so far (the 3D view's replay clock moves). */
+  /** Physics replay frames shown so far (the 3D view's replay clock moves; 1 when held). */
   physicsFrames: number;
+  /** The recorded frame the 3D view last reported showing (-1 until it shows one). */
+  shownFrame: number;
+  /** The frame `t=` holds both replays at, null while they play. */
+  heldFrame: number | null;
   /** Seconds per physics frame of the replay (0 until shown). */
   dtSeconds: number;
   /** `'loading'`, `'shown'`, or the reason the kinematic replay is missing. */
@@ -53,6 +57,8 @@ export function playHooks(src: PlaySources): PlayHooks & { remove(): void } {
   const hooks = {
     state: 'loading' as PlayState,
     physicsFrames: 0,
+    shownFrame: -1,
+    heldFrame: null as number | null,
     dtSeconds: 0,
     kinematicState: 'loading',
     get scene() {

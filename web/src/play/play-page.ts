@@ -12,6 +12,13 @@
  * (bad base64, truncated, wrong version, a genome that does not fit, a
  * decompression bomb…) is said in the page with Rust's message; nothing
  * else is affected.
+ *
+ * `&t=<seconds>` (with `c=` or `src=`; 0 to 600, `share/share-url.ts`) holds
+ * both replays at that episode time instead of playing them: the recorded
+ * frame nearest to it (frame i is the state after i physics steps), with the
+ * camera framed on the first frame as when it plays, and the captions say
+ * which frame. A time past the episode's last frame is a problem, not a
+ * clamp. `npm run stills` takes its pictures this way.
  */
 import type { ExportFps } from '../protocol/env';
 import { MAX_MODEL_BYTES } from '../protocol/import';
@@ -26,11 +33,17 @@ import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../farm/part-shapes';
+import { frameAtSeconds } from '../farm/replay';
 import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../farm/tasks';
 import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayState } from './play-hooks';
 
 const message = (err: unknown): string => (err instanceof Error ? err.message : String(err));
+/** Seconds as captions show them (ms precision, no trailing zeros). */
+const seconds = (s: number): string => String(Number(s.toFixed(3)));
+/** The caption's note on a held replay ('' while it plays). */
+const heldText = (v: SharedView, held: number | null): string =>
+  held === null ? '' : ` · held at ${seconds(held * v.dtSeconds)} s (frame ${held}, of ${v.replay.frameCount} recorded)`;
 
 function mount(container: HTMLElement): () => void {
   let disposed = false;
@@ -104,9 +117,10 @@ function mount(container: HTMLElement): () => void {
   /**
    * `payload`: the share link's, for *Evolve from this* (null for a fetched
    * file); `embeddedCreature`: the link carries its own creature file (an
-   * imported creature), whose model it does not carry.
+   * imported creature), whose model it does not carry; `held`: the frame
+   * both replays are held at (null: they play).
    */
-  async function show(v: SharedView, payload: string | null, embeddedCreature = false): Promise<void> {
+  async function show(v: SharedView, payload: string | null, embeddedCreature: boolean, held: number | null): Promise<void> {
     task.textContent = v.taskName;
     generation.textContent = String(v.generation);
     stored.textContent = String(v.storedFitness);
@@ -141,16 +155,21 @@ function mount(container: HTMLElement): () => void {
     s.setBudget('turbo');
     replay = v.replay;
     hooks.dtSeconds = v.dtSeconds;
-    s.onReplayFrame = () => (hooks.physicsFrames += 1);
-    s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0 });
-    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · physics replay (Rapier, recomputed here)`;
+    hooks.heldFrame = held;
+    s.onReplayFrame = (frame) => {
+      hooks.physicsFrames += 1;
+      hooks.shownFrame = frame;
+    };
+    const hold = held === null ? {} : { holdFrame: held };
+    s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0, ...hold });
+    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · physics replay (Rapier, recomputed here)${heldText(v, held)}`;
     if (embeddedCreature) {
       // The farm draws an imported creature as its mesh only with the model the user imported there.
       skinNote.hidden = false;
       skinNote.textContent = 'Drawn as bodies: this link carries the creature file but not the model it was imported from, so the original mesh cannot be shown here.';
     }
     setState('shown');
-    void showKinematic(v);
+    void showKinematic(v, held);
 
     const stem = championFileStem(v.taskName, v.generation);
     downloadBtn.addEventListener('click', () => {
@@ -197,7 +216,7 @@ function mount(container: HTMLElement): () => void {
   }
 
   /** The exported clip played without physics beside the physics replay (issue 9 §4). */
-  async function showKinematic(v: SharedView): Promise<void> {
+  async function showKinematic(v: SharedView, held: number | null): Promise<void> {
     kinematicCard.hidden = false;
     const say = (text: string, state: string): void => {
       kinematicCaption.textContent = text;
@@ -214,8 +233,9 @@ function mount(container: HTMLElement): () => void {
         return;
       }
       kinematic = k;
+      if (held !== null) k.hold(held * v.dtSeconds);
       const drawn = k.drawing ? '' : ' (not drawn: this browser gives no WebGL here)';
-      say(`${v.taskName} · kinematic replay: the exported .glb clip (${bytes.length} bytes), keyframes only, no physics${drawn}`, 'shown');
+      say(`${v.taskName} · kinematic replay: the exported .glb clip (${bytes.length} bytes), keyframes only, no physics${heldText(v, held)}${drawn}`, 'shown');
     } catch (err) {
       say(`The kinematic replay could not be shown: ${message(err)}`, message(err));
     }
@@ -245,7 +265,7 @@ function mount(container: HTMLElement): () => void {
     } catch (err) {
       return fail(`This link cannot be opened: ${message(err)}`);
     }
-    if (!disposed) await showOrFail(opened, payload, description.creatureBuiltin === null);
+    if (!disposed) await showOrFail(opened, payload, description.creatureBuiltin === null, request.kind === 'link' ? request.at : null);
   }
 
   /** `#/play?src=`: a run file opens its champion; a genome file needs `task=` (and takes `seed=`). */
@@ -279,12 +299,21 @@ function mount(container: HTMLElement): () => void {
         return fail(`This genome file cannot be replayed on ${task}: ${message(err)}`);
       }
     }
-    if (!disposed) await showOrFail(opened, null);
+    if (!disposed) await showOrFail(opened, null, false, request.kind === 'file' ? request.at : null);
   }
 
-  async function showOrFail(opened: SharedView, payload: string | null, embeddedCreature = false): Promise<void> {
+  /** `at`: the `t=` to hold at (null: play); past the episode's end it is a problem. */
+  async function showOrFail(opened: SharedView, payload: string | null, embeddedCreature: boolean, at: number | null): Promise<void> {
+    let held: number | null = null;
+    if (at !== null) {
+      held = frameAtSeconds(at, opened.replay.frameCount, opened.dtSeconds);
+      if (held === null) {
+        const last = Math.max(0, opened.replay.frameCount - 1);
+        return fail(`t=${at} is past the end of this episode: its last frame is at ${seconds(last * opened.dtSeconds)} s (frame ${last}; ${opened.dtSeconds.toPrecision(4)} s a frame).`);
+      }
+    }
     try {
-      await show(opened, payload, embeddedCreature);
+      await show(opened, payload, embeddedCreature, held);
     } catch (err) {
       fail(`The shared creature cannot be shown: ${message(err)}`);
     }

@@ -114,7 +114,8 @@ export type MainToRender =
   | { type: 'render/creature'; parts: RenderPart[]; capacity: number; walking: boolean }
   | { type: 'render/farm'; count: number; species: Uint32Array }
   | { type: 'render/poses'; poses: Float32Array }
-  | { type: 'render/replay'; poses: Float32Array; frameCount: number; partCount: number; dtSeconds: number; species: number }
+  /** `holdFrame`: show that recorded frame only (a still), instead of playing the replay. */
+  | { type: 'render/replay'; poses: Float32Array; frameCount: number; partCount: number; dtSeconds: number; species: number; holdFrame?: number }
   /** The original model for the current creature (after `render/creature`); null clears it (bodies as shapes). */
   | { type: 'render/skin'; model: ArrayBuffer | null; binding: SkinBinding | null }
   /** Whether the model (true) or the bodies as shapes (false) are drawn when a model is loaded. */
@@ -218,7 +219,16 @@ export function isMainToRender(v: unknown): v is MainToRender {
     case 'render/poses':
       return v.poses instanceof Float32Array;
     case 'render/replay':
-      return v.poses instanceof Float32Array && isCount(v.frameCount) && isInt(v.partCount, 1, 64) && isFiniteNumber(v.dtSeconds) && (v.dtSeconds as number) > 0 && isCount(v.species) && v.poses.length >= (v.frameCount as number) * (v.partCount as number) * 7;
+      return (
+        v.poses instanceof Float32Array &&
+        isCount(v.frameCount) &&
+        isInt(v.partCount, 1, 64) &&
+        isFiniteNumber(v.dtSeconds) &&
+        (v.dtSeconds as number) > 0 &&
+        isCount(v.species) &&
+        v.poses.length >= (v.frameCount as number) * (v.partCount as number) * 7 &&
+        (v.holdFrame === undefined || isInt(v.holdFrame, 0, (v.frameCount as number) - 1))
+      );
     case 'render/skin':
       return (v.model === null && v.binding === null) || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES && isSkinBinding(v.binding));
     case 'render/skin-shown':

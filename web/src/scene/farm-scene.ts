@@ -11,7 +11,8 @@
  *
  * Two ways to show creatures: the farm (a whole generation on a grid, watch
  * mode, fed pose by pose) and a champion replay (one creature, recorded
- * frames played here at real time in a loop, turbo mode).
+ * frames played here at real time in a loop, turbo mode, or held at one
+ * frame; the camera is framed on the first frame either way).
  *
  * No DOM here beyond the canvas and an element-like event source for the
  * camera controls, so the same class runs in the render worker on an
@@ -87,13 +88,14 @@ export function isSoftwareWebGL(): boolean {
   }
 }
 
-/** A recorded champion episode to play in a loop. */
+/** A recorded champion episode to play in a loop, or to hold at `holdFrame` (a still). */
 export interface ReplayData {
   poses: Float32Array;
   frameCount: number;
   partCount: number;
   dtSeconds: number;
   species: number;
+  holdFrame?: number;
 }
 
 /** A canvas three.js can render to: the page's canvas element or a worker's OffscreenCanvas. */
@@ -284,7 +286,7 @@ export class FarmScene {
     this.place(poses);
   }
 
-  /** Plays a recorded champion episode in a loop, at real time. */
+  /** Plays a recorded champion episode in a loop, at real time (or holds it at `holdFrame`). */
   playReplay(replay: ReplayData): void {
     const c = this.creatures;
     if (!c || replay.partCount !== c.partCount || replay.frameCount === 0) return;
@@ -508,14 +510,17 @@ export class FarmScene {
     this.dirty = true;
   }
 
-  /** Advances the replay to the frame due now. */
+  /** Advances the replay to the frame due now (or to the held frame). */
   private replayStep(now: number): void {
     const r = this.replay;
     if (!r) return;
-    const frame = replayFrameAt(now - r.startedAt, r.frameCount, r.dtSeconds);
+    const held = r.holdFrame !== undefined && r.holdFrame >= 0 && r.holdFrame < r.frameCount ? r.holdFrame : null;
+    const frame = held ?? replayFrameAt(now - r.startedAt, r.frameCount, r.dtSeconds);
     if (frame === r.shown) return;
-    r.shown = frame;
     const size = r.partCount * POSE_FLOATS;
+    // The camera is framed on the first frame, as when the replay plays from its start.
+    if (r.shown === -1 && this.frame0 && frame !== 0) this.place(r.poses.subarray(0, size));
+    r.shown = frame;
     this.place(r.poses.subarray(frame * size, (frame + 1) * size));
     this.onReplayFrame?.(frame);
   }

@@ -100,7 +100,9 @@ class EventProxy {
 
 let scene: FarmScene | null = null;
 const proxy = new EventProxy();
-let lastReplayFramePost = 0;
+let lastReplayFramePost = -Infinity;
+/** A replay frame held back by the rate limit, posted when the interval is over (so the last one shown is always reported: a held still's only frame). */
+let pendingReplayFrame: number | null = null;
 
 self.onmessage = (event: MessageEvent<unknown>) => {
   const msg = event.data;
@@ -117,10 +119,21 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       scene = new FarmScene(msg.canvas, proxy as unknown as ControlsElement, software);
       scene.setSize(msg.width, msg.height, msg.pixelRatio);
       scene.onReplayFrame = (frame) => {
-        const now = performance.now();
-        if (now - lastReplayFramePost < REPLAY_FRAME_MS) return;
-        lastReplayFramePost = now;
-        post({ type: 'render/replay-frame', frame });
+        const wait = REPLAY_FRAME_MS - (performance.now() - lastReplayFramePost);
+        if (wait <= 0) {
+          lastReplayFramePost = performance.now();
+          post({ type: 'render/replay-frame', frame });
+          return;
+        }
+        if (pendingReplayFrame === null) {
+          setTimeout(() => {
+            if (pendingReplayFrame === null) return;
+            lastReplayFramePost = performance.now();
+            post({ type: 'render/replay-frame', frame: pendingReplayFrame });
+            pendingReplayFrame = null;
+          }, wait);
+        }
+        pendingReplayFrame = frame;
       };
       setInterval(() => {
         if (scene) post({ type: 'render/stats', stats: scene.info });

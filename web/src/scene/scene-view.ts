@@ -184,7 +184,7 @@ export class SceneView {
   }
 
   /**
-   * Plays a champion replay (its poses are copied: the caller keeps them).
+   * Plays a champion replay, or holds it at `r.holdFrame` (its poses are copied: the caller keeps them).
    * The copy is transferred, not cloned again, so the page's thread copies
    * the recording once.
    */
@@ -194,7 +194,8 @@ export class SceneView {
       return;
     }
     const poses = r.poses.slice();
-    this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species }, [poses.buffer]);
+    const hold = r.holdFrame === undefined ? {} : { holdFrame: r.holdFrame };
+    this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species, ...hold }, [poses.buffer]);
   }
 
   /**

@@ -2,7 +2,8 @@
  * The addresses of "Take it home" (issue 9): a share link is the page's own
  * address with everything in the fragment (nothing reaches a server):
  * `#/play?c=<payload>` opens the shared creature view, `#/play?src=<URL>` a
- * run file's champion from elsewhere (`&task=<name>[&seed=N]` for a genome file), and `#/farm?task=<name>&from=<payload>`
+ * run file's champion from elsewhere (`&task=<name>[&seed=N]` for a genome file), either with `&t=<seconds>`
+ * holding the replay at that episode time (a still), and `#/farm?task=<name>&from=<payload>`
  * starts a run seeded from a shared champion. Building and reading them is
  * pure, so it is unit-tested; the payload itself is Rust's (base64url).
  */
@@ -31,12 +32,27 @@ export function evolveFromHash(task: string, payload: string): string {
   return `#/farm?task=${encodeURIComponent(task)}&from=${payload}`;
 }
 
-/** What a `#/play?…` fragment asks for. */
+/**
+ * Latest `t=` accepted (s): the longest episode a task file may ask for
+ * (`EPISODE_SECONDS_RANGE.max` in farm/task-file.ts; not imported, so this
+ * pure module stays out of the farm's folder). Past the episode itself is
+ * said once the replay is known.
+ */
+export const MAX_HOLD_SECONDS = 600;
+
+/** What a `#/play?…` fragment asks for; `at`: the `t=` episode time (s) to hold the replay at, null to play it. */
 export type PlayRequest =
-  | { kind: 'link'; payload: string }
+  | { kind: 'link'; payload: string; at: number | null }
   /** `task`: '' when not given (a run file names its own); `seed`: the genome file's episode seed (0 by default). */
-  | { kind: 'file'; src: string; task: string; seed: number }
+  | { kind: 'file'; src: string; task: string; seed: number; at: number | null }
   | { kind: 'problem'; message: string };
+
+/** `t=` text → seconds (a plain decimal from 0 to MAX_HOLD_SECONDS), or null when it is not one. */
+function holdSeconds(text: string): number | null {
+  if (!/^\d{1,4}(\.\d{1,6})?$/.test(text)) return null;
+  const v = Number(text);
+  return v <= MAX_HOLD_SECONDS ? v : null;
+}
 
 /**
  * Reads a `#/play?…` fragment. The payload is taken as it stands (not
@@ -53,11 +69,16 @@ export function parsePlayHash(hash: string): PlayRequest {
     const key = eq >= 0 ? part.slice(0, eq) : part;
     if (!raw.has(key)) raw.set(key, eq >= 0 ? part.slice(eq + 1) : '');
   }
+  const tText = raw.get('t');
+  const at = tText === undefined ? null : holdSeconds(tText);
+  if (tText !== undefined && at === null) {
+    return { kind: 'problem', message: `t=${tText.slice(0, 20)} is not an episode time: give seconds from 0 to ${MAX_HOLD_SECONDS} (e.g. t=1.5).` };
+  }
   const c = raw.get('c');
   if (c !== undefined) {
     if (c.length === 0) return { kind: 'problem', message: 'The link has no creature in it (c= is empty).' };
     if (c.length > MAX_PAYLOAD_CHARS) return { kind: 'problem', message: `The link is ${c.length} characters long; at most ${MAX_PAYLOAD_CHARS} are accepted.` };
-    return { kind: 'link', payload: c };
+    return { kind: 'link', payload: c, at };
   }
   const src = raw.get('src');
   if (src !== undefined) {
@@ -76,7 +97,7 @@ export function parsePlayHash(hash: string): PlayRequest {
     const seedText = raw.get('seed') ?? '0';
     const seed = /^\d{1,10}$/.test(seedText) ? Number(seedText) : Number.NaN;
     if (!(seed <= 0xffff_ffff)) return { kind: 'problem', message: `seed=${seedText.slice(0, 20)} is not a whole number from 0 to 4294967295.` };
-    return { kind: 'file', src: url, task, seed };
+    return { kind: 'file', src: url, task, seed, at };
   }
   return { kind: 'problem', message: 'Nothing to show: open a share link (#/play?c=…), a run file (#/play?src=…) or a genome file (#/play?src=…&task=…).' };
 }
