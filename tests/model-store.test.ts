@@ -7,13 +7,17 @@
 import { describe, expect, it } from 'vitest';
 import { creatureModelHash, MAX_STORED_MODELS, ModelStore } from '../web/src/farm/model-store';
 
-const creature = (source: unknown): string => JSON.stringify({ name: 'x', source, parts: [] });
+const bone = { node: 1, offset: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] } };
+const creature = (source: unknown, parts: unknown[] = [{ name: 'root', bone }]): string => JSON.stringify({ name: 'x', source, parts });
+const source = { file: 'a.glb', hash: '0123456789abcdef', bytes: 1024 };
 
 describe('imported models', () => {
   it('reads the hash of an imported creature only', () => {
-    expect(creatureModelHash(creature({ file: 'a.glb', hash: '0123456789abcdef' }))).toBe('0123456789abcdef');
+    expect(creatureModelHash(creature(source))).toBe('0123456789abcdef');
     expect(creatureModelHash(JSON.stringify({ name: 'quadbot', parts: [] }))).toBeNull();
-    expect(creatureModelHash(creature({ hash: 'ABC' }))).toBeNull();
+    expect(creatureModelHash(creature({ ...source, hash: 'ABC' }))).toBeNull();
+    // A source whose bone binding does not read has no rig to export on.
+    expect(creatureModelHash(creature(source, [{ name: 'root' }]))).toBeNull();
     expect(creatureModelHash('not json')).toBeNull();
   });
 

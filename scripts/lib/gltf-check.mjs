@@ -40,17 +40,15 @@ export function rotationAngle(a, b) {
 }
 
 /**
- * Largest position (mm) and rotation (°) error of the loaded clip against
- * the recorded poses (7 floats per part per frame: position, quaternion
- * x y z w), sampled at every `stride`-th frame; part i is node i.
+ * Plays `clip` on the loaded model at every `stride`-th of `frames` frames
+ * and returns the largest position (mm) and rotation (°) error of
+ * `targets`: each a node, the factor its world position is read in metres
+ * (`scale`), and `expect(f)`, where it should be at frame f (`p` [x, y, z]
+ * in metres, `q` [x, y, z, w]). The one sampling loop behind both checks.
  */
-export async function poseErrors(gltf, poses, parts, dt, stride) {
-  const nodes = await Promise.all(Array.from({ length: parts }, (_, i) => gltf.parser.getDependency('node', i)));
-  const clip = gltf.animations[0];
-  if (!clip) throw new Error('no animation clip');
+function clipErrors(gltf, clip, frames, dt, stride, targets) {
   const mixer = new THREE.AnimationMixer(gltf.scene);
   mixer.clipAction(clip).play();
-  const frames = poses.length / (parts * 7);
   let mm = 0;
   let deg = 0;
   let samples = 0;
@@ -60,17 +58,37 @@ export async function poseErrors(gltf, poses, parts, dt, stride) {
   for (let f = 0; f < frames; f += stride) {
     mixer.setTime(Math.min(f * dt, clip.duration));
     gltf.scene.updateMatrixWorld(true);
-    nodes.forEach((node, i) => {
-      const o = (f * parts + i) * 7;
+    for (const { node, scale, expect } of targets) {
+      const e = expect(f);
       node.getWorldPosition(p);
       node.getWorldQuaternion(q);
-      mm = Math.max(mm, 1000 * Math.hypot(p.x - poses[o], p.y - poses[o + 1], p.z - poses[o + 2]));
-      want.set(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]).normalize();
+      mm = Math.max(mm, 1000 * Math.hypot(p.x * scale - e.p[0], p.y * scale - e.p[1], p.z * scale - e.p[2]));
+      want.set(e.q[0], e.q[1], e.q[2], e.q[3]).normalize();
       deg = Math.max(deg, THREE.MathUtils.radToDeg(rotationAngle(q, want)));
       samples += 1;
-    });
+    }
   }
   return { mm, deg, samples };
+}
+
+/**
+ * Largest position (mm) and rotation (°) error of the loaded clip against
+ * the recorded poses (7 floats per part per frame: position, quaternion
+ * x y z w), sampled at every `stride`-th frame; part i is node i.
+ */
+export async function poseErrors(gltf, poses, parts, dt, stride) {
+  const nodes = await Promise.all(Array.from({ length: parts }, (_, i) => gltf.parser.getDependency('node', i)));
+  const clip = gltf.animations[0];
+  if (!clip) throw new Error('no animation clip');
+  const targets = nodes.map((node, i) => ({
+    node,
+    scale: 1,
+    expect(f) {
+      const o = (f * parts + i) * 7;
+      return { p: [poses[o], poses[o + 1], poses[o + 2]], q: [poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]] };
+    },
+  }));
+  return clipErrors(gltf, clip, poses.length / (parts * 7), dt, stride, targets);
 }
 
 /** Hamilton product of quaternions given as [x, y, z, w]. */
@@ -109,35 +127,18 @@ export async function rigErrors(gltf, poses, creature, dt, stride, clipName) {
     const bone = creature.parts[i].bone;
     if (bone) followed.push({ part: i, bone, node: await gltf.parser.getDependency('node', bone.node) });
   }
-  const mixer = new THREE.AnimationMixer(gltf.scene);
-  mixer.clipAction(clip).play();
-  const frames = poses.length / (parts * 7);
-  let deg = 0;
-  let mm = 0;
-  let samples = 0;
-  const q = new THREE.Quaternion();
-  const want = new THREE.Quaternion();
-  const p = new THREE.Vector3();
-  for (let f = 0; f < frames; f += stride) {
-    mixer.setTime(Math.min(f * dt, clip.duration));
-    gltf.scene.updateMatrixWorld(true);
-    for (const { part, bone, node } of followed) {
+  const targets = followed.map(({ part, bone, node }) => ({
+    node,
+    scale: src.unit_scale,
+    expect(f) {
       const o = (f * parts + part) * 7;
       const pq = [poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]];
       const off = bone.offset;
-      const wc = quatMul(pq, off.rotation);
-      const wf = quatMul(inv, wc);
       const rp = quatRotate(pq, off.translation);
       const pc = [poses[o] + rp[0] - src.transform.translation[0], poses[o + 1] + rp[1] - src.transform.translation[1], poses[o + 2] + rp[2] - src.transform.translation[2]];
-      const pf = quatRotate(inv, pc);
-      node.getWorldQuaternion(q);
-      want.set(wf[0], wf[1], wf[2], wf[3]).normalize();
-      deg = Math.max(deg, THREE.MathUtils.radToDeg(rotationAngle(q, want)));
-      node.getWorldPosition(p);
-      const s = src.unit_scale;
-      mm = Math.max(mm, 1000 * Math.hypot(p.x * s - pf[0], p.y * s - pf[1], p.z * s - pf[2]));
-      samples += 1;
-    }
-  }
+      return { p: quatRotate(inv, pc), q: quatMul(inv, quatMul(pq, off.rotation)) };
+    },
+  }));
+  const { deg, mm, samples } = clipErrors(gltf, clip, poses.length / (parts * 7), dt, stride, targets);
   return { deg, mm, samples, bones: followed.length };
 }

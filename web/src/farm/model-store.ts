@@ -8,6 +8,7 @@
  * carry it). Nothing is stored beyond the page's life, and only the last
  * few models are kept (each may be up to 64 MiB).
  */
+import { readSkinSource } from './skin-binding';
 
 /** Most models kept; the oldest goes first. */
 export const MAX_STORED_MODELS = 4;
@@ -45,15 +46,14 @@ export class ModelStore {
   }
 }
 
-/** The `source.hash` of a creature file's text, or null for a creature not imported from a model. */
+/**
+ * The `source.hash` of a creature file's text, or null for a creature not
+ * imported from a model or whose model binding does not read (the skinned
+ * view's own reader, so export and view agree on which creatures have a rig).
+ */
 export function creatureModelHash(creatureJson: string): string | null {
   try {
-    const v: unknown = JSON.parse(creatureJson);
-    if (typeof v !== 'object' || v === null) return null;
-    const src = (v as { source?: unknown }).source;
-    if (typeof src !== 'object' || src === null) return null;
-    const hash = (src as { hash?: unknown }).hash;
-    return typeof hash === 'string' && /^[0-9a-f]{16}$/.test(hash) ? hash : null;
+    return readSkinSource(creatureJson)?.hash ?? null;
   } catch {
     return null;
   }

@@ -130,13 +130,11 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
   }
 
   ctx.signals.selectedEvent.add((what) => {
-    if (what === 'ready' || what === 'generation' || what === 'neat') ctx.draw.invalidate('params');
+    // An opened run file's own population, episode and NEAT values replace the defaults shown so far.
+    if (what === 'opened') buildGui();
+    else if (what === 'ready' || what === 'generation' || what === 'neat') ctx.draw.invalidate('params');
   });
   ctx.signals.selection.add(() => buildGui());
-  // An opened run file's own population, episode and NEAT values replace the defaults shown so far.
-  ctx.signals.selectedEvent.add((what) => {
-    if (what === 'opened') buildGui();
-  });
 
   return {
     element: h('div', {}, paramsHost, paramsNote),
