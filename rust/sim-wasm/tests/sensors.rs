@@ -118,13 +118,16 @@ fn contact_turns_on_when_the_part_touches_the_ground() {
 }
 
 #[test]
-fn height_up_and_clock() {
+fn height_up_forward_and_clock() {
     let sensors = r#"[
         {"type": "height", "part": "base", "scale": 0.5},
         {"type": "up", "part": "arm"},
-        {"type": "clock", "frequency_hz": 1, "phase_deg": 90}
+        {"type": "clock", "frequency_hz": 1, "phase_deg": 90},
+        {"type": "forward", "part": "arm"},
+        {"type": "forward", "part": "base"}
     ]"#;
-    // Arm turned 40° about +z: its local +y points to (-sin 40°, cos 40°, 0).
+    // Arm turned 40° about +z: its local +y points to (-sin 40°, cos 40°, 0)
+    // and its local +x (its heading) to (cos 40°, sin 40°, 0); the base's is +x.
     let t = scene(
         &pendulum(r#", "rest_deg": {"x": 40}"#, MOTOR),
         &task("pendulum", sensors, NO_GRAVITY),
@@ -138,6 +141,11 @@ fn height_up_and_clock() {
         "up {v:?}"
     );
     assert!(close(v[4], 1.0, 1e-6), "clock at t = 0 is sin(90°)");
+    assert!(
+        close(v[5], a.cos(), 1e-5) && close(v[6], a.sin(), 1e-5) && v[7].abs() < 1e-5,
+        "forward {v:?}"
+    );
+    assert_eq!(v[8..].to_vec(), vec![1.0, 0.0, 0.0], "the base faces +x");
     let hold = outputs_for_pose(&t, &[[a, 0.0, 0.0]]);
     step_with(&mut ep, &hold, 15); // t = 0.25 s → sin(90° + 90°) = 0
     assert!(inputs(&ep)[4].abs() < 1e-5);

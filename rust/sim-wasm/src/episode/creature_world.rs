@@ -293,13 +293,13 @@ impl Episode {
                 Sensor::Height { part, inv_scale } => put(self
                     .part_pose(*part)
                     .map_or(0.0, |p| p.translation.y * inv_scale)),
-                Sensor::Up { part } => {
-                    let up = self
+                Sensor::Axis { part, local } => {
+                    let axis = self
                         .part_pose(*part)
-                        .map_or(Vector::Y, |p| p.rotation * Vector::Y);
-                    put(up.x);
-                    put(up.y);
-                    put(up.z);
+                        .map_or(*local, |p| p.rotation * *local);
+                    put(axis.x);
+                    put(axis.y);
+                    put(axis.z);
                 }
                 Sensor::Clock {
                     omega_rad_s,

@@ -158,6 +158,13 @@ pub enum SensorDef {
         /// The part.
         part: String,
     },
+    /// The part's local forward (+x) axis in world coordinates: its heading,
+    /// which a walker needs to keep to a lane (its z component is the turn
+    /// away from +x). 3 values.
+    Forward {
+        /// The part.
+        part: String,
+    },
     /// `sin(2π · frequency_hz · t + phase)`. 1 value.
     Clock {
         /// Frequency in Hz.
@@ -513,7 +520,10 @@ impl TaskDef {
 
 fn check_sensor(at: &str, s: &SensorDef) -> Result<(), Issue> {
     match s {
-        SensorDef::Walk | SensorDef::Contact { .. } | SensorDef::Up { .. } => Ok(()),
+        SensorDef::Walk
+        | SensorDef::Contact { .. }
+        | SensorDef::Up { .. }
+        | SensorDef::Forward { .. } => Ok(()),
         SensorDef::JointOrientation { joints, .. } => {
             if joints.as_ref().is_some_and(|j| j.is_empty()) {
                 return Err(Issue::new(

@@ -40,8 +40,10 @@ pub(crate) enum Sensor {
         part: usize,
         inv_scale: f32,
     },
-    Up {
+    /// A local axis of a part in world coordinates (`up`: +y, `forward`: +x).
+    Axis {
         part: usize,
+        local: Vector,
     },
     Clock {
         omega_rad_s: f32,
@@ -54,7 +56,7 @@ impl Sensor {
     pub(crate) fn width(&self) -> usize {
         match self {
             Sensor::JointOrientation { joints, .. } => 3 * joints.len(),
-            Sensor::Up { .. } => 3,
+            Sensor::Axis { .. } => 3,
             _ => 1,
         }
     }
@@ -177,8 +179,13 @@ impl LoadedTask {
                     part: part(format!("{at}.part"), p)?,
                     inv_scale: (1.0 / *scale) as f32,
                 },
-                SensorDef::Up { part: p } => Sensor::Up {
+                SensorDef::Up { part: p } => Sensor::Axis {
                     part: part(format!("{at}.part"), p)?,
+                    local: Vector::Y,
+                },
+                SensorDef::Forward { part: p } => Sensor::Axis {
+                    part: part(format!("{at}.part"), p)?,
+                    local: Vector::X,
                 },
                 SensorDef::Clock {
                     frequency_hz,
