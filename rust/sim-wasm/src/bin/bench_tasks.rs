@@ -3,8 +3,10 @@
 //!
 //! `npm run bench:tasks` (= `cargo run --release -p sim-wasm --bin bench_tasks --`)
 //! runs 5 seeds per task on 2 threads, each until the generation's champion
-//! meets the task's solved criterion or a cap (the paper's generations where
-//! the paper gives them, else 100). `--quick`: one seed, at most 20
+//! meets the task's solved criterion or a cap: for the paper's four tasks the
+//! paper's generations where the paper gives them, else 100; for the six
+//! challenge tasks 150 (`--group paper|challenge|all` picks them, default
+//! all). `--quick`: one seed, at most 20
 //! generations, for development. Progress goes to stderr; a table, then as
 //! the **last line** one JSON object:
 //!
@@ -41,14 +43,25 @@ use std::process::ExitCode;
 /// Generations at which `best_fitness_at` samples the learning curve.
 const CURVE_POINTS: [u64; 5] = [0, 10, 25, 50, 100];
 
-/// The built-in tasks and the generations the paper needed (section 5).
-const TASKS: [(&str, Option<u64>); 4] = [
+/// The paper's tasks and the generations the paper needed (section 5).
+const PAPER_TASKS: [(&str, Option<u64>); 4] = [
     ("quadbot-stand", None),
     ("spiderbot-stand", Some(45)),
     ("humanoid-arm", Some(19)),
     ("spider-walk", Some(400)),
 ];
-/// Cap for tasks without a paper figure.
+/// The challenge tasks (issue 12), each capped at [`CHALLENGE_CAP`] generations.
+const CHALLENGE_TASKS: [&str; 6] = [
+    "quadbot-walk",
+    "quadbot-jump",
+    "spiderbot-walk",
+    "spider-walk-smooth",
+    "spider-steps",
+    "humanoid-stand",
+];
+/// Generations a challenge task is given: its target is every seed solved within 150.
+const CHALLENGE_CAP: u64 = 150;
+/// Cap for other tasks (a path or a built-in outside both tables).
 const DEFAULT_CAP: u64 = 100;
 /// Cap in `--quick` mode.
 const QUICK_CAP: u64 = 20;
@@ -63,9 +76,12 @@ struct Args {
     /// Seeds per task, 1..N (default 5, --quick 1)
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1000))]
     seeds: Option<u64>,
-    /// Comma-separated task names or paths (default: the four built-in tasks)
+    /// Comma-separated task names or paths (default: every task of `--group`)
     #[arg(long, value_name = "A,B")]
     tasks: Option<String>,
+    /// Which built-in tasks run when `--tasks` is absent: the paper's, the challenges or both
+    #[arg(long, value_enum, default_value_t = Group::All)]
+    group: Group,
     /// Worker threads (default 2, both cores of the reference machine)
     #[arg(long, value_name = "T", default_value_t = 2,
           value_parser = clap::value_parser!(u64).range(1..=1024))]
@@ -79,6 +95,56 @@ struct Args {
     /// Folder for the learning-curve SVGs
     #[arg(long, value_name = "DIR", default_value = "docs")]
     svg_dir: PathBuf,
+}
+
+/// The `--group` choices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Group {
+    Paper,
+    Challenge,
+    All,
+}
+
+/// The built-in tasks of a group with their caps before `--quick`/`--generations`,
+/// and the paper's generations where it gives them.
+fn group_tasks(group: Group) -> Vec<(String, u64, Option<u64>)> {
+    let paper = PAPER_TASKS
+        .iter()
+        .map(|(n, p)| (n.to_string(), p.unwrap_or(DEFAULT_CAP), *p));
+    let challenge = CHALLENGE_TASKS
+        .iter()
+        .map(|n| (n.to_string(), CHALLENGE_CAP, None));
+    match group {
+        Group::Paper => paper.collect(),
+        Group::Challenge => challenge.collect(),
+        Group::All => paper.chain(challenge).collect(),
+    }
+}
+
+/// The cap and paper figure of a task named on `--tasks` (a built-in's own, else the default).
+fn named_task(name: &str) -> (String, u64, Option<u64>) {
+    group_tasks(Group::All)
+        .into_iter()
+        .find(|(n, _, _)| n == name)
+        .unwrap_or((name.to_string(), DEFAULT_CAP, None))
+}
+
+/// An axis end value: whole numbers above 10, one decimal below, never "-0".
+fn axis_label(v: f64) -> String {
+    let text = if v.abs() >= 10.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.1}")
+    };
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        "0".to_string()
+    } else {
+        text
+    }
 }
 
 /// One line of the final JSON.
@@ -105,8 +171,10 @@ fn mean(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
 }
 
-/// A plain SVG of best-fitness-so-far curves, one polyline per seed.
-fn learning_curve_svg(task: &str, curves: &[Vec<f64>]) -> String {
+/// A plain SVG of best-fitness-so-far curves, one polyline per seed, with a
+/// dot where a seed's champion first met the criterion (`solved_at`) and a
+/// legend naming the seeds.
+fn learning_curve_svg(task: &str, curves: &[Vec<f64>], solved_at: &[Option<u64>]) -> String {
     let (w, h, pad) = (640.0f64, 360.0f64, 48.0f64);
     let longest = curves.iter().map(Vec::len).max().unwrap_or(1).max(2) as f64 - 1.0;
     let values = curves.iter().flatten().copied().filter(|v| v.is_finite());
@@ -124,10 +192,12 @@ fn learning_curve_svg(task: &str, curves: &[Vec<f64>]) -> String {
         "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
     ];
     let mut out = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{pad}\" y=\"20\">{task}: best fitness so far per generation, one line per seed (npm run bench:tasks)</text>\n<line x1=\"{pad}\" y1=\"{b}\" x2=\"{r}\" y2=\"{b}\" stroke=\"black\"/>\n<line x1=\"{pad}\" y1=\"{pad}\" x2=\"{pad}\" y2=\"{b}\" stroke=\"black\"/>\n<text x=\"{pad}\" y=\"{lb}\">0</text><text x=\"{r}\" y=\"{lb}\" text-anchor=\"end\">generation {longest}</text>\n<text x=\"4\" y=\"{b}\">{lo:.0}</text><text x=\"4\" y=\"{pad}\">{hi:.0}</text>\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{pad}\" y=\"20\">{task}: best fitness so far per generation, one line per seed (npm run bench:tasks)</text>\n<line x1=\"{pad}\" y1=\"{b}\" x2=\"{r}\" y2=\"{b}\" stroke=\"black\"/>\n<line x1=\"{pad}\" y1=\"{pad}\" x2=\"{pad}\" y2=\"{b}\" stroke=\"black\"/>\n<text x=\"{pad}\" y=\"{lb}\">0</text><text x=\"{r}\" y=\"{lb}\" text-anchor=\"end\">generation {longest}</text>\n<text x=\"4\" y=\"{b}\">{lo}</text><text x=\"4\" y=\"{pad}\">{hi}</text>\n",
         b = h - pad,
         r = w - pad,
         lb = h - pad + 16.0,
+        lo = axis_label(lo),
+        hi = axis_label(hi),
     );
     for (k, curve) in curves.iter().enumerate() {
         let points: Vec<String> = curve
@@ -136,10 +206,25 @@ fn learning_curve_svg(task: &str, curves: &[Vec<f64>]) -> String {
             .filter(|(_, v)| v.is_finite())
             .map(|(g, v)| format!("{:.1},{:.1}", x(g), y(*v)))
             .collect();
+        let colour = colours[k % colours.len()];
         out.push_str(&format!(
-            "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\" points=\"{}\"/>\n",
-            colours[k % colours.len()],
+            "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\" points=\"{}\"/>\n",
             points.join(" ")
+        ));
+        let solved = solved_at.get(k).copied().flatten();
+        if let Some((g, v)) = solved.and_then(|g| Some((g as usize, curve.get(g as usize)?))) {
+            out.push_str(&format!(
+                "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"{colour}\"/>\n",
+                x(g),
+                y(*v)
+            ));
+        }
+        let first = solved.map_or_else(|| "not solved".to_string(), |g| format!("solved at {g}"));
+        out.push_str(&format!(
+            "<text x=\"{:.0}\" y=\"{:.0}\" fill=\"{colour}\">seed {}: {first}</text>\n",
+            pad + 8.0,
+            pad + 14.0 * (k as f64 + 1.0),
+            k + 1
         ));
     }
     out.push_str("</svg>\n");
@@ -156,25 +241,22 @@ fn run(args: &Args) -> Result<(), String> {
     let seeds = args.seeds.unwrap_or(if quick { 1 } else { 5 });
     let threads = args.threads as usize;
     let cap_override = args.generations;
-    let tasks: Vec<(String, Option<u64>)> = match &args.tasks {
+    let tasks: Vec<(String, u64, Option<u64>)> = match &args.tasks {
         Some(list) => list
             .split(',')
             .filter(|s| !s.is_empty())
-            .map(|name| {
-                let paper = TASKS.iter().find(|(n, _)| *n == name).and_then(|t| t.1);
-                (name.to_string(), paper)
-            })
+            .map(named_task)
             .collect(),
-        None => TASKS.iter().map(|(n, p)| (n.to_string(), *p)).collect(),
+        None => group_tasks(args.group),
     };
     if tasks.is_empty() {
         return Err("`--tasks` lists no task".to_string());
     }
     let mut results = Vec::new();
-    for (name, paper) in &tasks {
+    for (name, default_cap, paper) in &tasks {
         let loaded = load_task_arg(name).map_err(|e| e.to_string())?;
         let task = EvolutionTask::new(loaded).map_err(|e| e.to_string())?;
-        let mut cap = cap_override.unwrap_or(paper.unwrap_or(DEFAULT_CAP));
+        let mut cap = cap_override.unwrap_or(*default_cap);
         if quick && cap_override.is_none() {
             cap = cap.min(QUICK_CAP);
         }
@@ -228,7 +310,7 @@ fn run(args: &Args) -> Result<(), String> {
         let svg = args
             .svg_dir
             .join(format!("learning-curve-{}.svg", task.name()));
-        std::fs::write(&svg, learning_curve_svg(task.name(), &curves))
+        std::fs::write(&svg, learning_curve_svg(task.name(), &curves, &solved_at))
             .map_err(|e| format!("cannot write {}: {e}", svg.display()))?;
         eprintln!("learning curve written to {}", svg.display());
         let best_fitness_at = CURVE_POINTS
