@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { EnvModel } from '../web/src/farm/env-model';
 import type { EnvInfo, GenerationReport } from '../web/src/protocol/env';
 
-const info: EnvInfo = { populationSize: 10, partShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+const info: EnvInfo = { populationSize: 10, partShapesJson: '[]', worldShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
 
 function report(generation: number, solvedCount = 0): GenerationReport {
   return {

@@ -99,7 +99,7 @@ describe('main ↔ environment messages', () => {
 
   it('accepts every environment event', () => {
     const envId = 1;
-    const info = { populationSize: 77, partShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+    const info = { populationSize: 77, partShapesJson: '[]', worldShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
     expect(isEnvToMain({ type: 'env/ready', envId, info })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: true, mode: 'turbo', generation: 3, finishing: false })).toBe(true);
     expect(isEnvToMain({ type: 'env/state', envId, running: false, mode: 'turbo', generation: 3, finishing: true })).toBe(true);

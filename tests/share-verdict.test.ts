@@ -43,7 +43,7 @@ describe('shared creature verdict', () => {
 
 describe('play channel guards', () => {
   const replay = { generation: 1, species: 0, frameCount: 2, partCount: 1, poses: new Float32Array(14), activations: new Float32Array(0), activationNodes: [], network: null };
-  const view = { taskName: 'quadbot-stand', generation: 1, runSeed: 1, storedFitness: 2, recomputedFitness: 2, fitnessMatches: true, filesMatch: true, hasStoredFitness: true, evaluatorEdited: false, partShapesJson: '[]', dtSeconds: 1 / 60, replay };
+  const view = { taskName: 'quadbot-stand', generation: 1, runSeed: 1, storedFitness: 2, recomputedFitness: 2, fitnessMatches: true, filesMatch: true, hasStoredFitness: true, evaluatorEdited: false, partShapesJson: '[]', worldShapesJson: '[]', dtSeconds: 1 / 60, replay };
 
   it('accepts well-formed requests and answers', () => {
     expect(isMainToPlay({ type: 'play/describe', id: 1, payload: 'abc' })).toBe(true);

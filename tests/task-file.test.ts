@@ -34,6 +34,15 @@ describe('task files', () => {
     );
   });
 
+  it('knows which tasks travel along x (walks and the climb) from their solved criteria', () => {
+    const travelling = CREATURE_TASK_IDS.filter((id) => readTaskDefaults(read(`${id}.task.json`), id).travels);
+    expect(travelling).toEqual(['spider-walk', 'quadbot-walk', 'spiderbot-walk', 'spider-walk-smooth', 'spider-steps']);
+    const task = (all: unknown[]): string => JSON.stringify({ name: 'x', creature: 'y', population: 3, episode_seconds: 5, evaluator: 'e', solved: { all } });
+    expect(readTaskDefaults(task([{ type: 'always', slot: 'body.up_y', at_least: 0.5 }]), 't').travels).toBe(false);
+    expect(readTaskDefaults(task([{ type: 'gain', slot: 'hips.x', at_least: 1 }]), 't').travels).toBe(true);
+    expect(readTaskDefaults(task([]), 't').travels).toBe(false);
+  });
+
   it('reads the paper setups’ sizes', () => {
     const quad = readTaskDefaults(read('quadbot-stand.task.json'), 'q');
     expect([quad.population, quad.episodeSeconds]).toEqual([77, 5]);

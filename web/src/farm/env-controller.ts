@@ -14,6 +14,7 @@ import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/vi
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from './part-shapes';
+import { parseWorldShapes, type WorldBox } from './world-shapes';
 import { openedRunSettings } from './run-files';
 import { newRunId } from './saved-runs';
 import { taskTextWithOverrides, type TaskOverrides } from './task-file';
@@ -79,6 +80,8 @@ export class EnvController {
   model: EnvModel;
   settings: EnvSettings;
   shapes: PartShape[] | null = null;
+  /** The task world's static boxes (steps, slopes) for the 3D view; [] for flat ground. */
+  world: WorldBox[] = [];
   /** Latest farm poses (watch mode) and the generation's species per creature. */
   poses: Float32Array | null = null;
   posesReceived = 0;
@@ -155,6 +158,7 @@ export class EnvController {
     this.network = null;
     this.gait = null;
     this.shapes = null;
+    this.world = [];
     this.neatStatus = null;
     this.checkpoint = null;
     this.opened = null;
@@ -324,8 +328,9 @@ export class EnvController {
       case 'env/ready':
         try {
           this.shapes = parsePartShapes(msg.info.partShapesJson);
+          this.world = parseWorldShapes(msg.info.worldShapesJson);
         } catch (err) {
-          m.applyError('reading the creature’s part shapes', err instanceof Error ? err.message : String(err), false);
+          m.applyError('reading the creature’s part shapes and world', err instanceof Error ? err.message : String(err), false);
           this.notify(this, 'error');
         }
         m.applyReady(msg.info);

@@ -31,6 +31,13 @@ export interface TaskDefaults {
   solvedDescription: string;
   /** The picker group the file says it belongs to (`paper` when absent). */
   group: TaskFileGroup;
+  /**
+   * The solved criterion asks for a place along x (a walk or a climb: a
+   * condition on some part's `.x`), so the creatures travel: the farm leaves
+   * room between its rows and its follow camera keeps to the one furthest
+   * along rather than the highest.
+   */
+  travels: boolean;
 }
 
 /** Bounds the page enforces on its own task parameters (the Rust loader's). */
@@ -73,6 +80,8 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
   if (!isObject(neat)) throw new Error(`${file}: field "neat" must be an object`);
   const solved = o.solved;
   const solvedDescription = isObject(solved) && typeof solved.description === 'string' ? solved.description : '';
+  const conditions = isObject(solved) && Array.isArray(solved.all) ? solved.all : [];
+  const travels = conditions.some((c) => isObject(c) && typeof c.slot === 'string' && c.slot.endsWith('.x'));
   const group = str(o, 'group', file, 'paper');
   if (!isTaskFileGroup(group)) throw new Error(`${file}: field "group" must be one of ${TASK_FILE_GROUPS.map((g) => `"${g}"`).join(', ')}, not "${group}"`);
   const population = num(o, 'population', file);
@@ -87,6 +96,7 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
     neat: { ...neat },
     solvedDescription,
     group,
+    travels,
   };
 }
 

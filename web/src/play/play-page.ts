@@ -16,8 +16,9 @@
  * `&t=<seconds>` (with `c=` or `src=`; 0 to 600, `share/share-url.ts`) holds
  * both replays at that episode time instead of playing them: the recorded
  * frame nearest to it (frame i is the state after i physics steps), with the
- * camera framed on the first frame as when it plays, and the captions say
- * which frame. A time past the episode's last frame is a problem, not a
+ * camera framed on the first frame as when it plays and then moved along
+ * with the creature (the view follows it, as while playing), and the
+ * captions say which frame. A time past the episode's last frame is a problem, not a
  * clamp. `npm run stills` takes its pictures this way.
  */
 import type { ExportFps } from '../protocol/env';
@@ -33,6 +34,7 @@ import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../farm/part-shapes';
+import { parseWorldShapes } from '../farm/world-shapes';
 import { frameAtSeconds } from '../farm/replay';
 import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../farm/tasks';
 import type { KinematicView } from './kinematic-view';
@@ -151,7 +153,10 @@ function mount(container: HTMLElement): () => void {
     }
     scene = s;
     s.onError = (m) => (actionNote.textContent = `The 3D view failed: ${m}`);
-    s.setCreature(shapes, 1, v.taskName === 'spider-walk');
+    // One creature: no farm rows; the camera keeps to it, so a walker does not walk out of the view.
+    s.setCreature(shapes, 1, false);
+    s.setFollow(true);
+    s.setWorld(parseWorldShapes(v.worldShapesJson));
     s.setBudget('turbo');
     replay = v.replay;
     hooks.dtSeconds = v.dtSeconds;

@@ -145,6 +145,8 @@ export interface EnvInfo {
   populationSize: number;
   /** `partShapesJson()` as given, read on the main thread by `farm/part-shapes.ts`. */
   partShapesJson: string;
+  /** `worldShapesJson()` as given (the task world's static boxes), read by `farm/world-shapes.ts`. */
+  worldShapesJson: string;
   /** Physics step in seconds (replays and watch mode run at this rate). */
   dtSeconds: number;
   /** Helper workers actually running. */
@@ -359,6 +361,7 @@ function isEnvInfo(v: unknown): v is EnvInfo {
     isObject(v) &&
     isCount(v.populationSize) &&
     typeof v.partShapesJson === 'string' &&
+    typeof v.worldShapesJson === 'string' &&
     isFiniteNumber(v.dtSeconds) &&
     v.dtSeconds > 0 &&
     isInt(v.helpers, 0, MAX_HELPERS) &&

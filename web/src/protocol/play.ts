@@ -55,6 +55,8 @@ export interface SharedView {
   hasStoredFitness: boolean;
   evaluatorEdited: boolean;
   partShapesJson: string;
+  /** The task world's static boxes (`worldShapesJson()`), read by `farm/world-shapes.ts`. */
+  worldShapesJson: string;
   dtSeconds: number;
   replay: ChampionReplay;
 }
@@ -137,6 +139,7 @@ function isSharedView(v: unknown): v is SharedView {
     typeof v.hasStoredFitness === 'boolean' &&
     typeof v.evaluatorEdited === 'boolean' &&
     isText(v.partShapesJson, MAX_FILE_CHARS) &&
+    isText(v.worldShapesJson, MAX_FILE_CHARS) &&
     isFiniteNumber(v.dtSeconds) &&
     v.dtSeconds > 0 &&
     isChampionReplay(v.replay)

@@ -7,7 +7,7 @@
  * and probes (screen positions, for tests).
  *
  * main → render  `render/init` (first, with the canvas), `render/size`, `render/event`,
- *                `render/creature`, `render/farm`, `render/poses`, `render/replay`,
+ *                `render/creature`, `render/world`, `render/farm`, `render/poses`, `render/replay`,
  *                `render/skin`, `render/skin-shown`, `render/follow`, `render/frame-view`,
  *                `render/budget`, `render/enabled`, `render/probe`, `render/skin-probe`.
  * render → main  `render/ready`, `render/stats`, `render/replay-frame`,
@@ -43,6 +43,8 @@ export interface SceneStats {
   skinNote: string;
   /** Mean time of posing every shown skeleton from one pose update (ms). */
   skinMs: number;
+  /** Static boxes in one copy of the task's world (0: flat ground). */
+  worldBoxes: number;
 }
 
 /** Most bones one part may carry along (the creature format's limit of merged bones). */
@@ -106,12 +108,25 @@ export type RenderPart =
   | { name: string; colour: string; kind: 'capsule'; radius: number; length: number }
   | { name: string; colour: string; kind: 'sphere'; radius: number };
 
+/** Most world boxes a view draws (a staircase of 64 steps is 64; a stranger's task may ask for more). */
+export const MAX_WORLD_BOXES = 512;
+
+/** One static box of the task's world (see farm/world-shapes.ts): centre (m), unit quaternion [x, y, z, w], full edge lengths (m). */
+export interface RenderWorldBox {
+  label: string;
+  position: [number, number, number];
+  rotation: [number, number, number, number];
+  size: [number, number, number];
+}
+
 /** Main thread → render worker. */
 export type MainToRender =
   | { type: 'render/init'; canvas: OffscreenCanvas; width: number; height: number; pixelRatio: number }
   | { type: 'render/size'; width: number; height: number; pixelRatio: number }
   | { type: 'render/event'; event: ForwardedEvent }
   | { type: 'render/creature'; parts: RenderPart[]; capacity: number; walking: boolean }
+  /** The task world's static boxes (steps, slopes), drawn under every creature shown; [] for flat ground. */
+  | { type: 'render/world'; boxes: RenderWorldBox[] }
   | { type: 'render/farm'; count: number; species: Uint32Array }
   | { type: 'render/poses'; poses: Float32Array }
   /** `holdFrame`: show that recorded frame only (a still), instead of playing the replay. */
@@ -141,6 +156,10 @@ export type RenderToMain =
 
 const EVENT_KINDS: readonly string[] = ['pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'wheel', 'contextmenu'];
 const isFinite3 = (v: unknown): boolean => Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
+
+function isRenderWorldBox(v: unknown): v is RenderWorldBox {
+  return isObject(v) && typeof v.label === 'string' && isFinite3(v.position) && Array.isArray(v.rotation) && v.rotation.length === 4 && v.rotation.every(isFiniteNumber) && isFinite3(v.size);
+}
 
 function isRenderPart(v: unknown): v is RenderPart {
   if (!isObject(v) || typeof v.name !== 'string' || typeof v.colour !== 'string') return false;
@@ -214,6 +233,8 @@ export function isMainToRender(v: unknown): v is MainToRender {
       return isForwardedEvent(v.event);
     case 'render/creature':
       return Array.isArray(v.parts) && v.parts.length > 0 && v.parts.length <= 64 && v.parts.every(isRenderPart) && isInt(v.capacity, 1, 10_000) && typeof v.walking === 'boolean';
+    case 'render/world':
+      return Array.isArray(v.boxes) && v.boxes.length <= MAX_WORLD_BOXES && v.boxes.every(isRenderWorldBox);
     case 'render/farm':
       return isInt(v.count, 0, 10_000) && v.species instanceof Uint32Array;
     case 'render/poses':
@@ -261,7 +282,8 @@ function isSceneStats(v: unknown): v is SceneStats {
     typeof v.software === 'boolean' &&
     (v.skin === 'none' || v.skin === 'loading' || v.skin === 'shown' || v.skin === 'hidden' || v.skin === 'failed') &&
     typeof v.skinNote === 'string' &&
-    isFiniteNumber(v.skinMs)
+    isFiniteNumber(v.skinMs) &&
+    isCount(v.worldBoxes)
   );
 }
 

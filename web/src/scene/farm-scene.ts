@@ -12,7 +12,8 @@
  * Two ways to show creatures: the farm (a whole generation on a grid, watch
  * mode, fed pose by pose) and a champion replay (one creature, recorded
  * frames played here at real time in a loop, turbo mode, or held at one
- * frame; the camera is framed on the first frame either way).
+ * frame; the camera is framed on the first frame either way). The task's
+ * world objects (steps, slopes) stand under each creature (`WorldMesh`).
  *
  * No DOM here beyond the canvas and an element-like event source for the
  * camera controls, so the same class runs in the render worker on an
@@ -24,9 +25,10 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../farm/farm-layout';
 import { boundingRadius, type PartShape } from '../farm/part-shapes';
 import { replayFrameAt } from '../farm/replay';
-import type { SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
+import type { RenderWorldBox, SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
+import { WorldMesh } from './world-mesh';
 import { MAX_SKINNED_CREATURES, SkinnedCreatures } from './skinned-creatures';
 
 /** Shadow map size in texels (GPU, and software WebGL where every texel costs CPU). */
@@ -120,6 +122,8 @@ export class FarmScene {
   private dirty = true;
   private frameHandle = 0;
   private readonly stats: SceneStats;
+  /** The task world's static boxes (steps…), one copy per creature shown. */
+  private readonly world: WorldMesh;
   private lastPoses: Float32Array | null = null;
   private follow = false;
   private walking = false;
@@ -145,7 +149,8 @@ export class FarmScene {
     controlsElement: ControlsElement,
     readonly software: boolean,
   ) {
-    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0 };
+    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+    this.world = new WorldMesh(software);
     // Lambert shading costs fewer operations per pixel than PBR: on a CPU rasteriser that is the frame rate.
     this.material = software ? new THREE.MeshLambertMaterial({ color: 0xffffff }) : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, powerPreference: 'high-performance' });
@@ -195,6 +200,7 @@ export class FarmScene {
     ground.receiveShadow = true;
     ground.name = 'ground';
     this.scene.add(ground);
+    this.scene.add(this.world.object);
 
     // Half-metre lines near the farm only (far away they shimmer), metre lines further out.
     const minor = new THREE.GridHelper(24, 48, 0x5d6a4e, 0x5d6a4e);
@@ -261,6 +267,14 @@ export class FarmScene {
     this.dirty = true;
   }
 
+  /** The task world's static boxes, drawn under every creature shown ([] for flat ground). */
+  setWorld(boxes: readonly RenderWorldBox[]): void {
+    this.world.setBoxes(boxes);
+    this.world.place(this.offsets);
+    this.stats.worldBoxes = this.world.boxCount;
+    this.dirty = true;
+  }
+
   /** Shows a whole generation on the farm grid, coloured by species; poses follow with `setPoses`. */
   showFarm(count: number, species: ArrayLike<number>): void {
     if (!this.creatures) return;
@@ -281,6 +295,7 @@ export class FarmScene {
     if (!this.grid) {
       this.grid = farmGrid(c.creatures, creatureRadius(poses, c.shapes), this.walking ? WALK_ROOM_M : 0);
       this.offsets = this.grid.offsets;
+      this.world.place(this.offsets);
       this.frame0 = true;
     }
     this.place(poses);
@@ -296,6 +311,7 @@ export class FarmScene {
     this.showSkin();
     this.grid = null;
     this.offsets = new Float32Array(0);
+    this.world.place(this.offsets);
     this.replay = { ...replay, startedAt: performance.now(), shown: -1 };
     if (fresh) this.frame0 = true;
     this.dirty = true;
@@ -497,7 +513,9 @@ export class FarmScene {
     const x = (poses[o] as number) + (this.offsets[2 * i] ?? 0);
     const z = (poses[o + 2] as number) + (this.offsets[2 * i + 1] ?? 0);
     if (!Number.isFinite(x) || !Number.isFinite(z)) return;
-    const t = 1 - Math.pow(1 - FOLLOW_GAIN, dtFrames);
+    // Playing, the camera glides after the creature; on a held frame (a still) it is there at once.
+    const held = this.replay?.holdFrame !== undefined;
+    const t = held ? 1 : 1 - Math.pow(1 - FOLLOW_GAIN, dtFrames);
     const dx = (x - this.controls.target.x) * t;
     const dz = (z - this.controls.target.z) * t;
     if (Math.abs(dx) + Math.abs(dz) < 1e-5) return;
@@ -551,6 +569,7 @@ export class FarmScene {
     this.controls.dispose();
     this.creatures?.dispose();
     this.skin?.dispose();
+    this.world.dispose();
     this.material.dispose();
     this.scene.traverse((o) => {
       if (o instanceof THREE.Mesh) {

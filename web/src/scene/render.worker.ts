@@ -155,6 +155,9 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       case 'render/creature':
         s.setCreature(msg.parts, msg.capacity, msg.walking);
         break;
+      case 'render/world':
+        s.setWorld(msg.boxes);
+        break;
       case 'render/farm':
         s.showFarm(msg.count, msg.species);
         break;

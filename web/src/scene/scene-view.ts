@@ -6,13 +6,13 @@
  * the page itself, behind the same methods, so the page does not care
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
-import { isRenderToMain, type ForwardedEvent, type MainToRender, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
+import { isRenderToMain, type ForwardedEvent, type MainToRender, type RenderWorldBox, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../farm/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
 
 /** The statistics before the view reports any. */
-export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0 };
+export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
 
 function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
   const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
@@ -170,6 +170,12 @@ export class SceneView {
   setCreature(shapes: PartShape[], capacity: number, walking: boolean): void {
     if (this.local) this.local.setCreature(shapes, capacity, walking);
     else this.post({ type: 'render/creature', parts: shapes, capacity, walking });
+  }
+
+  /** The task world's static boxes (steps, slopes); [] for flat ground. */
+  setWorld(boxes: RenderWorldBox[]): void {
+    if (this.local) this.local.setWorld(boxes);
+    else this.post({ type: 'render/world', boxes });
   }
 
   showFarm(count: number, species: Uint32Array): void {

@@ -52,6 +52,7 @@ function open(make: () => SharedCreature, evaluatorEdited: boolean): SharedView 
     hasStoredFitness: s.hasStoredFitness,
     evaluatorEdited,
     partShapesJson: s.partShapesJson(),
+    worldShapesJson: s.worldShapesJson(),
     dtSeconds: s.dtSeconds,
     replay: { generation: s.generation, species: 0, frameCount, partCount, poses, activations: new Float32Array(0), activationNodes: [], network: network(s) },
   };

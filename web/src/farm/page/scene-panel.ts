@@ -65,7 +65,8 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   };
   function setCreature(env: EnvController): void {
     if (!scene || !env.shapes) return;
-    scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.id === 'spider-walk');
+    scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.defaults.travels);
+    scene.setWorld(env.world);
     setSkin(env);
   }
 

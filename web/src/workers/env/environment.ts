@@ -112,6 +112,7 @@ export class Environment {
       info: {
         populationSize: this.env.populationSize(),
         partShapesJson: this.env.partShapesJson(),
+        worldShapesJson: this.env.worldShapesJson(),
         dtSeconds: this.dtSeconds,
         helpers: this.pool?.size ?? 0,
         generation: this.env.generation(),
