@@ -15,9 +15,9 @@ const CHALLENGES: [(&str, usize, usize, usize); 6] = [
     ("humanoid-stand", 25, 60, 2),
     ("quadbot-jump", 33, 16, 8),
     ("quadbot-walk", 27, 16, 12),
-    ("spider-steps", 33, 56, 4),
+    ("spider-steps", 31, 60, 4),
     ("spider-walk-smooth", 33, 56, 6),
-    ("spiderbot-walk", 51, 32, 15),
+    ("spiderbot-walk", 54, 32, 16),
 ];
 
 /// Slot rows for `task`: row `f` (time `f · dt`) from `value(time, slot name)`,
@@ -151,8 +151,8 @@ fn bot_walks_pass_only_when_far_straight_upright_and_stepping() {
             [5],
             "{name}: a 15 Hz foot is a scurry"
         );
-        // Sliding: feet that never leave the ground (the quad bot's feet also
-        // never step, condition 11).
+        // Sliding: feet that never leave the ground (so they never step either:
+        // the quad bot's condition 11, the spider bot's 15).
         let slide = series(&t, |time, s| match s {
             s if s.starts_with("shin") && s.ends_with(".contact") => Some(stepping(time, 1.0)),
             _ => bot_walk(time, s, 0.4, 0.0, 1.0),
@@ -160,7 +160,7 @@ fn bot_walks_pass_only_when_far_straight_upright_and_stepping() {
         let dragged: &[usize] = if name == "quadbot-walk" {
             &[6, 11]
         } else {
-            &[6]
+            &[6, 15]
         };
         assert_eq!(
             failed(&solved(&t, &slide)),
@@ -231,10 +231,11 @@ fn smooth_spider_needs_two_metres_on_its_feet() {
 #[test]
 fn spider_on_the_steps_must_end_on_the_landing() {
     let t = load("spider-steps");
-    // Climbs at 0.25 m/s, rising with the 0.2 m of steps between x = 0.5 and 1.75 m.
-    let climb = |speed: f64, stand_m: f64| {
+    // Climbs at `speed` m/s, rising with the 0.2 m of steps between x = 0.5 and
+    // 1.75 m, and walks on to x = `stop` m.
+    let climb_to = |speed: f64, stand_m: f64, stop: f64| {
         series(&t, move |time, s| {
-            let x = (speed * time).min(2.4);
+            let x = (speed * time).min(stop);
             let floor = ((x - 0.5) / 0.25).clamp(0.0, 5.0).floor() * 0.04;
             match s {
                 "thorax.x" => Some(x),
@@ -244,6 +245,7 @@ fn spider_on_the_steps_must_end_on_the_landing() {
             }
         })
     };
+    let climb = |speed: f64, stand_m: f64| climb_to(speed, stand_m, 2.4);
     assert!(solved(&t, &climb(0.25, 0.2)).iter().all(|m| *m));
     assert!(
         !solved(&t, &climb(0.12, 0.2))[0],
@@ -253,6 +255,12 @@ fn spider_on_the_steps_must_end_on_the_landing() {
     assert!(
         !solved(&t, &climb(0.25, 0.05))[1],
         "not standing on the landing"
+    );
+    // Walked on to the landing's far end (3.25 m) and over its edge: not on the top.
+    assert_eq!(
+        failed(&solved(&t, &climb_to(0.4, 0.2, 3.4))),
+        [0],
+        "past the landing"
     );
 }
 
