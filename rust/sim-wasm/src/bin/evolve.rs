@@ -39,7 +39,7 @@ use std::time::Instant;
 #[derive(Debug, Parser)]
 #[command(name = "evolve")]
 struct Args {
-    /// Built-in task name (quadbot-stand, spiderbot-stand, spider-walk, humanoid-arm) or a .task.json path
+    /// Built-in task name (any `<name>.task.json` of web/public/creatures: quadbot-stand, quadbot-walk, spider-steps, …) or a .task.json path
     #[arg(long, value_name = "NAME|PATH", required_unless_present = "resume")]
     task: Option<String>,
     /// Generations to run at most (with --resume: generations more)
