@@ -2,11 +2,11 @@
  * The render worker's guards for the skinned view's messages: a model comes
  * with a binding whose sizes are bounded and numbers finite, or both are
  * null; the probe's answer and the statistics' skin fields are checked; a
- * replay holds only a frame it has.
+ * replay holds only a frame it has; world boxes are finite and bounded.
  */
 import { describe, expect, it } from 'vitest';
 import { MAX_MODEL_BYTES } from '../web/src/protocol/import';
-import { isMainToRender, isRenderToMain, isSkinBinding, MAX_MERGED_BONES, type SkinBinding } from '../web/src/protocol/render';
+import { isMainToRender, isRenderToMain, isSkinBinding, MAX_MERGED_BONES, MAX_WORLD_BOXES, type SkinBinding } from '../web/src/protocol/render';
 
 const bone = { node: 3, merged: [4, 5], translation: [0, -0.1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] };
 const binding: SkinBinding = { unitScale: 0.01, parts: [bone as SkinBinding['parts'][number], null] };
@@ -39,11 +39,12 @@ describe('skin binding guard', () => {
 });
 
 describe('render → main skin fields', () => {
-  const stats = { content: 'farm', creatures: 64, framesRendered: 3, poseUpdates: 9, renderMs: 4, software: true, skin: 'shown', skinNote: '', skinMs: 0.2 };
+  const stats = { content: 'farm', creatures: 64, framesRendered: 3, poseUpdates: 9, renderMs: 4, software: true, skin: 'shown', skinNote: '', skinMs: 0.2, worldBoxes: 6 };
   it('checks the statistics and the probe answer', () => {
     expect(isRenderToMain({ type: 'render/stats', stats })).toBe(true);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, skin: 'maybe' } })).toBe(false);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, skinMs: undefined } })).toBe(false);
+    expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, worldBoxes: -1 } })).toBe(false);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: null })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: [0, 0, 0, 0, 0, 0, 1], bone: [0, 1, 0, 0, 0, 0, 1], vertex: null }] })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: 'x', bone: null, vertex: null }] })).toBe(false);
@@ -60,5 +61,17 @@ describe('replay message', () => {
     expect(isMainToRender({ ...replay, holdFrame: -1 })).toBe(false);
     expect(isMainToRender({ ...replay, holdFrame: 1.5 })).toBe(false);
     expect(isMainToRender({ ...replay, holdFrame: null })).toBe(false);
+  });
+});
+
+describe('world message', () => {
+  const box = { label: 'step 1', position: [0.875, 0.04, 0], rotation: [0, 0, 0, 1], size: [0.25, 0.08, 2] };
+  it('carries finite boxes, at most MAX_WORLD_BOXES', () => {
+    expect(isMainToRender({ type: 'render/world', boxes: [] })).toBe(true);
+    expect(isMainToRender({ type: 'render/world', boxes: [box] })).toBe(true);
+    expect(isMainToRender({ type: 'render/world', boxes: [{ ...box, size: [0.25, Number.NaN, 2] }] })).toBe(false);
+    expect(isMainToRender({ type: 'render/world', boxes: [{ ...box, rotation: [0, 0, 1] }] })).toBe(false);
+    expect(isMainToRender({ type: 'render/world', boxes: Array.from({ length: MAX_WORLD_BOXES + 1 }, () => box) })).toBe(false);
+    expect(isMainToRender({ type: 'render/world', boxes: 'steps' })).toBe(false);
   });
 });
