@@ -19,6 +19,8 @@ export class WorldMesh {
   readonly object = new THREE.Group();
   private boxes: readonly RenderWorldBox[] = [];
   private mesh: THREE.InstancedMesh | null = null;
+  /** The offsets the current mesh was built for (a copy), so an unchanged layout is not rebuilt. */
+  private placedFor: Float32Array | null = null;
   private readonly geometry = new THREE.BoxGeometry(1, 1, 1);
   private readonly material: THREE.Material;
 
@@ -41,11 +43,14 @@ export class WorldMesh {
   /**
    * One copy of the world per (x, z) offset pair in `offsets` (a farm's grid
    * cells), or a single copy at the origin when `offsets` is empty (a replay).
+   * The farm replays a champion every generation: the same layout again
+   * keeps the mesh it has.
    */
   place(offsets: Float32Array): void {
-    this.clear();
     const n = this.boxes.length;
-    if (n === 0) return;
+    const same = this.placedFor !== null && this.placedFor.length === offsets.length && this.placedFor.every((v, i) => v === offsets[i]);
+    if (n === 0 || (this.mesh !== null && same)) return;
+    this.clear();
     const copies = Math.max(1, Math.min(offsets.length / 2, Math.floor(MAX_WORLD_INSTANCES / n)));
     const mesh = new THREE.InstancedMesh(this.geometry, this.material, n * copies);
     mesh.castShadow = true;
@@ -67,10 +72,12 @@ export class WorldMesh {
     mesh.instanceMatrix.needsUpdate = true;
     mesh.computeBoundingSphere();
     this.mesh = mesh;
+    this.placedFor = offsets.slice();
     this.object.add(mesh);
   }
 
   private clear(): void {
+    this.placedFor = null;
     if (!this.mesh) return;
     this.object.remove(this.mesh);
     this.mesh.dispose();
