@@ -5,17 +5,15 @@
  * clip on the model's own rig; bad files show the importer's
  * message and the page keeps working.
  */
+import { readModel } from '../scripts/lib/models.mjs';
 import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { expect, test } from './fixtures';
 import { envStates, openFarm } from './farm-helpers';
 
-/** The shared third-party models (beside the checkout, as the Rust tests read them). */
-const MODELS = join(import.meta.dirname, '..', '..', 'shared', 'models');
 
 test('an imported figure evolves the stand template', async ({ page }) => {
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=6&episode=1');
-  const figure = readFileSync(join(MODELS, 'RiggedFigure.glb'));
+  const figure = Buffer.from(readModel('RiggedFigure.glb'));
   await page.getByTestId('import-file').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
   const note = page.getByTestId('import-note');
   await expect(note).toHaveText(/19 bones \(19 weighted\) → 15 parts, 14 joints/, { timeout: 30_000 });
@@ -62,11 +60,11 @@ test('bad files show the importer message and the page keeps working', async ({ 
   await input.setInputFiles({ name: 'notes.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('these are not the bytes of a model') });
   await expect(note).toHaveText(/notes\.glb: .*(not a glTF|neither)/i, { timeout: 30_000 });
   await expect(note).toHaveAttribute('data-state', 'error');
-  const figure = readFileSync(join(MODELS, 'RiggedFigure.glb'));
+  const figure = Buffer.from(readModel('RiggedFigure.glb'));
   await input.setInputFiles({ name: 'cut.glb', mimeType: 'model/gltf-binary', buffer: figure.subarray(0, 2000) });
   await expect(note).toHaveText(/cut\.glb: .*(truncated|cut short|announces)/i, { timeout: 30_000 });
   // Still working: a good file imports after the bad ones, and the farm still evolves.
-  await input.setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(join(MODELS, 'RiggedSimple.glb')) });
+  await input.setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(readModel('RiggedSimple.glb')) });
   await expect(note).toHaveText(/→ 2 parts, 1 joints/, { timeout: 30_000 });
   await page.getByTestId('farm-start').click();
   await expect.poll(async () => (await envStates(page))[0]?.generationsDone ?? 0, { timeout: 120_000 }).toBeGreaterThanOrEqual(1);

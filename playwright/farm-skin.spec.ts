@@ -12,15 +12,14 @@
  * draws the mesh once the model is imported again; a share link's play view
  * says why it draws bodies.
  */
+import { readModel } from '../scripts/lib/models.mjs';
 import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import type { PlayHooks } from '../web/src/play/play-hooks';
 import type { SkinProbePart } from '../web/src/protocol/render';
 import { envStates, openFarm } from './farm-helpers';
 import { expect, test } from './fixtures';
 
-const MODELS = join(import.meta.dirname, '..', '..', 'shared', 'models');
 const QUERY = 'task=quadbot-stand&mode=watch&pop=4&episode=4&seed=2';
 /** How far a bone may sit from `body · offset` (m): float32 poses and matrices. */
 const BONE_TOLERANCE_M = 2e-3;
@@ -62,7 +61,7 @@ async function skinProbe(page: Page): Promise<SkinProbePart[] | null> {
 const skinState = (page: Page): Promise<string> => page.evaluate(() => window.__farm?.scene.skin ?? 'none');
 
 async function importFigure(page: Page): Promise<{ parts: Array<{ bone: { offset: { translation: V3 } } }> }> {
-  const figure = readFileSync(join(MODELS, 'RiggedFigure.glb'));
+  const figure = Buffer.from(readModel('RiggedFigure.glb'));
   await page.getByTestId('import-file').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
   await expect(page.getByTestId('import-note')).toHaveAttribute('data-parts', '15', { timeout: 30_000 });
   const download = page.waitForEvent('download');

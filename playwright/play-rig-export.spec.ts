@@ -10,12 +10,12 @@
  * (`tests/gltf-rig-export.test.ts` validates such files with the Khronos
  * validator and checks the bones' world rotations.)
  */
+import { readModel } from '../scripts/lib/models.mjs';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { PlayHooks } from '../web/src/play/play-hooks';
 import { expect, test } from './fixtures';
 
-const MODELS = join(import.meta.dirname, '..', '..', 'shared', 'models');
 const LINK = readFileSync(join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', 'figure-stand.embedded.link'), 'utf8').trim();
 
 /** The JSON chunk of a GLB file. */
@@ -32,7 +32,7 @@ test('a shared imported creature exports its clip on the model the user picks', 
   await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
 
-  const model = readFileSync(join(MODELS, 'RiggedFigure.glb'));
+  const model = Buffer.from(readModel('RiggedFigure.glb'));
   const [download] = await Promise.all([
     page.waitForEvent('download'),
     page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: model }),
@@ -46,7 +46,7 @@ test('a shared imported creature exports its clip on the model the user picks', 
   expect(exported.animations?.length).toBe((original.animations?.length ?? 0) + 1);
 
   // Another model is not this creature's: refused, and said.
-  await page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(join(MODELS, 'RiggedSimple.glb')) });
+  await page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(readModel('RiggedSimple.glb')) });
   await expect(page.getByTestId('play-action-note')).toHaveText(/Export failed: .*this model \(15104 bytes, hash [0-9a-f]{16}\) is not the one the creature 'figure' was imported from \('RiggedFigure\.glb'/);
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
 });

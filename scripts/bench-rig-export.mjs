@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // `npm run bench:rig-export`: clips for the original rig (issue 10 §5) on the
-// WASM build in Node. For each shared model (../shared/models) the stand
+// WASM build in Node. For each example model (web/public/models) the stand
 // template of its import evolves 10 generations (population 20, seed 1), and
 // the champion is exported on the original model (`exportRigAnimation`) at
 // the default reduction (1 mm, 0.5°) and without reduction. Per model: the
@@ -15,6 +15,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { loadGlb, rigErrors, validatorErrors } from './lib/gltf-check.mjs';
+import { readModel } from './lib/models.mjs';
 import { evolveImportedStand } from './lib/rig-export.mjs';
 import { ROOT, info, runMain, section } from './lib/run.mjs';
 
@@ -26,7 +27,7 @@ runMain('bench:rig-export', async () => {
   const models = [];
   for (const file of MODELS) {
     section(file);
-    const bytes = new Uint8Array(readFileSync(join(ROOT, '..', 'shared', 'models', file)));
+    const bytes = readModel(file);
     const run = evolveImportedStand(wasm, bytes, file, { population: 20, generations: 10, seed: 1 });
     const row = { file, model_bytes: bytes.length, bones_driven: run.report.parts, frames: run.poses.length / (run.creature.parts.length * 7) };
     for (const [label, mm, deg] of [

@@ -7,7 +7,7 @@
 //                champion after --generations generations (seed 1), naming
 //                the built-in files; custom_creature: the longest link that
 //                embeds its task and creature texts: the built-in tasks' and
-//                that of a real custom creature, ../shared/models'
+//                that of a real custom creature, web/public/models'
 //                RiggedFigure imported with its stand template (native
 //                `bench_share --custom`)
 //   export       the Khronos validator's errors over every task's exported
@@ -42,6 +42,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { loadGlb, poseErrors, validatorErrors } from './lib/gltf-check.mjs';
+import { MODELS_DIR } from './lib/models.mjs';
 import { comparableRun, evolveWasm } from './lib/run-compare.mjs';
 import { ROOT, StepError, info, runMain, section } from './lib/run.mjs';
 import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
@@ -85,12 +86,12 @@ function measuredLinks(dir) {
 
 /**
  * A real custom creature for the embedded-link limit: the rigged
- * RiggedFigure model of `../shared/models` imported by `npm run import`
+ * RiggedFigure example model (`web/public/models`) imported by `npm run import`
  * with its task templates; `bench_share --custom` evolves its stand task.
  * Empty (and said) when the model is not there.
  */
 function customTasks(dir) {
-  const model = join(ROOT, '..', 'shared', 'models', 'RiggedFigure.glb');
+  const model = join(MODELS_DIR, 'RiggedFigure.glb');
   if (!existsSync(model)) {
     info(`no ${model}: the custom creature is measured with the built-in files embedded only`);
     return [];

@@ -41,12 +41,11 @@ import { join } from 'node:path';
 import { chromium } from '@playwright/test';
 import { preview } from 'vite';
 import { ROOT, StepError, info, runMain, section } from './lib/run.mjs';
+import { MODELS_DIR } from './lib/models.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 /** The browser tests' launch arguments (playwright.config.ts). */
 const CHROMIUM_ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
-/** The shared third-party models, beside the checkout. */
-const MODELS_DIR = join(ROOT, '..', 'shared', 'models');
 const MODELS = { figure: 'RiggedFigure.glb', spider: 'spider-animations.glb' };
 const CREATURES = 64;
 

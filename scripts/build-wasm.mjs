@@ -2,7 +2,7 @@
 // Builds the single WASM module the browser loads and puts its wasm-bindgen
 // output where the web app imports it: web/src/wasm/pkg/creature_farm.js
 // (+ creature_farm_bg.wasm and .d.ts). Steps:
-//   1. cargo build --release --target wasm32-unknown-unknown of the web crate
+//   1. cargo build --profile wasm-release --target wasm32-unknown-unknown of the web crate
 //      (+simd128 comes from .cargo/config.toml at the root, so cargo runs here;
 //      RUSTC_BOOTSTRAP=libm, see CARGO_ENV),
 //   2. wasm-bindgen --target web --out-name creature_farm --out-dir web/src/wasm/pkg,
@@ -47,7 +47,7 @@ const TARGET = 'wasm32-unknown-unknown';
 const OUT_NAME = 'creature_farm';
 const OUT_DIR = join(ROOT, 'web', 'src', 'wasm', 'pkg');
 const STAMP = join(OUT_DIR, '.build-stamp.json');
-const CARGO_OUTPUT = join(ROOT, 'rust', 'target', TARGET, 'release', `${WEB_CRATE.lib}.wasm`);
+const CARGO_OUTPUT = join(ROOT, 'rust', 'target', TARGET, 'wasm-release', `${WEB_CRATE.lib}.wasm`);
 
 /**
  * wasm-opt settings. -O1: measured on the full module (simulation + NEAT +
@@ -111,7 +111,9 @@ await runMain('build-wasm', async () => {
     'cargo',
     [
       'build',
-      '--release',
+      // Fat LTO, one codegen unit (rust/Cargo.toml [profile.wasm-release]).
+      '--profile',
+      'wasm-release',
       // Only the cdylib: the crate's native bins (evolve, benches) are not for the web.
       '--lib',
       '--target',

@@ -9,7 +9,10 @@
 //   file that defines the item, so a folder's `mod.rs` front door is not a
 //   circle with the files behind it; a crate's root file (`lib.rs`, `main.rs`,
 //   `bin/*.rs`) counts for circles between files, not between folders);
-// - no source file over MAX_LINES lines unless ALLOWED_LONG_FILES says why.
+// - no source file over MAX_LINES lines unless ALLOWED_LONG_FILES says why;
+// - no path to a folder outside the checkout (the sibling `shared`, where the example
+//   models once were) in code, tests, scripts or package.json: a clone of
+//   this repository alone must build and test (issue 19).
 //
 // Node built-ins only. Usage:
 //   node scripts/check-imports.mjs [web] [rust]      (default: both)
@@ -482,6 +485,30 @@ export function longFiles(files, root, allowed = ALLOWED_LONG_FILES) {
   return out;
 }
 
+/** Where code, tests and scripts live (paths from the root); each is scanned for OUTSIDE_PATH. */
+const CODE_PLACES = ['web/src', 'rust', 'scripts', 'tests', 'playwright', 'python', 'bench', 'package.json'];
+const CODE_EXTS = ['.rs', '.ts', '.mts', '.mjs', '.js', '.py', '.toml', '.json', '.sh'];
+/** A path that leaves the checkout for the sibling `shared` folder. */
+const OUTSIDE_PATH = /\.\.[\\/]+shared\b|['"]\.\.['"]\s*,\s*['"]shared['"]/;
+
+/** Every `file:line` of code under `root` that names a folder outside the checkout. */
+export function outsidePaths(root) {
+  const out = [];
+  const skip = (p) => /[\\/](node_modules|target|pkg|\.venv|dist)$/.test(p);
+  for (const place of CODE_PLACES) {
+    const abs = join(root, place);
+    if (!existsSync(abs)) continue;
+    const files = statSync(abs).isDirectory() ? CODE_EXTS.flatMap((e) => walk(abs, e, skip)) : [abs];
+    for (const f of [...new Set(files)].sort()) {
+      const lines = readFileSync(f, 'utf8').split('\n');
+      lines.forEach((line, i) => {
+        if (OUTSIDE_PATH.test(line)) out.push(`${posix(relative(root, f))}:${i + 1}`);
+      });
+    }
+  }
+  return out.sort();
+}
+
 /** Checks the `web` and/or `rust` trees under `root`; returns the findings as lines (empty: clean). */
 export function check(root, trees = ['web', 'rust']) {
   const problems = [];
@@ -493,6 +520,7 @@ export function check(root, trees = ['web', 'rust']) {
   };
   if (trees.includes('web')) report('web', tsGraph(join(root, 'web', 'src'), root));
   if (trees.includes('rust')) report('rust', rustGraph(join(root, 'rust'), root));
+  for (const at of outsidePaths(root)) problems.push(`${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`);
   return problems;
 }
 
@@ -510,7 +538,7 @@ function main(argv) {
   const chosen = trees.length > 0 ? trees : ['web', 'rust'];
   const problems = check(root, chosen);
   for (const p of problems) console.log(p);
-  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, no file over ${MAX_LINES} lines unexplained` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
+  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, no file over ${MAX_LINES} lines unexplained, no path outside the checkout` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
   return problems.length === 0 ? 0 : 1;
 }
 

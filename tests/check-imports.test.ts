@@ -131,6 +131,25 @@ describe('finding circles', () => {
   });
 });
 
+describe('paths outside the checkout', () => {
+  it('names each file and line of code that reaches for the sibling shared folder, in any quoting', () => {
+    const root = tree({
+      'web/src/ok.ts': "import { a } from './shared/a';\nexport const b = a;\n",
+      'web/src/shared/a.ts': 'export const a = 1;\n',
+      'tests/models.test.ts': "const MODELS = '../shared/models';\n",
+      'scripts/bench.mjs': "// fine\nconst dir = join(ROOT, '..', 'shared', 'models');\n",
+      'rust/x/src/lib.rs': 'const M: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models");\n',
+      'package.json': '{ "scripts": { "bench": "node x.mjs ../shared/models" } }\n',
+    });
+    expect(run(root, ['web']).map((p) => p.split(':').slice(0, 2).join(':'))).toEqual([
+      'package.json:1',
+      'rust/x/src/lib.rs:1',
+      'scripts/bench.mjs:2',
+      'tests/models.test.ts:1',
+    ]);
+  });
+});
+
 describe('this repository', () => {
   it('has a web tree without circles or unexplained long files', () => {
     expect(run(resolve(__dirname, '..'), ['web'])).toEqual([]);

@@ -1,6 +1,6 @@
 /**
  * Clips for the original rig (issue 10 §5), checked rather than assumed:
- * against the WASM build in Node, each shared model (../shared/models:
+ * against the WASM build in Node, each example model (web/public/models:
  * RiggedFigure, the spider with its 10 clips and a material extension,
  * RiggedSimple whose bones are `matrix` nodes) is imported with
  * `importGltf`, evolves its *stand* template for two small generations,
@@ -19,10 +19,11 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadGlb, rigErrors, validatorErrors } from '../scripts/lib/gltf-check.mjs';
+import { readModel } from '../scripts/lib/models.mjs';
 import { evolveImportedStand } from '../scripts/lib/rig-export.mjs';
 import init, { importGltf, SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
 
-const model = (file: string): Uint8Array => new Uint8Array(readFileSync(fileURLToPath(new URL(`../../shared/models/${file}`, import.meta.url))));
+const model = readModel;
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });

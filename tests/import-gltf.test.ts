@@ -1,17 +1,18 @@
 /**
  * The page's importer binding (`importGltf`, run by the import worker)
  * against the WASM build in Node, read by the panel's parser: the three
- * shared models import with their report, rest pose and templates; a bad
+ * example models import with their report, rest pose and templates; a bad
  * file throws the importer's message; options reach the importer. Needs
- * `npm run build:wasm` and `../shared/models` beside the checkout.
+ * `npm run build:wasm`; the models are the repository's examples (web/public/models).
  */
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { readModel } from '../scripts/lib/models.mjs';
 import init, { importGltf } from '../web/src/wasm/pkg/creature_farm.js';
 import { creatureNameFor, parseImportResult, templateTaskFiles } from '../web/src/farm/imported-creature';
 
-const model = (file: string): Uint8Array => new Uint8Array(readFileSync(fileURLToPath(new URL(`../../shared/models/${file}`, import.meta.url))));
+const model = readModel;
 
 beforeAll(async () => {
   const wasmPath = fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url));

@@ -1,18 +1,19 @@
 /**
  * The skinned view's bone driving (`scene/skinned-creatures.ts`) in Node,
- * on the shared models imported by the real importer (WASM build): at the
+ * on the example models imported by the real importer (WASM build): at the
  * rest pose every followed bone lands where the model puts it (the preview's
  * placement: unit scale, facing rotation, translation and lift), a rigid
  * move of all bodies moves every skinned vertex rigidly, and turning one
  * body turns the vertices its bone moves with it while a vertex of another
  * body stays. Also the binding reader's checks. Needs `npm run build:wasm`
- * and `../shared/models` beside the checkout.
+ * and the repository's example models (web/public/models).
  */
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { readModel } from '../scripts/lib/models.mjs';
 import init, { importGltf } from '../web/src/wasm/pkg/creature_farm.js';
 import { creatureNameFor, parseImportResult, type ImportedCreature } from '../web/src/farm/imported-creature';
 import { readSkinSource } from '../web/src/farm/skin-binding';
@@ -20,7 +21,7 @@ import type { SkinProbePart } from '../web/src/protocol/render';
 import { SkinnedCreatures } from '../web/src/scene/skinned-creatures';
 
 const modelBytes = (file: string): ArrayBuffer => {
-  const b = readFileSync(fileURLToPath(new URL(`../../shared/models/${file}`, import.meta.url)));
+  const b = readModel(file);
   return b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
 };
 

@@ -1,4 +1,4 @@
-//! The three shared third-party models: import, validate with the real
+//! The third-party example models of `web/public/models`: import, validate with the real
 //! loader, and stand still for a second with motors holding the rest pose.
 
 use gltf_import::{import_gltf, ImportOptions, ImportResult};
@@ -7,7 +7,7 @@ use sim::files::CreatureDef;
 mod import_util;
 use import_util::rest_max_speed;
 
-const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models");
+const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/public/models");
 
 fn load(file: &str) -> Vec<u8> {
     std::fs::read(format!("{MODELS}/{file}")).unwrap_or_else(|e| panic!("{file}: {e}"))

@@ -1,4 +1,4 @@
-//! `bench_import` (`npm run bench:import`): the importer over the shared
+//! `bench_import` (`npm run bench:import`): the importer over the example
 //! models, then each imported creature holding rest and evolving the *stand*
 //! template. The last line is one JSON object:
 //! `{"models":[{"file","bones","weighted_bones","parts","joints","import_ms",
@@ -16,7 +16,7 @@
 //!   generations divided by their wall time, on one thread.
 
 use clap::Parser;
-use sim::cli::{read_models, shared_models_dir, with_threads};
+use sim::cli::{example_models_dir, read_models, with_threads};
 use sim::episode::hold_rest;
 use sim::evolution::{Evolution, EvolutionTask};
 use sim::files::{TaskDef, TASK_SUFFIX};
@@ -29,7 +29,7 @@ use std::time::Instant;
 #[derive(Debug, Parser)]
 #[command(name = "bench_import")]
 struct Args {
-    /// Folder of .glb/.gltf models (default: ../shared/models)
+    /// Folder of .glb/.gltf models (default: web/public/models)
     #[arg(long, value_name = "DIR")]
     models: Option<PathBuf>,
     /// Generations of the stand template after generation 0
@@ -121,7 +121,7 @@ fn bench(file: &str, bytes: &[u8], args: &Args) -> Result<serde_json::Value, Str
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let dir = args.models.clone().unwrap_or_else(shared_models_dir);
+    let dir = args.models.clone().unwrap_or_else(example_models_dir);
     let models = match read_models(&dir) {
         Ok(m) if !m.is_empty() => m,
         Ok(_) => {

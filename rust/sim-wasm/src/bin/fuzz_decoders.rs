@@ -8,7 +8,7 @@
 //! splits the iterations evenly over the targets (rounding up). Seeds are real inputs: the
 //! built-in creature and task files, and a short run of `quadbot-stand`
 //! (its champion's link, genome, run file in versions 2 and 1, and the
-//! environment checkpoint), and the glTF models in `--models` (default `../shared/models`:
+//! environment checkpoint), and the glTF models in `--models` (default `web/public/models`:
 //! every `.glb`/`.gltf` there; an import that succeeds must also load as a
 //! creature, or it counts as a panic). Inputs are never cut below the largest
 //! seed, so a model is mutated, not just truncated. The last line is one JSON object:
@@ -16,7 +16,7 @@
 //! "max_ms", "max_memory_bytes"}...]}`. Exit code 1 when anything panicked.
 
 use clap::Parser;
-use sim::cli::{read_models, run_target, shared_models_dir, MemoryProbe, Target};
+use sim::cli::{example_models_dir, read_models, run_target, MemoryProbe, Target};
 use sim::evolution::{
     champion_link, load_files, read_checkpoint, write_checkpoint, Continuation, Evolution, RunFile,
     RunFiles,
@@ -180,7 +180,7 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let models_dir = args.models.clone().unwrap_or_else(shared_models_dir);
+    let models_dir = args.models.clone().unwrap_or_else(example_models_dir);
     let models = match read_models(&models_dir) {
         Ok(m) if !m.is_empty() => m,
         Ok(_) => {

@@ -16,7 +16,7 @@ mod tasks;
 pub use args::{with_threads, MappingArg};
 pub use champions::{champion_from_file, champion_from_link, champion_from_text, SavedChampion};
 pub use fuzz::{mutate, run_target, MemoryProbe, Target, TargetReport};
-pub use models::{read_model, read_models, shared_models_dir};
+pub use models::{example_models_dir, read_model, read_models};
 pub use progress::progress_bar;
 pub use summaries::{gait_summary, generation_line, variety_summary};
 pub use tasks::load_task_arg;

@@ -3,9 +3,11 @@
 
 use std::path::{Path, PathBuf};
 
-/// The shared test models (`../shared/models` beside the checkout).
-pub fn shared_models_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
+/// The example models kept in the repository (`web/public/models`, with
+/// their licences in `LICENSES.md` there): the page offers them as "try an
+/// example model", the tests and benchmarks import them.
+pub fn example_models_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../web/public/models")
 }
 
 /// Reads one model, refusing files over the importer's 64 MiB cap.

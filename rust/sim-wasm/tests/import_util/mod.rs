@@ -7,7 +7,7 @@ use sim::episode::hold_rest;
 use sim::files::{CreatureDef, TaskDef};
 use sim::model::LoadedTask;
 
-pub const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models");
+pub const MODELS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/public/models");
 
 pub fn model(file: &str) -> Vec<u8> {
     std::fs::read(format!("{MODELS}/{file}")).unwrap_or_else(|e| panic!("{file}: {e}"))
