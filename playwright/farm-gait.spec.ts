@@ -18,9 +18,16 @@ test('the gait table shows the champion’s gait after a generation', async ({ p
   // The quad bot's champion stands on its shins: at least one foot, each with two numbers.
   const feet = page.getByTestId('farm-gait-foot');
   await expect.poll(() => feet.count()).toBeGreaterThanOrEqual(1);
-  for (const row of await feet.all()) {
-    await expect(row.locator('th')).toHaveText(/\S/);
-    const [hz, duty] = await row.locator('td').allTextContents();
+  // One snapshot of the rows: in turbo the table is redrawn every generation,
+  // and a later champion may have fewer feet than the count just read.
+  const rows = await feet.evaluateAll((trs) =>
+    trs.map((tr) => ({ part: tr.querySelector('th')?.textContent ?? '', cells: [...tr.querySelectorAll('td')].map((td) => td.textContent ?? '') })),
+  );
+  expect(rows.length).toBeGreaterThanOrEqual(1);
+  for (const { part, cells } of rows) {
+    expect(part).toMatch(/\S/);
+    expect(cells).toHaveLength(2);
+    const [hz, duty] = cells;
     expect(hz).toMatch(NUMBER);
     expect(duty).toMatch(NUMBER);
     expect(Number(duty)).toBeGreaterThan(0);
