@@ -32,7 +32,10 @@ describe('importGltf', () => {
     expect(c.restPoses).toHaveLength(parts * 7);
     // Standing on the ground: no part centre below it.
     for (let i = 0; i < parts; i += 1) expect(c.restPoses[i * 7 + 1]).toBeGreaterThan(0);
-    expect(c.templates.map((t) => t.kind)).toEqual(['stand', 'stand-up', 'walk', 'raise']);
+    expect(c.templates.map((t) => t.kind)).toEqual(['stand', 'stand-up', 'walk', 'turn', 'raise']);
+    // Each template says what it rewards; the feet are parts of the creature.
+    for (const t of c.templates) expect(t.description.length).toBeGreaterThan(80);
+    for (const f of c.feet) expect(c.partNames).toContain(f);
     const stand = templateTaskFiles(c, c.templates[0]!);
     expect(stand).toMatchObject({ id: `${creatureNameFor(file)}-stand`, builtin: false });
     expect(stand.defaults.creature).toBe(c.name);

@@ -62,6 +62,10 @@ pub struct ImportOptions {
     /// The model's file name as the user gave it (`hero.glb`), written to the
     /// creature's `source.file` so the page can pair the two again.
     pub file_name: String,
+    /// The user's scale on top of the unit the importer infers (1 = as
+    /// inferred; 0.001 to 1000): for a model built far larger or smaller
+    /// than the creature it stands for (a 4.5 m cat).
+    pub scale: f64,
 }
 
 impl Default for ImportOptions {
@@ -74,6 +78,7 @@ impl Default for ImportOptions {
             max_parts: 64,
             limit_scale: 1.0,
             file_name: "model.glb".to_string(),
+            scale: 1.0,
         }
     }
 }
@@ -206,6 +211,9 @@ fn check_options(o: &ImportOptions) -> Result<(), ImportError> {
             "limit_scale {} must be within 0.25 to 4",
             o.limit_scale
         ));
+    }
+    if !(0.001..=1000.0).contains(&o.scale) {
+        return bad(format!("scale {} must be within 0.001 to 1000", o.scale));
     }
     if o.file_name.is_empty()
         || o.file_name.len() > 256

@@ -74,7 +74,7 @@ pub struct Ragdoll {
 /// Builds the ragdoll of `model`.
 pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
     let mut warnings = model.warnings.clone();
-    let frame = units::model_frame(model)?;
+    let frame = units::model_frame(model, opts.scale)?;
     let sel = select::select(model, &frame, opts, &mut warnings)?;
     let nb = model.bones.len();
     let (verts, heads) = (&frame.verts, &frame.heads);

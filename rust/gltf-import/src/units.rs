@@ -78,8 +78,9 @@ pub fn bbox(pts: &[V3]) -> (V3, V3) {
     )
 }
 
-/// Checks the rig for degenerate scale and moves it into the model frame.
-pub fn model_frame(model: &Model) -> Result<ModelFrame> {
+/// Checks the rig for degenerate scale and moves it into the model frame;
+/// `user_scale` multiplies the inferred unit (the importer's `scale` option).
+pub fn model_frame(model: &Model, user_scale: f64) -> Result<ModelFrame> {
     let nb = model.bones.len();
     let (lo, hi) = bbox(&model.verts);
     let ext = hi - lo;
@@ -122,7 +123,16 @@ pub fn model_frame(model: &Model) -> Result<ModelFrame> {
             format!("zero-length bones: all {nb} bones sit at their parent's position, so no joint can be placed"),
         ));
     }
-    let (s, scale_reason) = unit_scale(size_raw, bone_scale);
+    let (s, mut scale_reason) = unit_scale(size_raw, bone_scale);
+    let s = if (user_scale - 1.0).abs() > 1e-12 {
+        scale_reason.push_str(&format!(
+            "; then scaled {user_scale} as asked: {:.3} m across",
+            size_raw * s * user_scale
+        ));
+        s * user_scale
+    } else {
+        s
+    };
     let face = facing();
     let to_model = |p: V3| face.mul_v(p * s);
     let verts: Vec<V3> = model.verts.iter().map(|p| to_model(*p)).collect();

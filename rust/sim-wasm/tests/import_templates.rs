@@ -69,7 +69,15 @@ fn templates_follow_the_creature() {
     let c = imported("RiggedFigure.glb", "figure");
     let root = &c.creature.parts[0].name;
     let stand = task_template(TemplateKind::Stand, &c.creature, &c.plan, None).expect("stand");
-    assert!(stand.json.contains(&format!("fitness += {root}.y * time")));
+    // The stand pays standing: the root high and level and both feet down.
+    for slot in [
+        format!("{root}.y >= "),
+        format!("{root}.up_y >= "),
+        "leg_joint_l_3.since_contact".to_string(),
+        "leg_joint_r_3.since_contact".to_string(),
+    ] {
+        assert!(stand.json.contains(&slot), "{slot} in {}", stand.json);
+    }
     // The raise template drives exactly the joints from the root to the part.
     let part = default_raise_part(&c.creature, &c.plan);
     assert_ne!(&part, root);

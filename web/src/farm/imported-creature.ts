@@ -25,7 +25,7 @@ export interface ImportReport {
 }
 
 /** The templates `importGltf` writes, in its order. */
-export const TEMPLATE_KINDS = ['stand', 'stand-up', 'walk', 'raise'] as const;
+export const TEMPLATE_KINDS = ['stand', 'stand-up', 'walk', 'turn', 'raise'] as const;
 export type TemplateKind = (typeof TEMPLATE_KINDS)[number];
 const isTemplateKind = (v: unknown): v is TemplateKind => TEMPLATE_KINDS.some((k) => k === v);
 
@@ -34,6 +34,8 @@ export interface TaskTemplateFile {
   kind: TemplateKind;
   name: string;
   json: string;
+  /** The task file's `description`: what the template rewards, shown before Evolve. */
+  description: string;
 }
 
 /** A finished import. */
@@ -52,6 +54,14 @@ export interface ImportedCreature {
   templates: TaskTemplateFile[];
   raisePart: string;
   partNames: string[];
+  /** The parts the templates treat as feet (detected, or the user's choice). */
+  feet: string[];
+  /** Mean leg length the templates scale from, m. */
+  legMetres: number;
+  /** Set when the body is far from the usual size of its kind; says which scale fixes it. */
+  sizeWarning: string | null;
+  /** The scale that warning offers. */
+  suggestedScale: number | null;
 }
 
 type Json = Record<string, unknown>;
@@ -122,10 +132,17 @@ export function parseImportResult(text: string): ImportedCreature {
     },
     templates: templates.map((t: unknown, i: number): TaskTemplateFile => {
       if (!isObject(t) || !isTemplateKind(t.kind)) throw new Error(`import result: templates[${i}] has no kind`);
-      return { kind: t.kind, name: str(t.name, `templates[${i}].name`), json: str(t.json, `templates[${i}].json`) };
+      const json = str(t.json, `templates[${i}].json`);
+      const task: unknown = JSON.parse(json);
+      const description = isObject(task) && typeof task.description === 'string' ? task.description : '';
+      return { kind: t.kind, name: str(t.name, `templates[${i}].name`), json, description };
     }),
     raisePart: str(v.raisePart, 'raisePart'),
     partNames: Array.isArray(v.partNames) ? v.partNames.map((n, i) => str(n, `partNames[${i}]`)) : [],
+    feet: Array.isArray(v.feet) ? v.feet.map((n, i) => str(n, `feet[${i}]`)) : [],
+    legMetres: typeof v.legMetres === 'number' ? num(v.legMetres, 'legMetres') : 0,
+    sizeWarning: v.sizeWarning === null || v.sizeWarning === undefined ? null : str(v.sizeWarning, 'sizeWarning'),
+    suggestedScale: v.suggestedScale === null || v.suggestedScale === undefined ? null : num(v.suggestedScale, 'suggestedScale'),
   };
 }
 

@@ -2,9 +2,12 @@
 //! becomes a creature file, through the same importer the page uses.
 //!
 //! `npm run import -- model.glb --out web/public/creatures/NAME.creature.json
-//! [--merge-threshold X] [--density D] [--task-templates] [--raise PART]`
+//! [--merge-threshold X] [--density D] [--scale S] [--task-templates] [--raise PART]
+//! [--feet A,B] [--parts]`
 //!
-//! Prints the report (bones, weighted bones, parts, joints, warnings). With
+//! Prints the report (bones, weighted bones, parts, joints, warnings), the
+//! feet the templates found and, when the body is far from the usual size
+//! of its kind, a warning with the `--scale` that fixes it. With
 //! `--task-templates` it also writes `NAME-stand`, `NAME-stand-up`, `NAME-walk` and
 //! `NAME-raise` task files beside the creature. Exit code 1 when the model
 //! is refused (the message says why), 2 on a usage or file error.
@@ -12,7 +15,10 @@
 use clap::Parser;
 use sim::cli::read_model;
 use sim::files::CREATURE_SUFFIX;
-use sim::model::{import_creature, task_templates, ImportFailure, ImportOptions};
+use sim::model::{
+    body_figures, import_creature, size_warning, task_templates_with, ImportFailure, ImportOptions,
+    TemplateOptions,
+};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -31,12 +37,26 @@ struct Args {
     /// Body density, kg/m³
     #[arg(long, value_name = "D", default_value_t = ImportOptions::default().density_kg_m3)]
     density: f64,
+    /// Scale on top of the inferred unit (a model built 4x too large: 0.25)
+    #[arg(long, value_name = "S", default_value_t = 1.0)]
+    scale: f64,
     /// Also write stand, stand-up (from lying), walk and raise task templates beside the creature
     #[arg(long)]
     task_templates: bool,
     /// The part the raise template lifts (default: the highest leaf part)
     #[arg(long, value_name = "PART", requires = "task_templates")]
     raise: Option<String>,
+    /// List every part's rest figures (height of its lowest point, forward and side offsets from the root), to choose --feet
+    #[arg(long)]
+    parts: bool,
+    /// The feet the templates use, comma-separated part names (default: detected)
+    #[arg(
+        long,
+        value_name = "A,B",
+        value_delimiter = ',',
+        requires = "task_templates"
+    )]
+    feet: Option<Vec<String>>,
 }
 
 fn file_name(p: &Path) -> String {
@@ -63,6 +83,7 @@ fn main() -> ExitCode {
         file_name: file_name(&args.model),
         min_weight_share: args.merge_threshold,
         density_kg_m3: args.density,
+        scale: args.scale,
         ..ImportOptions::default()
     };
     let imported = match import_creature(&bytes, &options) {
@@ -93,9 +114,64 @@ fn main() -> ExitCode {
     for w in &r.warnings {
         println!("warning: {w}");
     }
+    let (creature, plan) = (&imported.creature, &imported.plan);
+    let figures = match body_figures(creature, plan, args.feet.as_deref()) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("import: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let feet: Vec<&str> = figures
+        .feet
+        .iter()
+        .map(|&i| creature.parts[i].name.as_str())
+        .collect();
+    println!(
+        "feet ({} legs, {:.2} m long): {}; {:.2} m long, {:.2} m wide, {:.2} m tall",
+        feet.len(),
+        figures.leg_m,
+        if feet.is_empty() {
+            "none".to_string()
+        } else {
+            feet.join(", ")
+        },
+        figures.length_m,
+        figures.width_m,
+        figures.height_m
+    );
+    if args.parts {
+        println!("part                     sole m  forward m   side m  parent");
+        for (i, p) in creature.parts.iter().enumerate() {
+            let parent = plan
+                .joints
+                .iter()
+                .find(|j| j.child == i)
+                .map_or("-", |j| creature.parts[j.parent].name.as_str());
+            println!(
+                "{:<24} {:>7.3} {:>10.3} {:>8.3}  {parent}{}",
+                p.name,
+                figures.part_soles_m[i],
+                figures.part_forward_m[i],
+                figures.part_side_m[i],
+                if figures.feet.contains(&i) {
+                    "  (foot)"
+                } else {
+                    ""
+                }
+            );
+        }
+    }
+    if let Some((w, _)) = size_warning(&figures, r.mass_kg, args.scale) {
+        println!("warning: {w}");
+    }
     let mut written = vec![(args.out.clone(), imported.result.creature_json.clone())];
     if args.task_templates {
-        match task_templates(&imported.creature, &imported.plan, args.raise.as_deref()) {
+        let options = TemplateOptions {
+            raise_part: args.raise.clone(),
+            feet: args.feet.clone(),
+        };
+        match task_templates_with(creature, plan, &options) {
             Ok(ts) => {
                 let dir = args.out.parent().unwrap_or(Path::new("."));
                 for t in ts {

@@ -133,6 +133,17 @@ pub enum ConditionDef {
         /// Lower bound, in the measure's unit.
         value: f64,
     },
+    /// Every listed part's own gait measure is at most `value` over the
+    /// episode (e.g. no foot steps faster than 3 Hz: a walk, not a scurry,
+    /// judged on the feet only, not on a knee or a tail brushing the ground).
+    GaitEachFootAtMost {
+        /// Which per-foot descriptor.
+        measure: FootMeasure,
+        /// Part names, 1 to [`MAX_FOOT_PARTS`].
+        parts: Vec<String>,
+        /// Upper bound, in the measure's unit.
+        value: f64,
+    },
 }
 
 /// A gait descriptor of one foot (`scoring::FootGait`), as
@@ -244,6 +255,15 @@ impl ConditionDef {
                 measure.name(),
                 parts.join(", ")
             ),
+            ConditionDef::GaitEachFootAtMost {
+                measure,
+                parts,
+                value,
+            } => format!(
+                "{} <= {value} for each of {} over the episode",
+                measure.name(),
+                parts.join(", ")
+            ),
         }
     }
 }
@@ -345,7 +365,8 @@ impl SolvedDef {
                 | ConditionDef::GaitAtLeast { value, .. } => {
                     num("value", *value)?;
                 }
-                ConditionDef::GaitEachFootAtLeast { parts, value, .. } => {
+                ConditionDef::GaitEachFootAtLeast { parts, value, .. }
+                | ConditionDef::GaitEachFootAtMost { parts, value, .. } => {
                     num("value", *value)?;
                     if parts.is_empty() || parts.len() > MAX_FOOT_PARTS {
                         return Err(Issue::new(

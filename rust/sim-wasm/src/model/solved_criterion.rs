@@ -44,11 +44,12 @@ pub(crate) enum Condition {
         min: f64,
         max: f64,
     },
-    /// Each listed part's (by index) own gait measure `>= min`.
+    /// Each listed part's (by index) own gait measure within `[min, max]`.
     FootGait {
         measure: FootMeasure,
         parts: Vec<usize>,
         min: f64,
+        max: f64,
     },
 }
 
@@ -179,15 +180,24 @@ impl SolvedCriterion {
                     measure,
                     parts,
                     value,
-                } => Condition::FootGait {
-                    measure: *measure,
-                    parts: parts
-                        .iter()
-                        .enumerate()
-                        .map(|(k, n)| part(i, k, n))
-                        .collect::<Result<_, _>>()?,
-                    min: *value,
-                },
+                }
+                | ConditionDef::GaitEachFootAtMost {
+                    measure,
+                    parts,
+                    value,
+                } => {
+                    let at_most = matches!(c, ConditionDef::GaitEachFootAtMost { .. });
+                    Condition::FootGait {
+                        measure: *measure,
+                        parts: parts
+                            .iter()
+                            .enumerate()
+                            .map(|(k, n)| part(i, k, n))
+                            .collect::<Result<_, _>>()?,
+                        min: if at_most { f64::NEG_INFINITY } else { *value },
+                        max: if at_most { *value } else { f64::INFINITY },
+                    }
+                }
             });
         }
         Ok(SolvedCriterion {

@@ -9,10 +9,13 @@
 //! largest horizontal extent. The CLI (`import --task-templates`) and the
 //! page (`importGltf`) both call [`task_templates`].
 
+use super::body_figures::body_figures;
 use super::body_plan::BodyPlan;
+use super::template_scale::TemplateScale;
+use super::template_turn::{turn_fields, TURN_SECONDS};
+use super::template_walk::{walk_fields, WALK_SECONDS};
 use crate::files::bounds::MAX_NAME_LEN;
 use crate::files::{CreatureDef, TaskDef, TASK_SUFFIX};
-use rapier3d::math::Vector;
 use serde_json::json;
 
 /// Which template.
@@ -25,6 +28,8 @@ pub enum TemplateKind {
     StandUp,
     /// Walk forward (+x) in a lane, without falling.
     Walk,
+    /// Turn in place a quarter turn to the left and hold the heading.
+    Turn,
     /// Raise one part (a hand, a leg) high, driving only the joints between
     /// it and the root; the others hold rest.
     Raise,
@@ -32,10 +37,11 @@ pub enum TemplateKind {
 
 impl TemplateKind {
     /// Every template, in the order the page lists them.
-    pub const ALL: [TemplateKind; 4] = [
+    pub const ALL: [TemplateKind; 5] = [
         TemplateKind::Stand,
         TemplateKind::StandUp,
         TemplateKind::Walk,
+        TemplateKind::Turn,
         TemplateKind::Raise,
     ];
 
@@ -45,6 +51,7 @@ impl TemplateKind {
             TemplateKind::Stand => "stand",
             TemplateKind::StandUp => "stand-up",
             TemplateKind::Walk => "walk",
+            TemplateKind::Turn => "turn",
             TemplateKind::Raise => "raise",
         }
     }
@@ -61,58 +68,14 @@ pub struct TaskTemplate {
     pub json: String,
 }
 
-/// What the templates measure from the rest pose.
-struct RestFigures {
-    /// Root centre above the ground at rest, m.
-    root_height_m: f64,
-    /// The root's up axis' vertical component at rest.
-    root_up_y: f64,
-    /// Largest horizontal extent of the part centres plus their bounding radii, m.
-    size_m: f64,
-    /// Height of the highest part top above the ground at rest, m.
-    height_m: f64,
-    /// Each part's centre above the ground at rest, m.
-    part_heights_m: Vec<f64>,
-}
-
-fn rest_figures(creature: &CreatureDef, plan: &BodyPlan) -> RestFigures {
-    let poses = plan.rest_poses();
-    let ground = plan.lowest_y(&poses) as f64;
-    let part_heights_m: Vec<f64> = poses
-        .iter()
-        .map(|p| p.translation.y as f64 - ground)
-        .collect();
-    let root_up_y = poses
-        .first()
-        .map_or(1.0, |p| (p.rotation * Vector::Y).y as f64);
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    let mut top = 0.0f64;
-    for (p, def) in poses.iter().zip(&creature.parts) {
-        let r = def.shape.bounding_radius();
-        top = top.max(p.translation.y as f64 - ground + r);
-        for (k, c) in [p.translation.x as f64, p.translation.z as f64]
-            .into_iter()
-            .enumerate()
-        {
-            lo[k] = lo[k].min(c - r);
-            hi[k] = hi[k].max(c + r);
-        }
-    }
-    RestFigures {
-        root_height_m: part_heights_m.first().copied().unwrap_or(0.0),
-        root_up_y,
-        size_m: (hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.05),
-        height_m: top,
-        part_heights_m,
-    }
-}
-
 /// The part the *raise* template lifts when none is chosen: of the leaf parts
 /// at least two joints from the root, the one resting nearest the root's
 /// height (a hand rather than the head or a foot; a spider's leg tip), else
 /// the nearest leaf.
 pub fn default_raise_part(creature: &CreatureDef, plan: &BodyPlan) -> String {
-    let f = rest_figures(creature, plan);
+    let Ok(f) = body_figures(creature, plan, Some(&[])) else {
+        return creature.parts[0].name.clone();
+    };
     let depth = |mut part: usize| {
         let mut d = 0;
         while let Some(j) = plan.joints.iter().find(|j| j.child == part) {
@@ -150,6 +113,15 @@ fn task_name(creature: &str, kind: TemplateKind) -> String {
     format!("{base}-{}", kind.key())
 }
 
+/// What the user may choose for the templates.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TemplateOptions {
+    /// The part *raise* lifts (`None`: [`default_raise_part`]).
+    pub raise_part: Option<String>,
+    /// The feet (part names; `None`: detected, see [`body_figures`]).
+    pub feet: Option<Vec<String>>,
+}
+
 /// One template for `creature` (`raise_part`: the part *raise* lifts; `None`
 /// picks [`default_raise_part`]). Errors name the problem (an unknown part).
 pub fn task_template(
@@ -158,94 +130,167 @@ pub fn task_template(
     plan: &BodyPlan,
     raise_part: Option<&str>,
 ) -> Result<TaskTemplate, String> {
-    let f = rest_figures(creature, plan);
+    let options = TemplateOptions {
+        raise_part: raise_part.map(str::to_string),
+        feet: None,
+    };
+    task_template_with(kind, creature, plan, &options)
+}
+
+/// "standing": the root high and level (and, with feet, every foot down
+/// within the last half second): the one predicate the stand templates'
+/// fitness pays per frame and their criteria hold.
+fn standing(root: &str, feet: &[&str], height: f64, up: f64) -> String {
+    let mut text = format!("{root}.y >= {height} and {root}.up_y >= {up}");
+    if !feet.is_empty() {
+        let since: Vec<String> = feet.iter().map(|n| format!("{n}.since_contact")).collect();
+        text.push_str(&format!(" and max({}) <= {FEET_DOWN_S}", since.join(", ")));
+    }
+    text
+}
+
+/// A foot counts as down when it touched within this many seconds (stand templates).
+const FEET_DOWN_S: f64 = 0.5;
+
+/// The stand templates' criterion: [`standing`] on every frame of the last `last` s.
+fn standing_conditions(
+    root: &str,
+    feet: &[&str],
+    height: f64,
+    up: f64,
+    last: f64,
+) -> Vec<serde_json::Value> {
+    let mut all = vec![
+        json!({"type": "hold_above", "slot": format!("{root}.y"), "value": height, "last_seconds": last}),
+        json!({"type": "hold_above", "slot": format!("{root}.up_y"), "value": up, "last_seconds": last}),
+    ];
+    for n in feet {
+        all.push(json!({"type": "hold_between", "slot": format!("{n}.since_contact"), "min": 0, "max": FEET_DOWN_S, "last_seconds": last}));
+    }
+    all
+}
+
+/// [`task_template`] with every choice ([`TemplateOptions`]).
+pub fn task_template_with(
+    kind: TemplateKind,
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    options: &TemplateOptions,
+) -> Result<TaskTemplate, String> {
+    let f = body_figures(creature, plan, options.feet.as_deref())?;
+    let s = TemplateScale::of(&f);
     let root = creature.parts[0].name.as_str();
+    let feet: Vec<&str> = f
+        .feet
+        .iter()
+        .map(|&i| creature.parts[i].name.as_str())
+        .collect();
+    let feet_text = if feet.is_empty() {
+        "no feet found".to_string()
+    } else {
+        format!("feet {}", feet.join(", "))
+    };
     let name = task_name(&creature.name, kind);
     let h = f.root_height_m;
-    let up = mm(0.85 * f.root_up_y);
+    let up = s.up_y;
+    // Effort in body weights lifted one leg length (walk: one metre, the
+    // unit of its progress term), so the price means the same on any size.
+    let weight = (f.mass_kg * 9.81).max(1e-6);
+    let stand_price = mm4(1.0 / (weight * s.leg_m));
+    let stand_height = mm(0.8 * h);
     let task = match kind {
-        TemplateKind::Stand => json!({
-            "name": name,
-            "description": format!("Hold standing: '{root}' starts {:.2} m above the ground (the rest pose); fitness adds its height times the elapsed time. Generated from the creature's rest pose.", h),
-            "creature": creature.name,
-            "episode_seconds": 5,
-            "population": 60,
-            "evaluator": format!("fitness += {root}.y * time"),
-            "sensors": [{"type": "walk"}, {"type": "up", "part": root}, {"type": "joint_orientation", "scale": "limits"}],
-            "motor_mapping": "paper",
-            "solved": {
-                "description": format!("Stayed standing: for the last 3 s '{root}' stays at or above 80% of its rest height ({:.3} m) and as upright as at rest (up axis at least 85% as vertical).", mm(0.8 * h)),
-                "all": [
-                    {"type": "hold_above", "slot": format!("{root}.y"), "value": mm(0.8 * h), "last_seconds": 3},
-                    {"type": "hold_above", "slot": format!("{root}.up_y"), "value": up, "last_seconds": 3}
-                ]
-            }
-        }),
-        TemplateKind::StandUp => {
+        TemplateKind::Stand | TemplateKind::StandUp => {
+            let lying = kind == TemplateKind::StandUp;
+            let ok = standing(root, &feet, stand_height, up);
+            let (episode, last) = if lying { (6, 2.0) } else { (5, 3.0) };
             // A creature taller than it is wide (a biped) lies on its front,
             // face down (tilted -90 degrees about its side axis); a wide one
-            // (a spider, a quadruped) on its back, legs up (rolled 180).
+            // (a spider, a quadruped) on its back, legs up (rolled 180). The
+            // stand starts dropped from a fifth of a leg with every rest
+            // angle off by up to 20 degrees, so standing is a recovery.
             let tall = f.height_m > f.size_m;
-            let (pitch, roll, lying) = if tall {
-                (-90, 0, "on its front (face down)")
-            } else {
-                (0, 180, "on its back (legs up)")
-            };
-            // Height alone would pay a creature lifted on its back: where
-            // the root's up axis is vertical at rest, only its upright share
-            // counts.
-            let (evaluator, pays) = if f.root_up_y >= 0.5 {
+            let (start, from) = if !lying {
                 (
-                    format!("fitness += {root}.y * max(0, {root}.up_y) * time"),
-                    "height times how upright it is (its up axis' vertical part, 0 when tipped past horizontal)",
+                    json!({"position": [0, mm(0.2 * s.leg_m), 0], "pose_noise_deg": 20}),
+                    format!(
+                        "dropped from {:.2} m with every rest angle off by up to 20°",
+                        0.2 * s.leg_m
+                    ),
+                )
+            } else if tall {
+                (
+                    json!({"pitch_deg": -90, "roll_deg": 0}),
+                    "lying on its front (face down)".to_string(),
                 )
             } else {
-                (format!("fitness += {root}.y * time"), "height")
+                (
+                    json!({"pitch_deg": 0, "roll_deg": 180}),
+                    "lying on its back (legs up)".to_string(),
+                )
             };
             json!({
                 "name": name,
-                "description": format!("Stand up from lying {lying}: fitness adds '{root}''s {pays} times the elapsed time, so getting up early pays most. The rest pose has '{root}' {:.2} m above the ground. Generated from the creature's rest pose and shape ({:.2} m tall, {:.2} m wide).", h, f.height_m, f.size_m),
+                "description": format!("{}: the creature starts {from}. Fitness adds the elapsed time on every frame it stands ('{root}' at least {stand_height} m high, 80% of its {h:.2} m rest height, level{}), a little for height and uprightness on the way, and takes off its effort (joules over body weight × leg). Solved when it stands so for the last {last} s. Generated from the body ({feet_text}; docs/creatures.md, Task templates).",
+                    if lying { "Stand up from lying" } else { "Stand" },
+                    if feet.is_empty() { String::new() } else { format!(", every foot down within {FEET_DOWN_S} s") }),
                 "creature": creature.name,
-                "episode_seconds": 6,
+                "episode_seconds": episode,
                 "population": 60,
-                "evaluator": evaluator,
+                "evaluator": format!("let standing = {ok}\nfitness += (standing ? time : 0) * dt\nfitness += 0.1 * min({root}.y / {}, 1) * max(0, {root}.up_y) * dt   # on the way up\nfitness -= {stand_price} * frame_effort   # effort", mm(h.max(0.01))),
                 "sensors": [{"type": "walk"}, {"type": "up", "part": root}, {"type": "height", "part": root, "scale": mm(h.max(0.05))}, {"type": "joint_orientation", "scale": "limits"}],
-                "motor_mapping": "paper",
-                "start": {"pitch_deg": pitch, "roll_deg": roll},
+                "motor_mapping": "compact",
+                "start": start,
                 "solved": {
-                    "description": format!("Stood up: for the last 2 s '{root}' stays at or above 80% of its rest height ({:.3} m) and as upright as at rest (up axis at least 85% as vertical).", mm(0.8 * h)),
-                    "all": [
-                        {"type": "hold_above", "slot": format!("{root}.y"), "value": mm(0.8 * h), "last_seconds": 2},
-                        {"type": "hold_above", "slot": format!("{root}.up_y"), "value": up, "last_seconds": 2}
-                    ]
+                    "description": format!("Stood: for the last {last} s '{root}' at least {stand_height} m high and level (up axis at least {up} vertical){}.", if feet.is_empty() { String::new() } else { format!(", each foot down within {FEET_DOWN_S} s") }),
+                    "all": standing_conditions(root, &feet, stand_height, up, last)
                 }
             })
         }
         TemplateKind::Walk => {
-            let lane = mm(f.size_m.max(0.5));
-            let goal = mm(3.0 * f.size_m);
+            let (evaluator, sensors, description, all) =
+                walk_fields(root, &feet, &f, &s, mm4(1.0 / weight));
             json!({
                 "name": name,
-                "description": format!("Walk forward (+x): fitness adds each frame's forward progress of '{root}' times the elapsed time (the paper's eq. 2); the episode ends when it leaves a {:.2} m wide lane, tips past 60° or drops below half its rest height. Generated from the creature's size ({:.2} m).", 2.0 * lane, f.size_m),
+                "description": description,
                 "creature": creature.name,
-                "episode_seconds": 10,
+                "episode_seconds": WALK_SECONDS,
                 "population": 80,
-                "evaluator": format!("fitness += ({root}.x - last.{root}.x) * time\nend if abs({root}.z) > {lane} or {root}.up_y < {} or {root}.y < {}", mm(0.5 * f.root_up_y), mm(0.5 * h)),
-                "sensors": [{"type": "walk"}, {"type": "joint_orientation", "scale": "limits"}],
-                "motor_mapping": "paper",
+                "evaluator": evaluator,
+                "sensors": sensors,
+                "motor_mapping": "compact",
                 "solved": {
-                    "description": format!("Walked: '{root}' gained {goal} m (three body lengths) in x, still gained a third of that in the last 5 s, and stayed in the lane."),
-                    "all": [
-                        {"type": "gain", "slot": format!("{root}.x"), "at_least": goal},
-                        {"type": "gain_over", "slot": format!("{root}.x"), "at_least": mm(goal / 3.0), "last_seconds": 5},
-                        {"type": "always_between", "slot": format!("{root}.z"), "min": -lane, "max": lane}
-                    ]
+                    "description": format!("Walked: the criterion checks what the fitness pays ({} conditions; see the task description).", all.len()),
+                    "all": all
+                }
+            })
+        }
+        TemplateKind::Turn => {
+            let (evaluator, description, all) = turn_fields(root, &feet, &f, &s, stand_price);
+            json!({
+                "name": name,
+                "description": description,
+                "creature": creature.name,
+                "episode_seconds": TURN_SECONDS,
+                "population": 80,
+                "evaluator": evaluator,
+                "sensors": [
+                    {"type": "walk"},
+                    {"type": "up", "part": root},
+                    {"type": "forward", "part": root},
+                    {"type": "joint_orientation", "scale": "limits"},
+                    {"type": "clock", "frequency_hz": s.clock_hz},
+                    {"type": "clock", "frequency_hz": s.clock_hz, "phase_deg": 90}
+                ],
+                "motor_mapping": "compact",
+                "solved": {
+                    "description": format!("Turned: the criterion checks what the fitness pays ({} conditions; see the task description).", all.len()),
+                    "all": all
                 }
             })
         }
         TemplateKind::Raise => {
-            let part = match raise_part {
-                Some(p) => p.to_string(),
+            let part = match &options.raise_part {
+                Some(p) => p.clone(),
                 None => default_raise_part(creature, plan),
             };
             let Some(index) = creature.part_index(&part) else {
@@ -267,21 +312,22 @@ pub fn task_template(
             }
             chain.reverse();
             let target = mm(f.part_heights_m[index] + 0.25 * f.size_m.max(h));
+            let floor = mm(0.5 * h);
             json!({
                 "name": name,
-                "description": format!("Raise '{part}': only the joints from the root to it ({}) are driven, the others hold rest; fitness adds its height times the elapsed time. Generated from the creature's rest pose ('{part}' rests {:.2} m high).", chain.join(", "), f.part_heights_m[index]),
+                "description": format!("Raise '{part}': only the joints from the root to it ({}) are driven, the others hold rest. Fitness adds the elapsed time on every frame '{part}' is at least {target} m high (a quarter of the creature's size above its {:.2} m rest height), a little for its height on the way, and takes off the effort; the episode ends if '{root}' drops below half its rest height ({floor} m). Solved when it holds the part there for the last 2 s. Generated from the creature's rest pose.", chain.join(", "), f.part_heights_m[index]),
                 "creature": creature.name,
                 "episode_seconds": 5,
                 "population": 60,
-                "evaluator": format!("fitness += {part}.y * time"),
+                "evaluator": format!("fitness += ({part}.y >= {target} ? time : 0) * dt\nfitness += 0.1 * min({part}.y / {target}, 1) * dt   # on the way up\nend if {root}.y < {floor}   # the body fell\nfitness -= {stand_price} * frame_effort   # effort"),
                 "sensors": [{"type": "walk"}, {"type": "joint_orientation", "joints": chain, "scale": "limits"}],
                 "controlled_joints": chain,
                 "motor_mapping": "paper",
                 "solved": {
-                    "description": format!("'{part}' held at least {target} m high (a quarter of the creature's size above rest) for the last 2 s, and '{root}' never dropped below half its rest height."),
+                    "description": format!("'{part}' held at least {target} m high for the last 2 s, and '{root}' never below {floor} m."),
                     "all": [
                         {"type": "hold_above", "slot": format!("{part}.y"), "value": target, "last_seconds": 2},
-                        {"type": "always", "slot": format!("{root}.y"), "at_least": mm(0.5 * h)}
+                        {"type": "always", "slot": format!("{root}.y"), "at_least": floor}
                     ]
                 }
             })
@@ -298,14 +344,34 @@ pub fn task_template(
     })
 }
 
+/// Four significant decimals for prices (they can be small).
+fn mm4(v: f64) -> f64 {
+    let mag = libm::floor(libm::log10(v.abs().max(1e-12)));
+    let unit = libm::pow(10.0, mag - 3.0);
+    (v / unit).round() * unit
+}
+
 /// All four templates for `creature` (see [`task_template`]).
 pub fn task_templates(
     creature: &CreatureDef,
     plan: &BodyPlan,
     raise_part: Option<&str>,
 ) -> Result<Vec<TaskTemplate>, String> {
+    let options = TemplateOptions {
+        raise_part: raise_part.map(str::to_string),
+        feet: None,
+    };
+    task_templates_with(creature, plan, &options)
+}
+
+/// All four templates with every choice ([`TemplateOptions`]).
+pub fn task_templates_with(
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    options: &TemplateOptions,
+) -> Result<Vec<TaskTemplate>, String> {
     TemplateKind::ALL
         .iter()
-        .map(|&k| task_template(k, creature, plan, raise_part))
+        .map(|&k| task_template_with(k, creature, plan, options))
         .collect()
 }

@@ -139,9 +139,11 @@ impl SolvedTracker {
                             measure,
                             ref parts,
                             min,
-                        } => parts
-                            .iter()
-                            .all(|&p| self.gait.foot_value(&crit.gait, p, measure) >= min),
+                            max,
+                        } => parts.iter().all(|&p| {
+                            let v = self.gait.foot_value(&crit.gait, p, measure);
+                            v >= min && v <= max
+                        }),
                     }
             })
             .collect();

@@ -6,7 +6,8 @@
 use super::convert::js;
 use crate::files::TaskDef;
 use crate::model::{
-    default_raise_part, import_creature, task_templates, ImportOptions, LoadedTask,
+    body_figures, default_raise_part, import_creature, size_warning, task_templates_with,
+    ImportOptions, LoadedTask, TemplateOptions,
 };
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -20,18 +21,21 @@ struct PageImportOptions {
     merge_threshold: Option<f64>,
     density: Option<f64>,
     limit_scale: Option<f64>,
+    scale: Option<f64>,
     raise_part: Option<String>,
+    feet: Option<Vec<String>>,
 }
 
 /// Imports a `.glb` / self-contained `.gltf` as a creature. `optionsJson`:
-/// `{"name", "fileName", "mergeThreshold", "density", "limitScale",
-/// "raisePart"}` (all optional; a raise part the creature lacks, or its
-/// root, falls back to the default). Returns JSON `{"creature": text, "report":
+/// `{"name", "fileName", "mergeThreshold", "density", "limitScale", "scale",
+/// "raisePart", "feet"}` (all optional; a raise part the creature lacks, or its
+/// root, falls back to the default; so do feet it lacks: detected). Returns JSON `{"creature": text, "report":
 /// {bones, weightedBones, parts, joints, hinges, skinned, unitScale,
 /// scaleReason, sizeM, massKg, vertices, warnings}, "partShapes": [...],
 /// "restPoses": [x, y, z, qx, qy, qz, qw per part, standing on y = 0],
 /// "lift": metres the creature was raised to stand, "templates": [{kind,
-/// name, json}], "raisePart", "partNames"}`. Throws an Error with the
+/// name, json}], "raisePart", "partNames", "feet": [part names], "legMetres",
+/// "sizeWarning": text or null, "suggestedScale": number or null}`. Throws an Error with the
 /// importer's message for a refused file.
 #[wasm_bindgen(js_name = importGltf)]
 pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> {
@@ -44,6 +48,7 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         min_weight_share: o.merge_threshold.unwrap_or(d.min_weight_share),
         density_kg_m3: o.density.unwrap_or(d.density_kg_m3),
         limit_scale: o.limit_scale.unwrap_or(d.limit_scale),
+        scale: o.scale.unwrap_or(d.scale),
         ..d
     };
     let imported = import_creature(bytes, &options).map_err(js)?;
@@ -53,7 +58,17 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         .raise_part
         .filter(|p| creature.part_index(p).is_some_and(|i| i > 0))
         .unwrap_or_else(|| default_raise_part(creature, plan));
-    let templates = task_templates(creature, plan, Some(&raise)).map_err(js)?;
+    // Feet chosen before a re-import may be gone too: then detected.
+    let feet = o.feet.filter(|f| {
+        f.iter()
+            .all(|p| creature.part_index(p).is_some_and(|i| i > 0))
+    });
+    let figures = body_figures(creature, plan, feet.as_deref()).map_err(js)?;
+    let template_options = TemplateOptions {
+        raise_part: Some(raise.clone()),
+        feet,
+    };
+    let templates = task_templates_with(creature, plan, &template_options).map_err(js)?;
     let stand = templates.first().ok_or_else(|| js("no task template"))?;
     let task = TaskDef::from_json(&stand.json, "stand.task.json").map_err(js)?;
     let loaded = LoadedTask::new(task, creature.clone()).map_err(js)?;
@@ -67,6 +82,7 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         })
         .collect();
     let r = &imported.result.report;
+    let warning = size_warning(&figures, r.mass_kg, options.scale);
     Ok(serde_json::json!({
         "creature": imported.result.creature_json,
         "report": {
@@ -93,6 +109,10 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         })).collect::<Vec<_>>(),
         "raisePart": raise,
         "partNames": creature.parts.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(),
+        "feet": figures.feet.iter().map(|&i| creature.parts[i].name.as_str()).collect::<Vec<_>>(),
+        "legMetres": figures.leg_m,
+        "sizeWarning": warning.as_ref().map(|w| w.0.as_str()),
+        "suggestedScale": warning.as_ref().map(|w| w.1),
     })
     .to_string())
 }

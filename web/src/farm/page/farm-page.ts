@@ -118,6 +118,12 @@ function mount(container: HTMLElement): () => void {
         'aside',
         { class: 'card farm-side' },
         toolbar.element,
+        // The import card sits below the fold of this scrolling card: this says it exists (issue 19).
+        h(
+          'p',
+          { class: 'byo-jump' },
+          h('button', { class: 'btn', testid: 'farm-byo-jump', attrs: { type: 'button', title: 'Import a rigged .glb / .gltf model (or an example) and evolve it' }, on: { click: () => byo.reveal() } }, 'Bring your own creature (rigged glTF) ↓'),
+        ),
         stats,
         takeHome,
         byo.element,

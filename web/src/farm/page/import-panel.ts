@@ -2,11 +2,15 @@
  * The farm's "Bring your own creature" card (issue 10): pick or drop a
  * rigged `.glb` / self-contained `.gltf`; the import worker turns it into a
  * creature (never on the main thread), the preview draws the bodies over the
- * original mesh, the report says what was built. Merge threshold, density
- * and joint-limit scale re-import on change; *Download creature file* saves
- * the creature; *Evolve* starts the selected environment on a task template
- * (stand, stand up from lying, walk forward, raise a part). A refused file shows the importer's
- * message and the page keeps working.
+ * original mesh, the report says what was built. Merge threshold,
+ * density, joint-limit scale, scale and the feet re-import on change; a body
+ * far from the usual size of its kind gets a warning with the scale that
+ * fixes it; *Try an example model* loads one of `public/models/`; *Download
+ * creature file* saves the creature; *Evolve* starts the selected
+ * environment on a task template (stand, stand up from lying, walk forward,
+ * turn in place, raise a part), whose description (what it rewards) shows
+ * before Evolve. A refused file shows the importer's message and the page
+ * keeps working.
  *
  * The card's drop zone handles its own drops (preventDefault +
  * stopPropagation), so a page-level file drop handler never sees them.
@@ -25,12 +29,39 @@ function numberField(label: string, testid: string, value: number, min: number, 
   return { label: h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input), input };
 }
 
-export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy(): void } {
+/** The example models of `public/models/` (LICENSES.md there), with what they are. */
+export const EXAMPLE_MODELS: readonly { file: string; title: string }[] = [
+  { file: 'dog.glb', title: 'Dog (four legs)' },
+  { file: 'spider-animations.glb', title: 'Spider (eight legs)' },
+  { file: 'RiggedFigure.glb', title: 'Figure (two legs)' },
+  { file: 'bird-animations.glb', title: 'Bird (two legs, wings)' },
+  { file: 'dragon-animations.glb', title: 'Dragon (four legs, wings, tail)' },
+  { file: 'snake-animations.glb', title: 'Snake (no legs)' },
+  { file: 'RiggedSimple.glb', title: 'Two-bone cylinder' },
+];
+
+const TEMPLATE_LABELS: Record<TaskTemplateFile['kind'], string> = {
+  stand: 'Stand',
+  'stand-up': 'Stand up from lying',
+  walk: 'Walk forward',
+  turn: 'Turn in place',
+  raise: 'Raise',
+};
+
+export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal(): void; destroy(): void } {
   const fileInput = h('input', { testid: 'import-file', attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json', 'aria-label': 'Choose a rigged glTF model' } });
   const drop = h('div', { class: 'import-drop', testid: 'import-drop' }, h('span', {}, 'Drop a rigged .glb or .gltf here, or '), fileInput);
   const merge = numberField('Merge threshold', 'import-merge', 0.02, 0, 0.5, 0.005, 'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent');
   const density = numberField('Density kg/m³', 'import-density', 1000, 10, 20000, 50, 'Density of every body');
   const limits = numberField('Joint-limit scale', 'import-limits', 1, 0.25, 4, 0.05, 'Multiplies every joint limit of the import');
+  const scale = numberField('Scale', 'import-scale', 1, 0.001, 1000, 0.05, 'Multiplies the size the importer infers (a model built 4× too large: 0.25)');
+  const exampleSelect = h('select', { testid: 'import-example', attrs: { 'aria-label': 'Example model' } }, ...EXAMPLE_MODELS.map((m) => h('option', { attrs: { value: m.file } }, m.title)));
+  const exampleBtn = h('button', { class: 'btn', testid: 'import-example-load', attrs: { type: 'button', title: 'Import one of the example models that come with the page (CC0 / CC-BY, see models/LICENSES.md)' } }, 'Try it');
+  const sizeBtn = h('button', { class: 'btn', testid: 'import-use-scale', attrs: { type: 'button' } }, 'Use that scale');
+  const sizeNote = h('div', { class: 'import-size-warning', testid: 'import-size-warning', hidden: true });
+  const feetNote = h('p', { class: 'import-feet', testid: 'import-feet' });
+  const feetChoice = h('div', { class: 'import-feet-choice', testid: 'import-feet-choice' });
+  const templateText = h('p', { class: 'task-blurb', testid: 'import-template-description' });
   const raiseSelect = h('select', { testid: 'import-raise', attrs: { 'aria-label': 'Part the raise template lifts' } });
   const note = h('p', { class: 'import-note', testid: 'import-note', attrs: { 'aria-live': 'polite' } }, 'No model yet.');
   const warnings = h('ul', { class: 'import-warnings', testid: 'import-warnings' });
@@ -45,7 +76,10 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     { class: 'import-result', hidden: true },
     canvas,
     h('div', { class: 'check-row' }, h('label', { class: 'check' }, meshBox, 'Model'), h('label', { class: 'check' }, bodiesBox, 'Bodies')),
+    feetNote,
+    h('details', { class: 'import-feet-details' }, h('summary', {}, 'Change the feet'), feetChoice),
     h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Template'), templateSelect),
+    templateText,
     h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Raise part'), raiseSelect),
     h('div', { class: 'button-row' }, evolveBtn, downloadBtn),
   );
@@ -54,8 +88,10 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     { class: 'import-panel', testid: 'farm-import' },
     h('h3', { class: 'panel-title' }, 'Bring your own creature'),
     drop,
-    h('div', { class: 'import-options' }, merge.label, density.label, limits.label),
+    h('div', { class: 'import-example-row' }, h('span', {}, 'No model at hand? Try an example: '), exampleSelect, exampleBtn),
+    h('div', { class: 'import-options' }, merge.label, density.label, limits.label, scale.label),
     note,
+    sizeNote,
     warnings,
     result,
   );
@@ -64,6 +100,8 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
   let preview: ImportPreview | null = null;
   let model: { name: string; bytes: ArrayBuffer } | null = null;
   let imported: ImportedCreature | null = null;
+  /** The user's choice of feet (part names), or null for the detected ones. */
+  let chosenFeet: string[] | null = null;
   let serial = 0;
 
   const fail = (message: string): void => {
@@ -75,7 +113,7 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
   const optionsJson = (fileName: string): string => {
     const n = (input: HTMLInputElement, fallback: number): number => (Number.isFinite(input.valueAsNumber) ? input.valueAsNumber : fallback);
     const raise = imported && raiseSelect.value && imported.partNames.includes(raiseSelect.value) ? raiseSelect.value : undefined;
-    return JSON.stringify({ name: creatureNameFor(fileName), fileName, mergeThreshold: n(merge.input, 0.02), density: n(density.input, 1000), limitScale: n(limits.input, 1), raisePart: raise });
+    return JSON.stringify({ name: creatureNameFor(fileName), fileName, mergeThreshold: n(merge.input, 0.02), density: n(density.input, 1000), limitScale: n(limits.input, 1), scale: n(scale.input, 1), raisePart: raise, feet: chosenFeet ?? undefined });
   };
 
   async function runImport(): Promise<void> {
@@ -114,10 +152,25 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     note.dataset.parts = String(r.parts);
     setText(note, `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`);
     warnings.replaceChildren(...r.warnings.map((w) => h('li', {}, w)));
+    sizeNote.hidden = c.sizeWarning === null;
+    if (c.sizeWarning !== null) {
+      sizeBtn.dataset.scale = String(c.suggestedScale ?? 1);
+      setText(sizeBtn, `Use scale ${c.suggestedScale ?? 1}`);
+      sizeNote.replaceChildren(h('span', {}, `Size: ${c.sizeWarning}. `), sizeBtn);
+    }
+    setText(feetNote, c.feet.length > 0 ? `Feet (${c.feet.length} legs, ${c.legMetres.toFixed(2)} m long): ${c.feet.join(', ')}${chosenFeet ? ' (your choice)' : ''}` : 'No feet found (no paired parts rest on the ground): walk becomes a crawl.');
+    feetChoice.replaceChildren(
+      ...c.partNames.slice(1).map((p) => {
+        const box = h('input', { attrs: { type: 'checkbox', value: p } });
+        box.checked = c.feet.includes(p);
+        return h('label', { class: 'check' }, box, p);
+      }),
+    );
     const chosenTemplate = templateSelect.value;
-    const label = (t: TaskTemplateFile): string => (t.kind === 'stand' ? 'Stand' : t.kind === 'stand-up' ? 'Stand up from lying' : t.kind === 'walk' ? 'Walk forward' : `Raise ${c.raisePart}`);
-    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind } }, `${label(t)} (${t.name})`)));
+    const label = (t: TaskTemplateFile): string => (t.kind === 'raise' ? `Raise ${c.raisePart}` : TEMPLATE_LABELS[t.kind]);
+    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind, title: t.description } }, `${label(t)} (${t.name})`)));
     if (chosenTemplate) templateSelect.value = chosenTemplate;
+    showTemplateText();
     raiseSelect.replaceChildren(...c.partNames.slice(1).map((p) => h('option', { attrs: { value: p } }, p)));
     raiseSelect.value = c.raisePart;
     result.hidden = false;
@@ -132,6 +185,18 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     }
   }
 
+  function showTemplateText(): void {
+    const t = imported?.templates.find((x) => x.kind === templateSelect.value) ?? imported?.templates[0];
+    setText(templateText, t ? t.description : '');
+  }
+
+  function takeModel(name: string, bytes: ArrayBuffer): void {
+    model = { name, bytes };
+    imported = null;
+    chosenFeet = null;
+    void runImport();
+  }
+
   function takeFile(file: File | undefined): void {
     if (!file) return;
     if (file.size > MAX_MODEL_BYTES) {
@@ -139,11 +204,7 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
       return;
     }
     void file.arrayBuffer().then(
-      (bytes) => {
-        model = { name: file.name, bytes };
-        imported = null;
-        void runImport();
-      },
+      (bytes) => takeModel(file.name, bytes),
       (err: unknown) => fail(`${file.name}: could not be read (${err instanceof Error ? err.message : String(err)})`),
     );
   }
@@ -164,7 +225,31 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
     drop.classList.remove('drag-over');
     takeFile(e.dataTransfer?.files[0]);
   });
-  for (const input of [merge.input, density.input, limits.input]) input.addEventListener('change', () => void runImport());
+  exampleBtn.addEventListener('click', () => {
+    const file = exampleSelect.value;
+    note.dataset.state = 'busy';
+    setText(note, `Fetching ${file}…`);
+    const load = async (): Promise<void> => {
+      const res = await fetch(`models/${file}`);
+      if (!res.ok) throw new Error(`HTTP ${res.status} ${res.statusText}`);
+      const bytes = await res.arrayBuffer();
+      if (bytes.byteLength > MAX_MODEL_BYTES) throw new Error('larger than 64 MiB');
+      takeModel(file, bytes);
+    };
+    load().catch((err: unknown) => fail(`models/${file}: could not be fetched (${err instanceof Error ? err.message : String(err)})`));
+  });
+  sizeBtn.addEventListener('click', () => {
+    const v = Number(sizeBtn.dataset.scale);
+    if (!Number.isFinite(v) || v <= 0) return;
+    scale.input.value = String(Math.min(1000, Math.max(0.001, v)));
+    void runImport();
+  });
+  feetChoice.addEventListener('change', () => {
+    chosenFeet = [...feetChoice.querySelectorAll('input')].filter((b) => b.checked).map((b) => b.value);
+    void runImport();
+  });
+  templateSelect.addEventListener('change', showTemplateText);
+  for (const input of [merge.input, density.input, limits.input, scale.input]) input.addEventListener('change', () => void runImport());
   raiseSelect.addEventListener('change', () => void runImport());
   const toggles = (): void => preview?.setVisible(meshBox.checked, bodiesBox.checked);
   meshBox.addEventListener('change', toggles);
@@ -186,6 +271,10 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; destroy()
 
   return {
     element,
+    reveal() {
+      element.scrollIntoView({ block: 'start', behavior: 'smooth' });
+      exampleSelect.focus({ preventScroll: true });
+    },
     destroy() {
       client?.terminate();
       preview?.dispose();

@@ -46,6 +46,17 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     }
     group.append(h('option', { attrs: { value: t.id, title: t.blurb } }, t.title));
   }
+  // A task that is not built in (an imported creature's template) gets its
+  // own option here while it runs, so the picker never shows a blank.
+  const importedGroup = h('optgroup', { testid: 'farm-task-imported', attrs: { label: 'Your creature' } });
+  const showTask = (id: string): void => {
+    if (TASKS.some((t) => t.id === id)) importedGroup.remove();
+    else {
+      importedGroup.replaceChildren(h('option', { attrs: { value: id, title: 'The task the import panel started' } }, id));
+      if (!importedGroup.isConnected) taskSelect.append(importedGroup);
+    }
+    taskSelect.value = id;
+  };
   const taskBlurb = h('p', { class: 'task-blurb', testid: 'farm-task-blurb' });
   const startBtn = h('button', { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } }, 'Start');
   const stepBtn = h('button', { class: 'btn', testid: 'farm-step', attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' } }, 'Step');
@@ -81,6 +92,7 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
   draw.register('head', () => {
     const env = ctx.selected;
     if (!env) return;
+    showTask(env.settings.files.id);
     const entry = TASKS.find((t) => t.id === env.settings.files.id);
     taskBlurb.textContent = `${entry?.blurb ?? ''} ${env.settings.files.defaults.description}`;
   });
@@ -119,7 +131,7 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     else if (what === 'progress') draw.invalidate('progress');
   });
   ctx.signals.selection.add(() => {
-    if (ctx.selected) taskSelect.value = ctx.selected.settings.files.id;
+    if (ctx.selected) showTask(ctx.selected.settings.files.id);
   });
 
   startBtn.addEventListener('click', () => actions.toggleRun());
