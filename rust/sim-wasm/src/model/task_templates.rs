@@ -194,9 +194,12 @@ pub fn task_template_with(
     let h = f.root_height_m;
     let up = s.up_y;
     // Effort in body weights lifted one leg length (walk: one metre, the
-    // unit of its progress term), so the price means the same on any size.
+    // unit of its progress term), so the price means the same on any size;
+    // a tenth (a fifth for the walk) of a unit of fitness each: enough to
+    // prefer the calmer of two solutions, not so much that doing nothing
+    // wins (measured: at a full unit the dog's mean stand fitness was negative).
     let weight = (f.mass_kg * 9.81).max(1e-6);
-    let stand_price = mm4(1.0 / (weight * s.leg_m));
+    let stand_price = mm4(STAND_EFFORT_PRICE / (weight * s.leg_m));
     let stand_height = mm(0.8 * h);
     let task = match kind {
         TemplateKind::Stand | TemplateKind::StandUp => {
@@ -206,14 +209,18 @@ pub fn task_template_with(
             // A creature taller than it is wide (a biped) lies on its front,
             // face down (tilted -90 degrees about its side axis); a wide one
             // (a spider, a quadruped) on its back, legs up (rolled 180). The
-            // stand starts dropped from a fifth of a leg with every rest
-            // angle off by up to 20 degrees, so standing is a recovery.
+            // stand starts dropped from a fifth of a leg, tipped onto one
+            // side (40 degrees with four or more legs, 15 with fewer) with
+            // every rest angle off by up to 20 degrees, so standing is a
+            // recovery (measured: untipped, the dog's generation 0 already
+            // had a genome that met the criterion).
             let tall = f.height_m > f.size_m;
+            let tip = if f.legs() >= 4 { 40 } else { 15 };
             let (start, from) = if !lying {
                 (
-                    json!({"position": [0, mm(0.2 * s.leg_m), 0], "pose_noise_deg": 20}),
+                    json!({"position": [0, mm(0.2 * s.leg_m), 0], "roll_deg": tip, "pose_noise_deg": 20}),
                     format!(
-                        "dropped from {:.2} m with every rest angle off by up to 20°",
+                        "dropped from {:.2} m, tipped {tip}° onto its side, every rest angle off by up to 20°",
                         0.2 * s.leg_m
                     ),
                 )
@@ -248,7 +255,7 @@ pub fn task_template_with(
         }
         TemplateKind::Walk => {
             let (evaluator, sensors, description, all) =
-                walk_fields(root, &feet, &f, &s, mm4(1.0 / weight));
+                walk_fields(root, &feet, &f, &s, mm4(WALK_EFFORT_PRICE / weight));
             json!({
                 "name": name,
                 "description": description,
@@ -343,6 +350,11 @@ pub fn task_template_with(
         json: text + "\n",
     })
 }
+
+/// Share of a unit of stand fitness one body weight lifted one leg length costs.
+const STAND_EFFORT_PRICE: f64 = 0.1;
+/// Share of a unit of walk fitness one body weight lifted one metre costs.
+const WALK_EFFORT_PRICE: f64 = 0.2;
 
 /// Four significant decimals for prices (they can be small).
 fn mm4(v: f64) -> f64 {

@@ -1,0 +1,42 @@
+/**
+ * The import card as a newcomer meets it (issue 19 §4, issue 18 §4), at
+ * 1440×900: the jump button near the top brings the card into view; *Try
+ * it* imports an example model from `models/`; the card names the feet and
+ * warns about a body far from its kind's size with the scale that fixes it;
+ * each template's description shows before *Evolve*; while the imported
+ * task runs, the Task picker shows it selected.
+ */
+import { expect, test } from './fixtures';
+import { envStates, openFarm } from './farm-helpers';
+
+test.use({ viewport: { width: 1440, height: 900 } });
+
+test('an example model: found, sized, described, and its task shown in the picker', async ({ page }) => {
+  await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=6&episode=1');
+  const card = page.getByTestId('farm-import');
+  await page.getByTestId('farm-byo-jump').click();
+  await expect(card).toBeInViewport({ ratio: 0.2 });
+
+  await page.getByTestId('import-example').selectOption('dog.glb');
+  await page.getByTestId('import-example-load').click();
+  const note = page.getByTestId('import-note');
+  await expect(note).toHaveText(/dog\.glb: 48 bones/, { timeout: 30_000 });
+  await expect(page.getByTestId('import-feet')).toHaveText(/Feet \(4 legs.*front_leg_tip_l/);
+  // 3.86 m long: far from a four-legged creature's usual size; the offered scale fixes it.
+  const warning = page.getByTestId('import-size-warning');
+  await expect(warning).toBeVisible();
+  await expect(warning).toContainText('3.86 m long');
+  await page.getByTestId('import-use-scale').click();
+  await expect(page.getByTestId('import-scale')).toHaveValue('0.259');
+  await expect(warning).toBeHidden({ timeout: 30_000 });
+  await expect(note).toHaveText(/0\.9\d m/);
+
+  await page.getByTestId('import-template').selectOption('walk');
+  await expect(page.getByTestId('import-template-description')).toContainText('Walk forward');
+  await expect(page.getByTestId('import-template-description')).toContainText('Hz clock');
+  await page.getByTestId('import-evolve').click();
+  await expect.poll(async () => (await envStates(page))[0]?.task, { timeout: 30_000 }).toBe('dog-walk');
+  // The picker shows the imported task, not a blank.
+  await expect(page.getByTestId('farm-task')).toHaveValue('dog-walk');
+  await expect(page.getByTestId('farm-task').locator('option:checked')).toHaveText('dog-walk');
+});
