@@ -3,15 +3,17 @@
 // skipping whatever is already there so the second run takes well under a
 // second:
 //   - the Rust wasm32-unknown-unknown target (rustup),
-//   - rustfmt and clippy (--test only; rustup's minimal profile lacks them),
+//   - rustfmt and clippy (--test or --rust; rustup's minimal profile lacks them),
 //   - the wasm-bindgen CLI of exactly the version pinned in rust/Cargo.toml,
 //   - npm packages (`npm ci` when node_modules is missing or older than the lock),
-//   - Debian's Chromium for the browser tests (--test only, apt-get),
-//   - openssl for the browser tests' HTTPS server (--test only, apt-get),
+//   - Debian's Chromium for the browser tests (--test or --browser, apt-get),
+//   - openssl for the browser tests' HTTPS server (--test or --browser, apt-get),
 //   - the Python .venv with the Ray bindings (--test or --python; lib/python-env.mjs).
 //
 // npm runs this before node_modules exists, so it uses Node built-ins only.
-// Usage: node scripts/setup.mjs [--test] [--python]
+// `--test` is all of `--rust`, `--browser` and `--python`: each `npm run
+// test:*` group asks for what its sections need.
+// Usage: node scripts/setup.mjs [--test] [--rust] [--browser] [--python]
 
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
@@ -41,6 +43,8 @@ const CHROMIUM = '/usr/bin/chromium';
 const NPM_STAMP = join(ROOT, 'node_modules', '.creature-farm-setup.json');
 
 const forTests = process.argv.includes('--test');
+const forRustLints = forTests || process.argv.includes('--rust');
+const forBrowser = forTests || process.argv.includes('--browser');
 const forPython = forTests || process.argv.includes('--python');
 
 function ensureRust() {
@@ -59,7 +63,7 @@ function ensureRust() {
     info(`Rust target ${WASM_TARGET}: adding`);
     run('rustup', ['target', 'add', WASM_TARGET]);
   }
-  if (forTests) {
+  if (forRustLints) {
     const missing = [];
     if (probe('cargo', ['fmt', '--version']) === null) missing.push('rustfmt');
     if (probe('cargo', ['clippy', '--version']) === null) missing.push('clippy');
@@ -193,8 +197,8 @@ await runMain('setup', async () => {
   ensureLinker();
   ensureWasmBindgen();
   ensureNodeModules();
-  if (forTests) ensureChromium();
-  if (forTests) ensureOpenssl();
+  if (forBrowser) ensureChromium();
+  if (forBrowser) ensureOpenssl();
   if (forPython) ensurePythonEnv(aptInstall);
   if (!findCargoTool('wasm-bindgen')) warn('wasm-bindgen is not runnable; the WASM build will fail');
   info(`setup done in ${formatSeconds(Date.now() - started)}`);

@@ -8,11 +8,19 @@
 // `npm test` runs `node scripts/setup.mjs --test` first; this script assumes
 // the tools are in place.
 //
+// Every group builds what its sections need (`npm run test:unit` the WASM
+// module, `test:browser` the module and the web app), and steps whose inputs
+// did not change are skipped: the WASM module's wasm-bindgen and wasm-opt
+// when cargo's output is unchanged (scripts/build-wasm.mjs), the web build
+// when web/, the module and the packages are as at its last success (a
+// section's `stamp`, scripts/lib/stamps.mjs), the Python bindings in setup.
+//
 // Usage: node scripts/test.mjs [group...]
 //   groups: rust (fmt, clippy, cargo test), imports, typecheck, unit, browser, python; default all.
 
 import { join } from 'node:path';
 import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
+import { webBuildStamp } from './lib/stamps.mjs';
 import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
 const bin = (name) => join(ROOT, 'node_modules', '.bin', name);
@@ -20,7 +28,9 @@ const node = (script, args = []) => [process.execPath, [join(ROOT, script), ...a
 
 /**
  * The sections in order. `needs` names sections that must have passed for
- * this one to be meaningful; `groups` says which command-line groups run it.
+ * this one to be meaningful; `groups` says which command-line groups run it;
+ * `stamp(commands)`, when given, says whether the commands can be skipped
+ * (`upToDate()`) and records a success (`record()`).
  */
 const SECTIONS = [
   {
@@ -50,7 +60,7 @@ const SECTIONS = [
   {
     id: 'wasm',
     title: 'WASM module build',
-    groups: ['typecheck', 'browser'],
+    groups: ['typecheck', 'unit', 'browser'],
     cmd: node('scripts/build-wasm.mjs'),
   },
   {
@@ -68,6 +78,8 @@ const SECTIONS = [
     id: 'unit',
     title: 'Unit tests: vitest run',
     groups: ['unit'],
+    // Eleven test files import the module (web/src/wasm/pkg).
+    needs: ['wasm'],
     cmd: [bin('vitest'), ['run']],
   },
   {
@@ -76,6 +88,7 @@ const SECTIONS = [
     groups: ['browser'],
     needs: ['wasm'],
     cmd: [bin('vite'), ['build', '--config', 'web/vite.config.ts']],
+    stamp: webBuildStamp,
   },
   {
     id: 'browser',
@@ -113,8 +126,16 @@ for (const s of selected) {
     continue;
   }
   const t0 = Date.now();
+  const commands = s.cmds ?? [s.cmd];
+  const stamp = s.stamp?.(commands);
+  if (stamp?.upToDate()) {
+    console.log('up to date: its inputs and outputs are as at its last success, so it is not run again');
+    results.set(s.id, { title: s.title, status: 'passed', ms: Date.now() - t0 });
+    continue;
+  }
   try {
-    for (const [cmd, args] of s.cmds ?? [s.cmd]) run(cmd, args);
+    for (const [cmd, args] of commands) run(cmd, args);
+    stamp?.record();
     results.set(s.id, { title: s.title, status: 'passed', ms: Date.now() - t0 });
   } catch (err) {
     if (!(err instanceof StepError)) throw err;

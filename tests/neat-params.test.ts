@@ -1,32 +1,27 @@
 /**
- * The panel's NEAT defaults must equal `impl Default for NeatConfig` in
- * rust/neat-wasm/src/config.rs, or "restore defaults" would silently change
- * the run. This reads the Rust source and compares key by key.
+ * The panel's NEAT defaults must equal `NeatConfig::default()` (the engine's
+ * defaults, exported by the WASM module as `neatDefaultsJson`), or "restore
+ * defaults" would silently change the run. Compared key by key.
+ * Needs the WASM build (`npm run build:wasm`; `npm test` builds it first).
  */
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
+import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import init, { neatDefaultsJson } from '../web/src/wasm/pkg/creature_farm.js';
 import { changedKeys, clampNeatValue, NEAT_DEFAULTS, NEAT_PARAMS, neatOverridesJson, taskNeatDefaults } from '../web/src/farm/neat-params';
 
-const SOURCE = new URL('../rust/neat-wasm/src/config.rs', import.meta.url);
-
-function rustDefaults(): Record<string, number> {
-  const src = readFileSync(SOURCE, 'utf8');
-  const start = src.indexOf('impl Default for NeatConfig');
-  expect(start, 'config.rs has impl Default for NeatConfig').toBeGreaterThanOrEqual(0);
-  const body = src.slice(start, src.indexOf('\n}\n', start));
-  const out: Record<string, number> = {};
-  for (const line of body.split('\n')) {
-    const m = /^\s*([a-z_]+):\s*(-?[\d_.]+(e-?\d+)?),\s*(\/\/.*)?$/.exec(line);
-    if (m) out[m[1] as string] = Number((m[2] as string).replace(/_/g, ''));
-  }
-  return out;
-}
+beforeAll(async () => {
+  const wasmPath = fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url));
+  await init({ module_or_path: readFileSync(wasmPath) });
+});
 
 describe('NEAT parameters of the panel', () => {
   it('have the engine’s defaults', () => {
-    const rust = rustDefaults();
-    for (const key of Object.keys(NEAT_DEFAULTS)) {
-      expect(rust[key], `NeatConfig::default().${key}`).toBe(NEAT_DEFAULTS[key]);
+    const engine = JSON.parse(neatDefaultsJson()) as Record<string, unknown>;
+    const keys = Object.keys(NEAT_DEFAULTS);
+    expect(keys.length).toBeGreaterThan(10);
+    for (const key of keys) {
+      expect(engine[key], `NeatConfig::default().${key}`).toBe(NEAT_DEFAULTS[key]);
     }
   });
 

@@ -5,33 +5,21 @@
 //! lines of this file alone. Every function returns the core's own error
 //! message as a `String`; `lib.rs` raises it as `CreatureFarmError`.
 //!
-//! No second implementation: tasks load with the CLI's `load_task_arg`,
+//! No second implementation: tasks load with the CLI's rule (`TaskFiles`:
+//! a built-in name, from the copies embedded in the core, or a path),
 //! genomes cross as the browser helpers' binary genome lists, evaluation is
 //! the core's `Evaluator`, a generation advances with `Evolution::advance`,
 //! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
 
 use neat::NeatConfig;
-use sim::cli::{champion_from_text, load_task_arg, with_threads};
 use sim::evolution::{
-    champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluator, Evolution,
-    EvolutionTask, RunFile, RunFiles, TaskError,
+    champion_from_text, champion_link, read_checkpoint, with_threads, write_checkpoint,
+    Continuation, Evaluator, Evolution, EvolutionTask, RunFile, RunFiles, TaskError,
 };
-use sim::files::{creatures_dir, genome_list, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
-use std::path::{Path, PathBuf};
-
+use sim::files::{builtin_text, genome_list, CREATURE_SUFFIX, TASK_SUFFIX};
 /// A task's two files as text, with the names errors use: what a task is
 /// rebuilt from on another process or machine (no file system needed there).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TaskSource {
-    /// The task file's JSON.
-    pub task_json: String,
-    /// Its file name (`quadbot-stand.task.json`).
-    pub task_file: String,
-    /// The creature file's JSON.
-    pub creature_json: String,
-    /// Its file name (`quadbot.creature.json`).
-    pub creature_file: String,
-}
+pub use sim::model::TaskFiles as TaskSource;
 
 /// A task ready to evaluate and evolve, with the text it was built from.
 #[derive(Debug, Clone)]
@@ -48,38 +36,14 @@ fn task_error(e: TaskError) -> String {
     }
 }
 
-/// The task file `load_task_arg` read for `arg` (it has succeeded).
-fn task_file_path(arg: &str) -> PathBuf {
-    let builtin = creatures_dir().join(format!("{arg}{TASK_SUFFIX}"));
-    let is_name = !(arg.contains('/') || arg.contains('\\') || arg.ends_with(".json"));
-    if is_name {
-        builtin
-    } else {
-        PathBuf::from(arg)
-    }
-}
-
-fn file_name(path: &Path) -> String {
-    path.file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default()
-}
-
 impl Task {
-    /// A built-in task by name (`web/public/creatures/<name>.task.json`) or a
-    /// path to a `.task.json` file whose creature file lies next to it: the
-    /// same rule and messages as `evolve --task`.
+    /// A built-in task by name (the copies of `web/public/creatures` built
+    /// into the module, so no folder is needed) or a path to a `.task.json`
+    /// file whose creature file lies next to it: the same rule and messages
+    /// as `evolve --task`.
     pub fn load(arg: &str) -> Result<Task, String> {
-        let loaded = load_task_arg(arg).map_err(|e| e.to_string())?;
-        let task_path = task_file_path(arg);
-        let dir = task_path.parent().unwrap_or(Path::new(".")).to_path_buf();
-        let creature_path = dir.join(format!("{}{CREATURE_SUFFIX}", loaded.task().creature));
-        let source = TaskSource {
-            task_json: read_bounded(&task_path).map_err(|e| e.to_string())?,
-            task_file: file_name(&task_path),
-            creature_json: read_bounded(&creature_path).map_err(|e| e.to_string())?,
-            creature_file: file_name(&creature_path),
-        };
+        let source = TaskSource::from_arg(arg).map_err(|e| e.to_string())?;
+        source.load().map_err(|e| e.to_string())?;
         // Built from the texts read, so this object is what `from_source`
         // rebuilds elsewhere, bit for bit.
         Task::from_source(source)
@@ -383,7 +347,7 @@ impl Run {
         let source = task.source();
         let builtin = |text: &str, file: &str, suffix: &str| -> Option<String> {
             let name = file.strip_suffix(suffix)?;
-            let shipped = read_bounded(&creatures_dir().join(file)).ok()?;
+            let shipped = builtin_text(file)?;
             (shipped == text).then(|| name.to_string())
         };
         let task_builtin = builtin(&source.task_json, &source.task_file, TASK_SUFFIX);

@@ -6,10 +6,10 @@
 //
 // Node built-ins only (setup.mjs imports this before node_modules exists).
 
-import { createHash } from 'node:crypto';
-import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { ROOT, StepError, formatSeconds, info, probe, run } from './run.mjs';
+import { digestFiles, listFiles, readStamp, writeStamp } from './stamps.mjs';
 
 export const VENV = join(ROOT, '.venv');
 export const VENV_PYTHON = join(VENV, 'bin', 'python');
@@ -33,37 +33,21 @@ function findPython(aptInstall) {
   throw new StepError('need Python 3.11, 3.12 or 3.13 (python3.11 on PATH) for the Ray bindings');
 }
 
-/** Files whose change means the extension must be rebuilt, sorted. */
+/**
+ * Files whose change means the extension must be rebuilt: the Rust sources,
+ * manifests and build scripts of python/ and rust/ (not the crates' tests,
+ * benches, examples and binaries, nor the `cli` and `web` modules behind
+ * features the module does not enable), and the built-in task and creature
+ * files that sim-wasm's build script embeds.
+ */
 function buildInputs() {
-  const files = [];
-  const walk = (dir) => {
-    for (const name of readdirSync(dir)) {
-      if (name === 'target' || name.startsWith('.')) continue;
-      const path = join(dir, name);
-      if (statSync(path).isDirectory()) walk(path);
-      else if (/\.(rs|toml|lock)$/.test(name)) files.push(path);
-    }
-  };
-  walk(join(ROOT, 'python'));
-  walk(join(ROOT, 'rust'));
-  return files.sort();
-}
-
-function digest(files) {
-  const hash = createHash('sha256');
-  for (const f of files) {
-    hash.update(relative(ROOT, f));
-    hash.update(readFileSync(f));
-  }
-  return hash.digest('hex');
-}
-
-function readStamp() {
-  try {
-    return JSON.parse(readFileSync(STAMP, 'utf8'));
-  } catch {
-    return {};
-  }
+  const rust = (name) => /\.(rs|toml|lock)$/.test(name);
+  const notCode = (name) => ['target', 'tests', 'benches', 'examples', 'bin', 'cli', 'web'].includes(name);
+  return [
+    ...listFiles(join(ROOT, 'python'), rust, notCode),
+    ...listFiles(join(ROOT, 'rust'), rust, notCode),
+    ...listFiles(join(ROOT, 'web', 'public', 'creatures'), (name) => name.endsWith('.json')),
+  ];
 }
 
 /**
@@ -72,23 +56,23 @@ function readStamp() {
  */
 export function ensurePythonEnv(aptInstall) {
   const started = Date.now();
-  let stamp = readStamp();
+  let stamp = readStamp(STAMP);
   if (!existsSync(VENV_PYTHON) || pythonVersion(VENV_PYTHON) === null) {
     const python = findPython(aptInstall);
     info(`Python venv: creating ${relative(ROOT, VENV)}/ with ${python}`);
     run(python, ['-m', 'venv', '--clear', VENV]);
     stamp = {};
   }
-  const requirements = digest([REQUIREMENTS]);
+  const requirements = digestFiles([REQUIREMENTS]);
   if (stamp.requirements === requirements) {
     info('Python packages: up to date with python/requirements.txt');
   } else {
     info('Python packages: installing python/requirements.txt (pip)');
     run(VENV_PYTHON, ['-m', 'pip', 'install', '--quiet', '--disable-pip-version-check', '-r', REQUIREMENTS]);
     stamp = { requirements };
-    writeFileSync(STAMP, `${JSON.stringify(stamp, null, 2)}\n`);
+    writeStamp(STAMP, stamp);
   }
-  const build = digest(buildInputs());
+  const build = digestFiles(buildInputs());
   const imports = probe(VENV_PYTHON, ['-c', 'import creature_farm._core']) !== null;
   if (stamp.build === build && imports) {
     info('creature_farm (Python bindings): built and up to date');
@@ -100,7 +84,7 @@ export function ensurePythonEnv(aptInstall) {
       throw new StepError('maturin built creature_farm but `import creature_farm._core` fails in .venv');
     }
     stamp.build = build;
-    writeFileSync(STAMP, `${JSON.stringify(stamp, null, 2)}\n`);
+    writeStamp(STAMP, stamp);
   }
   info(`Python environment ready in ${formatSeconds(Date.now() - started)}`);
 }

@@ -9,8 +9,8 @@
 
 use clap::Parser;
 use neat::SpeciesStats;
-use sim::cli::load_task_arg;
 use sim::evolution::{Continuation, Evolution, EvolutionTask, GenerationReport, RunFile};
+use sim::model::load_task_arg;
 use std::mem::size_of;
 
 /// Measures the statistics history of a run.

@@ -6,7 +6,7 @@
 //! `TaskDef::from_json` and then combined with their creature from
 //! `web/public/creatures/`, so cross-file errors are covered too.
 
-use sim::files::{creatures_dir, load_creature, read_bounded};
+use sim::files::{builtin_creature, read_bounded};
 use sim::files::{CreatureDef, TaskDef};
 use sim::model::{BodyPlan, LoadedTask};
 use std::path::Path;
@@ -27,7 +27,7 @@ fn error_for(path: &Path) -> Option<String> {
         Ok(t) => t,
         Err(e) => return Some(e.to_string()),
     };
-    let creature = match load_creature(&creatures_dir(), &task.creature) {
+    let creature = match builtin_creature(&task.creature) {
         Ok(c) => c,
         Err(e) => return Some(e.to_string()),
     };

@@ -6,7 +6,7 @@
 //! (a walk at constant speed, a climb, a stand): every slot a condition reads
 //! is set, all others are 0.
 
-use sim::files::{list_tasks, TaskGroup};
+use sim::files::{builtin_tasks, TaskGroup};
 use sim::model::{load_builtin_task, LoadedTask};
 use sim::scoring::check_series;
 
@@ -45,12 +45,9 @@ fn load(name: &str) -> LoadedTask {
 
 #[test]
 fn challenge_files_load_in_their_group() {
-    let all = list_tasks(&sim::files::creatures_dir());
+    let all = builtin_tasks();
     for (name, inputs, outputs, conditions) in CHALLENGES {
-        assert!(
-            all.iter().any(|n| n == name),
-            "{name} is not a built-in task"
-        );
+        assert!(all.contains(&name), "{name} is not a built-in task");
         let t = load(name);
         assert_eq!(t.task().group, TaskGroup::Challenge, "{name} group");
         assert_eq!(t.input_count(), inputs, "{name} inputs");

@@ -15,18 +15,17 @@ fn builtin(name: &str) -> EvolutionTask {
 
 /// A task with a smaller population, so tests stay fast (documented where used).
 fn small(name: &str, population: u32) -> EvolutionTask {
-    let dir = files::creatures_dir();
-    let text = std::fs::read_to_string(dir.join(format!("{name}.task.json"))).expect("task file");
-    let mut value: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let text = files::builtin_text(&format!("{name}.task.json")).expect("task file");
+    let mut value: serde_json::Value = serde_json::from_str(text).expect("json");
     value["population"] = serde_json::json!(population);
     let task_text = serde_json::to_string_pretty(&value).expect("json");
     let creature = value["creature"].as_str().expect("creature").to_string();
     let creature_text =
-        std::fs::read_to_string(dir.join(format!("{creature}.creature.json"))).expect("creature");
+        files::builtin_text(&format!("{creature}.creature.json")).expect("creature");
     EvolutionTask::from_json(
         &task_text,
         &format!("{name}.task.json"),
-        &creature_text,
+        creature_text,
         &format!("{creature}.creature.json"),
     )
     .unwrap_or_else(|e| panic!("{e}"))
@@ -159,11 +158,8 @@ fn a_short_evolution_improves_quadbot_stand() {
 
 #[test]
 fn evaluator_errors_name_the_task_file_and_position() {
-    let dir = files::creatures_dir();
-    let task_text =
-        std::fs::read_to_string(dir.join("quadbot-stand.task.json")).expect("task file");
-    let creature_text =
-        std::fs::read_to_string(dir.join("quadbot.creature.json")).expect("creature file");
+    let task_text = files::builtin_text("quadbot-stand.task.json").expect("task file");
+    let creature_text = files::builtin_text("quadbot.creature.json").expect("creature file");
     let bad = task_text.replacen(
         "\"evaluator\": \"fitness += body.y * time\"",
         "\"evaluator\": \"fitness += bdy.y * time\\nfitness += (1\"",
@@ -173,7 +169,7 @@ fn evaluator_errors_name_the_task_file_and_position() {
     let err = EvolutionTask::from_json(
         &bad,
         "quadbot-stand.task.json",
-        &creature_text,
+        creature_text,
         "quadbot.creature.json",
     )
     .unwrap_err();
@@ -201,7 +197,7 @@ fn evaluator_errors_name_the_task_file_and_position() {
     let err = EvolutionTask::from_json(
         &bad_neat,
         "quadbot-stand.task.json",
-        &creature_text,
+        creature_text,
         "quadbot.creature.json",
     )
     .unwrap_err()
@@ -213,18 +209,15 @@ fn evaluator_errors_name_the_task_file_and_position() {
 /// quadbot-stand with the creature spawned 0.3 m inside the ground: the
 /// contact solver blasts it out faster than any creature can move.
 fn buried_quadbot() -> EvolutionTask {
-    let dir = files::creatures_dir();
-    let task_text =
-        std::fs::read_to_string(dir.join("quadbot-stand.task.json")).expect("task file");
-    let mut value: serde_json::Value = serde_json::from_str(&task_text).expect("json");
+    let task_text = files::builtin_text("quadbot-stand.task.json").expect("task file");
+    let mut value: serde_json::Value = serde_json::from_str(task_text).expect("json");
     value["population"] = serde_json::json!(10);
     value["start"] = serde_json::json!({"position": [0, -0.3, 0]});
-    let creature_text =
-        std::fs::read_to_string(dir.join("quadbot.creature.json")).expect("creature file");
+    let creature_text = files::builtin_text("quadbot.creature.json").expect("creature file");
     EvolutionTask::from_json(
         &value.to_string(),
         "buried.task.json",
-        &creature_text,
+        creature_text,
         "quadbot.creature.json",
     )
     .unwrap_or_else(|e| panic!("{e}"))

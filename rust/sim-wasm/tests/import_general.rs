@@ -249,18 +249,41 @@ fn fifty_bone_rig_gives_ten_to_twenty_parts() {
     assert!(!broken && speed < 2.0, "synthetic rig at rest: {speed} m/s");
 }
 
-#[test]
-fn big_mesh_imports_fast() {
-    // Over 100k vertices on 54 bones.
-    let (glb, _) = synthetic_humanoid(230);
+/// How long one import of `glb` takes, in ms, and its report.
+fn import_ms(glb: &[u8]) -> (f64, gltf_import::ImportReport) {
     let t = std::time::Instant::now();
-    let r = import_gltf(&glb, &opts("synthetic")).unwrap_or_else(|e| panic!("{e}"));
-    let ms = t.elapsed().as_secs_f64() * 1000.0;
+    let r = import_gltf(glb, &opts("synthetic")).unwrap_or_else(|e| panic!("{e}"));
+    (t.elapsed().as_secs_f64() * 1000.0, r.report)
+}
+
+/// A big mesh (over 100k vertices on 54 bones) imports in time proportional
+/// to its size: against a mesh 5 times smaller on the same rig it may take
+/// at most 3.5 times that ratio, 17.5 times as long (measured: 5.3 to 9.7
+/// times, best of three, while other tests ran; work growing with the square
+/// of the vertices would take 25 times as long or more). A ratio, not a wall
+/// time, so tests running beside it on a busy machine slow both sides alike;
+/// the best of five runs each, interleaved, for the same reason.
+#[test]
+fn big_mesh_import_time_grows_in_proportion_to_its_vertices() {
+    let (small, _) = synthetic_humanoid(46);
+    let (big, _) = synthetic_humanoid(230);
+    let (mut small_ms, small_report) = import_ms(&small);
+    let (mut big_ms, big_report) = import_ms(&big);
+    for _ in 0..4 {
+        small_ms = small_ms.min(import_ms(&small).0);
+        big_ms = big_ms.min(import_ms(&big).0);
+    }
+    let vertex_ratio = big_report.vertices as f64 / small_report.vertices as f64;
+    let time_ratio = big_ms / small_ms;
     println!(
-        "{} vertices, {} bones -> {} parts in {ms:.1} ms",
-        r.report.vertices, r.report.bones, r.report.parts
+        "{} vertices in {small_ms:.1} ms, {} vertices ({vertex_ratio:.1}x) in {big_ms:.1} ms ({time_ratio:.1}x)",
+        small_report.vertices, big_report.vertices
     );
-    assert!(r.report.vertices > 100_000);
-    // Generous bound for debug-ish machines; the release figure is in the report.
-    assert!(ms < 2000.0, "{ms} ms");
+    assert!(big_report.vertices > 100_000);
+    assert_eq!(big_report.bones, small_report.bones);
+    assert!(vertex_ratio > 4.5, "{vertex_ratio}");
+    assert!(
+        time_ratio < 3.5 * vertex_ratio,
+        "{time_ratio:.1}x the time for {vertex_ratio:.1}x the vertices"
+    );
 }

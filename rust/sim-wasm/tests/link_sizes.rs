@@ -13,7 +13,7 @@
 //! which task's results moved and the fixtures are made again).
 
 use sim::evolution::{builtin_names, open_link};
-use sim::files::{creatures_dir, list_tasks, FileRef, ShareLink, CREATURE_SUFFIX, TASK_SUFFIX};
+use sim::files::{builtin_tasks, builtin_text, FileRef, ShareLink, CREATURE_SUFFIX, TASK_SUFFIX};
 use std::path::PathBuf;
 
 /// Limit for a link naming the built-in files, in characters.
@@ -33,21 +33,19 @@ fn fixtures() -> PathBuf {
 }
 
 fn builtin(file: &str) -> String {
-    std::fs::read_to_string(creatures_dir().join(file)).unwrap_or_else(|e| panic!("{file}: {e}"))
+    builtin_text(file)
+        .unwrap_or_else(|| panic!("{file}: not built in"))
+        .to_string()
 }
 
 #[test]
 fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
-    let tasks = list_tasks(&creatures_dir());
+    let tasks = builtin_tasks();
     let mut checked = Vec::new();
     for task in &tasks {
         let path = fixtures().join(format!("{task}.link"));
         let Ok(text) = std::fs::read_to_string(&path) else {
-            assert!(
-                !PAPER_TASKS.contains(&task.as_str()),
-                "no fixture {}",
-                path.display()
-            );
+            assert!(!PAPER_TASKS.contains(task), "no fixture {}", path.display());
             continue;
         };
         let text = text.trim();
@@ -103,13 +101,10 @@ fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
             reopened.replay.fitness.to_bits(),
             opened.replay.fitness.to_bits()
         );
-        checked.push(task.clone());
+        checked.push(*task);
     }
     for paper in PAPER_TASKS {
-        assert!(
-            checked.iter().any(|t| t == paper),
-            "{paper} was not checked"
-        );
+        assert!(checked.contains(&paper), "{paper} was not checked");
     }
 }
 
@@ -121,7 +116,7 @@ fn thirty_generation_champion_links_fit_their_limits_and_still_replay() {
 /// with its stored fitness bits.
 #[test]
 fn a_custom_creatures_link_fits_the_embedded_limit_and_replays_from_itself() {
-    let builtins = list_tasks(&creatures_dir());
+    let builtins = builtin_tasks();
     let mut checked = 0;
     for entry in std::fs::read_dir(fixtures()).expect("fixtures") {
         let path = entry.expect("entry").path();
@@ -132,7 +127,7 @@ fn a_custom_creatures_link_fits_the_embedded_limit_and_replays_from_itself() {
         else {
             continue;
         };
-        if builtins.iter().any(|b| b == task) {
+        if builtins.contains(&task) {
             continue;
         }
         let text = std::fs::read_to_string(&path).expect("reads");

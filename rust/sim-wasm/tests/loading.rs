@@ -2,7 +2,7 @@
 
 mod support;
 
-use sim::files::{creatures_dir, list_tasks, load_creature};
+use sim::files::{builtin_creature, builtin_tasks, builtin_text};
 use sim::files::{CreatureDef, MotorMapping, TaskDef, TaskGroup};
 use sim::model::load_builtin_task;
 use sim::model::LoadedTask;
@@ -17,14 +17,11 @@ fn builtin_tasks_have_the_papers_counts() {
         ("spiderbot-stand", 16, 1, 96, 77, 2),
     ];
     // The paper's four; the challenge tasks are checked in tests/challenge_tasks.rs.
-    let paper: Vec<String> = list_tasks(&creatures_dir())
+    let paper: Vec<&str> = builtin_tasks()
         .into_iter()
         .filter(|n| load_builtin_task(n).is_ok_and(|t| t.task().group == TaskGroup::Paper))
         .collect();
-    assert_eq!(
-        paper,
-        expected.iter().map(|e| e.0.to_string()).collect::<Vec<_>>()
-    );
+    assert_eq!(paper, expected.iter().map(|e| e.0).collect::<Vec<_>>());
     for (name, joints, inputs, outputs, population, conditions) in expected {
         let t = load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(t.creature().joints.len(), joints, "{name} joints");
@@ -81,14 +78,13 @@ fn slot_names_cover_parts_joints_contacts_and_inputs() {
 
 #[test]
 fn compact_mapping_counts_two_outputs_per_degree_of_freedom() {
-    let dir = creatures_dir();
-    let text = std::fs::read_to_string(dir.join("spider-walk.task.json")).expect("file");
+    let text = builtin_text("spider-walk.task.json").expect("built-in");
     let text = text.replace(
         "\"motor_mapping\": \"paper\"",
         "\"motor_mapping\": \"compact\"",
     );
     let task = TaskDef::from_json(&text, "spider-walk.task.json").expect("valid");
-    let t = LoadedTask::new(task, load_creature(&dir, "spider").expect("creature")).expect("loads");
+    let t = LoadedTask::new(task, builtin_creature("spider").expect("creature")).expect("loads");
     // 8 ball hips (3 DOF) + ball waist (3) + hinge neck (1) = 28 DOF → 56 outputs.
     assert_eq!(t.output_count(), 56);
 }
@@ -96,7 +92,7 @@ fn compact_mapping_counts_two_outputs_per_degree_of_freedom() {
 #[test]
 fn creature_files_round_trip_through_serde() {
     for name in ["quadbot", "spiderbot", "spider", "humanoid"] {
-        let c = load_creature(&creatures_dir(), name).unwrap_or_else(|e| panic!("{e}"));
+        let c = builtin_creature(name).unwrap_or_else(|e| panic!("{e}"));
         let text = serde_json::to_string_pretty(&c).expect("serialises");
         let back = CreatureDef::from_json(&text, "again.creature.json").expect("reloads");
         assert_eq!(back.parts, c.parts);
@@ -107,10 +103,9 @@ fn creature_files_round_trip_through_serde() {
 
 #[test]
 fn a_task_given_the_wrong_creature_is_an_error_at_its_creature_field() {
-    let dir = creatures_dir();
-    let text = std::fs::read_to_string(dir.join("quadbot-stand.task.json")).expect("file");
-    let task = TaskDef::from_json(&text, "quadbot-stand.task.json").expect("valid");
-    let e = LoadedTask::new(task, load_creature(&dir, "spider").expect("creature")).unwrap_err();
+    let text = builtin_text("quadbot-stand.task.json").expect("built-in");
+    let task = TaskDef::from_json(text, "quadbot-stand.task.json").expect("valid");
+    let e = LoadedTask::new(task, builtin_creature("spider").expect("creature")).unwrap_err();
     assert_eq!(e.path, "creature");
     assert_eq!(e.file, "quadbot-stand.task.json");
     assert!(e.line > 0 && e.column > 0);

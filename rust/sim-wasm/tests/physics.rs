@@ -6,7 +6,7 @@ mod support;
 use sim::episode::{run_episode, Brain, Broken, Episode};
 use sim::episode::{ConstantBrain, SineBrain};
 use sim::files::TaskDef;
-use sim::files::{creatures_dir, load_creature};
+use sim::files::{builtin_creature, builtin_text};
 use sim::model::load_builtin_task;
 use sim::model::LoadedTask;
 use sim::scoring::{DeltaTimesTime, ValueTimesTime};
@@ -101,15 +101,14 @@ fn same_seed_and_brain_give_identical_poses_bit_for_bit() {
 
 #[test]
 fn pose_noise_follows_the_seed() {
-    let dir = creatures_dir();
-    let text = std::fs::read_to_string(dir.join("quadbot-stand.task.json")).expect("file");
+    let text = builtin_text("quadbot-stand.task.json").expect("built-in");
     let text = text.replacen(
         "\"motor_mapping\"",
         "\"start\": {\"pose_noise_deg\": 5},\n  \"motor_mapping\"",
         1,
     );
     let def = TaskDef::from_json(&text, "noisy.task.json").unwrap_or_else(|e| panic!("{e}"));
-    let t = LoadedTask::new(def, load_creature(&dir, "quadbot").expect("creature")).expect("loads");
+    let t = LoadedTask::new(def, builtin_creature("quadbot").expect("creature")).expect("loads");
     let first_pose = |seed| {
         let mut p = Vec::new();
         Episode::new(&t, seed).write_poses(&mut p);

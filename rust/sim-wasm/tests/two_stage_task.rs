@@ -12,10 +12,12 @@
 
 use neat::Genome;
 use sim::evolution::{evaluate_genomes, load_files, Evolution, EvolutionTask};
-use sim::files::{creatures_dir, ShareLink, TaskGroup};
+use sim::files::{builtin_text, ShareLink, TaskGroup};
 
 fn builtin(file: &str) -> String {
-    std::fs::read_to_string(creatures_dir().join(file)).unwrap_or_else(|e| panic!("{file}: {e}"))
+    builtin_text(file)
+        .unwrap_or_else(|| panic!("{file}: not built in"))
+        .to_string()
 }
 
 /// `quadbot-wave` scored as it is, or with another task's solved criterion.

@@ -8,8 +8,8 @@
  * are left out: changing them mid-run would contradict the genomes alive.
  *
  * `NEAT_DEFAULTS` must equal `impl Default for NeatConfig` in
- * rust/neat-wasm/src/config.rs; tests/neat-params.test.ts reads the Rust
- * source and fails on any drift. Pure data and functions, no DOM.
+ * rust/neat-wasm/src/config.rs; tests/neat-params.test.ts compares it with
+ * the WASM module's `neatDefaultsJson()` and fails on any drift. Pure data and functions, no DOM.
  */
 
 /** One tunable key. */

@@ -1,6 +1,7 @@
 //! The thin wasm-bindgen layer over [`Population`] (feature `web`): the class
 //! `NeatPopulation` that the evolution workers call (see docs/architecture.md),
-//! and `xorConfigJson` for the XOR page.
+//! `xorConfigJson` for the XOR page and `neatDefaultsJson` for the farm's
+//! NEAT panel.
 //! No logic lives here; errors become `JsError`s carrying the engine's message.
 #![deny(clippy::unwrap_used)]
 
@@ -12,6 +13,14 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen(js_name = xorConfigJson)]
 pub fn xor_config_json() -> String {
     crate::experiments::xor::config().to_json()
+}
+
+/// `NeatConfig::default()` as JSON: the engine's defaults, which the farm's
+/// NEAT panel offers as "restore defaults" (tests/neat-params.test.ts checks
+/// that the panel's table equals them).
+#[wasm_bindgen(js_name = neatDefaultsJson)]
+pub fn neat_defaults_json() -> String {
+    NeatConfig::default().to_json()
 }
 
 /// A NEAT population living in WASM memory.

@@ -16,9 +16,9 @@
 //!   generations divided by their wall time, on one thread.
 
 use clap::Parser;
-use sim::cli::{example_models_dir, read_models, with_threads};
+use sim::cli::{example_models_dir, read_models};
 use sim::episode::hold_rest;
-use sim::evolution::{Evolution, EvolutionTask};
+use sim::evolution::{with_threads, Evolution, EvolutionTask};
 use sim::files::{TaskDef, TASK_SUFFIX};
 use sim::model::{import_creature, task_template, ImportOptions, LoadedTask, TemplateKind};
 use std::path::PathBuf;

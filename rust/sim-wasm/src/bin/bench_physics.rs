@@ -13,7 +13,6 @@
 use clap::Parser;
 use sim::episode::{run_episode, Brain};
 use sim::episode::{ConstantBrain, SineBrain};
-use sim::files;
 use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
 use sim::scoring::ValueTimesTime;
 use std::path::PathBuf;
@@ -81,7 +80,7 @@ struct Args {
     /// Only this task
     #[arg(long, value_name = "NAME")]
     task: Option<String>,
-    /// Folder of the task and creature files (default web/public/creatures)
+    /// Folder of the task and creature files (default: the built-in ones, embedded)
     #[arg(long, value_name = "FOLDER")]
     dir: Option<PathBuf>,
     /// Solver and PGS iterations of the default settings, e.g. 4x1
@@ -93,7 +92,7 @@ fn main() {
     let args = Args::parse();
     let all = args.all;
     let min_seconds = args.seconds;
-    let dir = args.dir.clone().unwrap_or_else(files::creatures_dir);
+    let dir = args.dir.clone();
     let only = args.task.clone();
     let mut default = PhysicsSettings::default();
     if let Some((i, p)) = args.settings.as_deref().and_then(|s| s.split_once('x')) {
@@ -132,7 +131,11 @@ fn main() {
         if only.as_deref().is_some_and(|o| o != name) {
             continue;
         }
-        let base = match sim::model::load_task(&dir, name) {
+        let loaded = match &dir {
+            Some(dir) => sim::model::load_task(dir, name),
+            None => sim::model::load_builtin_task(name),
+        };
+        let base = match loaded {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("{e}");

@@ -21,9 +21,9 @@
 //! (`custom_creature`: the longest embedded link, built-in or custom).
 
 use clap::Parser;
-use sim::cli::with_threads;
-use sim::evolution::{champion_link, load_files, Evolution, RunFiles};
-use sim::files::{creatures_dir, list_tasks, read_bounded, CREATURE_SUFFIX, TASK_SUFFIX};
+use sim::evolution::{champion_link, load_files, with_threads, Evolution, RunFiles};
+use sim::files::{builtin_tasks, LoadError, CREATURE_SUFFIX, TASK_SUFFIX};
+use sim::model::TaskFiles;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -61,20 +61,19 @@ struct Links {
     embedded: String,
 }
 
-fn text(path: &Path) -> Result<String, String> {
-    read_bounded(path).map_err(|e| e.to_string())
-}
-
-/// The links of the champion of the task file `dir/<task_name>.task.json`,
-/// its creature file beside it.
-fn links_of(dir: &Path, task_name: &str, args: &Args) -> Result<Links, String> {
-    let task_json = text(&dir.join(format!("{task_name}{TASK_SUFFIX}")))?;
-    let def: serde_json::Value = serde_json::from_str(&task_json).map_err(|e| e.to_string())?;
-    let creature_name = def["creature"]
-        .as_str()
-        .ok_or_else(|| format!("{task_name}: no creature name"))?
+/// The links of the champion of the task `task_name` of `files` (built-in or custom).
+fn links_of(
+    files: Result<TaskFiles, LoadError>,
+    task_name: &str,
+    args: &Args,
+) -> Result<Links, String> {
+    let files = files.map_err(|e| e.to_string())?;
+    let (task_json, creature_json) = (files.task_json, files.creature_json);
+    let creature_name = files
+        .creature_file
+        .strip_suffix(CREATURE_SUFFIX)
+        .unwrap_or_default()
         .to_string();
-    let creature_json = text(&dir.join(format!("{creature_name}{CREATURE_SUFFIX}")))?;
     let task = load_files(&task_json, task_name, &creature_json, &creature_name)?;
     let mut evo = Evolution::new(task, args.seed).map_err(|e| e.to_string())?;
     for g in 0..args.generations {
@@ -105,7 +104,7 @@ fn run(args: &Args) -> Result<(), String> {
             .map(|s| s.trim().to_string())
             .filter(|s| !s.is_empty())
             .collect(),
-        None => list_tasks(&creatures_dir()),
+        None => builtin_tasks().into_iter().map(str::to_string).collect(),
     };
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -119,7 +118,7 @@ fn run(args: &Args) -> Result<(), String> {
     let mut embedded = BTreeMap::new();
     for name in &tasks {
         let started = Instant::now();
-        let links = links_of(&creatures_dir(), name, args)?;
+        let links = links_of(TaskFiles::builtin(name), name, args)?;
         eprintln!(
             "{name}: {} characters naming the built-in files, {} embedding them ({:.1} s)",
             links.builtin.len(),
@@ -142,7 +141,7 @@ fn run(args: &Args) -> Result<(), String> {
             .strip_suffix(TASK_SUFFIX)
             .ok_or_else(|| format!("{}: not a {TASK_SUFFIX} file", path.display()))?;
         let dir = path.parent().unwrap_or(Path::new("."));
-        let links = links_of(dir, name, args)?;
+        let links = links_of(TaskFiles::in_dir(dir, name), name, args)?;
         eprintln!(
             "{name} (custom creature): {} characters embedding its files ({:.1} s)",
             links.embedded.len(),

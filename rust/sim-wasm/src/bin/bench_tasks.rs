@@ -35,8 +35,8 @@
 
 use clap::Parser;
 use serde::Serialize;
-use sim::cli::{load_task_arg, with_threads};
-use sim::evolution::{evaluate, Evolution, EvolutionTask};
+use sim::evolution::{evaluate, with_threads, Evolution, EvolutionTask};
+use sim::model::load_task_arg;
 use std::path::PathBuf;
 use std::process::ExitCode;
 

@@ -23,14 +23,13 @@
 
 use clap::Parser;
 use neat::Genome;
-use sim::cli::{
-    champion_from_file, champion_from_link, gait_summary, generation_line, load_task_arg,
-    progress_bar, variety_summary, with_threads, MappingArg, SavedChampion,
-};
+use sim::cli::{gait_summary, generation_line, progress_bar, variety_summary, MappingArg};
 use sim::evolution::{
-    flags, Continuation, Evaluation, Evolution, EvolutionTask, RunFile, MAX_RUN_FILE_BYTES,
+    champion_from_file, champion_from_link, flags, with_threads, Continuation, Evaluation,
+    Evolution, EvolutionTask, RunFile, SavedChampion, MAX_RUN_FILE_BYTES,
 };
 use sim::files::read_bounded_to;
+use sim::model::load_task_arg;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -39,7 +38,7 @@ use std::time::Instant;
 #[derive(Debug, Parser)]
 #[command(name = "evolve")]
 struct Args {
-    /// Built-in task name (any `<name>.task.json` of web/public/creatures: quadbot-stand, quadbot-walk, spider-steps, …) or a .task.json path
+    /// Built-in task name (any `<name>.task.json` of web/public/creatures, built into the binary: quadbot-stand, quadbot-walk, spider-steps, …) or the path of your own .task.json (its creature file beside it)
     #[arg(long, value_name = "NAME|PATH", required_unless_present = "resume")]
     task: Option<String>,
     /// Generations to run at most (with --resume: generations more)

@@ -21,8 +21,10 @@ use sim::evolution::{
     champion_link, load_files, read_checkpoint, write_checkpoint, Continuation, Evolution, RunFile,
     RunFiles,
 };
-use sim::files::{creatures_dir, genome_list, read_bounded, CreatureDef, ShareLink, TaskDef};
-use sim::model::{import_creature, BodyPlan, ImportFailure, ImportOptions};
+use sim::files::{
+    builtin_files, genome_list, CreatureDef, ShareLink, TaskDef, CREATURE_SUFFIX, TASK_SUFFIX,
+};
+use sim::model::{import_creature, BodyPlan, ImportFailure, ImportOptions, TaskFiles};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -99,31 +101,17 @@ struct Seeds {
 }
 
 fn seeds() -> Result<Seeds, String> {
-    let dir = creatures_dir();
     let mut tasks = Vec::new();
     let mut creatures = Vec::new();
-    let mut entries: Vec<_> = std::fs::read_dir(&dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
-        .filter_map(Result::ok)
-        .map(|e| e.path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        let name = p
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let text = read_bounded(&p).map_err(|e| e.to_string())?;
-        if name.ends_with(".task.json") {
-            tasks.push(text.into_bytes());
-        } else if name.ends_with(".creature.json") {
-            creatures.push(text.into_bytes());
+    for (name, text) in builtin_files() {
+        if name.ends_with(TASK_SUFFIX) {
+            tasks.push(text.as_bytes().to_vec());
+        } else if name.ends_with(CREATURE_SUFFIX) {
+            creatures.push(text.as_bytes().to_vec());
         }
     }
-    let task_json =
-        read_bounded(&dir.join("quadbot-stand.task.json")).map_err(|e| e.to_string())?;
-    let creature_json =
-        read_bounded(&dir.join("quadbot.creature.json")).map_err(|e| e.to_string())?;
+    let quadbot = TaskFiles::builtin("quadbot-stand").map_err(|e| e.to_string())?;
+    let (task_json, creature_json) = (quadbot.task_json, quadbot.creature_json);
     let task = load_files(&task_json, "quadbot-stand", &creature_json, "quadbot")?;
     let mut cfg = task.neat_config().clone();
     cfg.population_size = 8;

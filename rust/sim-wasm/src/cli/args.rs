@@ -1,5 +1,5 @@
 //! Arguments the tools share (parsed by clap in each binary): the motor
-//! mapping choice and the thread pool the evaluations run on.
+//! mapping choice.
 
 use crate::files::MotorMapping;
 
@@ -19,14 +19,4 @@ impl From<MappingArg> for MotorMapping {
             MappingArg::Compact => MotorMapping::Compact,
         }
     }
-}
-
-/// Runs `f` with `threads` worker threads for the evaluations inside it
-/// (a rayon pool; results do not depend on its size).
-pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> Result<T, String> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
-    Ok(pool.install(f))
 }

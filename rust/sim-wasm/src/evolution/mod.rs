@@ -2,7 +2,8 @@
 //! evaluator and NEAT config), evaluating genomes on it ([`Evaluator`]), the
 //! generation loop ([`Evolution`]) and its reports, run files, watch mode
 //! (a generation stepped frame by frame), the environment checkpoint
-//! (`CFSE`), and share links of champions (made and opened). `flags` stays a module: the bit names of an evaluation's flag byte.
+//! (`CFSE`), share links of champions (made and opened), and natively the
+//! saved champion a run starts from and the thread pool it evaluates on. `flags` stays a module: the bit names of an evaluation's flag byte.
 
 mod champion_link;
 mod checkpoint;
@@ -12,6 +13,10 @@ mod genome_evaluator;
 mod report;
 mod run_file;
 mod run_resume;
+#[cfg(not(target_arch = "wasm32"))]
+mod saved_champion;
+#[cfg(not(target_arch = "wasm32"))]
+mod thread_pool;
 mod watch;
 
 pub use champion_link::{
@@ -33,4 +38,10 @@ pub use run_file::{
     SpeciesEntry, MAX_RUN_FILE_BYTES, RUN_FORMAT, RUN_VERSION, RUN_VERSION_LOOK_ONLY,
 };
 pub use run_resume::{Continuation, ResumeError, ResumeState};
+#[cfg(not(target_arch = "wasm32"))]
+pub use saved_champion::{
+    champion_from_file, champion_from_link, champion_from_text, SavedChampion,
+};
+#[cfg(not(target_arch = "wasm32"))]
+pub use thread_pool::with_threads;
 pub use watch::Watch;

@@ -1,6 +1,7 @@
 //! File formats and their validation: creature and task files, their
 //! `solved` section, the binary genome list, share links, the errors that name file,
-//! field and line:column, and (natively) reading files from a folder.
+//! field and line:column, and (natively) the built-in files embedded at build
+//! time and reading files from a folder.
 //!
 //! Everything here checks one file on its own; what needs a creature and a
 //! task together (joint names, slot names, the body plan's geometry) is
@@ -9,6 +10,8 @@
 //! `encode`/`decode`.
 
 pub mod bounds;
+#[cfg(not(target_arch = "wasm32"))]
+mod builtin;
 mod check;
 mod creature;
 mod errors;
@@ -22,6 +25,10 @@ mod share_link;
 mod solved;
 mod task;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub(crate) use builtin::builtin_named;
+#[cfg(not(target_arch = "wasm32"))]
+pub use builtin::{builtin_creature, builtin_files, builtin_tasks, builtin_text};
 pub use creature::{
     AxisAngles, AxisLimits, CreatureDef, JointDef, JointKind, MotorDef, PartDef, SelfCollision,
     ShapeDef, DEFAULT_LIMIT_DEG,
@@ -36,7 +43,7 @@ pub use model_source::{
 pub(crate) use names::checked_name;
 pub use names::{file_name_for, CREATURE_SUFFIX, TASK_SUFFIX};
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{creatures_dir, list_tasks, load_creature, read_bounded, read_bounded_to};
+pub use native::{list_tasks, load_creature, read_bounded, read_bounded_to};
 pub use share_link::{
     content_hash, FileRef, LinkError, ShareLink, LINK_VERSION, MAX_INFLATED_BYTES, MAX_LINK_CHARS,
 };

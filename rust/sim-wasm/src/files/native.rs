@@ -1,5 +1,6 @@
 //! Native file access (not compiled for wasm32): reading task and creature
-//! files by name from `web/public/creatures/` or any folder.
+//! files by name from a folder (the user's; the built-in files are embedded,
+//! see `builtin`).
 //!
 //! The browser fetches the same files and passes their text to
 //! [`TaskDef::from_json`] / [`CreatureDef::from_json`]; this module is the
@@ -13,12 +14,7 @@ use super::errors::LoadError;
 use super::names::{checked_name, CREATURE_SUFFIX, TASK_SUFFIX};
 #[cfg(doc)]
 use super::task::TaskDef;
-use std::path::{Path, PathBuf};
-
-/// The repository's creature folder (`web/public/creatures`), found from this crate's location.
-pub fn creatures_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../web/public/creatures")
-}
+use std::path::Path;
 
 /// Reads a file's text, refusing anything above [`MAX_FILE_BYTES`].
 pub fn read_bounded(path: &Path) -> Result<String, LoadError> {

@@ -40,7 +40,7 @@ pub use slots::{
 pub(crate) use solved_criterion::Condition;
 pub use solved_criterion::SolvedCriterion;
 #[cfg(not(target_arch = "wasm32"))]
-pub use task_files::{load_builtin_task, load_task};
+pub use task_files::{load_builtin_task, load_task, load_task_arg, TaskFiles};
 pub use task_templates::{
     default_raise_part, task_template, task_templates, TaskTemplate, TemplateKind,
 };

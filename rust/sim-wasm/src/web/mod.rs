@@ -14,7 +14,7 @@
 //!   (`SimEnvironment.fromRunFile`; `runFile()` writes one).
 //! - `importGltf` (import worker): a rigged glTF model as a creature, with
 //!   its report, rest pose and task templates.
-//! - `NeatPopulation` and `xorConfigJson` are re-exported from NEAT's own
+//! - `NeatPopulation`, `xorConfigJson` and `neatDefaultsJson` are re-exported from NEAT's own
 //!   bindings, so the one module the browser loads has both.
 //!
 //! Panics: a hook installed when the module starts (`#[wasm_bindgen(start)]`)
@@ -38,7 +38,7 @@ pub use editor::{builtin_functions_json, check_evaluator, slot_names_json};
 pub use environment::SimEnvironment;
 pub use helper::SimEvaluator;
 pub use import::import_gltf;
-pub use neat::web::{xor_config_json, NeatPopulation};
+pub use neat::web::{neat_defaults_json, xor_config_json, NeatPopulation};
 pub use runs::describe_run_file;
 pub use share::{describe_share_link, SharedCreature};
 

@@ -1,9 +1,10 @@
-//! Where `evolve --from` finds the champion a new run starts from: a run
-//! file (its champion), a NEAT genome file, or a share link (its text in a
-//! file, or given on the command line; a whole URL or just the payload after
-//! `c=`). Every input is decoded by the bounded decoders the browser uses.
+//! A saved champion a new run starts from (`evolve --from`, Python's
+//! `Evolution.from_champion`; native only): a run file (its champion), a NEAT
+//! genome file, or a share link (its text in a file, or given on the command
+//! line; a whole URL or just the payload after `c=`). Every input is decoded
+//! by the bounded decoders the browser uses.
 
-use crate::evolution::{RunFile, MAX_RUN_FILE_BYTES, RUN_FORMAT};
+use super::run_file::{RunFile, MAX_RUN_FILE_BYTES, RUN_FORMAT};
 use crate::files::{read_bounded_to, ShareLink};
 use neat::Genome;
 use std::path::Path;
