@@ -1,8 +1,14 @@
-"""Typed stubs of the Rust extension (python/src/lib.rs)."""
+"""Typed stubs of the Rust extension (python/src/lib.rs), checked against
+the built module by ``mypy.stubtest`` (python/tests/test_types.py)."""
+
+from typing import final
+
+__all__ = ["CreatureFarmError", "Task", "Evolution", "evaluate", "genome_count"]
 
 class CreatureFarmError(ValueError):
     """An error from the core; the message is the core's own."""
 
+@final
 class Task:
     @staticmethod
     def load(name_or_path: str) -> Task: ...
@@ -34,8 +40,9 @@ def evaluate(
 ) -> tuple[list[float], bytes, list[list[float]], int]: ...
 def genome_count(genomes: bytes) -> int: ...
 
+@final
 class Evolution:
-    def __init__(self, task: Task, seed: int, overrides_json: str = "") -> None: ...
+    def __new__(cls, task: Task, seed: int, overrides_json: str = "") -> Evolution: ...
     @staticmethod
     def resume(task: Task, checkpoint: bytes) -> Evolution: ...
     @staticmethod
