@@ -37,10 +37,19 @@ pub(crate) fn builtin_named(name: &str, suffix: &str) -> Result<(String, &'stati
     let file = checked_name(name, suffix)?;
     match builtin_text(&file) {
         Some(text) => Ok((file, text)),
-        None => Err(LoadError::whole_file(
-            &file,
-            "no built-in file of that name".to_string(),
-        )),
+        None => {
+            let known: Vec<&str> = FILES
+                .iter()
+                .filter_map(|(n, _)| n.strip_suffix(suffix))
+                .collect();
+            Err(LoadError::whole_file(
+                &file,
+                format!(
+                    "no built-in file of that name (built-in: {})",
+                    known.join(", ")
+                ),
+            ))
+        }
     }
 }
 
