@@ -6,7 +6,8 @@
  * imported with its templates, its stand champion after 30 generations).
  * Picking RiggedFigure.glb downloads `<task>-gen<N>-rig.glb`: the original
  * model (its skins and nodes) plus one more clip. Picking another model is
- * refused with the reason, and the view keeps working.
+ * refused with the reason, and the view keeps working. The export buttons
+ * fit inside their card (issue 19 §4).
  * (`tests/gltf-rig-export.test.ts` validates such files with the Khronos
  * validator and checks the bones' world rotations.)
  */
@@ -31,6 +32,12 @@ test('a shared imported creature exports its clip on the model the user picks', 
   await page.goto(`./#/play?c=${LINK}`);
   await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
+  // The export buttons stay inside their card (issue 19 §4: the last one was clipped).
+  const card = await page.getByTestId('play-page').locator('aside.card').boundingBox();
+  for (const id of ['play-download', 'play-export', 'play-export-rig']) {
+    const box = await page.getByTestId(id).boundingBox();
+    expect(card && box && box.x + box.width <= card.x + card.width - 1, `${id} inside its card`).toBe(true);
+  }
 
   const model = Buffer.from(readModel('RiggedFigure.glb'));
   const [download] = await Promise.all([

@@ -72,8 +72,9 @@ describe('main ↔ environment messages', () => {
     expect(isEnvInit({ ...init, runFile: '{"format":"creature-farm/run"}' })).toBe(true);
     expect(isEnvInit({ ...init, runFile: 7 })).toBe(false);
     expect(isEnvToMain({ type: 'env/share-result', envId: 1, requestId: 1, payload: 'abc', generation: 0, error: '' })).toBe(true);
-    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, error: '' })).toBe(true);
-    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: [1], generation: 0, error: '' })).toBe(false);
+    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, note: 'a loop', error: '' })).toBe(true);
+    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: new Uint8Array(4), generation: 0, error: '' })).toBe(false);
+    expect(isEnvToMain({ type: 'env/export-result', envId: 1, requestId: 1, bytes: [1], generation: 0, note: '', error: '' })).toBe(false);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: new Uint8Array(4), error: '' })).toBe(true);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: -1, bytes: new Uint8Array(4), error: '' })).toBe(false);
     expect(isEnvToMain({ type: 'env/checkpoint', envId: 1, generation: 5, bytes: 'AAAA', error: '' })).toBe(false);

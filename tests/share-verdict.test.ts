@@ -52,7 +52,8 @@ describe('play channel guards', () => {
     expect(isMainToPlay({ type: 'play/open-run', id: 4, text: '{}' })).toBe(true);
     expect(isMainToPlay({ type: 'play/open-genome', id: 5, genomeJson: '{}', taskJson: '{}', creatureJson: '{}', seed: 0 })).toBe(true);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view })).toBe(true);
-    expect(isPlayToMain({ type: 'play/export', id: 3, bytes: new Uint8Array(1) })).toBe(true);
+    expect(isPlayToMain({ type: 'play/export', id: 3, bytes: new Uint8Array(1), note: 'the whole episode' })).toBe(true);
+    expect(isPlayToMain({ type: 'play/export', id: 3, bytes: new Uint8Array(1) })).toBe(false);
     expect(isPlayToMain({ type: 'play/failed', id: 3, during: 'x', message: 'y', fatal: false })).toBe(true);
   });
 
@@ -61,6 +62,9 @@ describe('play channel guards', () => {
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 24 })).toBe(false);
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, model: new ArrayBuffer(8) })).toBe(true);
     expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, model: new Uint8Array(8) })).toBe(false);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, clip: { loop: true, inPlace: false, name: 'walk' } })).toBe(true);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, clip: { loop: 'yes', inPlace: false, name: 'walk' } })).toBe(false);
+    expect(isMainToPlay({ type: 'play/export', id: 3, fps: 0, clip: { loop: true, inPlace: false, name: 'w'.repeat(101) } })).toBe(false);
     expect(isMainToPlay({ type: 'play/open-run', id: 4, text: 7 })).toBe(false);
     expect(isMainToPlay({ type: 'play/open-genome', id: 5, genomeJson: '{}', taskJson: '{}', creatureJson: '{}', seed: -1 })).toBe(false);
     expect(isPlayToMain({ type: 'play/opened', id: 2, view: { ...view, hasStoredFitness: undefined } })).toBe(false);

@@ -14,6 +14,14 @@ export interface ImportedStand {
 
 export function evolveHere(env: SimEnvironment, generations: number): SimEnvironment;
 
+export function evolveImported(
+  wasm: { importGltf: (bytes: Uint8Array, options: string) => string; SimEnvironment: typeof SimEnvironment },
+  bytes: Uint8Array,
+  fileName: string,
+  kind: string,
+  options: { population: number; generations: number; seed: number },
+): ImportedStand;
+
 export function evolveImportedStand(
   wasm: { importGltf: (bytes: Uint8Array, options: string) => string; SimEnvironment: typeof SimEnvironment },
   bytes: Uint8Array,

@@ -24,10 +24,19 @@ export function evolveHere(env, generations) {
  * parsed), the importer's report, its stand template, the champion's
  * recorded poses and the physics step.
  */
-export function evolveImportedStand(wasm, bytes, fileName, { population, generations, seed }) {
+export function evolveImportedStand(wasm, bytes, fileName, options) {
+  return evolveImported(wasm, bytes, fileName, 'stand', options);
+}
+
+/**
+ * As `evolveImportedStand`, on the import's template of `kind` ('stand',
+ * 'walk', …; `npm run bench:clips` evolves a stand and a walk); the
+ * template is returned as `stand` too.
+ */
+export function evolveImported(wasm, bytes, fileName, kind, { population, generations, seed }) {
   const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName })));
-  const stand = (c.templates ?? []).find((t) => t.kind === 'stand');
-  if (!stand) throw new Error(`${fileName}: no stand template`);
+  const stand = (c.templates ?? []).find((t) => t.kind === kind);
+  if (!stand) throw new Error(`${fileName}: no ${kind} template`);
   const env = evolveHere(new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify({ population_size: population })), generations);
   return { env, creatureJson: c.creature, creature: JSON.parse(c.creature), report: c.report, stand, poses: env.recordChampion(), dt: env.dtSeconds() };
 }

@@ -8,7 +8,7 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
+import type { ChampionReplay, ClipChoice, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
 import type { ChampionGait } from '../protocol/gait';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
@@ -69,6 +69,8 @@ export interface TakeHomeAnswer<T> {
   value: T;
   /** The generation whose champion it is. */
   generation: number;
+  /** What an exported clip holds (the engine's sentence; '' for the others). */
+  note?: string;
 }
 
 interface PendingRequest {
@@ -232,9 +234,9 @@ export class EnvController {
    * `model` (an imported creature's original model) the clip is written on
    * that model's rig. The worker gets its own copy of the model.
    */
-  exportAnimation(fps: ExportFps, model?: ArrayBuffer): Promise<TakeHomeAnswer<Uint8Array>> {
+  exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<TakeHomeAnswer<Uint8Array>> {
     const copy = model?.slice(0);
-    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}) }), copy ? [copy] : []) as Promise<TakeHomeAnswer<Uint8Array>>;
+    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}), ...(clip ? { clip } : {}) }), copy ? [copy] : []) as Promise<TakeHomeAnswer<Uint8Array>>;
   }
 
   /** The whole run as `.run.json` text; `generation`: the one it continues from. */
@@ -387,7 +389,7 @@ export class EnvController {
         this.settle(msg.requestId, msg.error, { value: msg.payload, generation: msg.generation });
         break;
       case 'env/export-result':
-        this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation });
+        this.settle(msg.requestId, msg.error, { value: msg.bytes, generation: msg.generation, note: msg.note });
         break;
       case 'env/run-file-result':
         this.settle(msg.requestId, msg.error, { value: msg.text, generation: msg.generation });

@@ -29,6 +29,7 @@ export class KinematicView {
   readonly drawing: boolean;
   private readonly mixer: THREE.AnimationMixer;
   private readonly clip: THREE.AnimationClip;
+  private readonly action: THREE.AnimationAction;
   private readonly renderer: THREE.WebGLRenderer | null;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(FOV_DEG, 1, 0.01, 200);
@@ -50,7 +51,7 @@ export class KinematicView {
     if (!clip) throw new Error('the exported file has no animation clip');
     this.clip = clip;
     this.mixer = new THREE.AnimationMixer(gltf.scene);
-    this.mixer.clipAction(clip).play();
+    this.action = this.mixer.clipAction(clip).play();
     this.scene.background = new THREE.Color(0x9fb4c8);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x445566, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -93,7 +94,27 @@ export class KinematicView {
   /** Stops the clip at `t` seconds (bounded by the clip) and keeps it there. */
   hold(t: number): void {
     this.heldAt = Math.min(Math.max(0, t), this.clip.duration);
-    this.mixer.setTime(this.heldAt);
+    this.poseAt(this.heldAt);
+  }
+
+  /**
+   * Poses the clip at `t` s exactly, the clip's end included: the action
+   * plays once and clamps (reset first, as a clamped action stops). A
+   * repeating action wraps `t = duration` to the first key, which showed an
+   * episode's last frame as its first pose (issue 20).
+   */
+  private poseAt(t: number): void {
+    this.action.setLoop(THREE.LoopOnce, 1);
+    this.action.clampWhenFinished = true;
+    this.action.reset().play();
+    this.mixer.setTime(t);
+  }
+
+  /** Back to looping playback at mixer time `t` (s). */
+  private loopFrom(t: number): void {
+    this.action.setLoop(THREE.LoopRepeat, Infinity);
+    this.action.reset().play();
+    this.mixer.setTime(t);
   }
 
   get duration(): number {
@@ -107,7 +128,7 @@ export class KinematicView {
    */
   sample(t: number): Float32Array {
     const now = this.mixer.time;
-    this.mixer.setTime(Math.min(Math.max(0, t), this.clip.duration));
+    this.poseAt(Math.min(Math.max(0, t), this.clip.duration));
     this.gltf.scene.updateMatrixWorld(true);
     const out = new Float32Array(this.nodes.length * 7);
     const p = new THREE.Vector3();
@@ -117,7 +138,8 @@ export class KinematicView {
       node.getWorldQuaternion(q);
       out.set([p.x, p.y, p.z, q.x, q.y, q.z, q.w], i * 7);
     });
-    this.mixer.setTime(now);
+    if (this.heldAt === null) this.loopFrom(now);
+    else this.poseAt(this.heldAt);
     return out;
   }
 
@@ -125,11 +147,11 @@ export class KinematicView {
   private frameCamera(): void {
     const box = new THREE.Box3();
     for (let i = 0; i <= FRAMING_SAMPLES; i += 1) {
-      this.mixer.setTime((this.clip.duration * i) / FRAMING_SAMPLES);
+      this.poseAt((this.clip.duration * i) / FRAMING_SAMPLES);
       this.gltf.scene.updateMatrixWorld(true);
       box.expandByObject(this.gltf.scene);
     }
-    this.mixer.setTime(0);
+    this.loopFrom(0);
     const centre = box.getCenter(new THREE.Vector3());
     const radius = Math.max(0.2, box.getSize(new THREE.Vector3()).length() / 2);
     // A little farther than the bounding sphere needs, so the limbs never leave the view.

@@ -28,6 +28,7 @@ import { SceneView } from '../scene/scene-view';
 import { fetchBounded, srcFileKind } from '../share/fetch-file';
 import { championFileStem, evolveFromHash, parsePlayHash } from '../share/share-url';
 import { verdictOf } from '../share/verdict';
+import { clipOptions } from '../ui/clip-options';
 import { h, setChildren } from '../ui/dom';
 import { downloadFile } from '../ui/download';
 import type { PageDefinition } from '../ui/page';
@@ -66,7 +67,8 @@ function mount(container: HTMLElement): () => void {
   const downloadBtn = h('button', { class: 'btn', testid: 'play-download', attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' } }, 'Download');
   const exportBtn = h('button', { class: 'btn', testid: 'play-export', attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' } }, 'Export animation');
   const rigInput = h('input', { testid: 'play-export-rig-input', hidden: true, attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json' } });
-  const rigBtn = h('button', { class: 'btn', testid: 'play-export-rig', attrs: { type: 'button', title: 'An imported creature: pick the model it was imported from to get the clip on that model’s own rig' } }, 'Export on its model…');
+  const rigBtn = h('button', { class: 'btn', testid: 'play-export-rig', attrs: { type: 'button', title: 'An imported creature: pick the model it was imported from (or a file exported on it, to add this clip to its clips) to get the clip on that model’s own rig' } }, 'Export on its model…');
+  const clip = clipOptions('play-export');
   const fpsSelect = h('select', { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } }, h('option', { attrs: { value: '0' } }, 'physics rate'), h('option', { attrs: { value: '30' } }, '30 fps'));
   const evolveLink = h('a', { class: 'btn btn-primary', testid: 'play-evolve', hidden: true, attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' } }, 'Evolve from this');
   // On the link's task or another task of the same creature (e.g. a stand champion goes on to quadbot-wave).
@@ -81,6 +83,7 @@ function mount(container: HTMLElement): () => void {
     notes,
     h('div', { class: 'button-row' }, downloadBtn, exportBtn, rigBtn, rigInput),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
+    clip.element,
     evolveTaskField,
     h('div', { class: 'button-row' }, evolveLink),
     actionNote,
@@ -188,10 +191,10 @@ function mount(container: HTMLElement): () => void {
     });
     exportBtn.addEventListener('click', () => {
       const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
-      client?.exportAnimation(fps).then(
-        (bytes) => {
+      client?.exportAnimation(fps, undefined, clip.choice()).then(
+        ({ bytes, note }) => {
           downloadFile(`${stem}.glb`, bytes, 'model/gltf-binary');
-          actionNote.textContent = `Downloaded ${stem}.glb (${bytes.length} bytes).`;
+          actionNote.textContent = `Downloaded ${stem}.glb (${bytes.length} bytes): ${note}.`;
         },
         (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
       );
@@ -208,12 +211,13 @@ function mount(container: HTMLElement): () => void {
       const fps: ExportFps = fpsSelect.value === '30' ? 30 : 0;
       void file
         .arrayBuffer()
-        .then((model) => client?.exportAnimation(fps, model))
+        .then((model) => client?.exportAnimation(fps, model, clip.choice()))
         .then(
-          (bytes) => {
-            if (!bytes) return;
+          (answer) => {
+            if (!answer) return;
+            const { bytes, note } = answer;
             downloadFile(`${stem}-rig.glb`, bytes, 'model/gltf-binary');
-            actionNote.textContent = `Downloaded ${stem}-rig.glb (${bytes.length} bytes) on the rig of ${file.name}.`;
+            actionNote.textContent = `Downloaded ${stem}-rig.glb (${bytes.length} bytes) on the rig of ${file.name}: ${note}.`;
           },
           (err: unknown) => (actionNote.textContent = `Export failed: ${message(err)}`),
         );
@@ -228,7 +232,7 @@ function mount(container: HTMLElement): () => void {
       hooks.kinematicState = state;
     };
     try {
-      const bytes = await client?.exportAnimation(0);
+      const bytes = (await client?.exportAnimation(0))?.bytes;
       if (!bytes) return;
       const { KinematicView } = await import('./kinematic-view');
       if (disposed) return;

@@ -108,6 +108,29 @@ export const MAX_LINK_CHARS = 1 << 20;
 export type ExportFps = 0 | 30;
 /** Keyframe reduction tolerances offered by default (mm, degrees). */
 export const EXPORT_TOLERANCE = { mm: 1, deg: 0.5 } as const;
+/** Longest clip name the page sends (the engine's limit too). */
+export const MAX_CLIP_NAME_CHARS = 100;
+
+/**
+ * Which clip *Export animation* writes (issue 20): a loop cut from the
+ * steady gait, the root's travel left out (in place), its name ('' = the
+ * task's). Sent to the engine as the `clip` JSON of its export methods.
+ */
+export interface ClipChoice {
+  loop: boolean;
+  inPlace: boolean;
+  name: string;
+}
+
+/** The sentence of an engine's `exportReport()` JSON ('' when it has none). */
+export function exportNoteOf(reportJson: string): string {
+  const r: unknown = JSON.parse(reportJson || '{}');
+  return isObject(r) && typeof r.note === 'string' ? r.note : '';
+}
+
+export function isClipChoice(v: unknown): v is ClipChoice {
+  return isObject(v) && typeof v.loop === 'boolean' && typeof v.inPlace === 'boolean' && isText(v.name, MAX_CLIP_NAME_CHARS);
+}
 
 /** Main thread → environment worker. */
 export type MainToEnv =
@@ -134,9 +157,10 @@ export type MainToEnv =
   /**
    * The last evaluated generation's champion replay as a `.glb`; with
    * `model` (an imported creature's original model, as the import panel
-   * read it) the clip drives that model's bones instead of the shapes.
+   * read it) the clip drives that model's bones instead of the shapes;
+   * `clip` chooses a loop, in place, the name (absent: the whole episode).
    */
-  | { type: 'env/export'; requestId: number; fps: ExportFps; model?: ArrayBuffer }
+  | { type: 'env/export'; requestId: number; fps: ExportFps; model?: ArrayBuffer; clip?: ClipChoice }
   /** The whole run as a `.run.json` (the CLI's format, with the population checkpoint). */
   | { type: 'env/run-file'; requestId: number };
 
@@ -225,8 +249,8 @@ export type EnvToMain =
   | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean }
   /** Answer to `env/share`: `payload` ('' on failure, then `error` says why). */
   | { type: 'env/share-result'; envId: number; requestId: number; payload: string; generation: number; error: string }
-  /** Answer to `env/export`: the `.glb` bytes (empty on failure, then `error` says why). */
-  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; error: string }
+  /** Answer to `env/export`: the `.glb` bytes (empty on failure, then `error` says why) and what the clip holds. */
+  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; note: string; error: string }
   /**
    * After every finished generation (right after its `env/generation`): the
    * whole run as `checkpoint()` bytes, awaiting `generation`, for the page
@@ -348,7 +372,7 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
     case 'env/share':
       return isCount(v.requestId) && isText(v.taskBuiltin, 40) && isText(v.creatureBuiltin, 40);
     case 'env/export':
-      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES));
+      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) && (v.clip === undefined || isClipChoice(v.clip));
     case 'env/run-file':
       return isCount(v.requestId);
     default:
@@ -461,7 +485,7 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
     case 'env/share-result':
       return isCount(v.requestId) && isText(v.payload, MAX_LINK_CHARS) && isCount(v.generation) && typeof v.error === 'string';
     case 'env/export-result':
-      return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && typeof v.error === 'string';
+      return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && isText(v.note, 2000) && typeof v.error === 'string';
     case 'env/checkpoint':
       return isCount(v.generation) && v.bytes instanceof Uint8Array && v.bytes.length <= MAX_CHECKPOINT_BYTES && typeof v.error === 'string';
     case 'env/run-file-result':

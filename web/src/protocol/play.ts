@@ -19,7 +19,7 @@
  * message saying what is wrong.
  */
 import { isCount, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
-import { isChampionReplay, MAX_LINK_CHARS, type ChampionReplay, type ExportFps } from './env';
+import { isChampionReplay, isClipChoice, MAX_LINK_CHARS, type ChampionReplay, type ClipChoice, type ExportFps } from './env';
 import { MAX_MODEL_BYTES } from './import';
 import { MAX_FILE_CHARS } from './views';
 
@@ -66,8 +66,8 @@ export type MainToPlay =
   | { type: 'play/describe'; id: number; payload: string }
   | { type: 'play/open'; id: number; payload: string; taskJson: string; creatureJson: string }
   | { type: 'play/genome'; id: number }
-  /** With `model` (an imported creature's original model) the clip drives that model's bones. */
-  | { type: 'play/export'; id: number; fps: ExportFps; model?: ArrayBuffer }
+  /** With `model` (an imported creature's original model) the clip drives that model's bones; `clip` as `env/export`'s. */
+  | { type: 'play/export'; id: number; fps: ExportFps; model?: ArrayBuffer; clip?: ClipChoice }
   | { type: 'play/open-run'; id: number; text: string }
   | { type: 'play/open-genome'; id: number; genomeJson: string; taskJson: string; creatureJson: string; seed: number };
 
@@ -75,7 +75,7 @@ export type PlayToMain =
   | { type: 'play/described'; id: number; description: ShareDescription }
   | { type: 'play/opened'; id: number; view: SharedView }
   | { type: 'play/genome'; id: number; json: string }
-  | { type: 'play/export'; id: number; bytes: Uint8Array }
+  | { type: 'play/export'; id: number; bytes: Uint8Array; note: string }
   | { type: 'play/failed'; id: number; during: string; message: string; fatal: boolean };
 
 const builtinName = (v: unknown): string | null | undefined => {
@@ -159,7 +159,7 @@ export function isMainToPlay(v: unknown): v is MainToPlay {
     case 'play/genome':
       return true;
     case 'play/export':
-      return (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES));
+      return (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) && (v.clip === undefined || isClipChoice(v.clip));
     case 'play/open-run':
       return isText(v.text, MAX_SRC_CHARS);
     case 'play/open-genome':
@@ -180,7 +180,7 @@ export function isPlayToMain(v: unknown): v is PlayToMain {
     case 'play/genome':
       return typeof v.json === 'string';
     case 'play/export':
-      return v.bytes instanceof Uint8Array;
+      return v.bytes instanceof Uint8Array && isText(v.note, 2000);
     case 'play/failed':
       return typeof v.during === 'string' && typeof v.message === 'string' && typeof v.fatal === 'boolean';
     default:

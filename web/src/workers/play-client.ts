@@ -4,7 +4,7 @@
  * that traps or crashes is replaced on the next request, so a hostile link
  * cannot leave the page without a working worker.
  */
-import type { ExportFps } from '../protocol/env';
+import type { ClipChoice, ExportFps } from '../protocol/env';
 import { isPlayToMain, type MainToPlay, type PlayToMain, type ShareDescription, type SharedView } from '../protocol/play';
 
 type Answer = Exclude<PlayToMain, { type: 'play/failed' }>;
@@ -50,11 +50,15 @@ export class PlayClient {
     return a.json;
   }
 
-  /** The replay as `.glb`; with `model` (transferred) on an imported creature's original rig. */
-  async exportAnimation(fps: ExportFps, model?: ArrayBuffer): Promise<Uint8Array> {
-    const a = await this.request({ type: 'play/export', fps, ...(model ? { model } : {}) }, model ? [model] : []);
+  /**
+   * The replay as `.glb` and what its clip holds (`note`); with `model`
+   * (transferred) on an imported creature's original rig; `clip` chooses a
+   * loop, in place, the name (absent: the whole episode).
+   */
+  async exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<{ bytes: Uint8Array; note: string }> {
+    const a = await this.request({ type: 'play/export', fps, ...(model ? { model } : {}), ...(clip ? { clip } : {}) }, model ? [model] : []);
     if (a.type !== 'play/export') throw new Error('unexpected answer');
-    return a.bytes;
+    return { bytes: a.bytes, note: a.note };
   }
 
   terminate(): void {

@@ -6,7 +6,7 @@
  * keeps no WASM of its own. Messages are in `protocol/play.ts`.
  */
 import { networkViewFromJson } from '../neat/genome-view';
-import { EXPORT_TOLERANCE } from '../protocol/env';
+import { EXPORT_TOLERANCE, exportNoteOf } from '../protocol/env';
 import { isMainToPlay, parseShareDescription, type MainToPlay, type PlayToMain, type SharedView } from '../protocol/play';
 import type { NetworkView } from '../protocol/views';
 import { describeShareLink, instantiate, SharedCreature } from './sim-binding';
@@ -86,8 +86,9 @@ function answer(msg: Exclude<MainToPlay, { type: 'play/init' }>): void {
     case 'play/export': {
       if (!shared) throw new Error('no link is open');
       const { mm, deg } = EXPORT_TOLERANCE;
-      const bytes = msg.model ? shared.exportRigAnimation(new Uint8Array(msg.model), msg.fps, mm, deg) : shared.exportAnimation(msg.fps, mm, deg);
-      post({ type: 'play/export', id: msg.id, bytes }, [bytes.buffer]);
+      const clip = msg.clip ? JSON.stringify(msg.clip) : undefined;
+      const bytes = msg.model ? shared.exportRigAnimation(new Uint8Array(msg.model), msg.fps, mm, deg, clip) : shared.exportAnimation(msg.fps, mm, deg, clip);
+      post({ type: 'play/export', id: msg.id, bytes, note: exportNoteOf(shared.exportReport()) }, [bytes.buffer]);
       return;
     }
   }

@@ -14,7 +14,13 @@
 //! (mesh, skin, materials unchanged) with one more clip driving its bones
 //! (`sim::export::export_rig_clip`, the page's *Export animation* on an
 //! imported creature); the model's hash must match the creature's
-//! `source.hash`.
+//! `source.hash`, or the model is a file this command wrote on it (so
+//! several clips go into one file: `--model walk.glb --name stand`).
+//!
+//! `--loop` cuts whole cycles of the champion's steady gait so that the
+//! clip's last frame flows into its first (its closure is printed);
+//! `--in-place` leaves the root's horizontal travel out (root motion for
+//! the engine to drive); `--name` names the clip (default: the task).
 
 use clap::Parser;
 use sim::cli::read_model;
@@ -46,6 +52,19 @@ struct Args {
     /// Largest rotation error a dropped key may leave, in degrees (0 keeps every key)
     #[arg(long, value_name = "DEG", default_value_t = 0.5)]
     max_error_deg: f64,
+    /// Cut a loop: whole cycles of the steady gait, the last frame flowing into the first
+    #[arg(long = "loop")]
+    loop_clip: bool,
+    /// Leave the root's horizontal travel out of the clip (root motion for the engine)
+    #[arg(long)]
+    in_place: bool,
+    /// The clip's name (default: the task's name)
+    #[arg(long, value_name = "NAME")]
+    name: Option<String>,
+    /// On the original rig: how far a bone may turn from its body's rotation to take up
+    /// the joints' separations, in degrees (default: half of --max-error-deg)
+    #[arg(long, value_name = "DEG")]
+    absorb_deg: Option<f64>,
 }
 
 /// `--fps`: `None` is the physics rate.
@@ -78,12 +97,15 @@ fn run(args: &Args) -> Result<(), String> {
         run.champion.generation,
         opened.verdict()
     );
-    let options = ExportOptions::from_units(
+    let mut options = ExportOptions::from_units(
         args.fps.0,
         args.max_error_mm,
         args.max_error_deg,
-        opened.task.name(),
+        args.name.as_deref().unwrap_or(opened.task.name()),
     );
+    options.loop_clip = args.loop_clip;
+    options.in_place = args.in_place;
+    options.absorb_deg = args.absorb_deg;
     let summary = match &args.model {
         Some(path) => {
             let bytes = read_model(path)?;
@@ -107,6 +129,7 @@ fn run(args: &Args) -> Result<(), String> {
         summary.keys_written,
         summary.keys_sampled
     );
+    println!("clip '{}': {}", options.name, summary.note());
     Ok(())
 }
 

@@ -22,6 +22,7 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
+use super::clip_cut::LoopCut;
 use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
@@ -44,6 +45,15 @@ pub struct ExportOptions {
     pub max_rotation_error_deg: f64,
     /// Name of the clip, the root node and the scene.
     pub name: String,
+    /// Cut a loop from the episode's steady part ([`super::clip_cut`]).
+    pub loop_clip: bool,
+    /// Leave the root's horizontal travel out (root motion for the engine).
+    pub in_place: bool,
+    /// On an original rig: how far (degrees) a bone may turn from its
+    /// body's rotation to take up the joints' separations (its followed
+    /// children's heads nearer their bodies); `None`: half the rotation
+    /// tolerance, the other half going to keyframe reduction.
+    pub absorb_deg: Option<f64>,
 }
 
 impl Default for ExportOptions {
@@ -55,9 +65,15 @@ impl Default for ExportOptions {
             max_position_error_m: 0.001,
             max_rotation_error_deg: 0.5,
             name: "creature".to_string(),
+            loop_clip: false,
+            in_place: false,
+            absorb_deg: None,
         }
     }
 }
+
+/// Largest absorbing turn accepted (degrees).
+pub const MAX_ABSORB_DEG: f64 = 30.0;
 
 /// Lowest and highest clip rate accepted (frames per second).
 pub const FPS_RANGE: (f64, f64) = (1.0, 240.0);
@@ -79,6 +95,48 @@ pub struct ExportSummary {
     pub keys_written: usize,
     /// Keys there would be without reduction (frames x channels).
     pub keys_sampled: usize,
+    /// The loop the clip holds, when one was asked for.
+    pub loop_cut: Option<LoopCut>,
+    /// Whether the root's horizontal travel was left out.
+    pub in_place: bool,
+    /// Recording frame time (s): a loop's start and period in seconds.
+    pub frame_s: f64,
+}
+
+impl ExportSummary {
+    /// What the clip holds, in a sentence for the export note and the CLI.
+    pub fn note(&self) -> String {
+        let cut = match &self.loop_cut {
+            Some(c) => format!(
+                "a loop of {} frames ({:.2} s) from {:.2} s into the episode, closing within {:.2}° / {:.2} cm relative to the root",
+                c.period,
+                c.period as f64 * self.frame_s,
+                c.start as f64 * self.frame_s,
+                c.closure_deg,
+                c.closure_m * 100.0
+            ),
+            None => format!("the whole episode ({:.2} s)", self.duration_s),
+        };
+        let travel = if self.in_place {
+            "in place: the root's horizontal travel is left out (root motion for the engine to drive)"
+        } else {
+            "the root's travel is on the root bone"
+        };
+        format!("{cut}; {travel}")
+    }
+
+    /// The summary for the page and the benchmarks, as JSON: `{"note",
+    /// "inPlace", "frames", "durationS", "loop": null | {"start",
+    /// "period" (recorded frames), "closureDeg", "closureM"}}`.
+    pub fn report_json(&self) -> String {
+        let cut = self.loop_cut.map(|c| {
+            serde_json::json!({"start": c.start, "period": c.period,
+                               "closureDeg": c.closure_deg, "closureM": c.closure_m})
+        });
+        serde_json::json!({"note": self.note(), "inPlace": self.in_place, "frames": self.frames,
+                           "durationS": self.duration_s, "loop": cut})
+        .to_string()
+    }
 }
 
 // ------------------------------------------------------------------ writing
@@ -262,6 +320,13 @@ pub(super) fn check_recording(
             options.max_position_error_m
         )));
     }
+    if let Some(a) = options.absorb_deg {
+        if !(0.0..=MAX_ABSORB_DEG).contains(&a) {
+            return Err(refuse(format!(
+                "the absorbing turn must be between 0 and {MAX_ABSORB_DEG} degrees, got {a}"
+            )));
+        }
+    }
     if !(0.0..=MAX_ROTATION_ERROR_DEG).contains(&options.max_rotation_error_deg) {
         return Err(refuse(format!(
             "the rotation tolerance must be between 0 and {MAX_ROTATION_ERROR_DEG} degrees, got {}",
@@ -284,7 +349,7 @@ pub fn export_animation(
     check_recording(parts.len(), poses.len(), frame_seconds, options)?;
     let per_frame = parts.len() * POSE_FLOATS;
     let frames = poses.len() / per_frame;
-    let times = key_times(frames, frame_seconds, options.fps);
+    let times = key_times(frames, frame_seconds, options.fps, options.loop_clip);
     let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
     let pos_tol = options.max_position_error_m;
     let rot_tol = options.max_rotation_error_deg.to_radians();
@@ -410,6 +475,9 @@ pub fn export_animation(
         frames: times.len(),
         keys_written,
         keys_sampled: times.len() * 2 * parts.len(),
+        loop_cut: None,
+        in_place: false,
+        frame_s: frame_seconds,
     })
 }
 
@@ -491,7 +559,7 @@ mod tests {
         let dt = 1.0 / 60.0;
         let poses = recording(241, dt);
         let p = parts();
-        let times = key_times(241, dt, None);
+        let times = key_times(241, dt, None, false);
         let tracks = sample_tracks(&p, &poses, 241, dt, &times).expect("tracks");
         let tol = 0.5f64.to_radians();
         let leg = &tracks[1];
@@ -562,7 +630,7 @@ mod tests {
                 poses.extend([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s]);
             }
         }
-        let times = key_times(20, dt, None);
+        let times = key_times(20, dt, None, false);
         let tracks = sample_tracks(&parts(), &poses, 20, dt, &times).expect("tracks");
         for w in tracks[0].rotations.windows(2) {
             assert!(dot4(&w[0], &w[1]) >= 0.0);

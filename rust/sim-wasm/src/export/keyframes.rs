@@ -206,14 +206,21 @@ pub(super) fn reduce<T>(
 }
 
 /// Key times (s) of the clip: every recorded frame at the physics rate, or
-/// `k / fps` up to the recording's end.
-pub(super) fn key_times(frames: usize, frame_s: f64, fps: Option<f64>) -> Vec<f64> {
+/// `k / fps` up to the recording's end, and the end itself when `to_end`
+/// (a loop's last key must be its last frame, which flows into the first).
+pub(super) fn key_times(frames: usize, frame_s: f64, fps: Option<f64>, to_end: bool) -> Vec<f64> {
     let duration = (frames - 1) as f64 * frame_s;
     match fps {
         None => (0..frames).map(|i| i as f64 * frame_s).collect(),
         Some(fps) => {
             let n = (duration * fps + 1e-9).floor() as usize;
-            (0..=n).map(|k| k as f64 / fps).collect()
+            let mut times: Vec<f64> = (0..=n).map(|k| k as f64 / fps).collect();
+            let last = times.last().copied().unwrap_or(0.0);
+            // Float32 key times must still increase strictly.
+            if to_end && (duration as f32) > (last as f32) && duration - last > 1e-6 {
+                times.push(duration);
+            }
+            times
         }
     }
 }

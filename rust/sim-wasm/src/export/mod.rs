@@ -1,8 +1,11 @@
 //! Results as files other tools open: a recorded episode as a glTF 2.0
 //! animation (`.glb`) that plays without the physics (Blender, game engines,
 //! three.js), with keyframe reduction to a stated error; for an imported
-//! creature, its original model with one more clip that drives its bones.
+//! creature, its original model with one more clip that drives its bones;
+//! either as the whole episode or a loop cut from it, its travel kept or
+//! left out (in place).
 
+mod clip_cut;
 mod glb_parts;
 mod gltf_animation;
 mod keyframes;
@@ -11,9 +14,10 @@ mod replay_export;
 mod rig_clip;
 mod rig_pose;
 
+pub use clip_cut::{LoopCut, CLOSURE_DEG, CLOSURE_M};
 pub use gltf_animation::{
-    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
-    MAX_ROTATION_ERROR_DEG,
+    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_ABSORB_DEG,
+    MAX_POSITION_ERROR_M, MAX_ROTATION_ERROR_DEG,
 };
 pub use keyframes::{ExportError, POSE_FLOATS};
 pub use replay_export::export_replay;

@@ -2,15 +2,19 @@
 //! (`SimEnvironment.exportAnimation`, `SharedCreature.exportAnimation`) and
 //! the `export` command share: the task gives the part shapes, the physics
 //! step and the clip's name; the options come in the units people type.
+//! A loop or an in-place clip is cut from the recording first
+//! ([`super::clip_cut`]), as the rig writer cuts it.
 
-use super::gltf_animation::{export_animation, ExportOptions, ExportSummary};
+use super::clip_cut::{root_part, shape_recording};
+use super::gltf_animation::{check_recording, export_animation, ExportOptions, ExportSummary};
 use super::keyframes::ExportError;
 use crate::evolution::EvolutionTask;
 
 impl ExportOptions {
     /// Options as the page and the CLI take them: `fps` `None` keeps the
     /// physics rate; errors in millimetres and degrees (0 keeps every key);
-    /// a blank `name` becomes "creature".
+    /// a blank `name` becomes "creature"; the whole episode, its travel kept
+    /// (set `loop_clip` and `in_place` after).
     pub fn from_units(fps: Option<f64>, max_error_mm: f64, max_error_deg: f64, name: &str) -> Self {
         ExportOptions {
             fps,
@@ -21,6 +25,9 @@ impl ExportOptions {
             } else {
                 name.to_string()
             },
+            loop_clip: false,
+            in_place: false,
+            absorb_deg: None,
         }
     }
 }
@@ -33,10 +40,13 @@ pub fn export_replay(
     options: &ExportOptions,
 ) -> Result<ExportSummary, ExportError> {
     let loaded = task.loaded();
-    export_animation(
-        &loaded.part_shapes(),
-        poses,
-        f64::from(loaded.dt()),
-        options,
-    )
+    let parts = loaded.part_shapes();
+    let dt = f64::from(loaded.dt());
+    check_recording(parts.len(), poses.len(), dt, options)?;
+    let root = root_part(loaded.creature());
+    let (shaped, cut) = shape_recording(poses, parts.len(), root, dt, options)?;
+    let mut summary = export_animation(&parts, &shaped, dt, options)?;
+    summary.loop_cut = cut;
+    summary.in_place = options.in_place;
+    Ok(summary)
 }

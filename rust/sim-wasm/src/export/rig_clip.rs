@@ -6,18 +6,35 @@
 //! CLI (`npm run export -- --run F --model M.glb`).
 //!
 //! The model must be the one the creature was imported from (`source.hash`,
-//! 64-bit FNV-1a of its bytes); it is parsed with the importer's own checks
+//! 64-bit FNV-1a of its bytes), or a file this exporter wrote on it (one of
+//! its clips records that hash in `extras.creatureFarm.sourceHash`), so
+//! several clips (a stand, a walk loop, an in-place variant) go into one
+//! file one export after another; a clip name already in the file is
+//! refused. It is parsed with the importer's own checks
 //! (size cap, no external files), so hostile bytes get the importer's
 //! message. The glTF JSON is edited as JSON (unknown extensions survive):
 //! new accessors and buffer views for the clip are appended after the
 //! binary chunk, and an animated bone given as a `matrix` is rewritten as
 //! the equal translation/rotation/scale (glTF forbids animating a matrix).
 //!
+//! What is keyed (the convention game rigs and retargeting assume): a
+//! rotation on every followed bone, a translation only on a root bone (no
+//! followed ancestor, the hip), so every other bone keeps its rest length
+//! ([`super::rig_pose`]); and every other skin joint the clip moves (merged
+//! bones and unfollowed ones below a followed bone, such as toes) gets its
+//! rest rotation keyed at the clip's ends, so a player that keeps another
+//! clip's last pose on an unkeyed bone (Blender switching actions) shows it
+//! at rest. Joints outside the followed bones' subtrees are left out: the
+//! clip does not move them.
+//!
 //! Keys: sampled as the shapes writer samples (physics rate or `fps`), then
-//! reduced per channel. A bone's world rotation error is at most the sum of
-//! the local errors along its chain of followed bones, so each rotation
-//! channel gets the tolerance divided by the deepest chain `D`: every frame
-//! stays within the rotation tolerance of the replay's `body · offset`. A
+//! reduced per channel. Half the rotation tolerance goes to absorbing the
+//! joints' separations (a bone turns up to that much from its body's
+//! rotation, [`super::rig_pose`]), the other half to reduction: a bone's
+//! world rotation error from reduction is at most the sum of the local
+//! errors along its chain of followed bones, so each rotation channel gets
+//! that half divided by the deepest chain `D`, and every frame stays within
+//! the rotation tolerance of the replay's `body · offset`. A
 //! world position error adds, along the chain, each translation error and
 //! each rotation error times its lever (the distance to the farthest
 //! followed bone below); translations get half the position tolerance over
@@ -25,6 +42,7 @@
 //! divided by their lever, so positions stay within about the position
 //! tolerance too.
 
+use super::clip_cut::{root_part, shape_recording};
 use super::glb_parts::{component_bounds, glb_file};
 use super::gltf_animation::{check_recording, ExportOptions, ExportSummary};
 use super::keyframes::{
@@ -139,6 +157,40 @@ impl Appender<'_> {
     }
 }
 
+/// The skin joints (of every skin that holds a followed bone) that move with
+/// the clip without being followed: below a followed bone (merged bones,
+/// and unfollowed bones such as fingers), in node order.
+fn riding_joints(root: &gltf::json::Root, parent: &[Option<usize>], rig: &Rig) -> Vec<usize> {
+    let followed: Vec<usize> = rig.bones.iter().map(|b| b.node).collect();
+    let mut out: Vec<usize> = Vec::new();
+    for skin in &root.skins {
+        let joints: Vec<usize> = skin.joints.iter().map(|j| j.value()).collect();
+        if !joints.iter().any(|j| followed.contains(j)) {
+            continue;
+        }
+        for &j in &joints {
+            if followed.contains(&j) || out.contains(&j) || j >= parent.len() {
+                continue;
+            }
+            let mut up = parent[j];
+            let mut steps = 0;
+            while let Some(p) = up {
+                if followed.contains(&p) {
+                    out.push(j);
+                    break;
+                }
+                up = parent[p];
+                steps += 1;
+                if steps > parent.len() {
+                    break;
+                }
+            }
+        }
+    }
+    out.sort_unstable();
+    out
+}
+
 /// The replay `poses` (frames × parts × 7 floats, as `export_replay` takes
 /// them) as one new clip on the original `model` of `task`'s imported creature.
 pub fn export_rig_clip(
@@ -156,7 +208,8 @@ pub fn export_rig_clip(
         )));
     };
     let hash = model_hash(model);
-    if hash != source.hash {
+    let (mut gltf, bin) = split_model(model)?;
+    if hash != source.hash && !exported_on(&gltf, &source.hash) {
         return Err(refuse(format!(
             "this model ({} bytes, hash {hash}) is not the one the creature '{}' was imported from ('{}', {} bytes, hash {})",
             model.len(),
@@ -166,27 +219,50 @@ pub fn export_rig_clip(
             source.hash
         )));
     }
+    if let Some(list) = gltf["animations"].as_array() {
+        if list
+            .iter()
+            .any(|a| a["name"].as_str() == Some(options.name.as_str()))
+        {
+            return Err(refuse(format!(
+                "the model already has a clip named '{}': give this one another name",
+                options.name
+            )));
+        }
+    }
     let parts = loaded.part_shapes();
     let dt = f64::from(loaded.dt());
     check_recording(parts.len(), poses.len(), dt, options)?;
+    let (shaped, cut) = shape_recording(poses, parts.len(), root_part(creature), dt, options)?;
+    let poses = &shaped[..];
     let container =
         gltf_import::container::parse(model).map_err(|e| refuse(format!("the model: {e}")))?;
     let scene = gltf_import::scene::build(&container.root)
         .map_err(|e| refuse(format!("the model: {e}")))?;
     let trs: Vec<_> = container.root.nodes.iter().map(node_trs).collect();
-    let scales: Vec<[f64; 3]> = trs.iter().map(|t| t.2.map(f64::from)).collect();
-    let rig = Rig::new(creature, source, &scene.parent, &scales, &scene.world)?;
+    let local_rest: Vec<([f64; 3], [f64; 3])> = trs
+        .iter()
+        .map(|t| (t.0.map(f64::from), t.2.map(f64::from)))
+        .collect();
+    let rig = Rig::new(creature, source, &scene.parent, &local_rest, &scene.world)?;
+    let riders = riding_joints(&container.root, &scene.parent, &rig);
 
     let frames = poses.len() / (parts.len() * POSE_FLOATS);
-    let times = key_times(frames, dt, options.fps);
+    let times = key_times(frames, dt, options.fps, options.loop_clip);
+    let tol_rad = options.max_rotation_error_deg.to_radians();
+    let absorb_rad = options.absorb_deg.map_or(tol_rad / 2.0, f64::to_radians);
     let tracks = sample_tracks(&parts, poses, frames, dt, &times)?;
     let n = rig.bones.len();
     let mut translations: Vec<Vec<[f64; 3]>> = vec![Vec::with_capacity(times.len()); n];
     let mut rotations: Vec<Vec<[f64; 4]>> = vec![Vec::with_capacity(times.len()); n];
+    let mut roots = vec![false; n];
     for k in 0..times.len() {
-        let locals: Vec<LocalPose> =
-            rig.locals(|i| (tracks[i].positions[k], tracks[i].rotations[k]))?;
+        let locals: Vec<LocalPose> = rig.locals(
+            |i| (tracks[i].positions[k], tracks[i].rotations[k]),
+            absorb_rad,
+        )?;
         for (b, l) in locals.into_iter().enumerate() {
+            roots[b] = l.root;
             let mut q = l.rotation;
             if let Some(prev) = rotations[b].last() {
                 if dot4(prev, &q) < 0.0 {
@@ -198,7 +274,6 @@ pub fn export_rig_clip(
         }
     }
 
-    let (mut gltf, bin) = split_model(model)?;
     // The binary chunk's buffer is buffer 0 (GLB); without one, a new buffer
     // 0 is inserted and every buffer view's index moves up by one.
     let has_chunk = bin.is_some()
@@ -226,11 +301,16 @@ pub fn export_rig_clip(
         list.insert(0, json!({"byteLength": 0}));
     }
     // Animated bones given as a matrix become the equal TRS.
-    for bone in &rig.bones {
-        let node = &mut gltf["nodes"][bone.node];
+    for node in rig
+        .bones
+        .iter()
+        .map(|b| b.node)
+        .chain(riders.iter().copied())
+    {
+        let (t, r, s) = trs[node];
+        let node = &mut gltf["nodes"][node];
         if let Some(o) = node.as_object_mut() {
             if o.remove("matrix").is_some() {
-                let (t, r, s) = trs[bone.node];
                 o.insert("translation".into(), json!(t));
                 o.insert("rotation".into(), json!(r));
                 o.insert("scale".into(), json!(s));
@@ -250,13 +330,19 @@ pub fn export_rig_clip(
     let mut keys_written = 0;
     for (b, bone) in rig.bones.iter().enumerate() {
         let pos_tol = pos_share_m / (rig.unit_scale * bone.parent_scale);
-        let mut rot_tol = options.max_rotation_error_deg.to_radians() / depth;
+        let mut rot_tol = (tol_rad - absorb_rad).max(tol_rad / 2.0) / depth;
         if bone.lever_m > 0.0 {
             rot_tol = rot_tol.min(pos_share_m / bone.lever_m);
         }
         let keep_t = reduce(&times, &translations[b], pos_tol, lerp3, distance3);
         let keep_r = reduce(&times, &rotations[b], rot_tol, slerp, angle_between);
-        for (keep, path) in [(&keep_t, "translation"), (&keep_r, "rotation")] {
+        // Translation on a root bone only: the others keep their rest lengths.
+        let paths: &[(&Vec<usize>, &str)] = if roots[b] {
+            &[(&keep_t, "translation"), (&keep_r, "rotation")]
+        } else {
+            &[(&keep_r, "rotation")]
+        };
+        for &(keep, path) in paths {
             let t: Vec<f32> = keep.iter().map(|&k| times[k] as f32).collect();
             let input = app.floats(&t, 1, "SCALAR", true)?;
             let output = if path == "translation" {
@@ -279,9 +365,37 @@ pub fn export_rig_clip(
             samplers.push(json!({"input": input, "output": output, "interpolation": "LINEAR"}));
         }
     }
+    // Joints that ride with a followed bone hold their rest rotation, keyed
+    // so a player that keeps the last pose of another clip on an unkeyed
+    // bone (Blender switching actions) still shows them at rest.
+    let ends: Vec<f32> = if times.len() > 1 {
+        vec![0.0, *times.last().unwrap_or(&0.0) as f32]
+    } else {
+        vec![0.0]
+    };
+    for &node in &riders {
+        let input = app.floats(&ends, 1, "SCALAR", true)?;
+        let q: Vec<f32> = ends.iter().flat_map(|_| trs[node].1).collect();
+        let output = app.floats(&q, 4, "VEC4", false)?;
+        keys_written += ends.len();
+        channels
+            .push(json!({"sampler": samplers.len(), "target": {"node": node, "path": "rotation"}}));
+        samplers.push(json!({"input": input, "output": output, "interpolation": "LINEAR"}));
+    }
+    let mut summary = ExportSummary {
+        glb: Vec::new(),
+        duration_s: *times.last().unwrap_or(&0.0),
+        frames: times.len(),
+        keys_written,
+        keys_sampled: times.len() * (n + roots.iter().filter(|&&r| r).count()),
+        loop_cut: cut,
+        in_place: options.in_place,
+        frame_s: dt,
+    };
     app.push(
         "animations",
-        json!({"name": options.name, "channels": channels, "samplers": samplers}),
+        json!({"name": options.name, "channels": channels, "samplers": samplers,
+               "extras": {"creatureFarm": {"sourceHash": source.hash, "note": summary.note()}}}),
     )?;
     let mut bin = app.bin;
     while bin.len() % 4 != 0 {
@@ -290,12 +404,15 @@ pub fn export_rig_clip(
     gltf["buffers"][0]["byteLength"] = json!(bin.len());
     let json_text = serde_json::to_vec(&gltf)
         .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
-    let glb = glb_file(json_text, bin)?;
-    Ok(ExportSummary {
-        glb,
-        duration_s: *times.last().unwrap_or(&0.0),
-        frames: times.len(),
-        keys_written,
-        keys_sampled: times.len() * 2 * n,
+    summary.glb = glb_file(json_text, bin)?;
+    Ok(summary)
+}
+
+/// Whether the model's JSON is a file this exporter wrote on the model
+/// whose hash is `hash` (a clip of it records the hash).
+fn exported_on(gltf: &Value, hash: &str) -> bool {
+    gltf["animations"].as_array().is_some_and(|list| {
+        list.iter()
+            .any(|a| a["extras"]["creatureFarm"]["sourceHash"].as_str() == Some(hash))
     })
 }

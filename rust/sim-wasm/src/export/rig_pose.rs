@@ -11,6 +11,14 @@
 //! bones ride with their part this way, keeping their rest locals), or the
 //! rest world when no ancestor is followed. Scales are not animated: every
 //! bone keeps its rest local scale (bodies carry none).
+//!
+//! Only a *root* bone (no followed ancestor: the hip, or whichever bone the
+//! creature's root part follows) moves by translation. Every other bone
+//! keeps its rest local translation, so bone lengths are exactly the rest
+//! lengths, as game rigs and retargeting (Unity Humanoid, Unreal) assume;
+//! its rotation is the body's, so world rotations stay exact and the
+//! physics joints' small separations show only as a position error of the
+//! bones below (measured by `npm run bench:clips`).
 
 use super::keyframes::{dot4, ExportError};
 use crate::files::{CreatureDef, ModelSourceDef};
@@ -30,6 +38,8 @@ pub(super) struct RigBone {
     between: Affine,
     /// The node's rest local scale (kept).
     pub(super) scale: [f64; 3],
+    /// The node's rest local translation (kept on every bone but a root).
+    rest_t: V3,
     /// The largest axis scale of the parent's rest world (file units per
     /// local unit): turns a metre tolerance into the local translation's.
     pub(super) parent_scale: f64,
@@ -61,6 +71,8 @@ pub(super) struct Rig {
 pub(super) struct LocalPose {
     pub(super) translation: [f64; 3],
     pub(super) rotation: [f64; 4],
+    /// A root bone (no followed ancestor): the only kind whose translation is keyed.
+    pub(super) root: bool,
 }
 
 pub(super) fn quat_mul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
@@ -134,7 +146,7 @@ impl Rig {
         creature: &CreatureDef,
         source: &ModelSourceDef,
         parent: &[Option<usize>],
-        local_scale: &[[f64; 3]],
+        local_rest: &[([f64; 3], [f64; 3])],
         rest_world: &[Affine],
     ) -> Result<Rig, ExportError> {
         let nodes = parent.len();
@@ -209,7 +221,12 @@ impl Rig {
                 node,
                 anchor,
                 between,
-                scale: local_scale[node],
+                scale: local_rest[node].1,
+                rest_t: v3(
+                    local_rest[node].0[0],
+                    local_rest[node].0[1],
+                    local_rest[node].0[2],
+                ),
                 parent_scale: parent_rest
                     .m
                     .c
@@ -259,17 +276,30 @@ impl Rig {
     }
 
     /// Every followed bone's local pose for one frame of part poses
-    /// (`part_pose(i)` = position and unit quaternion of part `i`).
+    /// (`part_pose(i)` = position and unit quaternion of part `i`). A bone
+    /// with followed bones below may turn up to `absorb_rad` away from its
+    /// body's rotation to bring their heads nearer their bodies
+    /// ([`Rig::absorption`]): the joints' small separations end up in the
+    /// rotations instead of in the bone lengths.
     pub(super) fn locals(
         &self,
         part_pose: impl Fn(usize) -> ([f64; 3], [f64; 4]),
+        absorb_rad: f64,
     ) -> Result<Vec<LocalPose>, ExportError> {
+        // Every bone's target first: a bone turns toward its children's.
+        let targets: Vec<(V3, [f64; 4])> = self
+            .bones
+            .iter()
+            .map(|bone| {
+                let (pp, pq) = part_pose(bone.part);
+                let (pc, qc) = self.bone_world_creature(bone, pp, &pq);
+                self.to_file(pc, &qc)
+            })
+            .collect();
         let mut worlds: Vec<Affine> = Vec::with_capacity(self.bones.len());
         let mut out = Vec::with_capacity(self.bones.len());
-        for bone in &self.bones {
-            let (pp, pq) = part_pose(bone.part);
-            let (pc, qc) = self.bone_world_creature(bone, pp, &pq);
-            let (pf, qf) = self.to_file(pc, &qc);
+        for (b, bone) in self.bones.iter().enumerate() {
+            let (pf, qf) = targets[b];
             let parent = match bone.anchor {
                 Some(k) => worlds[k].mul(&bone.between),
                 None => bone.between,
@@ -280,11 +310,19 @@ impl Rig {
                     bone.node
                 ))
             };
-            let inv = affine_inverse(&parent).ok_or_else(singular)?;
-            let lt = inv.point(pf);
+            let lt = match bone.anchor {
+                None => affine_inverse(&parent).ok_or_else(singular)?.point(pf),
+                Some(_) => bone.rest_t,
+            };
             let pr = rotation_of(&parent.m).ok_or_else(singular)?;
-            let lq = unit(quat_mul(&quat_conj(&pr), &qf));
-            let world = parent.mul(&affine_trs(lt, &lq, bone.scale));
+            let posed = |q: &[f64; 4]| {
+                let lq = unit(quat_mul(&quat_conj(&pr), q));
+                (lq, parent.mul(&affine_trs(lt, &lq, bone.scale)))
+            };
+            let (mut lq, mut world) = posed(&qf);
+            if let Some(turn) = self.absorption(b, &world, &targets, absorb_rad) {
+                (lq, world) = posed(&unit(quat_mul(&turn, &qf)));
+            }
             if !(world.is_finite() && lt.is_finite() && lq.iter().all(|c| c.is_finite())) {
                 return Err(err(format!(
                     "node {}: the posed bone is not finite",
@@ -295,9 +333,68 @@ impl Rig {
             out.push(LocalPose {
                 translation: lt.arr(),
                 rotation: lq,
+                root: bone.anchor.is_none(),
             });
         }
         Ok(out)
+    }
+
+    /// The world turn (unit quaternion, at most `max_rad`) about bone `b`'s
+    /// head that brings the heads of the followed bones right below it
+    /// nearest their targets, in the least-squares sense, with `world` the
+    /// bone's pose at its body's rotation: for head offsets `u` and target
+    /// offsets `v`, the small turn `ω` minimising `Σ|u + ω×u − v|²` solves
+    /// `Σ(|u|²I − u·uᵀ) ω = Σ u×v` (a tiny ridge keeps a single child's
+    /// twist at 0). `None` when nothing is to turn.
+    fn absorption(
+        &self,
+        b: usize,
+        world: &Affine,
+        targets: &[(V3, [f64; 4])],
+        max_rad: f64,
+    ) -> Option<[f64; 4]> {
+        if max_rad <= 0.0 {
+            return None;
+        }
+        let mut cols = [V3::ZERO; 3];
+        let mut rhs = V3::ZERO;
+        let mut any = false;
+        for (c, child) in self.bones.iter().enumerate() {
+            if child.anchor != Some(b) {
+                continue;
+            }
+            let u = world.mul(&child.between).point(child.rest_t) - world.t;
+            let v = targets[c].0 - world.t;
+            let uu = u.dot(u);
+            for (j, col) in cols.iter_mut().enumerate() {
+                let e = [V3::X, V3::Y, V3::Z][j];
+                *col = *col + e * uu - u * u.get(j);
+            }
+            rhs = rhs + u.cross(v);
+            any = true;
+        }
+        if !any {
+            return None;
+        }
+        let ridge = 1e-9 * (cols[0].x + cols[1].y + cols[2].z).max(1e-30);
+        let a = M3::from_cols(
+            cols[0] + V3::X * ridge,
+            cols[1] + V3::Y * ridge,
+            cols[2] + V3::Z * ridge,
+        );
+        let inv = affine_inverse(&Affine { m: a, t: V3::ZERO })?;
+        let mut w = inv.m.mul_v(rhs);
+        let angle = w.length();
+        if !angle.is_finite() || angle < 1e-15 {
+            return None;
+        }
+        if angle > max_rad {
+            w = w * (max_rad / angle);
+        }
+        let a = w.length();
+        let axis = w * (1.0 / a);
+        let (s, c) = (libm::sin(a / 2.0), libm::cos(a / 2.0));
+        Some([axis.x * s, axis.y * s, axis.z * s, c])
     }
 }
 
@@ -338,37 +435,58 @@ mod tests {
         CreatureDef::from_json(text, "chain.creature.json").expect("creature")
     }
 
+    /// A node's rest local: translation, rotation, scale.
+    type RestLocal = (V3, [f64; 4], [f64; 3]);
+
+    /// The test chain's rest locals and worlds.
+    fn rest_chain() -> (Vec<RestLocal>, Vec<Affine>) {
+        let trs = vec![
+            (V3::ZERO, axis_quat(v3(1.0, 0.0, 0.0), -1.2), [2.0; 3]),
+            (
+                v3(0.0, 1.0, 0.0),
+                axis_quat(v3(0.0, 0.0, 1.0), 0.4),
+                [1.0; 3],
+            ),
+            (
+                v3(0.0, 5.0, 0.0),
+                axis_quat(v3(0.0, 1.0, 0.0), 0.2),
+                [1.0; 3],
+            ),
+            (
+                v3(1.0, 2.0, 0.0),
+                axis_quat(v3(1.0, 0.0, 0.0), 0.7),
+                [1.0; 3],
+            ),
+            (v3(0.0, 3.0, 0.5), [0.0, 0.0, 0.0, 1.0], [1.0; 3]),
+        ];
+        let mut world: Vec<Affine> = trs.iter().map(|(t, q, s)| affine_trs(*t, q, *s)).collect();
+        for i in 1..5 {
+            world[i] = world[i - 1].mul(&world[i]);
+        }
+        (trs, world)
+    }
+
+    /// The worlds a player composes from the rest locals with `locals` emitted.
+    fn played(rig: &Rig, rest: &[RestLocal], locals: &[LocalPose]) -> Vec<Affine> {
+        let mut w: Vec<Affine> = rest.iter().map(|(t, q, s)| affine_trs(*t, q, *s)).collect();
+        for (bone, l) in rig.bones.iter().zip(locals) {
+            let t = l.translation;
+            w[bone.node] = affine_trs(v3(t[0], t[1], t[2]), &l.rotation, bone.scale);
+        }
+        for i in 1..w.len() {
+            w[i] = w[i - 1].mul(&w[i]);
+        }
+        w
+    }
+
     #[test]
-    fn posed_bones_land_on_their_bodies_in_file_space() {
+    fn bones_rotate_as_their_bodies_and_keep_their_rest_lengths() {
         let c = creature();
         let source = c.model_source.clone().expect("source");
         let parent = vec![None, Some(0), Some(1), Some(2), Some(3)];
-        let q0 = axis_quat(v3(1.0, 0.0, 0.0), -1.2);
-        let locals_rest = [
-            affine_trs(v3(0.0, 0.0, 0.0), &q0, [2.0, 2.0, 2.0]),
-            affine_trs(
-                v3(0.0, 1.0, 0.0),
-                &axis_quat(v3(0.0, 0.0, 1.0), 0.4),
-                [1.0; 3],
-            ),
-            affine_trs(
-                v3(0.0, 5.0, 0.0),
-                &axis_quat(v3(0.0, 1.0, 0.0), 0.2),
-                [1.0; 3],
-            ),
-            affine_trs(
-                v3(1.0, 2.0, 0.0),
-                &axis_quat(v3(1.0, 0.0, 0.0), 0.7),
-                [1.0; 3],
-            ),
-            affine_trs(v3(0.0, 3.0, 0.5), &[0.0, 0.0, 0.0, 1.0], [1.0; 3]),
-        ];
-        let mut world = locals_rest;
-        for i in 1..5 {
-            world[i] = world[i - 1].mul(&locals_rest[i]);
-        }
-        let scales = vec![[2.0; 3], [1.0; 3], [1.0; 3], [1.0; 3], [1.0; 3]];
-        let rig = Rig::new(&c, &source, &parent, &scales, &world).expect("rig");
+        let (rest, world) = rest_chain();
+        let local_rest: Vec<_> = rest.iter().map(|(t, _, s)| (t.arr(), *s)).collect();
+        let rig = Rig::new(&c, &source, &parent, &local_rest, &world).expect("rig");
         assert_eq!(
             rig.bones.iter().map(|b| b.node).collect::<Vec<_>>(),
             [1, 2, 4]
@@ -382,44 +500,130 @@ mod tests {
         assert!((rig.bones[0].lever_m - dist(1, 2).max(dist(1, 4))).abs() < 1e-12);
         assert!((rig.bones[1].lever_m - dist(2, 4)).abs() < 1e-12);
         assert_eq!(rig.bones[2].lever_m, 0.0);
-        // Arbitrary part poses: each bone's world, as a player composes it
-        // from the emitted locals, must be the body's pose times its offset.
+        // Arbitrary part poses (the joints far apart): every bone's world
+        // rotation is its body's times the offset; only the root moves by
+        // translation; every other bone keeps its rest local translation.
         let poses = [
             ([0.3, 0.9, -0.2], axis_quat(v3(0.0, 1.0, 0.0), 0.8)),
             ([0.1, 1.2, 0.4], axis_quat(v3(0.6, 0.0, 0.8), -1.9)),
             ([-0.5, 0.2, 0.0], axis_quat(v3(0.0, 0.0, 1.0), 2.7)),
         ];
-        let locals = rig.locals(|i| poses[i]).expect("locals");
-        let mut emitted = locals_rest;
-        for (bone, l) in rig.bones.iter().zip(&locals) {
-            let t = l.translation;
-            emitted[bone.node] = affine_trs(v3(t[0], t[1], t[2]), &l.rotation, bone.scale);
+        let locals = rig.locals(|i| poses[i], 0.0).expect("locals");
+        assert_eq!(
+            locals.iter().map(|l| l.root).collect::<Vec<_>>(),
+            [true, false, false]
+        );
+        for (bone, l) in rig.bones.iter().zip(&locals).skip(1) {
+            assert_eq!(l.translation, rest[bone.node].0.arr(), "node {}", bone.node);
         }
-        let mut w = emitted;
-        for i in 1..5 {
-            w[i] = w[i - 1].mul(&emitted[i]);
-        }
+        let w = played(&rig, &rest, &locals);
         for bone in &rig.bones {
             let (pp, pq) = poses[bone.part];
             let (pc, qc) = rig.bone_world_creature(bone, pp, &pq);
             let (pf, qf) = rig.to_file(pc, &qc);
-            let got = w[bone.node];
-            assert!((got.t - pf).length() < 1e-9, "node {} position", bone.node);
-            let gq = rotation_of(&got.m).expect("rotation");
+            let gq = rotation_of(&w[bone.node].m).expect("rotation");
             assert!(angle(&gq, &qf) < 1e-9, "node {} rotation", bone.node);
+            if bone.anchor.is_none() {
+                assert!((w[bone.node].t - pf).length() < 1e-9, "root position");
+            }
+        }
+        for n in 2..5 {
+            let (a, b) = (
+                (w[n].t - w[n - 1].t).length(),
+                (world[n].t - world[n - 1].t).length(),
+            );
+            assert!((a - b).abs() < 1e-9, "node {n}: length {a} at rest {b}");
         }
         // The merged bone keeps its rest local: it rides with part b.
-        let merged = w[3];
-        let rebuilt = w[2].mul(&locals_rest[3]);
-        assert!((merged.t - rebuilt.t).length() < 1e-12);
+        let rebuilt = w[2].mul(&affine_trs(rest[3].0, &rest[3].1, rest[3].2));
+        assert!((w[3].t - rebuilt.t).length() < 1e-12);
+
+        // Poses of rigid parts with exact joints (the played worlds read back
+        // as part poses): every bone lands on its body, positions included.
+        let rigid: Vec<([f64; 3], [f64; 4])> = rig
+            .bones
+            .iter()
+            .map(|bone| {
+                let qf = rotation_of(&w[bone.node].m).expect("rotation");
+                let pc = quat_rotate(&rig.model_q, w[bone.node].t * rig.unit_scale) + rig.model_t;
+                let qc = quat_mul(&rig.model_q, &qf);
+                let q = quat_mul(&qc, &quat_conj(&bone.offset_q));
+                ((pc - quat_rotate(&q, bone.offset_t)).arr(), q)
+            })
+            .collect();
+        let again = played(&rig, &rest, &rig.locals(|i| rigid[i], 0.0).expect("locals"));
+        for bone in &rig.bones {
+            assert!(
+                (again[bone.node].t - w[bone.node].t).length() < 1e-9,
+                "node {} position",
+                bone.node
+            );
+        }
+        // Exact joints leave nothing to absorb.
+        let turned = played(&rig, &rest, &rig.locals(|i| rigid[i], 0.1).expect("locals"));
+        for bone in &rig.bones {
+            assert!(
+                (turned[bone.node].t - w[bone.node].t).length() < 1e-9,
+                "node {} position",
+                bone.node
+            );
+        }
+
+        // The last joint separated by 2 mm across its bone: bone b turns to
+        // take it up, by at most the budget, and c's head comes nearer its body.
+        let u_file = w[4].t - w[2].t;
+        let u = quat_rotate(&rig.model_q, u_file * rig.unit_scale);
+        let side = u.cross(v3(0.3, 0.1, 0.9));
+        let side = side * (0.002 / side.length());
+        let mut loose = rigid.clone();
+        let c = &mut loose[2].0;
+        *c = [c[0] + side.x, c[1] + side.y, c[2] + side.z];
+        let target = |rig: &Rig, b: &RigBone| {
+            let (pp, pq) = loose[b.part];
+            let (pc, qc) = rig.bone_world_creature(b, pp, &pq);
+            rig.to_file(pc, &qc)
+        };
+        let head_error_m = |budget: f64| {
+            let w = played(
+                &rig,
+                &rest,
+                &rig.locals(|i| loose[i], budget).expect("locals"),
+            );
+            let (pf, _) = target(&rig, &rig.bones[2]);
+            let (_, qb) = target(&rig, &rig.bones[1]);
+            let turn = angle(&rotation_of(&w[2].m).expect("rotation"), &qb);
+            ((w[4].t - pf).length() * rig.unit_scale, turn)
+        };
+        let (before, turn0) = head_error_m(0.0);
+        assert!(
+            (before - 0.002).abs() < 1e-6 && turn0 < 1e-9,
+            "{before} {turn0}"
+        );
+        let small = 0.5_f64.to_radians();
+        let (partly, turn) = head_error_m(small);
+        assert!((turn - small).abs() < 1e-9, "turned {turn}");
+        let lever_m = u.length();
+        assert!(
+            (before - partly - lever_m * small).abs() < 2e-5,
+            "{before} -> {partly}"
+        );
+        let (after, turn) = head_error_m(10_f64.to_radians());
+        assert!(after < 0.05 * before, "{before} -> {after}");
+        assert!((turn - (0.002 / lever_m)).abs() < 1e-3, "turned {turn}");
     }
 
     #[test]
     fn file_space_round_trips_through_the_source_transform() {
         let c = creature();
         let s = c.model_source.clone().expect("source");
-        let rig =
-            Rig::new(&c, &s, &[None; 5], &[[1.0; 3]; 5], &[Affine::IDENTITY; 5]).expect("rig");
+        let rig = Rig::new(
+            &c,
+            &s,
+            &[None; 5],
+            &[([0.0; 3], [1.0; 3]); 5],
+            &[Affine::IDENTITY; 5],
+        )
+        .expect("rig");
         let p_file = v3(10.0, -20.0, 5.0);
         let mq = rig.model_q;
         let p_creature = quat_rotate(&mq, p_file * 0.01) + rig.model_t;
@@ -432,8 +636,14 @@ mod tests {
     fn a_model_without_the_creatures_nodes_is_refused() {
         let c = creature();
         let s = c.model_source.clone().expect("source");
-        let e = Rig::new(&c, &s, &[None; 3], &[[1.0; 3]; 3], &[Affine::IDENTITY; 3])
-            .expect_err("refused");
+        let e = Rig::new(
+            &c,
+            &s,
+            &[None; 3],
+            &[([0.0; 3], [1.0; 3]); 3],
+            &[Affine::IDENTITY; 3],
+        )
+        .expect_err("refused");
         assert!(
             e.message.contains("part 'c' follows node 4"),
             "{}",

@@ -28,6 +28,8 @@ pub struct SimEnvironment {
     overrides: String,
     watch: Option<Watch>,
     replay: Option<Evaluation>,
+    /// What the last export wrote (`exportReport`).
+    note: String,
 }
 
 impl SimEnvironment {
@@ -43,6 +45,7 @@ impl SimEnvironment {
             overrides,
             watch: None,
             replay: None,
+            note: String::new(),
         }
     }
 
@@ -53,15 +56,19 @@ impl SimEnvironment {
         fps: f64,
         max_error_mm: f64,
         max_error_deg: f64,
+        clip: Option<&str>,
         write: impl FnOnce(&EvolutionTask, &[f32], &ExportOptions) -> Result<ExportSummary, ExportError>,
     ) -> Result<Vec<u8>, JsError> {
-        let o = export_options(fps, max_error_mm, max_error_deg, self.evo.task().name());
+        let name = self.evo.task().name().to_string();
+        let o = export_options(fps, max_error_mm, max_error_deg, &name, clip)?;
         let task = self
             .replay_task
             .clone()
             .unwrap_or_else(|| self.evo.task().clone());
         let replay = self.record()?;
-        Ok(write(&task, &replay.poses, &o).map_err(js)?.glb)
+        let summary = write(&task, &replay.poses, &o).map_err(js)?;
+        self.note = summary.report_json();
+        Ok(summary.glb)
     }
 
     fn record(&mut self) -> Result<&Evaluation, JsError> {
@@ -483,8 +490,21 @@ impl SimEnvironment {
         fps: f64,
         max_error_mm: f64,
         max_error_deg: f64,
+        clip: Option<String>,
     ) -> Result<Vec<u8>, JsError> {
-        self.export_with(fps, max_error_mm, max_error_deg, export_replay)
+        self.export_with(
+            fps,
+            max_error_mm,
+            max_error_deg,
+            clip.as_deref(),
+            export_replay,
+        )
+    }
+
+    /// What the last export holds, as JSON (see `SharedCreature.exportReport`).
+    #[wasm_bindgen(js_name = exportReport)]
+    pub fn export_report(&self) -> String {
+        self.note.clone()
     }
 
     /// For an imported creature: its original model (`model`, the bytes the
@@ -498,9 +518,14 @@ impl SimEnvironment {
         fps: f64,
         max_error_mm: f64,
         max_error_deg: f64,
+        clip: Option<String>,
     ) -> Result<Vec<u8>, JsError> {
-        self.export_with(fps, max_error_mm, max_error_deg, |task, poses, o| {
-            export_rig_clip(task, poses, model, o)
-        })
+        self.export_with(
+            fps,
+            max_error_mm,
+            max_error_deg,
+            clip.as_deref(),
+            |task, poses, o| export_rig_clip(task, poses, model, o),
+        )
     }
 }

@@ -14,19 +14,63 @@ use crate::export::{export_replay, export_rig_clip, ExportOptions};
 use crate::files::{FileRef, ShareLink};
 use wasm_bindgen::prelude::*;
 
-/// Export options from the page: `fps` 0 keeps the physics rate.
+/// Longest clip name the page may give (characters).
+const MAX_CLIP_NAME_CHARS: usize = 100;
+
+/// The clip the page asks for (`clip` JSON of the export methods): all
+/// keys optional, unknown keys refused.
+#[derive(Debug, Default, serde::Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct ClipChoice {
+    /// Cut a loop from the steady gait.
+    #[serde(default, rename = "loop")]
+    loop_clip: bool,
+    /// Leave the root's horizontal travel out.
+    #[serde(default)]
+    in_place: bool,
+    /// The clip's name (blank: the task's).
+    #[serde(default)]
+    name: String,
+    /// How far a bone may turn to take up joint separations (degrees).
+    #[serde(default)]
+    absorb_deg: Option<f64>,
+}
+
+/// Export options from the page: `fps` 0 keeps the physics rate; `clip`
+/// (JSON `{"loop", "inPlace", "name", "absorbDeg"}`, absent for the whole episode named
+/// after the task) chooses the clip. Throws on a malformed `clip`.
 pub(super) fn export_options(
     fps: f64,
     max_error_mm: f64,
     max_error_deg: f64,
-    name: &str,
-) -> ExportOptions {
-    ExportOptions::from_units(
+    task_name: &str,
+    clip: Option<&str>,
+) -> Result<ExportOptions, JsError> {
+    let choice: ClipChoice = match clip {
+        Some(text) if !text.trim().is_empty() => serde_json::from_str(text)
+            .map_err(|e| JsError::new(&format!("the clip options: {e}")))?,
+        _ => ClipChoice::default(),
+    };
+    if choice.name.chars().count() > MAX_CLIP_NAME_CHARS {
+        return Err(JsError::new(&format!(
+            "a clip name has at most {MAX_CLIP_NAME_CHARS} characters"
+        )));
+    }
+    let name = if choice.name.trim().is_empty() {
+        task_name
+    } else {
+        choice.name.trim()
+    };
+    let mut o = ExportOptions::from_units(
         (fps > 0.0).then_some(fps),
         max_error_mm,
         max_error_deg,
         name,
-    )
+    );
+    o.loop_clip = choice.loop_clip;
+    o.in_place = choice.in_place;
+    o.absorb_deg = choice.absorb_deg;
+    Ok(o)
 }
 
 /// What a link says before anything is loaded, so the page knows which
@@ -70,6 +114,8 @@ pub fn link_champion_bytes(payload: &str) -> Result<Vec<u8>, JsError> {
 #[wasm_bindgen]
 pub struct SharedCreature {
     opened: OpenedLink,
+    /// What the last export wrote (`exportReport`).
+    note: String,
 }
 
 #[wasm_bindgen]
@@ -96,7 +142,10 @@ impl SharedCreature {
             ));
         }
         let opened = open_link(link, task_json, creature_json).map_err(|e| JsError::new(&e))?;
-        Ok(SharedCreature { opened })
+        Ok(SharedCreature {
+            opened,
+            note: String::new(),
+        })
     }
 
     /// Opens a run file's champion (`#/play?src=….run.json`): replayed on
@@ -107,7 +156,10 @@ impl SharedCreature {
     pub fn from_run_file(text: &str) -> Result<SharedCreature, JsError> {
         let run = RunFile::from_json(text, "run.json").map_err(js)?;
         let opened = open_run_champion(&run).map_err(|e| JsError::new(&e))?;
-        Ok(SharedCreature { opened })
+        Ok(SharedCreature {
+            opened,
+            note: String::new(),
+        })
     }
 
     /// Opens a plain NEAT genome file (`#/play?src=….genome.json`) on a
@@ -123,7 +175,10 @@ impl SharedCreature {
         let seed = seed_from_js(seed)?;
         let opened = open_genome(genome_json, task_json, creature_json, seed)
             .map_err(|e| JsError::new(&e))?;
-        Ok(SharedCreature { opened })
+        Ok(SharedCreature {
+            opened,
+            note: String::new(),
+        })
     }
 
     /// The fitness stored with the champion (NaN when none was: a genome file).
@@ -259,20 +314,31 @@ impl SharedCreature {
 
     /// The replay as a `.glb` with one animation clip: `fps` 0 keeps the
     /// physics rate; keys are dropped while the clip stays within
-    /// `maxErrorMm` and `maxErrorDeg` of the recording (0 keeps every key).
+    /// `maxErrorMm` and `maxErrorDeg` of the recording (0 keeps every key);
+    /// `clip` (JSON `{"loop": bool, "inPlace": bool, "name": text}`, every
+    /// key optional) asks for a loop, in place, a name.
     #[wasm_bindgen(js_name = exportAnimation)]
     pub fn export_animation(
-        &self,
+        &mut self,
         fps: f64,
         max_error_mm: f64,
         max_error_deg: f64,
+        clip: Option<String>,
     ) -> Result<Vec<u8>, JsError> {
-        let o = export_options(fps, max_error_mm, max_error_deg, self.opened.task.name());
-        Ok(
-            export_replay(&self.opened.task, &self.opened.replay.poses, &o)
-                .map_err(js)?
-                .glb,
-        )
+        let name = self.opened.task.name().to_string();
+        let o = export_options(fps, max_error_mm, max_error_deg, &name, clip.as_deref())?;
+        let summary =
+            export_replay(&self.opened.task, &self.opened.replay.poses, &o).map_err(js)?;
+        self.note = summary.report_json();
+        Ok(summary.glb)
+    }
+
+    /// What the last export holds, as JSON (`ExportSummary::report_json`):
+    /// `note`, the sentence the page shows (a loop's period and closure,
+    /// where the travel went), and the loop cut in recorded frames.
+    #[wasm_bindgen(js_name = exportReport)]
+    pub fn export_report(&self) -> String {
+        self.note.clone()
     }
 
     /// For an imported creature: the replay as one more clip on its original
@@ -280,16 +346,18 @@ impl SharedCreature {
     /// `exportAnimation`).
     #[wasm_bindgen(js_name = exportRigAnimation)]
     pub fn export_rig_animation(
-        &self,
+        &mut self,
         model: &[u8],
         fps: f64,
         max_error_mm: f64,
         max_error_deg: f64,
+        clip: Option<String>,
     ) -> Result<Vec<u8>, JsError> {
-        let o = export_options(fps, max_error_mm, max_error_deg, self.opened.task.name());
+        let name = self.opened.task.name().to_string();
+        let o = export_options(fps, max_error_mm, max_error_deg, &name, clip.as_deref())?;
         let (task, poses) = (&self.opened.task, &self.opened.replay.poses);
-        export_rig_clip(task, poses, model, &o)
-            .map(|s| s.glb)
-            .map_err(js)
+        let summary = export_rig_clip(task, poses, model, &o).map_err(js)?;
+        self.note = summary.report_json();
+        Ok(summary.glb)
     }
 }

@@ -7,6 +7,10 @@
  * the physics rate or 30 fps — for an imported creature whose model the
  * import panel has read, `<task>-gen<N>-rig.glb`: the original model with
  * the clip driving its bones (else the shapes, and the note says why);
+ * *Loop*, *In place* and the clip name choose the clip (`ui/clip-options`),
+ * the note says what it holds, and *Add to the last file* writes the next
+ * clip into the last rig file exported this session (a stand, a walk loop
+ * and a variant in one file);
  * *Download run* writes the whole run as
  * `<task>-seed<S>-gen<N>.run.json` (the CLI's format, with the population
  * checkpoint), all three enabled once a generation is done. *Open run…*
@@ -16,6 +20,7 @@
 import type { ExportFps } from '../../protocol/env';
 import { championFileStem, shareUrl } from '../../share/share-url';
 import { h } from '../../ui/dom';
+import { clipOptions } from '../../ui/clip-options';
 import { downloadFile } from '../../ui/download';
 import { creatureModelHash } from '../model-store';
 import { runFileName } from '../run-files';
@@ -33,6 +38,11 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     h('option', { attrs: { value: '0' } }, 'physics rate'),
     h('option', { attrs: { value: '30' } }, '30 fps'),
   );
+  const clip = clipOptions('farm-export');
+  const addBox = h('input', { testid: 'farm-export-add', attrs: { type: 'checkbox' } });
+  const addLabel = h('label', { class: 'check', hidden: true, title: 'Write this clip into the rig file exported last, next to its clips' }, addBox, 'Add to the last file');
+  /** The last rig export: the next clip may go into it. */
+  let lastRig: { hash: string; bytes: Uint8Array; name: string } | null = null;
   const linkField = h('input', { class: 'share-link', testid: 'farm-share-link', attrs: { type: 'text', readonly: '', 'aria-label': 'Share link', placeholder: 'the link appears here' } });
   const note = h('p', { class: 'take-home-note', testid: 'farm-share-note', attrs: { 'aria-live': 'polite' } });
   linkField.addEventListener('focus', () => linkField.select());
@@ -44,6 +54,8 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     h('div', { class: 'button-row' }, shareBtn, exportBtn),
     h('div', { class: 'button-row' }, downloadRunBtn, openRunBtn, openRunInput),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
+    clip.element,
+    addLabel,
     linkField,
     note,
   );
@@ -108,14 +120,19 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     // import panel has read that model this session.
     const hash = creatureModelHash(env.settings.files.creatureJson);
     const model = hash ? ctx.models.get(hash) : null;
+    const into = model && addBox.checked && lastRig?.hash === hash ? lastRig : null;
     exportBtn.disabled = true;
-    env.exportAnimation(fps, model?.bytes).then(
-      ({ value, generation }) => {
+    env.exportAnimation(fps, into ? into.bytes.slice().buffer : model?.bytes, clip.choice()).then(
+      ({ value, generation, note: holds }) => {
         const name = `${championFileStem(env.settings.files.id, generation)}${model ? '-rig' : ''}.glb`;
         downloadFile(name, value, 'model/gltf-binary');
         note.dataset.state = 'ok';
-        const how = model ? ` on the rig of ${model.file}` : hash ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)' : '';
-        setText(note, `Downloaded ${name} (${value.length} bytes)${how}.`);
+        const how = into ? ` on the rig of ${model?.file}, with the clips of ${into.name}` : model ? ` on the rig of ${model.file}` : hash ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)' : '';
+        setText(note, `Downloaded ${name} (${value.length} bytes)${how}${holds ? `: ${holds}` : ''}.`);
+        if (model && hash) {
+          lastRig = { hash, bytes: value, name };
+          addLabel.hidden = false;
+        }
         update();
       },
       (err: unknown) => {

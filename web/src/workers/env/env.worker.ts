@@ -120,7 +120,7 @@ self.onmessage = (event: MessageEvent<unknown>) => {
         if (sim) answerShare(sim.env, sim.init, post, msg.requestId, msg.taskBuiltin, msg.creatureBuiltin);
         break;
       case 'env/export':
-        if (sim) answerExport(sim.env, sim.init, post, msg.requestId, msg.fps, msg.model);
+        if (sim) answerExport(sim.env, sim.init, post, msg.requestId, msg.fps, msg.model, msg.clip);
         break;
       case 'env/run-file':
         if (sim) answerRunFile(sim.env, sim.init, post, msg.requestId);

@@ -8,8 +8,8 @@
  * generations; a refusal becomes the answer's `error`, a trap is thrown on
  * so the worker reports it as fatal.
  */
-import type { EnvInit, EnvToMain, ExportFps, FromLink, OpenedRun } from '../../protocol/env';
-import { EXPORT_TOLERANCE } from '../../protocol/env';
+import type { ClipChoice, EnvInit, EnvToMain, ExportFps, FromLink, OpenedRun } from '../../protocol/env';
+import { EXPORT_TOLERANCE, exportNoteOf } from '../../protocol/env';
 import { describeRunFile, linkChampionBytes, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { parseSimGenerationStats } from './sim-stats';
@@ -38,11 +38,13 @@ export function answerShare(env: SimEnvironment, init: EnvInit, post: Post, requ
   post({ type: 'env/share-result', envId: init.envId, requestId, payload, generation: lastEvaluated(env), error });
 }
 
-/** Answers `env/export` (the bytes are transferred): on `model`'s rig when given, else the shapes. */
-export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps, model?: ArrayBuffer): void {
+/** Answers `env/export` (the bytes are transferred): on `model`'s rig when given, else the shapes; `clip` as chosen. */
+export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): void {
   const { mm, deg } = EXPORT_TOLERANCE;
-  const { value: bytes, error } = attempt(() => (model ? env.exportRigAnimation(new Uint8Array(model), fps, mm, deg) : env.exportAnimation(fps, mm, deg)), new Uint8Array(0));
-  post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), error }, [bytes.buffer]);
+  const c = clip ? JSON.stringify(clip) : undefined;
+  const { value: bytes, error } = attempt(() => (model ? env.exportRigAnimation(new Uint8Array(model), fps, mm, deg, c) : env.exportAnimation(fps, mm, deg, c)), new Uint8Array(0));
+  const note = error ? '' : exportNoteOf(env.exportReport());
+  post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), note, error }, [bytes.buffer]);
 }
 
 /**
