@@ -7,7 +7,9 @@
  * Picking RiggedFigure.glb downloads `<task>-gen<N>-rig.glb`: the original
  * model (its skins and nodes) plus one more clip. Picking another model is
  * refused with the reason, and the view keeps working. The export buttons
- * fit inside their card (issue 19 §4).
+ * fit inside their card (issue 19 §4). With *Loop*, *In place* and a clip
+ * name, picking the file just exported adds a loop to it (issue 20), and the
+ * note states the loop's period and closure.
  * (`tests/gltf-rig-export.test.ts` validates such files with the Khronos
  * validator and checks the bones' world rotations.)
  */
@@ -51,6 +53,19 @@ test('a shared imported creature exports its clip on the model the user picks', 
   expect(exported.nodes.length).toBe(original.nodes.length);
   expect(exported.skins?.length).toBe(original.skins?.length);
   expect(exported.animations?.length).toBe((original.animations?.length ?? 0) + 1);
+
+  // A loop named "walk-loop", in place, added to the file just exported (issue 20).
+  await page.getByTestId('play-export-loop').check();
+  await page.getByTestId('play-export-in-place').check();
+  await page.getByTestId('play-export-name').fill('walk-loop');
+  const [second] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByTestId('play-export-rig-input').setInputFiles({ name: 'figure-rig.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(await download.path()) }),
+  ]);
+  await expect(page.getByTestId('play-action-note')).toHaveText(/a loop of \d+ frames \([\d.]+ s\) from [\d.]+ s into the episode, closing within [\d.]+° \/ [\d.]+ cm relative to the root.*; in place/);
+  const both = glbJson(readFileSync(await second.path()));
+  expect(both.nodes.length).toBe(original.nodes.length);
+  expect(both.animations?.map((a) => a.name).slice(-2)).toEqual([exported.animations?.at(-1)?.name, 'walk-loop']);
 
   // Another model is not this creature's: refused, and said.
   await page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(readModel('RiggedSimple.glb')) });

@@ -20,14 +20,18 @@
 //   loop_closure_deg/mm     a loop's last pose against its first, relative
 //                           to the root bone
 //   frames, bytes           the clip's key frames; the file's size after it
-// The last line of the output is one JSON object `{"clips": [...]}`.
+// The last line of the output is one JSON object `{"clips": [...]}`; with
+// `--absorb-sweep` also `"absorb": [...]`: each champion exported with the
+// absorbing turn (`absorbDeg`) at 0, 0.25 (the default), 1, 3 and 10°, and
+// three.js's rotation and position error against the physics for each, the
+// trade between exact rotations and following the bodies' positions.
 //
 // Blender is a large install and stays out of `npm test`: when `blender` is
 // missing this installs it (`apt-get install blender python3-numpy`, as root)
 // and says so; `--no-blender` skips that column (null).
 //
 // Usage: node scripts/bench-clips.mjs [--models A.glb,B.glb] [--generations N]
-//   [--population N] [--no-blender]
+//   [--population N] [--no-blender] [--absorb-sweep]
 // Needs the WASM build (`npm run build:wasm`).
 
 import { spawnSync } from 'node:child_process';
@@ -125,6 +129,7 @@ runMain('bench:clips', async () => {
   const wasm = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
   wasm.initSync({ module: readFileSync(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm_bg.wasm')) });
   const rows = [];
+  const sweep = [];
   for (const file of models) {
     section(file);
     const original = readModel(file);
@@ -216,7 +221,19 @@ runMain('bench:clips', async () => {
       }
       rows.push(out);
     }
+    if (process.argv.includes('--absorb-sweep')) {
+      for (const [kind, run] of Object.entries(evolved)) {
+        const row = { model: file, champion: kind };
+        for (const absorbDeg of [0, 0.25, 1, 3, 10]) {
+          const glb = run.env.exportRigAnimation(original, 0, 1, 0.5, JSON.stringify({ absorbDeg, name: 'sweep' }));
+          const e = await rigErrors(await loadGlb(glb), run.poses, run.creature, run.dt, 1, 'sweep');
+          row[`${absorbDeg}`] = { deg: round(e.deg, 3), mm: round(e.mm, 1) };
+        }
+        info(`${kind} absorbing turn → error: ${Object.entries(row).slice(2).map(([a, e]) => `${a}°: ${e.deg}° / ${e.mm} mm`).join(', ')}`);
+        sweep.push(row);
+      }
+    }
     for (const run of Object.values(evolved)) run.env.free();
   }
-  console.log(JSON.stringify({ clips: rows }));
+  console.log(JSON.stringify(sweep.length ? { clips: rows, absorb: sweep } : { clips: rows }));
 });

@@ -19,7 +19,7 @@
  * 1 cm per metre of the body's size of its body's. A loop, in place, goes
  * into the file the first export wrote (two clips in one file): its
  * duration is the period the engine reports, it plays the cut recording
- * within the same bounds, and a second clip of the same name is refused.
+ * within the same bounds plus the closure it blends out, and a second clip of the same name is refused.
  * Needs `npm run build:wasm`.
  */
 import { readFileSync } from 'node:fs';
@@ -119,9 +119,13 @@ describe('glTF clip on the original rig', () => {
     const loop = g2.animations.find((a) => a.name === 'loop');
     expect(loop?.duration).toBeCloseTo(r.loop.period * dt, 5);
     const cut = shapedRecording(poses, creature.parts.length, rootPart(creature), r.loop, true);
+    // The loop's closure is blended out over the loop: relative to the root
+    // no part moves by more than it, and the root tilts by at most its angle.
     const e = await rigErrors(g2, cut, creature, dt, 1, 'loop');
-    expect(e.deg).toBeLessThanOrEqual(0.5);
-    expect(e.mm).toBeLessThan(10 * (await bodySizeM(both, creature)) + 1000 * (await jointDrift(await loadGlb(bytes), cut, creature)));
+    const size = await bodySizeM(both, creature);
+    const tilt = (r.loop.closureDeg * Math.PI) / 180;
+    expect(e.deg).toBeLessThanOrEqual(0.5 + 2 * r.loop.closureDeg);
+    expect(e.mm).toBeLessThan(10 * size + 1000 * ((await jointDrift(await loadGlb(bytes), cut, creature)) + r.loop.closureM + size * tilt));
     expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ name: 'loop' }))).toThrow(/already has a clip named 'loop'/);
     expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ looping: true }))).toThrow(/unknown field `looping`/);
     env.free();

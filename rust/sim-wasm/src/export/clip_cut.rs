@@ -17,10 +17,18 @@
 //! more than [`MIN_SWING`] such units on the way (a still pose matches
 //! itself at any period; it is chosen only when nothing moves). Frames
 //! `i..=i + P` are written, so a player looping the clip goes from the last
-//! key, about the first pose, to the first.
+//! key to the first.
+//!
+//! A physics gait is never exactly periodic, so the cut's closure is then
+//! *blended out* ([`close_loop`]): frame `k` of `P` moves by `k / P` of the
+//! way from the last pose to the first (every part relative to the root,
+//! and the root's height and tilt), so the last frame is the first pose and
+//! the loop is seamless; relative to the root no part moves by more than
+//! the closure (which the export note states), and the root tilts by at
+//! most the closure's angle.
 
 use super::gltf_animation::ExportOptions;
-use super::keyframes::{dot4, ExportError, POSE_FLOATS};
+use super::keyframes::{dot4, slerp, ExportError, POSE_FLOATS};
 use super::rig_pose::{quat_conj, quat_mul, quat_rotate};
 use crate::files::CreatureDef;
 use gltf_import::math::{v3, V3};
@@ -47,6 +55,13 @@ pub struct LoopCut {
     pub closure_deg: f64,
     /// Largest position closure of a part relative to the root (m; the root's height included).
     pub closure_m: f64,
+}
+
+impl LoopCut {
+    /// Whether the loop closes within the targets ([`CLOSURE_DEG`], [`CLOSURE_M`]).
+    pub fn closes(&self) -> bool {
+        self.closure_deg <= CLOSURE_DEG && self.closure_m <= CLOSURE_M
+    }
 }
 
 struct Pose {
@@ -152,6 +167,70 @@ pub fn cut_frames(poses: &[f32], parts: usize, cut: &LoopCut) -> Vec<f32> {
     poses[cut.start * per..(cut.start + cut.period + 1) * per].to_vec()
 }
 
+/// Rotation taking unit vector `a` onto unit vector `b` (shortest arc).
+fn arc(a: V3, b: V3) -> [f64; 4] {
+    let c = a.cross(b);
+    let q = [c.x, c.y, c.z, 1.0 + a.dot(b)];
+    let n = dot4(&q, &q).sqrt();
+    if n < 1e-12 {
+        return [0.0, 0.0, 0.0, 1.0];
+    }
+    q.map(|v| v / n)
+}
+
+/// Blends a loop's closure out of `frames` (a cut, frames × parts × 7):
+/// frame `k` of `P` moves `k / P` of the way from the last pose to the
+/// first: the root's height and tilt (its heading and horizontal travel
+/// carry on), every other part's position and rotation relative to the
+/// root. The last frame then closes on the first (up to float32).
+pub fn close_loop(frames: &mut [f32], parts: usize, root: usize) {
+    let per = parts * POSE_FLOATS;
+    let n = frames.len() / per;
+    if n < 2 {
+        return;
+    }
+    let last = n - 1;
+    let original = frames.to_vec();
+    let src = &original[..];
+    let up = v3(0.0, 1.0, 0.0);
+    let (r0, rl) = (pose(src, parts, 0, root), pose(src, parts, last, root));
+    let tilt = arc(quat_rotate(&rl.q, up), quat_rotate(&r0.q, up));
+    let rise = r0.p.y - rl.p.y;
+    let rel = |f: usize, part: usize| {
+        let (r, p) = (pose(src, parts, f, root), pose(src, parts, f, part));
+        let inv = quat_conj(&r.q);
+        (quat_rotate(&inv, p.p - r.p), quat_mul(&inv, &p.q))
+    };
+    // Per part: the relative residual (position, rotation) from last to first.
+    let residual: Vec<(V3, [f64; 4])> = (0..parts)
+        .map(|part| {
+            let ((p0, q0), (pl, ql)) = (rel(0, part), rel(last, part));
+            (p0 - pl, quat_mul(&q0, &quat_conj(&ql)))
+        })
+        .collect();
+    let id = [0.0, 0.0, 0.0, 1.0];
+    for f in 0..n {
+        let s = f as f64 / last as f64;
+        let r = pose(src, parts, f, root);
+        let rq = quat_mul(&slerp(&id, &tilt, s), &r.q);
+        let rp = v3(r.p.x, r.p.y + s * rise, r.p.z);
+        for (part, &(dp, dq)) in residual.iter().enumerate() {
+            let (p, q) = if part == root {
+                (rp, rq)
+            } else {
+                let (p, q) = rel(f, part);
+                let q = quat_mul(&slerp(&id, &dq, s), &q);
+                (rp + quat_rotate(&rq, p + dp * s), quat_mul(&rq, &q))
+            };
+            let o = (f * parts + part) * POSE_FLOATS;
+            let v = [p.x, p.y, p.z, q[0], q[1], q[2], q[3]];
+            for (k, x) in v.iter().enumerate() {
+                frames[o + k] = *x as f32;
+            }
+        }
+    }
+}
+
 /// The recording a clip holds under `options` (a loop cut, then in place),
 /// and the loop cut. `root` is the creature's root part.
 pub(super) fn shape_recording(
@@ -163,7 +242,9 @@ pub(super) fn shape_recording(
 ) -> Result<(Vec<f32>, Option<LoopCut>), ExportError> {
     let (cut, mut out) = if options.loop_clip {
         let cut = find_loop(poses, parts, root, dt)?;
-        (Some(cut), cut_frames(poses, parts, &cut))
+        let mut frames = cut_frames(poses, parts, &cut);
+        close_loop(&mut frames, parts, root);
+        (Some(cut), frames)
     } else {
         (None, poses.to_vec())
     };
@@ -239,6 +320,7 @@ mod tests {
         assert_eq!(cut.period % 48, 0, "{cut:?}");
         assert!(cut.start >= 150);
         assert!(cut.closure_deg < 1e-3 && cut.closure_m < 1e-5, "{cut:?}");
+        assert!(cut.closes());
         let frames = cut_frames(&poses, 3, &cut);
         assert_eq!(frames.len(), (cut.period + 1) * 3 * POSE_FLOATS);
         let (deg, m) = closure(&frames, 3, 0, 0, cut.period);
@@ -246,6 +328,40 @@ mod tests {
         // Half a cycle does not close: the legs have swapped.
         let (deg, _) = closure(&poses, 3, 0, 200, 224);
         assert!(deg > 10.0, "{deg}");
+    }
+
+    #[test]
+    fn a_loop_that_drifts_is_blended_closed_by_at_most_its_closure() {
+        // The walker with its legs' swing growing: no period closes exactly.
+        let mut poses = walker(600, 48);
+        for f in 0..600 {
+            for leg in 1..3 {
+                let o = (f * 3 + leg) * POSE_FLOATS;
+                poses[o + 1] -= 0.00005 * f as f32;
+            }
+        }
+        let cut = find_loop(&poses, 3, 0, 1.0 / 60.0).expect("loop");
+        assert!(cut.closure_m > 1e-3, "{cut:?}");
+        let raw = cut_frames(&poses, 3, &cut);
+        let mut closed = raw.clone();
+        close_loop(&mut closed, 3, 0);
+        let (deg, m) = closure(&closed, 3, 0, 0, cut.period);
+        assert!(deg < 1e-3 && m < 1e-5, "{deg} {m}");
+        // The first frame is untouched; relative to the root none moves by more than the closure.
+        assert_eq!(&closed[..3 * POSE_FLOATS], &raw[..3 * POSE_FLOATS]);
+        for f in 0..=cut.period {
+            let (d, m) = closure(
+                &[&raw[f * 21..f * 21 + 21], &closed[f * 21..f * 21 + 21]].concat(),
+                3,
+                0,
+                0,
+                1,
+            );
+            assert!(
+                d <= cut.closure_deg + 1e-3 && m <= cut.closure_m + 1e-5,
+                "frame {f}: {d} {m}"
+            );
+        }
     }
 
     #[test]

@@ -22,7 +22,7 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
-use super::clip_cut::LoopCut;
+use super::clip_cut::{LoopCut, CLOSURE_DEG, CLOSURE_M};
 use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
@@ -108,12 +108,20 @@ impl ExportSummary {
     pub fn note(&self) -> String {
         let cut = match &self.loop_cut {
             Some(c) => format!(
-                "a loop of {} frames ({:.2} s) from {:.2} s into the episode, closing within {:.2}° / {:.2} cm relative to the root",
+                "a loop of {} frames ({:.2} s) from {:.2} s into the episode, closing within {:.2}° / {:.2} cm relative to the root{}, blended out over the loop so that its last frame is its first pose",
                 c.period,
                 c.period as f64 * self.frame_s,
                 c.start as f64 * self.frame_s,
                 c.closure_deg,
-                c.closure_m * 100.0
+                c.closure_m * 100.0,
+                if c.closes() {
+                    String::new()
+                } else {
+                    format!(
+                        " (more than {CLOSURE_DEG}° / {} cm: the episode has no steady periodic gait)",
+                        CLOSURE_M * 100.0
+                    )
+                }
             ),
             None => format!("the whole episode ({:.2} s)", self.duration_s),
         };
