@@ -21,7 +21,8 @@
 //                           to the root bone
 //   frames, bytes           the clip's key frames; the file's size after it
 // The last line of the output is one JSON object `{"clips": [...]}`; with
-// `--absorb-sweep` also `"absorb": [...]`: each champion exported with the
+// `--absorb-sweep` also `"absorb": [{model, champion, errors: [{absorb_deg,
+// deg, mm}]}]`: each champion exported with the
 // absorbing turn (`absorbDeg`) at 0, 0.25 (the default), 1, 3 and 10°, and
 // three.js's rotation and position error against the physics for each, the
 // trade between exact rotations and following the bodies' positions.
@@ -223,13 +224,13 @@ runMain('bench:clips', async () => {
     }
     if (process.argv.includes('--absorb-sweep')) {
       for (const [kind, run] of Object.entries(evolved)) {
-        const row = { model: file, champion: kind };
+        const row = { model: file, champion: kind, errors: [] };
         for (const absorbDeg of [0, 0.25, 1, 3, 10]) {
           const glb = run.env.exportRigAnimation(original, 0, 1, 0.5, JSON.stringify({ absorbDeg, name: 'sweep' }));
           const e = await rigErrors(await loadGlb(glb), run.poses, run.creature, run.dt, 1, 'sweep');
-          row[`${absorbDeg}`] = { deg: round(e.deg, 3), mm: round(e.mm, 1) };
+          row.errors.push({ absorb_deg: absorbDeg, deg: round(e.deg, 3), mm: round(e.mm, 1) });
         }
-        info(`${kind} absorbing turn → error: ${Object.entries(row).slice(2).map(([a, e]) => `${a}°: ${e.deg}° / ${e.mm} mm`).join(', ')}`);
+        info(`${kind} absorbing turn → error: ${row.errors.map((e) => `${e.absorb_deg}°: ${e.deg}° / ${e.mm} mm`).join(', ')}`);
         sweep.push(row);
       }
     }

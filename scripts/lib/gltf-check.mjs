@@ -261,8 +261,9 @@ export function rootPart(creature) {
  * How far a looping clip's last pose is from its first, relative to the
  * root bone `root` (three.js object): every node of `nodes`' position in
  * the root's frame (mm, file units × `scale` m) and rotation relative to
- * the root's (°), and the root's height and tilt (its heading and
- * horizontal travel are what a loop carries on).
+ * the root's (°), and the root's height and tilt (its turn less any turn
+ * about the vertical: heading and horizontal travel are what a loop
+ * carries on).
  */
 export function loopClosure(gltf, clip, root, nodes, scale) {
   const mixer = new THREE.AnimationMixer(gltf.scene);
@@ -272,10 +273,9 @@ export function loopClosure(gltf, clip, root, nodes, scale) {
     const rp = root.getWorldPosition(new THREE.Vector3());
     const rq = root.getWorldQuaternion(new THREE.Quaternion());
     const inv = rq.clone().invert();
-    const up = new THREE.Vector3(0, 1, 0).applyQuaternion(rq);
     return {
       rp,
-      up,
+      rq,
       rel: nodes.map((n) => ({
         p: n.getWorldPosition(new THREE.Vector3()).sub(rp).applyQuaternion(inv),
         q: inv.clone().multiply(n.getWorldQuaternion(new THREE.Quaternion())),
@@ -286,7 +286,10 @@ export function loopClosure(gltf, clip, root, nodes, scale) {
   const b = pose(clip.duration);
   mixer.stopAllAction();
   let mm = Math.abs(a.rp.y - b.rp.y) * scale * 1000;
-  let deg = (a.up.angleTo(b.up) * 180) / Math.PI;
+  // The root's tilt: its turn from a to b less any turn about the vertical.
+  const up = new THREE.Vector3(0, 1, 0);
+  const turned = up.clone().applyQuaternion(b.rq.clone().multiply(a.rq.clone().invert()));
+  let deg = (turned.angleTo(up) * 180) / Math.PI;
   a.rel.forEach((r, i) => {
     mm = Math.max(mm, r.p.distanceTo(b.rel[i].p) * scale * 1000);
     deg = Math.max(deg, (rotationAngle(r.q, b.rel[i].q) * 180) / Math.PI);

@@ -11,8 +11,8 @@
 //! `P` from [`MIN_PERIOD_S`] to [`MAX_PERIOD_S`] are scored by their
 //! *closure*, how far frame `i + P` is from frame `i` relative to the root
 //! part: every other part's position and rotation in the root's frame, and
-//! the root's height and tilt (its heading and horizontal travel are what a
-//! loop may carry on). The cut with the smallest closure (in units of the
+//! the root's height and tilt (its turn less any turn about the vertical:
+//! its heading and horizontal travel are what a loop may carry on). The cut with the smallest closure (in units of the
 //! targets, 1° and 1 cm) wins, among cuts whose pose leaves its start by
 //! more than [`MIN_SWING`] such units on the way (a still pose matches
 //! itself at any period; it is chosen only when nothing moves). Frames
@@ -87,9 +87,10 @@ fn angle(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 /// Closure between frames `a` and `b`: (degrees, metres), relative to `root`.
 pub fn closure(poses: &[f32], parts: usize, root: usize, a: usize, b: usize) -> (f64, f64) {
     let (ra, rb) = (pose(poses, parts, a, root), pose(poses, parts, b, root));
+    // The root's tilt: its turn from a to b less any turn about the vertical.
     let up = v3(0.0, 1.0, 0.0);
-    let (ua, ub) = (quat_rotate(&ra.q, up), quat_rotate(&rb.q, up));
-    let mut deg = libm::acos(ua.dot(ub).clamp(-1.0, 1.0)).to_degrees();
+    let turned = quat_rotate(&quat_mul(&rb.q, &quat_conj(&ra.q)), up);
+    let mut deg = libm::acos(turned.dot(up).clamp(-1.0, 1.0)).to_degrees();
     let mut m = (ra.p.y - rb.p.y).abs();
     let (ia, ib) = (quat_conj(&ra.q), quat_conj(&rb.q));
     for part in (0..parts).filter(|&k| k != root) {
@@ -194,7 +195,8 @@ pub fn close_loop(frames: &mut [f32], parts: usize, root: usize) {
     let src = &original[..];
     let up = v3(0.0, 1.0, 0.0);
     let (r0, rl) = (pose(src, parts, 0, root), pose(src, parts, last, root));
-    let tilt = arc(quat_rotate(&rl.q, up), quat_rotate(&r0.q, up));
+    // Untilts the last frame: its turn from the first then is about the vertical only.
+    let tilt = arc(quat_rotate(&quat_mul(&rl.q, &quat_conj(&r0.q)), up), up);
     let rise = r0.p.y - rl.p.y;
     let rel = |f: usize, part: usize| {
         let (r, p) = (pose(src, parts, f, root), pose(src, parts, f, part));
