@@ -27,7 +27,6 @@
 //! the closure (which the export note states), and the root tilts by at
 //! most the closure's angle.
 
-use super::gltf_animation::ExportOptions;
 use super::keyframes::{dot4, slerp, ExportError, POSE_FLOATS};
 use super::rig_pose::{quat_conj, quat_mul, quat_rotate};
 use crate::files::CreatureDef;
@@ -233,16 +232,17 @@ pub fn close_loop(frames: &mut [f32], parts: usize, root: usize) {
     }
 }
 
-/// The recording a clip holds under `options` (a loop cut, then in place),
-/// and the loop cut. `root` is the creature's root part.
+/// The recording a clip holds: a loop cut (`cut_loop`, its closure blended
+/// out), then in place (`leave_travel`); and the loop cut. `root` is the
+/// creature's root part.
 pub(super) fn shape_recording(
     poses: &[f32],
     parts: usize,
     root: usize,
     dt: f64,
-    options: &ExportOptions,
+    (cut_loop, leave_travel): (bool, bool),
 ) -> Result<(Vec<f32>, Option<LoopCut>), ExportError> {
-    let (cut, mut out) = if options.loop_clip {
+    let (cut, mut out) = if cut_loop {
         let cut = find_loop(poses, parts, root, dt)?;
         let mut frames = cut_frames(poses, parts, &cut);
         close_loop(&mut frames, parts, root);
@@ -250,7 +250,7 @@ pub(super) fn shape_recording(
     } else {
         (None, poses.to_vec())
     };
-    if options.in_place {
+    if leave_travel {
         out = in_place(&out, parts, root);
     }
     Ok((out, cut))

@@ -22,7 +22,7 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
-use super::clip_cut::{LoopCut, CLOSURE_DEG, CLOSURE_M};
+use super::clip_cut::LoopCut;
 use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
@@ -72,9 +72,6 @@ impl Default for ExportOptions {
     }
 }
 
-/// Largest absorbing turn accepted (degrees).
-pub const MAX_ABSORB_DEG: f64 = 30.0;
-
 /// Lowest and highest clip rate accepted (frames per second).
 pub const FPS_RANGE: (f64, f64) = (1.0, 240.0);
 /// Largest tolerances accepted (coarser ones make a clip that no longer shows the motion).
@@ -101,50 +98,6 @@ pub struct ExportSummary {
     pub in_place: bool,
     /// Recording frame time (s): a loop's start and period in seconds.
     pub frame_s: f64,
-}
-
-impl ExportSummary {
-    /// What the clip holds, in a sentence for the export note and the CLI.
-    pub fn note(&self) -> String {
-        let cut = match &self.loop_cut {
-            Some(c) => format!(
-                "a loop of {} frames ({:.2} s) from {:.2} s into the episode, closing within {:.2}° / {:.2} cm relative to the root{}, blended out over the loop so that its last frame is its first pose",
-                c.period,
-                c.period as f64 * self.frame_s,
-                c.start as f64 * self.frame_s,
-                c.closure_deg,
-                c.closure_m * 100.0,
-                if c.closes() {
-                    String::new()
-                } else {
-                    format!(
-                        " (more than {CLOSURE_DEG}° / {} cm: the episode has no steady periodic gait)",
-                        CLOSURE_M * 100.0
-                    )
-                }
-            ),
-            None => format!("the whole episode ({:.2} s)", self.duration_s),
-        };
-        let travel = if self.in_place {
-            "in place: the root's horizontal travel is left out (root motion for the engine to drive)"
-        } else {
-            "the root's travel is on the root bone"
-        };
-        format!("{cut}; {travel}")
-    }
-
-    /// The summary for the page and the benchmarks, as JSON: `{"note",
-    /// "inPlace", "frames", "durationS", "loop": null | {"start",
-    /// "period" (recorded frames), "closureDeg", "closureM"}}`.
-    pub fn report_json(&self) -> String {
-        let cut = self.loop_cut.map(|c| {
-            serde_json::json!({"start": c.start, "period": c.period,
-                               "closureDeg": c.closure_deg, "closureM": c.closure_m})
-        });
-        serde_json::json!({"note": self.note(), "inPlace": self.in_place, "frames": self.frames,
-                           "durationS": self.duration_s, "loop": cut})
-        .to_string()
-    }
 }
 
 // ------------------------------------------------------------------ writing
@@ -327,13 +280,6 @@ pub(super) fn check_recording(
             "the position tolerance must be between 0 and {MAX_POSITION_ERROR_M} m, got {}",
             options.max_position_error_m
         )));
-    }
-    if let Some(a) = options.absorb_deg {
-        if !(0.0..=MAX_ABSORB_DEG).contains(&a) {
-            return Err(refuse(format!(
-                "the absorbing turn must be between 0 and {MAX_ABSORB_DEG} degrees, got {a}"
-            )));
-        }
     }
     if !(0.0..=MAX_ROTATION_ERROR_DEG).contains(&options.max_rotation_error_deg) {
         return Err(refuse(format!(

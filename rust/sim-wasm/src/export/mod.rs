@@ -6,6 +6,7 @@
 //! left out (in place).
 
 mod clip_cut;
+mod export_note;
 mod glb_parts;
 mod gltf_animation;
 mod keyframes;
@@ -16,9 +17,9 @@ mod rig_pose;
 
 pub use clip_cut::{LoopCut, CLOSURE_DEG, CLOSURE_M};
 pub use gltf_animation::{
-    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_ABSORB_DEG,
-    MAX_POSITION_ERROR_M, MAX_ROTATION_ERROR_DEG,
+    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
+    MAX_ROTATION_ERROR_DEG,
 };
 pub use keyframes::{ExportError, POSE_FLOATS};
 pub use replay_export::export_replay;
-pub use rig_clip::{export_rig_clip, model_hash};
+pub use rig_clip::{export_rig_clip, model_hash, MAX_ABSORB_DEG};

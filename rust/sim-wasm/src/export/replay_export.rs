@@ -44,7 +44,13 @@ pub fn export_replay(
     let dt = f64::from(loaded.dt());
     check_recording(parts.len(), poses.len(), dt, options)?;
     let root = root_part(loaded.creature());
-    let (shaped, cut) = shape_recording(poses, parts.len(), root, dt, options)?;
+    let (shaped, cut) = shape_recording(
+        poses,
+        parts.len(),
+        root,
+        dt,
+        (options.loop_clip, options.in_place),
+    )?;
     let mut summary = export_animation(&parts, &shaped, dt, options)?;
     summary.loop_cut = cut;
     summary.in_place = options.in_place;

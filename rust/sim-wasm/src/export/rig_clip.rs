@@ -54,6 +54,9 @@ use crate::evolution::EvolutionTask;
 use gltf_import::math::{Affine, M3};
 use serde_json::{json, Value};
 
+/// Largest absorbing turn accepted (degrees).
+pub const MAX_ABSORB_DEG: f64 = 30.0;
+
 /// The hash `source.hash` records for a model's bytes.
 pub fn model_hash(bytes: &[u8]) -> String {
     format!("{:016x}", gltf_import::content_hash(bytes))
@@ -233,7 +236,20 @@ pub fn export_rig_clip(
     let parts = loaded.part_shapes();
     let dt = f64::from(loaded.dt());
     check_recording(parts.len(), poses.len(), dt, options)?;
-    let (shaped, cut) = shape_recording(poses, parts.len(), root_part(creature), dt, options)?;
+    if let Some(a) = options.absorb_deg {
+        if !(0.0..=MAX_ABSORB_DEG).contains(&a) {
+            return Err(refuse(format!(
+                "the absorbing turn must be between 0 and {MAX_ABSORB_DEG} degrees, got {a}"
+            )));
+        }
+    }
+    let (shaped, cut) = shape_recording(
+        poses,
+        parts.len(),
+        root_part(creature),
+        dt,
+        (options.loop_clip, options.in_place),
+    )?;
     let poses = &shaped[..];
     let container =
         gltf_import::container::parse(model).map_err(|e| refuse(format!("the model: {e}")))?;
