@@ -22,6 +22,7 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
+use super::clip_cut::LoopCut;
 use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
@@ -44,6 +45,15 @@ pub struct ExportOptions {
     pub max_rotation_error_deg: f64,
     /// Name of the clip, the root node and the scene.
     pub name: String,
+    /// Cut a loop from the episode's steady part ([`super::clip_cut`]).
+    pub loop_clip: bool,
+    /// Leave the root's horizontal travel out (root motion for the engine).
+    pub in_place: bool,
+    /// On an original rig: how far (degrees) a bone may turn from its
+    /// body's rotation to take up the joints' separations (its followed
+    /// children's heads nearer their bodies); `None`: half the rotation
+    /// tolerance, the other half going to keyframe reduction.
+    pub absorb_deg: Option<f64>,
 }
 
 impl Default for ExportOptions {
@@ -55,6 +65,9 @@ impl Default for ExportOptions {
             max_position_error_m: 0.001,
             max_rotation_error_deg: 0.5,
             name: "creature".to_string(),
+            loop_clip: false,
+            in_place: false,
+            absorb_deg: None,
         }
     }
 }
@@ -79,6 +92,12 @@ pub struct ExportSummary {
     pub keys_written: usize,
     /// Keys there would be without reduction (frames x channels).
     pub keys_sampled: usize,
+    /// The loop the clip holds, when one was asked for.
+    pub loop_cut: Option<LoopCut>,
+    /// Whether the root's horizontal travel was left out.
+    pub in_place: bool,
+    /// Recording frame time (s): a loop's start and period in seconds.
+    pub frame_s: f64,
 }
 
 // ------------------------------------------------------------------ writing
@@ -284,7 +303,7 @@ pub fn export_animation(
     check_recording(parts.len(), poses.len(), frame_seconds, options)?;
     let per_frame = parts.len() * POSE_FLOATS;
     let frames = poses.len() / per_frame;
-    let times = key_times(frames, frame_seconds, options.fps);
+    let times = key_times(frames, frame_seconds, options.fps, options.loop_clip);
     let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
     let pos_tol = options.max_position_error_m;
     let rot_tol = options.max_rotation_error_deg.to_radians();
@@ -410,6 +429,9 @@ pub fn export_animation(
         frames: times.len(),
         keys_written,
         keys_sampled: times.len() * 2 * parts.len(),
+        loop_cut: None,
+        in_place: false,
+        frame_s: frame_seconds,
     })
 }
 
@@ -491,7 +513,7 @@ mod tests {
         let dt = 1.0 / 60.0;
         let poses = recording(241, dt);
         let p = parts();
-        let times = key_times(241, dt, None);
+        let times = key_times(241, dt, None, false);
         let tracks = sample_tracks(&p, &poses, 241, dt, &times).expect("tracks");
         let tol = 0.5f64.to_radians();
         let leg = &tracks[1];
@@ -562,7 +584,7 @@ mod tests {
                 poses.extend([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s]);
             }
         }
-        let times = key_times(20, dt, None);
+        let times = key_times(20, dt, None, false);
         let tracks = sample_tracks(&parts(), &poses, 20, dt, &times).expect("tracks");
         for w in tracks[0].rotations.windows(2) {
             assert!(dot4(&w[0], &w[1]) >= 0.0);

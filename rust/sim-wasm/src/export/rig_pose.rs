@@ -11,6 +11,14 @@
 //! bones ride with their part this way, keeping their rest locals), or the
 //! rest world when no ancestor is followed. Scales are not animated: every
 //! bone keeps its rest local scale (bodies carry none).
+//!
+//! Only a *root* bone (no followed ancestor: the hip, or whichever bone the
+//! creature's root part follows) moves by translation. Every other bone
+//! keeps its rest local translation, so bone lengths are exactly the rest
+//! lengths, as game rigs and retargeting (Unity Humanoid, Unreal) assume;
+//! its rotation is the body's, so world rotations stay exact and the
+//! physics joints' small separations show only as a position error of the
+//! bones below (measured by `npm run bench:clips`).
 
 use super::keyframes::{dot4, ExportError};
 use crate::files::{CreatureDef, ModelSourceDef};
@@ -30,6 +38,8 @@ pub(super) struct RigBone {
     between: Affine,
     /// The node's rest local scale (kept).
     pub(super) scale: [f64; 3],
+    /// The node's rest local translation (kept on every bone but a root).
+    rest_t: V3,
     /// The largest axis scale of the parent's rest world (file units per
     /// local unit): turns a metre tolerance into the local translation's.
     pub(super) parent_scale: f64,
@@ -61,6 +71,8 @@ pub(super) struct Rig {
 pub(super) struct LocalPose {
     pub(super) translation: [f64; 3],
     pub(super) rotation: [f64; 4],
+    /// A root bone (no followed ancestor): the only kind whose translation is keyed.
+    pub(super) root: bool,
 }
 
 pub(super) fn quat_mul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
@@ -134,7 +146,7 @@ impl Rig {
         creature: &CreatureDef,
         source: &ModelSourceDef,
         parent: &[Option<usize>],
-        local_scale: &[[f64; 3]],
+        local_rest: &[([f64; 3], [f64; 3])],
         rest_world: &[Affine],
     ) -> Result<Rig, ExportError> {
         let nodes = parent.len();
@@ -209,7 +221,12 @@ impl Rig {
                 node,
                 anchor,
                 between,
-                scale: local_scale[node],
+                scale: local_rest[node].1,
+                rest_t: v3(
+                    local_rest[node].0[0],
+                    local_rest[node].0[1],
+                    local_rest[node].0[2],
+                ),
                 parent_scale: parent_rest
                     .m
                     .c
@@ -259,17 +276,30 @@ impl Rig {
     }
 
     /// Every followed bone's local pose for one frame of part poses
-    /// (`part_pose(i)` = position and unit quaternion of part `i`).
+    /// (`part_pose(i)` = position and unit quaternion of part `i`). A bone
+    /// with followed bones below may turn up to `absorb_rad` away from its
+    /// body's rotation to bring their heads nearer their bodies
+    /// ([`Rig::absorption`]): the joints' small separations end up in the
+    /// rotations instead of in the bone lengths.
     pub(super) fn locals(
         &self,
         part_pose: impl Fn(usize) -> ([f64; 3], [f64; 4]),
+        absorb_rad: f64,
     ) -> Result<Vec<LocalPose>, ExportError> {
+        // Every bone's target first: a bone turns toward its children's.
+        let targets: Vec<(V3, [f64; 4])> = self
+            .bones
+            .iter()
+            .map(|bone| {
+                let (pp, pq) = part_pose(bone.part);
+                let (pc, qc) = self.bone_world_creature(bone, pp, &pq);
+                self.to_file(pc, &qc)
+            })
+            .collect();
         let mut worlds: Vec<Affine> = Vec::with_capacity(self.bones.len());
         let mut out = Vec::with_capacity(self.bones.len());
-        for bone in &self.bones {
-            let (pp, pq) = part_pose(bone.part);
-            let (pc, qc) = self.bone_world_creature(bone, pp, &pq);
-            let (pf, qf) = self.to_file(pc, &qc);
+        for (b, bone) in self.bones.iter().enumerate() {
+            let (pf, qf) = targets[b];
             let parent = match bone.anchor {
                 Some(k) => worlds[k].mul(&bone.between),
                 None => bone.between,
@@ -280,11 +310,19 @@ impl Rig {
                     bone.node
                 ))
             };
-            let inv = affine_inverse(&parent).ok_or_else(singular)?;
-            let lt = inv.point(pf);
+            let lt = match bone.anchor {
+                None => affine_inverse(&parent).ok_or_else(singular)?.point(pf),
+                Some(_) => bone.rest_t,
+            };
             let pr = rotation_of(&parent.m).ok_or_else(singular)?;
-            let lq = unit(quat_mul(&quat_conj(&pr), &qf));
-            let world = parent.mul(&affine_trs(lt, &lq, bone.scale));
+            let posed = |q: &[f64; 4]| {
+                let lq = unit(quat_mul(&quat_conj(&pr), q));
+                (lq, parent.mul(&affine_trs(lt, &lq, bone.scale)))
+            };
+            let (mut lq, mut world) = posed(&qf);
+            if let Some(turn) = self.absorption(b, &world, &targets, absorb_rad) {
+                (lq, world) = posed(&unit(quat_mul(&turn, &qf)));
+            }
             if !(world.is_finite() && lt.is_finite() && lq.iter().all(|c| c.is_finite())) {
                 return Err(err(format!(
                     "node {}: the posed bone is not finite",
@@ -295,154 +333,71 @@ impl Rig {
             out.push(LocalPose {
                 translation: lt.arr(),
                 rotation: lq,
+                root: bone.anchor.is_none(),
             });
         }
         Ok(out)
     }
+
+    /// The world turn (unit quaternion, at most `max_rad`) about bone `b`'s
+    /// head that brings the heads of the followed bones right below it
+    /// nearest their targets, in the least-squares sense, with `world` the
+    /// bone's pose at its body's rotation: for head offsets `u` and target
+    /// offsets `v`, the small turn `ω` minimising `Σ|u + ω×u − v|²` solves
+    /// `Σ(|u|²I − u·uᵀ) ω = Σ u×v` (a tiny ridge keeps a single child's
+    /// twist at 0). `None` when nothing is to turn.
+    fn absorption(
+        &self,
+        b: usize,
+        world: &Affine,
+        targets: &[(V3, [f64; 4])],
+        max_rad: f64,
+    ) -> Option<[f64; 4]> {
+        if max_rad <= 0.0 {
+            return None;
+        }
+        let mut cols = [V3::ZERO; 3];
+        let mut rhs = V3::ZERO;
+        let mut any = false;
+        for (c, child) in self.bones.iter().enumerate() {
+            if child.anchor != Some(b) {
+                continue;
+            }
+            let u = world.mul(&child.between).point(child.rest_t) - world.t;
+            let v = targets[c].0 - world.t;
+            let uu = u.dot(u);
+            for (j, col) in cols.iter_mut().enumerate() {
+                let e = [V3::X, V3::Y, V3::Z][j];
+                *col = *col + e * uu - u * u.get(j);
+            }
+            rhs = rhs + u.cross(v);
+            any = true;
+        }
+        if !any {
+            return None;
+        }
+        let ridge = 1e-9 * (cols[0].x + cols[1].y + cols[2].z).max(1e-30);
+        let a = M3::from_cols(
+            cols[0] + V3::X * ridge,
+            cols[1] + V3::Y * ridge,
+            cols[2] + V3::Z * ridge,
+        );
+        let inv = affine_inverse(&Affine { m: a, t: V3::ZERO })?;
+        let mut w = inv.m.mul_v(rhs);
+        let angle = w.length();
+        if !angle.is_finite() || angle < 1e-15 {
+            return None;
+        }
+        if angle > max_rad {
+            w = w * (max_rad / angle);
+        }
+        let a = w.length();
+        let axis = w * (1.0 / a);
+        let (s, c) = (libm::sin(a / 2.0), libm::cos(a / 2.0));
+        Some([axis.x * s, axis.y * s, axis.z * s, c])
+    }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::files::CreatureDef;
-
-    fn angle(a: &[f64; 4], b: &[f64; 4]) -> f64 {
-        2.0 * libm::acos(dot4(a, b).abs().min(1.0))
-    }
-
-    fn axis_quat(axis: V3, rad: f64) -> [f64; 4] {
-        let (s, c) = (libm::sin(rad / 2.0), libm::cos(rad / 2.0));
-        [axis.x * s, axis.y * s, axis.z * s, c]
-    }
-
-    /// A three-part chain: a root bone (node 1) under a scaled, rotated
-    /// armature (node 0), a child bone (node 2) followed by part 1 and a
-    /// merged bone (node 3) between it and the grandchild (node 4, part 2).
-    fn creature() -> CreatureDef {
-        let text = r##"{"name": "chain", "motor": {"stiffness": 10, "damping": 1, "max_torque": 5, "max_speed_deg": 180},
-          "source": {"file": "m.glb", "bytes": 10, "hash": "0123456789abcdef", "unit_scale": 0.01,
-                     "transform": {"rotation": [0, 0.7071068, 0, 0.7071068], "translation": [0.1, 0.2, 0.3]}},
-          "parts": [
-            {"name": "a", "shape": {"type": "sphere", "radius": 0.05},
-             "bone": {"node": 1, "name": "a", "offset": {"translation": [0, 0.01, 0], "rotation": [0, 0, 0.3826834, 0.9238795]}, "scale": [1, 1, 1]}},
-            {"name": "b", "shape": {"type": "sphere", "radius": 0.05},
-             "bone": {"node": 2, "name": "b", "offset": {"translation": [0.02, 0, 0], "rotation": [0, 0, 0, 1]}, "scale": [1, 1, 1],
-                      "merged": [{"node": 3, "name": "m"}]}},
-            {"name": "c", "shape": {"type": "sphere", "radius": 0.05},
-             "bone": {"node": 4, "name": "c", "offset": {"translation": [0, 0, 0.01], "rotation": [0.5, 0.5, 0.5, 0.5]}, "scale": [1, 1, 1]}}
-          ],
-          "joints": [
-            {"name": "j1", "type": "ball", "parent": "a", "child": "b", "axis": [1, 0, 0], "parent_anchor": [0, 0.05, 0], "child_anchor": [0, -0.05, 0]},
-            {"name": "j2", "type": "ball", "parent": "b", "child": "c", "axis": [1, 0, 0], "parent_anchor": [0, 0.05, 0], "child_anchor": [0, -0.05, 0]}
-          ]}"##;
-        CreatureDef::from_json(text, "chain.creature.json").expect("creature")
-    }
-
-    #[test]
-    fn posed_bones_land_on_their_bodies_in_file_space() {
-        let c = creature();
-        let source = c.model_source.clone().expect("source");
-        let parent = vec![None, Some(0), Some(1), Some(2), Some(3)];
-        let q0 = axis_quat(v3(1.0, 0.0, 0.0), -1.2);
-        let locals_rest = [
-            affine_trs(v3(0.0, 0.0, 0.0), &q0, [2.0, 2.0, 2.0]),
-            affine_trs(
-                v3(0.0, 1.0, 0.0),
-                &axis_quat(v3(0.0, 0.0, 1.0), 0.4),
-                [1.0; 3],
-            ),
-            affine_trs(
-                v3(0.0, 5.0, 0.0),
-                &axis_quat(v3(0.0, 1.0, 0.0), 0.2),
-                [1.0; 3],
-            ),
-            affine_trs(
-                v3(1.0, 2.0, 0.0),
-                &axis_quat(v3(1.0, 0.0, 0.0), 0.7),
-                [1.0; 3],
-            ),
-            affine_trs(v3(0.0, 3.0, 0.5), &[0.0, 0.0, 0.0, 1.0], [1.0; 3]),
-        ];
-        let mut world = locals_rest;
-        for i in 1..5 {
-            world[i] = world[i - 1].mul(&locals_rest[i]);
-        }
-        let scales = vec![[2.0; 3], [1.0; 3], [1.0; 3], [1.0; 3], [1.0; 3]];
-        let rig = Rig::new(&c, &source, &parent, &scales, &world).expect("rig");
-        assert_eq!(
-            rig.bones.iter().map(|b| b.node).collect::<Vec<_>>(),
-            [1, 2, 4]
-        );
-        assert_eq!(
-            rig.bones.iter().map(|b| b.depth).collect::<Vec<_>>(),
-            [1, 2, 3]
-        );
-        // Levers: the farthest followed bone below, in metres (unit scale 0.01).
-        let dist = |a: usize, b: usize| (world[a].t - world[b].t).length() * 0.01;
-        assert!((rig.bones[0].lever_m - dist(1, 2).max(dist(1, 4))).abs() < 1e-12);
-        assert!((rig.bones[1].lever_m - dist(2, 4)).abs() < 1e-12);
-        assert_eq!(rig.bones[2].lever_m, 0.0);
-        // Arbitrary part poses: each bone's world, as a player composes it
-        // from the emitted locals, must be the body's pose times its offset.
-        let poses = [
-            ([0.3, 0.9, -0.2], axis_quat(v3(0.0, 1.0, 0.0), 0.8)),
-            ([0.1, 1.2, 0.4], axis_quat(v3(0.6, 0.0, 0.8), -1.9)),
-            ([-0.5, 0.2, 0.0], axis_quat(v3(0.0, 0.0, 1.0), 2.7)),
-        ];
-        let locals = rig.locals(|i| poses[i]).expect("locals");
-        let mut emitted = locals_rest;
-        for (bone, l) in rig.bones.iter().zip(&locals) {
-            let t = l.translation;
-            emitted[bone.node] = affine_trs(v3(t[0], t[1], t[2]), &l.rotation, bone.scale);
-        }
-        let mut w = emitted;
-        for i in 1..5 {
-            w[i] = w[i - 1].mul(&emitted[i]);
-        }
-        for bone in &rig.bones {
-            let (pp, pq) = poses[bone.part];
-            let (pc, qc) = rig.bone_world_creature(bone, pp, &pq);
-            let (pf, qf) = rig.to_file(pc, &qc);
-            let got = w[bone.node];
-            assert!((got.t - pf).length() < 1e-9, "node {} position", bone.node);
-            let gq = rotation_of(&got.m).expect("rotation");
-            assert!(angle(&gq, &qf) < 1e-9, "node {} rotation", bone.node);
-        }
-        // The merged bone keeps its rest local: it rides with part b.
-        let merged = w[3];
-        let rebuilt = w[2].mul(&locals_rest[3]);
-        assert!((merged.t - rebuilt.t).length() < 1e-12);
-    }
-
-    #[test]
-    fn file_space_round_trips_through_the_source_transform() {
-        let c = creature();
-        let s = c.model_source.clone().expect("source");
-        let rig =
-            Rig::new(&c, &s, &[None; 5], &[[1.0; 3]; 5], &[Affine::IDENTITY; 5]).expect("rig");
-        let p_file = v3(10.0, -20.0, 5.0);
-        let mq = rig.model_q;
-        let p_creature = quat_rotate(&mq, p_file * 0.01) + rig.model_t;
-        let (back, q) = rig.to_file(p_creature, &mq);
-        assert!((back - p_file).length() < 1e-9);
-        assert!(angle(&q, &[0.0, 0.0, 0.0, 1.0]) < 1e-9);
-    }
-
-    #[test]
-    fn a_model_without_the_creatures_nodes_is_refused() {
-        let c = creature();
-        let s = c.model_source.clone().expect("source");
-        let e = Rig::new(&c, &s, &[None; 3], &[[1.0; 3]; 3], &[Affine::IDENTITY; 3])
-            .expect_err("refused");
-        assert!(
-            e.message.contains("part 'c' follows node 4"),
-            "{}",
-            e.message
-        );
-        let inv = affine_inverse(&Affine {
-            m: M3::from_cols(V3::X, V3::X, V3::Z),
-            t: V3::ZERO,
-        });
-        assert!(inv.is_none());
-    }
-}
+#[path = "rig_pose_tests.rs"]
+mod tests;
