@@ -1,10 +1,13 @@
 /**
  * Browser tests: Debian's Chromium (/usr/bin/chromium, installed by
- * `scripts/setup.mjs --test`) against the production build in web/dist,
- * served by `vite preview`. Playwright's own browser download cannot work on
- * our machines, so `playwright install` is never needed nor called.
+ * `scripts/setup.mjs --test`) against the test build in web/dist-test (the
+ * production build plus the read-only test hooks and render probes, see
+ * web/vite.config.ts), served by `vite preview --mode test`. Playwright's own
+ * browser download cannot work on our machines, so `playwright install` is
+ * never needed nor called.
  *
- * `npm test` builds web/dist before this runs; `npm run test:browser` does too.
+ * `npm test` builds web/dist-test before this runs; `npm run test:browser`
+ * does too (`npm run build:test` alone).
  */
 import { defineConfig } from '@playwright/test';
 
@@ -46,7 +49,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `node node_modules/vite/bin/vite.js preview --config web/vite.config.ts --port ${PORT} --strictPort --bypass-lock`,
+    command: `node node_modules/vite/bin/vite.js preview --config web/vite.config.ts --mode test --port ${PORT} --strictPort --bypass-lock`,
     url: `http://localhost:${PORT}/`,
     reuseExistingServer: !isCI,
     timeout: 60_000,

@@ -6,6 +6,8 @@
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
+  // The modules' test-only code (render probes, test hooks; web/src/test-build.d.ts) is tested too.
+  define: { __TEST_BUILD__: 'true' },
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',

@@ -14,7 +14,7 @@ test('the gait table shows the champion’s gait after a generation', async ({ p
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=10&episode=1.5&start=1');
   await expect(page.getByTestId('farm-gait-caption')).toHaveText('after the first generation');
   await expect.poll(() => shownGeneration(page), { timeout: 90_000 }).toBeGreaterThanOrEqual(1);
-  await expect(page.getByTestId('farm-gait-caption')).toHaveText(/^champion of generation \d+$/);
+  await expect(page.getByTestId('farm-gait-caption')).toHaveText(/^champion of generation \d+ \(\d+ evaluated\)$/);
   // The quad bot's champion stands on its shins: at least one foot, each with two numbers.
   const feet = page.getByTestId('farm-gait-foot');
   await expect.poll(() => feet.count()).toBeGreaterThanOrEqual(1);

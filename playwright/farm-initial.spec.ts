@@ -5,6 +5,8 @@
  * Reset shows the new population the same way. The page's hooks say what
  * the view holds, and the canvas shows it: at each creature's screen
  * position the picture differs from the bare ground between two creatures.
+ * The start-up overlay comes off only once the view has drawn them: never a
+ * caption saying "… creatures at rest" over an empty sky.
  */
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
@@ -47,9 +49,28 @@ async function expectFarmAtRest(page: Page, updatesBefore: number): Promise<Arra
   return points;
 }
 
+type Overlaid = { __overlayOff?: unknown };
+
 test('the farm shows generation 0 at rest before Start, and again after Reset', async ({ page }) => {
+  // What the view had drawn at the moment the start-up overlay was hidden.
+  await page.addInitScript(() => {
+    new MutationObserver((records) => {
+      for (const r of records) {
+        const el = r.target as HTMLElement;
+        if (el.dataset.testid === 'scene-overlay' && el.hidden && (window as Overlaid).__overlayOff === undefined) {
+          (window as Overlaid).__overlayOff = window.__farm ? { ...window.__farm.scene } : 'no hooks';
+        }
+      }
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['hidden'] });
+  });
   await openFarm(page, `task=quadbot-stand&mode=watch&pop=${POPULATION}&episode=1`);
   const points = await expectFarmAtRest(page, 0);
+  await expect(page.getByTestId('scene-overlay')).toBeHidden();
+  const atOff = await page.evaluate(() => (window as Overlaid).__overlayOff);
+  expect(atOff, 'the view when the overlay came off').toMatchObject({ content: 'farm', creatures: POPULATION });
+  const { poseUpdates, drawnPoseUpdates } = atOff as { poseUpdates: number; drawnPoseUpdates: number };
+  expect(poseUpdates, 'poses placed when the overlay came off').toBeGreaterThan(0);
+  expect(drawnPoseUpdates, 'the placed poses were drawn when the overlay came off').toBe(poseUpdates);
 
   // Every creature is in view, and no two share a grid cell.
   const box = await page.getByTestId('scene-canvas').boundingBox();

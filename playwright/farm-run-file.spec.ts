@@ -1,6 +1,7 @@
 /**
  * Download run / Open run (issue 9 §2): after 3 generations *Download run*
- * saves `quadbot-stand-seed3-gen3.run.json`; opening it (the file picker,
+ * saves `quadbot-stand-seed3-gen2.run.json` (generation 2: its last
+ * champion's, as every file name says); opening it (the file picker,
  * and a drop on the page — a DataTransfer dispatched in the page) continues
  * the run from generation 3, and its next generations have the same best
  * and mean fitness, bit for bit, as a run never interrupted (in a fresh
@@ -28,8 +29,14 @@ async function continuesAt(page: Page, generation: number, runId: string): Promi
     .toBe(true);
 }
 
-/** Drops `text` as a file named `name` on the element with `testid` (a DataTransfer made in the page). */
-async function dropFile(page: Page, testid: string, name: string, text: string): Promise<boolean> {
+/**
+ * Drops `text` as a file named `name` on the element with `testid` (a
+ * DataTransfer made in the page). Says whether the drop was taken
+ * (`prevented`) and whether the page began reading the file while the drop
+ * was dispatched (`read`: the page's handler calls `file.text()` at once, so
+ * a drop it left alone is known without waiting).
+ */
+async function dropFile(page: Page, testid: string, name: string, text: string): Promise<{ prevented: boolean; read: boolean }> {
   return page.evaluate(
     ([id, n, t]) => {
       const dt = new DataTransfer();
@@ -37,8 +44,18 @@ async function dropFile(page: Page, testid: string, name: string, text: string):
       const target = document.querySelector(`[data-testid="${id}"]`);
       if (!target) throw new Error(`no element ${id}`);
       const event = new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true });
-      target.dispatchEvent(event);
-      return event.defaultPrevented;
+      const text = Blob.prototype.text;
+      let read = false;
+      Blob.prototype.text = function (this: Blob) {
+        read = true;
+        return text.call(this);
+      };
+      try {
+        target.dispatchEvent(event);
+      } finally {
+        Blob.prototype.text = text;
+      }
+      return { prevented: event.defaultPrevented, read };
     },
     [testid, name, text] as const,
   );
@@ -51,16 +68,16 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
   await openFarm(page, QUERY);
   await stepTo(page, 3);
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('farm-download-run').click()]);
-  expect(download.suggestedFilename()).toBe('quadbot-stand-seed3-gen3.run.json');
+  expect(download.suggestedFilename()).toBe('quadbot-stand-seed3-gen2.run.json');
   const text = readFileSync(await download.path(), 'utf8');
   expect(JSON.parse(text)).toMatchObject({ format: 'creature-farm/run', task: 'quadbot-stand', seed: 3, generations: 3 });
-  await expect(page.getByTestId('farm-share-note')).toHaveText(/Downloaded quadbot-stand-seed3-gen3\.run\.json/);
+  await expect(page.getByTestId('farm-share-note')).toHaveText(/Downloaded quadbot-stand-seed3-gen2\.run\.json/);
 
   // The file picker, in a fresh page whose own run parameters differ from the file's.
   await page.goto('about:blank');
   await openFarm(page, OTHER_QUERY);
   let runId = (await firstEnv(page)).runId;
-  await page.getByTestId('farm-open-run-input').setInputFiles({ name: 'quadbot-stand-seed3-gen3.run.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.getByTestId('farm-open-run-input').setInputFiles({ name: 'quadbot-stand-seed3-gen2.run.json', mimeType: 'application/json', buffer: Buffer.from(text) });
   await continuesAt(page, 3, runId);
   // The parameters panel shows what the file runs with, not the page's defaults.
   const runField = (name: string) => page.getByTestId('farm-gui').locator('.lil-controller').filter({ hasText: name }).locator('input').first();
@@ -83,10 +100,9 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
   runId = (await firstEnv(page)).runId;
   // A nested zone that handles the drop itself keeps the page's handler out.
   await page.evaluate(() => document.querySelector('[data-testid="farm-take-home"]')?.addEventListener('drop', (e) => e.preventDefault()));
-  expect(await dropFile(page, 'farm-take-home', 'quadbot-stand-seed3-gen3.run.json', text)).toBe(true);
-  await page.waitForTimeout(500);
+  expect(await dropFile(page, 'farm-take-home', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({ prevented: true, read: false });
   expect((await firstEnv(page)).runId).toBe(runId);
-  expect(await dropFile(page, 'scene-canvas', 'quadbot-stand-seed3-gen3.run.json', text)).toBe(true);
+  expect(await dropFile(page, 'scene-canvas', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({ prevented: true, read: true });
   await continuesAt(page, 3, runId);
   await stepTo(page, 4);
   const dropped = (await firstEnv(page)).history;
@@ -102,14 +118,14 @@ test('a file that is not a run is refused with a message and the farm goes on', 
   await expect(page.getByTestId('error-message')).toHaveText(/run\.json/);
   await page.getByTestId('farm-reset').click();
   await stepTo(page, 1);
-  expect(await dropFile(page, 'scene-canvas', 'notes.txt', 'hello')).toBe(true);
+  expect((await dropFile(page, 'scene-canvas', 'notes.txt', 'hello')).prevented).toBe(true);
   await expect(page.getByTestId('error-message')).toHaveText(/drop a \.run\.json/);
 });
 
 test('a genome file dropped on the farm replays in the shared creature view', async ({ page }) => {
   const { genomeJson } = await srcFixtures();
   await openFarm(page, QUERY);
-  expect(await dropFile(page, 'scene-canvas', 'champion.genome.json', genomeJson)).toBe(true);
+  expect((await dropFile(page, 'scene-canvas', 'champion.genome.json', genomeJson)).prevented).toBe(true);
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'recomputed', { timeout: 60_000 });
   await expect(page.getByTestId('play-task')).toHaveText('quadbot-stand');
   expect(page.url()).toMatch(/#\/play\?src=blob%3A.*&task=quadbot-stand$/);

@@ -94,22 +94,25 @@ test('the imported figure is drawn as its mesh, bones following the bodies; the 
 
   const first = await skinProbe(page);
   expect(first).toHaveLength(15);
-  await page.waitForTimeout(1500);
-  const second = await skinProbe(page);
+  // Probes until some body has moved 2 cm (otherwise the checks below could pass on a frozen mesh).
+  const moved = (a: SkinProbePart[], b: SkinProbePart[] | null): number => a.filter((p, k) => b?.[k] && dist(p.body, b[k]!.body) > 0.02).length;
+  let second = null as SkinProbePart[] | null;
+  await expect
+    .poll(async () => {
+      second = await skinProbe(page);
+      return moved(first!, second);
+    }, { timeout: 30_000 })
+    .toBeGreaterThan(0);
   expect(second).toHaveLength(15);
-  let moved = 0;
   let vertices = 0;
   for (const probe of [first!, second!]) expectBonesOnBodies(probe, creature);
   first!.forEach((a, k) => {
     const b = second![k]!;
-    if (dist(a.body, b.body) > 0.02) moved += 1;
     if (!a.vertex || !b.vertex) return;
     // The skinned vertex rides with its body: same place in the body's frame.
     expect(dist(inBody(a.body, a.vertex), inBody(b.body, b.vertex))).toBeLessThan(VERTEX_TOLERANCE_M);
     vertices += 1;
   });
-  // The bodies did move (otherwise the checks above could pass on a frozen mesh).
-  expect(moved).toBeGreaterThan(0);
   expect(vertices).toBeGreaterThan(5);
 
   // The toggle: bodies as shapes, then the mesh again.

@@ -46,6 +46,19 @@ function differing(a: Uint8Array, b: Uint8Array): number {
   return n + Math.abs(a.length - b.length) / 4;
 }
 
+/** The 3D view's statistics (what its worker reported last). */
+const sceneStats = (page: Page) => page.evaluate(() => (window as W).__play?.scene ?? null);
+
+/** Waits until the 3D view has drawn the latest poses it was given (the held frame). */
+async function drawn(page: Page): Promise<void> {
+  await expect
+    .poll(async () => {
+      const s = await sceneStats(page);
+      return s !== null && s.poseUpdates > 0 && s.drawnPoseUpdates === s.poseUpdates;
+    }, { timeout: 15_000 })
+    .toBe(true);
+}
+
 /** Opens the run file held at `t` and waits until both views show it. */
 async function openHeld(page: Page, t: string): Promise<number> {
   await open(page, `&t=${t}`);
@@ -70,11 +83,13 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
   expect(pose.length).toBe(start.length);
   expect(Math.hypot(...pose.slice(0, 3).map((v, i) => v - (start[i] as number)))).toBeGreaterThan(0.01);
 
-  // Held: after two seconds the view has reported no other frame and draws the same pixels.
+  // Held: while the replay's clock runs on two more seconds (120 frames a playing
+  // replay would show), the view reports no other frame and draws the same pixels.
   const scene = page.getByTestId('scene');
-  await page.waitForTimeout(500);
+  await drawn(page);
   const first = await pixels(page, scene);
-  await page.waitForTimeout(2000);
+  const clock = (await sceneStats(page))?.replayClockMs ?? 0;
+  await expect.poll(async () => (await sceneStats(page))?.replayClockMs ?? 0, { timeout: 30_000 }).toBeGreaterThanOrEqual(clock + 2000);
   const after = await state(page);
   expect(after?.physicsFrames).toBe(1);
   expect(after?.shownFrame).toBe(held);
@@ -97,8 +112,8 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
 
   // Another time draws another picture, from the same camera (framed on the first frame).
   await openHeld(page, '0');
-  await page.waitForTimeout(500);
-  expect(differing(first, await pixels(page, scene)), 't=0 looks like t=1.5').toBeGreaterThan(200);
+  await drawn(page);
+  await expect.poll(async () => differing(first, await pixels(page, scene)), { message: 't=0 looks like t=1.5', timeout: 15_000 }).toBeGreaterThan(200);
 });
 
 test('a time that is not one, or is past the episode, is said in the page', async ({ page }) => {

@@ -15,7 +15,7 @@
 //                                 (3D view off; with it on as a detail)
 //   rapier_compat_baseline_ratio  our in-WASM loop vs the same quad bot built with
 //                                 @dimforge/rapier3d-compat stepped from JS in a worker,
-//                                 network in JS (bench.html); our speedup
+//                                 network in JS (bench/index.html); our speedup
 //   wasm_gzip_bytes               the module, gzipped (level 9)
 //   main_thread_longest_task_ms   longest main-thread task while two environments
 //                                 evolve in turbo: the longest 'longtask' entry if any;
@@ -30,7 +30,8 @@
 // one- and two-helper runs evaluate identical generations, so they compare
 // equal work.
 //
-// `npm run bench:browser` builds first; run directly it expects web/dist.
+// `npm run bench:browser` builds first; run directly it expects the test build
+// web/dist-test (`npm run build:test`: the page's test hooks and the bench page).
 // Usage: node scripts/bench-browser.mjs [--generations N] [--repeat R] [--json FILE] [--skip-native] [--only PARTS]
 //   --repeat: runs per configuration for the worker and native figures, best kept (default 2).
 //   --only: comma-separated parts to run (workers, paper, baseline, main, native); default all.
@@ -180,11 +181,11 @@ async function benchPaper(browser, url, generations, repeat, cores, figures, det
   details.generation_wall_seconds_view_on = JSON.stringify(wallOn);
 }
 
-/** The quad bot on @dimforge/rapier3d-compat stepped from JS (bench.html), against ours in one worker. */
+/** The quad bot on @dimforge/rapier3d-compat stepped from JS (bench/index.html), against ours in one worker. */
 async function benchBaseline(browser, url, oursRate, repeat, figures, details) {
   section(`baseline: the quad bot in @dimforge/rapier3d-compat, stepped from JS, network in JS (best of ${repeat} runs)`);
   const page = await browser.newPage();
-  await page.goto(`${url}bench.html`);
+  await page.goto(`${url}bench/index.html`);
   await page.waitForFunction(() => window.__bench !== undefined, undefined, { timeout: 30_000 });
   const creatureJson = readFileSync(join(ROOT, 'web', 'public', 'creatures', 'quadbot.creature.json'), 'utf8');
   const task = JSON.parse(readFileSync(join(ROOT, 'web', 'public', 'creatures', 'quadbot-stand.task.json'), 'utf8'));
@@ -343,20 +344,21 @@ await runMain('bench-browser', async () => {
   const only = onlyArg ? onlyArg.split(',') : PARTS;
   for (const p of only) if (!PARTS.includes(p)) throw new StepError(`--only: unknown part "${p}" (parts: ${PARTS.join(', ')})`);
   const want = (p) => only.includes(p) && !(p === 'native' && process.argv.includes('--skip-native'));
-  if (!existsSync(join(ROOT, 'web', 'dist', 'index.html')) || !existsSync(join(ROOT, 'web', 'dist', 'bench.html'))) {
-    throw new StepError('web/dist is missing or has no bench.html; run `npm run build` first');
+  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html')) || !existsSync(join(ROOT, 'web', 'dist-test', 'bench', 'index.html'))) {
+    throw new StepError('web/dist-test is missing or has no bench/index.html; run `npm run build:test` first');
   }
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
   const cores = availableParallelism();
   const figures = {};
   const details = {};
 
-  const wasmFile = readdirSync(join(ROOT, 'web', 'dist', 'assets')).find((f) => f.startsWith('creature_farm_bg') && f.endsWith('.wasm'));
-  if (!wasmFile) throw new StepError('web/dist/assets has no creature_farm_bg*.wasm');
-  figures.wasm_gzip_bytes = gzipSync(readFileSync(join(ROOT, 'web', 'dist', 'assets', wasmFile)), { level: 9 }).length;
+  const wasmFile = readdirSync(join(ROOT, 'web', 'dist-test', 'assets')).find((f) => f.startsWith('creature_farm_bg') && f.endsWith('.wasm'));
+  if (!wasmFile) throw new StepError('web/dist-test/assets has no creature_farm_bg*.wasm');
+  figures.wasm_gzip_bytes = gzipSync(readFileSync(join(ROOT, 'web', 'dist-test', 'assets', wasmFile)), { level: 9 }).length;
 
   const server = await preview({
     configFile: join(ROOT, 'web', 'vite.config.ts'),
+    mode: 'test',
     logLevel: 'warn',
     preview: { port: 4175, strictPort: false, host: 'localhost', open: false },
   });

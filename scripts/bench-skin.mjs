@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Benchmarks the farm's skinned rendering (issue 10 §4) in headless Chromium
-// (Debian's /usr/bin/chromium) against the production build in web/dist, and
+// (Debian's /usr/bin/chromium) against the test build in web/dist-test (the app plus `window.__farm`), and
 // prints, as its last line, one JSON object:
 //
 //   {"creatures": 64, "seconds": S, "load_average": [before, after], "runs": [{model, view, drawn,
@@ -32,7 +32,7 @@
 // OffscreenCanvas) or `page` (OffscreenCanvas removed, as in browsers without
 // it: the view renders on the main thread, the worst case for the page).
 //
-// `npm run bench:skin` builds first; run directly it expects web/dist.
+// `npm run bench:skin` builds first; run directly it expects web/dist-test (`npm run build:test`).
 // Usage: node scripts/bench-skin.mjs [--seconds S] [--models figure,spider] [--views worker,page]
 
 import { existsSync, readFileSync } from 'node:fs';
@@ -157,10 +157,10 @@ await runMain('bench-skin', async () => {
   const seconds = numberArg('--seconds', 8, 2, 120);
   const models = listArg('--models', Object.keys(MODELS));
   const views = listArg('--views', ['worker', 'page']);
-  if (!existsSync(join(ROOT, 'web', 'dist', 'index.html'))) throw new StepError('web/dist is missing; run `npm run build` first');
+  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html'))) throw new StepError('web/dist-test is missing; run `npm run build:test` first');
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
   for (const m of models) if (!existsSync(join(MODELS_DIR, MODELS[m]))) throw new StepError(`${join(MODELS_DIR, MODELS[m])} is missing`);
-  const server = await preview({ configFile: join(ROOT, 'web', 'vite.config.ts'), logLevel: 'warn', preview: { port: 4176, strictPort: false, host: 'localhost', open: false } });
+  const server = await preview({ configFile: join(ROOT, 'web', 'vite.config.ts'), mode: 'test', logLevel: 'warn', preview: { port: 4176, strictPort: false, host: 'localhost', open: false } });
   const url = server.resolvedUrls?.local?.[0];
   if (!url) throw new StepError('vite preview did not report a URL');
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Renders PNG stills of run files' champions as the shared creature view
 // shows them (issue 12 §4: what a champion of each challenge task looks
-// like, for the docs). The real page in web/dist, its real 3D view
+// like, for the docs). The real page in web/dist-test (the test build), its real 3D view
 // (three.js in its render worker; on a machine without a GPU that is
 // Chromium's software WebGL, slow but the same picture the page draws
 // there) in headless Chromium (Debian's /usr/bin/chromium, as the browser
@@ -9,7 +9,7 @@
 //
 // Each run file is served by the same `vite preview` server as the page, on
 // an extra route (`/__stills/<n>/<name>`, in memory, nothing written into
-// web/dist), and opened as `#/play?src=/__stills/<n>/<name>&t=<seconds>`:
+// web/dist-test), and opened as `#/play?src=/__stills/<n>/<name>&t=<seconds>`:
 // the page recomputes the champion's episode and holds both replays at the
 // recorded frame nearest to that episode time (no screenshot timing: the
 // page says which frame it holds and the 3D view reports showing it). Only
@@ -26,7 +26,8 @@
 // past the task's episode length (checked here first) or past an episode
 // that ended early (the page's own message, with the episode's last frame).
 //
-// `npm run stills -- --run FILE --at 0,0.3` builds first; run directly it expects web/dist.
+// `npm run stills -- --run FILE --at 0,0.3` builds first; run directly it expects the test build
+// web/dist-test (`npm run build:test`), whose page has `window.__play`.
 // Usage: node scripts/render-stills.mjs --run FILE [--run FILE…] --at T[,T…] [--out DIR] [--viewport WxH] [--caption on|off]
 //   e.g. node scripts/render-stills.mjs --run /work/cal/jump/quadbot-jump-seed1.run.json --at 0,0.3,0.6,3 --out docs/stills
 
@@ -226,10 +227,11 @@ await runMain('render-stills', async () => {
   const outDir = resolve(oneArg('--out', join(ROOT, 'docs', 'stills')));
   const runs = paths.map((p, i) => loadRun(p, i));
   for (const run of runs) checkTimes(run, times);
-  if (!existsSync(join(ROOT, 'web', 'dist', 'index.html'))) throw new StepError('web/dist is missing; run `npm run build` first (`npm run stills` does)');
+  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html'))) throw new StepError('web/dist-test is missing; run `npm run build:test` first (`npm run stills` does)');
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
   const server = await preview({
     configFile: join(ROOT, 'web', 'vite.config.ts'),
+    mode: 'test',
     logLevel: 'warn',
     plugins: [runFilesPlugin(runs)],
     preview: { port: 4177, strictPort: false, host: 'localhost', open: false },

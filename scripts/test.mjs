@@ -72,10 +72,10 @@ const SECTIONS = [
   },
   {
     id: 'web-build',
-    title: 'Web app production build (vite build -> web/dist)',
+    title: 'Web app builds: production (web/dist, checked free of test code) and test (web/dist-test, served to the browser tests)',
     groups: ['browser'],
     needs: ['wasm'],
-    cmd: [bin('vite'), ['build', '--config', 'web/vite.config.ts']],
+    cmds: [[bin('vite'), ['build', '--config', 'web/vite.config.ts']], [bin('vite'), ['build', '--config', 'web/vite.config.ts', '--mode', 'test']], node('scripts/check-bundle.mjs')],
   },
   {
     id: 'browser',

@@ -22,8 +22,8 @@ import {
   rotationArc,
   SPAWN_CLEARANCE_M,
   type Pose,
-} from '../web/src/bench/body-plan';
-import { JsNetwork } from '../web/src/bench/js-network';
+} from '../web/bench/body-plan';
+import { JsNetwork } from '../web/bench/js-network';
 
 const creature = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}.creature.json`, import.meta.url), 'utf8');
 

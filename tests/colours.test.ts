@@ -3,7 +3,15 @@ import { mixRgb, parseHexColour, speciesCss, speciesHue, speciesRgb } from '../w
 
 describe('species colours', () => {
   it('are stable per id and spread apart for neighbouring ids', () => {
-    expect(speciesRgb(7)).toEqual(speciesRgb(7));
+    // Stable: the conversions share one scratch colour, and neither the colour asked for
+    // nor one handed out earlier changes with the calls between.
+    const first = speciesRgb(7);
+    const copy = [...first];
+    speciesRgb(3);
+    parseHexColour('#ff0000');
+    expect(first).toEqual(copy);
+    expect(speciesRgb(7)).toEqual(copy);
+    expect(speciesRgb(8)).not.toEqual(copy);
     // Pinned: a shared link must show the same colours next year.
     speciesRgb(7).forEach((c, i) => expect(c).toBeCloseTo([0.5651, 0.2872, 0.8328][i] as number, 4));
     for (let id = 0; id < 20; id += 1) {

@@ -39,12 +39,14 @@ describe('skin binding guard', () => {
 });
 
 describe('render → main skin fields', () => {
-  const stats = { content: 'farm', creatures: 64, framesRendered: 3, poseUpdates: 9, renderMs: 4, software: true, skin: 'shown', skinNote: '', skinMs: 0.2, worldBoxes: 6 };
+  const stats = { content: 'farm', creatures: 64, framesRendered: 3, poseUpdates: 9, drawnPoseUpdates: 8, replayClockMs: 1500, renderMs: 4, software: true, skin: 'shown', skinNote: '', skinMs: 0.2, worldBoxes: 6 };
   it('checks the statistics and the probe answer', () => {
     expect(isRenderToMain({ type: 'render/stats', stats })).toBe(true);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, skin: 'maybe' } })).toBe(false);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, skinMs: undefined } })).toBe(false);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, worldBoxes: -1 } })).toBe(false);
+    expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, drawnPoseUpdates: 1.5 } })).toBe(false);
+    expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, replayClockMs: -1 } })).toBe(false);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: null })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: [0, 0, 0, 0, 0, 0, 1], bone: [0, 1, 0, 0, 0, 0, 1], vertex: null }] })).toBe(true);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: 'x', bone: null, vertex: null }] })).toBe(false);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { championFileStem, evolveFromHash, isPayloadText, MAX_HOLD_SECONDS, MAX_PAYLOAD_CHARS, pageAddress, parsePlayHash, shareUrl } from '../web/src/share/share-url';
+import { championFileStem, championOfGeneration, evolveFromHash, isPayloadText, MAX_HOLD_SECONDS, MAX_PAYLOAD_CHARS, pageAddress, parsePlayHash, shareUrl } from '../web/src/share/share-url';
 import { EPISODE_SECONDS_RANGE } from '../web/src/farm/task-file';
 import { parseFarmUrl } from '../web/src/farm/url-options';
 
@@ -50,6 +50,9 @@ describe('share links', () => {
     expect(isPayloadText('a=b')).toBe(false);
     expect(championFileStem('quadbot-stand', 12)).toBe('quadbot-stand-gen12');
     expect(championFileStem('../x y', 1)).toBe('___x_y-gen1');
+    // Generations count from 0: the champion of generation 22 is the best of 23.
+    expect(championOfGeneration(22)).toBe('champion of generation 22 (23 evaluated)');
+    expect(championOfGeneration(0)).toBe('champion of generation 0 (1 evaluated)');
   });
 
   it('evolve-from fragments round-trip through the farm URL options', () => {

@@ -13,10 +13,14 @@ import { clampTaskOverrides, readTaskDefaults, type TaskOverrides } from './task
 /** What a dropped or picked file is, by its name. */
 export type DroppedKind = 'run' | 'genome' | 'other';
 
-/** `<task>-seed<seed>-gen<N>.run.json`: N is the generation the file continues from. */
-export function runFileName(task: string, seed: number, generation: number): string {
+/**
+ * `<task>-seed<seed>-gen<N>.run.json`: N is the generation of the run's last
+ * champion (as in the champion's own file names, `championFileStem`); the
+ * file continues from generation N + 1.
+ */
+export function runFileName(task: string, seed: number, championGeneration: number): string {
   const safe = task.replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 60) || 'run';
-  return `${safe}-seed${Math.max(0, Math.floor(seed))}-gen${Math.max(0, Math.floor(generation))}.run.json`;
+  return `${safe}-seed${Math.max(0, Math.floor(seed))}-gen${Math.max(0, Math.floor(championGeneration))}.run.json`;
 }
 
 export function droppedKind(name: string): DroppedKind {

@@ -1,10 +1,13 @@
 /**
  * The farm page's read-only test hooks (`window.__farm`): what the browser
  * tests and the benchmark read instead of scraping the page. Nothing here
- * can change the page's state.
+ * can change the page's state. Installed in the test build only
+ * (`__TEST_BUILD__`, web/vite.config.ts): the production bundle has neither
+ * this module nor `window.__farm`.
  */
 import type { SceneStats, SkinProbePart } from '../protocol/render';
 import type { FitnessHistory, SpeedMode } from '../protocol/views';
+import type { EnvController } from './env-controller';
 import type { EnvStatus, RecentGeneration } from './env-model';
 
 /** The browser tests' and the benchmark's read-only view of the page. */
@@ -54,4 +57,67 @@ declare global {
   interface Window {
     __farm?: FarmHooks;
   }
+}
+
+/** What the hooks read from the farm page. */
+export interface FarmHookSources {
+  ready(): boolean;
+  selected(): EnvController | null;
+  readonly envs: readonly EnvController[];
+  chartPoints(): number;
+  scene: {
+    readonly info: SceneStats;
+    probe(n: number): Promise<Array<[number, number]>>;
+    skinProbe(): Promise<SkinProbePart[] | null>;
+  };
+}
+
+/** Installs `window.__farm`; the returned function takes it down with the page. */
+export function installFarmHooks(src: FarmHookSources): () => void {
+  const { scene } = src;
+  const hooks: FarmHooks = {
+    get ready() {
+      return src.ready();
+    },
+    get selected() {
+      return src.selected()?.id ?? 0;
+    },
+    get envs() {
+      return src.envs.map((e) => ({
+        id: e.id,
+        task: e.settings.files.id,
+        status: e.model.status,
+        mode: e.model.mode,
+        generation: e.model.generation,
+        generationsDone: e.model.generationsDone,
+        best: e.model.last ? e.model.last.best : null,
+        solvedAt: e.model.solvedAt,
+        helpers: e.model.info?.helpers ?? 0,
+        posesReceived: e.posesReceived,
+        replayGeneration: e.replay ? e.replay.generation : null,
+        evaluatorInForce: e.model.evaluatorInForce,
+        evaluatorFrom: e.model.evaluatorFrom,
+        lastEvaluateMs: e.model.last ? e.model.last.evaluateMs : null,
+        lastCreatureSteps: e.model.last ? e.model.last.creatureSteps : null,
+        lastWorkers: e.model.last ? e.model.last.workers : null,
+        recent: e.model.recent.map((r) => ({ ...r })),
+        error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
+        seeded: e.settings.fromLink !== '',
+        runId: e.runId,
+        history: e.model.fitness.snapshot(),
+      }));
+    },
+    get chartPoints() {
+      return src.chartPoints();
+    },
+    get scene() {
+      return scene.info;
+    },
+    probe: (n) => scene.probe(n),
+    skinProbe: () => scene.skinProbe(),
+  };
+  window.__farm = hooks;
+  return () => {
+    if (window.__farm === hooks) delete window.__farm;
+  };
 }

@@ -1,7 +1,8 @@
 /**
  * The shared creature view's read-only test hooks (`window.__play`): where
  * the page is (loading, shown, problem) and what the 3D view draws, so the
- * browser tests read state instead of scraping pixels.
+ * browser tests read state instead of scraping pixels. Installed in the
+ * test build only (`__TEST_BUILD__`, web/vite.config.ts).
  */
 import type { SceneStats } from '../protocol/render';
 import type { SceneView } from '../scene/scene-view';
@@ -52,15 +53,30 @@ declare global {
   }
 }
 
-/** Installs the hooks; `remove` takes them down with the page. */
-export function playHooks(src: PlaySources): PlayHooks & { remove(): void } {
-  const hooks = {
-    state: 'loading' as PlayState,
-    physicsFrames: 0,
-    shownFrame: -1,
-    heldFrame: null as number | null,
-    dtSeconds: 0,
-    kinematicState: 'loading',
+/** What the page records as it goes, and the hooks report. */
+export type PlayProgress = Pick<PlayHooks, 'state' | 'physicsFrames' | 'shownFrame' | 'heldFrame' | 'dtSeconds' | 'kinematicState'>;
+
+/** Installs `window.__play` over the page's `progress`; the returned function takes it down with the page. */
+export function playHooks(progress: PlayProgress, src: PlaySources): () => void {
+  const hooks: PlayHooks = {
+    get state() {
+      return progress.state;
+    },
+    get physicsFrames() {
+      return progress.physicsFrames;
+    },
+    get shownFrame() {
+      return progress.shownFrame;
+    },
+    get heldFrame() {
+      return progress.heldFrame;
+    },
+    get dtSeconds() {
+      return progress.dtSeconds;
+    },
+    get kinematicState() {
+      return progress.kinematicState;
+    },
     get scene() {
       return src.scene()?.info ?? null;
     },
@@ -77,10 +93,9 @@ export function playHooks(src: PlaySources): PlayHooks & { remove(): void } {
       const k = src.kinematic();
       return k ? Array.from(k.sample(t)) : null;
     },
-    remove() {
-      if (window.__play === hooks) delete window.__play;
-    },
   };
   window.__play = hooks;
-  return hooks;
+  return () => {
+    if (window.__play === hooks) delete window.__play;
+  };
 }

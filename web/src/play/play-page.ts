@@ -26,7 +26,7 @@ import { MAX_MODEL_BYTES } from '../protocol/import';
 import type { SharedView } from '../protocol/play';
 import { SceneView } from '../scene/scene-view';
 import { fetchBounded, srcFileKind } from '../share/fetch-file';
-import { championFileStem, evolveFromHash, parsePlayHash } from '../share/share-url';
+import { championFileStem, championOfGeneration, evolveFromHash, parsePlayHash } from '../share/share-url';
 import { verdictOf } from '../share/verdict';
 import { h, setChildren } from '../ui/dom';
 import { downloadFile } from '../ui/download';
@@ -38,8 +38,10 @@ import { parseWorldShapes } from '../farm/world-shapes';
 import { frameAtSeconds } from '../farm/replay';
 import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../farm/tasks';
 import type { KinematicView } from './kinematic-view';
-import { playHooks, type PlayState } from './play-hooks';
+import { playHooks, type PlayProgress, type PlayState } from './play-hooks';
 
+/** One fact of the card: its name, and its value (`valueClass` play-text: words that may wrap; else kept on one line). */
+const fact = (name: string, value: HTMLElement, valueClass = ''): HTMLElement => h('div', { class: 'play-fact' }, h('dt', {}, name), h('dd', valueClass ? { class: valueClass } : {}, value));
 const message = (err: unknown): string => (err instanceof Error ? err.message : String(err));
 /** Seconds as captions show them (ms precision, no trailing zeros). */
 const seconds = (s: number): string => String(Number(s.toFixed(3)));
@@ -76,7 +78,7 @@ function mount(container: HTMLElement): () => void {
   const details = h(
     'div',
     { class: 'play-details', hidden: true },
-    h('dl', { class: 'play-facts' }, h('dt', {}, 'Task'), h('dd', {}, task), h('dt', {}, 'Generation'), h('dd', {}, generation), h('dt', {}, 'Stored fitness'), h('dd', {}, stored), h('dt', {}, 'Recomputed here'), h('dd', {}, recomputed)),
+    h('dl', { class: 'play-facts' }, fact('Task', task, 'play-text'), fact('Generation', generation), fact('Stored fitness', stored), fact('Recomputed here', recomputed)),
     verdict,
     notes,
     h('div', { class: 'button-row' }, downloadBtn, exportBtn, rigBtn, rigInput),
@@ -88,10 +90,10 @@ function mount(container: HTMLElement): () => void {
   const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
   const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true, attrs: { 'data-state': 'fallback' } });
-  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, caption, skinNote);
+  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, h('div', { class: 'scene-notes' }, caption, skinNote));
   const kinematicHost = h('div', { class: 'scene-host', testid: 'kinematic' });
   const kinematicCaption = h('div', { class: 'scene-caption', testid: 'kinematic-caption' }, 'Kinematic replay: loading the exported clip…');
-  const kinematicCard = h('div', { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true }, kinematicHost, kinematicCaption);
+  const kinematicCard = h('div', { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true }, kinematicHost, h('div', { class: 'scene-notes' }, kinematicCaption));
   setChildren(
     container,
     h(
@@ -101,9 +103,11 @@ function mount(container: HTMLElement): () => void {
     ),
   );
 
-  const hooks = playHooks({ scene: () => scene, kinematic: () => kinematic, replay: () => replay });
+  const progress: PlayProgress = { state: 'loading', physicsFrames: 0, shownFrame: -1, heldFrame: null, dtSeconds: 0, kinematicState: 'loading' };
+  // `window.__play`, in the test build only (production drops the call and the module).
+  const removeHooks = __TEST_BUILD__ ? playHooks(progress, { scene: () => scene, kinematic: () => kinematic, replay: () => replay }) : null;
   const setState = (s: PlayState): void => {
-    hooks.state = s;
+    progress.state = s;
     container.dataset.playState = s;
   };
   setState('loading');
@@ -142,7 +146,7 @@ function mount(container: HTMLElement): () => void {
       evolveTaskField.hidden = false;
       evolveLink.hidden = false;
     }
-    status.textContent = payload === null && !v.hasStoredFitness ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.` : `Champion of generation ${v.generation}, run seed ${v.runSeed}.`;
+    status.textContent = payload === null && !v.hasStoredFitness ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.` : `The ${championOfGeneration(v.generation)}, run seed ${v.runSeed}.`;
     details.hidden = false;
     view.hidden = false;
     const shapes = parsePartShapes(v.partShapesJson);
@@ -159,15 +163,15 @@ function mount(container: HTMLElement): () => void {
     s.setWorld(parseWorldShapes(v.worldShapesJson));
     s.setBudget('turbo');
     replay = v.replay;
-    hooks.dtSeconds = v.dtSeconds;
-    hooks.heldFrame = held;
+    progress.dtSeconds = v.dtSeconds;
+    progress.heldFrame = held;
     s.onReplayFrame = (frame) => {
-      hooks.physicsFrames += 1;
-      hooks.shownFrame = frame;
+      progress.physicsFrames += 1;
+      progress.shownFrame = frame;
     };
     const hold = held === null ? {} : { holdFrame: held };
     s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0, ...hold });
-    caption.textContent = `${v.taskName} · champion of generation ${v.generation} · physics replay (Rapier, recomputed here)${heldText(v, held)}`;
+    caption.textContent = `${v.taskName} · ${championOfGeneration(v.generation)} · physics replay (Rapier, recomputed here)${heldText(v, held)}`;
     if (embeddedCreature) {
       // The farm draws an imported creature as its mesh only with the model the user imported there.
       skinNote.hidden = false;
@@ -225,7 +229,7 @@ function mount(container: HTMLElement): () => void {
     kinematicCard.hidden = false;
     const say = (text: string, state: string): void => {
       kinematicCaption.textContent = text;
-      hooks.kinematicState = state;
+      progress.kinematicState = state;
     };
     try {
       const bytes = await client?.exportAnimation(0);
@@ -343,7 +347,7 @@ function mount(container: HTMLElement): () => void {
     client?.terminate();
     scene?.dispose();
     kinematic?.dispose();
-    hooks.remove();
+    removeHooks?.();
     delete container.dataset.playState;
   };
 }

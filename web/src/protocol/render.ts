@@ -4,17 +4,18 @@
  * rasterised frame) never blocks the page's thread. The page forwards the
  * canvas's pointer and wheel events and its size, and what to show; the
  * worker answers with statistics, replay frames (to light up the network)
- * and probes (screen positions, for tests).
+ * and, in the test build only, probes (`render-probes.ts`).
  *
  * main → render  `render/init` (first, with the canvas), `render/size`, `render/event`,
  *                `render/creature`, `render/world`, `render/farm`, `render/poses`, `render/replay`,
  *                `render/skin`, `render/skin-shown`, `render/follow`, `render/frame-view`,
- *                `render/budget`, `render/enabled`, `render/probe`, `render/skin-probe`.
- * render → main  `render/ready`, `render/stats`, `render/replay-frame`,
- *                `render/probe-result`, `render/skin-probe-result`, `render/cursor`, `render/error`.
+ *                `render/budget`, `render/enabled`; test build: `render/probe`, `render/skin-probe`.
+ * render → main  `render/ready`, `render/stats`, `render/replay-frame`, `render/cursor`,
+ *                `render/error`; test build: `render/probe-result`, `render/skin-probe-result`.
  */
-import { isCount, isFiniteNumber, isInt, isNumberArray, isObject } from './checks';
+import { isCount, isFiniteNumber, isInt, isObject } from './checks';
 import { MAX_MODEL_BYTES } from './import';
+import { isProbeFromRender, isProbeToRender, type ProbeFromRender, type ProbeToRender } from './render-probes';
 import { isSpeedMode, type SpeedMode } from './views';
 
 /** What the view shows, as it reports it. */
@@ -34,6 +35,10 @@ export interface SceneStats {
   creatures: number;
   framesRendered: number;
   poseUpdates: number;
+  /** `poseUpdates` as of the last frame drawn: equal to it once the latest poses are on screen. */
+  drawnPoseUpdates: number;
+  /** How long the replay's clock has run (ms; held or not, looping or not), 0 before a replay. */
+  replayClockMs: number;
   /** Mean time of one `render` call (ms): the CPU side of a frame. */
   renderMs: number;
   /** Whether WebGL runs on the CPU (fewer pixels, lower frame rate, see scene/farm-scene.ts). */
@@ -74,15 +79,7 @@ export interface SkinBinding {
   parts: Array<SkinBone | null>;
 }
 
-/** One part of the skinned-view probe (tests): what the body says and what the mesh shows. */
-export interface SkinProbePart {
-  /** The body's pose as drawn (grid offset included): x, y, z, qx, qy, qz, qw. */
-  body: number[];
-  /** The followed bone's world pose as three.js skins with it (same layout), null without a bone. */
-  bone: number[] | null;
-  /** World position of one skinned vertex this bone moves alone (weight ≥ 0.9), null if none. */
-  vertex: number[] | null;
-}
+export type { SkinProbePart } from './render-probes';
 
 /** A pointer or wheel event of the canvas, coordinates relative to the canvas (CSS px). */
 export interface ForwardedEvent {
@@ -140,19 +137,16 @@ export type MainToRender =
   | { type: 'render/budget'; mode: SpeedMode }
   /** Switches drawing on or off (off: no frames at all, for slow machines and for measuring evaluation alone). */
   | { type: 'render/enabled'; on: boolean }
-  | { type: 'render/probe'; id: number; n: number }
-  /** The first creature's bodies against its skinned mesh (tests). */
-  | { type: 'render/skin-probe'; id: number };
+  | ProbeToRender;
 
 /** Render worker → main thread. */
 export type RenderToMain =
   | { type: 'render/ready'; software: boolean }
   | { type: 'render/stats'; stats: SceneStats }
   | { type: 'render/replay-frame'; frame: number }
-  | { type: 'render/probe-result'; id: number; points: Array<[number, number]> }
-  | { type: 'render/skin-probe-result'; id: number; parts: SkinProbePart[] | null }
   | { type: 'render/cursor'; cursor: string }
-  | { type: 'render/error'; message: string };
+  | { type: 'render/error'; message: string }
+  | ProbeFromRender;
 
 const EVENT_KINDS: readonly string[] = ['pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'wheel', 'contextmenu'];
 const isFinite3 = (v: unknown): boolean => Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
@@ -214,10 +208,6 @@ export function isSkinBinding(v: unknown): v is SkinBinding {
   );
 }
 
-function isSkinProbePart(v: unknown): v is SkinProbePart {
-  return isObject(v) && isNumberArray(v.body) && (v.bone === null || isNumberArray(v.bone)) && (v.vertex === null || isNumberArray(v.vertex));
-}
-
 const isSize = (v: Record<string, unknown>): boolean =>
   isFiniteNumber(v.width) && isFiniteNumber(v.height) && isFiniteNumber(v.pixelRatio) && (v.width as number) >= 0 && (v.height as number) >= 0 && (v.pixelRatio as number) > 0;
 
@@ -262,12 +252,8 @@ export function isMainToRender(v: unknown): v is MainToRender {
       return isSpeedMode(v.mode);
     case 'render/enabled':
       return typeof v.on === 'boolean';
-    case 'render/probe':
-      return isCount(v.id) && isInt(v.n, 0, 10_000);
-    case 'render/skin-probe':
-      return isCount(v.id);
     default:
-      return false;
+      return __TEST_BUILD__ && isProbeToRender(v);
   }
 }
 
@@ -278,6 +264,9 @@ function isSceneStats(v: unknown): v is SceneStats {
     isCount(v.creatures) &&
     isCount(v.framesRendered) &&
     isCount(v.poseUpdates) &&
+    isCount(v.drawnPoseUpdates) &&
+    isFiniteNumber(v.replayClockMs) &&
+    (v.replayClockMs as number) >= 0 &&
     isFiniteNumber(v.renderMs) &&
     typeof v.software === 'boolean' &&
     (v.skin === 'none' || v.skin === 'loading' || v.skin === 'shown' || v.skin === 'hidden' || v.skin === 'failed') &&
@@ -297,15 +286,11 @@ export function isRenderToMain(v: unknown): v is RenderToMain {
       return isSceneStats(v.stats);
     case 'render/replay-frame':
       return isCount(v.frame);
-    case 'render/probe-result':
-      return isCount(v.id) && Array.isArray(v.points) && v.points.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber));
-    case 'render/skin-probe-result':
-      return isCount(v.id) && (v.parts === null || (Array.isArray(v.parts) && v.parts.length <= 64 && v.parts.every(isSkinProbePart)));
     case 'render/cursor':
       return typeof v.cursor === 'string' && v.cursor.length < 40;
     case 'render/error':
       return typeof v.message === 'string';
     default:
-      return false;
+      return __TEST_BUILD__ && isProbeFromRender(v);
   }
 }

@@ -28,6 +28,7 @@ import { replayFrameAt } from '../farm/replay';
 import type { RenderWorldBox, SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
+import { screenPoints } from './scene-probes';
 import { WorldMesh } from './world-mesh';
 import { MAX_SKINNED_CREATURES, SkinnedCreatures } from './skinned-creatures';
 
@@ -149,7 +150,7 @@ export class FarmScene {
     controlsElement: ControlsElement,
     readonly software: boolean,
   ) {
-    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
     this.world = new WorldMesh(software);
     // Lambert shading costs fewer operations per pixel than PBR: on a CPU rasteriser that is the frame rate.
     this.material = software ? new THREE.MeshLambertMaterial({ color: 0xffffff }) : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
@@ -455,28 +456,18 @@ export class FarmScene {
     this.dirty = true;
   }
 
-  /** Screen positions (CSS px in the canvas) of the first `n` shown creatures' first part; for tests. */
+  /** Screen positions (CSS px in the canvas) of the first `n` shown creatures' first part; test build only. */
   probe(n: number): Array<[number, number]> {
-    const out: Array<[number, number]> = [];
     const c = this.creatures;
     const poses = this.lastPoses;
-    if (!c || !poses) return out;
-    const parts = c.partCount;
-    const v = new THREE.Vector3();
-    for (let i = 0; i < Math.min(n, c.creatures); i += 1) {
-      const o = i * parts * POSE_FLOATS;
-      if (o + 2 >= poses.length) break;
-      v.set((poses[o] as number) + (this.offsets[2 * i] ?? 0), poses[o + 1] as number, (poses[o + 2] as number) + (this.offsets[2 * i + 1] ?? 0));
-      v.project(this.camera);
-      out.push([((v.x + 1) / 2) * this.cssWidth, ((1 - v.y) / 2) * this.cssHeight]);
-    }
-    return out;
+    if (!__TEST_BUILD__ || !c || !poses) return [];
+    return screenPoints(this.camera, poses, this.offsets, { creatures: c.creatures, parts: c.partCount, cssWidth: this.cssWidth, cssHeight: this.cssHeight }, n);
   }
 
-  /** The first creature's bodies against its skinned mesh (null unless the model is shown); for tests. */
+  /** The first creature's bodies against its skinned mesh (null unless the model is shown); test build only. */
   skinProbe(): SkinProbePart[] | null {
     const skin = this.skin;
-    if (!skin?.object.visible || !this.lastPoses) return null;
+    if (!__TEST_BUILD__ || !skin?.object.visible || !this.lastPoses) return null;
     return skin.probe(this.lastPoses, this.offsets[0] ?? 0, this.offsets[1] ?? 0);
   }
 
@@ -533,6 +524,7 @@ export class FarmScene {
     const r = this.replay;
     if (!r) return;
     const held = r.holdFrame !== undefined && r.holdFrame >= 0 && r.holdFrame < r.frameCount ? r.holdFrame : null;
+    this.stats.replayClockMs = Math.max(0, Math.round(now - r.startedAt));
     const frame = held ?? replayFrameAt(now - r.startedAt, r.frameCount, r.dtSeconds);
     if (frame === r.shown) return;
     const size = r.partCount * POSE_FLOATS;
@@ -561,6 +553,7 @@ export class FarmScene {
     const ms = performance.now() - t0;
     this.stats.renderMs = this.stats.framesRendered === 0 ? ms : this.stats.renderMs * 0.9 + ms * 0.1;
     this.stats.framesRendered += 1;
+    this.stats.drawnPoseUpdates = this.stats.poseUpdates;
   };
 
   dispose(): void {

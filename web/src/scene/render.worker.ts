@@ -173,9 +173,6 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       case 'render/skin-shown':
         s.setSkinShown(msg.on);
         break;
-      case 'render/skin-probe':
-        post({ type: 'render/skin-probe-result', id: msg.id, parts: s.skinProbe() });
-        break;
       case 'render/follow':
         s.setFollow(msg.on);
         break;
@@ -188,9 +185,11 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       case 'render/enabled':
         s.setEnabled(msg.on);
         break;
-      case 'render/probe':
-        post({ type: 'render/probe-result', id: msg.id, points: s.probe(msg.n) });
-        break;
+      default:
+        // The probes (protocol/render-probes.ts): the test build only; production drops this branch.
+        if (__TEST_BUILD__) {
+          post(msg.type === 'render/probe' ? { type: 'render/probe-result', id: msg.id, points: s.probe(msg.n) } : { type: 'render/skin-probe-result', id: msg.id, parts: s.skinProbe() });
+        }
     }
   } catch (err) {
     post({ type: 'render/error', message: err instanceof Error ? err.message : String(err) });

@@ -12,7 +12,7 @@ import type { PartShape } from '../farm/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
 
 /** The statistics before the view reports any. */
-export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
 
 function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
   const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
@@ -111,20 +111,19 @@ export class SceneView {
       case 'render/replay-frame':
         this.onReplayFrame?.(data.frame);
         break;
-      case 'render/probe-result':
-        this.probes.get(data.id)?.(data.points);
-        this.probes.delete(data.id);
-        break;
-      case 'render/skin-probe-result':
-        this.skinProbes.get(data.id)?.(data.parts);
-        this.skinProbes.delete(data.id);
-        break;
       case 'render/cursor':
         this.canvas.style.cursor = data.cursor;
         break;
       case 'render/error':
         this.onError?.(data.message);
         break;
+      default:
+        // A probe's answer (test build only; production accepts none).
+        if (!__TEST_BUILD__) break;
+        if (data.type === 'render/probe-result') this.probes.get(data.id)?.(data.points);
+        else this.skinProbes.get(data.id)?.(data.parts);
+        this.probes.delete(data.id);
+        this.skinProbes.delete(data.id);
     }
   }
 
@@ -223,8 +222,9 @@ export class SceneView {
     else this.post({ type: 'render/skin-shown', on });
   }
 
-  /** The first creature's bodies against its skinned mesh, null unless the model is shown (tests). */
+  /** The first creature's bodies against its skinned mesh, null unless the model is shown (test build; null in production). */
   skinProbe(): Promise<SkinProbePart[] | null> {
+    if (!__TEST_BUILD__) return Promise.resolve(null);
     if (this.local) return Promise.resolve(this.local.skinProbe());
     const id = this.nextProbe++;
     return new Promise((resolve) => {
@@ -253,8 +253,9 @@ export class SceneView {
     else this.post({ type: 'render/budget', mode });
   }
 
-  /** Screen positions of the first `n` creatures drawn (tests). */
+  /** Screen positions of the first `n` creatures drawn (test build; none in production). */
   probe(n: number): Promise<Array<[number, number]>> {
+    if (!__TEST_BUILD__) return Promise.resolve([]);
     if (this.local) return Promise.resolve(this.local.probe(n));
     const id = this.nextProbe++;
     return new Promise((resolve) => {

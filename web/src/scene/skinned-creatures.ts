@@ -25,11 +25,10 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { clone as cloneSkinned } from 'three/examples/jsm/utils/SkeletonUtils.js';
 import { POSE_FLOATS } from '../farm/farm-layout';
 import type { SkinBinding, SkinProbePart } from '../protocol/render';
+import { findProbeVertices, probeSkin, type ProbeVertex } from './scene-probes';
 
 /** Most creatures drawn as their model; a larger generation is drawn as bodies (the caller says so). */
 export const MAX_SKINNED_CREATURES = 256;
-/** A probe vertex must be moved by its bone with at least this weight (0–1). */
-const PROBE_MIN_WEIGHT = 0.9;
 
 /** A node whose world matrix is written: `world = carrier bone world · rel`. */
 interface Head {
@@ -45,12 +44,6 @@ interface Head {
 interface Copy {
   root: THREE.Object3D;
   nodes: THREE.Object3D[];
-}
-
-/** Per part: a vertex its bone moves alone (for the probe). */
-interface ProbeVertex {
-  mesh: number;
-  vertex: number;
 }
 
 function traverseList(root: THREE.Object3D): THREE.Object3D[] {
@@ -77,9 +70,10 @@ export class SkinnedCreatures {
   private constructor(
     private readonly prototype: THREE.Object3D,
     private readonly heads: Head[],
-    private readonly boneIndex: Array<number | null>,
-    private readonly skinnedIndex: number[],
-    private readonly probeVertices: Array<ProbeVertex | null>,
+    /** Per part, its bone's node index in a copy (the probe reads these three). */
+    readonly boneIndex: Array<number | null>,
+    readonly skinnedIndex: number[],
+    readonly probeVertices: Array<ProbeVertex | null>,
     readonly binding: SkinBinding,
     readonly partCount: number,
   ) {
@@ -147,29 +141,9 @@ export class SkinnedCreatures {
       }
       if (o instanceof THREE.SkinnedMesh) skinnedIndex.push(i);
     }
-    const probeVertices = SkinnedCreatures.findProbeVertices(nodes, skinnedIndex, boneIndex);
+    // Only the probe reads them: production does not search the model's vertices.
+    const probeVertices = __TEST_BUILD__ ? findProbeVertices(nodes, skinnedIndex, boneIndex) : [];
     return new SkinnedCreatures(root, heads, boneIndex, skinnedIndex, probeVertices, binding, binding.parts.length);
-  }
-
-  /** Per part, a vertex of some skinned mesh its bone moves with weight ≥ PROBE_MIN_WEIGHT. */
-  private static findProbeVertices(nodes: THREE.Object3D[], skinnedIndex: number[], boneIndex: Array<number | null>): Array<ProbeVertex | null> {
-    return boneIndex.map((bi) => {
-      if (bi === null) return null;
-      const bone = nodes[bi];
-      for (const [m, ni] of skinnedIndex.entries()) {
-        const mesh = nodes[ni] as THREE.SkinnedMesh;
-        const j = mesh.skeleton.bones.indexOf(bone as THREE.Bone);
-        const idx = mesh.geometry.getAttribute('skinIndex');
-        const w = mesh.geometry.getAttribute('skinWeight');
-        if (j < 0 || !idx || !w) continue;
-        for (let v = 0; v < idx.count; v += 1) {
-          for (let c = 0; c < 4; c += 1) {
-            if (idx.getComponent(v, c) === j && w.getComponent(v, c) >= PROBE_MIN_WEIGHT) return { mesh: m, vertex: v };
-          }
-        }
-      }
-      return null;
-    });
   }
 
   /** Creatures drawn. */
@@ -230,35 +204,12 @@ export class SkinnedCreatures {
   /**
    * The first creature's bodies (as drawn, grid offset included) against its
    * bones' world poses and one skinned vertex per bone, as three.js skins
-   * them from the last `setPoses` (tests).
+   * them from the last `setPoses` (test build only).
    */
   probe(poses: Float32Array, ox: number, oz: number): SkinProbePart[] | null {
     const copy = this.copies[0];
-    if (!copy || this.count === 0 || poses.length < this.partCount * POSE_FLOATS) return null;
-    copy.root.updateMatrixWorld(true);
-    const p = new THREE.Vector3();
-    const q = new THREE.Quaternion();
-    const s = new THREE.Vector3();
-    return Array.from({ length: this.partCount }, (_, k): SkinProbePart => {
-      const o = k * POSE_FLOATS;
-      const body = Array.from(poses.subarray(o, o + POSE_FLOATS));
-      body[0] = (body[0] as number) + ox;
-      body[2] = (body[2] as number) + oz;
-      const bi = this.boneIndex[k];
-      let bone: number[] | null = null;
-      if (bi !== null && bi !== undefined) {
-        (copy.nodes[bi] as THREE.Object3D).matrixWorld.decompose(p, q, s);
-        bone = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
-      }
-      const pv = this.probeVertices[k];
-      let vertex: number[] | null = null;
-      if (pv) {
-        const mesh = copy.nodes[this.skinnedIndex[pv.mesh] as number] as THREE.SkinnedMesh;
-        mesh.getVertexPosition(pv.vertex, p).applyMatrix4(mesh.matrixWorld);
-        vertex = [p.x, p.y, p.z];
-      }
-      return { body, bone, vertex };
-    });
+    if (!__TEST_BUILD__ || !copy || this.count === 0 || poses.length < this.partCount * POSE_FLOATS) return null;
+    return probeSkin(copy, this, poses, ox, oz);
   }
 
   dispose(): void {

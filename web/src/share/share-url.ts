@@ -102,7 +102,18 @@ export function parsePlayHash(hash: string): PlayRequest {
   return { kind: 'problem', message: 'Nothing to show: open a share link (#/play?c=…), a run file (#/play?src=…) or a genome file (#/play?src=…&task=…).' };
 }
 
-/** The stem of every file about one champion: `<task>-gen<N>`. */
+/**
+ * How captions and notes name a champion: "champion of generation 22 (23
+ * evaluated)". Generations count from 0, so the champion of generation g is
+ * the best of the g + 1 evaluated so far; the farm's tile counts those, and
+ * every file name about that champion (or its run) carries g.
+ */
+export function championOfGeneration(generation: number): string {
+  const g = Math.max(0, Math.floor(generation));
+  return `champion of generation ${g} (${g + 1} evaluated)`;
+}
+
+/** The stem of every file about one champion: `<task>-gen<N>`, N the champion's generation. */
 export function championFileStem(task: string, generation: number): string {
   const safe = task.replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 60) || 'creature';
   return `${safe}-gen${Math.max(0, Math.floor(generation))}`;

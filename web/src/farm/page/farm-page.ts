@@ -25,7 +25,7 @@ import { taskNeatDefaults } from '../neat-params';
 import { shortcutFor, SHORTCUTS } from '../shortcuts';
 import { clampTaskOverrides, readTaskDefaults } from '../task-file';
 import { CREATURE_TASK_IDS, isCreatureTaskId, loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../tasks';
-import type { FarmHooks } from '../test-hooks';
+import { installFarmHooks } from '../test-hooks';
 import { ModelStore } from '../model-store';
 import { MAX_URL_ENVS, parseFarmUrl } from '../url-options';
 import { chartsPanel } from './charts';
@@ -386,52 +386,10 @@ function mount(container: HTMLElement): () => void {
 
   // ------------------------------------------------------------ test hooks
 
-  const hooks: FarmHooks = {
-    get ready() {
-      return ready;
-    },
-    get selected() {
-      return ctx.selected?.id ?? 0;
-    },
-    get envs() {
-      return envs.map((e) => ({
-        id: e.id,
-        task: e.settings.files.id,
-        status: e.model.status,
-        mode: e.model.mode,
-        generation: e.model.generation,
-        generationsDone: e.model.generationsDone,
-        best: e.model.last ? e.model.last.best : null,
-        solvedAt: e.model.solvedAt,
-        helpers: e.model.info?.helpers ?? 0,
-        posesReceived: e.posesReceived,
-        replayGeneration: e.replay ? e.replay.generation : null,
-        evaluatorInForce: e.model.evaluatorInForce,
-        evaluatorFrom: e.model.evaluatorFrom,
-        lastEvaluateMs: e.model.last ? e.model.last.evaluateMs : null,
-        lastCreatureSteps: e.model.last ? e.model.last.creatureSteps : null,
-        lastWorkers: e.model.last ? e.model.last.workers : null,
-        recent: e.model.recent.map((r) => ({ ...r })),
-        error: e.model.error ? `${e.model.error.during}: ${e.model.error.message}` : null,
-        seeded: e.settings.fromLink !== '',
-        runId: e.runId,
-        history: e.model.fitness.snapshot(),
-      }));
-    },
-    get chartPoints() {
-      return charts.chartPoints;
-    },
-    get scene() {
-      return scene.info;
-    },
-    probe(n: number) {
-      return scene.probe(n);
-    },
-    skinProbe() {
-      return scene.skinProbe();
-    },
-  };
-  window.__farm = hooks;
+  // `window.__farm`, in the test build only (production drops the call and the module).
+  const removeHooks = __TEST_BUILD__
+    ? installFarmHooks({ ready: () => ready, selected: () => ctx.selected, envs, chartPoints: () => charts.chartPoints, scene })
+    : null;
 
   // ------------------------------------------------------------ start-up
 
@@ -471,7 +429,7 @@ function mount(container: HTMLElement): () => void {
     scene.dispose();
     charts.destroy();
     container.classList.remove('content-wide');
-    if (window.__farm === hooks) delete window.__farm;
+    removeHooks?.();
   };
 }
 

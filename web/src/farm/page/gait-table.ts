@@ -8,6 +8,7 @@
  * (`env/generation`'s `gait`). Draws 'gait'.
  */
 import type { ChampionGait } from '../../protocol/gait';
+import { championOfGeneration } from '../../share/share-url';
 import { h, setChildren } from '../../ui/dom';
 import { setText, type FarmContext } from './context';
 
@@ -62,7 +63,7 @@ export function gaitTable(ctx: FarmContext): HTMLElement {
     const g = ctx.selected?.gait ?? null;
     if (g === shown) return;
     shown = g;
-    setText(caption, g ? `champion of generation ${g.generation}` : 'after the first generation');
+    setText(caption, g ? championOfGeneration(g.generation) : 'after the first generation');
     setChildren(body, ...(g ? rows(g) : []));
     setText(summary.steps, g ? `${fixed(g.stepFrequencyHz, 2)} Hz` : '–');
     setText(summary.speed, g ? `${fixed(g.meanSpeedMS, 3)} m/s (${fixed(g.distanceM, 2)} m)` : '–');

@@ -3,12 +3,16 @@
  * `scene/`): chooses what it shows (the generation at rest before Start, the
  * farm live in watch mode, the last champion's replay in turbo), with the
  * caption saying which, the start-up overlay and the "3D view off" note.
+ * The overlay stays up after the environment is ready until the view has
+ * drawn what it was handed (the creatures at rest), so the caption never
+ * describes creatures over an empty sky.
  * An imported creature is drawn as its original model when the page has the
  * model's bytes (imported in this page: `ctx.models`), its skeleton
  * following the bodies; the skin note says so, or why it is drawn as bodies.
  */
 import type { SceneStats, SkinProbePart } from '../../protocol/render';
 import { EMPTY_SCENE_STATS, SceneView } from '../../scene/scene-view';
+import { championOfGeneration } from '../../share/share-url';
 import { h } from '../../ui/dom';
 import type { EnvController } from '../env-controller';
 import { readSkinSource } from '../skin-binding';
@@ -34,6 +38,10 @@ export interface ScenePanel {
 
 /** How often the skin note re-reads the view's model state while it loads (ms). */
 const SKIN_NOTE_MS = 400;
+/** How often the start-up overlay asks whether the view has drawn the creatures (ms). */
+const DRAWN_POLL_MS = 100;
+/** The longest the overlay waits for that (ms): a view that draws nothing must not cover the page for good. */
+const DRAWN_WAIT_MS = 20_000;
 
 /** What the view shows now, so the page hands it a replay or a farm once, not on every event. */
 interface Shown {
@@ -51,7 +59,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   const hint = h('div', { class: 'scene-hint' }, 'drag to orbit · wheel to zoom · right-drag to pan');
   const viewOff = h('div', { class: 'scene-off', testid: 'scene-off', hidden: true }, '3D view off — every core evolves. Tick “3D view” to draw again.');
   const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true });
-  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, caption, skinNote, hint, viewOff);
+  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, h('div', { class: 'scene-notes' }, caption, skinNote), hint, viewOff);
   let scene: SceneView | null = null;
   let follow = false;
   let enabled = ctx.url.view;
@@ -59,6 +67,29 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   /** The selected environment's model, as far as the page knows: what the note says until the view reports. */
   let skinModel: { file: string; why: string } | null = null;
   let shown: Shown = { env: null, kind: 'none', replay: null, farmGeneration: -1 };
+
+  let drawnTimer: ReturnType<typeof setInterval> | null = null;
+  const stopWaiting = (): void => {
+    if (drawnTimer !== null) clearInterval(drawnTimer);
+    drawnTimer = null;
+  };
+  /** Hides the start-up overlay once the view has drawn the latest poses it was given (or draws nothing). */
+  function hideOverlayWhenDrawn(): void {
+    stopWaiting();
+    const since = performance.now();
+    const check = (): void => {
+      const info = scene?.info;
+      const drawn = info !== undefined && info.content !== 'empty' && info.creatures > 0 && info.poseUpdates > 0 && info.drawnPoseUpdates === info.poseUpdates;
+      if (!enabled || !scene || drawn || performance.now() - since > DRAWN_WAIT_MS) {
+        overlay.hidden = true;
+        stopWaiting();
+      }
+    };
+    const waiting = (): void => overlayText.replaceChildren('Placing the creatures…');
+    drawnTimer = setInterval(check, DRAWN_POLL_MS);
+    check();
+    if (drawnTimer !== null) waiting();
+  }
 
   const forget = (env: EnvController | null): void => {
     shown = { env, kind: 'none', replay: null, farmGeneration: -1 };
@@ -165,7 +196,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
         scene.playReplay({ poses: r.poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: env.model.info?.dtSeconds ?? 1 / 60, species: r.species });
         shown = { env, kind: 'replay', replay: r, farmGeneration: -1 };
       }
-      setText(caption, `Champion of generation ${r.generation} · replay`);
+      setText(caption, `Replay of the ${championOfGeneration(r.generation)}`);
     } else if (env.model.mode === 'watch' && env.watchCreatures > 0) {
       showFarm(env);
     } else if (env.initial && env.model.generationsDone === 0 && env.watchCreatures === 0) {
@@ -188,8 +219,8 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       case 'ready':
         forget(env);
         setCreature(env);
-        overlay.hidden = true;
         refresh();
+        hideOverlayWhenDrawn();
         break;
       case 'status':
       case 'initial':
@@ -208,6 +239,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
         }
         break;
       case 'error':
+        stopWaiting();
         overlay.hidden = true;
         break;
       default:
@@ -248,7 +280,11 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       }
       scene = view;
       scene.onReplayFrame = onReplayFrame;
-      scene.onError = (message) => ctx.actions.showError('The 3D view failed', message);
+      scene.onError = (message) => {
+        stopWaiting();
+        overlay.hidden = true;
+        ctx.actions.showError('The 3D view failed', message);
+      };
       setEnabled(enabled);
       return true;
     },
@@ -263,6 +299,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     },
     dispose() {
       clearInterval(skinTimer);
+      stopWaiting();
       scene?.dispose();
     },
   };

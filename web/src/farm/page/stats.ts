@@ -21,7 +21,8 @@ function formatFitnessValue(v: number): string {
 
 export function statsPanel(ctx: FarmContext): HTMLElement {
   const tiles = {
-    gen: statTile('Generation', 'farm-generation'),
+    // Generations count from 0: after 23 the champion shown is of generation 22 (share/share-url.ts `championOfGeneration`).
+    gen: statTile('Generations evaluated', 'farm-generation'),
     best: statTile('Best fitness', 'farm-best'),
     species: statTile('Species', 'farm-species'),
     evals: statTile('Evaluations', 'farm-evals'),

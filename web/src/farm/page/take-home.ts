@@ -9,12 +9,14 @@
  * the clip driving its bones (else the shapes, and the note says why);
  * *Download run* writes the whole run as
  * `<task>-seed<S>-gen<N>.run.json` (the CLI's format, with the population
- * checkpoint), all three enabled once a generation is done. *Open run…*
+ * checkpoint), all three enabled once a generation is done. N is always the
+ * champion's generation and the notes say "champion of generation N (N + 1
+ * evaluated)", the Generations tile's count (`championOfGeneration`). *Open run…*
  * picks a `.run.json` and continues it in the selected environment (as
  * dropping one on the page does).
  */
 import type { ExportFps } from '../../protocol/env';
-import { championFileStem, shareUrl } from '../../share/share-url';
+import { championFileStem, championOfGeneration, shareUrl } from '../../share/share-url';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { creatureModelHash } from '../model-store';
@@ -89,7 +91,7 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
           copied = false;
         }
         const where = copied ? 'Copied to the clipboard' : 'The clipboard was refused: copy it from the field';
-        setText(note, `${where} — champion of generation ${generation}, ${link.length} characters.`);
+        setText(note, `${where} — ${championOfGeneration(generation)}, ${link.length} characters.`);
         linkField.dataset.length = String(link.length);
         update();
       },
@@ -115,7 +117,7 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
         downloadFile(name, value, 'model/gltf-binary');
         note.dataset.state = 'ok';
         const how = model ? ` on the rig of ${model.file}` : hash ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)' : '';
-        setText(note, `Downloaded ${name} (${value.length} bytes)${how}.`);
+        setText(note, `Downloaded ${name}, the ${championOfGeneration(generation)} (${value.length} bytes)${how}.`);
         update();
       },
       (err: unknown) => {
@@ -131,10 +133,12 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     downloadRunBtn.disabled = true;
     env.runFile().then(
       ({ value, generation }) => {
-        const name = runFileName(env.settings.files.id, env.settings.seed, generation);
+        // `generation` is the one the file continues from: its last champion's is one before.
+        const champion = generation - 1;
+        const name = runFileName(env.settings.files.id, env.settings.seed, champion);
         downloadFile(name, value, 'application/json');
         note.dataset.state = 'ok';
-        setText(note, `Downloaded ${name} (${value.length} characters): Open run continues it here, \`npm run evolve -- --resume\` natively.`);
+        setText(note, `Downloaded ${name} (${value.length} characters), up to the ${championOfGeneration(champion)}: Open run continues it here at generation ${generation}, \`npm run evolve -- --resume\` natively.`);
         update();
       },
       (err: unknown) => {

@@ -1,5 +1,5 @@
 /**
- * The benchmark page (bench.html, not linked from the app): it exposes
+ * The benchmark page (web/bench/index.html, built into the test build only and linked from nowhere): it exposes
  * `window.__bench.baseline(...)`, which runs one generation of a creature
  * task on the Rapier-in-JavaScript baseline (`rapier-baseline.worker.ts`) and
  * returns its timing. `scripts/bench-browser.mjs` calls it and compares with

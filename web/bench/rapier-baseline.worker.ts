@@ -7,14 +7,14 @@
  * ground, time step and solver iterations as sim-wasm builds from the same
  * creature file; the paper's output mapping (target angle and velocity per
  * axis); fitness `body.y × time` as the task's evaluator. Only the bench
- * page (bench.html) loads it.
+ * page (web/bench/index.html) loads it.
  *
  * Messages: `BaselineRequest` in, `BaselineResult` out (baseline-types.ts).
  * The genomes come from the engine's NEAT (untimed), so the networks are of
  * the same kind as the playground's.
  */
 import RAPIER from '@dimforge/rapier3d-compat';
-import init, { NeatPopulation } from '../wasm/pkg/creature_farm.js';
+import init, { NeatPopulation } from '../src/wasm/pkg/creature_farm.js';
 import type { BaselineRequest, BaselineResult } from './baseline-types';
 import { buildBodyPlan, hingeMapping, restPlacement, type BodyPlan } from './body-plan';
 import { JsNetwork } from './js-network';
