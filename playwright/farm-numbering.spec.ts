@@ -28,7 +28,7 @@ test('the tile, the captions, the notes and the file names agree on the champion
   const note = page.getByTestId('farm-share-note');
   const [animation] = await Promise.all([page.waitForEvent('download'), page.getByTestId('farm-export').click()]);
   expect(animation.suggestedFilename()).toBe('quadbot-stand-gen2.glb');
-  await expect(note).toHaveText(new RegExp(`^Downloaded quadbot-stand-gen2\\.glb, the ${CHAMPION_RE} \\(\\d+ bytes\\)\\.$`));
+  await expect(note).toHaveText(new RegExp(`^Downloaded quadbot-stand-gen2\\.glb, the ${CHAMPION_RE} \\(\\d+ bytes\\): the whole episode \\([\\d.]+ s\\); the root's travel is on the root bone\\.$`));
 
   const [run] = await Promise.all([page.waitForEvent('download'), page.getByTestId('farm-download-run').click()]);
   expect(run.suggestedFilename()).toBe('quadbot-stand-seed3-gen2.run.json');
