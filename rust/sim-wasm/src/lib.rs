@@ -15,6 +15,7 @@
 //! - [`evolution`]: evaluating genomes, the generation loop, run files, watch
 //!   mode, checkpoints, share links of champions.
 //! - [`export`]: a recorded episode as a glTF animation.
+//! - [`variety`]: quality-diversity maps (MAP-Elites over NEAT genomes).
 //! - `web` (feature `web`): the wasm-bindgen layer, thin; `cli` (feature
 //!   `cli`): what the command-line tools share.
 #![warn(missing_docs)]
@@ -26,6 +27,7 @@ pub mod files;
 pub mod math;
 pub mod model;
 pub mod scoring;
+pub mod variety;
 
 #[cfg(all(feature = "cli", not(target_arch = "wasm32")))]
 pub mod cli;

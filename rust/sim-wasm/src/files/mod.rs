@@ -21,6 +21,7 @@ mod native;
 mod share_link;
 mod solved;
 mod task;
+mod variety;
 
 pub use creature::{
     AxisAngles, AxisLimits, CreatureDef, JointDef, JointKind, MotorDef, PartDef, SelfCollision,
@@ -44,4 +45,7 @@ pub use solved::{ConditionDef, FootMeasure, GaitMeasure, SolvedDef, MAX_FOOT_PAR
 pub use task::{
     AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, TaskGroup, WorldDef,
     WorldObjectDef,
+};
+pub use variety::{
+    MapAxisDef, VarietyDef, MAX_MAP_AXES, MAX_MAP_BINS, MAX_MAP_CELLS, MIN_MAP_AXES,
 };

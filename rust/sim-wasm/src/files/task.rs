@@ -12,6 +12,7 @@ use super::bounds::*;
 use super::check;
 use super::errors::{parse_json, Issue, LoadError, Source};
 use super::solved::SolvedDef;
+use super::variety::VarietyDef;
 use serde::{Deserialize, Serialize};
 
 /// A parsed and validated task file.
@@ -59,6 +60,10 @@ pub struct TaskDef {
     pub start: StartDef,
     /// When a person watching would call the task solved.
     pub solved: SolvedDef,
+    /// The grid of a quality-diversity map (`npm run map`); absent: the
+    /// defaults of `variety::MapSpec::for_task`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variety: Option<VarietyDef>,
     /// Where the text came from (not part of the format).
     #[serde(skip)]
     pub source: Source,
@@ -367,6 +372,9 @@ impl TaskDef {
         }
         if !self.neat.is_object() {
             return Err(Issue::new("neat", "NEAT overrides must be a JSON object"));
+        }
+        if let Some(v) = &self.variety {
+            v.check("variety")?;
         }
         if self.sensors.len() > MAX_SENSORS {
             return Err(Issue::new(

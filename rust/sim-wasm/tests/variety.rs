@@ -1,0 +1,315 @@
+//! Quality-diversity maps (`sim::variety`): descriptor binning at the grid's
+//! edges, archive insertion (a cell's elite is replaced only by a strictly
+//! fitter genome), the task file's `variety` section refused with a field
+//! path when malformed, a map run that does not depend on the thread count,
+//! resumes from its map file bit for bit, and is pinned by a hash.
+
+use neat::{Genome, NeatConfig, Rng};
+use sim::evolution::{flags, EvolutionTask};
+use sim::variety::{Archive, Elite, MapAxis, MapFile, MapRun, MapSpec, Measure};
+
+fn builtin(name: &str) -> EvolutionTask {
+    let loaded = sim::model::load_builtin_task(name).unwrap_or_else(|e| panic!("{e}"));
+    EvolutionTask::new(loaded).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A 4 × 5 grid over two measures that need no task.
+fn grid() -> MapSpec {
+    let axis = |name: &str, measure, min, max, bins| MapAxis {
+        name: name.into(),
+        measure,
+        min,
+        max,
+        bins,
+    };
+    MapSpec {
+        axes: vec![
+            axis("body_height_m", Measure::BodyHeight, 0.0, 1.0, 4),
+            axis("lateral_drift_m", Measure::LateralDrift, -1.0, 1.5, 5),
+        ],
+    }
+}
+
+fn elite(fitness: f64, values: [f64; 2], tag: u64) -> Elite {
+    let cfg = NeatConfig::default();
+    let mut rng = Rng::seed_from_u64(tag + 1);
+    Elite {
+        genome: Genome::initial(&cfg, 3, 2, &mut rng),
+        fitness,
+        flags: 0,
+        seed: tag,
+        values: values.to_vec(),
+        iteration: tag,
+    }
+}
+
+#[test]
+fn values_fall_in_the_bins_their_edges_say() {
+    let spec = grid();
+    let a = &spec.axes[0];
+    assert_eq!(a.bin(0.0), Some(0), "the lower edge is in the first bin");
+    assert_eq!(a.bin(0.249_999), Some(0));
+    assert_eq!(
+        a.bin(0.25),
+        Some(1),
+        "an inner edge belongs to the upper bin"
+    );
+    assert_eq!(a.bin(0.999_999), Some(3));
+    assert_eq!(a.bin(1.0), Some(3), "the upper edge is in the last bin");
+    assert_eq!(a.bin(7.0), Some(3), "above the range: the last bin");
+    assert_eq!(a.bin(-3.0), Some(0), "below the range: the first bin");
+    assert_eq!(a.bin(f64::NAN), None);
+    assert_eq!(a.bin(f64::INFINITY), None);
+    assert_eq!(spec.cells(), 20);
+    // cell = bin0 · 5 + bin1, and bins_of inverts it over the whole grid
+    assert_eq!(spec.cell_of(&[0.3, 1.4]), Some(5 + 4));
+    assert_eq!(spec.cell_of(&[0.3, f64::NAN]), None);
+    for cell in 0..spec.cells() {
+        let bins = spec.bins_of(cell);
+        let centre: Vec<f64> = spec
+            .axes
+            .iter()
+            .zip(&bins)
+            .map(|(a, &b)| a.min + (b as f64 + 0.5) * (a.max - a.min) / a.bins as f64)
+            .collect();
+        assert_eq!(
+            spec.cell_of(&centre),
+            Some(cell),
+            "cell {cell}: bins {bins:?}"
+        );
+    }
+}
+
+#[test]
+fn a_cell_keeps_its_elite_until_a_strictly_fitter_one_comes() {
+    let mut archive = Archive::new(grid());
+    assert_eq!(archive.insert(elite(1.0, [0.1, -0.9], 1)), Some(0));
+    assert_eq!(archive.insert(elite(0.5, [0.2, -0.8], 2)), None, "less fit");
+    assert_eq!(
+        archive.insert(elite(1.0, [0.2, -0.8], 3)),
+        None,
+        "equal: the first stays"
+    );
+    assert_eq!(archive.cells()[0].as_ref().map(|e| e.seed), Some(1));
+    assert_eq!(
+        archive.insert(elite(1.5, [0.0, -1.0], 4)),
+        Some(0),
+        "fitter"
+    );
+    assert_eq!(archive.cells()[0].as_ref().map(|e| e.seed), Some(4));
+    assert_eq!(
+        archive.insert(elite(f64::NAN, [0.5, 0.0], 5)),
+        None,
+        "no fitness"
+    );
+    assert_eq!(
+        archive.insert(elite(9.0, [f64::NAN, 0.0], 6)),
+        None,
+        "no place"
+    );
+    assert_eq!(
+        archive.insert(elite(0.1, [0.9, 1.4], 7)),
+        Some(19),
+        "another cell"
+    );
+    assert_eq!(archive.filled(), vec![0, 19]);
+    let f = archive.figures(0.0);
+    assert_eq!(f.coverage, 0.1);
+    assert_eq!(f.qd_score, 1.6);
+    assert_eq!(f.solved_cells, 0);
+}
+
+#[test]
+fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
+    let mut archive = Archive::new(grid());
+    let solved = |fitness, values, tag| {
+        let mut e = elite(fitness, values, tag);
+        e.flags = flags::SOLVED;
+        e
+    };
+    archive.insert(solved(3.0, [0.1, -0.9], 1)); // cell 0
+    archive.insert(solved(2.0, [0.3, -0.9], 2)); // cell 5: 0.2 away on axis 0
+    archive.insert(solved(1.0, [0.1, -0.4], 3)); // cell 1: 0.2 away on axis 1
+    archive.insert(elite(9.0, [0.9, 1.4], 4)); // unsolved, far away
+    assert_eq!(archive.figures(0.0).solved_cells, 3);
+    // 0.2 apart on a 0…1 axis: distinct at 0.15, not at 0.25
+    assert_eq!(archive.distinct_solved(0.15), vec![0, 5, 1]);
+    assert_eq!(archive.distinct_solved(0.25), vec![0]);
+    assert_eq!(archive.most_different(0.25, false), vec![19, 0]);
+}
+
+#[test]
+fn a_malformed_variety_section_is_refused_with_its_field() {
+    let dir = sim::files::creatures_dir();
+    let text = std::fs::read_to_string(dir.join("quadbot-walk.task.json")).expect("task file");
+    let creature =
+        std::fs::read_to_string(dir.join("quadbot.creature.json")).expect("creature file");
+    let with = |variety: serde_json::Value| {
+        let mut v: serde_json::Value = serde_json::from_str(&text).expect("json");
+        v["variety"] = variety;
+        let t = serde_json::to_string_pretty(&v).expect("json");
+        EvolutionTask::from_json(&t, "x.task.json", &creature, "quadbot.creature.json")
+            .map(|task| MapSpec::for_task(task.loaded()).map_err(|e| e.to_string()))
+            .map_err(|e| e.to_string())
+    };
+    let axis = |m: &str, min: f64, max: f64, bins: u32| serde_json::json!({ "measure": m, "min": min, "max": max, "bins": bins });
+    let ok = with(serde_json::json!({ "axes": [
+        axis("step_frequency_hz", 0.0, 4.0, 8), axis("hip_fr.mean_x", -1.0, 1.0, 8) ] }));
+    let spec = ok.expect("task loads").expect("grid resolves");
+    assert_eq!(spec.cells(), 64);
+    let refused = [
+        (
+            serde_json::json!({ "axes": [axis("duty_factor", 0.0, 1.0, 4)] }),
+            "variety.axes",
+        ),
+        (
+            serde_json::json!({ "axes": [axis("duty_factor", 1.0, 1.0, 4), axis("effort_j", 0.0, 9.0, 4)] }),
+            "variety.axes[0].max",
+        ),
+        (
+            serde_json::json!({ "axes": [axis("duty_factor", 0.0, 1.0, 0), axis("effort_j", 0.0, 9.0, 4)] }),
+            "variety.axes[0].bins",
+        ),
+        (
+            serde_json::json!({ "axes": [axis("duty_factor", 0.0, 1.0, 64), axis("effort_j", 0.0, 9.0, 64), axis("body_tilt_deg", 0.0, 90.0, 2)] }),
+            "variety.axes",
+        ),
+        (
+            serde_json::json!({ "axes": [axis("duty_factor", 0.0, 1.0, 4), axis("effort_j", 0.0, 9.0, 4)], "colour": 1 }),
+            "colour",
+        ),
+    ];
+    for (variety, field) in refused {
+        let e = with(variety.clone()).expect_err(&format!("{variety} must be refused"));
+        assert!(e.contains(field), "{variety}: '{e}' should name {field}");
+    }
+    let unknown = with(serde_json::json!({ "axes": [
+        axis("duty_factor", 0.0, 1.0, 4), axis("wingspan", 0.0, 9.0, 4) ] }))
+    .expect("the file itself is well formed")
+    .expect_err("an unknown measure is refused");
+    assert!(
+        unknown.contains("variety.axes[1].measure") && unknown.contains("wingspan"),
+        "{unknown}"
+    );
+}
+
+/// A small map run: quadbot-stand with 12 genomes per batch.
+fn small_run(seed: u64) -> MapRun {
+    let task = builtin("quadbot-stand");
+    let spec = MapSpec::for_task(task.loaded()).expect("default grid");
+    let mut cfg = task.neat_config().clone();
+    cfg.population_size = 12;
+    MapRun::new(task, spec, cfg, seed).expect("map run")
+}
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("pool")
+}
+
+fn run_for(
+    mut map: MapRun,
+    iterations: usize,
+    threads: usize,
+) -> (MapRun, Vec<sim::variety::IterationEntry>) {
+    let mut history = Vec::new();
+    for _ in 0..iterations {
+        let report = pool(threads).install(|| map.step()).expect("step");
+        history.push((&report).into());
+    }
+    (map, history)
+}
+
+#[test]
+fn a_map_run_resumes_from_its_file_bit_for_bit_on_any_thread_count() {
+    let (whole, history) = run_for(small_run(3), 4, 2);
+    let whole_text = MapFile::of(&whole, &history).to_json();
+
+    let (half, history) = run_for(small_run(3), 2, 1);
+    let saved = MapFile::of(&half, &history).to_json();
+    let file = MapFile::from_json(&saved, "half.map.json").expect("reads back");
+    let (resumed, mut history) = file.resume("half.map.json").expect("resumes");
+    let (resumed, more) = run_for(resumed, 2, 1);
+    history.extend(more);
+    let resumed_text = MapFile::of(&resumed, &history).to_json();
+    assert!(
+        whole_text == resumed_text,
+        "4 iterations on 2 threads differ from 2 + 2 resumed on 1 thread"
+    );
+    let figures = whole.figures();
+    assert!(
+        whole.archive().filled().len() >= 3,
+        "a few cells fill: {figures:?}"
+    );
+    assert!(figures.qd_score > 0.0, "{figures:?}");
+    assert_eq!(whole.evaluations(), 48);
+}
+
+#[test]
+fn a_tiny_map_run_is_pinned_by_its_hash() {
+    // Pins the whole archive (genomes, fitness bits, cells) of a 3-iteration
+    // run: a change to selection, variation, evaluation or the file format
+    // shows here. Update the hash only for an intended change, and say so.
+    let (map, history) = run_for(small_run(11), 3, 2);
+    let text = MapFile::of(&map, &history).to_json();
+    let hash = format!("{:016x}", sim::files::content_hash(&text));
+    assert_eq!(
+        hash,
+        "9eab94dbf13774ab",
+        "map file hash; cells filled {:?}",
+        map.archive().filled()
+    );
+}
+
+#[test]
+fn a_damaged_map_file_is_refused_with_its_field() {
+    let (map, history) = run_for(small_run(5), 1, 2);
+    let text = MapFile::of(&map, &history).to_json();
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("json");
+    v["rng"][2] = serde_json::json!("not hex");
+    let bad = MapFile::from_json(&v.to_string(), "m.map.json")
+        .expect("well formed")
+        .resume("m.map.json")
+        .expect_err("refused");
+    assert!(bad.contains("rng[2]"), "{bad}");
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("json");
+    v["cells"][0]["cell"] = serde_json::json!(99_999);
+    let bad = MapFile::from_json(&v.to_string(), "m.map.json")
+        .expect("well formed")
+        .resume("m.map.json")
+        .expect_err("refused");
+    assert!(bad.contains("cells[0].cell"), "{bad}");
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("json");
+    v["format"] = serde_json::json!("creature-farm/run");
+    let bad = MapFile::from_json(&v.to_string(), "m.map.json").expect_err("refused");
+    assert!(bad.to_string().contains("format"), "{bad}");
+}
+
+#[test]
+fn the_first_batch_is_neat_generation_zero_so_the_baseline_is_fair() {
+    // One iteration of a map run and one generation of NEAT evaluate the
+    // same genomes with the same episode seed: the same archive.
+    let (map, _) = run_for(small_run(7), 1, 2);
+    let task = map.task().clone();
+    let (byproduct, floor) = sim::variety::byproduct_archive(
+        task,
+        map.archive().spec().clone(),
+        map.config().clone(),
+        7,
+        1,
+    )
+    .expect("baseline");
+    assert_eq!(&byproduct, map.archive());
+    assert_eq!(floor, map.floor());
+    let (two, _) = sim::variety::byproduct_archive(
+        map.task().clone(),
+        map.archive().spec().clone(),
+        map.config().clone(),
+        7,
+        2,
+    )
+    .expect("baseline");
+    assert!(two.filled().len() >= byproduct.filled().len());
+}
