@@ -30,7 +30,7 @@ impl Elite {
 }
 
 /// How full and how good a map is.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct MapFigures {
     /// Filled cells over all cells (0…1).
     pub coverage: f64,
