@@ -140,15 +140,13 @@ fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
 
 #[test]
 fn a_malformed_variety_section_is_refused_with_its_field() {
-    let dir = sim::files::creatures_dir();
-    let text = std::fs::read_to_string(dir.join("quadbot-walk.task.json")).expect("task file");
-    let creature =
-        std::fs::read_to_string(dir.join("quadbot.creature.json")).expect("creature file");
+    let text = sim::files::builtin_text("quadbot-walk.task.json").expect("built-in task");
+    let creature = sim::files::builtin_text("quadbot.creature.json").expect("built-in creature");
     let with = |variety: serde_json::Value| {
-        let mut v: serde_json::Value = serde_json::from_str(&text).expect("json");
+        let mut v: serde_json::Value = serde_json::from_str(text).expect("json");
         v["variety"] = variety;
         let t = serde_json::to_string_pretty(&v).expect("json");
-        EvolutionTask::from_json(&t, "x.task.json", &creature, "quadbot.creature.json")
+        EvolutionTask::from_json(&t, "x.task.json", creature, "quadbot.creature.json")
             .map(|task| MapSpec::for_task(task.loaded()).map_err(|e| e.to_string()))
             .map_err(|e| e.to_string())
     };

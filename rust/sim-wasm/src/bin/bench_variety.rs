@@ -23,8 +23,9 @@
 
 use clap::Parser;
 use serde::Serialize;
-use sim::cli::{load_task_arg, with_threads};
+use sim::evolution::with_threads;
 use sim::evolution::EvolutionTask;
+use sim::model::load_task_arg;
 use sim::variety::{byproduct_archive, IterationEntry, MapFigures, MapFile, MapRun, MapSpec};
 use std::process::ExitCode;
 use std::time::Instant;

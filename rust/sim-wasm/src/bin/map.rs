@@ -13,9 +13,11 @@
 //! on `--threads`.
 
 use clap::Parser;
-use sim::cli::{load_task_arg, progress_bar, with_threads};
+use sim::cli::progress_bar;
+use sim::evolution::with_threads;
 use sim::evolution::EvolutionTask;
 use sim::files::read_bounded_to;
+use sim::model::load_task_arg;
 use sim::variety::{
     byproduct_archive, map_svg, IterationEntry, MapFigures, MapFile, MapRun, MapSpec,
     MAX_MAP_FILE_BYTES, MEASURE_NAMES,
