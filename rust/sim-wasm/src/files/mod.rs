@@ -24,6 +24,7 @@ mod native;
 mod share_link;
 mod solved;
 mod task;
+mod variety;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub(crate) use builtin::builtin_named;
@@ -51,4 +52,7 @@ pub use solved::{ConditionDef, FootMeasure, GaitMeasure, SolvedDef, MAX_FOOT_PAR
 pub use task::{
     AngleScale, GroundDef, MotorMapping, SensorDef, StartDef, TaskDef, TaskGroup, WorldDef,
     WorldObjectDef,
+};
+pub use variety::{
+    MapAxisDef, VarietyDef, MAX_MAP_AXES, MAX_MAP_BINS, MAX_MAP_CELLS, MIN_MAP_AXES,
 };
