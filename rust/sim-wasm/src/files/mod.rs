@@ -44,7 +44,7 @@ pub use model_source::{
 pub(crate) use names::checked_name;
 pub use names::{file_name_for, CREATURE_SUFFIX, TASK_SUFFIX};
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{list_tasks, load_creature, read_bounded, read_bounded_to};
+pub use native::{read_bounded, read_bounded_to};
 pub use share_link::{
     content_hash, FileRef, LinkError, ShareLink, LINK_VERSION, MAX_INFLATED_BYTES, MAX_LINK_CHARS,
 };

@@ -322,14 +322,14 @@ impl MapRun {
                 continue;
             }
             let pick = filled[self.rng.below(filled.len())];
-            let a = self.elite(pick);
+            let a = self.archive.cells()[pick].as_ref().expect("a filled cell");
             let mut child = a.genome.clone();
             let mutate_only = filled.len() == 1 || self.rng.chance(self.cfg.mutate_only_prob);
             if mutate_only {
                 mutate(&mut child, &self.cfg, &mut self.tracker, &mut self.rng);
             } else {
                 let pick = filled[self.rng.below(filled.len())];
-                let b = self.elite(pick);
+                let b = self.archive.cells()[pick].as_ref().expect("a filled cell");
                 crossover(
                     &a.genome,
                     a.fitness,
@@ -346,10 +346,6 @@ impl MapRun {
             out.push(child);
         }
         out
-    }
-
-    fn elite(&self, cell: usize) -> Elite {
-        self.archive.cells()[cell].clone().expect("a filled cell")
     }
 }
 
