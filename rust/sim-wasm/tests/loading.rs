@@ -90,6 +90,37 @@ fn compact_mapping_counts_two_outputs_per_degree_of_freedom() {
 }
 
 #[test]
+fn driven_axes_leave_a_joints_other_axes_to_hold_rest() {
+    let text = builtin_text("spider-walk.task.json").expect("built-in");
+    let text = text.replace(
+        "\"motor_mapping\": \"paper\"",
+        "\"motor_mapping\": \"compact\", \"driven_axes\": {\"hip_r1\": \"yz\", \"waist\": \"x\"}",
+    );
+    let task = TaskDef::from_json(&text, "spider-walk.task.json").expect("valid");
+    let t = LoadedTask::new(task, builtin_creature("spider").expect("creature")).expect("loads");
+    // 56 outputs less the hip's twist (2) and the waist's y and z (4).
+    assert_eq!(t.output_count(), 50);
+    let order: Vec<&str> = t
+        .controlled_joints()
+        .iter()
+        .map(|&j| t.creature().joints[j].name.as_str())
+        .collect();
+    let k = |name: &str| order.iter().position(|&n| n == name).expect("controlled");
+    assert_eq!(t.driven_axes(k("hip_r1")), [false, true, true]);
+    assert_eq!(t.driven_axes(k("waist")), [true, false, false]);
+    assert_eq!(t.driven_axes(k("neck")), [true, false, false]);
+    assert_eq!(t.driven_axes(k("hip_l4")), [true; 3]);
+    // The offsets follow: the neck (after the waist's 2) starts at 2.
+    assert_eq!(t.output_offset(k("neck")), Some(2));
+    // A task file with the field round-trips.
+    let back = serde_json::to_string(t.task()).expect("serialises");
+    assert!(
+        back.contains("\"driven_axes\":{\"hip_r1\":\"yz\",\"waist\":\"x\"}"),
+        "{back}"
+    );
+}
+
+#[test]
 fn creature_files_round_trip_through_serde() {
     for name in ["quadbot", "spiderbot", "spider", "humanoid"] {
         let c = builtin_creature(name).unwrap_or_else(|e| panic!("{e}"));

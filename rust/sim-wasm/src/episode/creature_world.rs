@@ -338,7 +338,12 @@ impl Episode {
         let m = self.task.clone();
         for (k, &j) in m.controlled.iter().enumerate() {
             let start = m.output_offsets[k].min(outputs.len());
-            let (angle, vel) = targets(&m.plan.joints[j], m.task.motor_mapping, &outputs[start..]);
+            let (angle, vel) = targets(
+                &m.plan.joints[j],
+                m.task.motor_mapping,
+                m.driven[k],
+                &outputs[start..],
+            );
             self.set_motor(j, angle, vel);
         }
     }

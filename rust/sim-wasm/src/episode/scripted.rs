@@ -17,9 +17,10 @@ pub fn outputs_for_pose(task: &LoadedTask, angles: &[[f32; 3]]) -> Vec<f32> {
     for (k, &j) in task.controlled_joints().iter().enumerate() {
         let base = task.output_offset(k).unwrap_or(0);
         let jp = &plan.joints[j];
+        let driven = task.driven_axes(k);
         let mut slot = 0;
         for i in 0..3 {
-            if !jp.free[i] {
+            if !driven[i] {
                 continue;
             }
             let [lo, hi] = jp.limits[i];

@@ -49,6 +49,13 @@ pub struct TaskDef {
     /// Joints the network drives; absent means all. Others hold their rest pose.
     #[serde(default)]
     pub controlled_joints: Option<Vec<String>>,
+    /// Per controlled joint, the axes the network drives (`"z"`, `"xz"`);
+    /// a listed joint's other free axes hold their rest angle with the
+    /// motor. Absent (or a joint not listed): every free axis is driven.
+    /// Fewer outputs for a many-jointed imported rig: the walk template
+    /// drives only each leg joint's fore-and-aft swing. Compact mapping only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub driven_axes: Option<std::collections::BTreeMap<String, String>>,
     /// How network outputs become motor targets.
     #[serde(default)]
     pub motor_mapping: MotorMapping,
@@ -396,6 +403,23 @@ impl TaskDef {
                 ));
             }
         }
+        if let Some(axes) = &self.driven_axes {
+            for (name, letters) in axes {
+                check_axis_letters(&format!("driven_axes.{name}"), letters)?;
+            }
+            if axes.len() > MAX_JOINTS {
+                return Err(Issue::new(
+                    "driven_axes",
+                    format!("{} joints; at most {MAX_JOINTS}", axes.len()),
+                ));
+            }
+            if self.motor_mapping == MotorMapping::Paper {
+                return Err(Issue::new(
+                    "driven_axes",
+                    "needs \"motor_mapping\": \"compact\" (the paper mapping has 6 outputs per joint whatever it drives)",
+                ));
+            }
+        }
         self.check_world()?;
         check::vec3(
             "start.position",
@@ -568,4 +592,30 @@ fn check_sensor(at: &str, s: &SensorDef) -> Result<(), Issue> {
             check::in_range(&format!("{at}.phase_deg"), *phase_deg, -360.0, 360.0, "°")
         }
     }
+}
+
+/// `letters` is a non-empty set of distinct axes among `x`, `y`, `z`.
+fn check_axis_letters(at: &str, letters: &str) -> Result<(), Issue> {
+    let mut seen = [false; 3];
+    for c in letters.chars() {
+        let i = match c {
+            'x' => 0,
+            'y' => 1,
+            'z' => 2,
+            _ => {
+                return Err(Issue::new(
+                    at,
+                    format!("'{c}' is not an axis: list some of x, y, z (e.g. \"z\")"),
+                ))
+            }
+        };
+        if seen[i] {
+            return Err(Issue::new(at, format!("axis '{c}' is listed twice")));
+        }
+        seen[i] = true;
+    }
+    if letters.is_empty() {
+        return Err(Issue::new(at, "list at least one axis (x, y, z)"));
+    }
+    Ok(())
 }

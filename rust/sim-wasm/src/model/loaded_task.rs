@@ -75,6 +75,9 @@ pub(crate) struct TaskModel {
     pub controlled: Vec<usize>,
     /// First output index of each controlled joint.
     pub output_offsets: Vec<usize>,
+    /// Per controlled joint: which axes the network drives (the free axes
+    /// unless `driven_axes` names fewer; the others hold rest).
+    pub driven: Vec<[bool; 3]>,
     pub output_count: usize,
     pub layout: SlotLayout,
     pub slot_names: Vec<String>,
@@ -205,13 +208,14 @@ impl LoadedTask {
             sensors.push(sensor);
         }
         let controlled = joint_list("controlled_joints", task.controlled_joints.as_deref())?;
+        let driven = driven_axes(&task, &creature, &plan, &controlled).map_err(terr)?;
         let mut output_offsets = Vec::with_capacity(controlled.len());
         let mut output_count = 0usize;
-        for &j in &controlled {
+        for d in &driven {
             output_offsets.push(output_count);
             output_count += match task.motor_mapping {
                 MotorMapping::Paper => 6,
-                MotorMapping::Compact => 2 * creature.joints[j].kind.dof(),
+                MotorMapping::Compact => 2 * d.iter().filter(|&&a| a).count(),
             };
         }
         let layout = SlotLayout {
@@ -263,6 +267,7 @@ impl LoadedTask {
                 input_count,
                 controlled,
                 output_offsets,
+                driven,
                 output_count,
                 layout,
                 slot_names,
@@ -346,6 +351,10 @@ impl LoadedTask {
     pub fn controlled_joints(&self) -> &[usize] {
         &self.inner.controlled
     }
+    /// Which axes of the `k`-th controlled joint the network drives.
+    pub fn driven_axes(&self, k: usize) -> [bool; 3] {
+        self.inner.driven.get(k).copied().unwrap_or([false; 3])
+    }
     /// First output index of the `k`-th controlled joint.
     pub fn output_offset(&self, k: usize) -> Option<usize> {
         self.inner.output_offsets.get(k).copied()
@@ -389,4 +398,48 @@ impl LoadedTask {
     pub fn world_shapes(&self) -> Vec<StaticBoxShape> {
         self.inner.statics.iter().map(|b| b.shape()).collect()
     }
+}
+
+/// Per controlled joint (output order), the axes the network drives: every
+/// free axis, or for a joint named in `driven_axes` only the listed ones
+/// (each must be free; the joint must be controlled).
+fn driven_axes(
+    task: &TaskDef,
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    controlled: &[usize],
+) -> Result<Vec<[bool; 3]>, Issue> {
+    let mut driven: Vec<[bool; 3]> = controlled.iter().map(|&j| plan.joints[j].free).collect();
+    let Some(axes) = &task.driven_axes else {
+        return Ok(driven);
+    };
+    for (name, letters) in axes {
+        let at = format!("driven_axes.{name}");
+        let j = creature.joint_index(name).ok_or_else(|| {
+            Issue::new(
+                &at,
+                format!("creature '{}' has no joint named '{name}'", creature.name),
+            )
+        })?;
+        let k = controlled.iter().position(|&c| c == j).ok_or_else(|| {
+            Issue::new(&at, format!("joint '{name}' is not in controlled_joints"))
+        })?;
+        let mut mask = [false; 3];
+        for c in letters.chars() {
+            let i = match c {
+                'x' => 0,
+                'y' => 1,
+                _ => 2,
+            };
+            if !plan.joints[j].free[i] {
+                return Err(Issue::new(
+                    &at,
+                    format!("joint '{name}' does not turn about its {c} axis (a hinge turns about x only)"),
+                ));
+            }
+            mask[i] = true;
+        }
+        driven[k] = mask;
+    }
+    Ok(driven)
 }
