@@ -8,7 +8,7 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, ClipChoice, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
+import type { ChampionReplay, ClipChoice, EnvInit, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
 import type { ChampionGait } from '../protocol/gait';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
@@ -73,6 +73,14 @@ export interface TakeHomeAnswer<T> {
   note?: string;
 }
 
+/** What the controller needs of its worker's client (an `EnvClient`; a fake in the unit tests). */
+export type EnvConnection = Pick<EnvClient, 'send' | 'terminate'>;
+
+/** Starts an environment worker with `init`, handing its messages to `onMessage`. */
+export type EnvConnect = (init: EnvInit, onMessage: (msg: EnvToMain) => void) => EnvConnection;
+
+const connectWorker: EnvConnect = (init, onMessage) => new EnvClient(init, onMessage);
+
 interface PendingRequest {
   resolve(answer: TakeHomeAnswer<string | Uint8Array>): void;
   reject(err: Error): void;
@@ -113,7 +121,7 @@ export class EnvController {
   checkpoint: { generation: number; bytes: Uint8Array; error: string } | null = null;
   /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
   neatStatus: { error: string; fromGeneration: number } | null = null;
-  private client: EnvClient | null = null;
+  private client: EnvConnection | null = null;
   private visible = false;
   private activeHelpers = 0;
   private nextRequest = 1;
@@ -124,6 +132,7 @@ export class EnvController {
     settings: EnvSettings,
     private readonly module: WebAssembly.Module,
     private readonly notify: (env: EnvController, what: EnvEvent) => void,
+    private readonly connect: EnvConnect = connectWorker,
   ) {
     this.settings = settings;
     this.model = this.newModel();
@@ -175,7 +184,7 @@ export class EnvController {
       this.notify(this, 'error');
       return;
     }
-    this.client = new EnvClient(
+    this.client = this.connect(
       {
         envId: this.id,
         module: this.module,

@@ -10,10 +10,13 @@
  * - watch: every creature of the generation is stepped here at real time and
  *   one Float32Array of all poses is posted per frame.
  *
- * Pause takes effect at once in watch mode (the creatures freeze) and at the
- * end of the generation in flight in turbo. New evaluators and NEAT
- * parameters apply from the next generation. A WASM trap stops this
- * environment and is reported; the page replaces the worker.
+ * What to do when (run, pause, step, a failure, a trap) is the session's
+ * to decide (`session-state.ts`, a pure reducer); this class is its glue:
+ * it hands the session every command and report, carries out the effects
+ * it returns against the engine, the helpers, the timers and the page, and
+ * keeps the watch clock. New evaluators and NEAT parameters apply from the
+ * next generation. A WASM trap stops this environment and is reported; the
+ * page replaces the worker.
  */
 import { networkViewFromJson } from '../../neat/genome-view';
 import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
@@ -24,6 +27,7 @@ import type { SimEnvironment } from '../sim-binding';
 import { describeFailure, Yielder } from '../worker-kit';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
 import { HelperPool } from './helper-pool';
+import { initialSession, sessionReducer, sessionStatus, type SessionEffect, type SessionEvent, type SessionState } from './session-state';
 import { parseSimGenerationStats } from './sim-stats';
 
 /** Posts a message to the page (the worker's `postMessage`). */
@@ -40,22 +44,21 @@ const WATCH_MAX_CATCHUP_FRAMES = 4;
 /** Budget of one slice of work between two looks at the message queue (ms). */
 const SLICE_MS = 25;
 
-/** Where the generation under way is. */
-type InFlight =
-  | { kind: 'none' }
-  | { kind: 'turbo'; generation: number }
-  | { kind: 'watch'; generation: number; startedAt: number; framesDone: number; totalFrames: number; fast: boolean };
+/** The clock of the watch generation under way (real time, so it is the glue's, not the session's). */
+interface WatchClock {
+  startedAt: number;
+  framesDone: number;
+  totalFrames: number;
+  /** When pause froze it, null while it runs. */
+  pausedAt: number | null;
+}
 
 export class Environment {
-  private running = false;
-  private stepOnce = false;
-  private inFlight: InFlight = { kind: 'none' };
-  private mode: SpeedMode;
-  private visible: boolean;
-  private poisoned = false;
-  private disposed = false;
+  /** What the environment is doing; changed only by `dispatch` (`session-state.ts`). */
+  private session: SessionState;
   private readonly yielder = new Yielder();
   private watchTimer: ReturnType<typeof setTimeout> | null = null;
+  private watch: WatchClock | null = null;
   private lastProgressAt = 0;
   /**
    * The evaluator source the helpers hold. Which evaluator is in force is
@@ -65,7 +68,6 @@ export class Environment {
   private pool: HelperPool | null = null;
   private readonly frames: number;
   private readonly dtSeconds: number;
-  private pausedAt: number | null = null;
   /** The last finished generation's champion network (read once per generation, for the report and the replay). */
   private championNetwork: NetworkView | null = null;
   /** Species of the last finished generation's champion (the replay's colour). */
@@ -80,8 +82,7 @@ export class Environment {
     /** Called after every finished generation's report (the worker posts the checkpoint). */
     private readonly afterGeneration: () => void = () => {},
   ) {
-    this.mode = init.mode;
-    this.visible = init.visible;
+    this.session = initialSession(init.mode, init.visible, env.generation());
     this.helperEvaluator = init.evaluator;
     this.frames = frames;
     this.dtSeconds = dtSeconds;
@@ -138,7 +139,7 @@ export class Environment {
       poses = this.env.watchPoses();
       species = this.env.speciesOfGenomes();
     } catch (err) {
-      this.fail(`placing generation ${generation} at rest`, err);
+      this.fail(`placing generation ${generation} at rest`, err, false);
       return;
     }
     this.post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
@@ -147,50 +148,23 @@ export class Environment {
   // ---------------------------------------------------------------- commands
 
   run(): void {
-    if (this.poisoned) return;
-    this.running = true;
-    this.stepOnce = false;
-    this.resumeWatchClock();
-    this.postState();
-    this.pump();
+    this.dispatch({ type: 'run' });
   }
 
   pause(): void {
-    this.running = false;
-    this.stepOnce = false;
-    if (this.inFlight.kind === 'watch' && !this.inFlight.fast) this.pausedAt = performance.now();
-    this.postState();
+    this.dispatch({ type: 'pause' });
   }
 
   step(): void {
-    if (this.poisoned) return;
-    this.running = false;
-    this.stepOnce = true;
-    if (this.inFlight.kind === 'watch') {
-      this.inFlight.fast = true;
-      this.pausedAt = null;
-      this.scheduleWatch(0);
-    } else if (this.inFlight.kind === 'none') {
-      this.startGeneration('turbo');
-    }
-    this.postState();
+    this.dispatch({ type: 'step' });
   }
 
   setMode(mode: SpeedMode): void {
-    this.mode = mode;
-    if (mode === 'turbo' && this.inFlight.kind === 'watch' && this.running) {
-      // Finish the generation on screen as fast as possible.
-      this.inFlight.fast = true;
-      this.scheduleWatch(0);
-    }
-    this.postState();
+    this.dispatch({ type: 'mode', mode });
   }
 
   setVisible(visible: boolean): void {
-    this.visible = visible;
-    if (visible && this.mode === 'turbo') {
-      if (this.inFlight.kind === 'none' && this.env.generation() > 0) this.postReplay();
-    }
+    this.dispatch({ type: 'visible', visible });
   }
 
   setEvaluator(source: string): void {
@@ -198,7 +172,7 @@ export class Environment {
     try {
       diagnosticsJson = this.env.setEvaluator(source);
     } catch (err) {
-      this.fail('checking the new evaluator', err);
+      this.fail('checking the new evaluator', err, false);
       return;
     }
     // Accepted, it applies from the next beginGeneration (Rust keeps it until then).
@@ -218,7 +192,7 @@ export class Environment {
       // A refusal is an Error with the engine's message; a trap stops the environment.
       const d = describeFailure(err);
       if (d.fatal) {
-        this.fail('applying the NEAT parameters', err);
+        this.dispatch({ type: 'failed', during: 'applying the NEAT parameters', message: d.message, fatal: true, endsGeneration: false });
         return;
       }
       error = d.message;
@@ -228,25 +202,73 @@ export class Environment {
   }
 
   dispose(): void {
-    this.disposed = true;
-    this.running = false;
-    if (this.watchTimer !== null) clearTimeout(this.watchTimer);
-    this.yielder.cancel();
-    this.pool?.terminate();
+    this.dispatch({ type: 'dispose' });
+  }
+
+  // ---------------------------------------------------------------- the session
+
+  /** Hands `event` to the session and carries out its effects in order. */
+  private dispatch(event: SessionEvent): void {
+    const { state, effects } = sessionReducer(this.session, event);
+    this.session = state;
+    for (const effect of effects) this.perform(effect);
+  }
+
+  private perform(effect: SessionEffect): void {
+    switch (effect.kind) {
+      case 'post-state':
+        this.postState();
+        break;
+      case 'begin-generation':
+        this.startGeneration(effect.mode);
+        break;
+      case 'freeze-watch':
+        if (this.watch) this.watch.pausedAt = performance.now();
+        break;
+      case 'resume-watch': {
+        const w = this.watch;
+        if (!w || w.pausedAt === null) break;
+        // Shift the start so the creatures continue from where they froze.
+        w.startedAt += performance.now() - w.pausedAt;
+        w.pausedAt = null;
+        this.scheduleWatch(0);
+        break;
+      }
+      case 'fast-forward-watch':
+        if (this.watch) this.watch.pausedAt = null;
+        this.scheduleWatch(0);
+        break;
+      case 'post-replay':
+        this.postReplay();
+        break;
+      case 'yield-then-pump':
+        this.yielder.then(() => this.dispatch({ type: 'pump' }));
+        break;
+      case 'post-error':
+        this.post({ type: 'env/error', envId: this.init.envId, during: effect.during, message: effect.message, fatal: effect.fatal });
+        break;
+      case 'stop-helpers':
+        this.pool?.terminate();
+        break;
+      case 'release':
+        if (this.watchTimer !== null) clearTimeout(this.watchTimer);
+        this.yielder.cancel();
+        this.pool?.terminate();
+        break;
+    }
+  }
+
+  /** True once nothing may touch the engine any more (disposed, or trapped). */
+  private get stopped(): boolean {
+    return this.session.disposed || this.session.poisoned;
   }
 
   // ---------------------------------------------------------------- generations
 
   /** The first generation a change made now applies to. */
   private nextGeneration(): number {
-    const g = this.poisoned ? 0 : this.env.generation();
-    return this.inFlight.kind === 'none' ? g : g + 1;
-  }
-
-  /** Starts the next generation if the environment should be running one. */
-  private pump(): void {
-    if (this.disposed || this.poisoned || !this.running || this.inFlight.kind !== 'none') return;
-    this.startGeneration(this.mode);
+    const g = this.session.poisoned ? 0 : this.env.generation();
+    return this.session.inFlight.kind === 'none' ? g : g + 1;
   }
 
   private startGeneration(mode: SpeedMode): void {
@@ -257,14 +279,14 @@ export class Environment {
       if (this.pool && source !== this.helperEvaluator) this.pool.setEvaluator(source);
       this.helperEvaluator = source;
       if (mode === 'watch') this.beginWatch();
-      else void this.runTurbo();
+      else this.beginTurbo();
     } catch (err) {
-      this.fail(`starting generation ${this.safeGeneration()}`, err);
+      this.fail(`starting generation ${this.safeGeneration()}`, err, true);
     }
   }
 
   private safeGeneration(): number {
-    if (this.poisoned) return 0;
+    if (this.session.poisoned) return 0;
     try {
       return this.env.generation();
     } catch {
@@ -280,9 +302,9 @@ export class Environment {
   }
 
   /** Turbo: evaluates the generation on the helpers (or here), then advances. */
-  private async runTurbo(): Promise<void> {
+  private beginTurbo(): void {
     const generation = this.env.generation();
-    this.inFlight = { kind: 'turbo', generation };
+    this.dispatch({ type: 'began', kind: 'turbo', generation });
     const t0 = performance.now();
     const size = this.env.populationSize();
     const species = this.env.speciesOfGenomes();
@@ -291,30 +313,36 @@ export class Environment {
     const seed = this.env.evaluationSeed();
     const workers = this.pool?.activeCount ?? 1;
     const chunks = scheduleChunks(size, workers);
+    void this.evaluateTurbo(generation, chunks, seed, assembler).then((ok) => {
+      if (ok) this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
+    });
+  }
+
+  /** Evaluates every chunk into `assembler`; false when it failed (reported) or the engine stopped meanwhile. */
+  private async evaluateTurbo(generation: number, chunks: Chunk[], seed: number, assembler: FitnessAssembler): Promise<boolean> {
     try {
       if (this.pool) {
         const withBytes = chunks.map((c) => ({ ...c, genomes: this.env.genomesBinary(c.start, c.end) }));
         await this.pool.run(withBytes, seed, (start, fitness, flags, ms) => {
           assembler.put(start, fitness, flags, ms);
-          this.progress(assembler.done, size, 'evaluate');
+          this.progress(assembler.done, assembler.total, 'evaluate');
         });
       } else {
         await this.evaluateLocally(chunks, assembler);
       }
-      if (this.disposed) return;
-      if (!assembler.complete) throw new Error(`only ${assembler.done} of ${size} genomes were evaluated`);
+      if (this.stopped) return false;
+      if (!assembler.complete) throw new Error(`only ${assembler.done} of ${assembler.total} genomes were evaluated`);
+      return true;
     } catch (err) {
-      this.inFlight = { kind: 'none' };
       if (this.pool?.broken) {
         // A helper died (its own trap or a crash): evaluate here from now on;
         // if the cause is in a genome, the same error comes back from here.
         this.pool.terminate();
         this.pool = null;
       }
-      this.fail(`evaluating generation ${generation}`, err);
-      return;
+      this.fail(`evaluating generation ${generation}`, err, true);
+      return false;
     }
-    this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
   }
 
   /**
@@ -325,7 +353,7 @@ export class Environment {
     return new Promise((resolve, reject) => {
       let i = 0;
       const next = (): void => {
-        if (this.disposed) return resolve();
+        if (this.stopped) return resolve();
         try {
           const started = performance.now();
           while (i < chunks.length && performance.now() - started < SLICE_MS) {
@@ -356,20 +384,12 @@ export class Environment {
   private beginWatch(): void {
     const generation = this.env.generation();
     this.env.watchBegin();
-    this.inFlight = { kind: 'watch', generation, startedAt: performance.now(), framesDone: 0, totalFrames: this.frames, fast: false };
-    this.pausedAt = null;
+    this.dispatch({ type: 'began', kind: 'watch', generation });
+    this.watch = { startedAt: performance.now(), framesDone: 0, totalFrames: this.frames, pausedAt: null };
     const species = this.env.speciesOfGenomes();
     const creatures = this.env.populationSize();
     this.post({ type: 'env/watch-begin', envId: this.init.envId, creatures, species }, [species.buffer]);
     this.progress(0, this.frames, 'watch', true);
-    this.scheduleWatch(0);
-  }
-
-  private resumeWatchClock(): void {
-    if (this.inFlight.kind !== 'watch' || this.pausedAt === null) return;
-    // Shift the start so the creatures continue from where they froze.
-    this.inFlight.startedAt += performance.now() - this.pausedAt;
-    this.pausedAt = null;
     this.scheduleWatch(0);
   }
 
@@ -388,12 +408,15 @@ export class Environment {
   }
 
   private watchTick(): void {
-    const w = this.inFlight;
-    if (w.kind !== 'watch' || this.disposed || this.poisoned) return;
-    if (!w.fast && !this.running) return; // paused: the clock resumes on run
+    const f = this.session.inFlight;
+    const w = this.watch;
+    if (f.kind !== 'watch' || !w || this.stopped) return;
+    const fast = f.fast;
+    if (!fast && !this.session.running) return; // paused: the clock resumes on run
     const dtMs = this.dtSeconds * 1000;
+    const visible = this.session.visible;
     try {
-      if (w.fast) {
+      if (fast) {
         // As fast as possible, in slices; poses only every slice so the view follows.
         const started = performance.now();
         let stepped = false;
@@ -403,7 +426,7 @@ export class Environment {
           w.framesDone += n;
           stepped = true;
         }
-        if (stepped && this.visible) this.postPoses();
+        if (stepped && visible) this.postPoses();
       } else {
         const now = performance.now();
         const due = Math.min(w.totalFrames, Math.floor((now - w.startedAt) / dtMs) + 1);
@@ -411,7 +434,7 @@ export class Environment {
         if (n > 0) {
           this.env.watchStep(n);
           w.framesDone += n;
-          if (this.visible) this.postPoses();
+          if (visible) this.postPoses();
           // Fell behind (slow machine): move the clock so the view slows instead of skipping.
           if (due - w.framesDone > WATCH_MAX_CATCHUP_FRAMES) w.startedAt = now - w.framesDone * dtMs;
         }
@@ -422,16 +445,17 @@ export class Environment {
         const flags = this.env.watchFlags();
         const species = this.env.speciesOfGenomes();
         const seconds = (performance.now() - w.startedAt) / 1000;
+        this.watch = null;
         // Watch mode steps every creature here, between frames: its busy time is not measured apart.
-        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, w.fast ? 'turbo' : 'watch', fitness.length * w.totalFrames);
+        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, fast ? 'turbo' : 'watch', fitness.length * w.totalFrames);
         return;
       }
     } catch (err) {
-      this.inFlight = { kind: 'none' };
-      this.fail(`watching generation ${w.generation}`, err);
+      this.watch = null;
+      this.fail(`watching generation ${f.generation}`, err, true);
       return;
     }
-    if (w.fast) this.yielder.then(() => this.watchTick());
+    if (fast) this.yielder.then(() => this.watchTick());
     else this.scheduleWatch(w.startedAt + (w.framesDone + 1) * dtMs - performance.now());
   }
 
@@ -451,12 +475,10 @@ export class Environment {
     try {
       statsJson = this.env.advance(fitness, flags, creatureSteps);
     } catch (err) {
-      this.inFlight = { kind: 'none' };
-      this.fail('speciating and reproducing', err);
+      this.fail('speciating and reproducing', err, true);
       return;
     }
     const advanceMs = performance.now() - t0;
-    this.inFlight = { kind: 'none' };
     try {
       const s = parseSimGenerationStats(statsJson);
       let network: NetworkView | null = null;
@@ -497,27 +519,21 @@ export class Environment {
       });
       this.lastChampionSpecies = species[s.championIndex] ?? 0;
     } catch (err) {
-      this.fail('reading the generation statistics', err);
+      this.fail('reading the generation statistics', err, true);
       return;
     }
     try {
       this.afterGeneration();
     } catch (err) {
-      this.fail('saving the checkpoint', err);
+      this.fail('saving the checkpoint', err, true);
       return;
     }
-    if (this.stepOnce) {
-      this.stepOnce = false;
-      this.running = false;
-    }
-    this.postState();
-    if (this.visible && (mode === 'turbo' || this.mode === 'turbo')) this.postReplay();
-    this.yielder.then(() => this.pump());
+    this.dispatch({ type: 'finished', ranAs: mode });
   }
 
   /** Records the champion's episode and posts it for the page to replay. */
   private postReplay(): void {
-    if (!this.visible) return;
+    if (!this.session.visible) return;
     let replay: ChampionReplay;
     try {
       const poses = this.env.recordChampion();
@@ -536,36 +552,23 @@ export class Environment {
         network,
       };
     } catch (err) {
-      this.fail('recording the champion', err);
+      this.fail('recording the champion', err, false);
       return;
     }
     this.post({ type: 'env/replay', envId: this.init.envId, replay }, [replay.poses.buffer, replay.activations.buffer]);
   }
 
   private postState(): void {
-    this.post({
-      type: 'env/state',
-      envId: this.init.envId,
-      running: this.running,
-      mode: this.mode,
-      generation: this.safeGeneration(),
-      // A watch generation freezes where it is on pause; a turbo one (or a
-      // watch one fast-forwarded by Step) runs on to its end.
-      finishing: !this.running && (this.inFlight.kind === 'turbo' || (this.inFlight.kind === 'watch' && this.inFlight.fast)),
-    });
+    this.post({ type: 'env/state', envId: this.init.envId, ...sessionStatus(this.session), generation: this.safeGeneration() });
   }
 
-  /** Reports a failure; a trap also poisons this worker (the page replaces it). */
-  private fail(during: string, err: unknown): void {
+  /**
+   * Reports a failure (a trap also poisons this worker: the page replaces
+   * it); `endsGeneration`: the generation under way is abandoned.
+   */
+  private fail(during: string, err: unknown, endsGeneration: boolean): void {
     const d = describeFailure(err);
-    this.running = false;
-    this.stepOnce = false;
-    if (d.fatal) {
-      this.poisoned = true;
-      this.pool?.terminate();
-    }
-    this.post({ type: 'env/error', envId: this.init.envId, during, message: d.message, fatal: d.fatal });
-    if (!d.fatal) this.postState();
+    this.dispatch({ type: 'failed', during, message: d.message, fatal: d.fatal, endsGeneration });
   }
 }
 

@@ -8,9 +8,22 @@
 import { isHelperToEnv, type EnvToHelper } from '../../protocol/helper';
 import type { Chunk } from './chunking';
 
+/** What the pool needs of a helper worker (a `Worker`; a fake in the unit tests). */
+export interface HelperWorker {
+  postMessage(msg: EnvToHelper, transfer: Transferable[]): void;
+  terminate(): void;
+  onmessage: ((e: MessageEvent<unknown>) => void) | null;
+  onerror: ((e: ErrorEvent) => void) | null;
+}
+
+/** Starts helper `index` (the module worker `../eval.worker.ts`). */
+function spawnHelper(index: number): HelperWorker {
+  return new Worker(new URL('../eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${index}` });
+}
+
 /** A helper worker and its state. */
 interface HelperSlot {
-  worker: Worker;
+  worker: HelperWorker;
   /** Chunks sent to it and not answered yet (at most PIPELINE_DEPTH). */
   pending: number;
 }
@@ -58,9 +71,10 @@ export class HelperPool {
     taskJson: string,
     creatureJson: string,
     evaluator: string,
+    spawn: (index: number) => HelperWorker = spawnHelper,
   ) {
     for (let i = 0; i < count; i += 1) {
-      const worker = new Worker(new URL('../eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
+      const worker = spawn(i);
       const slot: HelperSlot = { worker, pending: 0 };
       worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
       worker.onerror = (e: ErrorEvent) => {
