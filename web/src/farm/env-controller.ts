@@ -8,7 +8,8 @@
  * are applied).
  */
 import { EnvClient } from '../workers/env-client';
-import type { ChampionReplay, ClipChoice, EnvInit, EnvToMain, ExportFps, OpenedRun } from '../protocol/env';
+import type { ChampionReplay, ClipChoice, EnvInit, EnvToMain, ExportFps, MainToEnv, OpenedRun } from '../protocol/env';
+import { PendingRequests } from '../protocol/rpc';
 import type { ChampionGait } from '../protocol/gait';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
@@ -81,11 +82,6 @@ export type EnvConnect = (init: EnvInit, onMessage: (msg: EnvToMain) => void) =>
 
 const connectWorker: EnvConnect = (init, onMessage) => new EnvClient(init, onMessage);
 
-interface PendingRequest {
-  resolve(answer: TakeHomeAnswer<string | Uint8Array>): void;
-  reject(err: Error): void;
-}
-
 export class EnvController {
   model: EnvModel;
   settings: EnvSettings;
@@ -124,8 +120,8 @@ export class EnvController {
   private client: EnvConnection | null = null;
   private visible = false;
   private activeHelpers = 0;
-  private nextRequest = 1;
-  private readonly pending = new Map<number, PendingRequest>();
+  /** Share, Export and run-file requests awaiting the worker's answer. */
+  private readonly pending = new PendingRequests<TakeHomeAnswer<string | Uint8Array>>();
 
   constructor(
     readonly id: number,
@@ -219,8 +215,7 @@ export class EnvController {
   stop(): void {
     this.client?.terminate();
     this.client = null;
-    for (const p of this.pending.values()) p.reject(new Error('the environment was stopped'));
-    this.pending.clear();
+    this.pending.rejectAll(new Error('the environment was stopped'));
   }
 
   /**
@@ -235,7 +230,7 @@ export class EnvController {
     const texts = this.engineTexts;
     const taskBuiltin = f.builtin && texts.taskJson === f.taskJson ? f.id : '';
     const creatureBuiltin = f.builtin && texts.creatureJson === f.creatureJson ? f.defaults.creature : '';
-    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin })) as Promise<TakeHomeAnswer<string>>;
+    return this.request((requestId) => ({ type: 'env/share', requestId, taskBuiltin, creatureBuiltin }), text);
   }
 
   /**
@@ -245,30 +240,24 @@ export class EnvController {
    */
   exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<TakeHomeAnswer<Uint8Array>> {
     const copy = model?.slice(0);
-    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}), ...(clip ? { clip } : {}) }), copy ? [copy] : []) as Promise<TakeHomeAnswer<Uint8Array>>;
+    const bytes = (a: TakeHomeAnswer<string | Uint8Array>) => (a.value instanceof Uint8Array ? { ...a, value: a.value } : undefined);
+    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}), ...(clip ? { clip } : {}) }), bytes, copy ? [copy] : []);
   }
 
   /** The whole run as `.run.json` text; `generation`: the one it continues from. */
   runFile(): Promise<TakeHomeAnswer<string>> {
-    return this.request((requestId) => ({ type: 'env/run-file', requestId })) as Promise<TakeHomeAnswer<string>>;
+    return this.request((requestId) => ({ type: 'env/run-file', requestId }), text);
   }
 
-  private request(message: (requestId: number) => Parameters<EnvClient['send']>[0], transfer: Transferable[] = []): Promise<TakeHomeAnswer<string | Uint8Array>> {
+  private request<T>(message: (requestId: number) => MainToEnv, pick: (a: TakeHomeAnswer<string | Uint8Array>) => T | undefined, transfer: Transferable[] = []): Promise<T> {
     const client = this.client;
     if (!client) return Promise.reject(new Error('the environment is not running'));
-    const requestId = this.nextRequest++;
-    return new Promise((resolve, reject) => {
-      this.pending.set(requestId, { resolve, reject });
-      client.send(message(requestId), transfer);
-    });
+    return this.pending.request((requestId) => client.send(message(requestId), transfer), pick);
   }
 
   private settle(requestId: number, error: string, answer: TakeHomeAnswer<string | Uint8Array>): void {
-    const p = this.pending.get(requestId);
-    if (!p) return;
-    this.pending.delete(requestId);
-    if (error) p.reject(new Error(error));
-    else p.resolve(answer);
+    if (error) this.pending.reject(requestId, new Error(error));
+    else this.pending.resolve(requestId, answer);
   }
 
   run(): void {
@@ -432,4 +421,9 @@ export class EnvController {
         break;
     }
   }
+}
+
+/** `pick` for the requests answered with text. */
+function text(a: TakeHomeAnswer<string | Uint8Array>): TakeHomeAnswer<string> | undefined {
+  return typeof a.value === 'string' ? { ...a, value: a.value } : undefined;
 }

@@ -7,6 +7,8 @@
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
 import { isRenderToMain, type ForwardedEvent, type MainToRender, type RenderWorldBox, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
+import type { ProbeFromRender } from '../protocol/render-probes';
+import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../farm/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
@@ -39,9 +41,8 @@ export class SceneView {
   private worker: Worker | null = null;
   private local: FarmScene | null = null;
   private stats: SceneStats = EMPTY_SCENE_STATS;
-  private probes = new Map<number, (points: Array<[number, number]>) => void>();
-  private skinProbes = new Map<number, (parts: SkinProbePart[] | null) => void>();
-  private nextProbe = 1;
+  /** Probes awaiting the worker's answer (test build): the answer message itself. */
+  private readonly probes = new PendingRequests<ProbeFromRender>();
   private readonly resizeObserver: ResizeObserver;
   private readonly removers: Array<() => void> = [];
   /** Called when the replay shows another frame (at most ~15 times a second). */
@@ -120,10 +121,7 @@ export class SceneView {
       default:
         // A probe's answer (test build only; production accepts none).
         if (!__TEST_BUILD__) break;
-        if (data.type === 'render/probe-result') this.probes.get(data.id)?.(data.points);
-        else this.skinProbes.get(data.id)?.(data.parts);
-        this.probes.delete(data.id);
-        this.skinProbes.delete(data.id);
+        this.probes.resolve(data.id, data);
     }
   }
 
@@ -226,11 +224,9 @@ export class SceneView {
   skinProbe(): Promise<SkinProbePart[] | null> {
     if (!__TEST_BUILD__) return Promise.resolve(null);
     if (this.local) return Promise.resolve(this.local.skinProbe());
-    const id = this.nextProbe++;
-    return new Promise((resolve) => {
-      this.skinProbes.set(id, resolve);
-      this.post({ type: 'render/skin-probe', id });
-    });
+    // A view disposed meanwhile answers null, as one that shows no model.
+    const parts = (a: ProbeFromRender) => (a.type === 'render/skin-probe-result' ? a.parts : undefined);
+    return this.probes.request((id) => this.post({ type: 'render/skin-probe', id }), parts, { what: 'the skin probe' }).catch(() => null);
   }
 
   setFollow(on: boolean): void {
@@ -257,11 +253,9 @@ export class SceneView {
   probe(n: number): Promise<Array<[number, number]>> {
     if (!__TEST_BUILD__) return Promise.resolve([]);
     if (this.local) return Promise.resolve(this.local.probe(n));
-    const id = this.nextProbe++;
-    return new Promise((resolve) => {
-      this.probes.set(id, resolve);
-      this.post({ type: 'render/probe', id, n });
-    });
+    // A view disposed meanwhile answers no points.
+    const points = (a: ProbeFromRender) => (a.type === 'render/probe-result' ? a.points : undefined);
+    return this.probes.request((id) => this.post({ type: 'render/probe', id, n }), points, { what: 'the probe' }).catch((): Array<[number, number]> => []);
   }
 
   /** The latest statistics (from the worker, a quarter of a second old at most). */
@@ -275,10 +269,7 @@ export class SceneView {
     this.worker?.terminate();
     this.worker = null;
     this.local?.dispose();
-    for (const resolve of this.probes.values()) resolve([]);
-    this.probes.clear();
-    for (const resolve of this.skinProbes.values()) resolve(null);
-    this.skinProbes.clear();
+    this.probes.rejectAll(new Error('the 3D view was disposed'));
     this.canvas.remove();
   }
 }

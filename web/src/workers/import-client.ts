@@ -5,32 +5,28 @@
  * cannot switch importing off.
  */
 import { isImportToMain, type MainToImport } from '../protocol/import';
-
-type Waiter = { resolve: (json: string) => void; reject: (e: Error) => void };
+import { anyAnswer, PendingRequests } from '../protocol/rpc';
 
 export class ImportClient {
   private worker: Worker | null = null;
-  private nextId = 1;
-  private readonly waiting = new Map<number, Waiter>();
+  /** Imports in flight; an answer is `importGltf`'s JSON text. */
+  private readonly pending = new PendingRequests<string>();
 
   constructor(private readonly module: WebAssembly.Module) {}
 
   /** Imports `bytes` with the panel's options; resolves with `importGltf`'s JSON text. */
   run(bytes: ArrayBuffer, optionsJson: string): Promise<string> {
     const worker = this.worker ?? this.start();
-    const id = this.nextId++;
-    return new Promise((resolve, reject) => {
-      this.waiting.set(id, { resolve, reject });
+    return this.pending.request((id) => {
       const msg: MainToImport = { type: 'import/run', id, bytes, optionsJson };
       worker.postMessage(msg, [bytes]);
-    });
+    }, anyAnswer);
   }
 
   terminate(): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the importer was stopped'));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error('the importer was stopped'));
   }
 
   private start(): Worker {
@@ -39,11 +35,9 @@ export class ImportClient {
     worker.onmessage = (event: MessageEvent<unknown>) => {
       const msg = event.data;
       if (!isImportToMain(msg) || msg.type === 'import/ready') return;
-      const waiter = msg.id === null ? undefined : this.waiting.get(msg.id);
-      if (msg.id !== null) this.waiting.delete(msg.id);
-      if (msg.type === 'import/result') waiter?.resolve(msg.json);
+      if (msg.type === 'import/result') this.pending.resolve(msg.id, msg.json);
       else {
-        waiter?.reject(new Error(msg.message));
+        if (msg.id !== null) this.pending.reject(msg.id, new Error(msg.message));
         if (msg.fatal) this.replace();
       }
     };
@@ -59,7 +53,6 @@ export class ImportClient {
   private replace(): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the importer stopped; try again'));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error('the importer stopped; try again'));
   }
 }

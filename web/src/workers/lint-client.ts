@@ -4,14 +4,15 @@
  * the next check, so one bad text cannot switch checking off.
  */
 import { isLintToMain, type MainToLint } from '../protocol/lint';
+import { PendingRequests } from '../protocol/rpc';
 import type { EvaluatorDiagnostic } from '../protocol/views';
 
-type Waiter = { resolve: (d: EvaluatorDiagnostic[] | string[]) => void; reject: (e: Error) => void };
+/** A check's answer: its diagnostics, or the names. */
+type LintAnswer = { diagnostics: EvaluatorDiagnostic[] } | { names: string[] };
 
 export class LintClient {
   private worker: Worker | null = null;
-  private nextId = 1;
-  private readonly waiting = new Map<number, Waiter>();
+  private readonly pending = new PendingRequests<LintAnswer>();
   private functionsResolve: ((f: Array<{ name: string; help: string }>) => void) | null = null;
   /** The language's built-in functions (name, help), once the checker has started. */
   readonly functions: Promise<Array<{ name: string; help: string }>>;
@@ -23,28 +24,23 @@ export class LintClient {
 
   /** Diagnostics of `source` against the task (empty when it is valid). */
   check(source: string, taskJson: string, creatureJson: string): Promise<EvaluatorDiagnostic[]> {
-    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }) as Promise<EvaluatorDiagnostic[]>;
+    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }, (a) => ('diagnostics' in a ? a.diagnostics : undefined));
   }
 
   /** The names an evaluator of this task can read, for autocomplete. */
   names(taskJson: string, creatureJson: string): Promise<string[]> {
-    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }) as Promise<string[]>;
+    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }, (a) => ('names' in a ? a.names : undefined));
   }
 
-  private request(msg: MainToLint): Promise<EvaluatorDiagnostic[] | string[]> {
+  private request<T>(msg: MainToLint, pick: (a: LintAnswer) => T | undefined): Promise<T> {
     const worker = this.worker ?? this.start();
-    const id = this.nextId++;
-    return new Promise((resolve, reject) => {
-      this.waiting.set(id, { resolve, reject });
-      worker.postMessage({ ...msg, id });
-    });
+    return this.pending.request((id) => worker.postMessage({ ...msg, id }), pick, { what: msg.type });
   }
 
   terminate(): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the evaluator checker was stopped'));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error('the evaluator checker was stopped'));
   }
 
   private start(): Worker {
@@ -58,12 +54,10 @@ export class LintClient {
         this.functionsResolve = null;
         return;
       }
-      const waiter = msg.id === null ? undefined : this.waiting.get(msg.id);
-      if (msg.id !== null) this.waiting.delete(msg.id);
-      if (msg.type === 'lint/result') waiter?.resolve(msg.diagnostics);
-      else if (msg.type === 'lint/names-result') waiter?.resolve(msg.names);
+      if (msg.type === 'lint/result') this.pending.resolve(msg.id, { diagnostics: msg.diagnostics });
+      else if (msg.type === 'lint/names-result') this.pending.resolve(msg.id, { names: msg.names });
       else {
-        waiter?.reject(new Error(`${msg.during}: ${msg.message}`));
+        if (msg.id !== null) this.pending.reject(msg.id, new Error(`${msg.during}: ${msg.message}`));
         if (msg.fatal) this.replace();
       }
     };
@@ -78,7 +72,6 @@ export class LintClient {
   private replace(): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the evaluator checker stopped; it restarts on the next check'));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error('the evaluator checker stopped; it restarts on the next check'));
   }
 }

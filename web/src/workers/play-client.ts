@@ -6,48 +6,37 @@
  */
 import type { ClipChoice, ExportFps } from '../protocol/env';
 import { isPlayToMain, type MainToPlay, type PlayToMain, type ShareDescription, type SharedView } from '../protocol/play';
+import { PendingRequests } from '../protocol/rpc';
 
 type Answer = Exclude<PlayToMain, { type: 'play/failed' }>;
-type Waiter = { resolve: (a: Answer) => void; reject: (e: Error) => void };
 type Request = MainToPlay extends infer M ? (M extends { id: number } ? Omit<M, 'id'> : never) : never;
 
 export class PlayClient {
   private worker: Worker | null = null;
-  private nextId = 1;
-  private readonly waiting = new Map<number, Waiter>();
+  private readonly pending = new PendingRequests<Answer>();
 
   constructor(private readonly module: WebAssembly.Module) {}
 
-  async describe(payload: string): Promise<ShareDescription> {
-    const a = await this.request({ type: 'play/describe', payload });
-    if (a.type !== 'play/described') throw new Error('unexpected answer');
-    return a.description;
+  describe(payload: string): Promise<ShareDescription> {
+    return this.request({ type: 'play/describe', payload }, (a) => (a.type === 'play/described' ? a.description : undefined));
   }
 
-  async open(payload: string, taskJson: string, creatureJson: string): Promise<SharedView> {
-    const a = await this.request({ type: 'play/open', payload, taskJson, creatureJson });
-    if (a.type !== 'play/opened') throw new Error('unexpected answer');
-    return a.view;
+  open(payload: string, taskJson: string, creatureJson: string): Promise<SharedView> {
+    return this.request({ type: 'play/open', payload, taskJson, creatureJson }, opened);
   }
 
   /** Opens a fetched run file's champion. */
-  async openRun(text: string): Promise<SharedView> {
-    const a = await this.request({ type: 'play/open-run', text });
-    if (a.type !== 'play/opened') throw new Error('unexpected answer');
-    return a.view;
+  openRun(text: string): Promise<SharedView> {
+    return this.request({ type: 'play/open-run', text }, opened);
   }
 
   /** Opens a fetched genome file on a task's files, replayed on episode `seed`. */
-  async openGenome(genomeJson: string, taskJson: string, creatureJson: string, seed: number): Promise<SharedView> {
-    const a = await this.request({ type: 'play/open-genome', genomeJson, taskJson, creatureJson, seed });
-    if (a.type !== 'play/opened') throw new Error('unexpected answer');
-    return a.view;
+  openGenome(genomeJson: string, taskJson: string, creatureJson: string, seed: number): Promise<SharedView> {
+    return this.request({ type: 'play/open-genome', genomeJson, taskJson, creatureJson, seed }, opened);
   }
 
-  async genomeJson(): Promise<string> {
-    const a = await this.request({ type: 'play/genome' });
-    if (a.type !== 'play/genome') throw new Error('unexpected answer');
-    return a.json;
+  genomeJson(): Promise<string> {
+    return this.request({ type: 'play/genome' }, (a) => (a.type === 'play/genome' ? a.json : undefined));
   }
 
   /**
@@ -55,26 +44,20 @@ export class PlayClient {
    * (transferred) on an imported creature's original rig; `clip` chooses a
    * loop, in place, the name (absent: the whole episode).
    */
-  async exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<{ bytes: Uint8Array; note: string }> {
-    const a = await this.request({ type: 'play/export', fps, ...(model ? { model } : {}), ...(clip ? { clip } : {}) }, model ? [model] : []);
-    if (a.type !== 'play/export') throw new Error('unexpected answer');
-    return { bytes: a.bytes, note: a.note };
+  exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<{ bytes: Uint8Array; note: string }> {
+    const msg: Request = { type: 'play/export', fps, ...(model ? { model } : {}), ...(clip ? { clip } : {}) };
+    return this.request(msg, (a) => (a.type === 'play/export' ? { bytes: a.bytes, note: a.note } : undefined), model ? [model] : []);
   }
 
   terminate(): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the shared creature view was closed'));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error('the shared creature view was closed'));
   }
 
-  private request(msg: Request, transfer: Transferable[] = []): Promise<Answer> {
+  private request<T>(msg: Request, pick: (a: Answer) => T | undefined, transfer: Transferable[] = []): Promise<T> {
     const worker = this.worker ?? this.start();
-    const id = this.nextId++;
-    return new Promise((resolve, reject) => {
-      this.waiting.set(id, { resolve, reject });
-      worker.postMessage({ ...msg, id }, transfer);
-    });
+    return this.pending.request((id) => worker.postMessage({ ...msg, id }, transfer), pick, { what: msg.type });
   }
 
   private start(): Worker {
@@ -83,12 +66,10 @@ export class PlayClient {
     worker.onmessage = (event: MessageEvent<unknown>) => {
       const msg = event.data;
       if (!isPlayToMain(msg)) return;
-      const waiter = this.waiting.get(msg.id);
-      this.waiting.delete(msg.id);
       if (msg.type === 'play/failed') {
-        waiter?.reject(new Error(msg.message));
+        this.pending.reject(msg.id, new Error(msg.message));
         if (msg.fatal) this.replace('the worker stopped');
-      } else waiter?.resolve(msg);
+      } else this.pending.resolve(msg.id, msg);
     };
     worker.onerror = (event: ErrorEvent) => {
       event.preventDefault();
@@ -101,7 +82,11 @@ export class PlayClient {
   private replace(why: string): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error(why));
-    this.waiting.clear();
+    this.pending.rejectAll(new Error(why));
   }
+}
+
+/** The view of a shared creature, from an `open…` request's answer. */
+function opened(a: Answer): SharedView | undefined {
+  return a.type === 'play/opened' ? a.view : undefined;
 }
