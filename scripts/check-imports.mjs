@@ -9,6 +9,9 @@
 //   file that defines the item, so a folder's `mod.rs` front door is not a
 //   circle with the files behind it; a crate's root file (`lib.rs`, `main.rs`,
 //   `bin/*.rs`) counts for circles between files, not between folders);
+// - in `web/src`, imports only go down the folder order of WEB_LAYERS (the
+//   page below nothing, the geometry of creatures below the farm, the 3D
+//   view and the play page), and every folder has its place in it;
 // - no source file over MAX_LINES lines unless ALLOWED_LONG_FILES says why;
 // - no path to a folder outside the checkout (the sibling `shared`, where the example
 //   models once were) in code, tests, scripts or package.json: a clone of
@@ -46,6 +49,27 @@ export const ALLOWED_LONG_FILES = new Map([
     'advance is the NEAT generation (speciate, stagnation, shares, reproduction) in the order the paper gives it; its tests are in population_tests.rs',
   ],
 ]);
+
+/**
+ * The folders of web/src from the bottom up: a file may import files of its
+ * own folder and of folders in lower layers only (not of its layer's other
+ * folders, nor higher). `.` is web/src itself (the entry point).
+ */
+export const WEB_LAYERS = [
+  // Message shapes and guards shared by the page and the workers.
+  ['protocol'],
+  // What a creature is (part shapes, layout, replay, world, task files), the NEAT views, share links, DOM widgets.
+  ['creature', 'neat', 'share', 'ui'],
+  // The workers' common pieces and clients.
+  ['workers'],
+  // The environment worker; the 3D view.
+  ['workers/env', 'scene'],
+  // The farm's page model, the play page, the XOR page.
+  ['farm', 'play', 'xor'],
+  // The farm page's panels.
+  ['farm/page'],
+  ['.'],
+];
 
 /** Folders of web/src that are generated, not written (wasm-bindgen's output). */
 const WEB_GENERATED = ['wasm/pkg'];
@@ -509,6 +533,32 @@ export function outsidePaths(root) {
   return out.sort();
 }
 
+/**
+ * Imports against the folder order (`layers`, folders relative to `srcDir`
+ * from the bottom up): one line for each import from a folder to one not
+ * below it, and one for each folder that has no layer.
+ */
+export function layerFindings(graph, srcDir, layers = WEB_LAYERS) {
+  const layerOf = new Map(layers.flatMap((folders, i) => folders.map((f) => [f, i])));
+  const folder = (file) => posix(relative(srcDir, dirname(file))) || '.';
+  const out = [];
+  const unplaced = new Set();
+  for (const [from, targets] of [...graph].sort(([a], [b]) => a.localeCompare(b))) {
+    const a = folder(from);
+    if (!layerOf.has(a)) unplaced.add(a);
+    for (const to of [...targets].sort()) {
+      const b = folder(to);
+      if (a === b || !layerOf.has(a) || !layerOf.has(b)) continue;
+      if (layerOf.get(b) >= layerOf.get(a)) {
+        const why = layerOf.get(b) === layerOf.get(a) ? 'beside it' : 'above it';
+        out.push(`${from} imports ${to}: ${b} is ${why} in the folder order (WEB_LAYERS in scripts/check-imports.mjs)`);
+      }
+    }
+  }
+  for (const f of [...unplaced].sort()) out.push(`folder ${f} has no place in the folder order (add it to WEB_LAYERS in scripts/check-imports.mjs)`);
+  return out;
+}
+
 /** Checks the `web` and/or `rust` trees under `root`; returns the findings as lines (empty: clean). */
 export function check(root, trees = ['web', 'rust']) {
   const problems = [];
@@ -518,7 +568,11 @@ export function check(root, trees = ['web', 'rust']) {
     for (const c of findCycles(folders)) problems.push(`${label}: import circle between folders: ${c.join(' → ')}`);
     for (const { file, lines } of longFiles(files, root)) problems.push(`${label}: ${file} has ${lines} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`);
   };
-  if (trees.includes('web')) report('web', tsGraph(join(root, 'web', 'src'), root));
+  if (trees.includes('web')) {
+    const web = tsGraph(join(root, 'web', 'src'), root);
+    report('web', web);
+    for (const line of layerFindings(web.graph, 'web/src')) problems.push(`web: ${line}`);
+  }
   if (trees.includes('rust')) report('rust', rustGraph(join(root, 'rust'), root));
   for (const at of outsidePaths(root)) problems.push(`${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`);
   return problems;
@@ -538,7 +592,7 @@ function main(argv) {
   const chosen = trees.length > 0 ? trees : ['web', 'rust'];
   const problems = check(root, chosen);
   for (const p of problems) console.log(p);
-  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, no file over ${MAX_LINES} lines unexplained, no path outside the checkout` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
+  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, web/src in its folder order, no file over ${MAX_LINES} lines unexplained, no path outside the checkout` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
   return problems.length === 0 ? 0 : 1;
 }
 

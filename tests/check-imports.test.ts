@@ -26,9 +26,9 @@ afterEach(() => {
 describe('the import check on TypeScript', () => {
   it('passes a clean tree, whatever comments and non-relative imports say', () => {
     const root = tree({
-      'web/src/main.ts': "import { a } from './lib/a';\nimport 'three';\nexport * from './lib/b';\n",
-      'web/src/lib/a.ts': "/**\n * import { main } from '../main';\n */\nimport type { B } from './b';\nexport const a: B = 1;\n",
-      'web/src/lib/b.ts': 'export type B = number;\n',
+      'web/src/main.ts': "import { a } from './ui/a';\nimport 'three';\nexport * from './ui/b';\n",
+      'web/src/ui/a.ts': "/**\n * import { main } from '../main';\n */\nimport type { B } from './b';\nexport const a: B = 1;\n",
+      'web/src/ui/b.ts': 'export type B = number;\n',
       // Generated code is not ours to arrange.
       'web/src/wasm/pkg/x.ts': "import '../../main';\n",
     });
@@ -51,7 +51,28 @@ describe('the import check on TypeScript', () => {
       'web/src/ui/chart.ts': "import { colour } from '../farm/colour';\nexport const chart = colour;\n",
       'web/src/farm/colour.ts': 'export const colour = 2;\n',
     });
-    expect(run(root, ['web'])).toEqual(['web: import circle between folders: web/src/farm → web/src/ui → web/src/farm']);
+    expect(run(root, ['web'])).toEqual([
+      'web: import circle between folders: web/src/farm → web/src/ui → web/src/farm',
+      // The edge against the folder order is named too.
+      'web: web/src/ui/chart.ts imports web/src/farm/colour.ts: farm is above it in the folder order (WEB_LAYERS in scripts/check-imports.mjs)',
+    ]);
+  });
+
+  it('refuses an import up or across the folder order, and a folder with no place in it', () => {
+    const root = tree({
+      // The 3D view reaching into the farm's page model (it must use creature/).
+      'web/src/scene/farm-scene.ts': "import { farmGrid } from '../farm/farm-layout';\nimport { POSE_FLOATS } from '../creature/farm-layout';\nexport const s = farmGrid + POSE_FLOATS;\n",
+      'web/src/farm/farm-layout.ts': "import { POSE_FLOATS } from '../creature/farm-layout';\nexport const farmGrid = POSE_FLOATS;\n",
+      'web/src/creature/farm-layout.ts': 'export const POSE_FLOATS = 7;\n',
+      // play and farm are one layer: neither may import the other.
+      'web/src/play/play-page.ts': "import { farmGrid } from '../farm/farm-layout';\nexport const p = farmGrid;\n",
+      'web/src/gadgets/x.ts': "import { POSE_FLOATS } from '../creature/farm-layout';\nexport const x = POSE_FLOATS;\n",
+    });
+    expect(run(root, ['web'])).toEqual([
+      'web: web/src/play/play-page.ts imports web/src/farm/farm-layout.ts: farm is beside it in the folder order (WEB_LAYERS in scripts/check-imports.mjs)',
+      'web: web/src/scene/farm-scene.ts imports web/src/farm/farm-layout.ts: farm is above it in the folder order (WEB_LAYERS in scripts/check-imports.mjs)',
+      'web: folder gadgets has no place in the folder order (add it to WEB_LAYERS in scripts/check-imports.mjs)',
+    ]);
   });
 
   it('names a long file unless the allow-list explains it', () => {
@@ -143,7 +164,9 @@ describe('paths outside the checkout', () => {
       'rust/x/src/lib.rs': `const M: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../${sib}/models");\n`,
       'package.json': `{ "scripts": { "bench": "node x.mjs ../${sib}/models" } }\n`,
     });
-    expect(run(root, ['web']).map((p) => p.split(':').slice(0, 2).join(':'))).toEqual([
+    // (The fixture's own folder has no place in the folder order: that finding is not this test's.)
+    const outside = run(root, ['web']).filter((p) => !p.startsWith('web: folder shared'));
+    expect(outside.map((p) => p.split(':').slice(0, 2).join(':'))).toEqual([
       'package.json:1',
       'rust/x/src/lib.rs:1',
       'scripts/bench.mjs:2',
@@ -153,7 +176,7 @@ describe('paths outside the checkout', () => {
 });
 
 describe('this repository', () => {
-  it('has a web tree without circles or unexplained long files', () => {
+  it('has a web tree without circles or unexplained long files, in its folder order', () => {
     expect(run(resolve(__dirname, '..'), ['web'])).toEqual([]);
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { creatureRadius, farmGrid } from '../web/src/farm/farm-layout';
+import { creatureRadius, farmGrid } from '../web/src/creature/farm-layout';
 
 describe('farm layout', () => {
   it('puts every creature on its own cell, centred on the origin', () => {

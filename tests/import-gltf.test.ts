@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readModel } from '../scripts/lib/models.mjs';
 import init, { importGltf } from '../web/src/wasm/pkg/creature_farm.js';
-import { creatureNameFor, parseImportResult, templateTaskFiles } from '../web/src/farm/imported-creature';
+import { creatureNameFor, parseImportResult, templateTaskFiles } from '../web/src/creature/imported-creature';
 
 const model = readModel;
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { boundingRadius, geometryKey, groupByGeometry, parsePartShapes } from '../web/src/farm/part-shapes';
+import { boundingRadius, geometryKey, groupByGeometry, parsePartShapes } from '../web/src/creature/part-shapes';
 
 const QUAD = JSON.stringify([
   { name: 'body', type: 'sphere', radius: 0.15, colour: '#8c9bab' },

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { frameAtSeconds, replayFrameAt } from '../web/src/farm/replay';
+import { frameAtSeconds, replayFrameAt } from '../web/src/creature/replay';
 
 describe('champion replay timing', () => {
   it('plays at real time, holds the last frame, then loops', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { championFileStem, championOfGeneration, evolveFromHash, isPayloadText, MAX_HOLD_SECONDS, MAX_PAYLOAD_CHARS, pageAddress, parsePlayHash, shareUrl } from '../web/src/share/share-url';
-import { EPISODE_SECONDS_RANGE } from '../web/src/farm/task-file';
+import { EPISODE_SECONDS_RANGE } from '../web/src/creature/task-file';
 import { parseFarmUrl } from '../web/src/farm/url-options';
 
 describe('share links', () => {

@@ -15,7 +15,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readModel } from '../scripts/lib/models.mjs';
 import init, { importGltf } from '../web/src/wasm/pkg/creature_farm.js';
-import { creatureNameFor, parseImportResult, type ImportedCreature } from '../web/src/farm/imported-creature';
+import { creatureNameFor, parseImportResult, type ImportedCreature } from '../web/src/creature/imported-creature';
 import { readSkinSource } from '../web/src/farm/skin-binding';
 import type { SkinProbePart } from '../web/src/protocol/render';
 import { SkinnedCreatures } from '../web/src/scene/skinned-creatures';

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { clampTaskOverrides, readTaskDefaults, taskTextWithOverrides } from '../web/src/farm/task-file';
-import { CREATURE_TASK_IDS, TASKS, tasksOfCreature } from '../web/src/farm/tasks';
+import { clampTaskOverrides, readTaskDefaults, taskTextWithOverrides } from '../web/src/creature/task-file';
+import { CREATURE_TASK_IDS, TASKS, tasksOfCreature } from '../web/src/creature/tasks';
 
 const read = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}`, import.meta.url), 'utf8');
 

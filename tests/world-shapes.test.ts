@@ -1,7 +1,7 @@
-// The task world's static boxes as the 3D view reads them (farm/world-shapes.ts):
+// The task world's static boxes as the 3D view reads them (creature/world-shapes.ts):
 // the ground is left to the view, every field is checked, the count bounded.
 import { describe, expect, it } from 'vitest';
-import { parseWorldShapes } from '../web/src/farm/world-shapes';
+import { parseWorldShapes } from '../web/src/creature/world-shapes';
 import { MAX_WORLD_BOXES } from '../web/src/protocol/render';
 
 const ground = { label: 'ground', position: [0, -0.05, 0], rotation: [0, 0, 0, 1], size: [400, 0.1, 400], ground: true };

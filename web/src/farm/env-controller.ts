@@ -14,12 +14,12 @@ import type { ChampionGait } from '../protocol/gait';
 import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
-import { parsePartShapes, type PartShape } from './part-shapes';
-import { parseWorldShapes, type WorldBox } from './world-shapes';
+import { parsePartShapes, type PartShape } from '../creature/part-shapes';
+import { parseWorldShapes, type WorldBox } from '../creature/world-shapes';
 import { openedRunSettings } from './run-files';
 import { newRunId } from './saved-runs';
-import { taskTextWithOverrides, type TaskOverrides } from './task-file';
-import type { LoadedTaskFiles } from './tasks';
+import { taskTextWithOverrides, type TaskOverrides } from '../creature/task-file';
+import type { LoadedTaskFiles } from '../creature/tasks';
 
 /** What changed, so the page redraws only that. */
 export type EnvEvent =

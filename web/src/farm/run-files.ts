@@ -8,7 +8,7 @@
  */
 import { MAX_RUN_FILE_CHARS, type OpenedRun } from '../protocol/env';
 import { taskNeatDefaults } from './neat-params';
-import { clampTaskOverrides, readTaskDefaults, type TaskOverrides } from './task-file';
+import { clampTaskOverrides, readTaskDefaults, type TaskOverrides } from '../creature/task-file';
 
 /** What a dropped or picked file is, by its name. */
 export type DroppedKind = 'run' | 'genome' | 'other';

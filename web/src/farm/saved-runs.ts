@@ -14,7 +14,7 @@ import { isCount, isInt, isObject, isText } from '../protocol/checks';
 import { isGenerationReport, isSpeciesSizes, MAX_CHECKPOINT_BYTES } from '../protocol/env';
 import { isFitnessHistory, isSpeedMode, MAX_EVALUATOR_CHARS, MAX_FILE_CHARS, type SpeedMode } from '../protocol/views';
 import type { RunHistory } from './env-model';
-import type { TaskOverrides } from './task-file';
+import type { TaskOverrides } from '../creature/task-file';
 
 /** Layout version of a saved record; records of another version are not offered. */
 export const SAVED_RUN_VERSION = 1;

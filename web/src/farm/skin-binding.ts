@@ -8,7 +8,7 @@
  * no three.js.
  */
 import { isSkinBinding, MAX_BONE_NODE, MAX_MERGED_BONES, type SkinBinding, type SkinBone } from '../protocol/render';
-import { MAX_PARTS } from './part-shapes';
+import { MAX_PARTS } from '../creature/part-shapes';
 
 /** The model an imported creature names, and how its skeleton follows the bodies. */
 export interface SkinSource {

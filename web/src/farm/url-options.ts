@@ -20,8 +20,8 @@
  */
 import { MAX_HELPERS, type SpeedMode } from '../protocol/views';
 import { isPayloadText } from '../share/share-url';
-import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from './task-file';
-import { isCreatureTaskId, type CreatureTaskId } from './tasks';
+import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../creature/task-file';
+import { isCreatureTaskId, type CreatureTaskId } from '../creature/tasks';
 
 /** Most environments the page opens from a link. */
 export const MAX_URL_ENVS = 4;

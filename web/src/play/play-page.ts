@@ -34,10 +34,10 @@ import { downloadFile } from '../ui/download';
 import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
 import { compiledModule } from '../workers/wasm-module';
-import { parsePartShapes } from '../farm/part-shapes';
-import { parseWorldShapes } from '../farm/world-shapes';
-import { frameAtSeconds } from '../farm/replay';
-import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../farm/tasks';
+import { parsePartShapes } from '../creature/part-shapes';
+import { parseWorldShapes } from '../creature/world-shapes';
+import { frameAtSeconds } from '../creature/replay';
+import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../creature/tasks';
 import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayProgress, type PlayState } from './play-hooks';
 

@@ -167,9 +167,9 @@ export type MainToEnv =
 /** What the environment reports once its population exists. */
 export interface EnvInfo {
   populationSize: number;
-  /** `partShapesJson()` as given, read on the main thread by `farm/part-shapes.ts`. */
+  /** `partShapesJson()` as given, read on the main thread by `creature/part-shapes.ts`. */
   partShapesJson: string;
-  /** `worldShapesJson()` as given (the task world's static boxes), read by `farm/world-shapes.ts`. */
+  /** `worldShapesJson()` as given (the task world's static boxes), read by `creature/world-shapes.ts`. */
   worldShapesJson: string;
   /** Physics step in seconds (replays and watch mode run at this rate). */
   dtSeconds: number;

@@ -55,7 +55,7 @@ export interface SharedView {
   hasStoredFitness: boolean;
   evaluatorEdited: boolean;
   partShapesJson: string;
-  /** The task world's static boxes (`worldShapesJson()`), read by `farm/world-shapes.ts`. */
+  /** The task world's static boxes (`worldShapesJson()`), read by `creature/world-shapes.ts`. */
   worldShapesJson: string;
   dtSeconds: number;
   replay: ChampionReplay;

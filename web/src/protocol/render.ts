@@ -99,7 +99,7 @@ export interface ForwardedEvent {
   altKey: boolean;
 }
 
-/** One creature part as the renderer draws it (see farm/part-shapes.ts). */
+/** One creature part as the renderer draws it (see creature/part-shapes.ts). */
 export type RenderPart =
   | { name: string; colour: string; kind: 'box'; size: [number, number, number] }
   | { name: string; colour: string; kind: 'capsule'; radius: number; length: number }
@@ -108,7 +108,7 @@ export type RenderPart =
 /** Most world boxes a view draws (a staircase of 64 steps is 64; a stranger's task may ask for more). */
 export const MAX_WORLD_BOXES = 512;
 
-/** One static box of the task's world (see farm/world-shapes.ts): centre (m), unit quaternion [x, y, z, w], full edge lengths (m). */
+/** One static box of the task's world (see creature/world-shapes.ts): centre (m), unit quaternion [x, y, z, w], full edge lengths (m). */
 export interface RenderWorldBox {
   label: string;
   position: [number, number, number];

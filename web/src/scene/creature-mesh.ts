@@ -9,8 +9,8 @@
  */
 import * as THREE from 'three';
 import { mixRgb, parseHexColour, speciesRgb } from '../ui/colours';
-import { POSE_FLOATS } from '../farm/farm-layout';
-import { groupByGeometry, type PartShape } from '../farm/part-shapes';
+import { POSE_FLOATS } from '../creature/farm-layout';
+import { groupByGeometry, type PartShape } from '../creature/part-shapes';
 
 /** Segments of curved parts: enough to read as round, few enough for software GL. */
 const CAPSULE_CAP_SEGMENTS = 4;

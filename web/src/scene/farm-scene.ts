@@ -22,9 +22,9 @@
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../farm/farm-layout';
-import { boundingRadius, type PartShape } from '../farm/part-shapes';
-import { replayFrameAt } from '../farm/replay';
+import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../creature/farm-layout';
+import { boundingRadius, type PartShape } from '../creature/part-shapes';
+import { replayFrameAt } from '../creature/replay';
 import type { RenderWorldBox, SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';

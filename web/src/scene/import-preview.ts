@@ -10,7 +10,7 @@
  */
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import type { ImportedCreature } from '../farm/imported-creature';
+import type { ImportedCreature } from '../creature/imported-creature';
 import { geometryFor } from './creature-mesh';
 
 /** How see-through the bodies are over the mesh (0–1). */

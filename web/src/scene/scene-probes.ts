@@ -7,7 +7,7 @@
  * back.
  */
 import * as THREE from 'three';
-import { POSE_FLOATS } from '../farm/farm-layout';
+import { POSE_FLOATS } from '../creature/farm-layout';
 import type { SkinProbePart } from '../protocol/render';
 
 /** A probe vertex must be moved by its bone with at least this weight (0–1). */

@@ -10,7 +10,7 @@ import { isRenderToMain, type ForwardedEvent, type MainToRender, type RenderWorl
 import type { ProbeFromRender } from '../protocol/render-probes';
 import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
-import type { PartShape } from '../farm/part-shapes';
+import type { PartShape } from '../creature/part-shapes';
 import type { FarmScene, ReplayData } from './farm-scene';
 
 /** The statistics before the view reports any. */

@@ -23,7 +23,7 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { clone as cloneSkinned } from 'three/examples/jsm/utils/SkeletonUtils.js';
-import { POSE_FLOATS } from '../farm/farm-layout';
+import { POSE_FLOATS } from '../creature/farm-layout';
 import type { SkinBinding, SkinProbePart } from '../protocol/render';
 import { findProbeVertices, probeSkin, type ProbeVertex } from './scene-probes';
 

@@ -34,7 +34,7 @@ export function evolveFromHash(task: string, payload: string): string {
 
 /**
  * Latest `t=` accepted (s): the longest episode a task file may ask for
- * (`EPISODE_SECONDS_RANGE.max` in farm/task-file.ts; not imported, so this
+ * (`EPISODE_SECONDS_RANGE.max` in creature/task-file.ts; not imported, so this
  * pure module stays out of the farm's folder). Past the episode itself is
  * said once the replay is known.
  */

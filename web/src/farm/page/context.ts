@@ -12,7 +12,7 @@ import type { LintClient } from '../../workers/lint-client';
 import type { EnvController, EnvEvent } from '../env-controller';
 import type { ModelStore } from '../model-store';
 import type { SavedRun } from '../saved-runs';
-import type { CreatureTaskId, LoadedTaskFiles } from '../tasks';
+import type { CreatureTaskId, LoadedTaskFiles } from '../../creature/tasks';
 import type { FarmUrlOptions } from '../url-options';
 import type { DrawScheduler } from './draw-scheduler';
 import type { Signal } from './signal';

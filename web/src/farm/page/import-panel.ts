@@ -20,7 +20,7 @@ import { ImportPreview } from '../../scene/import-preview';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { ImportClient } from '../../workers/import-client';
-import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature, type TaskTemplateFile } from '../imported-creature';
+import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature, type TaskTemplateFile } from '../../creature/imported-creature';
 import { readSkinSource } from '../skin-binding';
 import { setText, type FarmContext } from './context';
 

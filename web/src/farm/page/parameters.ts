@@ -10,7 +10,7 @@ import { MAX_HELPERS } from '../../protocol/views';
 import { h } from '../../ui/dom';
 import type { EnvController } from '../env-controller';
 import { clampNeatValue, NEAT_PARAMS } from '../neat-params';
-import { clampTaskOverrides, EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../task-file';
+import { clampTaskOverrides, EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../../creature/task-file';
 import type { FarmContext } from './context';
 
 /** Debounce of NEAT slider changes before they are sent (ms). */

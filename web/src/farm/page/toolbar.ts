@@ -7,7 +7,7 @@
  */
 import { h } from '../../ui/dom';
 import type { EnvStatus } from '../env-model';
-import { isCreatureTaskId, TASK_GROUP_TITLES, TASKS, type TaskGroup } from '../tasks';
+import { isCreatureTaskId, TASK_GROUP_TITLES, TASKS, type TaskGroup } from '../../creature/tasks';
 import { setText, type FarmContext } from './context';
 
 const STATUS_TEXT: Record<EnvStatus, string> = {
