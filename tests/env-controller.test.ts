@@ -56,8 +56,8 @@ describe('the environment controller', () => {
     expect(env.model.status).toBe('loading');
     reply(ready());
     expect(events).toEqual(['status', 'ready']);
-    expect(env.shapes).toEqual([{ name: 'body', colour: '#8c9bab', kind: 'sphere', radius: 0.15 }]);
-    expect(env.world).toEqual([]);
+    expect(env.snapshot.shapes).toEqual([{ name: 'body', colour: '#8c9bab', kind: 'sphere', radius: 0.15 }]);
+    expect(env.snapshot.world).toEqual([]);
     // Shown: the worker is told so once it is ready.
     expect(sent).toEqual([{ type: 'env/view', visible: true }]);
   });
@@ -75,7 +75,7 @@ describe('the environment controller', () => {
     reply({ type: 'env/state', envId: 3, running: true, mode: 'watch', generation: 0, finishing: false });
     expect(env.model.status).toBe('running');
     reply({ type: 'env/poses', envId: 3, poses: new Float32Array(7) });
-    expect(env.posesReceived).toBe(1);
+    expect(env.snapshot.posesReceived).toBe(1);
     expect(events.slice(-2)).toEqual(['status', 'poses']);
   });
 
@@ -128,5 +128,43 @@ describe('the environment controller', () => {
     // Not running any more: commands go nowhere, and an evaluator waits for the next start.
     env.applyEvaluator('later');
     expect(env.model.evaluatorDraft).toBe('later');
+  });
+
+  it('changes its settings only by command, for the next start, clamped to their ranges', () => {
+    const { env, inits } = makeController();
+    const before = env.settings;
+    env.setSeed(-5);
+    env.setTaskOverrides({ population: 100_000, episodeSeconds: 7 });
+    env.setHelpers(2.6);
+    // A new settings object each time: a holder of the old one sees no change.
+    expect(before.seed).toBe(7);
+    expect(env.settings.seed).toBe(0);
+    expect(env.settings.task.population).toBeLessThan(100_000);
+    expect(env.settings.task.episodeSeconds).toBe(7);
+    expect(env.settings.helpers).toBe(3);
+    env.setSeed(2 ** 40);
+    expect(env.settings.seed).toBe(0xffff_ffff);
+    env.useSettings({ ...env.settings, seed: 11 });
+    env.start(false);
+    expect(inits[0]).toMatchObject({ seed: 11, helpers: 3 });
+  });
+
+  it('hands the latest poses over once, and starts every run with an empty snapshot', () => {
+    const { env, reply } = makeController();
+    env.start(false);
+    reply(ready());
+    const poses = new Float32Array(7);
+    reply({ type: 'env/poses', envId: 3, poses });
+    reply({ type: 'env/neat-result', envId: 3, error: '', fromGeneration: 2 });
+    const shown = env.snapshot;
+    expect(env.takePoses()).toBe(poses);
+    expect(env.takePoses()).toBeNull();
+    // A snapshot already read does not change under its reader.
+    expect(shown.poses).toBe(poses);
+    expect(env.snapshot.neatStatus).toEqual({ error: '', fromGeneration: 2 });
+    const runId = env.snapshot.runId;
+    env.start(false);
+    expect(env.snapshot).toMatchObject({ shapes: null, poses: null, posesReceived: 0, neatStatus: null, replay: null });
+    expect(env.snapshot.runId).not.toBe(runId);
   });
 });

@@ -11,14 +11,14 @@ import { EnvClient } from '../workers/env-client';
 import type { ChampionReplay, ClipChoice, EnvInit, EnvToMain, ExportFps, MainToEnv, OpenedRun } from '../protocol/env';
 import { PendingRequests } from '../protocol/rpc';
 import type { ChampionGait } from '../protocol/gait';
-import type { EvaluatorDiagnostic, NetworkView, SpeedMode } from '../protocol/views';
+import { MAX_HELPERS, type EvaluatorDiagnostic, type NetworkView, type SpeedMode } from '../protocol/views';
 import { EnvModel, type RunHistory } from './env-model';
 import { neatOverridesJson, taskNeatDefaults } from './neat-params';
 import { parsePartShapes, type PartShape } from '../creature/part-shapes';
 import { parseWorldShapes, type WorldBox } from '../creature/world-shapes';
 import { openedRunSettings } from './run-files';
 import { newRunId } from './saved-runs';
-import { taskTextWithOverrides, type TaskOverrides } from '../creature/task-file';
+import { clampTaskOverrides, taskTextWithOverrides, type TaskOverrides } from '../creature/task-file';
 import type { LoadedTaskFiles } from '../creature/tasks';
 
 /** What changed, so the page redraws only that. */
@@ -39,21 +39,63 @@ export type EnvEvent =
   /** An opened run file's own settings replaced the page's (the panels show them). */
   | 'opened';
 
-/** Settings an environment is (re)started with. */
+/** Settings an environment is (re)started with (replaced whole, never changed in place). */
 export interface EnvSettings {
-  files: LoadedTaskFiles;
-  seed: number;
-  task: TaskOverrides;
-  neat: Record<string, number>;
-  evaluator: string;
-  helpers: number;
-  mode: SpeedMode;
+  readonly files: Readonly<LoadedTaskFiles>;
+  readonly seed: number;
+  readonly task: Readonly<TaskOverrides>;
+  readonly neat: Readonly<Record<string, number>>;
+  readonly evaluator: string;
+  readonly helpers: number;
+  readonly mode: SpeedMode;
   /** *Evolve from this*: a share-link payload seeding the first population ('' for none). */
-  fromLink: string;
+  readonly fromLink: string;
   /** *Resume run*: a saved run to continue instead of starting from the seed (null for none). */
-  resume: ResumeFrom | null;
+  readonly resume: ResumeFrom | null;
   /** *Open run*: a `.run.json` text to continue from its last generation (null for none). */
-  runFile: string | null;
+  readonly runFile: string | null;
+}
+
+/** What the environment last received to show, as the panels read it (`EnvController.snapshot`). */
+export interface EnvSnapshot {
+  readonly shapes: readonly PartShape[] | null;
+  /** The task world's static boxes (steps, slopes) for the 3D view; [] for flat ground. */
+  readonly world: readonly WorldBox[];
+  /** Latest farm poses (watch mode), until the 3D view takes them (`takePoses`). */
+  readonly poses: Float32Array | null;
+  readonly posesReceived: number;
+  /** The watch generation's species per creature, and its creature count. */
+  readonly watchSpecies: Uint32Array;
+  readonly watchCreatures: number;
+  /**
+   * The generation awaiting evaluation at rest, as the worker sent it after
+   * starting (shown before Start and after Reset); the page copies its poses
+   * to the 3D view, so this stays whole.
+   */
+  readonly initial: { readonly generation: number; readonly species: Uint32Array; readonly poses: Float32Array } | null;
+  readonly replay: ChampionReplay | null;
+  readonly network: NetworkView | null;
+  /** The last finished generation's champion's gait (null before the first, or when it could not be measured). */
+  readonly gait: ChampionGait | null;
+  /**
+   * The run's id in the saved runs: new for every start from the seed, the
+   * saved one's when resumed, so its saves overwrite the same record.
+   */
+  readonly runId: string;
+  /**
+   * What an opened run file holds (its texts, evaluator, settings), once
+   * the worker has read it; null for other runs.
+   */
+  readonly opened: OpenedRun | null;
+  /** The last checkpoint (awaiting `generation`); `error` when the worker could not write it. */
+  readonly checkpoint: { readonly generation: number; readonly bytes: Uint8Array; readonly error: string } | null;
+  /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
+  readonly neatStatus: { readonly error: string; readonly fromGeneration: number } | null;
+}
+
+/** A snapshot before the worker said anything. */
+function emptySnapshot(runId: string): EnvSnapshot {
+  return { shapes: null, world: [], poses: null, posesReceived: 0, watchSpecies: new Uint32Array(0), watchCreatures: 0, initial: null, replay: null, network: null, gait: null, runId, opened: null, checkpoint: null, neatStatus: null };
 }
 
 /** A saved run to continue: its checkpoint, the texts it ran on, its charts' history. */
@@ -82,41 +124,15 @@ export type EnvConnect = (init: EnvInit, onMessage: (msg: EnvToMain) => void) =>
 
 const connectWorker: EnvConnect = (init, onMessage) => new EnvClient(init, onMessage);
 
+/**
+ * The page's environment: its state is read through `settings`, `model` and
+ * `snapshot` (read-only) and changed only by its commands and its worker's
+ * messages, which notify the page (`notify`) of what changed.
+ */
 export class EnvController {
-  model: EnvModel;
-  settings: EnvSettings;
-  shapes: PartShape[] | null = null;
-  /** The task world's static boxes (steps, slopes) for the 3D view; [] for flat ground. */
-  world: WorldBox[] = [];
-  /** Latest farm poses (watch mode) and the generation's species per creature. */
-  poses: Float32Array | null = null;
-  posesReceived = 0;
-  watchSpecies: Uint32Array = new Uint32Array(0);
-  watchCreatures = 0;
-  /**
-   * The generation awaiting evaluation at rest, as the worker sent it after
-   * starting (shown before Start and after Reset); the page copies its poses
-   * to the 3D view, so this stays whole.
-   */
-  initial: { generation: number; species: Uint32Array; poses: Float32Array } | null = null;
-  replay: ChampionReplay | null = null;
-  network: NetworkView | null = null;
-  /** The last finished generation's champion's gait (null before the first, or when it could not be measured). */
-  gait: ChampionGait | null = null;
-  /**
-   * The run's id in the saved runs: new for every start from the seed, the
-   * saved one's when resumed, so its saves overwrite the same record.
-   */
-  runId = '';
-  /**
-   * What an opened run file holds (its texts, evaluator, settings), once
-   * the worker has read it; null for other runs.
-   */
-  opened: OpenedRun | null = null;
-  /** The last checkpoint (awaiting `generation`); `error` when the worker could not write it. */
-  checkpoint: { generation: number; bytes: Uint8Array; error: string } | null = null;
-  /** The last NEAT answer: '' accepted, else the engine's message; and from which generation. */
-  neatStatus: { error: string; fromGeneration: number } | null = null;
+  private current: EnvSettings;
+  private state: EnvModel;
+  private view: EnvSnapshot = emptySnapshot('');
   private client: EnvConnection | null = null;
   private visible = false;
   private activeHelpers = 0;
@@ -130,8 +146,61 @@ export class EnvController {
     private readonly notify: (env: EnvController, what: EnvEvent) => void,
     private readonly connect: EnvConnect = connectWorker,
   ) {
-    this.settings = settings;
-    this.model = this.newModel();
+    this.current = settings;
+    this.state = this.newModel();
+  }
+
+  /** The settings of the next start (and, until then, of the run under way). */
+  get settings(): EnvSettings {
+    return this.current;
+  }
+
+  /** The run as the panels show it (status, history, evaluator, error). */
+  get model(): Readonly<EnvModel> {
+    return this.state;
+  }
+
+  /** What the worker last sent to show. */
+  get snapshot(): EnvSnapshot {
+    return this.view;
+  }
+
+  private show(changes: Partial<EnvSnapshot>): void {
+    this.view = { ...this.view, ...changes };
+  }
+
+  // ------------------------------------------------------------ settings (applied on the next start)
+
+  /** The settings of the next start, whole (a new task, a resumed or opened run, Reset). */
+  useSettings(settings: EnvSettings): void {
+    this.current = settings;
+  }
+
+  /** The population's seed for the next start (0 to 2^32 − 1). */
+  setSeed(seed: number): void {
+    this.current = { ...this.current, seed: Math.max(0, Math.min(0xffff_ffff, Math.round(Number(seed) || 0))) };
+  }
+
+  /** Population and episode length for the next start (clamped to their ranges). */
+  setTaskOverrides(task: TaskOverrides): void {
+    this.current = { ...this.current, task: clampTaskOverrides(task) };
+  }
+
+  /** Helper workers for the next start. */
+  setHelpers(helpers: number): void {
+    this.current = { ...this.current, helpers: Math.max(0, Math.min(MAX_HELPERS, Math.round(Number(helpers) || 0))) };
+  }
+
+  /** The text in the evaluator editor, as typed (checked later, `noteDraft`). */
+  editDraft(source: string): void {
+    this.state.evaluatorDraft = source;
+  }
+
+  /** Hands over the latest farm poses once (their buffer moves on to the 3D view's worker). */
+  takePoses(): Float32Array | null {
+    const poses = this.view.poses;
+    if (poses) this.show({ poses: null });
+    return poses;
   }
 
   private newModel(): EnvModel {
@@ -155,28 +224,15 @@ export class EnvController {
     this.stop();
     this.visible = visible;
     this.activeHelpers = 0;
-    this.model = this.newModel();
-    this.poses = null;
-    this.posesReceived = 0;
-    this.watchSpecies = new Uint32Array(0);
-    this.watchCreatures = 0;
-    this.initial = null;
-    this.replay = null;
-    this.network = null;
-    this.gait = null;
-    this.shapes = null;
-    this.world = [];
-    this.neatStatus = null;
-    this.checkpoint = null;
-    this.opened = null;
-    const s = this.settings;
-    this.runId = s.resume?.runId ?? newRunId();
-    if (s.resume) this.model.restoreHistory(s.resume.history);
+    this.state = this.newModel();
+    const s = this.current;
+    this.view = emptySnapshot(s.resume?.runId ?? newRunId());
+    if (s.resume) this.state.restoreHistory(s.resume.history);
     let taskJson: string;
     try {
       taskJson = s.resume ? s.resume.taskJson : this.taskJson;
     } catch (err) {
-      this.model.applyError('preparing the task file', err instanceof Error ? err.message : String(err), true);
+      this.state.applyError('preparing the task file', err instanceof Error ? err.message : String(err), true);
       this.notify(this, 'error');
       return;
     }
@@ -206,7 +262,8 @@ export class EnvController {
    */
   get engineTexts(): { taskJson: string; creatureJson: string } {
     const s = this.settings;
-    if (this.opened) return { taskJson: this.opened.taskJson, creatureJson: this.opened.creatureJson };
+    const opened = this.view.opened;
+    if (opened) return { taskJson: opened.taskJson, creatureJson: opened.creatureJson };
     if (s.resume) return { taskJson: s.resume.taskJson, creatureJson: s.resume.creatureJson };
     return { taskJson: this.taskJson, creatureJson: s.files.creatureJson };
   }
@@ -273,8 +330,8 @@ export class EnvController {
   }
 
   setMode(mode: SpeedMode): void {
-    this.settings.mode = mode;
-    this.model.mode = mode;
+    this.current = { ...this.current, mode };
+    this.state.mode = mode;
     this.client?.send({ type: 'env/mode', mode });
     this.notify(this, 'status');
   }
@@ -293,8 +350,8 @@ export class EnvController {
 
   /** Hands a (checked) evaluator to the environment; its answer comes back as an 'evaluator' event. */
   applyEvaluator(source: string): void {
-    this.model.evaluatorDraft = source;
-    if (!this.client || this.model.status === 'loading' || this.model.status === 'failed') {
+    this.state.evaluatorDraft = source;
+    if (!this.client || this.state.status === 'loading' || this.state.status === 'failed') {
       // Not running yet: it becomes the evaluator of the next start.
       return;
     }
@@ -303,7 +360,7 @@ export class EnvController {
 
   /** Sends the NEAT values (all tunable keys) to the environment. */
   applyNeat(values: Record<string, number>): void {
-    this.settings.neat = { ...values };
+    this.current = { ...this.current, neat: { ...values } };
     this.client?.send({ type: 'env/neat', overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values) });
   }
 
@@ -314,21 +371,20 @@ export class EnvController {
 
   /** Records the checker's verdict on the text being edited (for the status line). */
   noteDraft(source: string, diagnostics: EvaluatorDiagnostic[]): void {
-    this.model.evaluatorDraft = source;
-    this.model.evaluatorProblems = diagnostics;
-    if (diagnostics.length === 0 && (!this.client || this.model.status === 'loading' || this.model.status === 'failed')) {
-      this.settings.evaluator = source;
-      this.model.evaluatorInForce = source;
+    this.state.evaluatorDraft = source;
+    this.state.evaluatorProblems = diagnostics;
+    if (diagnostics.length === 0 && (!this.client || this.state.status === 'loading' || this.state.status === 'failed')) {
+      this.current = { ...this.current, evaluator: source };
+      this.state.evaluatorInForce = source;
     }
   }
 
   private receive(msg: EnvToMain): void {
-    const m = this.model;
+    const m = this.state;
     switch (msg.type) {
       case 'env/ready':
         try {
-          this.shapes = parsePartShapes(msg.info.partShapesJson);
-          this.world = parseWorldShapes(msg.info.worldShapesJson);
+          this.show({ shapes: parsePartShapes(msg.info.partShapesJson), world: parseWorldShapes(msg.info.worldShapesJson) });
         } catch (err) {
           m.applyError('reading the creature’s part shapes and world', err instanceof Error ? err.message : String(err), false);
           this.notify(this, 'error');
@@ -336,7 +392,7 @@ export class EnvController {
         m.applyReady(msg.info);
         this.notify(this, 'ready');
         // The page may have been edited meanwhile: bring the environment up to date.
-        if (this.model.evaluatorDraft !== this.settings.evaluator && this.model.evaluatorProblems.length === 0) this.applyEvaluator(this.model.evaluatorDraft);
+        if (m.evaluatorDraft !== this.current.evaluator && m.evaluatorProblems.length === 0) this.applyEvaluator(m.evaluatorDraft);
         if (this.visible) this.client?.send({ type: 'env/view', visible: true });
         break;
       case 'env/state':
@@ -349,38 +405,33 @@ export class EnvController {
         break;
       case 'env/generation':
         m.applyGeneration(msg.report, performance.now());
-        if (msg.network) this.network = msg.network;
-        this.gait = msg.gait;
+        this.show({ network: msg.network ?? this.view.network, gait: msg.gait });
         this.notify(this, 'generation');
         break;
       case 'env/watch-begin':
-        this.watchSpecies = msg.species;
-        this.watchCreatures = msg.creatures;
-        this.poses = null;
+        this.show({ watchSpecies: msg.species, watchCreatures: msg.creatures, poses: null });
         this.notify(this, 'watch-begin');
         break;
       case 'env/poses':
-        this.poses = msg.poses;
-        this.posesReceived += 1;
+        this.show({ poses: msg.poses, posesReceived: this.view.posesReceived + 1 });
         this.notify(this, 'poses');
         break;
       case 'env/initial':
-        this.initial = { generation: msg.generation, species: msg.species, poses: msg.poses };
+        this.show({ initial: { generation: msg.generation, species: msg.species, poses: msg.poses } });
         this.notify(this, 'initial');
         break;
       case 'env/replay':
-        this.replay = msg.replay;
-        if (msg.replay.network) this.network = msg.replay.network;
+        this.show({ replay: msg.replay, network: msg.replay.network ?? this.view.network });
         this.notify(this, 'replay');
         break;
       case 'env/evaluator-result':
         // When it applies is the environment's answer (Rust's rule), not worked out here.
         m.applyEvaluatorResult(msg.source, msg.diagnostics, msg.fromGeneration);
-        if (msg.diagnostics.length === 0) this.settings.evaluator = msg.source;
+        if (msg.diagnostics.length === 0) this.current = { ...this.current, evaluator: msg.source };
         this.notify(this, 'evaluator');
         break;
       case 'env/neat-result':
-        this.neatStatus = { error: msg.error, fromGeneration: msg.fromGeneration };
+        this.show({ neatStatus: { error: msg.error, fromGeneration: msg.fromGeneration } });
         this.notify(this, 'neat');
         break;
       case 'env/share-result':
@@ -395,23 +446,22 @@ export class EnvController {
       case 'env/run-opened': {
         // The file's own settings are what runs: the page shows them and saves them.
         const r = msg.run;
-        this.opened = r;
+        this.show({ opened: r });
         m.restoreHistory({ fitness: { generations: r.history.generations, best: r.history.best, mean: r.history.mean }, species: r.history.species, solvedAt: r.history.solvedAt, last: null });
         m.generation = r.generation;
-        this.settings.evaluator = r.evaluator;
+        this.current = { ...this.current, evaluator: r.evaluator };
         m.evaluatorInForce = r.evaluator;
         m.evaluatorDraft = r.evaluator;
-        const ran = openedRunSettings(r, `${this.settings.files.id}.run.json`);
+        const ran = openedRunSettings(r, `${this.current.files.id}.run.json`);
         if (ran) {
-          this.settings.task = ran.task;
-          this.settings.neat = ran.neat;
+          this.current = { ...this.current, task: ran.task, neat: ran.neat };
           m.setup = { ...m.setup, population: ran.task.population, episodeSeconds: ran.task.episodeSeconds };
         }
         this.notify(this, 'opened');
         break;
       }
       case 'env/checkpoint':
-        this.checkpoint = { generation: msg.generation, bytes: msg.bytes, error: msg.error };
+        this.show({ checkpoint: { generation: msg.generation, bytes: msg.bytes, error: msg.error } });
         this.notify(this, 'checkpoint');
         break;
       case 'env/error':

@@ -164,15 +164,15 @@ export class SceneView {
     c.style.touchAction = 'none';
   }
 
-  setCreature(shapes: PartShape[], capacity: number, walking: boolean): void {
+  setCreature(shapes: readonly PartShape[], capacity: number, walking: boolean): void {
     if (this.local) this.local.setCreature(shapes, capacity, walking);
-    else this.post({ type: 'render/creature', parts: shapes, capacity, walking });
+    else this.post({ type: 'render/creature', parts: [...shapes], capacity, walking });
   }
 
   /** The task world's static boxes (steps, slopes); [] for flat ground. */
-  setWorld(boxes: RenderWorldBox[]): void {
+  setWorld(boxes: readonly RenderWorldBox[]): void {
     if (this.local) this.local.setWorld(boxes);
-    else this.post({ type: 'render/world', boxes });
+    else this.post({ type: 'render/world', boxes: [...boxes] });
   }
 
   showFarm(count: number, species: Uint32Array): void {

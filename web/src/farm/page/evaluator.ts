@@ -68,7 +68,7 @@ export function evaluatorPanel(ctx: FarmContext): EvaluatorPanel {
         return ctx.lint.check(source, env.taskJson, env.settings.files.creatureJson);
       },
       onEdit: (source) => {
-        if (ctx.selected) ctx.selected.model.evaluatorDraft = source;
+        ctx.selected?.editDraft(source);
         ctx.draw.drawNow('evaluator');
       },
       onChecked: ({ source, diagnostics }) => {

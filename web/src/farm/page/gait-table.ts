@@ -60,7 +60,7 @@ export function gaitTable(ctx: FarmContext): HTMLElement {
   );
   let shown: ChampionGait | null = null;
   ctx.draw.register('gait', () => {
-    const g = ctx.selected?.gait ?? null;
+    const g = ctx.selected?.snapshot.gait ?? null;
     if (g === shown) return;
     shown = g;
     setText(caption, g ? championOfGeneration(g.generation) : 'after the first generation');

@@ -43,7 +43,7 @@ export function networkPanel(ctx: FarmContext): NetworkPanel {
 
   ctx.draw.register('network', () => {
     const env = ctx.selected;
-    const net = env?.replay?.network ?? env?.network ?? null;
+    const net = env?.snapshot.replay?.network ?? env?.snapshot.network ?? null;
     if (!net) {
       networkSvg = null;
       shownNetwork = null;
@@ -73,7 +73,7 @@ export function networkPanel(ctx: FarmContext): NetworkPanel {
   });
   // Lights up the diagram with the replay's node values at the frame the 3D view shows.
   ctx.draw.register('activations', () => {
-    const r = ctx.selected?.replay;
+    const r = ctx.selected?.snapshot.replay;
     const frame = replayFrame;
     if (networkSvg && r && r.activationNodes.length > 0 && frame < r.frameCount) setNodeActivations(networkSvg, r.activationNodes, r.activations, frame * r.activationNodes.length);
   });

@@ -6,11 +6,10 @@
  * each selection. Draws 'params'.
  */
 import GUI from 'lil-gui';
-import { MAX_HELPERS } from '../../protocol/views';
 import { h } from '../../ui/dom';
 import type { EnvController } from '../env-controller';
 import { clampNeatValue, NEAT_PARAMS } from '../neat-params';
-import { clampTaskOverrides, EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../../creature/task-file';
+import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../../creature/task-file';
 import type { FarmContext } from './context';
 
 /** Debounce of NEAT slider changes before they are sent (ms). */
@@ -36,11 +35,11 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
     if (s.seed !== started.seed || s.task.population !== started.population || s.task.episodeSeconds !== started.episodeSeconds || s.helpers !== started.helpers) {
       parts.push('Run parameters changed: Reset to apply them.');
     }
-    if (env.neatStatus) {
-      parts.push(env.neatStatus.error ? `NEAT parameters refused: ${env.neatStatus.error}` : `NEAT parameters apply from generation ${env.neatStatus.fromGeneration}.`);
+    if (env.snapshot.neatStatus) {
+      parts.push(env.snapshot.neatStatus.error ? `NEAT parameters refused: ${env.snapshot.neatStatus.error}` : `NEAT parameters apply from generation ${env.snapshot.neatStatus.fromGeneration}.`);
     }
     paramsNote.textContent = parts.join(' ');
-    paramsNote.classList.toggle('bad', Boolean(env.neatStatus?.error));
+    paramsNote.classList.toggle('bad', Boolean(env.snapshot.neatStatus?.error));
   });
 
   function scheduleNeat(env: EnvController, values: Record<string, number>): void {
@@ -70,28 +69,28 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
       .step(1)
       .name('seed')
       .onFinishChange((v: number) => {
-        env.settings.seed = Math.max(0, Math.min(0xffff_ffff, Math.round(Number(v) || 0)));
+        env.setSeed(v);
         after();
       });
     run
       .add(runValues, 'population', POPULATION_RANGE.min, 500, 1)
       .name('population')
       .onFinishChange((v: number) => {
-        env.settings.task = clampTaskOverrides({ ...env.settings.task, population: Number(v) });
+        env.setTaskOverrides({ ...env.settings.task, population: Number(v) });
         after();
       });
     run
       .add(runValues, 'episode', EPISODE_SECONDS_RANGE.min, 60, 0.5)
       .name('episode (s)')
       .onFinishChange((v: number) => {
-        env.settings.task = clampTaskOverrides({ ...env.settings.task, episodeSeconds: Number(v) });
+        env.setTaskOverrides({ ...env.settings.task, episodeSeconds: Number(v) });
         after();
       });
     run
       .add(runValues, 'helpers', 0, Math.max(ctx.cores, 4), 1)
       .name('helper workers')
       .onFinishChange((v: number) => {
-        env.settings.helpers = Math.max(0, Math.min(MAX_HELPERS, Math.round(Number(v) || 0)));
+        env.setHelpers(v);
         after();
       });
     run.close();
@@ -118,7 +117,7 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
             Object.assign(values, d);
             const f = env.settings.files.defaults;
             Object.assign(runValues, { population: f.population, episode: f.episodeSeconds });
-            env.settings.task = clampTaskOverrides({ population: f.population, episodeSeconds: f.episodeSeconds });
+            env.setTaskOverrides({ population: f.population, episodeSeconds: f.episodeSeconds });
             gui?.controllersRecursive().forEach((c) => c.updateDisplay());
             scheduleNeat(env, values);
             after();

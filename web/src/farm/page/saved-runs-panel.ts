@@ -47,7 +47,7 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
   async function refresh(): Promise<void> {
     if (!store) return;
     try {
-      const live = new Set(ctx.envs.map((e) => e.runId));
+      const live = new Set(ctx.envs.map((e) => e.snapshot.runId));
       const runs = (await store.list()).filter((r) => !live.has(r.id));
       if (ctx.disposed) return;
       setChildren(list, ...runs.map(row));
@@ -86,7 +86,7 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
   }
 
   async function save(env: EnvController): Promise<void> {
-    const cp = env.checkpoint;
+    const cp = env.snapshot.checkpoint;
     if (!cp) return;
     if (!store) {
       say(unavailable ? `Runs are not saved: ${unavailable}. Evolution goes on.` : 'Opening the saved runs…', unavailable ? 'error' : 'ok');
@@ -100,7 +100,7 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
     const texts = env.engineTexts;
     const run: SavedRun = {
       version: SAVED_RUN_VERSION,
-      id: env.runId,
+      id: env.snapshot.runId,
       savedAt: Date.now(),
       task: s.files.id,
       taskJson: texts.taskJson,

@@ -95,9 +95,9 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     shown = { env, kind: 'none', replay: null, farmGeneration: -1 };
   };
   function setCreature(env: EnvController): void {
-    if (!scene || !env.shapes) return;
-    scene.setCreature(env.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.defaults.travels);
-    scene.setWorld(env.world);
+    if (!scene || !env.snapshot.shapes) return;
+    scene.setCreature(env.snapshot.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.defaults.travels);
+    scene.setWorld(env.snapshot.world);
     setSkin(env);
   }
 
@@ -143,7 +143,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   }, SKIN_NOTE_MS);
   ctx.models.listen((hash) => {
     const env = ctx.selected;
-    if (!env || !env.shapes) return;
+    if (!env || !env.snapshot.shapes) return;
     try {
       if (readSkinSource(env.settings.files.creatureJson)?.hash !== hash) return;
     } catch {
@@ -157,12 +157,12 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
 
   /** Shows `env`'s generation on the farm grid (once per generation). */
   function showFarm(env: EnvController): void {
-    if (!scene || env.watchCreatures === 0) return;
+    if (!scene || env.snapshot.watchCreatures === 0) return;
     const generation = env.model.generation;
     if (shown.env === env && shown.kind === 'farm' && shown.farmGeneration === generation) return;
-    scene.showFarm(env.watchCreatures, env.watchSpecies);
+    scene.showFarm(env.snapshot.watchCreatures, env.snapshot.watchSpecies);
     shown = { env, kind: 'farm', replay: null, farmGeneration: generation };
-    setText(caption, env.model.mode === 'watch' ? `Generation ${generation} · ${env.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`);
+    setText(caption, env.model.mode === 'watch' ? `Generation ${generation} · ${env.snapshot.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`);
   }
 
   /**
@@ -172,7 +172,7 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
    * when this environment is selected again.
    */
   function showInitial(env: EnvController): void {
-    const initial = env.initial;
+    const initial = env.snapshot.initial;
     if (!scene || !initial || initial.species.length === 0) return;
     if (shown.env !== env || shown.kind !== 'initial' || shown.replay !== initial) {
       scene.showFarm(initial.species.length, initial.species);
@@ -187,19 +187,19 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
 
   function refresh(): void {
     const env = ctx.selected;
-    if (!scene || !env || !env.shapes) return;
+    if (!scene || !env || !env.snapshot.shapes) return;
     scene.setBudget(env.model.mode);
     scene.setFollow(follow);
-    if (env.model.mode === 'turbo' && env.replay) {
-      const r = env.replay;
+    if (env.model.mode === 'turbo' && env.snapshot.replay) {
+      const r = env.snapshot.replay;
       if (shown.env !== env || shown.kind !== 'replay' || shown.replay !== r) {
         scene.playReplay({ poses: r.poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: env.model.info?.dtSeconds ?? 1 / 60, species: r.species });
         shown = { env, kind: 'replay', replay: r, farmGeneration: -1 };
       }
       setText(caption, `Replay of the ${championOfGeneration(r.generation)}`);
-    } else if (env.model.mode === 'watch' && env.watchCreatures > 0) {
+    } else if (env.model.mode === 'watch' && env.snapshot.watchCreatures > 0) {
       showFarm(env);
-    } else if (env.initial && env.model.generationsDone === 0 && env.watchCreatures === 0) {
+    } else if (env.snapshot.initial && env.model.generationsDone === 0 && env.snapshot.watchCreatures === 0) {
       showInitial(env);
     } else if (shown.kind === 'none') {
       setText(caption, env.model.mode === 'watch' ? 'Watch mode: press Start to see the generation live' : 'Turbo: the champion replays here after each generation');
@@ -231,11 +231,12 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
         if (env.model.mode === 'watch') showFarm(env);
         break;
       case 'poses':
-        if (scene && env.poses && env.poses.length > 0 && (env.model.mode === 'watch' || !env.replay)) {
+        const { poses, replay } = env.snapshot;
+        if (scene && poses && poses.length > 0 && (env.model.mode === 'watch' || !replay)) {
           showFarm(env);
           // The buffer moves on to the 3D view's worker.
-          scene.setPoses(env.poses);
-          env.poses = null;
+          env.takePoses();
+          scene.setPoses(poses);
         }
         break;
       case 'error':
