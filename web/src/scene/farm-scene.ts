@@ -1,8 +1,7 @@
 /**
- * The 3D view: a ground plane with a metre grid, a gradient sky, a sun with
- * soft shadows and a fill light, an orbit camera (drag to turn, wheel to
- * zoom, right-drag to pan) that can follow the champion, and the creatures
- * themselves (`CreatureInstances`). It renders on demand: only when poses,
+ * The 3D view: the stage (sky, ground, grids, lights: `stage.ts`), the
+ * camera that frames and can follow the champion (`follow-camera.ts`), and
+ * the creatures themselves (`CreatureInstances`). It renders on demand: only when poses,
  * the camera or the size changed, so an idle or paused farm costs nothing.
  *
  * An imported creature whose model the page has is drawn as that model,
@@ -12,7 +11,7 @@
  * Two ways to show creatures: the farm (a whole generation on a grid, watch
  * mode, fed pose by pose) and a champion replay (one creature, recorded
  * frames played here at real time in a loop, turbo mode, or held at one
- * frame; the camera is framed on the first frame either way). The task's
+ * frame, `replay-clock.ts`; the camera is framed on the first frame either way). The task's
  * world objects (steps, slopes) stand under each creature (`WorldMesh`).
  *
  * No DOM here beyond the canvas and an element-like event source for the
@@ -21,20 +20,20 @@
  * the page's thread) or in the page itself where OffscreenCanvas is missing.
  */
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../creature/farm-layout';
 import { boundingRadius, type PartShape } from '../creature/part-shapes';
-import { replayFrameAt } from '../creature/replay';
 import type { RenderWorldBox, SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
+import { FollowCamera, leaderIndex, type ControlsElement } from './follow-camera';
+import { ReplayClock, type ReplayData } from './replay-clock';
 import { screenPoints } from './scene-probes';
 import { WorldMesh } from './world-mesh';
 import { MAX_SKINNED_CREATURES, SkinnedCreatures } from './skinned-creatures';
+import { isSoftwareWebGL, Stage } from './stage';
 
-/** Shadow map size in texels (GPU, and software WebGL where every texel costs CPU). */
-const SHADOW_MAP_PX = 2048;
-const SOFTWARE_SHADOW_MAP_PX = 512;
+export { isSoftwareWebGL, type ControlsElement, type ReplayData };
+
 /** Fraction of the CSS-pixel resolution rendered with software WebGL (then scaled up by the browser). */
 const SOFTWARE_RESOLUTION = 0.5;
 /**
@@ -47,71 +46,15 @@ const SOFTWARE_RESOLUTION = 0.5;
 export const SOFTWARE_MAX_FPS: Readonly<Record<SpeedMode, number>> = { watch: 30, turbo: 12 };
 /** Extra room between farm rows for walking tasks (m). */
 const WALK_ROOM_M = 1.5;
-/** How quickly the follow camera catches up (fraction of the gap per 60 Hz frame). */
-const FOLLOW_GAIN = 0.12;
-
-const SKY_VERTEX = /* glsl */ `
-varying vec3 vDir;
-void main() {
-  vDir = normalize(position);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}`;
-const SKY_FRAGMENT = /* glsl */ `
-uniform vec3 topColour;
-uniform vec3 horizonColour;
-uniform vec3 groundColour;
-varying vec3 vDir;
-void main() {
-  float h = vDir.y;
-  vec3 c = h > 0.0 ? mix(horizonColour, topColour, pow(h, 0.55)) : mix(horizonColour, groundColour, pow(-h, 0.4));
-  gl_FragColor = vec4(c, 1.0);
-  #include <colorspace_fragment>
-}`;
-
-/**
- * Whether WebGL runs on the CPU (SwiftShader, llvmpipe): there every pixel
- * and every shadow texel costs CPU time the physics workers need, so the
- * view renders fewer pixels, without MSAA and with a smaller shadow map.
- * Works in the page and in a worker.
- */
-export function isSoftwareWebGL(): boolean {
-  try {
-    // This module is also type-checked for workers (no DOM), hence the indirect `document`.
-    const doc = (globalThis as { document?: { createElement(tag: 'canvas'): OffscreenCanvas } }).document;
-    const canvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(1, 1) : doc?.createElement('canvas');
-    if (!canvas) return false;
-    const gl = (canvas.getContext('webgl2') ?? canvas.getContext('webgl')) as WebGLRenderingContext | WebGL2RenderingContext | null;
-    if (!gl) return false;
-    const ext = gl.getExtension('WEBGL_debug_renderer_info');
-    const renderer = ext ? String(gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER));
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
-  } catch {
-    return false;
-  }
-}
-
-/** A recorded champion episode to play in a loop, or to hold at `holdFrame` (a still). */
-export interface ReplayData {
-  poses: Float32Array;
-  frameCount: number;
-  partCount: number;
-  dtSeconds: number;
-  species: number;
-  holdFrame?: number;
-}
 
 /** A canvas three.js can render to: the page's canvas element or a worker's OffscreenCanvas. */
 export type SceneCanvas = NonNullable<NonNullable<ConstructorParameters<typeof THREE.WebGLRenderer>[0]>['canvas']>;
-/** What the orbit camera listens to: the canvas element, or the render worker's event proxy. */
-export type ControlsElement = ConstructorParameters<typeof OrbitControls>[1];
 
 export class FarmScene {
   readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
-  private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.05, 400);
-  private readonly controls: OrbitControls;
-  private readonly sun = new THREE.DirectionalLight(0xfff1dc, 2.4);
+  private readonly view: FollowCamera;
+  private readonly stage: Stage;
   private readonly material: THREE.Material;
   private creatures: CreatureInstances | null = null;
   private skin: SkinnedCreatures | null = null;
@@ -137,7 +80,7 @@ export class FarmScene {
   private frame0 = true;
   private cssWidth = 1;
   private cssHeight = 1;
-  private replay: (ReplayData & { startedAt: number; shown: number }) | null = null;
+  private replay: ReplayClock | null = null;
   /** Called when the replay shows another recorded frame (the page lights up the network with it). */
   onReplayFrame: ((frame: number) => void) | null = null;
 
@@ -160,84 +103,9 @@ export class FarmScene {
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
     this.renderer.toneMappingExposure = 1.0;
 
-    this.camera.position.set(3.2, 2.2, 3.6);
-    this.controls = new OrbitControls(this.camera, controlsElement);
-    this.controls.enableDamping = true;
-    this.controls.dampingFactor = 0.12;
-    this.controls.maxPolarAngle = Math.PI * 0.495;
-    this.controls.minDistance = 0.3;
-    this.controls.maxDistance = 120;
-    this.controls.target.set(0, 0.25, 0);
-    this.controls.addEventListener('change', () => (this.dirty = true));
-
-    this.buildWorld();
+    this.view = new FollowCamera(controlsElement, () => (this.dirty = true));
+    this.stage = new Stage(this.scene, software, this.world.object);
     this.frameHandle = requestAnimationFrame(this.frame);
-  }
-
-  private buildWorld(): void {
-    const sky = new THREE.Mesh(
-      new THREE.SphereGeometry(300, 32, 16),
-      new THREE.ShaderMaterial({
-        vertexShader: SKY_VERTEX,
-        fragmentShader: SKY_FRAGMENT,
-        side: THREE.BackSide,
-        depthWrite: false,
-        uniforms: {
-          topColour: { value: new THREE.Color(0x3d6fb0) },
-          horizonColour: { value: new THREE.Color(0xc9d8e6) },
-          groundColour: { value: new THREE.Color(0x4a4f45) },
-        },
-      }),
-    );
-    sky.name = 'sky';
-    this.scene.add(sky);
-    this.scene.fog = new THREE.Fog(0xc9d8e6, 40, 160);
-
-    const ground = new THREE.Mesh(
-      new THREE.PlaneGeometry(400, 400),
-      this.software ? new THREE.MeshLambertMaterial({ color: 0x6d7a5c }) : new THREE.MeshStandardMaterial({ color: 0x6d7a5c, roughness: 0.95, metalness: 0 }),
-    );
-    ground.rotation.x = -Math.PI / 2;
-    ground.receiveShadow = true;
-    ground.name = 'ground';
-    this.scene.add(ground);
-    this.scene.add(this.world.object);
-
-    // Half-metre lines near the farm only (far away they shimmer), metre lines further out.
-    const minor = new THREE.GridHelper(24, 48, 0x5d6a4e, 0x5d6a4e);
-    (minor.material as THREE.Material).transparent = true;
-    (minor.material as THREE.Material).opacity = 0.35;
-    minor.position.y = 0.001;
-    const major = new THREE.GridHelper(80, 80, 0x2f3a28, 0x46523b);
-    (major.material as THREE.Material).transparent = true;
-    (major.material as THREE.Material).opacity = 0.6;
-    major.position.y = 0.002;
-    this.scene.add(minor, major);
-
-    const hemi = new THREE.HemisphereLight(0xd6e4ff, 0x4a4233, 1.1);
-    this.scene.add(hemi);
-    this.sun.position.set(6, 10, 4);
-    this.sun.castShadow = true;
-    const shadowPx = this.software ? SOFTWARE_SHADOW_MAP_PX : SHADOW_MAP_PX;
-    this.sun.shadow.mapSize.set(shadowPx, shadowPx);
-    this.sun.shadow.bias = -0.0004;
-    this.sun.shadow.normalBias = 0.02;
-    this.sun.shadow.radius = 3;
-    this.scene.add(this.sun, this.sun.target);
-    this.fitShadow(3);
-  }
-
-  /** Sizes the sun's shadow box to cover `radius` metres around the view target. */
-  private fitShadow(radius: number): void {
-    const cam = this.sun.shadow.camera;
-    const r = Math.max(1.5, radius);
-    cam.left = -r;
-    cam.right = r;
-    cam.top = r;
-    cam.bottom = -r;
-    cam.near = 0.5;
-    cam.far = 40 + r;
-    cam.updateProjectionMatrix();
   }
 
   /** The canvas's size in CSS pixels and the screen's pixel ratio. */
@@ -246,8 +114,7 @@ export class FarmScene {
     this.cssHeight = Math.max(1, Math.floor(cssHeight));
     this.renderer.setPixelRatio(this.software ? SOFTWARE_RESOLUTION : Math.min(Math.max(1, pixelRatio), 2));
     this.renderer.setSize(this.cssWidth, this.cssHeight, false);
-    this.camera.aspect = this.cssWidth / this.cssHeight;
-    this.camera.updateProjectionMatrix();
+    this.view.setAspect(this.cssWidth / this.cssHeight);
     this.dirty = true;
   }
 
@@ -313,7 +180,7 @@ export class FarmScene {
     this.grid = null;
     this.offsets = new Float32Array(0);
     this.world.place(this.offsets);
-    this.replay = { ...replay, startedAt: performance.now(), shown: -1 };
+    this.replay = new ReplayClock(replay, performance.now());
     if (fresh) this.frame0 = true;
     this.dirty = true;
   }
@@ -443,16 +310,9 @@ export class FarmScene {
         radius = Math.max(0.6, lo.distanceTo(hi) * 0.75);
       }
     }
-    // A lower view for one creature (horizon and sky in sight), higher over a whole farm.
-    const farm = this.stats.content === 'farm';
-    const dir = (farm ? new THREE.Vector3(0.75, 0.62, 0.9) : new THREE.Vector3(0.8, 0.32, 0.95)).normalize();
-    const dist = (radius / Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2))) * (farm ? 0.72 : 1.1);
-    this.controls.target.copy(centre);
-    this.camera.position.copy(centre).addScaledVector(dir, Math.max(1.2, dist));
-    this.controls.update();
-    this.fitShadow(radius * 1.3);
-    this.sun.target.position.copy(centre);
-    this.sun.position.copy(centre).add(new THREE.Vector3(6, 10, 4));
+    this.view.frame(centre, radius, this.stats.content === 'farm');
+    this.stage.fitShadow(radius * 1.3);
+    this.stage.aimSun(centre);
     this.dirty = true;
   }
 
@@ -461,7 +321,7 @@ export class FarmScene {
     const c = this.creatures;
     const poses = this.lastPoses;
     if (!__TEST_BUILD__ || !c || !poses) return [];
-    return screenPoints(this.camera, poses, this.offsets, { creatures: c.creatures, parts: c.partCount, cssWidth: this.cssWidth, cssHeight: this.cssHeight }, n);
+    return screenPoints(this.view.camera, poses, this.offsets, { creatures: c.creatures, parts: c.partCount, cssWidth: this.cssWidth, cssHeight: this.cssHeight }, n);
   }
 
   /** The first creature's bodies against its skinned mesh (null unless the model is shown); test build only. */
@@ -482,17 +342,7 @@ export class FarmScene {
     const poses = this.lastPoses;
     if (!this.follow || !c || !poses) return null;
     if (this.stats.content === 'single') return 0;
-    const stride = c.partCount * POSE_FLOATS;
-    let best = -Infinity;
-    let index: number | null = null;
-    for (let i = 0; i * stride + 2 < poses.length && i < c.creatures; i += 1) {
-      const v = this.walking ? (poses[i * stride] as number) : (poses[i * stride + 1] as number);
-      if (Number.isFinite(v) && v > best) {
-        best = v;
-        index = i;
-      }
-    }
-    return index;
+    return leaderIndex(poses, c.partCount, c.creatures, this.walking);
   }
 
   private followStep(dtFrames: number): void {
@@ -505,17 +355,9 @@ export class FarmScene {
     const z = (poses[o + 2] as number) + (this.offsets[2 * i + 1] ?? 0);
     if (!Number.isFinite(x) || !Number.isFinite(z)) return;
     // Playing, the camera glides after the creature; on a held frame (a still) it is there at once.
-    const held = this.replay?.holdFrame !== undefined;
-    const t = held ? 1 : 1 - Math.pow(1 - FOLLOW_GAIN, dtFrames);
-    const dx = (x - this.controls.target.x) * t;
-    const dz = (z - this.controls.target.z) * t;
-    if (Math.abs(dx) + Math.abs(dz) < 1e-5) return;
-    this.controls.target.x += dx;
-    this.controls.target.z += dz;
-    this.camera.position.x += dx;
-    this.camera.position.z += dz;
-    this.sun.target.position.set(this.controls.target.x, 0, this.controls.target.z);
-    this.sun.position.set(this.controls.target.x + 6, 10, this.controls.target.z + 4);
+    const moved = this.view.glide(x, z, dtFrames, this.replay?.held ?? false);
+    if (!moved) return;
+    this.stage.followSun(moved.x, moved.z);
     this.dirty = true;
   }
 
@@ -523,15 +365,13 @@ export class FarmScene {
   private replayStep(now: number): void {
     const r = this.replay;
     if (!r) return;
-    const held = r.holdFrame !== undefined && r.holdFrame >= 0 && r.holdFrame < r.frameCount ? r.holdFrame : null;
-    this.stats.replayClockMs = Math.max(0, Math.round(now - r.startedAt));
-    const frame = held ?? replayFrameAt(now - r.startedAt, r.frameCount, r.dtSeconds);
+    this.stats.replayClockMs = r.clockMs(now);
+    const frame = r.frameAt(now);
     if (frame === r.shown) return;
-    const size = r.partCount * POSE_FLOATS;
     // The camera is framed on the first frame, as when the replay plays from its start.
-    if (r.shown === -1 && this.frame0 && frame !== 0) this.place(r.poses.subarray(0, size));
+    if (r.shown === -1 && this.frame0 && frame !== 0) this.place(r.posesAt(0));
     r.shown = frame;
-    this.place(r.poses.subarray(frame * size, (frame + 1) * size));
+    this.place(r.posesAt(frame));
     this.onReplayFrame?.(frame);
   }
 
@@ -544,12 +384,12 @@ export class FarmScene {
     this.lastFrameAt = now;
     this.replayStep(now);
     this.followStep(dtFrames);
-    if (this.controls.update()) this.dirty = true;
+    if (this.view.update()) this.dirty = true;
     if (!this.dirty) return;
     this.dirty = false;
     this.lastRenderAt = now;
     const t0 = performance.now();
-    this.renderer.render(this.scene, this.camera);
+    this.renderer.render(this.scene, this.view.camera);
     const ms = performance.now() - t0;
     this.stats.renderMs = this.stats.framesRendered === 0 ? ms : this.stats.renderMs * 0.9 + ms * 0.1;
     this.stats.framesRendered += 1;
@@ -559,7 +399,7 @@ export class FarmScene {
   dispose(): void {
     this.disposed = true;
     cancelAnimationFrame(this.frameHandle);
-    this.controls.dispose();
+    this.view.dispose();
     this.creatures?.dispose();
     this.skin?.dispose();
     this.world.dispose();

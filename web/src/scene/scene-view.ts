@@ -11,7 +11,8 @@ import type { ProbeFromRender } from '../protocol/render-probes';
 import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../creature/part-shapes';
-import type { FarmScene, ReplayData } from './farm-scene';
+import type { FarmScene } from './farm-scene';
+import type { ReplayData } from './replay-clock';
 
 /** The statistics before the view reports any. */
 export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
