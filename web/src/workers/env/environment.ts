@@ -18,13 +18,12 @@
  * next generation. A WASM trap stops this environment and is reported; the
  * page replaces the worker.
  */
-import { networkViewFromJson } from '../../neat/genome-view';
 import type { ChampionReplay, EnvInit, EnvToMain } from '../../protocol/env';
-import { championGaitFromJson, type ChampionGait } from '../../protocol/gait';
 import type { NetworkView, SpeedMode } from '../../protocol/views';
 import { parseDiagnosticsJson } from '../diagnostics-json';
 import type { SimEnvironment } from '../sim-binding';
 import { describeFailure, Yielder } from '../worker-kit';
+import { generationReport, readChampion, recordChampionReplay } from './champion';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
 import { HelperPool } from './helper-pool';
 import { initialSession, sessionReducer, sessionStatus, type SessionEffect, type SessionEvent, type SessionState } from './session-state';
@@ -481,42 +480,10 @@ export class Environment {
     const advanceMs = performance.now() - t0;
     try {
       const s = parseSimGenerationStats(statsJson);
-      let network: NetworkView | null = null;
-      try {
-        network = networkViewFromJson(this.env.championJson());
-      } catch {
-        // A champion the diagram cannot read does not stop evolution; the diagram keeps the last one.
-        network = null;
-      }
+      const { network, gait } = readChampion(this.env, s.generation);
       this.championNetwork = network;
-      let gait: ChampionGait | null = null;
-      try {
-        // One more episode, the champion's, recorded once for this and its replay.
-        gait = championGaitFromJson(this.env.championGaitJson(), s.generation);
-      } catch {
-        // A gait that cannot be measured does not stop evolution; the table shows none.
-        gait = null;
-      }
-      this.post({
-        type: 'env/generation',
-        envId: this.init.envId,
-        report: {
-          generation: s.generation,
-          best: s.best,
-          mean: s.mean,
-          species: s.species,
-          solvedCount: s.solvedCount,
-          firstSolvedGeneration: s.firstSolvedGeneration,
-          evaluateMs,
-          busyMs,
-          advanceMs,
-          creatureSteps: s.creatureSteps,
-          workers: Math.max(1, workers),
-          mode,
-        },
-        network,
-        gait,
-      });
+      const report = generationReport(s, { evaluateMs, busyMs, advanceMs, workers, mode });
+      this.post({ type: 'env/generation', envId: this.init.envId, report, network, gait });
       this.lastChampionSpecies = species[s.championIndex] ?? 0;
     } catch (err) {
       this.fail('reading the generation statistics', err, true);
@@ -536,21 +503,7 @@ export class Environment {
     if (!this.session.visible) return;
     let replay: ChampionReplay;
     try {
-      const poses = this.env.recordChampion();
-      const partCount = this.env.partCount();
-      const frameCount = partCount > 0 ? Math.floor(poses.length / (partCount * 7)) : 0;
-      const network = this.championNetwork;
-      const acts = championActivations(this.env, frameCount, network);
-      replay = {
-        generation: Math.max(0, this.env.generation() - 1),
-        species: this.lastChampionSpecies,
-        frameCount,
-        partCount,
-        poses: poses.length === frameCount * partCount * 7 ? poses : poses.slice(0, frameCount * partCount * 7),
-        activations: acts.values,
-        activationNodes: acts.nodes,
-        network,
-      };
+      replay = recordChampionReplay(this.env, this.championNetwork, this.lastChampionSpecies);
     } catch (err) {
       this.fail('recording the champion', err, false);
       return;
@@ -570,23 +523,4 @@ export class Environment {
     const d = describeFailure(err);
     this.dispatch({ type: 'failed', during, message: d.message, fatal: d.fatal, endsGeneration });
   }
-}
-
-// ------------------------------------------------------------ binding details
-
-/**
- * The champion's node values per recorded frame, rows in the diagram's node
- * order (championJson's `nodes`). The recording has one more pose frame
- * (frame 0, the start) than network activations; that row is left at zero.
- */
-function championActivations(env: SimEnvironment, frames: number, network: NetworkView | null): { values: Float32Array; nodes: number[] } {
-  if (!network || frames === 0 || network.nodes.length === 0) return { values: new Float32Array(0), nodes: [] };
-  const raw = env.championActivations();
-  const nodes = network.nodes.map((n) => n.id);
-  const rows = raw.length / nodes.length;
-  if (!Number.isInteger(rows) || rows < frames - 1 || rows > frames) return { values: new Float32Array(0), nodes: [] };
-  if (rows === frames) return { values: raw, nodes };
-  const values = new Float32Array(frames * nodes.length);
-  values.set(raw, nodes.length);
-  return { values, nodes };
 }
