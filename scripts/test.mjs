@@ -16,7 +16,7 @@
 // section's `stamp`, scripts/lib/stamps.mjs), the Python bindings in setup.
 //
 // Usage: node scripts/test.mjs [group...]
-//   groups: rust (fmt, clippy, cargo test), imports, typecheck, unit, browser, python; default all.
+//   groups: rust (fmt, clippy, cargo test), imports, typecheck (format check, tsc), unit, browser, python; default all.
 
 import { join } from 'node:path';
 import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
@@ -24,6 +24,8 @@ import { webBuildStamp } from './lib/stamps.mjs';
 import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
 const bin = (name) => join(ROOT, 'node_modules', '.bin', name);
+/** What Prettier formats (as `npm run fmt`; .prettierignore leaves out the generated module). */
+const PRETTIER_FILES = ['{web,tests,playwright,scripts}/**/*.{ts,mts,mjs}', '*.config.ts'];
 const node = (script, args = []) => [process.execPath, [join(ROOT, script), ...args]];
 
 /**
@@ -56,6 +58,12 @@ const SECTIONS = [
     title: 'Import check: no circles, no unexplained long files (web/src, rust/*/src)',
     groups: ['imports'],
     cmd: node('scripts/check-imports.mjs', ['web', 'rust']),
+  },
+  {
+    id: 'format',
+    title: 'TypeScript format: prettier --check (web, tests, playwright, scripts; `npm run fmt` writes it)',
+    groups: ['typecheck'],
+    cmd: [bin('prettier'), ['--check', '--log-level', 'warn', ...PRETTIER_FILES]],
   },
   {
     id: 'wasm',
