@@ -13,7 +13,9 @@ test('results do not depend on the number of helper workers', async ({ page }) =
   const runs: Array<Array<[number, number]>> = [];
   for (const helpers of [0, 1, 2]) {
     await openFarm(page, `task=quadbot-stand&mode=turbo&pop=12&episode=1&seed=5&helpers=${helpers}&start=1`);
-    await expect.poll(async () => (await firstEnv(page)).generationsDone, { timeout: 60_000 }).toBeGreaterThanOrEqual(GENERATIONS);
+    await expect
+      .poll(async () => (await firstEnv(page)).generationsDone, { timeout: 60_000 })
+      .toBeGreaterThanOrEqual(GENERATIONS);
     const env = await firstEnv(page);
     expect(env.helpers).toBe(helpers);
     runs.push(env.recent.filter((r) => r.generation < GENERATIONS).map((r) => [r.best, r.mean]));

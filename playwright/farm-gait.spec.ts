@@ -21,7 +21,10 @@ test('the gait table shows the champion’s gait after a generation', async ({ p
   // One snapshot of the rows: in turbo the table is redrawn every generation,
   // and a later champion may have fewer feet than the count just read.
   const rows = await feet.evaluateAll((trs) =>
-    trs.map((tr) => ({ part: tr.querySelector('th')?.textContent ?? '', cells: [...tr.querySelectorAll('td')].map((td) => td.textContent ?? '') })),
+    trs.map((tr) => ({
+      part: tr.querySelector('th')?.textContent ?? '',
+      cells: [...tr.querySelectorAll('td')].map((td) => td.textContent ?? ''),
+    })),
   );
   expect(rows.length).toBeGreaterThanOrEqual(1);
   for (const { part, cells } of rows) {

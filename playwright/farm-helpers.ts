@@ -16,12 +16,15 @@ export async function openFarm(page: Page, query: string): Promise<void> {
   await page.goto(`./#/farm?${query}`);
   await expect(page.getByTestId('scene-canvas')).toBeVisible({ timeout: 30_000 });
   await expect
-    .poll(async () => {
-      const envs = await envStates(page);
-      const failed = envs.find((e) => e.error && e.status === 'failed');
-      if (failed) throw new Error(`environment ${failed.id} failed: ${failed.error}`);
-      return envs.length > 0 && envs.every((e) => e.status !== 'loading');
-    }, { timeout: 60_000 })
+    .poll(
+      async () => {
+        const envs = await envStates(page);
+        const failed = envs.find((e) => e.error && e.status === 'failed');
+        if (failed) throw new Error(`environment ${failed.id} failed: ${failed.error}`);
+        return envs.length > 0 && envs.every((e) => e.status !== 'loading');
+      },
+      { timeout: 60_000 },
+    )
     .toBe(true);
 }
 
@@ -51,11 +54,14 @@ export async function stepTo(page: Page, generation: number): Promise<void> {
     if (before >= generation) return;
     await page.getByTestId('farm-step').click();
     await expect
-      .poll(async () => {
-        const e = await firstEnv(page);
-        if (e.error) throw new Error(e.error);
-        return e.generation > before && e.status !== 'running' && e.status !== 'pausing';
-      }, { timeout: 60_000 })
+      .poll(
+        async () => {
+          const e = await firstEnv(page);
+          if (e.error) throw new Error(e.error);
+          return e.generation > before && e.status !== 'running' && e.status !== 'pausing';
+        },
+        { timeout: 60_000 },
+      )
       .toBe(true);
   }
 }
@@ -65,7 +71,11 @@ export async function stepTo(page: Page, generation: number): Promise<void> {
  * of `#/farm?<query>` in one go, in a fresh browser context (its own
  * storage); the best and mean fitness per generation.
  */
-export async function uninterruptedHistory(browser: Browser, query: string, generations: number): Promise<EnvSnapshot['history']> {
+export async function uninterruptedHistory(
+  browser: Browser,
+  query: string,
+  generations: number,
+): Promise<EnvSnapshot['history']> {
   const context = await browser.newContext();
   try {
     const page = await context.newPage();

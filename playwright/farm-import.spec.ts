@@ -10,11 +10,12 @@ import { readFileSync } from 'node:fs';
 import { expect, test } from './fixtures';
 import { envStates, openFarm } from './farm-helpers';
 
-
 test('an imported figure evolves the stand template', async ({ page }) => {
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=6&episode=1');
   const figure = Buffer.from(readModel('RiggedFigure.glb'));
-  await page.getByTestId('import-file').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
+  await page
+    .getByTestId('import-file')
+    .setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
   const note = page.getByTestId('import-note');
   await expect(note).toHaveText(/19 bones \(19 weighted\) → 15 parts, 14 joints/, { timeout: 30_000 });
   await expect(note).toHaveAttribute('data-parts', '15');
@@ -25,7 +26,10 @@ test('an imported figure evolves the stand template', async ({ page }) => {
   await page.getByTestId('import-download').click();
   const file = await download;
   expect(file.suggestedFilename()).toBe('riggedfigure.creature.json');
-  const creature = JSON.parse(readFileSync(await file.path(), 'utf8')) as { parts: unknown[]; source: { file: string; bytes: number } };
+  const creature = JSON.parse(readFileSync(await file.path(), 'utf8')) as {
+    parts: unknown[];
+    source: { file: string; bytes: number };
+  };
   expect(creature.parts).toHaveLength(15);
   expect(creature.source).toMatchObject({ file: 'RiggedFigure.glb', bytes: figure.length });
 
@@ -35,11 +39,14 @@ test('an imported figure evolves the stand template', async ({ page }) => {
   await expect.poll(async () => (await envStates(page))[0]?.status, { timeout: 60_000 }).toBe('ready');
   await page.getByTestId('farm-start').click();
   await expect
-    .poll(async () => {
-      const e = (await envStates(page))[0];
-      if (e?.error) throw new Error(e.error);
-      return e?.generationsDone ?? 0;
-    }, { timeout: 120_000 })
+    .poll(
+      async () => {
+        const e = (await envStates(page))[0];
+        if (e?.error) throw new Error(e.error);
+        return e?.generationsDone ?? 0;
+      },
+      { timeout: 120_000 },
+    )
     .toBeGreaterThanOrEqual(1);
 
   // Export animation on the imported creature: the clip on the model's own rig.
@@ -57,15 +64,25 @@ test('bad files show the importer message and the page keeps working', async ({ 
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=6&episode=1');
   const note = page.getByTestId('import-note');
   const input = page.getByTestId('import-file');
-  await input.setInputFiles({ name: 'notes.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('these are not the bytes of a model') });
+  await input.setInputFiles({
+    name: 'notes.glb',
+    mimeType: 'model/gltf-binary',
+    buffer: Buffer.from('these are not the bytes of a model'),
+  });
   await expect(note).toHaveText(/notes\.glb: .*(not a glTF|neither)/i, { timeout: 30_000 });
   await expect(note).toHaveAttribute('data-state', 'error');
   const figure = Buffer.from(readModel('RiggedFigure.glb'));
   await input.setInputFiles({ name: 'cut.glb', mimeType: 'model/gltf-binary', buffer: figure.subarray(0, 2000) });
   await expect(note).toHaveText(/cut\.glb: .*(truncated|cut short|announces)/i, { timeout: 30_000 });
   // Still working: a good file imports after the bad ones, and the farm still evolves.
-  await input.setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(readModel('RiggedSimple.glb')) });
+  await input.setInputFiles({
+    name: 'RiggedSimple.glb',
+    mimeType: 'model/gltf-binary',
+    buffer: Buffer.from(readModel('RiggedSimple.glb')),
+  });
   await expect(note).toHaveText(/→ 2 parts, 1 joints/, { timeout: 30_000 });
   await page.getByTestId('farm-start').click();
-  await expect.poll(async () => (await envStates(page))[0]?.generationsDone ?? 0, { timeout: 120_000 }).toBeGreaterThanOrEqual(1);
+  await expect
+    .poll(async () => (await envStates(page))[0]?.generationsDone ?? 0, { timeout: 120_000 })
+    .toBeGreaterThanOrEqual(1);
 });

@@ -32,14 +32,17 @@ function patch(p: Pixels, x: number, y: number): [number, number, number] {
   return sum.map((v) => v / Math.max(1, n)) as [number, number, number];
 }
 
-const distance = (a: readonly number[], b: readonly number[]): number => a.reduce((s, v, i) => s + Math.abs(v - (b[i] as number)), 0);
+const distance = (a: readonly number[], b: readonly number[]): number =>
+  a.reduce((s, v, i) => s + Math.abs(v - (b[i] as number)), 0);
 
 /** Waits until the view holds the farm at rest: every creature placed, nothing streamed. */
 async function expectFarmAtRest(page: Page, updatesBefore: number): Promise<Array<[number, number]>> {
   await expect.poll(() => page.evaluate(() => window.__farm?.scene.content)).toBe('farm');
   await expect.poll(() => page.evaluate(() => window.__farm?.scene.creatures)).toBe(POPULATION);
   await expect.poll(() => page.evaluate(() => window.__farm?.scene.poseUpdates ?? 0)).toBeGreaterThan(updatesBefore);
-  await expect(page.getByTestId('scene-caption')).toHaveText(`Generation 0 · ${POPULATION} creatures at rest · press Start`);
+  await expect(page.getByTestId('scene-caption')).toHaveText(
+    `Generation 0 · ${POPULATION} creatures at rest · press Start`,
+  );
   const env = await firstEnv(page);
   expect(env.status).toBe('ready');
   expect(env.generationsDone).toBe(0);
@@ -99,9 +102,10 @@ test('the farm shows generation 0 at rest before Start, and again after Reset', 
     contrasts.push(distance(body, ground));
   }
   const visible = contrasts.filter((d) => d > 40).length;
-  expect(visible, `colour difference creature vs ground between creatures: ${contrasts.map((d) => d.toFixed(0)).join(', ')}`).toBeGreaterThanOrEqual(
-    Math.ceil(contrasts.length / 2),
-  );
+  expect(
+    visible,
+    `colour difference creature vs ground between creatures: ${contrasts.map((d) => d.toFixed(0)).join(', ')}`,
+  ).toBeGreaterThanOrEqual(Math.ceil(contrasts.length / 2));
 
   // Reset: a new population, shown at rest the same way.
   const updates = await page.evaluate(() => window.__farm?.scene.poseUpdates ?? 0);

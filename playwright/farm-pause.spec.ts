@@ -20,7 +20,9 @@ test('pause holds the generation, resume continues', async ({ page }) => {
 
   // While paused, let the replay draw a good many frames (about two seconds of it).
   const frames0 = await page.evaluate(() => window.__farm?.scene.framesRendered ?? 0);
-  await expect.poll(() => page.evaluate(() => window.__farm?.scene.framesRendered ?? 0), { timeout: 30_000 }).toBeGreaterThan(frames0 + 60);
+  await expect
+    .poll(() => page.evaluate(() => window.__farm?.scene.framesRendered ?? 0), { timeout: 30_000 })
+    .toBeGreaterThan(frames0 + 60);
   expect(await shownGeneration(page)).toBe(held);
   expect((await firstEnv(page)).generation).toBe(held);
 

@@ -16,7 +16,10 @@ async function historyOf(page: Page): Promise<{ generations: number[]; best: num
   return (await firstEnv(page)).history;
 }
 
-test('a reloaded page resumes the saved run and continues exactly as an uninterrupted one', async ({ page, browser }) => {
+test('a reloaded page resumes the saved run and continues exactly as an uninterrupted one', async ({
+  page,
+  browser,
+}) => {
   test.setTimeout(240_000);
   const uninterrupted = await uninterruptedHistory(browser, QUERY, 8);
   expect(uninterrupted.generations).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
@@ -36,10 +39,13 @@ test('a reloaded page resumes the saved run and continues exactly as an uninterr
   await expect(resume).toHaveText('Resume run (quadbot-stand, generation 5)');
   await resume.click();
   await expect
-    .poll(async () => {
-      const e = await firstEnv(page);
-      return e.runId === savedId && e.generation === 5 && e.status === 'ready';
-    }, { timeout: 60_000 })
+    .poll(
+      async () => {
+        const e = await firstEnv(page);
+        return e.runId === savedId && e.generation === 5 && e.status === 'ready';
+      },
+      { timeout: 60_000 },
+    )
     .toBe(true);
   expect(await shownGeneration(page)).toBe(5);
   // The charts show the saved past: generations 0-4 as they were.
@@ -90,7 +96,9 @@ test('storage that is full or missing is said in the status line and evolution g
     Object.defineProperty(window, 'indexedDB', { value: undefined });
   });
   await openFarm(bare, QUERY);
-  await expect(bare.getByTestId('farm-saved-note')).toHaveText(/Runs are not saved: this browser has no IndexedDB\. Evolution goes on\./);
+  await expect(bare.getByTestId('farm-saved-note')).toHaveText(
+    /Runs are not saved: this browser has no IndexedDB\. Evolution goes on\./,
+  );
   await stepTo(bare, 1);
   expect((await firstEnv(bare)).generationsDone).toBe(1);
   expect(problems).toEqual([]);

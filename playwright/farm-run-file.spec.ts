@@ -21,11 +21,14 @@ const OTHER_QUERY = 'task=quadbot-stand&mode=turbo&pop=12&episode=2&seed=5';
 /** Waits until the first environment continues the opened run at `generation`. */
 async function continuesAt(page: Page, generation: number, runId: string): Promise<void> {
   await expect
-    .poll(async () => {
-      const e = await firstEnv(page);
-      if (e.error) throw new Error(e.error);
-      return e.runId !== runId && e.generation === generation && e.status === 'ready';
-    }, { timeout: 60_000 })
+    .poll(
+      async () => {
+        const e = await firstEnv(page);
+        if (e.error) throw new Error(e.error);
+        return e.runId !== runId && e.generation === generation && e.status === 'ready';
+      },
+      { timeout: 60_000 },
+    )
     .toBe(true);
 }
 
@@ -36,7 +39,12 @@ async function continuesAt(page: Page, generation: number, runId: string): Promi
  * was dispatched (`read`: the page's handler calls `file.text()` at once, so
  * a drop it left alone is known without waiting).
  */
-async function dropFile(page: Page, testid: string, name: string, text: string): Promise<{ prevented: boolean; read: boolean }> {
+async function dropFile(
+  page: Page,
+  testid: string,
+  name: string,
+  text: string,
+): Promise<{ prevented: boolean; read: boolean }> {
   return page.evaluate(
     ([id, n, t]) => {
       const dt = new DataTransfer();
@@ -70,17 +78,27 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('farm-download-run').click()]);
   expect(download.suggestedFilename()).toBe('quadbot-stand-seed3-gen2.run.json');
   const text = readFileSync(await download.path(), 'utf8');
-  expect(JSON.parse(text)).toMatchObject({ format: 'creature-farm/run', task: 'quadbot-stand', seed: 3, generations: 3 });
+  expect(JSON.parse(text)).toMatchObject({
+    format: 'creature-farm/run',
+    task: 'quadbot-stand',
+    seed: 3,
+    generations: 3,
+  });
   await expect(page.getByTestId('farm-share-note')).toHaveText(/Downloaded quadbot-stand-seed3-gen2\.run\.json/);
 
   // The file picker, in a fresh page whose own run parameters differ from the file's.
   await page.goto('about:blank');
   await openFarm(page, OTHER_QUERY);
   let runId = (await firstEnv(page)).runId;
-  await page.getByTestId('farm-open-run-input').setInputFiles({ name: 'quadbot-stand-seed3-gen2.run.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.getByTestId('farm-open-run-input').setInputFiles({
+    name: 'quadbot-stand-seed3-gen2.run.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(text),
+  });
   await continuesAt(page, 3, runId);
   // The parameters panel shows what the file runs with, not the page's defaults.
-  const runField = (name: string) => page.getByTestId('farm-gui').locator('.lil-controller').filter({ hasText: name }).locator('input').first();
+  const runField = (name: string) =>
+    page.getByTestId('farm-gui').locator('.lil-controller').filter({ hasText: name }).locator('input').first();
   await expect(runField('population')).toHaveValue('8');
   await expect(runField('episode')).toHaveValue('1');
   await expect(page.getByTestId('farm-params-note')).not.toHaveText(/Run parameters changed/);
@@ -99,10 +117,18 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
   await openFarm(page, QUERY);
   runId = (await firstEnv(page)).runId;
   // A nested zone that handles the drop itself keeps the page's handler out.
-  await page.evaluate(() => document.querySelector('[data-testid="farm-take-home"]')?.addEventListener('drop', (e) => e.preventDefault()));
-  expect(await dropFile(page, 'farm-take-home', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({ prevented: true, read: false });
+  await page.evaluate(() =>
+    document.querySelector('[data-testid="farm-take-home"]')?.addEventListener('drop', (e) => e.preventDefault()),
+  );
+  expect(await dropFile(page, 'farm-take-home', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({
+    prevented: true,
+    read: false,
+  });
   expect((await firstEnv(page)).runId).toBe(runId);
-  expect(await dropFile(page, 'scene-canvas', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({ prevented: true, read: true });
+  expect(await dropFile(page, 'scene-canvas', 'quadbot-stand-seed3-gen2.run.json', text)).toEqual({
+    prevented: true,
+    read: true,
+  });
   await continuesAt(page, 3, runId);
   await stepTo(page, 4);
   const dropped = (await firstEnv(page)).history;
@@ -112,7 +138,11 @@ test('a downloaded run opens by picker and by drop and continues exactly', async
 
 test('a file that is not a run is refused with a message and the farm goes on', async ({ page }) => {
   await openFarm(page, QUERY);
-  await page.getByTestId('farm-open-run-input').setInputFiles({ name: 'broken.run.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"creature-farm/run","task":"quadbot-stand","version":2,"seed":1}') });
+  await page.getByTestId('farm-open-run-input').setInputFiles({
+    name: 'broken.run.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from('{"format":"creature-farm/run","task":"quadbot-stand","version":2,"seed":1}'),
+  });
   // The engine reads the rest: the error names the file's problem.
   await expect(page.getByTestId('error-banner')).toBeVisible({ timeout: 30_000 });
   await expect(page.getByTestId('error-message')).toHaveText(/run\.json/);

@@ -26,8 +26,12 @@ test('Share copies a link that replays the champion with identical bits', async 
     await expect(fresh.getByTestId('play-verdict')).toHaveText(/identical bits/, { timeout: 60_000 });
     await expect(fresh.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
     await expect(fresh.getByTestId('play-task')).toHaveText('quadbot-stand');
-    expect(await fresh.getByTestId('play-stored').textContent()).toBe(await fresh.getByTestId('play-recomputed').textContent());
-    await expect.poll(() => fresh.evaluate(() => (window as { __play?: PlayHooks }).__play?.scene?.content)).toBe('single');
+    expect(await fresh.getByTestId('play-stored').textContent()).toBe(
+      await fresh.getByTestId('play-recomputed').textContent(),
+    );
+    await expect
+      .poll(() => fresh.evaluate(() => (window as { __play?: PlayHooks }).__play?.scene?.content))
+      .toBe('single');
     await expect(fresh.getByTestId('scene-caption')).toHaveText(/replay/);
     await expect(fresh.getByTestId('play-problem')).toBeHidden();
     expect(freshProblems, 'console errors in the fresh page').toEqual([]);

@@ -30,7 +30,10 @@ type V3 = [number, number, number];
 type Q = [number, number, number, number];
 
 /** Each followed bone at `body · offset` (the creature file's offsets); throws naming the part otherwise. */
-function expectBonesOnBodies(probe: SkinProbePart[], creature: { parts: Array<{ bone: { offset: { translation: V3 } } }> }): void {
+function expectBonesOnBodies(
+  probe: SkinProbePart[],
+  creature: { parts: Array<{ bone: { offset: { translation: V3 } } }> },
+): void {
   probe.forEach((part, k) => {
     const t = creature.parts[k]!.bone.offset.translation;
     const r = rotate(part.body.slice(3, 7) as Q, t);
@@ -51,9 +54,11 @@ function rotate(q: Q, v: V3): V3 {
   return [v[0] + 2 * (w * cx + ccx), v[1] + 2 * (w * cy + ccy), v[2] + 2 * (w * cz + ccz)];
 }
 const conj = (q: Q): Q => [-q[0], -q[1], -q[2], q[3]];
-const dist = (a: readonly number[], b: readonly number[]): number => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
+const dist = (a: readonly number[], b: readonly number[]): number =>
+  Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
 /** `p` (world) in the frame of the body pose `b` (x, y, z, qx, qy, qz, qw). */
-const inBody = (b: number[], p: number[]): V3 => rotate(conj(b.slice(3, 7) as Q), [p[0]! - b[0]!, p[1]! - b[1]!, p[2]! - b[2]!]);
+const inBody = (b: number[], p: number[]): V3 =>
+  rotate(conj(b.slice(3, 7) as Q), [p[0]! - b[0]!, p[1]! - b[1]!, p[2]! - b[2]!]);
 
 async function skinProbe(page: Page): Promise<SkinProbePart[] | null> {
   return page.evaluate(() => (window.__farm ? window.__farm.skinProbe() : null));
@@ -62,7 +67,9 @@ const skinState = (page: Page): Promise<string> => page.evaluate(() => window.__
 
 async function importFigure(page: Page): Promise<{ parts: Array<{ bone: { offset: { translation: V3 } } }> }> {
   const figure = Buffer.from(readModel('RiggedFigure.glb'));
-  await page.getByTestId('import-file').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
+  await page
+    .getByTestId('import-file')
+    .setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: figure });
   await expect(page.getByTestId('import-note')).toHaveAttribute('data-parts', '15', { timeout: 30_000 });
   const download = page.waitForEvent('download');
   await page.getByTestId('import-download').click();
@@ -82,26 +89,36 @@ async function evolveFigure(page: Page): Promise<Awaited<ReturnType<typeof impor
 async function watchMesh(page: Page): Promise<void> {
   await expect.poll(() => skinState(page), { timeout: 30_000 }).toBe('shown');
   await page.getByTestId('farm-start').click();
-  await expect.poll(async () => (await envStates(page))[0]?.posesReceived ?? 0, { timeout: 60_000 }).toBeGreaterThan(20);
+  await expect
+    .poll(async () => (await envStates(page))[0]?.posesReceived ?? 0, { timeout: 60_000 })
+    .toBeGreaterThan(20);
 }
 
-test('the imported figure is drawn as its mesh, bones following the bodies; the toggle shows the bodies', async ({ page }) => {
+test('the imported figure is drawn as its mesh, bones following the bodies; the toggle shows the bodies', async ({
+  page,
+}) => {
   test.setTimeout(180_000);
   await openFarm(page, QUERY);
   const creature = await evolveFigure(page);
   await watchMesh(page);
-  await expect(page.getByTestId('scene-skin-note')).toHaveText(/Drawn as RiggedFigure\.glb, its skeleton following the bodies/);
+  await expect(page.getByTestId('scene-skin-note')).toHaveText(
+    /Drawn as RiggedFigure\.glb, its skeleton following the bodies/,
+  );
 
   const first = await skinProbe(page);
   expect(first).toHaveLength(15);
   // Probes until some body has moved 2 cm (otherwise the checks below could pass on a frozen mesh).
-  const moved = (a: SkinProbePart[], b: SkinProbePart[] | null): number => a.filter((p, k) => b?.[k] && dist(p.body, b[k]!.body) > 0.02).length;
+  const moved = (a: SkinProbePart[], b: SkinProbePart[] | null): number =>
+    a.filter((p, k) => b?.[k] && dist(p.body, b[k]!.body) > 0.02).length;
   let second = null as SkinProbePart[] | null;
   await expect
-    .poll(async () => {
-      second = await skinProbe(page);
-      return moved(first!, second);
-    }, { timeout: 30_000 })
+    .poll(
+      async () => {
+        second = await skinProbe(page);
+        return moved(first!, second);
+      },
+      { timeout: 30_000 },
+    )
     .toBeGreaterThan(0);
   expect(second).toHaveLength(15);
   let vertices = 0;
@@ -126,7 +143,9 @@ test('the imported figure is drawn as its mesh, bones following the bodies; the 
 
   // Turbo: the champion's replay is drawn as the mesh too.
   await page.getByTestId('farm-speed-turbo').click();
-  await expect.poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 }).not.toBeNull();
+  await expect
+    .poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 })
+    .not.toBeNull();
   await expect.poll(() => page.evaluate(() => window.__farm?.scene.content)).toBe('single');
   await expect.poll(() => skinState(page)).toBe('shown');
   const replayed = await skinProbe(page);
@@ -147,7 +166,9 @@ test('without OffscreenCanvas the page draws the mesh itself, bones on the bodie
   expectBonesOnBodies(probe!, creature);
 });
 
-test('a resumed run without its model is drawn as bodies and says why, until the model is imported again', async ({ page }) => {
+test('a resumed run without its model is drawn as bodies and says why, until the model is imported again', async ({
+  page,
+}) => {
   test.setTimeout(180_000);
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=4&episode=1&seed=5&skin=on');
   await evolveFigure(page);
@@ -161,7 +182,10 @@ test('a resumed run without its model is drawn as bodies and says why, until the
   await resume.click();
   await expect.poll(async () => (await envStates(page))[0]?.task, { timeout: 60_000 }).toBe('riggedfigure-stand');
   const note = page.getByTestId('scene-skin-note');
-  await expect(note).toHaveText(/Drawn as bodies: RiggedFigure\.glb is not loaded in this page; import it under “Bring your own creature”/, { timeout: 30_000 });
+  await expect(note).toHaveText(
+    /Drawn as bodies: RiggedFigure\.glb is not loaded in this page; import it under “Bring your own creature”/,
+    { timeout: 30_000 },
+  );
   await expect(note).toHaveAttribute('data-state', 'fallback');
   expect(await skinState(page)).toBe('none');
   // Importing the model again pairs it with the running creature (same hash).
@@ -175,11 +199,17 @@ test('a share link of an imported creature says why the play view draws bodies',
   await openFarm(page, 'task=quadbot-stand&mode=turbo&pop=4&episode=1&seed=6');
   await evolveFigure(page);
   await page.getByTestId('farm-step').click();
-  await expect.poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 }).not.toBeNull();
+  await expect
+    .poll(async () => (await envStates(page))[0]?.replayGeneration ?? null, { timeout: 90_000 })
+    .not.toBeNull();
   await page.getByTestId('farm-share').click();
   const link = page.getByTestId('farm-share-link');
   await expect(link).toHaveValue(/#\/play\?c=/, { timeout: 30_000 });
   await page.goto(await link.inputValue());
-  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
-  await expect(page.getByTestId('scene-skin-note')).toHaveText(/Drawn as bodies: this link carries the creature file but not the model/);
+  await expect
+    .poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 })
+    .toBe('shown');
+  await expect(page.getByTestId('scene-skin-note')).toHaveText(
+    /Drawn as bodies: this link carries the creature file but not the model/,
+  );
 });

@@ -22,7 +22,9 @@ test('quadbot-stand runs generations in turbo', async ({ page }) => {
   expect(env.lastCreatureSteps).toBe(10 * 90);
   // The champion replays: one creature on screen, and its network is drawn.
   await expect.poll(() => page.evaluate(() => window.__farm?.scene.content)).toBe('single');
-  await expect(page.getByTestId('scene-caption')).toHaveText(/^Replay of the champion of generation \d+ \(\d+ evaluated\)$/);
+  await expect(page.getByTestId('scene-caption')).toHaveText(
+    /^Replay of the champion of generation \d+ \(\d+ evaluated\)$/,
+  );
   await expect(page.getByTestId('farm-network').locator('svg.network-diagram .node-output')).toHaveCount(48);
   await expect(page.getByTestId('farm-best')).not.toHaveText('–');
 });

@@ -26,5 +26,7 @@ test('two environments evolve at once in two workers', async ({ page }) => {
   await expect(page.getByTestId('env-tab-3')).toHaveAttribute('aria-selected', 'true');
   await expect(page.getByTestId('farm-status')).toHaveText('Ready', { timeout: 30_000 });
   await page.getByTestId('farm-start').click();
-  await expect.poll(async () => (await envStates(page))[2]?.generationsDone ?? 0, { timeout: 60_000 }).toBeGreaterThanOrEqual(1);
+  await expect
+    .poll(async () => (await envStates(page))[2]?.generationsDone ?? 0, { timeout: 60_000 })
+    .toBeGreaterThanOrEqual(1);
 });

@@ -20,7 +20,10 @@ test('watch mode streams every creature', async ({ page }) => {
   await expect.poll(async () => (await firstEnv(page)).posesReceived, { timeout: 30_000 }).toBeGreaterThan(seen + 10);
   const after = await probe();
   const moved = before.map((p, i) => Math.hypot((after[i]?.[0] ?? 0) - p[0], (after[i]?.[1] ?? 0) - p[1]));
-  expect(Math.max(...moved), `screen movement per creature: ${moved.map((m) => m.toFixed(2)).join(', ')} px`).toBeGreaterThan(0.5);
+  expect(
+    Math.max(...moved),
+    `screen movement per creature: ${moved.map((m) => m.toFixed(2)).join(', ')} px`,
+  ).toBeGreaterThan(0.5);
 
   // The streamed generation ends and the next begins.
   await expect.poll(() => shownGeneration(page), { timeout: 60_000 }).toBeGreaterThanOrEqual(1);

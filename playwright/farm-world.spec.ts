@@ -6,7 +6,8 @@
 import { expect, test } from './fixtures';
 import { openFarm } from './farm-helpers';
 
-const worldBoxes = (page: import('@playwright/test').Page): Promise<number> => page.evaluate(() => window.__farm?.scene.worldBoxes ?? -1);
+const worldBoxes = (page: import('@playwright/test').Page): Promise<number> =>
+  page.evaluate(() => window.__farm?.scene.worldBoxes ?? -1);
 
 test('the steps of spider-steps are in the 3D view, none on flat ground', async ({ page }) => {
   await openFarm(page, 'task=spider-steps&pop=4&episode=1');

@@ -39,15 +39,18 @@ export function watchBrowserProblems(page: Page): BrowserProblem[] {
     }
   };
   page.on('console', (msg) => {
-    if (msg.type() === 'error') add({ kind: msg.worker() ? 'worker console.error' : 'console.error', text: describe(msg) });
-    if (msg.type() === 'warning' && !isBrowserNoise(msg.text())) add({ kind: msg.worker() ? 'worker console.warning' : 'console.warning', text: describe(msg) });
+    if (msg.type() === 'error')
+      add({ kind: msg.worker() ? 'worker console.error' : 'console.error', text: describe(msg) });
+    if (msg.type() === 'warning' && !isBrowserNoise(msg.text()))
+      add({ kind: msg.worker() ? 'worker console.warning' : 'console.warning', text: describe(msg) });
   });
   page.on('pageerror', (err) => add({ kind: 'pageerror', text: err.stack ?? err.message }));
   page.on('crash', () => add({ kind: 'crash', text: 'the page crashed' }));
   page.on('worker', (worker) => {
     worker.on('console', (msg) => {
       if (msg.type() === 'error') add({ kind: 'worker console.error', text: describe(msg) });
-      if (msg.type() === 'warning' && !isBrowserNoise(msg.text())) add({ kind: 'worker console.warning', text: describe(msg) });
+      if (msg.type() === 'warning' && !isBrowserNoise(msg.text()))
+        add({ kind: 'worker console.warning', text: describe(msg) });
     });
   });
   return problems;

@@ -10,7 +10,8 @@ import { fileURLToPath } from 'node:url';
 import { deflateRawSync, inflateRawSync } from 'node:zlib';
 import init, { SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
 
-const file = (name: string): string => readFileSync(fileURLToPath(new URL(`../web/public/creatures/${name}`, import.meta.url)), 'utf8');
+const file = (name: string): string =>
+  readFileSync(fileURLToPath(new URL(`../web/public/creatures/${name}`, import.meta.url)), 'utf8');
 const b64 = (bytes: Uint8Array): string => Buffer.from(bytes).toString('base64url');
 const pack = (record: Uint8Array): string => b64(deflateRawSync(record));
 
@@ -42,7 +43,9 @@ export interface HostileLink {
 
 /** A valid link payload and the hostile variants. */
 export async function hostileLinks(): Promise<{ valid: string; hostile: HostileLink[] }> {
-  await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
+  await init({
+    module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))),
+  });
   const taskJson = file('quadbot-stand.task.json');
   const creatureJson = file('quadbot.creature.json');
   const env = new SimEnvironment(taskJson, creatureJson, 1, '{"population_size": 4}');
@@ -60,7 +63,14 @@ export async function hostileLinks(): Promise<{ valid: string; hostile: HostileL
   wrongVersion[4] = 7;
   const otherTask = new Uint8Array([...header, ...builtinRef('humanoid-arm'), ...builtinRef('humanoid'), ...rest]);
   // Evaluator present, 33 KiB long (the limit is 32 KiB); the rest is never reached.
-  const longEvaluator = new Uint8Array([...header, ...builtinRef('quadbot-stand'), ...builtinRef('quadbot'), 1, ...str('x'.repeat(33 * 1024)), ...rest.slice(1)]);
+  const longEvaluator = new Uint8Array([
+    ...header,
+    ...builtinRef('quadbot-stand'),
+    ...builtinRef('quadbot'),
+    1,
+    ...str('x'.repeat(33 * 1024)),
+    ...rest.slice(1),
+  ]);
   return {
     valid,
     hostile: [
@@ -68,9 +78,21 @@ export async function hostileLinks(): Promise<{ valid: string; hostile: HostileL
       // Cut at a whole number of base64 quads, so the base64 is fine and the DEFLATE data ends early.
       { what: 'truncated', payload: valid.slice(0, Math.floor(valid.length / 8) * 4), message: /truncated/ },
       { what: 'wrong version', payload: pack(wrongVersion), message: /version 7 is not supported/ },
-      { what: 'genome not fitting the task', payload: pack(otherTask), message: /inputs and \d+ outputs but task 'humanoid-arm' needs/ },
-      { what: 'evaluator over the length limit', payload: pack(longEvaluator), message: /evaluator\.source .*exceeds the limit/ },
-      { what: 'decompression bomb', payload: pack(new Uint8Array(8 << 20)), message: /inflates to more than 1048576 bytes/ },
+      {
+        what: 'genome not fitting the task',
+        payload: pack(otherTask),
+        message: /inputs and \d+ outputs but task 'humanoid-arm' needs/,
+      },
+      {
+        what: 'evaluator over the length limit',
+        payload: pack(longEvaluator),
+        message: /evaluator\.source .*exceeds the limit/,
+      },
+      {
+        what: 'decompression bomb',
+        payload: pack(new Uint8Array(8 << 20)),
+        message: /inflates to more than 1048576 bytes/,
+      },
     ],
   };
 }

@@ -16,7 +16,12 @@ test('Evolve from this seeds a farm run with the shared champion', async ({ page
   expect(await page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state)).toBe('shown');
   expect(await page.getByTestId('play-evolve').getAttribute('href')).toBe(`#/farm?task=quadbot-stand&from=${valid}`);
   // Another task of the same creature: the stand champion goes on to the two-stage wave.
-  await expect(page.getByTestId('play-evolve-task').locator('option')).toHaveText(['quadbot-stand', 'quadbot-walk', 'quadbot-jump', 'quadbot-wave']);
+  await expect(page.getByTestId('play-evolve-task').locator('option')).toHaveText([
+    'quadbot-stand',
+    'quadbot-walk',
+    'quadbot-jump',
+    'quadbot-wave',
+  ]);
   await page.getByTestId('play-evolve-task').selectOption('quadbot-wave');
   const href = await page.getByTestId('play-evolve').getAttribute('href');
   expect(href).toBe(`#/farm?task=quadbot-wave&from=${valid}`);

@@ -27,12 +27,31 @@ test.afterAll(async () => {
   await files.close();
 });
 
-const open = (page: Page, query: string): Promise<unknown> => page.goto(`./#/play?src=${encodeURIComponent(`${files.origin}/cors/champion.run.json`)}${query}`);
+const open = (page: Page, query: string): Promise<unknown> =>
+  page.goto(`./#/play?src=${encodeURIComponent(`${files.origin}/cors/champion.run.json`)}${query}`);
 /** The hooks' plain values now. */
-const state = (page: Page): Promise<{ heldFrame: number | null; shownFrame: number; physicsFrames: number; dtSeconds: number; kinematicState: string; kinematicTime: number } | null> =>
+const state = (
+  page: Page,
+): Promise<{
+  heldFrame: number | null;
+  shownFrame: number;
+  physicsFrames: number;
+  dtSeconds: number;
+  kinematicState: string;
+  kinematicTime: number;
+} | null> =>
   page.evaluate(() => {
     const p = (window as W).__play;
-    return p ? { heldFrame: p.heldFrame, shownFrame: p.shownFrame, physicsFrames: p.physicsFrames, dtSeconds: p.dtSeconds, kinematicState: p.kinematicState, kinematicTime: p.kinematic?.time ?? -1 } : null;
+    return p
+      ? {
+          heldFrame: p.heldFrame,
+          shownFrame: p.shownFrame,
+          physicsFrames: p.physicsFrames,
+          dtSeconds: p.dtSeconds,
+          kinematicState: p.kinematicState,
+          kinematicTime: p.kinematic?.time ?? -1,
+        }
+      : null;
   });
 
 /** The 3D view's pixels, caption masked (its text names the frame). */
@@ -42,7 +61,8 @@ async function pixels(page: Page, scene: Locator): Promise<Uint8Array> {
 
 function differing(a: Uint8Array, b: Uint8Array): number {
   let n = 0;
-  for (let i = 0; i < Math.min(a.length, b.length); i += 4) if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) n += 1;
+  for (let i = 0; i < Math.min(a.length, b.length); i += 4)
+    if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) n += 1;
   return n + Math.abs(a.length - b.length) / 4;
 }
 
@@ -52,10 +72,13 @@ const sceneStats = (page: Page) => page.evaluate(() => (window as W).__play?.sce
 /** Waits until the 3D view has drawn the latest poses it was given (the held frame). */
 async function drawn(page: Page): Promise<void> {
   await expect
-    .poll(async () => {
-      const s = await sceneStats(page);
-      return s !== null && s.poseUpdates > 0 && s.drawnPoseUpdates === s.poseUpdates;
-    }, { timeout: 15_000 })
+    .poll(
+      async () => {
+        const s = await sceneStats(page);
+        return s !== null && s.poseUpdates > 0 && s.drawnPoseUpdates === s.poseUpdates;
+      },
+      { timeout: 15_000 },
+    )
     .toBe(true);
 }
 
@@ -74,8 +97,12 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
   const held = await openHeld(page, '1.5');
   const dt = (await state(page))?.dtSeconds ?? 0;
   expect(held).toBe(Math.round(1.5 / dt));
-  await expect(page.getByTestId('scene-caption')).toHaveText(new RegExp(`physics replay .* held at 1\\.5 s \\(frame ${held}, of \\d+ recorded\\)`));
-  await expect(page.getByTestId('kinematic-caption')).toHaveText(new RegExp(`no physics · held at 1\\.5 s \\(frame ${held},`));
+  await expect(page.getByTestId('scene-caption')).toHaveText(
+    new RegExp(`physics replay .* held at 1\\.5 s \\(frame ${held}, of \\d+ recorded\\)`),
+  );
+  await expect(page.getByTestId('kinematic-caption')).toHaveText(
+    new RegExp(`no physics · held at 1\\.5 s \\(frame ${held},`),
+  );
 
   // The pose held differs from the start's: the test would see a replay stuck at frame 0.
   const start = (await page.evaluate(() => (window as W).__play?.physicsPose(0))) ?? [];
@@ -89,7 +116,9 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
   await drawn(page);
   const first = await pixels(page, scene);
   const clock = (await sceneStats(page))?.replayClockMs ?? 0;
-  await expect.poll(async () => (await sceneStats(page))?.replayClockMs ?? 0, { timeout: 30_000 }).toBeGreaterThanOrEqual(clock + 2000);
+  await expect
+    .poll(async () => (await sceneStats(page))?.replayClockMs ?? 0, { timeout: 30_000 })
+    .toBeGreaterThanOrEqual(clock + 2000);
   const after = await state(page);
   expect(after?.physicsFrames).toBe(1);
   expect(after?.shownFrame).toBe(held);
@@ -97,13 +126,22 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
 
   // The clip stands at the held frame's time with the pose the physics replay recorded there.
   expect(after?.kinematicTime).toBeCloseTo(held * dt, 6);
-  const got = (await page.evaluate(() => (window as W).__play?.kinematicPose((window as W).__play?.kinematic?.time ?? -1))) ?? [];
+  const got =
+    (await page.evaluate(() => (window as W).__play?.kinematicPose((window as W).__play?.kinematic?.time ?? -1))) ?? [];
   expect(got.length).toBe(pose.length);
   let mm = 0;
   let deg = 0;
   for (let o = 0; o < pose.length; o += 7) {
     const [x, y, z, qx, qy, qz, qw] = pose.slice(o, o + 7) as [number, number, number, number, number, number, number];
-    const [gx, gy, gz, hx, hy, hz, hw] = got.slice(o, o + 7) as [number, number, number, number, number, number, number];
+    const [gx, gy, gz, hx, hy, hz, hw] = got.slice(o, o + 7) as [
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+    ];
     mm = Math.max(mm, 1000 * Math.hypot(gx - x, gy - y, gz - z));
     deg = Math.max(deg, (2 * Math.acos(Math.min(1, Math.abs(qx * hx + qy * hy + qz * hz + qw * hw))) * 180) / Math.PI);
   }
@@ -113,7 +151,9 @@ test('t= holds the physics replay and the clip at one recorded frame', async ({ 
   // Another time draws another picture, from the same camera (framed on the first frame).
   await openHeld(page, '0');
   await drawn(page);
-  await expect.poll(async () => differing(first, await pixels(page, scene)), { message: 't=0 looks like t=1.5', timeout: 15_000 }).toBeGreaterThan(200);
+  await expect
+    .poll(async () => differing(first, await pixels(page, scene)), { message: 't=0 looks like t=1.5', timeout: 15_000 })
+    .toBeGreaterThan(200);
 });
 
 test('a time that is not one, or is past the episode, is said in the page', async ({ page }) => {

@@ -17,7 +17,9 @@ test('the exported clip replays beside the physics replay with the same poses', 
   await page.goto(`./#/play?c=${valid}`);
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical', { timeout: 60_000 });
   await expect.poll(() => page.evaluate(() => (window as W).__play?.kinematicState), { timeout: 30_000 }).toBe('shown');
-  await expect(page.getByTestId('kinematic-caption')).toHaveText(/kinematic replay: the exported \.glb clip .* no physics/);
+  await expect(page.getByTestId('kinematic-caption')).toHaveText(
+    /kinematic replay: the exported \.glb clip .* no physics/,
+  );
   await expect(page.getByTestId('scene-caption')).toHaveText(/physics replay/);
 
   // Both play: the physics replay's frames and the clip's clock move.
@@ -28,10 +30,15 @@ test('the exported clip replays beside the physics replay with the same poses', 
   await expect
     .poll(() => page.evaluate(() => (window as W).__play?.physicsFrames ?? 0), { timeout: 15_000 })
     .toBeGreaterThan(before.frames);
-  await expect.poll(() => page.evaluate(() => (window as W).__play?.kinematic?.time), { timeout: 15_000 }).not.toBe(before.time);
+  await expect
+    .poll(() => page.evaluate(() => (window as W).__play?.kinematic?.time), { timeout: 15_000 })
+    .not.toBe(before.time);
   const k = await page.evaluate(() => (window as W).__play?.kinematic);
   expect(k?.duration).toBeGreaterThan(0.5);
-  if (k?.drawing) await expect.poll(() => page.evaluate(() => (window as W).__play?.kinematic?.framesDrawn ?? 0)).toBeGreaterThan(before.drawn);
+  if (k?.drawing)
+    await expect
+      .poll(() => page.evaluate(() => (window as W).__play?.kinematic?.framesDrawn ?? 0))
+      .toBeGreaterThan(before.drawn);
 
   // Poses agree at sampled recorded frames.
   const errors = await page.evaluate(() => {
@@ -46,8 +53,24 @@ test('the exported clip replays beside the physics replay with the same poses', 
       const got = p.kinematicPose(f * p.dtSeconds);
       if (!want || !got) throw new Error(`no pose at frame ${f}`);
       for (let o = 0; o < want.length; o += 7) {
-        const [x, y, z, qx, qy, qz, qw] = want.slice(o, o + 7) as [number, number, number, number, number, number, number];
-        const [gx, gy, gz, hx, hy, hz, hw] = got.slice(o, o + 7) as [number, number, number, number, number, number, number];
+        const [x, y, z, qx, qy, qz, qw] = want.slice(o, o + 7) as [
+          number,
+          number,
+          number,
+          number,
+          number,
+          number,
+          number,
+        ];
+        const [gx, gy, gz, hx, hy, hz, hw] = got.slice(o, o + 7) as [
+          number,
+          number,
+          number,
+          number,
+          number,
+          number,
+          number,
+        ];
         mm = Math.max(mm, 1000 * Math.hypot(gx - x, gy - y, gz - z));
         const dot = Math.min(1, Math.abs(qx * hx + qy * hy + qz * hz + qw * hw));
         deg = Math.max(deg, (2 * Math.acos(dot) * 180) / Math.PI);

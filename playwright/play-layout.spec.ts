@@ -13,11 +13,14 @@ import type { Locator, Page } from '@playwright/test';
 import type { PlayHooks } from '../web/src/play/play-hooks';
 import { expect, test } from './fixtures';
 
-const link = (name: string): string => readFileSync(join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', name), 'utf8').trim();
+const link = (name: string): string =>
+  readFileSync(join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', name), 'utf8').trim();
 
 async function openLink(page: Page, name: string): Promise<void> {
   await page.goto(`./#/play?c=${link(name)}`);
-  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
+  await expect
+    .poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 })
+    .toBe('shown');
 }
 
 async function box(l: Locator): Promise<{ x: number; y: number; width: number; height: number }> {
@@ -47,8 +50,13 @@ async function expectFitnessOnOneLine(page: Page): Promise<void> {
   }
 }
 
-for (const viewport of [{ width: 1440, height: 900 }, { width: 900, height: 900 }]) {
-  test(`an imported creature's link at ${viewport.width} × ${viewport.height}: note under the caption, no evolve field, fitness on one line`, async ({ page }) => {
+for (const viewport of [
+  { width: 1440, height: 900 },
+  { width: 900, height: 900 },
+]) {
+  test(`an imported creature's link at ${viewport.width} × ${viewport.height}: note under the caption, no evolve field, fitness on one line`, async ({
+    page,
+  }) => {
     await page.setViewportSize(viewport);
     await openLink(page, 'figure-stand.embedded.link');
     const caption = page.getByTestId('scene-caption');
@@ -57,7 +65,11 @@ for (const viewport of [{ width: 1440, height: 900 }, { width: 900, height: 900 
     await expect(note).toHaveText(/^Drawn as bodies: /);
     const c = await box(caption);
     const n = await box(note);
-    if (viewport.width === 1440) expect(await lines(caption), 'the caption takes two lines here, which the note once covered').toBeGreaterThanOrEqual(2);
+    if (viewport.width === 1440)
+      expect(
+        await lines(caption),
+        'the caption takes two lines here, which the note once covered',
+      ).toBeGreaterThanOrEqual(2);
     expect(n.y, 'the note starts under the caption').toBeGreaterThanOrEqual(c.y + c.height);
 
     await expect(page.getByTestId('play-evolve-task')).toBeHidden();

@@ -19,7 +19,10 @@ import { join } from 'node:path';
 import type { PlayHooks } from '../web/src/play/play-hooks';
 import { expect, test } from './fixtures';
 
-const LINK = readFileSync(join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', 'figure-stand.embedded.link'), 'utf8').trim();
+const LINK = readFileSync(
+  join(import.meta.dirname, '..', 'rust', 'sim-wasm', 'tests', 'links', 'figure-stand.embedded.link'),
+  'utf8',
+).trim();
 
 /** The JSON chunk of a GLB file. */
 function glbJson(bytes: Buffer): { nodes: unknown[]; skins?: unknown[]; animations?: Array<{ name?: string }> } {
@@ -32,7 +35,9 @@ function glbJson(bytes: Buffer): { nodes: unknown[]; skins?: unknown[]; animatio
 test('a shared imported creature exports its clip on the model the user picks', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto(`./#/play?c=${LINK}`);
-  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 }).toBe('shown');
+  await expect
+    .poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.state), { timeout: 60_000 })
+    .toBe('shown');
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
   // The export buttons stay inside their card (issue 19 §4: the last one was clipped).
   const card = await page.getByTestId('play-page').locator('aside.card').boundingBox();
@@ -44,7 +49,9 @@ test('a shared imported creature exports its clip on the model the user picks', 
   const model = Buffer.from(readModel('RiggedFigure.glb'));
   const [download] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: model }),
+    page
+      .getByTestId('play-export-rig-input')
+      .setInputFiles({ name: 'RiggedFigure.glb', mimeType: 'model/gltf-binary', buffer: model }),
   ]);
   expect(download.suggestedFilename()).toMatch(/^figure-stand-gen29-rig\.glb$/);
   await expect(page.getByTestId('play-action-note')).toHaveText(/on the rig of RiggedFigure\.glb/);
@@ -60,15 +67,27 @@ test('a shared imported creature exports its clip on the model the user picks', 
   await page.getByTestId('play-export-name').fill('walk-loop');
   const [second] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId('play-export-rig-input').setInputFiles({ name: 'figure-rig.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(await download.path()) }),
+    page.getByTestId('play-export-rig-input').setInputFiles({
+      name: 'figure-rig.glb',
+      mimeType: 'model/gltf-binary',
+      buffer: readFileSync(await download.path()),
+    }),
   ]);
-  await expect(page.getByTestId('play-action-note')).toHaveText(/a loop of \d+ frames \([\d.]+ s\) from [\d.]+ s into the episode, closing within [\d.]+° \/ [\d.]+ cm relative to the root.*; in place/);
+  await expect(page.getByTestId('play-action-note')).toHaveText(
+    /a loop of \d+ frames \([\d.]+ s\) from [\d.]+ s into the episode, closing within [\d.]+° \/ [\d.]+ cm relative to the root.*; in place/,
+  );
   const both = glbJson(readFileSync(await second.path()));
   expect(both.nodes.length).toBe(original.nodes.length);
   expect(both.animations?.map((a) => a.name).slice(-2)).toEqual([exported.animations?.at(-1)?.name, 'walk-loop']);
 
   // Another model is not this creature's: refused, and said.
-  await page.getByTestId('play-export-rig-input').setInputFiles({ name: 'RiggedSimple.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(readModel('RiggedSimple.glb')) });
-  await expect(page.getByTestId('play-action-note')).toHaveText(/Export failed: .*this model \(15104 bytes, hash [0-9a-f]{16}\) is not the one the creature 'figure' was imported from \('RiggedFigure\.glb'/);
+  await page.getByTestId('play-export-rig-input').setInputFiles({
+    name: 'RiggedSimple.glb',
+    mimeType: 'model/gltf-binary',
+    buffer: Buffer.from(readModel('RiggedSimple.glb')),
+  });
+  await expect(page.getByTestId('play-action-note')).toHaveText(
+    /Export failed: .*this model \(15104 bytes, hash [0-9a-f]{16}\) is not the one the creature 'figure' was imported from \('RiggedFigure\.glb'/,
+  );
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'identical');
 });

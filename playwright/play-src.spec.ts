@@ -41,7 +41,9 @@ test('a served genome file replays on the task the link names', async ({ page })
   await expect(page.getByTestId('play-verdict')).toHaveAttribute('data-state', 'recomputed', { timeout: 60_000 });
   await expect(page.getByTestId('play-verdict')).toHaveText(/stores no fitness/);
   await expect(page.getByTestId('play-task')).toHaveText('quadbot-stand');
-  await expect.poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.scene?.content)).toBe('single');
+  await expect
+    .poll(() => page.evaluate(() => (window as { __play?: PlayHooks }).__play?.scene?.content))
+    .toBe('single');
 });
 
 /** What Chromium itself logs for the refused fetches this test makes on purpose (not the page's errors). */
@@ -51,7 +53,10 @@ test('files that cannot be read are explained and the page keeps working', async
   const cases: Array<[string, RegExp]> = [
     [src('/cors/big.run.json'), /more than 16\.0 MiB; the page reads at most 16\.0 MiB/],
     [src('/cors/missing.json'), /HTTP 404 .*no file at that address/],
-    [src('/nocors/champion.run.json'), /does not allow other sites to read the file: it must send the header "Access-Control-Allow-Origin: \*"/],
+    [
+      src('/nocors/champion.run.json'),
+      /does not allow other sites to read the file: it must send the header "Access-Control-Allow-Origin: \*"/,
+    ],
     [src('/cors/champion.genome.json'), /is a genome file, which does not say its task: add &task=<name>/],
     [`${src('/cors/champion.genome.json')}&task=xor`, /task=xor is not a built-in task/],
   ];

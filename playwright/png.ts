@@ -31,7 +31,8 @@ export function decodePng(png: Buffer): Pixels {
       height = body.readUInt32BE(4);
       const depth = body[8];
       const colour = body[9];
-      if (depth !== 8 || (colour !== 2 && colour !== 6) || body[12] !== 0) throw new Error(`unsupported PNG (depth ${depth}, colour type ${colour}, interlace ${body[12]})`);
+      if (depth !== 8 || (colour !== 2 && colour !== 6) || body[12] !== 0)
+        throw new Error(`unsupported PNG (depth ${depth}, colour type ${colour}, interlace ${body[12]})`);
       channels = colour === 6 ? 4 : 3;
     } else if (type === 'IDAT') idat.push(body);
     else if (type === 'IEND') break;

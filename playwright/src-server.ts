@@ -18,7 +18,8 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import init, { SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
 
-const file = (name: string): string => readFileSync(fileURLToPath(new URL(`../web/public/creatures/${name}`, import.meta.url)), 'utf8');
+const file = (name: string): string =>
+  readFileSync(fileURLToPath(new URL(`../web/public/creatures/${name}`, import.meta.url)), 'utf8');
 
 /** Bytes `/cors/big.run.json` streams: past the page's 16 MiB cap. */
 const BIG_BYTES = 17 * 1024 * 1024;
@@ -39,7 +40,29 @@ function certificate(): { key: Buffer; cert: Buffer } {
   try {
     const key = join(dir, 'key.pem');
     const cert = join(dir, 'cert.pem');
-    execFileSync('openssl', ['req', '-x509', '-newkey', 'ec', '-pkeyopt', 'ec_paramgen_curve:prime256v1', '-nodes', '-keyout', key, '-out', cert, '-days', '1', '-subj', '/CN=127.0.0.1', '-addext', 'subjectAltName=IP:127.0.0.1'], { stdio: 'ignore' });
+    execFileSync(
+      'openssl',
+      [
+        'req',
+        '-x509',
+        '-newkey',
+        'ec',
+        '-pkeyopt',
+        'ec_paramgen_curve:prime256v1',
+        '-nodes',
+        '-keyout',
+        key,
+        '-out',
+        cert,
+        '-days',
+        '1',
+        '-subj',
+        '/CN=127.0.0.1',
+        '-addext',
+        'subjectAltName=IP:127.0.0.1',
+      ],
+      { stdio: 'ignore' },
+    );
     return { key: readFileSync(key), cert: readFileSync(cert) };
   } finally {
     rmSync(dir, { recursive: true, force: true });
@@ -48,8 +71,15 @@ function certificate(): { key: Buffer; cert: Buffer } {
 
 /** The files: a two-generation quadbot-stand run (seed 2, population 6) and its champion. */
 export async function srcFixtures(): Promise<Pick<SrcFiles, 'runFile' | 'genomeJson' | 'champion'>> {
-  await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
-  const env = new SimEnvironment(file('quadbot-stand.task.json'), file('quadbot.creature.json'), 2, '{"population_size": 6}');
+  await init({
+    module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))),
+  });
+  const env = new SimEnvironment(
+    file('quadbot-stand.task.json'),
+    file('quadbot.creature.json'),
+    2,
+    '{"population_size": 6}',
+  );
   for (let g = 0; g < 2; g += 1) {
     env.beginGeneration();
     const batch = env.evaluateRange(0, env.populationSize());

@@ -28,7 +28,9 @@ test('a rejected NEAT config is shown and the page recovers', async ({ page }) =
   await page.getByTestId('xor-max-generations').fill('5');
   await page.getByTestId('xor-start').click();
   await expect(banner).toBeHidden();
-  await expect(page.getByTestId('xor-status')).toHaveText(/Solved|Not solved within the generation limit/, { timeout: 60_000 });
+  await expect(page.getByTestId('xor-status')).toHaveText(/Solved|Not solved within the generation limit/, {
+    timeout: 60_000,
+  });
   // It evolved: from 1 to the limit of 5 generations ran (an empty or dashed tile fails here).
   await expect(page.getByTestId('xor-generation')).toHaveText(/^[1-5]$/);
 });

@@ -20,7 +20,8 @@ test('pause stops the generations, resume continues them', async ({ page }) => {
 
   const start = page.getByTestId('xor-start');
   const generation = page.getByTestId('xor-generation');
-  const readGeneration = async (): Promise<number> => Number(((await generation.textContent()) ?? '').replace(/\s/g, ''));
+  const readGeneration = async (): Promise<number> =>
+    Number(((await generation.textContent()) ?? '').replace(/\s/g, ''));
 
   await start.click();
   await expect(start).toHaveText('Pause');

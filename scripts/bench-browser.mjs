@@ -48,13 +48,20 @@ import { nativeEvolve } from './lib/native-evolve.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 /** The browser tests' launch arguments (playwright.config.ts). */
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 
 function intArg(name, fallback, min, max) {
   const i = process.argv.indexOf(name);
   if (i < 0) return fallback;
   const v = Number(process.argv[i + 1]);
-  if (!Number.isInteger(v) || v < min || v > max) throw new StepError(`${name} wants a whole number from ${min} to ${max}, got ${process.argv[i + 1]}`);
+  if (!Number.isInteger(v) || v < min || v > max)
+    throw new StepError(`${name} wants a whole number from ${min} to ${max}, got ${process.argv[i + 1]}`);
   return v;
 }
 
@@ -89,7 +96,8 @@ async function runFarm(browser, url, query, generations, { timeoutMs = 600_000, 
     const failed = envs.find((e) => e.status === 'failed' || e.error);
     if (failed) throw new StepError(`farm ${query}: environment ${failed.id} failed: ${failed.error}`);
     if (envs.length > 0 && envs.every((e) => e.generationsDone >= generations)) return { page, envs, problems };
-    if (Date.now() - t0 > timeoutMs) throw new StepError(`farm ${query}: ${generations} generations did not finish in ${formatSeconds(timeoutMs)}`);
+    if (Date.now() - t0 > timeoutMs)
+      throw new StepError(`farm ${query}: ${generations} generations did not finish in ${formatSeconds(timeoutMs)}`);
     await page.waitForTimeout(100);
   }
 }
@@ -106,7 +114,9 @@ function timings(env, from = 1) {
  * (the same runs with the view on are reported as a detail).
  */
 async function benchWorkers(browser, url, generations, repeat, figures, details, withNative, native) {
-  section(`quadbot-stand, 77 × 5 s, turbo: 1 worker, then 1 and 2 helpers (${generations} generations, best of ${repeat} runs)`);
+  section(
+    `quadbot-stand, 77 × 5 s, turbo: 1 worker, then 1 and 2 helpers (${generations} generations, best of ${repeat} runs)`,
+  );
   const q = 'task=quadbot-stand&mode=turbo&seed=1&start=1';
   // Best of `repeat` runs per generation: the machine is shared, and another
   // process can only slow a run down, never speed it up.
@@ -127,9 +137,16 @@ async function benchWorkers(browser, url, generations, repeat, figures, details,
   // the same machine (it is shared: load comes and goes over minutes).
   const soloT = await evaluate(0, 'off', withNative ? () => collectNative(generations, native) : undefined);
   const soloRate = median(soloT.map((r) => r.creatureSteps / (r.evaluateMs / 1000)));
-  info(`one worker (environment worker evaluates), view off: ${Math.round(soloRate)} creature-steps/s (median of generations 1–${generations - 1})`);
+  info(
+    `one worker (environment worker evaluates), view off: ${Math.round(soloRate)} creature-steps/s (median of generations 1–${generations - 1})`,
+  );
   const speedupOf = (oneT, twoT) =>
-    median(oneT.map((a) => [a, twoT.find((b) => b.generation === a.generation)]).filter(([, b]) => b).map(([a, b]) => a.evaluateMs / b.evaluateMs));
+    median(
+      oneT
+        .map((a) => [a, twoT.find((b) => b.generation === a.generation)])
+        .filter(([, b]) => b)
+        .map(([a, b]) => a.evaluateMs / b.evaluateMs),
+    );
   const ms = (t) => Math.round(median(t.map((r) => r.evaluateMs)));
   const oneOff = await evaluate(1, 'off');
   const twoOff = await evaluate(2, 'off');
@@ -138,14 +155,23 @@ async function benchWorkers(browser, url, generations, repeat, figures, details,
   // Where two helpers lose against one: idle helpers (busy < 100 %) or
   // dearer creatures (more evaluator time for the same genomes).
   const busyShare = median(twoOff.map((r) => r.busyMs / (r.workers * r.evaluateMs)));
-  const costRatio = median(oneOff.map((a) => [a, twoOff.find((b) => b.generation === a.generation)]).filter(([, b]) => b).map(([a, b]) => b.busyMs / a.busyMs));
-  info(`two helpers busy ${(busyShare * 100).toFixed(1)} % of the generation; evaluator time for the same creatures ×${costRatio.toFixed(2)} of one helper's`);
+  const costRatio = median(
+    oneOff
+      .map((a) => [a, twoOff.find((b) => b.generation === a.generation)])
+      .filter(([, b]) => b)
+      .map(([a, b]) => b.busyMs / a.busyMs),
+  );
+  info(
+    `two helpers busy ${(busyShare * 100).toFixed(1)} % of the generation; evaluator time for the same creatures ×${costRatio.toFixed(2)} of one helper's`,
+  );
   details.two_helpers_busy_share = round(busyShare, 3);
   details.two_helpers_evaluator_time_ratio = round(costRatio, 2);
   const oneOn = await evaluate(1, 'on');
   const twoOn = await evaluate(2, 'on');
   const speedupOn = speedupOf(oneOn, twoOn);
-  info(`view on (champion replaying): one helper ${ms(oneOn)} ms, two helpers ${ms(twoOn)} ms per generation: ×${speedupOn.toFixed(2)}`);
+  info(
+    `view on (champion replaying): one helper ${ms(oneOn)} ms, two helpers ${ms(twoOn)} ms per generation: ×${speedupOn.toFixed(2)}`,
+  );
   figures.two_workers_speedup = round(speedup, 2);
   details.two_workers_speedup_view_on = round(speedupOn, 2);
   details.one_worker_creature_steps_per_second = Math.round(soloRate);
@@ -166,7 +192,12 @@ async function benchPaper(browser, url, generations, repeat, cores, figures, det
     for (const view of ['off', 'on']) {
       let seconds = Infinity;
       for (let k = 0; k < repeat; k += 1) {
-        const run = await runFarm(browser, url, `task=${task}&mode=turbo&seed=1&start=1&helpers=${cores}&view=${view}`, generations);
+        const run = await runFarm(
+          browser,
+          url,
+          `task=${task}&mode=turbo&seed=1&start=1&helpers=${cores}&view=${view}`,
+          generations,
+        );
         const r = run.envs[0].recent;
         const gaps = r.slice(1).map((x, i) => (x.at - r[i].at) / 1000);
         seconds = Math.min(seconds, median(gaps));
@@ -183,7 +214,9 @@ async function benchPaper(browser, url, generations, repeat, cores, figures, det
 
 /** The quad bot on @dimforge/rapier3d-compat stepped from JS (bench/index.html), against ours in one worker. */
 async function benchBaseline(browser, url, oursRate, repeat, figures, details) {
-  section(`baseline: the quad bot in @dimforge/rapier3d-compat, stepped from JS, network in JS (best of ${repeat} runs)`);
+  section(
+    `baseline: the quad bot in @dimforge/rapier3d-compat, stepped from JS, network in JS (best of ${repeat} runs)`,
+  );
   const page = await browser.newPage();
   await page.goto(`${url}bench/index.html`);
   await page.waitForFunction(() => window.__bench !== undefined, undefined, { timeout: 30_000 });
@@ -192,7 +225,11 @@ async function benchBaseline(browser, url, oursRate, repeat, figures, details) {
   const dt = task.dt_seconds ?? 1 / 60;
   const request = {
     creatureJson,
-    neatConfigJson: JSON.stringify({ ...task.neat, population_size: task.population, initial_hidden: task.initial_hidden_nodes ?? 1 }),
+    neatConfigJson: JSON.stringify({
+      ...task.neat,
+      population_size: task.population,
+      initial_hidden: task.initial_hidden_nodes ?? 1,
+    }),
     inputs: 1,
     outputs: 48,
     seed: 1,
@@ -211,7 +248,9 @@ async function benchBaseline(browser, url, oursRate, repeat, figures, details) {
   }
   await page.close();
   const baseRate = baseline.steps / (baseline.ms / 1000);
-  info(`rapier3d-compat ${baseline.version}: ${Math.round(baseRate)} creature-steps/s (${baseline.steps} steps in ${formatSeconds(baseline.ms)}; joints hold the rest pose to ${(baseline.settleError * 1000).toFixed(2)} mm)`);
+  info(
+    `rapier3d-compat ${baseline.version}: ${Math.round(baseRate)} creature-steps/s (${baseline.steps} steps in ${formatSeconds(baseline.ms)}; joints hold the rest pose to ${(baseline.settleError * 1000).toFixed(2)} mm)`,
+  );
   figures.rapier_compat_baseline_ratio = round(oursRate / baseRate, 2);
   details.rapier_compat_creature_steps_per_second = Math.round(baseRate);
   details.rapier_compat_settle_error_m = baseline.settleError;
@@ -241,9 +280,21 @@ async function benchMainThread(browser, url, generations, figures, details) {
     if (window.__loafSupported) {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) {
-          const render = e.renderStart > 0 ? { what: 'rendering update (rAF callbacks, style, layout, paint)', duration: e.startTime + e.duration - e.renderStart } : null;
-          const scripts = (e.scripts ?? []).map((s) => ({ what: `${s.invokerType} ${s.invoker}`, duration: s.duration }));
-          const task = [render, ...scripts].filter(Boolean).sort((x, y) => y.duration - x.duration)[0] ?? { what: 'unattributed', duration: 0 };
+          const render =
+            e.renderStart > 0
+              ? {
+                  what: 'rendering update (rAF callbacks, style, layout, paint)',
+                  duration: e.startTime + e.duration - e.renderStart,
+                }
+              : null;
+          const scripts = (e.scripts ?? []).map((s) => ({
+            what: `${s.invokerType} ${s.invoker}`,
+            duration: s.duration,
+          }));
+          const task = [render, ...scripts].filter(Boolean).sort((x, y) => y.duration - x.duration)[0] ?? {
+            what: 'unattributed',
+            duration: 0,
+          };
           window.__loafs.push({ start: e.startTime, duration: e.duration, blocking: e.blockingDuration, task });
         }
       }).observe({ type: 'long-animation-frame', buffered: true });
@@ -279,15 +330,24 @@ async function benchMainThread(browser, url, generations, figures, details) {
   await dual.page.close();
   const longestTask = main.long.length > 0 ? Math.max(...main.long) : null;
   const longestLoaf = main.loafs.length > 0 ? main.loafs.reduce((a, b) => (b.duration > a.duration ? b : a)) : null;
-  const loafTask = main.loafs.length > 0 ? main.loafs.reduce((a, b) => (b.task.duration > a.task.duration ? b : a)).task : null;
+  const loafTask =
+    main.loafs.length > 0 ? main.loafs.reduce((a, b) => (b.task.duration > a.task.duration ? b : a)).task : null;
   // The figure: the longest 'longtask' if there was one; else the longest task
   // the long animation frames show (rendering included); else the probe's longest gap.
   const [longest, source] =
-    longestTask !== null ? [longestTask, 'longtask'] : loafTask !== null ? [loafTask.duration, 'long-animation-frame'] : [main.gap, 'event-loop probe'];
+    longestTask !== null
+      ? [longestTask, 'longtask']
+      : loafTask !== null
+        ? [loafTask.duration, 'long-animation-frame']
+        : [main.gap, 'event-loop probe'];
   info(`over ${main.seconds.toFixed(1)} s, ${generations} generations of each environment:`);
-  info(`  'longtask' entries (≥ 50 ms): ${main.long.length}${longestTask !== null ? `, longest ${longestTask.toFixed(0)} ms` : ''}`);
+  info(
+    `  'longtask' entries (≥ 50 ms): ${main.long.length}${longestTask !== null ? `, longest ${longestTask.toFixed(0)} ms` : ''}`,
+  );
   if (main.loafSupported) {
-    const frames = longestLoaf ? `, longest frame ${longestLoaf.duration.toFixed(0)} ms (blocking ${longestLoaf.blocking.toFixed(0)} ms)` : '';
+    const frames = longestLoaf
+      ? `, longest frame ${longestLoaf.duration.toFixed(0)} ms (blocking ${longestLoaf.blocking.toFixed(0)} ms)`
+      : '';
     const task = loafTask ? `; longest task in them ${loafTask.duration.toFixed(0)} ms (${loafTask.what})` : '';
     info(`  'long-animation-frame' entries (≥ 50 ms, rendering included): ${main.loafs.length}${frames}${task}`);
   } else info(`  'long-animation-frame' entries: not supported by this browser`);
@@ -327,9 +387,13 @@ function benchNative(soloTimings, native, figures, details) {
     return;
   }
   // Both sides over evaluation + reproduction, as `evolve` reports its wall time.
-  const ratios = matched.map((r) => ((r.creatureSteps / (r.evaluateMs + r.advanceMs)) * 1000) / native.perGeneration.get(r.generation));
+  const ratios = matched.map(
+    (r) => ((r.creatureSteps / (r.evaluateMs + r.advanceMs)) * 1000) / native.perGeneration.get(r.generation),
+  );
   const nativeRate = median(matched.map((r) => native.perGeneration.get(r.generation)));
-  info(`native: ${Math.round(nativeRate)} creature-steps/s (${native.source}); WASM/native per generation: ${ratios.map((x) => x.toFixed(2)).join(', ')}`);
+  info(
+    `native: ${Math.round(nativeRate)} creature-steps/s (${native.source}); WASM/native per generation: ${ratios.map((x) => x.toFixed(2)).join(', ')}`,
+  );
   figures.wasm_vs_native = round(median(ratios), 2);
   details.native_creature_steps_per_second = Math.round(nativeRate);
   details.native_source = native.source;
@@ -342,9 +406,13 @@ await runMain('bench-browser', async () => {
   const PARTS = ['workers', 'paper', 'baseline', 'main', 'native'];
   const onlyArg = stringArg('--only');
   const only = onlyArg ? onlyArg.split(',') : PARTS;
-  for (const p of only) if (!PARTS.includes(p)) throw new StepError(`--only: unknown part "${p}" (parts: ${PARTS.join(', ')})`);
+  for (const p of only)
+    if (!PARTS.includes(p)) throw new StepError(`--only: unknown part "${p}" (parts: ${PARTS.join(', ')})`);
   const want = (p) => only.includes(p) && !(p === 'native' && process.argv.includes('--skip-native'));
-  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html')) || !existsSync(join(ROOT, 'web', 'dist-test', 'bench', 'index.html'))) {
+  if (
+    !existsSync(join(ROOT, 'web', 'dist-test', 'index.html')) ||
+    !existsSync(join(ROOT, 'web', 'dist-test', 'bench', 'index.html'))
+  ) {
     throw new StepError('web/dist-test is missing or has no bench/index.html; run `npm run build:test` first');
   }
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
@@ -352,9 +420,13 @@ await runMain('bench-browser', async () => {
   const figures = {};
   const details = {};
 
-  const wasmFile = readdirSync(join(ROOT, 'web', 'dist-test', 'assets')).find((f) => f.startsWith('creature_farm_bg') && f.endsWith('.wasm'));
+  const wasmFile = readdirSync(join(ROOT, 'web', 'dist-test', 'assets')).find(
+    (f) => f.startsWith('creature_farm_bg') && f.endsWith('.wasm'),
+  );
   if (!wasmFile) throw new StepError('web/dist-test/assets has no creature_farm_bg*.wasm');
-  figures.wasm_gzip_bytes = gzipSync(readFileSync(join(ROOT, 'web', 'dist-test', 'assets', wasmFile)), { level: 9 }).length;
+  figures.wasm_gzip_bytes = gzipSync(readFileSync(join(ROOT, 'web', 'dist-test', 'assets', wasmFile)), {
+    level: 9,
+  }).length;
 
   const server = await preview({
     configFile: join(ROOT, 'web', 'vite.config.ts'),
@@ -372,7 +444,8 @@ await runMain('bench-browser', async () => {
       soloTimings = await benchWorkers(browser, url, generations, repeat, figures, details, want('native'), native);
     }
     if (want('paper')) await benchPaper(browser, url, generations, repeat, cores, figures, details);
-    if (want('baseline')) await benchBaseline(browser, url, details.one_worker_creature_steps_per_second, repeat, figures, details);
+    if (want('baseline'))
+      await benchBaseline(browser, url, details.one_worker_creature_steps_per_second, repeat, figures, details);
     if (want('main')) await benchMainThread(browser, url, generations, figures, details);
   } finally {
     await browser.close();

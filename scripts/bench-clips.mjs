@@ -77,10 +77,15 @@ function count(name, fallback) {
 /** `blender` on the PATH, installed with apt when missing (and said so); null when that fails. */
 function blenderCommand() {
   if (probe('blender', ['--version'])) return 'blender';
-  warn('blender is not installed: installing Debian’s blender and python3-numpy (apt-get, about 700 MB; kept out of npm test)');
+  warn(
+    'blender is not installed: installing Debian’s blender and python3-numpy (apt-get, about 700 MB; kept out of npm test)',
+  );
   const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
   const apt = (args) => spawnSync('apt-get', args, { stdio: 'inherit', env }).status === 0;
-  if (!apt(['install', '-y', '--no-install-recommends', 'blender', 'python3-numpy']) && !(apt(['update']) && apt(['install', '-y', '--no-install-recommends', 'blender', 'python3-numpy']))) {
+  if (
+    !apt(['install', '-y', '--no-install-recommends', 'blender', 'python3-numpy']) &&
+    !(apt(['update']) && apt(['install', '-y', '--no-install-recommends', 'blender', 'python3-numpy']))
+  ) {
     warn('could not install blender (not root, or no network): blender_vs_three_mm is null');
     return null;
   }
@@ -98,7 +103,11 @@ function blenderHeads(blender, bytes, requests) {
   const out = join(dir, 'heads.json');
   writeFileSync(model, bytes);
   writeFileSync(request, JSON.stringify(requests));
-  const r = spawnSync(blender, ['-b', '--factory-startup', '-noaudio', '-P', BLENDER_SCRIPT, '--', model, request, out], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const r = spawnSync(
+    blender,
+    ['-b', '--factory-startup', '-noaudio', '-P', BLENDER_SCRIPT, '--', model, request, out],
+    { encoding: 'utf8', maxBuffer: 64 << 20 },
+  );
   if (r.status !== 0) throw new StepError(`blender failed (${r.status}): ${(r.stderr || r.stdout).slice(-2000)}`);
   return JSON.parse(readFileSync(out, 'utf8'));
 }
@@ -167,10 +176,13 @@ runMain('bench:clips', async () => {
     const joints = await skinJoints(gltf);
     const rest = jointWorlds(gltf, joints, null, [0])[0];
     const own = gltf.animations.find((a) => !clips.some((c) => c.choice.name === a.name)) ?? null;
-    const scale = (clips[0]?.run.creature.source.unit_scale) ?? 1;
+    const scale = clips[0]?.run.creature.source.unit_scale ?? 1;
 
     // Blender's heads for every clip at once (one import of the file).
-    const plan = [...(own ? [{ clip: own, row: null }] : []), ...clips.map((c) => ({ clip: gltf.animations.find((a) => a.name === c.choice.name), row: c }))];
+    const plan = [
+      ...(own ? [{ clip: own, row: null }] : []),
+      ...clips.map((c) => ({ clip: gltf.animations.find((a) => a.name === c.choice.name), row: c })),
+    ];
     // Blender names an unnamed clip i "Anim_i" (three.js: "animation_i").
     const blenderName = (clip) => {
       const i = gltf.animations.indexOf(clip);
@@ -198,8 +210,30 @@ runMain('bench:clips', async () => {
         blenderMm = apart.worst * scale * 1000;
         info(`${clip.name}: Blender vs three.js ${blenderMm.toFixed(4)} mm over ${apart.compared} bone samples`);
       } else if (b?.error) warn(`${clip.name}: ${b.error}`);
-      const lengthMm = boneLengthChange(gltf, joints, rest, jointWorlds(gltf, joints, clip, evenly(clip.duration, 201)), translatedNodes(gltf, clip.name)) * scale * 1000;
-      const out = { model: file, clip: clip.name, loop: Boolean(row?.choice.loop), validator_errors: validator.count, bone_length_change_max: round(lengthMm, 6), three_vs_physics_deg: null, three_vs_physics_mm: null, blender_vs_three_mm: round(blenderMm, 4), loop_closure_deg: null, loop_closure_mm: null, frames: null, bytes: bytes.length };
+      const lengthMm =
+        boneLengthChange(
+          gltf,
+          joints,
+          rest,
+          jointWorlds(gltf, joints, clip, evenly(clip.duration, 201)),
+          translatedNodes(gltf, clip.name),
+        ) *
+        scale *
+        1000;
+      const out = {
+        model: file,
+        clip: clip.name,
+        loop: Boolean(row?.choice.loop),
+        validator_errors: validator.count,
+        bone_length_change_max: round(lengthMm, 6),
+        three_vs_physics_deg: null,
+        three_vs_physics_mm: null,
+        blender_vs_three_mm: round(blenderMm, 4),
+        loop_closure_deg: null,
+        loop_closure_mm: null,
+        frames: null,
+        bytes: bytes.length,
+      };
       if (row) {
         const { run, choice, report } = row;
         const parts = run.creature.parts.length;
@@ -213,12 +247,16 @@ runMain('bench:clips', async () => {
         out.bytes = row.bytes;
         if (choice.loop) {
           const rootBone = await gltf.parser.getDependency('node', run.creature.parts[root].bone.node);
-          const followed = await Promise.all(run.creature.parts.filter((p) => p.bone).map((p) => gltf.parser.getDependency('node', p.bone.node)));
+          const followed = await Promise.all(
+            run.creature.parts.filter((p) => p.bone).map((p) => gltf.parser.getDependency('node', p.bone.node)),
+          );
           const c = loopClosure(gltf, clip, rootBone, followed, scale);
           out.loop_closure_deg = round(c.deg, 3);
           out.loop_closure_mm = round(c.mm, 3);
         }
-        info(`${clip.name}: three.js vs physics ${e.deg.toFixed(3)}° / ${e.mm.toFixed(2)} mm; bone length change ${lengthMm.toExponential(2)} mm${choice.loop ? `; loop closure ${out.loop_closure_deg}° / ${out.loop_closure_mm} mm` : ''}`);
+        info(
+          `${clip.name}: three.js vs physics ${e.deg.toFixed(3)}° / ${e.mm.toFixed(2)} mm; bone length change ${lengthMm.toExponential(2)} mm${choice.loop ? `; loop closure ${out.loop_closure_deg}° / ${out.loop_closure_mm} mm` : ''}`,
+        );
       }
       rows.push(out);
     }
@@ -230,7 +268,9 @@ runMain('bench:clips', async () => {
           const e = await rigErrors(await loadGlb(glb), run.poses, run.creature, run.dt, 1, 'sweep');
           row.errors.push({ absorb_deg: absorbDeg, deg: round(e.deg, 3), mm: round(e.mm, 1) });
         }
-        info(`${kind} absorbing turn → error: ${row.errors.map((e) => `${e.absorb_deg}°: ${e.deg}° / ${e.mm} mm`).join(', ')}`);
+        info(
+          `${kind} absorbing turn → error: ${row.errors.map((e) => `${e.absorb_deg}°: ${e.deg}° / ${e.mm} mm`).join(', ')}`,
+        );
         sweep.push(row);
       }
     }

@@ -42,7 +42,10 @@ function run(cmd, args, { capture = false } = {}) {
 }
 
 function lastJsonLine(text, what) {
-  const lines = text.trim().split('\n').filter((l) => l.trim().startsWith('{'));
+  const lines = text
+    .trim()
+    .split('\n')
+    .filter((l) => l.trim().startsWith('{'));
   if (lines.length === 0) throw new Error(`${what} printed no JSON`);
   return JSON.parse(lines[lines.length - 1]);
 }
@@ -53,7 +56,11 @@ function neatPython() {
     run(python, ['-m', 'venv', venv]);
   }
   // The version docs/benchmarks.md quotes; another one would be another comparison.
-  const probe = spawnSync(venvPython, ['-c', `import importlib.metadata as m; assert m.version('neat-python') == '${NEAT_PYTHON}'`], { cwd: root });
+  const probe = spawnSync(
+    venvPython,
+    ['-c', `import importlib.metadata as m; assert m.version('neat-python') == '${NEAT_PYTHON}'`],
+    { cwd: root },
+  );
   if (probe.status !== 0) {
     run(venvPython, ['-m', 'pip', 'install', '--quiet', `neat-python==${NEAT_PYTHON}`]);
   }
@@ -71,7 +78,19 @@ function neatPython() {
 function ours(extra) {
   const out = run(
     'cargo',
-    ['run', '--release', '--quiet', '--manifest-path', join(root, 'rust', 'Cargo.toml'), '-p', 'neat-wasm', '--bin', 'bench_neat', '--', ...extra],
+    [
+      'run',
+      '--release',
+      '--quiet',
+      '--manifest-path',
+      join(root, 'rust', 'Cargo.toml'),
+      '-p',
+      'neat-wasm',
+      '--bin',
+      'bench_neat',
+      '--',
+      ...extra,
+    ],
     { capture: true },
   );
   for (const line of out.trim().split('\n').slice(0, -1)) log(line);

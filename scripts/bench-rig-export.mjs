@@ -29,7 +29,12 @@ runMain('bench:rig-export', async () => {
     section(file);
     const bytes = readModel(file);
     const run = evolveImportedStand(wasm, bytes, file, { population: 20, generations: 10, seed: 1 });
-    const row = { file, model_bytes: bytes.length, bones_driven: run.report.parts, frames: run.poses.length / (run.creature.parts.length * 7) };
+    const row = {
+      file,
+      model_bytes: bytes.length,
+      bones_driven: run.report.parts,
+      frames: run.poses.length / (run.creature.parts.length * 7),
+    };
     for (const [label, mm, deg] of [
       ['reduced', 1, 0.5],
       ['all_keys', 0, 0],
@@ -39,8 +44,16 @@ runMain('bench:rig-export', async () => {
       const ms = performance.now() - t0;
       const validator = await validatorErrors(glb);
       const e = await rigErrors(await loadGlb(glb), run.poses, run.creature, run.dt, 1, run.stand.name);
-      row[label] = { glb_bytes: glb.length, export_ms: Number(ms.toFixed(1)), validator_errors: validator.count, max_rotation_error_deg: Number(e.deg.toFixed(4)), max_position_error_mm: Number(e.mm.toFixed(3)) };
-      info(`${label}: ${glb.length} bytes in ${ms.toFixed(1)} ms, ${validator.count} validator errors, ${e.deg.toFixed(3)}° / ${e.mm.toFixed(2)} mm over ${e.samples} bone samples`);
+      row[label] = {
+        glb_bytes: glb.length,
+        export_ms: Number(ms.toFixed(1)),
+        validator_errors: validator.count,
+        max_rotation_error_deg: Number(e.deg.toFixed(4)),
+        max_position_error_mm: Number(e.mm.toFixed(3)),
+      };
+      info(
+        `${label}: ${glb.length} bytes in ${ms.toFixed(1)} ms, ${validator.count} validator errors, ${e.deg.toFixed(3)}° / ${e.mm.toFixed(2)} mm over ${e.samples} bone samples`,
+      );
     }
     run.env.free();
     models.push(row);

@@ -64,9 +64,26 @@ function textOption(name) {
 
 /** Runs a release binary of sim-wasm and returns the JSON object of its last stdout line (`json` false: nothing). */
 function cargoJson(bin, args, json = true) {
-  const all = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', bin, '--', ...args];
+  const all = [
+    'run',
+    '--quiet',
+    '--release',
+    '--manifest-path',
+    WORKSPACE_MANIFEST,
+    '-p',
+    'sim-wasm',
+    '--bin',
+    bin,
+    '--',
+    ...args,
+  ];
   info(`$ cargo ${all.join(' ')}`);
-  const r = spawnSync('cargo', all, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
+  const r = spawnSync('cargo', all, {
+    cwd: ROOT,
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'inherit'],
+    maxBuffer: 64 << 20,
+  });
   const last = (r.stdout ?? '').trim().split('\n').pop() ?? '';
   if (r.status !== 0 && !(json && last.startsWith('{'))) throw new StepError(`${bin} failed (exit ${r.status})`);
   return json ? JSON.parse(last) : undefined;
@@ -132,7 +149,9 @@ async function checkResume(dir) {
   evolveWasm(continued, 5);
   const toBrowser = JSON.stringify(comparableRun(continued.runFile())) === whole;
   continued.free();
-  info(`browser 10 + native 5 ${toNative ? '==' : '!='} native 15; native 10 + browser 5 ${toBrowser ? '==' : '!='} native 15`);
+  info(
+    `browser 10 + native 5 ${toNative ? '==' : '!='} native 15; native 10 + browser 5 ${toBrowser ? '==' : '!='} native 15`,
+  );
   return { browser_to_native_identical: toNative, native_to_browser_identical: toBrowser };
 }
 
@@ -156,20 +175,41 @@ async function checkIncremental(dir, seeds, maxGenerations) {
   const standJson = readFileSync(join(CREATURES, 'quadbot-stand.task.json'), 'utf8');
   const creatureJson = readFileSync(join(CREATURES, 'quadbot.creature.json'), 'utf8');
   const standCriterionOnWave = JSON.stringify({ ...JSON.parse(waveJson), solved: JSON.parse(standJson).solved });
-  const out = { seeded_generations: [], scratch_generations: [], standing_retained: 0, seeds, max_generations: maxGenerations };
+  const out = {
+    seeded_generations: [],
+    scratch_generations: [],
+    standing_retained: 0,
+    seeds,
+    max_generations: maxGenerations,
+  };
   for (let seed = 1; seed <= seeds; seed += 1) {
-    const common = ['--task', 'quadbot-wave', '--seed', String(seed), '--generations', String(maxGenerations), '--until-solved'];
+    const common = [
+      '--task',
+      'quadbot-wave',
+      '--seed',
+      String(seed),
+      '--generations',
+      String(maxGenerations),
+      '--until-solved',
+    ];
     evolve([...common, '--from', file('stand'), '--out', file(`seeded-${seed}`)]);
     evolve([...common, '--out', file(`scratch-${seed}`)]);
     const seeded = read(`seeded-${seed}`);
     out.seeded_generations.push(seeded.solved_generation ?? null);
     out.scratch_generations.push(read(`scratch-${seed}`).solved_generation ?? null);
     const episodeSeed = seeded.statistics[seeded.champion.generation].evaluation_seed;
-    const replay = pkg.SharedCreature.fromGenome(JSON.stringify(seeded.champion.genome), standCriterionOnWave, creatureJson, episodeSeed);
+    const replay = pkg.SharedCreature.fromGenome(
+      JSON.stringify(seeded.champion.genome),
+      standCriterionOnWave,
+      creatureJson,
+      episodeSeed,
+    );
     const standing = (replay.flags & 1) === 1;
     replay.free();
     if (standing && seeded.solved_generation !== null) out.standing_retained += 1;
-    info(`seed ${seed}: seeded solved at ${out.seeded_generations.at(-1) ?? 'never'}, from scratch at ${out.scratch_generations.at(-1) ?? 'never'}; seeded champion ${standing ? 'still meets' : 'no longer meets'} the stand criterion`);
+    info(
+      `seed ${seed}: seeded solved at ${out.seeded_generations.at(-1) ?? 'never'}, from scratch at ${out.scratch_generations.at(-1) ?? 'never'}; seeded champion ${standing ? 'still meets' : 'no longer meets'} the stand criterion`,
+    );
   }
   const mean = (xs) => xs.reduce((a, g) => a + (g ?? maxGenerations), 0) / xs.length;
   out.seeded_mean = mean(out.seeded_generations);
@@ -180,18 +220,32 @@ async function checkIncremental(dir, seeds, maxGenerations) {
 /** Opens each `<task>.link` in `dir` with the WASM build and checks its exported animation. */
 async function checkExports(dir) {
   const pkg = await wasmPackage();
-  const out = { validator_errors: 0, bytes: {}, max_pose_error_mm: 0, max_rotation_error_deg: 0, replays_identical: true };
-  for (const file of readdirSync(dir).filter((f) => f.endsWith('.link') && !f.endsWith('.embedded.link')).sort()) {
+  const out = {
+    validator_errors: 0,
+    bytes: {},
+    max_pose_error_mm: 0,
+    max_rotation_error_deg: 0,
+    replays_identical: true,
+  };
+  for (const file of readdirSync(dir)
+    .filter((f) => f.endsWith('.link') && !f.endsWith('.embedded.link'))
+    .sort()) {
     const task = file.slice(0, -'.link'.length);
     const payload = readFileSync(join(dir, file), 'utf8').trim();
     const names = JSON.parse(pkg.describeShareLink(payload));
     const text = (kind, name) => (name ? readFileSync(join(CREATURES, `${name}.${kind}.json`), 'utf8') : '');
-    const shared = new pkg.SharedCreature(payload, text('task', names.task?.builtin), text('creature', names.creature?.builtin));
+    const shared = new pkg.SharedCreature(
+      payload,
+      text('task', names.task?.builtin),
+      text('creature', names.creature?.builtin),
+    );
     out.replays_identical &&= shared.fitnessMatches;
     const glb = shared.exportAnimation(0, 1, 0.5);
     const report = await validatorErrors(glb);
     const e = await poseErrors(await loadGlb(glb), shared.poses(), shared.partCount, shared.dtSeconds, 1);
-    info(`${task}: ${glb.length} bytes, ${report.count} validator errors, ${e.mm.toFixed(3)} mm / ${e.deg.toFixed(3)}° over ${e.samples} samples, replay ${shared.fitnessMatches ? 'identical' : 'DIFFERS'}`);
+    info(
+      `${task}: ${glb.length} bytes, ${report.count} validator errors, ${e.mm.toFixed(3)} mm / ${e.deg.toFixed(3)}° over ${e.samples} samples, replay ${shared.fitnessMatches ? 'identical' : 'DIFFERS'}`,
+    );
     out.validator_errors += report.count;
     out.bytes[task] = glb.length;
     out.max_pose_error_mm = Math.max(out.max_pose_error_mm, Number(e.mm.toFixed(3)));
@@ -210,10 +264,23 @@ await runMain('bench:share', async () => {
   const given = textOption('--links');
   const dir = given ?? mkdtempSync(join(tmpdir(), 'bench-share-'));
 
-  section(given ? `links: measured in ${given}` : `links: every built-in task's champion after ${generations} generations, seed 1`);
+  section(
+    given
+      ? `links: measured in ${given}`
+      : `links: every built-in task's champion after ${generations} generations, seed 1`,
+  );
   const links = given
     ? measuredLinks(given)
-    : cargoJson('bench_share', ['--generations', String(generations), '--seed', '1', '--out', dir, ...(tasks !== undefined ? ['--tasks', tasks] : []), ...customTasks(dir)]);
+    : cargoJson('bench_share', [
+        '--generations',
+        String(generations),
+        '--seed',
+        '1',
+        '--out',
+        dir,
+        ...(tasks !== undefined ? ['--tasks', tasks] : []),
+        ...customTasks(dir),
+      ]);
 
   section('export: each champion opened from its link in the WASM build, exported, validated, played back');
   const exported = await checkExports(dir);
@@ -221,8 +288,14 @@ await runMain('bench:share', async () => {
   section('resume: run files continued across the WASM build and the native CLI');
   const resume = await checkResume(mkdtempSync(join(tmpdir(), 'bench-share-runs-')));
 
-  section(`incremental: quadbot-wave from a quadbot-stand champion and from scratch, ${waveSeeds} seeds, at most ${waveGenerations} generations`);
-  const incremental = await checkIncremental(mkdtempSync(join(tmpdir(), 'bench-share-wave-')), waveSeeds, waveGenerations);
+  section(
+    `incremental: quadbot-wave from a quadbot-stand champion and from scratch, ${waveSeeds} seeds, at most ${waveGenerations} generations`,
+  );
+  const incremental = await checkIncremental(
+    mkdtempSync(join(tmpdir(), 'bench-share-wave-')),
+    waveSeeds,
+    waveGenerations,
+  );
 
   section(`fuzz: ${fuzzIterations} inputs over every decoder`);
   const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);

@@ -45,7 +45,13 @@ import { MODELS_DIR } from './lib/models.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 /** The browser tests' launch arguments (playwright.config.ts). */
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 const MODELS = { figure: 'RiggedFigure.glb', spider: 'spider-animations.glb' };
 const CREATURES = 64;
 
@@ -84,12 +90,18 @@ function probe() {
       for (const e of list.getEntries()) {
         if (window.__measureFrom === undefined || e.startTime < window.__measureFrom) continue;
         const top = [...(e.scripts ?? [])].sort((a, b) => b.duration - a.duration)[0];
-        window.__loafs.push({ duration: e.duration, blocking: e.blockingDuration, script: top ? `${top.invokerType} ${top.invoker} ${Math.round(top.duration)} ms` : 'no script' });
+        window.__loafs.push({
+          duration: e.duration,
+          blocking: e.blockingDuration,
+          script: top ? `${top.invokerType} ${top.invoker} ${Math.round(top.duration)} ms` : 'no script',
+        });
       }
     }).observe({ type: 'long-animation-frame', buffered: true });
   }
   new PerformanceObserver((list) => {
-    for (const e of list.getEntries()) if (window.__measureFrom !== undefined && e.startTime >= window.__measureFrom) window.__longTasks.push(e.duration);
+    for (const e of list.getEntries())
+      if (window.__measureFrom !== undefined && e.startTime >= window.__measureFrom)
+        window.__longTasks.push(e.duration);
   }).observe({ type: 'longtask', buffered: true });
   let last = 0;
   const tick = (now) => {
@@ -111,26 +123,46 @@ async function measure(browser, url, file, view, skin, seconds) {
   await page.addInitScript(probe);
   if (view === 'page') await page.addInitScript(noOffscreen);
   await page.goto(`${url}#/farm?task=quadbot-stand&mode=watch&pop=${CREATURES}&episode=20&seed=1&skin=${skin}`);
-  await page.waitForFunction(() => window.__farm?.ready === true || (window.__farm?.envs.length ?? 0) > 0, undefined, { timeout: 120_000 });
-  await page.getByTestId('import-file').setInputFiles({ name: file, mimeType: 'model/gltf-binary', buffer: readFileSync(join(MODELS_DIR, file)) });
-  await page.waitForFunction(() => document.querySelector('[data-testid="import-note"]')?.getAttribute('data-state') === 'ok', undefined, { timeout: 120_000 });
+  await page.waitForFunction(() => window.__farm?.ready === true || (window.__farm?.envs.length ?? 0) > 0, undefined, {
+    timeout: 120_000,
+  });
+  await page
+    .getByTestId('import-file')
+    .setInputFiles({ name: file, mimeType: 'model/gltf-binary', buffer: readFileSync(join(MODELS_DIR, file)) });
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="import-note"]')?.getAttribute('data-state') === 'ok',
+    undefined,
+    { timeout: 120_000 },
+  );
   await page.getByTestId('import-template').selectOption('stand');
   await page.getByTestId('import-evolve').click();
   const want = skin === 'on' ? 'shown' : 'hidden';
-  await page.waitForFunction((w) => {
-    const e = window.__farm?.envs[0];
-    return e?.status === 'ready' && e.task.endsWith('-stand') && window.__farm?.scene.skin === w;
-  }, want, { timeout: 180_000 });
+  await page.waitForFunction(
+    (w) => {
+      const e = window.__farm?.envs[0];
+      return e?.status === 'ready' && e.task.endsWith('-stand') && window.__farm?.scene.skin === w;
+    },
+    want,
+    { timeout: 180_000 },
+  );
   await page.getByTestId('farm-start').click();
   await page.waitForFunction(() => (window.__farm?.envs[0]?.posesReceived ?? 0) > 30, undefined, { timeout: 180_000 });
   const before = await page.evaluate(() => ({ ...window.__farm.scene, at: performance.now() }));
   await page.evaluate(() => (window.__measureFrom = performance.now()));
   await page.waitForTimeout(seconds * 1000);
-  const r = await page.evaluate(() => ({ frames: window.__frames, long: window.__longTasks, loafs: window.__loafs, scene: { ...window.__farm.scene }, at: performance.now(), env: window.__farm.envs[0] }));
+  const r = await page.evaluate(() => ({
+    frames: window.__frames,
+    long: window.__longTasks,
+    loafs: window.__loafs,
+    scene: { ...window.__farm.scene },
+    at: performance.now(),
+    env: window.__farm.envs[0],
+  }));
   await page.close();
   if (r.env.error) throw new StepError(`${file} (${view}, skin=${skin}): ${r.env.error}`);
   if (problems.length > 0) throw new StepError(`${file} (${view}, skin=${skin}): page errors: ${problems.join('; ')}`);
-  if (r.scene.creatures !== CREATURES) throw new StepError(`${file}: the view drew ${r.scene.creatures} creatures, not ${CREATURES}`);
+  if (r.scene.creatures !== CREATURES)
+    throw new StepError(`${file}: the view drew ${r.scene.creatures} creatures, not ${CREATURES}`);
   const run = {
     model: file,
     view,
@@ -147,9 +179,14 @@ async function measure(browser, url, file, view, skin, seconds) {
     pose_updates_per_s: round(((r.scene.poseUpdates - before.poseUpdates) * 1000) / (r.at - before.at)),
     skin_ms: round(r.scene.skinMs, 3),
   };
-  info(`${file}, ${view}, ${run.drawn}: ${run.main_frames} main frames, ${run.main_frames_over_50ms} over 50 ms, p50 ${run.main_frame_ms_p50} ms, p95 ${run.main_frame_ms_p95} ms, max ${run.main_frame_ms_max} ms; ${run.main_long_tasks} long tasks (longest ${run.main_longest_task_ms} ms); view ${run.render_fps} fps, render ${run.render_ms} ms, skeletons ${run.skin_ms} ms`);
+  info(
+    `${file}, ${view}, ${run.drawn}: ${run.main_frames} main frames, ${run.main_frames_over_50ms} over 50 ms, p50 ${run.main_frame_ms_p50} ms, p95 ${run.main_frame_ms_p95} ms, max ${run.main_frame_ms_max} ms; ${run.main_long_tasks} long tasks (longest ${run.main_longest_task_ms} ms); view ${run.render_fps} fps, render ${run.render_ms} ms, skeletons ${run.skin_ms} ms`,
+  );
   const worst = [...r.loafs].sort((a, b) => b.duration - a.duration)[0];
-  if (worst) info(`  longest animation frame ${Math.round(worst.duration)} ms (blocking ${Math.round(worst.blocking)} ms), its longest script: ${worst.script}`);
+  if (worst)
+    info(
+      `  longest animation frame ${Math.round(worst.duration)} ms (blocking ${Math.round(worst.blocking)} ms), its longest script: ${worst.script}`,
+    );
   return run;
 }
 
@@ -157,10 +194,17 @@ await runMain('bench-skin', async () => {
   const seconds = numberArg('--seconds', 8, 2, 120);
   const models = listArg('--models', Object.keys(MODELS));
   const views = listArg('--views', ['worker', 'page']);
-  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html'))) throw new StepError('web/dist-test is missing; run `npm run build:test` first');
+  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html')))
+    throw new StepError('web/dist-test is missing; run `npm run build:test` first');
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
-  for (const m of models) if (!existsSync(join(MODELS_DIR, MODELS[m]))) throw new StepError(`${join(MODELS_DIR, MODELS[m])} is missing`);
-  const server = await preview({ configFile: join(ROOT, 'web', 'vite.config.ts'), mode: 'test', logLevel: 'warn', preview: { port: 4176, strictPort: false, host: 'localhost', open: false } });
+  for (const m of models)
+    if (!existsSync(join(MODELS_DIR, MODELS[m]))) throw new StepError(`${join(MODELS_DIR, MODELS[m])} is missing`);
+  const server = await preview({
+    configFile: join(ROOT, 'web', 'vite.config.ts'),
+    mode: 'test',
+    logLevel: 'warn',
+    preview: { port: 4176, strictPort: false, host: 'localhost', open: false },
+  });
   const url = server.resolvedUrls?.local?.[0];
   if (!url) throw new StepError('vite preview did not report a URL');
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
@@ -171,7 +215,9 @@ await runMain('bench-skin', async () => {
   try {
     for (const m of models) {
       for (const view of views) {
-        section(`${MODELS[m]}: ${CREATURES} creatures in watch mode, 3D view in the ${view === 'worker' ? 'render worker' : 'page (no OffscreenCanvas)'}`);
+        section(
+          `${MODELS[m]}: ${CREATURES} creatures in watch mode, 3D view in the ${view === 'worker' ? 'render worker' : 'page (no OffscreenCanvas)'}`,
+        );
         const mesh = await measure(browser, url, MODELS[m], view, 'on', seconds);
         const bodies = await measure(browser, url, MODELS[m], view, 'off', seconds);
         runs.push(mesh, bodies);

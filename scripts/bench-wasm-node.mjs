@@ -61,8 +61,13 @@ if (!isMainThread) {
 } else {
   /** Runs the package in `threads` worker threads at once; returns each generation's slowest thread. */
   const inThreads = async (dir, module, threads) => {
-    const workers = Array.from({ length: threads }, () => new Worker(new URL(import.meta.url), { workerData: { dir, module } }));
-    const runs = await Promise.all(workers.map((w) => new Promise((ok, fail) => w.once('message', ok).once('error', fail))));
+    const workers = Array.from(
+      { length: threads },
+      () => new Worker(new URL(import.meta.url), { workerData: { dir, module } }),
+    );
+    const runs = await Promise.all(
+      workers.map((w) => new Promise((ok, fail) => w.once('message', ok).once('error', fail))),
+    );
     await Promise.all(workers.map((w) => w.terminate()));
     return runs[0].map((_, g) => Math.max(...runs.map((r) => r[g])));
   };
@@ -78,7 +83,8 @@ if (!isMainThread) {
     const argv = process.argv.slice(2);
     const runsAt = argv.indexOf('--runs');
     const runs = runsAt >= 0 ? Number(argv[runsAt + 1]) : 3;
-    if (!Number.isInteger(runs) || runs < 1 || runs > 20) throw new StepError('--runs wants a whole number from 1 to 20');
+    if (!Number.isInteger(runs) || runs < 1 || runs > 20)
+      throw new StepError('--runs wants a whole number from 1 to 20');
     const pkgs = argv.flatMap((a, i) => (argv[i - 1] === '--pkg' ? [resolve(a)] : []));
     if (pkgs.length === 0) pkgs.push(join(ROOT, 'web', 'src', 'wasm', 'pkg'));
     const modules = pkgs.map((d) => new WebAssembly.Module(readFileSync(join(d, 'creature_farm_bg.wasm'))));
@@ -97,7 +103,9 @@ if (!isMainThread) {
     const round = (ms) => ms.map((x) => Math.round(x));
     pkgs.forEach((d, p) => info(`WASM ${d}: ${round(wasm[p]).join(' / ')} ms`));
     info(`native evolve --threads 1: ${round(nat).join(' / ')} ms`);
-    info(`one worker thread: ${round(one).join(' / ')} ms; two at once: ${round(two).join(' / ')} ms (slowest of the two)`);
+    info(
+      `one worker thread: ${round(one).join(' / ')} ms; two at once: ${round(two).join(' / ')} ms (slowest of the two)`,
+    );
     console.log(
       JSON.stringify({
         wasm_node_vs_native: Number((sum(nat) / sum(wasm[0])).toFixed(2)),

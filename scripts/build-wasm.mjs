@@ -18,18 +18,7 @@ import { createHash } from 'node:crypto';
 import { existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import {
-  ROOT,
-  StepError,
-  formatBytes,
-  formatSeconds,
-  info,
-  probe,
-  run,
-  runMain,
-  section,
-  warn,
-} from './lib/run.mjs';
+import { ROOT, StepError, formatBytes, formatSeconds, info, probe, run, runMain, section, warn } from './lib/run.mjs';
 import { WORKSPACE_MANIFEST, findCargoTool, parseWasmBindgenVersion } from './lib/toolchain.mjs';
 
 /**
@@ -165,7 +154,9 @@ await runMain('build-wasm', async () => {
       const t0 = Date.now();
       run(optTool, [...WASM_OPT_ARGS, finalWasm, '-o', finalWasm]);
       const after = readFileSync(finalWasm).length;
-      info(`wasm-opt ${WASM_OPT_ARGS[0]}: ${formatBytes(before)} -> ${formatBytes(after)} in ${formatSeconds(Date.now() - t0)}`);
+      info(
+        `wasm-opt ${WASM_OPT_ARGS[0]}: ${formatBytes(before)} -> ${formatBytes(after)} in ${formatSeconds(Date.now() - t0)}`,
+      );
     }
     writeFileSync(STAMP, `${JSON.stringify({ key: wanted, output: sha256(finalWasm) }, null, 2)}\n`);
   }

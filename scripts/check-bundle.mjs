@@ -27,7 +27,10 @@ export const MARKERS = [
   { text: 'render/skin-probe', what: 'the render worker’s skin probe (web/src/protocol/render-probes.ts)' },
   { text: '__bench', what: 'the benchmark page (web/bench/bench-page.ts)' },
   { text: 'rapier-baseline', what: 'the Rapier-in-JS baseline worker (web/bench/rapier-baseline.worker.ts)' },
-  { text: 'secondary axis is (nearly) parallel to the axis', what: 'the benchmark’s body plan (web/bench/body-plan.ts)' },
+  {
+    text: 'secondary axis is (nearly) parallel to the axis',
+    what: 'the benchmark’s body plan (web/bench/body-plan.ts)',
+  },
 ];
 
 /** The benchmark page's folder in a build. */
@@ -59,14 +62,18 @@ export function scanBuild(dir) {
 
 /** Problems of a production build: every marker found, and the bench/ folder. */
 export function productionProblems(scan) {
-  const problems = MARKERS.filter((m) => scan.found.get(m.text).length > 0).map((m) => `"${m.text}" (${m.what}) is in ${scan.found.get(m.text).join(', ')}`);
+  const problems = MARKERS.filter((m) => scan.found.get(m.text).length > 0).map(
+    (m) => `"${m.text}" (${m.what}) is in ${scan.found.get(m.text).join(', ')}`,
+  );
   if (scan.benchPage) problems.push(`the benchmark page's folder ${BENCH_DIR}/ is in the build`);
   return problems;
 }
 
 /** Problems of a test build: every marker missing (the check would not see that code), and a missing bench/ page. */
 export function testBuildProblems(scan) {
-  const problems = MARKERS.filter((m) => scan.found.get(m.text).length === 0).map((m) => `"${m.text}" (${m.what}) is not in the test build, so this check cannot see it: update MARKERS`);
+  const problems = MARKERS.filter((m) => scan.found.get(m.text).length === 0).map(
+    (m) => `"${m.text}" (${m.what}) is not in the test build, so this check cannot see it: update MARKERS`,
+  );
   if (!scan.benchPage) problems.push(`the test build has no ${BENCH_DIR}/ page`);
   return problems;
 }
@@ -79,16 +86,26 @@ function arg(name, fallback) {
 async function main() {
   const dist = arg('--dist', join(ROOT, 'web', 'dist'));
   const testDist = arg('--test-dist', join(ROOT, 'web', 'dist-test'));
-  if (!existsSync(join(dist, 'index.html'))) throw new StepError(`${dist} has no index.html: run \`npm run build\` first`);
+  if (!existsSync(join(dist, 'index.html')))
+    throw new StepError(`${dist} has no index.html: run \`npm run build\` first`);
   const prod = scanBuild(dist);
   const problems = productionProblems(prod).map((p) => `production build ${relative(ROOT, dist) || dist}: ${p}`);
   const withTest = !process.argv.includes('--no-test-build');
   if (withTest) {
-    if (!existsSync(join(testDist, 'index.html'))) throw new StepError(`${testDist} has no index.html: run \`vite build --config web/vite.config.ts --mode test\` first (or pass --no-test-build)`);
-    problems.push(...testBuildProblems(scanBuild(testDist)).map((p) => `test build ${relative(ROOT, testDist) || testDist}: ${p}`));
+    if (!existsSync(join(testDist, 'index.html')))
+      throw new StepError(
+        `${testDist} has no index.html: run \`vite build --config web/vite.config.ts --mode test\` first (or pass --no-test-build)`,
+      );
+    problems.push(
+      ...testBuildProblems(scanBuild(testDist)).map((p) => `test build ${relative(ROOT, testDist) || testDist}: ${p}`),
+    );
   }
-  if (problems.length > 0) throw new StepError(`test or benchmark code in the wrong build:\n  ${problems.join('\n  ')}`);
-  info(`${relative(ROOT, dist) || dist}: ${prod.files} scripts and pages, none with test hooks, probes or benchmark code (${MARKERS.length} markers${withTest ? ', each found in the test build' : ''})`);
+  if (problems.length > 0)
+    throw new StepError(`test or benchmark code in the wrong build:\n  ${problems.join('\n  ')}`);
+  info(
+    `${relative(ROOT, dist) || dist}: ${prod.files} scripts and pages, none with test hooks, probes or benchmark code (${MARKERS.length} markers${withTest ? ', each found in the test build' : ''})`,
+  );
 }
 
-if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) await runMain('check-bundle', main);
+if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href)
+  await runMain('check-bundle', main);

@@ -246,14 +246,18 @@ export function stripRust(text) {
       let depth = 1;
       i += 2;
       while (i < n && depth > 0) {
-        if (text[i] === '/' && text[i + 1] === '*') (depth += 1), (i += 2);
-        else if (text[i] === '*' && text[i + 1] === '/') (depth -= 1), (i += 2);
+        if (text[i] === '/' && text[i + 1] === '*') ((depth += 1), (i += 2));
+        else if (text[i] === '*' && text[i + 1] === '/') ((depth -= 1), (i += 2));
         else {
           if (text[i] === '\n') out += '\n';
           i += 1;
         }
       }
-    } else if ((c === 'r' || (c === 'b' && d === 'r')) && /^b?r#*"/.test(text.slice(i, i + 40)) && !/\w/.test(text[i - 1] ?? '')) {
+    } else if (
+      (c === 'r' || (c === 'b' && d === 'r')) &&
+      /^b?r#*"/.test(text.slice(i, i + 40)) &&
+      !/\w/.test(text[i - 1] ?? '')
+    ) {
       const m = /^b?r(#*)"/.exec(text.slice(i));
       const close = `"${m[1]}`;
       const end = text.indexOf(close, i + m[0].length);
@@ -306,7 +310,11 @@ export function expandUseTree(tree) {
     parts.push(s.slice(from));
     return parts.map((x) => x.trim()).filter(Boolean);
   };
-  const segments = (s) => s.split('::').map((x) => x.trim()).filter(Boolean);
+  const segments = (s) =>
+    s
+      .split('::')
+      .map((x) => x.trim())
+      .filter(Boolean);
   const walkTree = (prefix, s) => {
     const brace = s.indexOf('{');
     if (brace < 0) {
@@ -458,10 +466,12 @@ function rustCrateGraph(rootFile, root) {
       if (t && t !== info.file) targets.add(rel(t));
     };
     const decls = declsOf.get(info.file);
-    for (const d of decls) for (const u of expandUseTree(d.tree)) add(absolute(info, inlinePathAt(info, d.index), u.segs));
+    for (const d of decls)
+      for (const u of expandUseTree(d.tree)) add(absolute(info, inlinePathAt(info, d.index), u.segs));
     // Paths in code (`crate::a::f()`, `super::X`), outside the use declarations.
     let code = info.text;
-    for (const d of [...decls].reverse()) code = code.slice(0, d.index) + ' '.repeat(d.end - d.index) + code.slice(d.end);
+    for (const d of [...decls].reverse())
+      code = code.slice(0, d.index) + ' '.repeat(d.end - d.index) + code.slice(d.end);
     for (const m of code.matchAll(/(?<![\w:])((?:crate|super)(?:::[A-Za-z_]\w*)+)/g)) {
       add(absolute(info, inlinePathAt(info, m.index), m[1].split('::')));
     }
@@ -555,7 +565,8 @@ export function layerFindings(graph, srcDir, layers = WEB_LAYERS) {
       }
     }
   }
-  for (const f of [...unplaced].sort()) out.push(`folder ${f} has no place in the folder order (add it to WEB_LAYERS in scripts/check-imports.mjs)`);
+  for (const f of [...unplaced].sort())
+    out.push(`folder ${f} has no place in the folder order (add it to WEB_LAYERS in scripts/check-imports.mjs)`);
   return out;
 }
 
@@ -566,7 +577,10 @@ export function check(root, trees = ['web', 'rust']) {
     for (const c of findCycles(graph)) problems.push(`${label}: import circle between files: ${c.join(' → ')}`);
     const folders = folderGraph(graph, (f) => posix(dirname(f)), roots);
     for (const c of findCycles(folders)) problems.push(`${label}: import circle between folders: ${c.join(' → ')}`);
-    for (const { file, lines } of longFiles(files, root)) problems.push(`${label}: ${file} has ${lines} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`);
+    for (const { file, lines } of longFiles(files, root))
+      problems.push(
+        `${label}: ${file} has ${lines} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`,
+      );
   };
   if (trees.includes('web')) {
     const web = tsGraph(join(root, 'web', 'src'), root);
@@ -574,7 +588,10 @@ export function check(root, trees = ['web', 'rust']) {
     for (const line of layerFindings(web.graph, 'web/src')) problems.push(`web: ${line}`);
   }
   if (trees.includes('rust')) report('rust', rustGraph(join(root, 'rust'), root));
-  for (const at of outsidePaths(root)) problems.push(`${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`);
+  for (const at of outsidePaths(root))
+    problems.push(
+      `${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`,
+    );
   return problems;
 }
 
@@ -585,15 +602,22 @@ function main(argv) {
     if (argv[i] === '--root') root = resolve(argv[++i] ?? '.');
     else if (argv[i] === 'web' || argv[i] === 'rust') trees.push(argv[i]);
     else {
-      console.error(`check-imports: unknown argument "${argv[i]}"; usage: node scripts/check-imports.mjs [--root DIR] [web] [rust]`);
+      console.error(
+        `check-imports: unknown argument "${argv[i]}"; usage: node scripts/check-imports.mjs [--root DIR] [web] [rust]`,
+      );
       return 2;
     }
   }
   const chosen = trees.length > 0 ? trees : ['web', 'rust'];
   const problems = check(root, chosen);
   for (const p of problems) console.log(p);
-  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, web/src in its folder order, no file over ${MAX_LINES} lines unexplained, no path outside the checkout` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
+  console.log(
+    problems.length === 0
+      ? `check-imports: ${chosen.join(' and ')}: no import circles, web/src in its folder order, no file over ${MAX_LINES} lines unexplained, no path outside the checkout`
+      : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`,
+  );
   return problems.length === 0 ? 0 : 1;
 }
 
-if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) process.exitCode = main(process.argv.slice(2));
+if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href)
+  process.exitCode = main(process.argv.slice(2));

@@ -39,7 +39,13 @@ import { ROOT, StepError, info, runMain, section, warn } from './lib/run.mjs';
 
 const CHROMIUM = '/usr/bin/chromium';
 /** The browser tests' launch arguments (playwright.config.ts). */
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 /** The page's own limits: `t=` (share/share-url.ts MAX_HOLD_SECONDS) and a fetched file (share/fetch-file.ts MAX_SRC_BYTES). */
 const MAX_SECONDS = 600;
 const MAX_RUN_BYTES = 16 * 1024 * 1024;
@@ -73,12 +79,15 @@ function oneArg(name, fallback) {
 /** `--at 0,0.3,3` → [{ text: '0', seconds: 0 }, …]: plain decimals from 0 to MAX_SECONDS, as the page's t= takes them. */
 function timesArg() {
   const raw = oneArg('--at', null);
-  if (raw === null) throw new StepError('--at is missing: the episode times to show, in seconds, e.g. --at 0,0.3,0.6,3');
+  if (raw === null)
+    throw new StepError('--at is missing: the episode times to show, in seconds, e.g. --at 0,0.3,0.6,3');
   const times = [];
   for (const part of raw.split(',')) {
     const text = part.trim();
     if (!/^\d{1,4}(\.\d{1,6})?$/.test(text) || Number(text) > MAX_SECONDS) {
-      throw new StepError(`--at: "${text}" is not an episode time: give seconds from 0 to ${MAX_SECONDS} (plain decimals, at most 6 places), comma-separated, e.g. --at 0,0.3,3`);
+      throw new StepError(
+        `--at: "${text}" is not an episode time: give seconds from 0 to ${MAX_SECONDS} (plain decimals, at most 6 places), comma-separated, e.g. --at 0,0.3,3`,
+      );
     }
     const seconds = Number(text);
     if (!times.some((t) => t.seconds === seconds)) times.push({ text: String(seconds), seconds });
@@ -91,7 +100,8 @@ function viewportArg() {
   const m = /^(\d{3,4})x(\d{3,4})$/.exec(text);
   const width = Number(m?.[1]);
   const height = Number(m?.[2]);
-  if (!m || width < 320 || height < 320 || width > 3840 || height > 2160) throw new StepError(`--viewport wants WIDTHxHEIGHT from 320x320 to 3840x2160, got "${text}"`);
+  if (!m || width < 320 || height < 320 || width > 3840 || height > 2160)
+    throw new StepError(`--viewport wants WIDTHxHEIGHT from 320x320 to 3840x2160, got "${text}"`);
   return { width, height };
 }
 
@@ -111,9 +121,12 @@ function loadRun(path, index) {
     size = st.size;
   } catch (err) {
     if (err instanceof StepError) throw err;
-    throw new StepError(`the run file ${path} cannot be read: ${err.code === 'ENOENT' ? 'there is no such file' : err.message}`);
+    throw new StepError(
+      `the run file ${path} cannot be read: ${err.code === 'ENOENT' ? 'there is no such file' : err.message}`,
+    );
   }
-  if (size > MAX_RUN_BYTES) throw new StepError(`${path} is ${(size / 1048576).toFixed(1)} MiB; the page reads at most 16 MiB from a link`);
+  if (size > MAX_RUN_BYTES)
+    throw new StepError(`${path} is ${(size / 1048576).toFixed(1)} MiB; the page reads at most 16 MiB from a link`);
   const text = readFileSync(abs, 'utf8');
   let json;
   try {
@@ -121,19 +134,37 @@ function loadRun(path, index) {
   } catch (err) {
     throw new StepError(`${path} is not JSON (${err.message}): expected a .run.json file`);
   }
-  if (json?.format !== RUN_FORMAT) throw new StepError(`${path} is not a run file (its "format" is not "${RUN_FORMAT}")`);
+  if (json?.format !== RUN_FORMAT)
+    throw new StepError(`${path} is not a run file (its "format" is not "${RUN_FORMAT}")`);
   const name = basename(abs);
-  const stem = name.replace(/\.run\.json$/i, '').replace(/\.json$/i, '').replace(/[^A-Za-z0-9._-]/g, '_') || 'run';
+  const stem =
+    name
+      .replace(/\.run\.json$/i, '')
+      .replace(/\.json$/i, '')
+      .replace(/[^A-Za-z0-9._-]/g, '_') || 'run';
   const episode = Number(json.task_definition?.episode_seconds);
   const dt = Number(json.task_definition?.dt_seconds);
-  return { path, name, stem, text, index, route: `${ROUTE}${index}/${encodeURIComponent(name)}`, task: String(json.task ?? '?'), episode, dt };
+  return {
+    path,
+    name,
+    stem,
+    text,
+    index,
+    route: `${ROUTE}${index}/${encodeURIComponent(name)}`,
+    task: String(json.task ?? '?'),
+    episode,
+    dt,
+  };
 }
 
 /** Times past the task's episode length are refused before any browser starts (an episode that ended early, the page says). */
 function checkTimes(run, times) {
   if (!(run.episode > 0) || !(run.dt > 0)) return;
   const past = times.filter((t) => Math.round(t.seconds / run.dt) > Math.round(run.episode / run.dt));
-  if (past.length > 0) throw new StepError(`--at ${past.map((t) => t.text).join(',')}: past the episode of ${run.path}: ${run.task} lasts ${run.episode} s (its task_definition.episode_seconds)`);
+  if (past.length > 0)
+    throw new StepError(
+      `--at ${past.map((t) => t.text).join(',')}: past the episode of ${run.path}: ${run.task} lasts ${run.episode} s (its task_definition.episode_seconds)`,
+    );
 }
 
 /** A preview-server plugin serving the run files from memory at their routes. */
@@ -187,9 +218,16 @@ async function still(browser, url, run, time, viewport, caption, outDir) {
     const deadline = Date.now() + STILL_TIMEOUT_MS;
     let s = await page.evaluate(pageState);
     // Opened (or refused), the exported clip beside it placed (the layout is final), and the held frame shown.
-    while (!(s.state === 'problem' || (s.state === 'shown' && s.kinematicState !== 'loading' && s.heldFrame !== null && s.shownFrame === s.heldFrame))) {
-      if (errors.length > 0) throw new StepError(`${run.path} at t=${time.text}: the page failed: ${errors.join('; ')}`);
-      if (Date.now() > deadline) throw new StepError(`${run.path} at t=${time.text}: the page did not show the held frame within ${STILL_TIMEOUT_MS / 1000} s (state ${s.state}, held ${s.heldFrame}, shown ${s.shownFrame})`);
+    while (!(
+      s.state === 'problem' ||
+      (s.state === 'shown' && s.kinematicState !== 'loading' && s.heldFrame !== null && s.shownFrame === s.heldFrame)
+    )) {
+      if (errors.length > 0)
+        throw new StepError(`${run.path} at t=${time.text}: the page failed: ${errors.join('; ')}`);
+      if (Date.now() > deadline)
+        throw new StepError(
+          `${run.path} at t=${time.text}: the page did not show the held frame within ${STILL_TIMEOUT_MS / 1000} s (state ${s.state}, held ${s.heldFrame}, shown ${s.shownFrame})`,
+        );
       await page.waitForTimeout(250);
       s = await page.evaluate(pageState);
     }
@@ -198,7 +236,10 @@ async function still(browser, url, run, time, viewport, caption, outDir) {
     let drawn = s.framesRendered;
     let quietSince = Date.now();
     while (s.framesRendered === 0 || Date.now() - quietSince < SETTLE_MS) {
-      if (Date.now() > deadline) throw new StepError(`${run.path} at t=${time.text}: the 3D view did not settle within ${STILL_TIMEOUT_MS / 1000} s`);
+      if (Date.now() > deadline)
+        throw new StepError(
+          `${run.path} at t=${time.text}: the 3D view did not settle within ${STILL_TIMEOUT_MS / 1000} s`,
+        );
       await page.waitForTimeout(200);
       s = await page.evaluate(pageState);
       if (s.framesRendered !== drawn) {
@@ -212,7 +253,17 @@ async function still(browser, url, run, time, viewport, caption, outDir) {
     const box = await scene.boundingBox();
     const file = join(outDir, `${run.stem}-t${time.text}.png`);
     writeFileSync(file, await scene.screenshot({ animations: 'disabled' }));
-    return { file, frame: s.heldFrame, frameSeconds: s.heldFrame * s.dtSeconds, caption: s.caption, verdict: s.verdict, verdictState: s.verdictState, software: s.software, width: Math.round(box?.width ?? 0), height: Math.round(box?.height ?? 0) };
+    return {
+      file,
+      frame: s.heldFrame,
+      frameSeconds: s.heldFrame * s.dtSeconds,
+      caption: s.caption,
+      verdict: s.verdict,
+      verdictState: s.verdictState,
+      software: s.software,
+      width: Math.round(box?.width ?? 0),
+      height: Math.round(box?.height ?? 0),
+    };
   } finally {
     await page.close();
   }
@@ -220,14 +271,18 @@ async function still(browser, url, run, time, viewport, caption, outDir) {
 
 await runMain('render-stills', async () => {
   const paths = allArgs('--run');
-  if (paths.length === 0) throw new StepError('--run is missing: the run file(s) whose champion to show, e.g. --run runs/quadbot-jump-seed1.run.json');
+  if (paths.length === 0)
+    throw new StepError(
+      '--run is missing: the run file(s) whose champion to show, e.g. --run runs/quadbot-jump-seed1.run.json',
+    );
   const times = timesArg();
   const viewport = viewportArg();
   const caption = captionArg();
   const outDir = resolve(oneArg('--out', join(ROOT, 'docs', 'stills')));
   const runs = paths.map((p, i) => loadRun(p, i));
   for (const run of runs) checkTimes(run, times);
-  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html'))) throw new StepError('web/dist-test is missing; run `npm run build:test` first (`npm run stills` does)');
+  if (!existsSync(join(ROOT, 'web', 'dist-test', 'index.html')))
+    throw new StepError('web/dist-test is missing; run `npm run build:test` first (`npm run stills` does)');
   if (!existsSync(CHROMIUM)) throw new StepError(`${CHROMIUM} is missing; run \`node scripts/setup.mjs --test\``);
   const server = await preview({
     configFile: join(ROOT, 'web', 'vite.config.ts'),
@@ -247,14 +302,29 @@ await runMain('render-stills', async () => {
       for (const time of times) {
         const s = await still(browser, url, run, time, viewport, caption, outDir);
         made.push(s);
-        info(`t=${time.text} s → ${relative(process.cwd(), s.file)} (${s.width}x${s.height}; frame ${s.frame}, ${Number(s.frameSeconds.toFixed(4))} s${s.software ? '; software WebGL' : ''})`);
+        info(
+          `t=${time.text} s → ${relative(process.cwd(), s.file)} (${s.width}x${s.height}; frame ${s.frame}, ${Number(s.frameSeconds.toFixed(4))} s${s.software ? '; software WebGL' : ''})`,
+        );
         info(`  caption${caption ? '' : ' (hidden in the picture)'}: ${s.caption}`);
-        if (s.verdictState !== 'identical') warn(`  the page's verdict: ${s.verdict} (the still shows the replay recomputed here)`);
+        if (s.verdictState !== 'identical')
+          warn(`  the page's verdict: ${s.verdict} (the still shows the replay recomputed here)`);
       }
     }
   } finally {
     await browser.close();
     await server.close();
   }
-  console.log(JSON.stringify({ stills: made.map((s) => ({ file: relative(ROOT, s.file), frame: s.frame, seconds: Number(s.frameSeconds.toFixed(4)), width: s.width, height: s.height, verdict: s.verdictState, caption: s.caption })) }));
+  console.log(
+    JSON.stringify({
+      stills: made.map((s) => ({
+        file: relative(ROOT, s.file),
+        frame: s.frame,
+        seconds: Number(s.frameSeconds.toFixed(4)),
+        width: s.width,
+        height: s.height,
+        verdict: s.verdictState,
+        caption: s.caption,
+      })),
+    }),
+  );
 });

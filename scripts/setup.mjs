@@ -18,22 +18,8 @@
 import { createHash } from 'node:crypto';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import {
-  ROOT,
-  StepError,
-  formatSeconds,
-  info,
-  probe,
-  run,
-  runMain,
-  section,
-  warn,
-} from './lib/run.mjs';
-import {
-  findCargoTool,
-  parseWasmBindgenVersion,
-  pinnedWasmBindgenVersion,
-} from './lib/toolchain.mjs';
+import { ROOT, StepError, formatSeconds, info, probe, run, runMain, section, warn } from './lib/run.mjs';
+import { findCargoTool, parseWasmBindgenVersion, pinnedWasmBindgenVersion } from './lib/toolchain.mjs';
 import { ensurePythonEnv } from './lib/python-env.mjs';
 
 const WASM_TARGET = 'wasm32-unknown-unknown';
@@ -159,7 +145,11 @@ function ensureNodeModules() {
     info('npm packages: up to date with package-lock.json');
     return;
   }
-  info(existsSync(join(ROOT, 'node_modules')) ? 'npm packages: stale, reinstalling (npm ci)' : 'npm packages: installing (npm ci)');
+  info(
+    existsSync(join(ROOT, 'node_modules'))
+      ? 'npm packages: stale, reinstalling (npm ci)'
+      : 'npm packages: installing (npm ci)',
+  );
   const [cmd, pre] = npmCommand();
   run(cmd, [...pre, 'ci', '--no-audit', '--no-fund'], { stdio: ['ignore', 'inherit', 'inherit'] });
   writeFileSync(NPM_STAMP, `${JSON.stringify({ lock: digest }, null, 2)}\n`);
@@ -181,7 +171,7 @@ function ensureOpenssl() {
     info('openssl: present');
     return;
   }
-  info('openssl: missing, installing Debian\'s package');
+  info("openssl: missing, installing Debian's package");
   aptInstall(['openssl']);
 }
 

@@ -45,7 +45,10 @@ const SECTIONS = [
     id: 'rust-clippy',
     title: 'Rust: cargo clippy --workspace --all-targets -- -D warnings',
     groups: ['rust'],
-    cmd: ['cargo', ['clippy', '--manifest-path', WORKSPACE_MANIFEST, '--workspace', '--all-targets', '--', '-D', 'warnings']],
+    cmd: [
+      'cargo',
+      ['clippy', '--manifest-path', WORKSPACE_MANIFEST, '--workspace', '--all-targets', '--', '-D', 'warnings'],
+    ],
   },
   {
     id: 'rust-test',
@@ -92,10 +95,15 @@ const SECTIONS = [
   },
   {
     id: 'web-build',
-    title: 'Web app builds: production (web/dist, checked free of test code) and test (web/dist-test, served to the browser tests)',
+    title:
+      'Web app builds: production (web/dist, checked free of test code) and test (web/dist-test, served to the browser tests)',
     groups: ['browser'],
     needs: ['wasm'],
-    cmds: [[bin('vite'), ['build', '--config', 'web/vite.config.ts']], [bin('vite'), ['build', '--config', 'web/vite.config.ts', '--mode', 'test']], node('scripts/check-bundle.mjs')],
+    cmds: [
+      [bin('vite'), ['build', '--config', 'web/vite.config.ts']],
+      [bin('vite'), ['build', '--config', 'web/vite.config.ts', '--mode', 'test']],
+      node('scripts/check-bundle.mjs'),
+    ],
     stamp: webBuildStamp,
   },
   {

@@ -25,7 +25,8 @@ import {
 } from '../web/bench/body-plan';
 import { JsNetwork } from '../web/bench/js-network';
 
-const creature = (name: string): string => readFileSync(new URL(`../web/public/creatures/${name}.creature.json`, import.meta.url), 'utf8');
+const creature = (name: string): string =>
+  readFileSync(new URL(`../web/public/creatures/${name}.creature.json`, import.meta.url), 'utf8');
 
 describe('body plan of the baseline', () => {
   for (const name of ['quadbot', 'spider', 'spiderbot', 'humanoid']) {
@@ -43,7 +44,10 @@ describe('body plan of the baseline', () => {
 
   it('maps every quad bot hinge onto a revolute joint that reads the same angle', () => {
     const plan = buildBodyPlan(creature('quadbot'));
-    const poses = posesFor(plan, plan.joints.map((j) => j.rest));
+    const poses = posesFor(
+      plan,
+      plan.joints.map((j) => j.rest),
+    );
     for (const jp of plan.joints) {
       expect(jp.hinge).toBe(true);
       const m = hingeMapping(jp);

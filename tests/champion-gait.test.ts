@@ -39,8 +39,12 @@ describe('the champion gait read from the engine', () => {
     expect(() => championGaitFromJson(JSON.stringify({ ...o, speed: 1 }), 0)).toThrow(/"speed" is not a field/);
     const { effort_j: _drop, ...missing } = o;
     expect(() => championGaitFromJson(JSON.stringify(missing), 0)).toThrow(/"effort_j" is missing/);
-    expect(() => championGaitFromJson(JSON.stringify({ ...o, distance_m: 'far' }), 0)).toThrow(/"distance_m" must be a finite number/);
-    expect(() => championGaitFromJson(JSON.stringify({ ...o, feet: [{ part: 'x', step_frequency_hz: 1 }] }), 0)).toThrow(/"feet\[0\]\.duty_factor" is missing/);
+    expect(() => championGaitFromJson(JSON.stringify({ ...o, distance_m: 'far' }), 0)).toThrow(
+      /"distance_m" must be a finite number/,
+    );
+    expect(() =>
+      championGaitFromJson(JSON.stringify({ ...o, feet: [{ part: 'x', step_frequency_hz: 1 }] }), 0),
+    ).toThrow(/"feet\[0\]\.duty_factor" is missing/);
     expect(() => championGaitFromJson('[]', 0)).toThrow(/is missing/);
   });
 });

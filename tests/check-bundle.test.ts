@@ -21,9 +21,18 @@ afterEach(() => {
 
 describe('the bundle check', () => {
   it('passes a clean production build and names each marker it finds, with its file', () => {
-    const clean = scanBuild(build({ 'index.html': '<script src="assets/main.js"></script>', 'assets/main.js': 'console.log("farm")' }));
+    const clean = scanBuild(
+      build({ 'index.html': '<script src="assets/main.js"></script>', 'assets/main.js': 'console.log("farm")' }),
+    );
     expect(productionProblems(clean)).toEqual([]);
-    const dirty = scanBuild(build({ 'index.html': '', 'assets/main.js': 'window.__farm={}', 'assets/render.worker.js': 'x.type==="render/probe"', 'bench/index.html': '' }));
+    const dirty = scanBuild(
+      build({
+        'index.html': '',
+        'assets/main.js': 'window.__farm={}',
+        'assets/render.worker.js': 'x.type==="render/probe"',
+        'bench/index.html': '',
+      }),
+    );
     const problems = productionProblems(dirty);
     expect(problems.some((p) => p.startsWith('"__farm"') && p.includes('assets/main.js'))).toBe(true);
     expect(problems.some((p) => p.startsWith('"render/probe"') && p.includes('assets/render.worker.js'))).toBe(true);
@@ -31,9 +40,18 @@ describe('the bundle check', () => {
   });
 
   it('requires every marker in the test build, so a renamed one cannot pass unseen', () => {
-    const all = scanBuild(build({ 'index.html': '', 'assets/all.js': MARKERS.map((m) => m.text).join(' '), 'bench/index.html': '' }));
+    const all = scanBuild(
+      build({ 'index.html': '', 'assets/all.js': MARKERS.map((m) => m.text).join(' '), 'bench/index.html': '' }),
+    );
     expect(testBuildProblems(all)).toEqual([]);
-    const missing = scanBuild(build({ 'index.html': '', 'assets/all.js': MARKERS.slice(1).map((m) => m.text).join(' ') }));
+    const missing = scanBuild(
+      build({
+        'index.html': '',
+        'assets/all.js': MARKERS.slice(1)
+          .map((m) => m.text)
+          .join(' '),
+      }),
+    );
     const problems = testBuildProblems(missing);
     expect(problems[0]).toContain(`"${MARKERS[0]!.text}"`);
     expect(problems.some((p) => p.includes('no bench/ page'))).toBe(true);

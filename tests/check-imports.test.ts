@@ -27,7 +27,8 @@ describe('the import check on TypeScript', () => {
   it('passes a clean tree, whatever comments and non-relative imports say', () => {
     const root = tree({
       'web/src/main.ts': "import { a } from './ui/a';\nimport 'three';\nexport * from './ui/b';\n",
-      'web/src/ui/a.ts': "/**\n * import { main } from '../main';\n */\nimport type { B } from './b';\nexport const a: B = 1;\n",
+      'web/src/ui/a.ts':
+        "/**\n * import { main } from '../main';\n */\nimport type { B } from './b';\nexport const a: B = 1;\n",
       'web/src/ui/b.ts': 'export type B = number;\n',
       // Generated code is not ours to arrange.
       'web/src/wasm/pkg/x.ts': "import '../../main';\n",
@@ -41,7 +42,9 @@ describe('the import check on TypeScript', () => {
       'web/src/b.ts': "export { c as b } from './c.js';\n",
       'web/src/c.ts': "import { a } from './a';\nexport const c = a;\n",
     });
-    expect(run(root, ['web'])).toEqual(['web: import circle between files: web/src/a.ts → web/src/b.ts → web/src/c.ts → web/src/a.ts']);
+    expect(run(root, ['web'])).toEqual([
+      'web: import circle between files: web/src/a.ts → web/src/b.ts → web/src/c.ts → web/src/a.ts',
+    ]);
   });
 
   it('finds a circle between folders that no two files close', () => {
@@ -61,8 +64,10 @@ describe('the import check on TypeScript', () => {
   it('refuses an import up or across the folder order, and a folder with no place in it', () => {
     const root = tree({
       // The 3D view reaching into the farm's page model (it must use creature/).
-      'web/src/scene/farm-scene.ts': "import { farmGrid } from '../farm/farm-layout';\nimport { POSE_FLOATS } from '../creature/farm-layout';\nexport const s = farmGrid + POSE_FLOATS;\n",
-      'web/src/farm/farm-layout.ts': "import { POSE_FLOATS } from '../creature/farm-layout';\nexport const farmGrid = POSE_FLOATS;\n",
+      'web/src/scene/farm-scene.ts':
+        "import { farmGrid } from '../farm/farm-layout';\nimport { POSE_FLOATS } from '../creature/farm-layout';\nexport const s = farmGrid + POSE_FLOATS;\n",
+      'web/src/farm/farm-layout.ts':
+        "import { POSE_FLOATS } from '../creature/farm-layout';\nexport const farmGrid = POSE_FLOATS;\n",
       'web/src/creature/farm-layout.ts': 'export const POSE_FLOATS = 7;\n',
       // play and farm are one layer: neither may import the other.
       'web/src/play/play-page.ts': "import { farmGrid } from '../farm/farm-layout';\nexport const p = farmGrid;\n",
@@ -78,7 +83,9 @@ describe('the import check on TypeScript', () => {
   it('names a long file unless the allow-list explains it', () => {
     const long = 'export const x = 1;\n'.repeat(MAX_LINES + 1);
     const root = tree({ 'web/src/long.ts': long, 'web/src/ok.ts': 'export const y = 1;\n'.repeat(MAX_LINES) });
-    expect(run(root, ['web'])).toEqual([`web: web/src/long.ts has ${MAX_LINES + 1} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`]);
+    expect(run(root, ['web'])).toEqual([
+      `web: web/src/long.ts has ${MAX_LINES + 1} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`,
+    ]);
     expect(longFiles(['web/src/long.ts'], root, new Map([['web/src/long.ts', 'a generated table']]))).toEqual([]);
   });
 });
@@ -87,8 +94,10 @@ describe('the import check on Rust', () => {
   /** A crate whose folder `shapes/` is a front door: private files, re-exports in mod.rs. */
   const clean = {
     'rust/demo/src/lib.rs': 'pub mod math;\npub mod shapes;\npub use shapes::Shape;\n',
-    'rust/demo/src/math.rs': '/// `use crate::shapes::Shape` in a comment is not an import.\npub fn square(x: f64) -> f64 { x * x }\n',
-    'rust/demo/src/shapes/mod.rs': 'mod circle;\nmod area;\npub use self::circle::Circle;\npub use area::{area, Shape as Shape};\n',
+    'rust/demo/src/math.rs':
+      '/// `use crate::shapes::Shape` in a comment is not an import.\npub fn square(x: f64) -> f64 { x * x }\n',
+    'rust/demo/src/shapes/mod.rs':
+      'mod circle;\nmod area;\npub use self::circle::Circle;\npub use area::{area, Shape as Shape};\n',
     'rust/demo/src/shapes/circle.rs': 'use super::Shape;\npub struct Circle(pub f64);\nimpl Shape for Circle {}\n',
     'rust/demo/src/shapes/area.rs':
       'use crate::math::square;\npub trait Shape {}\npub fn area(r: f64) -> f64 { square(r) * 3.14 }\n#[cfg(test)]\nmod tests {\n    use super::*;\n    #[test]\n    fn a() { let s = "}"; assert!(area(1.0) > 3.0 && s.len() == 1); }\n}\n',
@@ -120,7 +129,9 @@ describe('the import check on Rust', () => {
       'rust/demo/src/scoring/mod.rs': 'mod score;\npub use score::Score;\n',
       'rust/demo/src/scoring/score.rs': 'use crate::model::Spec;\npub struct Score(Spec);\n',
     });
-    expect(run(root, ['rust'])).toEqual(['rust: import circle between folders: rust/demo/src/model → rust/demo/src/scoring → rust/demo/src/model']);
+    expect(run(root, ['rust'])).toEqual([
+      'rust: import circle between folders: rust/demo/src/model → rust/demo/src/scoring → rust/demo/src/model',
+    ]);
   });
 
   it('expands use trees with groups, aliases and self', () => {

@@ -4,8 +4,12 @@ import { parseDiagnosticsJson } from '../web/src/workers/diagnostics-json';
 
 describe('reading the checker’s diagnostics', () => {
   it('accepts both spellings of the end position', () => {
-    const snake = parseDiagnosticsJson('[{"line":2,"column":11,"end_line":2,"end_column":17,"message":"unknown name `bodyy.y`"}]');
-    const camel = parseDiagnosticsJson('[{"line":2,"column":11,"endLine":2,"endColumn":17,"message":"unknown name `bodyy.y`"}]');
+    const snake = parseDiagnosticsJson(
+      '[{"line":2,"column":11,"end_line":2,"end_column":17,"message":"unknown name `bodyy.y`"}]',
+    );
+    const camel = parseDiagnosticsJson(
+      '[{"line":2,"column":11,"endLine":2,"endColumn":17,"message":"unknown name `bodyy.y`"}]',
+    );
     expect(snake).toEqual(camel);
     expect(snake[0]).toEqual({ line: 2, column: 11, endLine: 2, endColumn: 17, message: 'unknown name `bodyy.y`' });
     expect(parseDiagnosticsJson('[]')).toEqual([]);
@@ -13,9 +17,15 @@ describe('reading the checker’s diagnostics', () => {
 
   it('names the bad field', () => {
     expect(() => parseDiagnosticsJson('{}')).toThrow(/expected a JSON array/);
-    expect(() => parseDiagnosticsJson('[{"line":0,"column":1,"end_line":1,"end_column":1,"message":"x"}]')).toThrow(/diagnostics\[0\]\.line/);
-    expect(() => parseDiagnosticsJson('[{"line":1,"column":1,"end_line":1,"message":"x"}]')).toThrow(/endColumn \/ end_column/);
-    expect(() => parseDiagnosticsJson('[{"line":1,"column":1,"end_line":1,"end_column":2,"message":3}]')).toThrow(/message/);
+    expect(() => parseDiagnosticsJson('[{"line":0,"column":1,"end_line":1,"end_column":1,"message":"x"}]')).toThrow(
+      /diagnostics\[0\]\.line/,
+    );
+    expect(() => parseDiagnosticsJson('[{"line":1,"column":1,"end_line":1,"message":"x"}]')).toThrow(
+      /endColumn \/ end_column/,
+    );
+    expect(() => parseDiagnosticsJson('[{"line":1,"column":1,"end_line":1,"end_column":2,"message":3}]')).toThrow(
+      /message/,
+    );
     expect(() => parseDiagnosticsJson('nope')).toThrow(/not JSON/);
   });
 
@@ -49,6 +59,8 @@ describe('placing diagnostics in the editor', () => {
   });
 
   it('formats as line:column message', () => {
-    expect(formatDiagnostic({ line: 2, column: 12, endLine: 2, endColumn: 19, message: 'unknown name' })).toBe('2:12 unknown name');
+    expect(formatDiagnostic({ line: 2, column: 12, endLine: 2, endColumn: 19, message: 'unknown name' })).toBe(
+      '2:12 unknown name',
+    );
   });
 });

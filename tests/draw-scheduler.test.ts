@@ -76,7 +76,19 @@ describe('the farm page’s draw scheduler', () => {
     const { s, drawn } = recording();
     s.invalidate('activations', 'tabs');
     s.drawAll();
-    expect(drawn).toEqual(['head', 'tabs', 'controls', 'stats', 'progress', 'fitness', 'species', 'gait', 'network', 'evaluator', 'params']);
+    expect(drawn).toEqual([
+      'head',
+      'tabs',
+      'controls',
+      'stats',
+      'progress',
+      'fitness',
+      'species',
+      'gait',
+      'network',
+      'evaluator',
+      'params',
+    ]);
     drawn.length = 0;
     runFrame(1000);
     expect(drawn).toEqual([]);

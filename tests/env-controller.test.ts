@@ -12,7 +12,18 @@ function settings(): EnvSettings {
       builtin: true,
       taskJson: TASK,
       creatureJson: '{"creature":1}',
-      defaults: { name: 'fake', description: '', creature: 'blob', episodeSeconds: 5, population: 10, evaluator: 'x', neat: {}, solvedDescription: '', group: 'paper', travels: false } as unknown as EnvSettings['files']['defaults'],
+      defaults: {
+        name: 'fake',
+        description: '',
+        creature: 'blob',
+        episodeSeconds: 5,
+        population: 10,
+        evaluator: 'x',
+        neat: {},
+        solvedDescription: '',
+        group: 'paper',
+        travels: false,
+      } as unknown as EnvSettings['files']['defaults'],
     },
     seed: 7,
     task: { population: 10, episodeSeconds: 5 },
@@ -33,25 +44,48 @@ function makeController() {
   const inits: EnvInit[] = [];
   let receive: (msg: EnvToMain) => void = () => {};
   let terminated = 0;
-  const env = new EnvController(3, settings(), {} as WebAssembly.Module, (_, what) => events.push(what), (init, onMessage) => {
-    inits.push(init);
-    receive = onMessage;
-    return { send: (msg: MainToEnv) => void sent.push(msg), terminate: () => void (terminated += 1) };
-  });
+  const env = new EnvController(
+    3,
+    settings(),
+    {} as WebAssembly.Module,
+    (_, what) => events.push(what),
+    (init, onMessage) => {
+      inits.push(init);
+      receive = onMessage;
+      return { send: (msg: MainToEnv) => void sent.push(msg), terminate: () => void (terminated += 1) };
+    },
+  );
   return { env, sent, events, inits, reply: (msg: EnvToMain) => receive(msg), terminated: () => terminated };
 }
 
 const ready = (generation = 0): EnvToMain => ({
   type: 'env/ready',
   envId: 3,
-  info: { populationSize: 10, partShapesJson: SHAPES, worldShapesJson: '[]', dtSeconds: 1 / 60, helpers: 1, generation },
+  info: {
+    populationSize: 10,
+    partShapesJson: SHAPES,
+    worldShapesJson: '[]',
+    dtSeconds: 1 / 60,
+    helpers: 1,
+    generation,
+  },
 });
 
 describe('the environment controller', () => {
   it('starts a worker from its settings and reads its shapes when it is ready', () => {
     const { env, inits, events, reply, sent } = makeController();
     env.start(true);
-    expect(inits[0]).toMatchObject({ envId: 3, seed: 7, evaluator: 'evaluator 0', helpers: 1, mode: 'turbo', visible: true, from: null, restore: null, runFile: null });
+    expect(inits[0]).toMatchObject({
+      envId: 3,
+      seed: 7,
+      evaluator: 'evaluator 0',
+      helpers: 1,
+      mode: 'turbo',
+      visible: true,
+      from: null,
+      restore: null,
+      runFile: null,
+    });
     expect(inits[0]?.task).toEqual({ name: 'fake', taskJson: TASK, creatureJson: '{"creature":1}' });
     expect(env.model.status).toBe('loading');
     reply(ready());
@@ -70,7 +104,11 @@ describe('the environment controller', () => {
     env.setMode('watch');
     env.setActiveHelpers(1);
     env.setActiveHelpers(1);
-    expect(sent).toEqual([{ type: 'env/run' }, { type: 'env/mode', mode: 'watch' }, { type: 'env/helpers', active: 1 }]);
+    expect(sent).toEqual([
+      { type: 'env/run' },
+      { type: 'env/mode', mode: 'watch' },
+      { type: 'env/helpers', active: 1 },
+    ]);
     expect(env.settings.mode).toBe('watch');
     reply({ type: 'env/state', envId: 3, running: true, mode: 'watch', generation: 0, finishing: false });
     expect(env.model.status).toBe('running');
@@ -104,12 +142,26 @@ describe('the environment controller', () => {
     expect(asked).toMatchObject({ type: 'env/share', taskBuiltin: 'fake', creatureBuiltin: 'blob' });
     const requestId = asked?.type === 'env/share' ? asked.requestId : -1;
     // An answer to another request changes nothing.
-    reply({ type: 'env/share-result', envId: 3, requestId: requestId + 100, payload: 'other', generation: 1, error: '' });
+    reply({
+      type: 'env/share-result',
+      envId: 3,
+      requestId: requestId + 100,
+      payload: 'other',
+      generation: 1,
+      error: '',
+    });
     reply({ type: 'env/share-result', envId: 3, requestId, payload: 'LINK', generation: 2, error: '' });
     await expect(shared).resolves.toEqual({ value: 'LINK', generation: 2 });
     const refused = env.runFile();
     const id = sent.at(-1)?.type === 'env/run-file' ? (sent.at(-1) as { requestId: number }).requestId : -1;
-    reply({ type: 'env/run-file-result', envId: 3, requestId: id, text: '', generation: 0, error: 'no generation yet' });
+    reply({
+      type: 'env/run-file-result',
+      envId: 3,
+      requestId: id,
+      text: '',
+      generation: 0,
+      error: 'no generation yet',
+    });
     await expect(refused).rejects.toThrow('no generation yet');
     const pending = env.share();
     env.stop();

@@ -2,7 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { EnvModel } from '../web/src/farm/env-model';
 import type { EnvInfo, GenerationReport } from '../web/src/protocol/env';
 
-const info: EnvInfo = { populationSize: 10, partShapesJson: '[]', worldShapesJson: '[]', dtSeconds: 1 / 60, helpers: 2, generation: 0 };
+const info: EnvInfo = {
+  populationSize: 10,
+  partShapesJson: '[]',
+  worldShapesJson: '[]',
+  dtSeconds: 1 / 60,
+  helpers: 2,
+  generation: 0,
+};
 
 function report(generation: number, solvedCount = 0): GenerationReport {
   return {
@@ -66,12 +73,21 @@ describe('environment model', () => {
     expect(m.solvedAt).toBe(1);
     expect(m.fitness.snapshot().best).toEqual([1, 2, 3]);
     expect(m.species.stacked().bands).toHaveLength(2);
-    expect(m.throughput).toEqual({ evaluationsPerSecond: 20, creatureStepsPerSecond: 6000, generationSeconds: 0.502, workers: 2 });
+    expect(m.throughput).toEqual({
+      evaluationsPerSecond: 20,
+      creatureStepsPerSecond: 6000,
+      generationSeconds: 0.502,
+      workers: 2,
+    });
   });
 
   it('keeps the last valid evaluator in force when a new one is refused', () => {
     const m = new EnvModel(1, setup, 'watch', 'fitness += body.y * time');
-    m.applyEvaluatorResult('fitness += bodyy.y', [{ line: 1, column: 12, endLine: 1, endColumn: 19, message: 'unknown name' }], 4);
+    m.applyEvaluatorResult(
+      'fitness += bodyy.y',
+      [{ line: 1, column: 12, endLine: 1, endColumn: 19, message: 'unknown name' }],
+      4,
+    );
     expect(m.evaluatorInForce).toBe('fitness += body.y * time');
     expect(m.evaluatorProblems).toHaveLength(1);
     m.applyEvaluatorResult('fitness += body.y', [], 5);
@@ -114,5 +130,4 @@ describe('saved run history', () => {
     expect(resumed.fitness.snapshot()).toEqual(original.fitness.snapshot());
     expect(resumed.species.stacked(12)).toEqual(original.species.stacked(12));
   });
-
 });

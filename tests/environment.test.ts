@@ -122,10 +122,21 @@ class FakeEngine {
   }
 }
 
-function makeEnvironment(opts: { mode?: SpeedMode; visible?: boolean; generation?: number } = {}): { engine: FakeEngine; env: Environment; sent: EnvToMain[] } {
+function makeEnvironment(opts: { mode?: SpeedMode; visible?: boolean; generation?: number } = {}): {
+  engine: FakeEngine;
+  env: Environment;
+  sent: EnvToMain[];
+} {
   const engine = new FakeEngine(opts.generation);
   const sent: EnvToMain[] = [];
-  const init = { envId: 5, task: { name: 'fake', taskJson: '{}', creatureJson: '{}' }, evaluator: 'evaluator 0', helpers: 0, mode: opts.mode ?? 'turbo', visible: opts.visible ?? true } as unknown as EnvInit;
+  const init = {
+    envId: 5,
+    task: { name: 'fake', taskJson: '{}', creatureJson: '{}' },
+    evaluator: 'evaluator 0',
+    helpers: 0,
+    mode: opts.mode ?? 'turbo',
+    visible: opts.visible ?? true,
+  } as unknown as EnvInit;
   const env = new Environment(engine as unknown as SimEnvironment, init, (msg) => sent.push(msg), FRAMES, 0.001);
   return { engine, env, sent };
 }
@@ -141,8 +152,12 @@ async function until(done: () => boolean): Promise<void> {
 
 const settle = (): Promise<void> => new Promise((r) => setTimeout(r, 30));
 const types = (sent: EnvToMain[]): string[] => sent.map((m) => m.type);
-const generations = (sent: EnvToMain[]): number[] => sent.flatMap((m) => (m.type === 'env/generation' ? [m.report.generation] : []));
-const states = (sent: EnvToMain[]) => sent.flatMap((m) => (m.type === 'env/state' ? [{ running: m.running, finishing: m.finishing, generation: m.generation }] : []));
+const generations = (sent: EnvToMain[]): number[] =>
+  sent.flatMap((m) => (m.type === 'env/generation' ? [m.report.generation] : []));
+const states = (sent: EnvToMain[]) =>
+  sent.flatMap((m) =>
+    m.type === 'env/state' ? [{ running: m.running, finishing: m.finishing, generation: m.generation }] : [],
+  );
 
 describe('the environment worker glue', () => {
   it('reports itself ready with the generation at rest, then steps one generation and stops', async () => {

@@ -37,7 +37,12 @@ function replayFrames(env: SimEnvironment): number {
  * it changed), with `between` called after the first chunk. Returns the
  * source `beginGeneration` said was in force.
  */
-function evaluateInChunks(env: SimEnvironment, helper: SimEvaluator, held: { source: string }, between: () => void): string {
+function evaluateInChunks(
+  env: SimEnvironment,
+  helper: SimEvaluator,
+  held: { source: string },
+  between: () => void,
+): string {
   const source = env.beginGeneration();
   if (source !== held.source) {
     helper.setEvaluator(source);

@@ -19,7 +19,9 @@ const creatures = (file: string): string => readFileSync(join(ROOT, 'web', 'publ
 let dir = '';
 
 beforeAll(async () => {
-  await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
+  await init({
+    module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))),
+  });
   buildNativeTools();
   dir = mkdtempSync(join(tmpdir(), 'cf-export-cli-'));
 }, NATIVE_BUILD_TIMEOUT_MS);
@@ -43,7 +45,10 @@ describe('npm run export', () => {
     writeFileSync(runPath, text);
     const shared = SharedCreature.fromRunFile(text);
     expect(shared.fitnessMatches).toBe(true);
-    for (const [fps, mm, deg] of [[0, 1, 0.5], [30, 0, 0]] as const) {
+    for (const [fps, mm, deg] of [
+      [0, 1, 0.5],
+      [30, 0, 0],
+    ] as const) {
       const out = join(dir, `champion-${fps}.glb`);
       const flags = ['--run', runPath, '--out', out, '--fps', fps === 0 ? 'physics' : String(fps)];
       const log = runNative('export', [...flags, '--max-error-mm', String(mm), '--max-error-deg', String(deg)]);

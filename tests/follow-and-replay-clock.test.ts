@@ -31,7 +31,13 @@ describe('the follow camera', () => {
 });
 
 describe('the replay clock', () => {
-  const data = { poses: new Float32Array(3 * 2 * POSE_FLOATS).map((_, i) => i), frameCount: 3, partCount: 2, dtSeconds: 0.5, species: 1 };
+  const data = {
+    poses: new Float32Array(3 * 2 * POSE_FLOATS).map((_, i) => i),
+    frameCount: 3,
+    partCount: 2,
+    dtSeconds: 0.5,
+    species: 1,
+  };
 
   it('plays the recording at real time in a loop from when it began', () => {
     const clock = new ReplayClock(data, 1000);

@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { GenomeViewError, MAX_VIEW_NODES, networkViewFromJson, networkViewFromValue } from '../web/src/neat/genome-view';
+import {
+  GenomeViewError,
+  MAX_VIEW_NODES,
+  networkViewFromJson,
+  networkViewFromValue,
+} from '../web/src/neat/genome-view';
 
 const genome = {
   inputs: 2,

@@ -16,15 +16,26 @@ import { loadGlb, poseErrors, validatorErrors } from '../scripts/lib/gltf-check.
 import { evolveHere } from '../scripts/lib/rig-export.mjs';
 import init, { SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
 
-const creatures = (file: string): string => readFileSync(fileURLToPath(new URL(`../web/public/creatures/${file}`, import.meta.url)), 'utf8');
+const creatures = (file: string): string =>
+  readFileSync(fileURLToPath(new URL(`../web/public/creatures/${file}`, import.meta.url)), 'utf8');
 
 beforeAll(async () => {
-  await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
+  await init({
+    module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))),
+  });
 });
 
 /** A quadbot-stand run of `generations` generations (population 6), evaluated here. */
 function evolved(generations: number): SimEnvironment {
-  return evolveHere(new SimEnvironment(creatures('quadbot-stand.task.json'), creatures('quadbot.creature.json'), 1, '{"population_size": 6}'), generations);
+  return evolveHere(
+    new SimEnvironment(
+      creatures('quadbot-stand.task.json'),
+      creatures('quadbot.creature.json'),
+      1,
+      '{"population_size": 6}',
+    ),
+    generations,
+  );
 }
 
 describe('glTF animation export', () => {

@@ -25,7 +25,19 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { boneLengthChange, jointDrift, jointWorlds, loadGlb, restSpan, rigErrors, rootPart, shapedRecording, skinJoints, translatedNodes, validatorErrors } from '../scripts/lib/gltf-check.mjs';
+import {
+  boneLengthChange,
+  jointDrift,
+  jointWorlds,
+  loadGlb,
+  restSpan,
+  rigErrors,
+  rootPart,
+  shapedRecording,
+  skinJoints,
+  translatedNodes,
+  validatorErrors,
+} from '../scripts/lib/gltf-check.mjs';
 import { readModel } from '../scripts/lib/models.mjs';
 import { evolveImportedStand } from '../scripts/lib/rig-export.mjs';
 import init, { importGltf, SimEnvironment } from '../web/src/wasm/pkg/creature_farm.js';
@@ -33,7 +45,9 @@ import init, { importGltf, SimEnvironment } from '../web/src/wasm/pkg/creature_f
 const model = readModel;
 
 beforeAll(async () => {
-  await init({ module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))) });
+  await init({
+    module_or_path: readFileSync(fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url))),
+  });
 });
 
 type Json = Record<string, unknown>;
@@ -63,71 +77,114 @@ describe('glTF clip on the original rig', () => {
     ['RiggedFigure.glb', 'RiggedSimple.glb'],
     ['spider-animations.glb', 'RiggedFigure.glb'],
     ['RiggedSimple.glb', 'spider-animations.glb'],
-  ])('%s: validates, keeps the model and drives every followed bone within 0.5°', async (file, other) => {
-    const bytes = model(file);
-    const { env, creature, report, stand, poses, dt } = evolveImportedStand({ importGltf, SimEnvironment }, bytes, file, { population: 8, generations: 2, seed: 3 });
-    const original = await loadGlb(bytes);
-    for (const [tolMm, tolDeg, within] of [
-      [1, 0.5, 0.5],
-      [0, 0, 0.02],
-    ] as const) {
-      const glb = env.exportRigAnimation(bytes, 0, tolMm, tolDeg);
-      const validated = await validatorErrors(glb);
-      expect(validated.errors).toEqual([]);
-      expect(validated.count).toBe(0);
-      const gltf = await loadGlb(glb);
-      // The model as loaded, plus one clip.
-      for (const key of ['meshes', 'skins', 'materials', 'nodes']) expect((json(gltf)[key] as unknown[]).length).toBe((json(original)[key] as unknown[]).length);
-      expect(json(gltf).meshes).toEqual(json(original).meshes);
-      expect(json(gltf).skins).toEqual(json(original).skins);
-      expect(names(gltf)).toEqual([...names(original), stand.name]);
-      const e = await rigErrors(gltf, poses, creature, dt, 1, stand.name);
-      expect(e.bones).toBe(report.parts);
-      expect(e.samples).toBeGreaterThan(e.bones * 100);
-      expect(e.deg).toBeLessThanOrEqual(within);
-      // Positions follow within 1 cm per metre of body beyond what the
-      // physics' joints drift (bone lengths are the rest lengths).
-      const drift = await jointDrift(await loadGlb(bytes), poses, creature);
-      expect(e.mm).toBeLessThan(10 * (await bodySizeM(glb, creature)) + 1000 * drift);
-      // Translation only on root bones.
-      const clip = (json(gltf).animations as Array<{ name: string; channels: Array<{ target: { node: number; path: string } }> }>).find((a) => a.name === stand.name);
-      const moved = new Set(clip?.channels.filter((c) => c.target.path === 'translation').map((c) => c.target.node));
-      expect([...moved].sort()).toEqual(rootBones(gltf, creature).sort());
-      const fresh = await loadGlb(glb);
-      const joints = await skinJoints(fresh);
-      const rest = jointWorlds(fresh, joints, null, [0])[0] ?? {};
-      const three = fresh.animations.find((a) => a.name === stand.name) ?? null;
-      const frames = jointWorlds(fresh, joints, three, Array.from({ length: 50 }, (_, i) => (i / 49) * (three?.duration ?? 0)));
-      expect(boneLengthChange(fresh, joints, rest, frames, translatedNodes(fresh, stand.name)) * creature.source.unit_scale).toBeLessThan(1e-5); // float32 precision: 0.01 mm
-      if (tolMm === 0) {
-        // The check sees a wrong rig: without the bind offsets it is far off.
-        const noOffsets = { ...creature, parts: creature.parts.map((p) => (p.bone ? { ...p, bone: { ...p.bone, offset: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] } } } : p)) };
-        expect((await rigErrors(gltf, poses, noOffsets, dt, 10, stand.name)).deg).toBeGreaterThan(5);
+  ])(
+    '%s: validates, keeps the model and drives every followed bone within 0.5°',
+    async (file, other) => {
+      const bytes = model(file);
+      const { env, creature, report, stand, poses, dt } = evolveImportedStand(
+        { importGltf, SimEnvironment },
+        bytes,
+        file,
+        { population: 8, generations: 2, seed: 3 },
+      );
+      const original = await loadGlb(bytes);
+      for (const [tolMm, tolDeg, within] of [
+        [1, 0.5, 0.5],
+        [0, 0, 0.02],
+      ] as const) {
+        const glb = env.exportRigAnimation(bytes, 0, tolMm, tolDeg);
+        const validated = await validatorErrors(glb);
+        expect(validated.errors).toEqual([]);
+        expect(validated.count).toBe(0);
+        const gltf = await loadGlb(glb);
+        // The model as loaded, plus one clip.
+        for (const key of ['meshes', 'skins', 'materials', 'nodes'])
+          expect((json(gltf)[key] as unknown[]).length).toBe((json(original)[key] as unknown[]).length);
+        expect(json(gltf).meshes).toEqual(json(original).meshes);
+        expect(json(gltf).skins).toEqual(json(original).skins);
+        expect(names(gltf)).toEqual([...names(original), stand.name]);
+        const e = await rigErrors(gltf, poses, creature, dt, 1, stand.name);
+        expect(e.bones).toBe(report.parts);
+        expect(e.samples).toBeGreaterThan(e.bones * 100);
+        expect(e.deg).toBeLessThanOrEqual(within);
+        // Positions follow within 1 cm per metre of body beyond what the
+        // physics' joints drift (bone lengths are the rest lengths).
+        const drift = await jointDrift(await loadGlb(bytes), poses, creature);
+        expect(e.mm).toBeLessThan(10 * (await bodySizeM(glb, creature)) + 1000 * drift);
+        // Translation only on root bones.
+        const clip = (
+          json(gltf).animations as Array<{ name: string; channels: Array<{ target: { node: number; path: string } }> }>
+        ).find((a) => a.name === stand.name);
+        const moved = new Set(clip?.channels.filter((c) => c.target.path === 'translation').map((c) => c.target.node));
+        expect([...moved].sort()).toEqual(rootBones(gltf, creature).sort());
+        const fresh = await loadGlb(glb);
+        const joints = await skinJoints(fresh);
+        const rest = jointWorlds(fresh, joints, null, [0])[0] ?? {};
+        const three = fresh.animations.find((a) => a.name === stand.name) ?? null;
+        const frames = jointWorlds(
+          fresh,
+          joints,
+          three,
+          Array.from({ length: 50 }, (_, i) => (i / 49) * (three?.duration ?? 0)),
+        );
+        expect(
+          boneLengthChange(fresh, joints, rest, frames, translatedNodes(fresh, stand.name)) *
+            creature.source.unit_scale,
+        ).toBeLessThan(1e-5); // float32 precision: 0.01 mm
+        if (tolMm === 0) {
+          // The check sees a wrong rig: without the bind offsets it is far off.
+          const noOffsets = {
+            ...creature,
+            parts: creature.parts.map((p) =>
+              p.bone ? { ...p, bone: { ...p.bone, offset: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] } } } : p,
+            ),
+          };
+          expect((await rigErrors(gltf, poses, noOffsets, dt, 10, stand.name)).deg).toBeGreaterThan(5);
+        }
       }
-    }
-    expect(() => env.exportRigAnimation(model(other), 0, 1, 0.5)).toThrow(/not the one the creature 'figure' was imported from/);
+      expect(() => env.exportRigAnimation(model(other), 0, 1, 0.5)).toThrow(
+        /not the one the creature 'figure' was imported from/,
+      );
 
-    // A loop in place, added to the file the first export wrote.
-    const first = env.exportRigAnimation(bytes, 0, 1, 0.5);
-    const both = env.exportRigAnimation(first, 0, 1, 0.5, JSON.stringify({ loop: true, inPlace: true, name: 'loop' }));
-    const r = JSON.parse(env.exportReport()) as { note: string; inPlace: boolean; loop: { start: number; period: number; closureDeg: number; closureM: number } };
-    expect(r.inPlace).toBe(true);
-    expect(r.note).toMatch(/a loop of \d+ frames .* closing within .*; in place/);
-    expect((await validatorErrors(both)).count).toBe(0);
-    const g2 = await loadGlb(both);
-    expect(names(g2)).toEqual([...names(original), stand.name, 'loop']);
-    const loop = g2.animations.find((a) => a.name === 'loop');
-    expect(loop?.duration).toBeCloseTo(r.loop.period * dt, 5);
-    const cut = shapedRecording(poses, creature.parts.length, rootPart(creature), r.loop, true);
-    // The loop's closure is blended out over the loop: relative to the root
-    // no part moves by more than it, and the root tilts by at most its angle.
-    const e = await rigErrors(g2, cut, creature, dt, 1, 'loop');
-    const size = await bodySizeM(both, creature);
-    const tilt = (r.loop.closureDeg * Math.PI) / 180;
-    expect(e.deg).toBeLessThanOrEqual(0.5 + 2 * r.loop.closureDeg);
-    expect(e.mm).toBeLessThan(10 * size + 1000 * ((await jointDrift(await loadGlb(bytes), cut, creature)) + r.loop.closureM + size * tilt));
-    expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ name: 'loop' }))).toThrow(/already has a clip named 'loop'/);
-    expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ looping: true }))).toThrow(/unknown field `looping`/);
-    env.free();
-  }, 180_000);
+      // A loop in place, added to the file the first export wrote.
+      const first = env.exportRigAnimation(bytes, 0, 1, 0.5);
+      const both = env.exportRigAnimation(
+        first,
+        0,
+        1,
+        0.5,
+        JSON.stringify({ loop: true, inPlace: true, name: 'loop' }),
+      );
+      const r = JSON.parse(env.exportReport()) as {
+        note: string;
+        inPlace: boolean;
+        loop: { start: number; period: number; closureDeg: number; closureM: number };
+      };
+      expect(r.inPlace).toBe(true);
+      expect(r.note).toMatch(/a loop of \d+ frames .* closing within .*; in place/);
+      expect((await validatorErrors(both)).count).toBe(0);
+      const g2 = await loadGlb(both);
+      expect(names(g2)).toEqual([...names(original), stand.name, 'loop']);
+      const loop = g2.animations.find((a) => a.name === 'loop');
+      expect(loop?.duration).toBeCloseTo(r.loop.period * dt, 5);
+      const cut = shapedRecording(poses, creature.parts.length, rootPart(creature), r.loop, true);
+      // The loop's closure is blended out over the loop: relative to the root
+      // no part moves by more than it, and the root tilts by at most its angle.
+      const e = await rigErrors(g2, cut, creature, dt, 1, 'loop');
+      const size = await bodySizeM(both, creature);
+      const tilt = (r.loop.closureDeg * Math.PI) / 180;
+      expect(e.deg).toBeLessThanOrEqual(0.5 + 2 * r.loop.closureDeg);
+      expect(e.mm).toBeLessThan(
+        10 * size + 1000 * ((await jointDrift(await loadGlb(bytes), cut, creature)) + r.loop.closureM + size * tilt),
+      );
+      expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ name: 'loop' }))).toThrow(
+        /already has a clip named 'loop'/,
+      );
+      expect(() => env.exportRigAnimation(both, 0, 1, 0.5, JSON.stringify({ looping: true }))).toThrow(
+        /unknown field `looping`/,
+      );
+      env.free();
+    },
+    180_000,
+  );
 });

@@ -20,14 +20,23 @@ class FakeHelper implements HelperWorker {
   }
   /** The chunks sent and not answered yet. */
   get jobs(): Array<Extract<EnvToHelper, { type: 'helper/evaluate' }>> {
-    return this.sent.filter((m): m is Extract<EnvToHelper, { type: 'helper/evaluate' }> => m.type === 'helper/evaluate');
+    return this.sent.filter(
+      (m): m is Extract<EnvToHelper, { type: 'helper/evaluate' }> => m.type === 'helper/evaluate',
+    );
   }
   /** Answers its `i`-th chunk with fitness = genome index. */
   answer(i: number): void {
     const job = this.jobs[i];
     if (!job) throw new Error(`no chunk ${i}`);
     const fitness = new Float64Array(job.count).map((_, k) => job.start + k);
-    this.reply({ type: 'helper/result', job: job.job, start: job.start, fitness, flags: new Uint8Array(job.count), ms: 1 });
+    this.reply({
+      type: 'helper/result',
+      job: job.job,
+      start: job.start,
+      fitness,
+      flags: new Uint8Array(job.count),
+      ms: 1,
+    });
   }
 }
 
@@ -97,7 +106,14 @@ describe('the helper pool', () => {
     await done;
     expect(results.sort((x, y) => x - y)).toEqual([0, 2, 4, 6, 8, 10]);
     // An answer to no chunk of this run is ignored.
-    a.reply({ type: 'helper/result', job: 999, start: 0, fitness: new Float64Array(1), flags: new Uint8Array(1), ms: 1 });
+    a.reply({
+      type: 'helper/result',
+      job: 999,
+      start: 0,
+      fitness: new Float64Array(1),
+      flags: new Uint8Array(1),
+      ms: 1,
+    });
   });
 
   it('keeps only the active helpers busy', async () => {

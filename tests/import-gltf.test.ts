@@ -25,7 +25,9 @@ describe('importGltf', () => {
     ['RiggedFigure.glb', 19, 15],
     ['spider-animations.glb', 56, 27],
   ])('imports %s: %i bones → %i parts, with rest pose and templates', (file, bones, parts) => {
-    const c = parseImportResult(importGltf(model(file), JSON.stringify({ name: creatureNameFor(file), fileName: file })));
+    const c = parseImportResult(
+      importGltf(model(file), JSON.stringify({ name: creatureNameFor(file), fileName: file })),
+    );
     expect(c.report.bones).toBe(bones);
     expect(c.report.parts).toBe(parts);
     expect(c.shapes).toHaveLength(parts);

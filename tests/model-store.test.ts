@@ -8,7 +8,8 @@ import { describe, expect, it } from 'vitest';
 import { creatureModelHash, MAX_STORED_MODELS, ModelStore } from '../web/src/farm/model-store';
 
 const bone = { node: 1, offset: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] } };
-const creature = (source: unknown, parts: unknown[] = [{ name: 'root', bone }]): string => JSON.stringify({ name: 'x', source, parts });
+const creature = (source: unknown, parts: unknown[] = [{ name: 'root', bone }]): string =>
+  JSON.stringify({ name: 'x', source, parts });
 const source = { file: 'a.glb', hash: '0123456789abcdef', bytes: 1024 };
 
 describe('imported models', () => {

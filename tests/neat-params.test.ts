@@ -8,7 +8,14 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import init, { neatDefaultsJson } from '../web/src/wasm/pkg/creature_farm.js';
-import { changedKeys, clampNeatValue, NEAT_DEFAULTS, NEAT_PARAMS, neatOverridesJson, taskNeatDefaults } from '../web/src/farm/neat-params';
+import {
+  changedKeys,
+  clampNeatValue,
+  NEAT_DEFAULTS,
+  NEAT_PARAMS,
+  neatOverridesJson,
+  taskNeatDefaults,
+} from '../web/src/farm/neat-params';
 
 beforeAll(async () => {
   const wasmPath = fileURLToPath(new URL('../web/src/wasm/pkg/creature_farm_bg.wasm', import.meta.url));

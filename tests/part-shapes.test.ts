@@ -20,7 +20,9 @@ describe('part shapes', () => {
   it('groups parts sharing a geometry (one InstancedMesh each)', () => {
     const groups = groupByGeometry(parsePartShapes(QUAD));
     expect(groups.map((g) => g.parts)).toEqual([[0], [1, 3], [2], [4]]);
-    expect(geometryKey({ name: 'a', colour: '#000000', kind: 'capsule', radius: 0.035, length: 0.24 })).toBe('capsule:0.0350:0.2400');
+    expect(geometryKey({ name: 'a', colour: '#000000', kind: 'capsule', radius: 0.035, length: 0.24 })).toBe(
+      'capsule:0.0350:0.2400',
+    );
   });
 
   it('bounds parts by a sphere', () => {

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { isMainToWorker, isWorkerToMain, isXorRunSettings, MAX_GENERATIONS_LIMIT, type XorProgress } from '../web/src/protocol/xor';
+import {
+  isMainToWorker,
+  isWorkerToMain,
+  isXorRunSettings,
+  MAX_GENERATIONS_LIMIT,
+  type XorProgress,
+} from '../web/src/protocol/xor';
 
 const progress: XorProgress = {
   generation: 3,
@@ -23,7 +29,9 @@ const progress: XorProgress = {
 
 describe('main → worker guards', () => {
   it('accepts the three commands', () => {
-    expect(isMainToWorker({ type: 'xor/start', settings: { seed: 7, configJson: '{}', maxGenerations: 100 } })).toBe(true);
+    expect(isMainToWorker({ type: 'xor/start', settings: { seed: 7, configJson: '{}', maxGenerations: 100 } })).toBe(
+      true,
+    );
     expect(isMainToWorker({ type: 'xor/pause' })).toBe(true);
     expect(isMainToWorker({ type: 'xor/resume' })).toBe(true);
   });
@@ -55,7 +63,9 @@ describe('worker → main guards', () => {
     expect(isWorkerToMain({ type: 'ready', configJson: '{}' })).toBe(true);
     expect(isWorkerToMain({ type: 'ready' })).toBe(false);
     expect(isWorkerToMain({ type: 'xor/progress', progress })).toBe(true);
-    expect(isWorkerToMain({ type: 'xor/stopped', reason: 'solved', progress: { ...progress, solvedAt: 3 } })).toBe(true);
+    expect(isWorkerToMain({ type: 'xor/stopped', reason: 'solved', progress: { ...progress, solvedAt: 3 } })).toBe(
+      true,
+    );
     expect(isWorkerToMain({ type: 'error', during: 'advance', message: 'boom', fatal: true })).toBe(true);
     expect(isWorkerToMain({ type: 'xor/progress', progress: { ...progress, network: null } })).toBe(true);
   });

@@ -6,7 +6,14 @@
  */
 import { describe, expect, it } from 'vitest';
 import { MAX_MODEL_BYTES } from '../web/src/protocol/import';
-import { isMainToRender, isRenderToMain, isSkinBinding, MAX_MERGED_BONES, MAX_WORLD_BOXES, type SkinBinding } from '../web/src/protocol/render';
+import {
+  isMainToRender,
+  isRenderToMain,
+  isSkinBinding,
+  MAX_MERGED_BONES,
+  MAX_WORLD_BOXES,
+  type SkinBinding,
+} from '../web/src/protocol/render';
 
 const bone = { node: 3, merged: [4, 5], translation: [0, -0.1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] };
 const binding: SkinBinding = { unitScale: 0.01, parts: [bone as SkinBinding['parts'][number], null] };
@@ -39,7 +46,20 @@ describe('skin binding guard', () => {
 });
 
 describe('render → main skin fields', () => {
-  const stats = { content: 'farm', creatures: 64, framesRendered: 3, poseUpdates: 9, drawnPoseUpdates: 8, replayClockMs: 1500, renderMs: 4, software: true, skin: 'shown', skinNote: '', skinMs: 0.2, worldBoxes: 6 };
+  const stats = {
+    content: 'farm',
+    creatures: 64,
+    framesRendered: 3,
+    poseUpdates: 9,
+    drawnPoseUpdates: 8,
+    replayClockMs: 1500,
+    renderMs: 4,
+    software: true,
+    skin: 'shown',
+    skinNote: '',
+    skinMs: 0.2,
+    worldBoxes: 6,
+  };
   it('checks the statistics and the probe answer', () => {
     expect(isRenderToMain({ type: 'render/stats', stats })).toBe(true);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, skin: 'maybe' } })).toBe(false);
@@ -48,13 +68,28 @@ describe('render → main skin fields', () => {
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, drawnPoseUpdates: 1.5 } })).toBe(false);
     expect(isRenderToMain({ type: 'render/stats', stats: { ...stats, replayClockMs: -1 } })).toBe(false);
     expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: null })).toBe(true);
-    expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: [0, 0, 0, 0, 0, 0, 1], bone: [0, 1, 0, 0, 0, 0, 1], vertex: null }] })).toBe(true);
-    expect(isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: 'x', bone: null, vertex: null }] })).toBe(false);
+    expect(
+      isRenderToMain({
+        type: 'render/skin-probe-result',
+        id: 1,
+        parts: [{ body: [0, 0, 0, 0, 0, 0, 1], bone: [0, 1, 0, 0, 0, 0, 1], vertex: null }],
+      }),
+    ).toBe(true);
+    expect(
+      isRenderToMain({ type: 'render/skin-probe-result', id: 1, parts: [{ body: 'x', bone: null, vertex: null }] }),
+    ).toBe(false);
   });
 });
 
 describe('replay message', () => {
-  const replay = { type: 'render/replay', poses: new Float32Array(3 * 2 * 7), frameCount: 3, partCount: 2, dtSeconds: 1 / 60, species: 0 };
+  const replay = {
+    type: 'render/replay',
+    poses: new Float32Array(3 * 2 * 7),
+    frameCount: 3,
+    partCount: 2,
+    dtSeconds: 1 / 60,
+    species: 0,
+  };
   it('plays, or holds a recorded frame', () => {
     expect(isMainToRender(replay)).toBe(true);
     expect(isMainToRender({ ...replay, holdFrame: 0 })).toBe(true);
@@ -73,7 +108,9 @@ describe('world message', () => {
     expect(isMainToRender({ type: 'render/world', boxes: [box] })).toBe(true);
     expect(isMainToRender({ type: 'render/world', boxes: [{ ...box, size: [0.25, Number.NaN, 2] }] })).toBe(false);
     expect(isMainToRender({ type: 'render/world', boxes: [{ ...box, rotation: [0, 0, 1] }] })).toBe(false);
-    expect(isMainToRender({ type: 'render/world', boxes: Array.from({ length: MAX_WORLD_BOXES + 1 }, () => box) })).toBe(false);
+    expect(
+      isMainToRender({ type: 'render/world', boxes: Array.from({ length: MAX_WORLD_BOXES + 1 }, () => box) }),
+    ).toBe(false);
     expect(isMainToRender({ type: 'render/world', boxes: 'steps' })).toBe(false);
   });
 });

@@ -15,8 +15,12 @@ describe('run files on the farm page', () => {
   });
 
   it('reads the task and seed before the engine reads the rest', () => {
-    expect(peekRunFile('a.run.json', '{"format":"creature-farm/run","version":2,"task":"spider-walk","seed":7}')).toEqual({ task: 'spider-walk', seed: 7 });
-    expect(peekRunFile('a.run.json', '{"format":"creature-farm/run","task":"spider-walk","seed":4294967297}').seed).toBe(1);
+    expect(
+      peekRunFile('a.run.json', '{"format":"creature-farm/run","version":2,"task":"spider-walk","seed":7}'),
+    ).toEqual({ task: 'spider-walk', seed: 7 });
+    expect(
+      peekRunFile('a.run.json', '{"format":"creature-farm/run","task":"spider-walk","seed":4294967297}').seed,
+    ).toBe(1);
     expect(() => peekRunFile('a.run.json', '{"format":"x","task":"spider-walk"}')).toThrow(/not a run file/);
     expect(() => peekRunFile('a.run.json', '{"format":"creature-farm/run","task":3}')).toThrow(/"task"/);
     expect(() => peekRunFile('a.run.json', '[]')).toThrow(/not a run file/);
@@ -24,8 +28,23 @@ describe('run files on the farm page', () => {
   });
 
   it('shows an opened run with its own population, episode and NEAT values', () => {
-    const taskJson = JSON.stringify({ name: 'quadbot-stand', creature: 'quadbot', episode_seconds: 1.5, population: 8, neat: { add_node_prob: 0.2 }, evaluator: 'fitness += 1' });
-    const run = { taskJson, creatureJson: '{}', evaluator: 'fitness += 1', neatOverrides: '{"elitism":3,"population_size":9}', populationSize: 9, generation: 3, history: { generations: [], best: [], mean: [], species: [], solvedAt: null } };
+    const taskJson = JSON.stringify({
+      name: 'quadbot-stand',
+      creature: 'quadbot',
+      episode_seconds: 1.5,
+      population: 8,
+      neat: { add_node_prob: 0.2 },
+      evaluator: 'fitness += 1',
+    });
+    const run = {
+      taskJson,
+      creatureJson: '{}',
+      evaluator: 'fitness += 1',
+      neatOverrides: '{"elitism":3,"population_size":9}',
+      populationSize: 9,
+      generation: 3,
+      history: { generations: [], best: [], mean: [], species: [], solvedAt: null },
+    };
     const got = openedRunSettings(run, 'a.run.json');
     expect(got?.task).toEqual({ population: 9, episodeSeconds: 1.5 });
     expect(got?.neat.add_node_prob).toBe(0.2);

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { describeStorageError, isSavedRun, newRunId, SAVED_RUN_VERSION, type SavedRun } from '../web/src/farm/saved-runs';
+import {
+  describeStorageError,
+  isSavedRun,
+  newRunId,
+  SAVED_RUN_VERSION,
+  type SavedRun,
+} from '../web/src/farm/saved-runs';
 
 function savedRun(): SavedRun {
   return {
@@ -18,7 +24,13 @@ function savedRun(): SavedRun {
     checkpoint: new Uint8Array([67, 70, 83, 69, 1]),
     history: {
       fitness: { generations: [0, 1, 2, 3, 4], best: [1, 2, 2, 3, 4.5], mean: [0.1, 0.2, Number.NaN, 0.4, 0.5] },
-      species: [0, 1, 2, 3, 4].map((generation) => ({ generation, sizes: [[1, 6], [2, 2]] as Array<[number, number]> })),
+      species: [0, 1, 2, 3, 4].map((generation) => ({
+        generation,
+        sizes: [
+          [1, 6],
+          [2, 2],
+        ] as Array<[number, number]>,
+      })),
       solvedAt: null,
       last: null,
     },
@@ -43,7 +55,9 @@ describe('saved runs', () => {
     expect(isSavedRun({ ...r, checkpoint: new Uint8Array(0) })).toBe(false);
     expect(isSavedRun({ ...r, neat: { x: 'big' } })).toBe(false);
     expect(isSavedRun({ ...r, mode: 'fast' })).toBe(false);
-    expect(isSavedRun({ ...r, history: { ...r.history, fitness: { generations: [0], best: [], mean: [] } } })).toBe(false);
+    expect(isSavedRun({ ...r, history: { ...r.history, fitness: { generations: [0], best: [], mean: [] } } })).toBe(
+      false,
+    );
     expect(isSavedRun({ ...r, history: { ...r.history, species: [{ generation: 0, sizes: [[1]] }] } })).toBe(false);
     expect(isSavedRun({ ...r, history: { ...r.history, last: { generation: 'x' } } })).toBe(false);
     expect(isSavedRun(null)).toBe(false);

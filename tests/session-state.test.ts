@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { initialSession, sessionReducer, sessionStatus, type SessionEffect, type SessionEvent, type SessionState } from '../web/src/workers/env/session-state';
+import {
+  initialSession,
+  sessionReducer,
+  sessionStatus,
+  type SessionEffect,
+  type SessionEvent,
+  type SessionState,
+} from '../web/src/workers/env/session-state';
 
 /** Runs `events` from `state`, returning the last state and every effect's kind (with its mode for begin-generation). */
 function drive(state: SessionState, ...events: SessionEvent[]): { state: SessionState; effects: string[] } {
@@ -20,7 +27,13 @@ function name(e: SessionEffect): string {
 }
 
 const idle = (mode: 'turbo' | 'watch' = 'turbo', visible = true): SessionState => initialSession(mode, visible, 0);
-const failed = (fatal: boolean, endsGeneration = true): SessionEvent => ({ type: 'failed', during: 'evaluating generation 0', message: 'boom', fatal, endsGeneration });
+const failed = (fatal: boolean, endsGeneration = true): SessionEvent => ({
+  type: 'failed',
+  during: 'evaluating generation 0',
+  message: 'boom',
+  fatal,
+  endsGeneration,
+});
 
 describe('the run session', () => {
   it('starts paused with nothing under way, and Run begins a generation in the chosen mode', () => {
@@ -86,14 +99,21 @@ describe('the run session', () => {
   it('replays the champion only when shown, in turbo, between generations, once there is one', () => {
     const hidden = idle('turbo', false);
     expect(drive(hidden, { type: 'visible', visible: true }).effects).toEqual([]);
-    const ran = drive(hidden, { type: 'step' }, { type: 'began', kind: 'turbo', generation: 0 }, { type: 'finished', ranAs: 'turbo' });
+    const ran = drive(
+      hidden,
+      { type: 'step' },
+      { type: 'began', kind: 'turbo', generation: 0 },
+      { type: 'finished', ranAs: 'turbo' },
+    );
     expect(ran.effects).not.toContain('post-replay');
     expect(drive(ran.state, { type: 'visible', visible: true }).effects).toEqual(['post-replay']);
     // While running: not in the middle of a generation (the next finished one brings it).
     const busy = drive(ran.state, { type: 'run' }, { type: 'began', kind: 'turbo', generation: 1 }).state;
     expect(drive(busy, { type: 'visible', visible: true }).effects).toEqual([]);
     // A restored run has a champion from the start.
-    expect(drive(initialSession('turbo', false, 7), { type: 'visible', visible: true }).effects).toEqual(['post-replay']);
+    expect(drive(initialSession('turbo', false, 7), { type: 'visible', visible: true }).effects).toEqual([
+      'post-replay',
+    ]);
     // Watch mode streams poses instead.
     const watch = drive(initialSession('watch', true, 7), { type: 'visible', visible: true });
     expect(watch.effects).toEqual([]);
@@ -124,7 +144,14 @@ describe('the run session', () => {
     const running = drive(idle(), { type: 'run' }, { type: 'began', kind: 'turbo', generation: 0 }).state;
     const disposed = drive(running, { type: 'dispose' });
     expect(disposed.effects).toEqual(['release']);
-    const after = drive(disposed.state, { type: 'dispose' }, { type: 'run' }, { type: 'finished', ranAs: 'turbo' }, { type: 'pump' }, failed(true));
+    const after = drive(
+      disposed.state,
+      { type: 'dispose' },
+      { type: 'run' },
+      { type: 'finished', ranAs: 'turbo' },
+      { type: 'pump' },
+      failed(true),
+    );
     expect(after.effects).toEqual([]);
   });
 });

@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { shortcutFor, type KeyLike } from '../web/src/farm/shortcuts';
 
-const key = (k: string, over: Partial<KeyLike> = {}): KeyLike => ({ key: k, ctrlKey: false, metaKey: false, altKey: false, targetTag: 'BODY', targetEditable: false, ...over });
+const key = (k: string, over: Partial<KeyLike> = {}): KeyLike => ({
+  key: k,
+  ctrlKey: false,
+  metaKey: false,
+  altKey: false,
+  targetTag: 'BODY',
+  targetEditable: false,
+  ...over,
+});
 
 describe('keyboard shortcuts', () => {
   it('maps the documented keys', () => {

@@ -32,7 +32,10 @@ beforeAll(async () => {
   await init({ module_or_path: readFileSync(wasmPath) });
 });
 
-const imported = (file: string): ImportedCreature => parseImportResult(importGltf(new Uint8Array(modelBytes(file)), JSON.stringify({ name: creatureNameFor(file), fileName: file })));
+const imported = (file: string): ImportedCreature =>
+  parseImportResult(
+    importGltf(new Uint8Array(modelBytes(file)), JSON.stringify({ name: creatureNameFor(file), fileName: file })),
+  );
 
 /** Poses after applying `m` (a rigid transform) to the bodies in `parts` (all when null). */
 function moved(rest: Float32Array, m: THREE.Matrix4, parts: number[] | null): Float32Array {
@@ -91,7 +94,11 @@ describe.each(['RiggedFigure.glb', 'spider-animations.glb', 'RiggedSimple.glb'])
     expect(checked).toBe(c.shapes.length);
 
     // A rigid move of the whole creature moves every probed vertex rigidly.
-    const m = new THREE.Matrix4().compose(new THREE.Vector3(1.5, 0.3, -2), new THREE.Quaternion().setFromEuler(new THREE.Euler(0.3, 1.2, -0.2)), new THREE.Vector3(1, 1, 1));
+    const m = new THREE.Matrix4().compose(
+      new THREE.Vector3(1.5, 0.3, -2),
+      new THREE.Quaternion().setFromEuler(new THREE.Euler(0.3, 1.2, -0.2)),
+      new THREE.Vector3(1, 1, 1),
+    );
     const after = await probeAt(sc, moved(c.restPoses, m, null));
     let vertices = 0;
     rest.forEach((r, k) => {
@@ -113,9 +120,15 @@ it('turning one body turns its own vertices and leaves another body’s alone', 
   sc.setCreatures(1);
   const rest = await probeAt(sc, c.restPoses);
   // The last part with a probe vertex, turned 40° about its own centre.
-  const k = rest.map((r, i) => (r.vertex ? i : -1)).filter((i) => i > 0).pop()!;
+  const k = rest
+    .map((r, i) => (r.vertex ? i : -1))
+    .filter((i) => i > 0)
+    .pop()!;
   const centre = new THREE.Vector3().fromArray(c.restPoses, k * 7);
-  const turn = new THREE.Matrix4().makeTranslation(centre.x, centre.y, centre.z).multiply(new THREE.Matrix4().makeRotationZ(THREE.MathUtils.degToRad(40))).multiply(new THREE.Matrix4().makeTranslation(-centre.x, -centre.y, -centre.z));
+  const turn = new THREE.Matrix4()
+    .makeTranslation(centre.x, centre.y, centre.z)
+    .multiply(new THREE.Matrix4().makeRotationZ(THREE.MathUtils.degToRad(40)))
+    .multiply(new THREE.Matrix4().makeTranslation(-centre.x, -centre.y, -centre.z));
   const after = await probeAt(sc, moved(c.restPoses, turn, [k]));
   const want = new THREE.Vector3().fromArray(rest[k]!.vertex!).applyMatrix4(turn);
   const got = new THREE.Vector3().fromArray(after[k]!.vertex!);
@@ -123,7 +136,11 @@ it('turning one body turns its own vertices and leaves another body’s alone', 
   // It did move (the check above could not pass by standing still)…
   expect(got.distanceTo(new THREE.Vector3().fromArray(rest[k]!.vertex!))).toBeGreaterThan(0.01);
   // …and the root's vertex did not.
-  expect(new THREE.Vector3().fromArray(after[0]!.vertex ?? rest[0]!.body).distanceTo(new THREE.Vector3().fromArray(rest[0]!.vertex ?? rest[0]!.body))).toBeLessThan(1e-4);
+  expect(
+    new THREE.Vector3()
+      .fromArray(after[0]!.vertex ?? rest[0]!.body)
+      .distanceTo(new THREE.Vector3().fromArray(rest[0]!.vertex ?? rest[0]!.body)),
+  ).toBeLessThan(1e-4);
 });
 
 describe('readSkinSource', () => {
@@ -134,12 +151,18 @@ describe('readSkinSource', () => {
     expect(s.hash).toMatch(/^[0-9a-f]{16}$/);
     expect(s.binding.parts).toHaveLength(15);
     expect(s.binding.parts.some((p) => p && p.merged.length > 0)).toBe(true);
-    const builtin = readFileSync(fileURLToPath(new URL('../web/public/creatures/quadbot.creature.json', import.meta.url)), 'utf8');
+    const builtin = readFileSync(
+      fileURLToPath(new URL('../web/public/creatures/quadbot.creature.json', import.meta.url)),
+      'utf8',
+    );
     expect(readSkinSource(builtin)).toBeNull();
   });
 
   it('names the bad field', () => {
-    const c = JSON.parse(imported('RiggedSimple.glb').creatureJson) as { source: Record<string, unknown>; parts: Array<{ bone: Record<string, unknown> }> };
+    const c = JSON.parse(imported('RiggedSimple.glb').creatureJson) as {
+      source: Record<string, unknown>;
+      parts: Array<{ bone: Record<string, unknown> }>;
+    };
     const bad = (edit: (x: typeof c) => void): string => {
       const x = structuredClone(c);
       edit(x);
@@ -147,7 +170,13 @@ describe('readSkinSource', () => {
     };
     expect(() => readSkinSource(bad((x) => (x.source.hash = 'xyz')))).toThrow(/source\.hash/);
     expect(() => readSkinSource(bad((x) => (x.parts[0]!.bone.node = -1)))).toThrow(/parts\[0\]\.bone\.node/);
-    expect(() => readSkinSource(bad((x) => ((x.parts[1]!.bone.offset as { rotation: number[] }).rotation = [0, 0, 0, 3])))).toThrow(/parts\[1\]\.bone\.offset\.rotation/);
-    expect(() => readSkinSource(bad((x) => (x.parts[0]!.bone.merged = Array.from({ length: 300 }, (_, i) => ({ node: i, name: '' })))))).toThrow(/merged/);
+    expect(() =>
+      readSkinSource(bad((x) => ((x.parts[1]!.bone.offset as { rotation: number[] }).rotation = [0, 0, 0, 3]))),
+    ).toThrow(/parts\[1\]\.bone\.offset\.rotation/);
+    expect(() =>
+      readSkinSource(
+        bad((x) => (x.parts[0]!.bone.merged = Array.from({ length: 300 }, (_, i) => ({ node: i, name: '' })))),
+      ),
+    ).toThrow(/merged/);
   });
 });

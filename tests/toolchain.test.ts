@@ -17,12 +17,16 @@ describe('wasm-bindgen version pin', () => {
 
   it('reads plain and table forms in either dependency table', () => {
     expect(wasmBindgenPinFromManifest('[workspace.dependencies]\nwasm-bindgen = "=0.2.99"\n', 'a')).toBe('0.2.99');
-    expect(wasmBindgenPinFromManifest('[dependencies]\nwasm-bindgen = { version = "=1.2.3", optional = true } # why\n', 'b')).toBe('1.2.3');
+    expect(
+      wasmBindgenPinFromManifest('[dependencies]\nwasm-bindgen = { version = "=1.2.3", optional = true } # why\n', 'b'),
+    ).toBe('1.2.3');
   });
 
   it('ignores other tables and workspace references', () => {
     expect(wasmBindgenPinFromManifest('[dev-dependencies]\nwasm-bindgen = "=0.2.1"\n', 'c')).toBeNull();
-    expect(wasmBindgenPinFromManifest('[dependencies]\nwasm-bindgen = { workspace = true, optional = true }\n', 'd')).toBeNull();
+    expect(
+      wasmBindgenPinFromManifest('[dependencies]\nwasm-bindgen = { workspace = true, optional = true }\n', 'd'),
+    ).toBeNull();
     expect(wasmBindgenPinFromManifest('[dependencies]\nwasm-bindgen-futures = "=0.4.1"\n', 'e')).toBeNull();
   });
 

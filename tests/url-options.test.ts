@@ -3,9 +3,22 @@ import { parseFarmUrl } from '../web/src/farm/url-options';
 
 describe('farm URL options', () => {
   it('reads every option', () => {
-    const { options, problems } = parseFarmUrl('#/farm?task=spider-walk&pop=12&episode=2.5&seed=7&mode=turbo&helpers=0&envs=2&start=1&view=off&skin=off');
+    const { options, problems } = parseFarmUrl(
+      '#/farm?task=spider-walk&pop=12&episode=2.5&seed=7&mode=turbo&helpers=0&envs=2&start=1&view=off&skin=off',
+    );
     expect(problems).toEqual([]);
-    expect(options).toEqual({ task: 'spider-walk', population: 12, episodeSeconds: 2.5, seed: 7, mode: 'turbo', helpers: 0, envs: 2, start: true, view: false, skin: false });
+    expect(options).toEqual({
+      task: 'spider-walk',
+      population: 12,
+      episodeSeconds: 2.5,
+      seed: 7,
+      mode: 'turbo',
+      helpers: 0,
+      envs: 2,
+      start: true,
+      view: false,
+      skin: false,
+    });
   });
 
   it('has no options without a query', () => {
@@ -14,7 +27,9 @@ describe('farm URL options', () => {
   });
 
   it('reports bad values and unknown keys, keeping the good ones', () => {
-    const { options, problems } = parseFarmUrl('#/farm?pop=1&task=robot&seed=-3&mode=fast&colour=red&envs=9&helpers=2.5&episode=abc&start=1&view=maybe&skin=mesh');
+    const { options, problems } = parseFarmUrl(
+      '#/farm?pop=1&task=robot&seed=-3&mode=fast&colour=red&envs=9&helpers=2.5&episode=abc&start=1&view=maybe&skin=mesh',
+    );
     expect(options).toEqual({ start: true, view: true, skin: true });
     expect(problems).toHaveLength(10);
     expect(problems.join('\n')).toMatch(/skin=mesh: expected on or off/);

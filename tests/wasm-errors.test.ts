@@ -3,11 +3,38 @@ import { describeWasmError, isWasmTrap, MAX_ERROR_MESSAGE_CHARS, PanicCapture } 
 
 /** A minimal module exporting `f`, whose body is `unreachable`: what a Rust panic ends in. */
 const TRAP_MODULE = new Uint8Array([
-  0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00, // magic, version
-  0x01, 0x04, 0x01, 0x60, 0x00, 0x00, // type section: () -> ()
-  0x03, 0x02, 0x01, 0x00, // function section: one func of type 0
-  0x07, 0x05, 0x01, 0x01, 0x66, 0x00, 0x00, // export "f" = func 0
-  0x0a, 0x05, 0x01, 0x03, 0x00, 0x00, 0x0b, // code: no locals, unreachable, end
+  0x00,
+  0x61,
+  0x73,
+  0x6d,
+  0x01,
+  0x00,
+  0x00,
+  0x00, // magic, version
+  0x01,
+  0x04,
+  0x01,
+  0x60,
+  0x00,
+  0x00, // type section: () -> ()
+  0x03,
+  0x02,
+  0x01,
+  0x00, // function section: one func of type 0
+  0x07,
+  0x05,
+  0x01,
+  0x01,
+  0x66,
+  0x00,
+  0x00, // export "f" = func 0
+  0x0a,
+  0x05,
+  0x01,
+  0x03,
+  0x00,
+  0x00,
+  0x0b, // code: no locals, unreachable, end
 ]);
 
 function realTrap(): unknown {
@@ -56,7 +83,9 @@ describe('describing WASM errors', () => {
   it('passes a Rust Err (a JS Error) through as not fatal', () => {
     const d = describeWasmError(new Error('config: population_size must be at least 2 (line 1, column 22)'), 'stale');
     expect(d).toEqual({ message: 'config: population_size must be at least 2 (line 1, column 22)', fatal: false });
-    expect(describeWasmError(new TypeError('x is not a function'), null).message).toBe('TypeError: x is not a function');
+    expect(describeWasmError(new TypeError('x is not a function'), null).message).toBe(
+      'TypeError: x is not a function',
+    );
   });
 
   it('describes thrown non-errors and clips long messages', () => {

@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { firstSolver, isCaseRight, isXorSolved, XOR_CASES, XOR_MAX_FITNESS, xorFitness, xorInputBatch } from '../web/src/xor/xor-task';
+import {
+  firstSolver,
+  isCaseRight,
+  isXorSolved,
+  XOR_CASES,
+  XOR_MAX_FITNESS,
+  xorFitness,
+  xorInputBatch,
+} from '../web/src/xor/xor-task';
 
 describe('XOR task', () => {
   it('lays the four cases out row by row', () => {
@@ -18,10 +26,12 @@ describe('XOR task', () => {
   it('rounds each squared error to f32 like the Rust experiment', () => {
     const outs = [0.1, 0.8, 0.7, 0.4].map(Math.fround);
     const f32 = (x: number) => Math.fround(x);
-    const expected = 4 - outs.reduce((sum, o, i) => {
-      const d = f32(o - (XOR_CASES[i]?.target ?? 0));
-      return sum + f32(d * d);
-    }, 0);
+    const expected =
+      4 -
+      outs.reduce((sum, o, i) => {
+        const d = f32(o - (XOR_CASES[i]?.target ?? 0));
+        return sum + f32(d * d);
+      }, 0);
     expect(xorFitness(outs)).toBe(expected);
     // Differs from the plain f64 formula in the last bits, which is the point.
     const plain = 4 - outs.reduce((sum, o, i) => sum + (o - (XOR_CASES[i]?.target ?? 0)) ** 2, 0);
@@ -29,7 +39,13 @@ describe('XOR task', () => {
   });
 
   it('finds the first solving genome', () => {
-    expect(firstSolver([[0.9, 0.9, 0.9, 0.9], [0.1, 0.9, 0.9, 0.1], [0, 1, 1, 0]])).toBe(1);
+    expect(
+      firstSolver([
+        [0.9, 0.9, 0.9, 0.9],
+        [0.1, 0.9, 0.9, 0.1],
+        [0, 1, 1, 0],
+      ]),
+    ).toBe(1);
     expect(firstSolver([[0.9, 0.9, 0.9, 0.9]])).toBe(-1);
   });
 

@@ -37,7 +37,10 @@ export default defineConfig(({ mode }) => {
       rolldownOptions: {
         // bench/index.html is the browser benchmark's page (scripts/bench-browser.mjs):
         // in the test build only, linked from nowhere.
-        input: { main: page('index.html'), ...(testBuild ? { bench: page('bench/index.html') } : {}) } as Record<string, string>,
+        input: { main: page('index.html'), ...(testBuild ? { bench: page('bench/index.html') } : {}) } as Record<
+          string,
+          string
+        >,
       },
     },
     // Workers are module workers (`new Worker(url, { type: 'module' })`), so

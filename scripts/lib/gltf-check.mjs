@@ -139,7 +139,12 @@ export async function rigErrors(gltf, poses, creature, dt, stride, clipName) {
   const clip = gltf.animations.find((a) => a.name === clipName);
   if (!clip) throw new Error(`no animation clip named ${clipName}`);
   const src = creature.source;
-  const inv = [-src.transform.rotation[0], -src.transform.rotation[1], -src.transform.rotation[2], src.transform.rotation[3]];
+  const inv = [
+    -src.transform.rotation[0],
+    -src.transform.rotation[1],
+    -src.transform.rotation[2],
+    src.transform.rotation[3],
+  ];
   const followed = [];
   for (let i = 0; i < parts; i += 1) {
     const bone = creature.parts[i].bone;
@@ -153,7 +158,11 @@ export async function rigErrors(gltf, poses, creature, dt, stride, clipName) {
       const pq = [poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]];
       const off = bone.offset;
       const rp = quatRotate(pq, off.translation);
-      const pc = [poses[o] + rp[0] - src.transform.translation[0], poses[o + 1] + rp[1] - src.transform.translation[1], poses[o + 2] + rp[2] - src.transform.translation[2]];
+      const pc = [
+        poses[o] + rp[0] - src.transform.translation[0],
+        poses[o + 1] + rp[1] - src.transform.translation[1],
+        poses[o + 2] + rp[2] - src.transform.translation[2],
+      ];
       return { p: quatRotate(inv, pc), q: quatMul(inv, quatMul(pq, off.rotation)) };
     },
   }));
@@ -172,7 +181,11 @@ export async function skinJoints(gltf) {
   for (const skin of json.skins ?? []) for (const j of skin.joints) seen.add(j);
   const out = [];
   for (const index of [...seen].sort((a, b) => a - b)) {
-    out.push({ index, name: json.nodes[index].name ?? `node${index}`, node: await gltf.parser.getDependency('node', index) });
+    out.push({
+      index,
+      name: json.nodes[index].name ?? `node${index}`,
+      node: await gltf.parser.getDependency('node', index),
+    });
   }
   return out;
 }
@@ -311,16 +324,26 @@ export async function jointDrift(gltf, poses, creature) {
   const parts = creature.parts.length;
   const frames = poses.length / (parts * 7);
   const src = creature.source;
-  const inv = [-src.transform.rotation[0], -src.transform.rotation[1], -src.transform.rotation[2], src.transform.rotation[3]];
+  const inv = [
+    -src.transform.rotation[0],
+    -src.transform.rotation[1],
+    -src.transform.rotation[2],
+    src.transform.rotation[3],
+  ];
   const at = (f, i) => {
     const o = (f * parts + i) * 7;
     const q = [poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]];
     const off = creature.parts[i].bone.offset;
     const r = quatRotate(q, off.translation);
-    const p = quatRotate(inv, [0, 1, 2].map((k) => poses[o + k] + r[k] - src.transform.translation[k])).map((x) => x / src.unit_scale);
+    const p = quatRotate(
+      inv,
+      [0, 1, 2].map((k) => poses[o + k] + r[k] - src.transform.translation[k]),
+    ).map((x) => x / src.unit_scale);
     return { p, q: quatMul(inv, quatMul(q, off.rotation)) };
   };
-  const nodes = await Promise.all(creature.parts.map((p) => (p.bone ? gltf.parser.getDependency('node', p.bone.node) : null)));
+  const nodes = await Promise.all(
+    creature.parts.map((p) => (p.bone ? gltf.parser.getDependency('node', p.bone.node) : null)),
+  );
   const drift = new Map();
   const chain = (i) => {
     if (drift.has(i)) return drift.get(i);
@@ -335,7 +358,10 @@ export async function jointDrift(gltf, poses, creature) {
       for (let f = 0; f < frames; f += 1) {
         const [b, c] = [at(f, i), at(f, a)];
         const want = quatRotate(c.q, local);
-        worst = Math.max(worst, Math.hypot(b.p[0] - c.p[0] - want[0], b.p[1] - c.p[1] - want[1], b.p[2] - c.p[2] - want[2]));
+        worst = Math.max(
+          worst,
+          Math.hypot(b.p[0] - c.p[0] - want[0], b.p[1] - c.p[1] - want[1], b.p[2] - c.p[2] - want[2]),
+        );
       }
       d = worst * src.unit_scale + chain(a);
     }

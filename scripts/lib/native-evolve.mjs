@@ -16,8 +16,30 @@ import { WORKSPACE_MANIFEST } from './toolchain.mjs';
  */
 export function nativeEvolve(task, seed, generations) {
   const out = join(ROOT, 'rust', 'target', `bench-native-${task}-seed${seed}.run.json`);
-  const args = ['run', '--quiet', '--release', '--manifest-path', WORKSPACE_MANIFEST, '-p', 'sim-wasm', '--bin', 'evolve', '--'];
-  args.push('--task', task, '--seed', String(seed), '--generations', String(generations), '--threads', '1', '--out', out);
+  const args = [
+    'run',
+    '--quiet',
+    '--release',
+    '--manifest-path',
+    WORKSPACE_MANIFEST,
+    '-p',
+    'sim-wasm',
+    '--bin',
+    'evolve',
+    '--',
+  ];
+  args.push(
+    '--task',
+    task,
+    '--seed',
+    String(seed),
+    '--generations',
+    String(generations),
+    '--threads',
+    '1',
+    '--out',
+    out,
+  );
   info(`$ cargo ${args.join(' ')}`);
   const r = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'ignore', 'inherit'] });
   if (r.status !== 0) throw new StepError(`cargo run --bin evolve failed (exit ${r.status})`);
@@ -31,5 +53,9 @@ export function nativeEvolve(task, seed, generations) {
       wallMs.set(g.neat.generation, g.wall_seconds * 1000);
     }
   }
-  return { perGeneration, wallMs, source: `evolve --task ${task} --seed ${seed} --generations ${generations} --threads 1` };
+  return {
+    perGeneration,
+    wallMs,
+    source: `evolve --task ${task} --seed ${seed} --generations ${generations} --threads 1`,
+  };
 }

@@ -5,7 +5,10 @@ import type { RigPart } from './gltf-check.mjs';
 export interface ImportedStand {
   env: SimEnvironment;
   creatureJson: string;
-  creature: { parts: RigPart[]; source: { unit_scale: number; transform: { rotation: number[]; translation: number[] } } };
+  creature: {
+    parts: RigPart[];
+    source: { unit_scale: number; transform: { rotation: number[]; translation: number[] } };
+  };
   report: { parts: number };
   stand: { kind: string; name: string; json: string };
   poses: Float32Array;

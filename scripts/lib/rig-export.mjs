@@ -37,6 +37,17 @@ export function evolveImported(wasm, bytes, fileName, kind, { population, genera
   const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName })));
   const stand = (c.templates ?? []).find((t) => t.kind === kind);
   if (!stand) throw new Error(`${fileName}: no ${kind} template`);
-  const env = evolveHere(new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify({ population_size: population })), generations);
-  return { env, creatureJson: c.creature, creature: JSON.parse(c.creature), report: c.report, stand, poses: env.recordChampion(), dt: env.dtSeconds() };
+  const env = evolveHere(
+    new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify({ population_size: population })),
+    generations,
+  );
+  return {
+    env,
+    creatureJson: c.creature,
+    creature: JSON.parse(c.creature),
+    report: c.report,
+    stand,
+    poses: env.recordChampion(),
+    dt: env.dtSeconds(),
+  };
 }

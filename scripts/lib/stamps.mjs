@@ -86,9 +86,7 @@ export function commandStamp(name, commands, { inputs, outputs }) {
       const files = outputs();
       const stamp = readStamp(path);
       return (
-        files.length > 0 &&
-        JSON.stringify(stamp.key) === JSON.stringify(key()) &&
-        stamp.output === digestFiles(files)
+        files.length > 0 && JSON.stringify(stamp.key) === JSON.stringify(key()) && stamp.output === digestFiles(files)
       );
     },
     record() {
@@ -120,7 +118,11 @@ export function webBuildStamp(commands) {
   const web = join(ROOT, 'web');
   const outputs = () => webOutputDirs().flatMap((dir) => listFiles(dir));
   const inputs = () => [
-    ...listFiles(web, () => true, (_name, path) => webOutputDirs().includes(path)),
+    ...listFiles(
+      web,
+      () => true,
+      (_name, path) => webOutputDirs().includes(path),
+    ),
     join(ROOT, 'package.json'),
     join(ROOT, 'package-lock.json'),
   ];

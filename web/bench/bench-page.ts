@@ -14,7 +14,10 @@ declare global {
 }
 
 function baseline(req: BaselineRequest): Promise<BaselineResult> {
-  const worker = new Worker(new URL('./rapier-baseline.worker.ts', import.meta.url), { type: 'module', name: 'rapier-baseline' });
+  const worker = new Worker(new URL('./rapier-baseline.worker.ts', import.meta.url), {
+    type: 'module',
+    name: 'rapier-baseline',
+  });
   return new Promise((resolve) => {
     worker.onmessage = (e: MessageEvent<BaselineResult>) => {
       worker.terminate();

@@ -50,7 +50,9 @@ export function qaxis(axis: Vec3, angle: number): Quat {
 
 /** Euler degrees about fixed x, then y, then z (`R = Rz · Ry · Rx`), as the file formats use. */
 export function eulerDeg(d: Vec3): Quat {
-  return qnormalize(qmul(qmul(qaxis([0, 0, 1], d[2] * DEG), qaxis([0, 1, 0], d[1] * DEG)), qaxis([1, 0, 0], d[0] * DEG)));
+  return qnormalize(
+    qmul(qmul(qaxis([0, 0, 1], d[2] * DEG), qaxis([0, 1, 0], d[1] * DEG)), qaxis([1, 0, 0], d[0] * DEG)),
+  );
 }
 
 /** The rotation whose joint angles (2·asin of the quaternion's x, y, z) are `a` (radians). */
@@ -88,7 +90,11 @@ export function quatFromBasis(x: Vec3, y: Vec3, z: Vec3): Quat {
 }
 
 const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const scale = (a: Vec3, k: number): Vec3 => [a[0] * k, a[1] * k, a[2] * k];
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -116,7 +122,10 @@ export function pinv(a: Pose): Pose {
 }
 
 /** Shapes as sim-wasm builds their colliders. */
-export type PlanShape = { kind: 'box'; half: Vec3 } | { kind: 'capsule'; halfHeight: number; radius: number } | { kind: 'sphere'; radius: number };
+export type PlanShape =
+  | { kind: 'box'; half: Vec3 }
+  | { kind: 'capsule'; halfHeight: number; radius: number }
+  | { kind: 'sphere'; radius: number };
 
 export interface PlanPart {
   name: string;
@@ -177,7 +186,8 @@ export function buildBodyPlan(creatureJson: string): BodyPlan {
   const motor = obj(c.motor, 'motor');
   const partsRaw = c.parts;
   const jointsRaw = c.joints;
-  if (!Array.isArray(partsRaw) || !Array.isArray(jointsRaw)) throw new Error('creature: parts and joints must be lists');
+  if (!Array.isArray(partsRaw) || !Array.isArray(jointsRaw))
+    throw new Error('creature: parts and joints must be lists');
   const parts: PlanPart[] = partsRaw.map((pr: unknown, i: number) => {
     const p = obj(pr, `parts[${i}]`);
     const s = obj(p.shape, `parts[${i}].shape`);
@@ -187,11 +197,20 @@ export function buildBodyPlan(creatureJson: string): BodyPlan {
       shape = { kind: 'box', half: scale(size, 0.5) };
     } else if (s.type === 'capsule') {
       const r = num(s.radius, `parts[${i}].shape.radius`);
-      shape = { kind: 'capsule', radius: r, halfHeight: Math.max(0, 0.5 * num(s.length, `parts[${i}].shape.length`) - r) };
+      shape = {
+        kind: 'capsule',
+        radius: r,
+        halfHeight: Math.max(0, 0.5 * num(s.length, `parts[${i}].shape.length`) - r),
+      };
     } else if (s.type === 'sphere') {
       shape = { kind: 'sphere', radius: num(s.radius, `parts[${i}].shape.radius`) };
     } else throw new Error(`parts[${i}].shape.type: unknown shape`);
-    return { name: String(p.name), shape, density: num(p.density, `parts[${i}].density`, DEFAULT_DENSITY), friction: num(p.friction, `parts[${i}].friction`, DEFAULT_FRICTION) };
+    return {
+      name: String(p.name),
+      shape,
+      density: num(p.density, `parts[${i}].density`, DEFAULT_DENSITY),
+      friction: num(p.friction, `parts[${i}].friction`, DEFAULT_FRICTION),
+    };
   });
   const index = (name: unknown, at: string): number => {
     const i = parts.findIndex((p) => p.name === name);
@@ -203,7 +222,10 @@ export function buildBodyPlan(creatureJson: string): BodyPlan {
     const at = `joints[${j}]`;
     const hinge = jd.type === 'hinge';
     if (!hinge && jd.type !== 'ball') throw new Error(`${at}.type: expected hinge or ball`);
-    const basis = basisFromAxes(vec(jd.axis, `${at}.axis`), jd.secondary_axis === undefined ? undefined : vec(jd.secondary_axis, `${at}.secondary_axis`));
+    const basis = basisFromAxes(
+      vec(jd.axis, `${at}.axis`),
+      jd.secondary_axis === undefined ? undefined : vec(jd.secondary_axis, `${at}.secondary_axis`),
+    );
     const childRot = eulerDeg(vec(jd.child_rotation_deg, `${at}.child_rotation_deg`, [0, 0, 0]));
     const limitsDeg = (jd.limits_deg ?? {}) as Json;
     const restDeg = (jd.rest_deg ?? {}) as Json;
@@ -211,7 +233,9 @@ export function buildBodyPlan(creatureJson: string): BodyPlan {
     const limits = axes.map((a, i) => {
       if (hinge && i > 0) return [0, 0] as [number, number];
       const l = limitsDeg[a];
-      const pair = Array.isArray(l) ? [num(l[0], `${at}.limits_deg.${a}[0]`), num(l[1], `${at}.limits_deg.${a}[1]`)] : [-DEFAULT_LIMIT_DEG, DEFAULT_LIMIT_DEG];
+      const pair = Array.isArray(l)
+        ? [num(l[0], `${at}.limits_deg.${a}[0]`), num(l[1], `${at}.limits_deg.${a}[1]`)]
+        : [-DEFAULT_LIMIT_DEG, DEFAULT_LIMIT_DEG];
       return [(pair[0] as number) * DEG, (pair[1] as number) * DEG] as [number, number];
     }) as PlanJoint['limits'];
     const rest = axes.map((a, i) => (hinge && i > 0 ? 0 : num(restDeg[a], `${at}.rest_deg.${a}`, 0) * DEG)) as Vec3;
@@ -253,7 +277,10 @@ export function posesFor(plan: BodyPlan, angles: readonly Vec3[]): Pose[] {
     const jp = plan.joints[j] as PlanJoint;
     const a = angles[j] ?? [0, 0, 0];
     const parent = out[jp.parent] as Pose;
-    out[jp.child] = pmul(pmul(pmul(parent, jp.frame1), { p: [0, 0, 0], q: rotationFromJointAngles(a) }), pinv(jp.frame2));
+    out[jp.child] = pmul(
+      pmul(pmul(parent, jp.frame1), { p: [0, 0, 0], q: rotationFromJointAngles(a) }),
+      pinv(jp.frame2),
+    );
   }
   return out;
 }
@@ -269,7 +296,10 @@ export function lowestY(plan: BodyPlan, poses: readonly Pose[]): number {
     if (s.kind === 'sphere') y = c[1] - s.radius;
     else if (s.kind === 'capsule') y = c[1] - Math.abs(qrot(pose.q, [0, 1, 0])[1] * s.halfHeight) - s.radius;
     else {
-      const ext = Math.abs(qrot(pose.q, [1, 0, 0])[1]) * s.half[0] + Math.abs(qrot(pose.q, [0, 1, 0])[1]) * s.half[1] + Math.abs(qrot(pose.q, [0, 0, 1])[1]) * s.half[2];
+      const ext =
+        Math.abs(qrot(pose.q, [1, 0, 0])[1]) * s.half[0] +
+        Math.abs(qrot(pose.q, [0, 1, 0])[1]) * s.half[1] +
+        Math.abs(qrot(pose.q, [0, 0, 1])[1]) * s.half[2];
       y = c[1] - ext;
     }
     low = Math.min(low, y);
@@ -282,7 +312,10 @@ export const SPAWN_CLEARANCE_M = 0.005;
 
 /** Part poses in the world at the rest pose, the lowest point just above y = 0 at (x, z), turned by `yawDeg`. */
 export function restPlacement(plan: BodyPlan, x: number, z: number, yawDeg: number): Pose[] {
-  const local = posesFor(plan, plan.joints.map((j) => j.rest));
+  const local = posesFor(
+    plan,
+    plan.joints.map((j) => j.rest),
+  );
   const lowest = lowestY(plan, local);
   const placement: Pose = { p: [x, -lowest + SPAWN_CLEARANCE_M, z], q: qaxis([0, 1, 0], yawDeg * DEG) };
   return local.map((p) => pmul(placement, p));

@@ -84,7 +84,12 @@ export class JsNetwork {
     this.steps = order.map((i) => {
       const inc = incoming[i] ?? [];
       const name = String(nodes[i]?.activation ?? 'sigmoid');
-      return { node: i, f: ACTIVATIONS[name] ?? (ACTIVATIONS.sigmoid as (x: number) => number), from: Int32Array.from(inc.map((x) => x[0])), w: Float64Array.from(inc.map((x) => x[1])) };
+      return {
+        node: i,
+        f: ACTIVATIONS[name] ?? (ACTIVATIONS.sigmoid as (x: number) => number),
+        from: Int32Array.from(inc.map((x) => x[0])),
+        w: Float64Array.from(inc.map((x) => x[1])),
+      };
     });
   }
 

@@ -43,7 +43,11 @@ function build(plan: BodyPlan, req: Request): Built {
   world.numSolverIterations = req.solverIterations;
   world.numInternalPgsIterations = req.pgsIterations;
   world.createCollider(
-    RAPIER.ColliderDesc.cuboid(GROUND_HALF_M, GROUND_HALF_THICKNESS_M, GROUND_HALF_M).setTranslation(0, -GROUND_HALF_THICKNESS_M, 0).setFriction(1).setRestitution(0).setCollisionGroups(WORLD_GROUPS),
+    RAPIER.ColliderDesc.cuboid(GROUND_HALF_M, GROUND_HALF_THICKNESS_M, GROUND_HALF_M)
+      .setTranslation(0, -GROUND_HALF_THICKNESS_M, 0)
+      .setFriction(1)
+      .setRestitution(0)
+      .setCollisionGroups(WORLD_GROUPS),
   );
   const poses = restPlacement(plan, 0, 0, 0);
   const bodies = plan.parts.map((part, i) => {
@@ -57,8 +61,20 @@ function build(plan: BodyPlan, req: Request): Built {
         .setCcdEnabled(false),
     );
     const s = part.shape;
-    const desc = s.kind === 'box' ? RAPIER.ColliderDesc.cuboid(s.half[0], s.half[1], s.half[2]) : s.kind === 'capsule' ? RAPIER.ColliderDesc.capsule(s.halfHeight, s.radius) : RAPIER.ColliderDesc.ball(s.radius);
-    world.createCollider(desc.setDensity(part.density).setFriction(part.friction).setRestitution(0).setCollisionGroups(groups(plan.selfCollision)), body);
+    const desc =
+      s.kind === 'box'
+        ? RAPIER.ColliderDesc.cuboid(s.half[0], s.half[1], s.half[2])
+        : s.kind === 'capsule'
+          ? RAPIER.ColliderDesc.capsule(s.halfHeight, s.radius)
+          : RAPIER.ColliderDesc.ball(s.radius);
+    world.createCollider(
+      desc
+        .setDensity(part.density)
+        .setFriction(part.friction)
+        .setRestitution(0)
+        .setCollisionGroups(groups(plan.selfCollision)),
+      body,
+    );
     return body;
   });
   const joints: RAPIER.RevoluteImpulseJoint[] = [];
@@ -66,12 +82,23 @@ function build(plan: BodyPlan, req: Request): Built {
   for (const j of plan.order) {
     const jp = plan.joints[j];
     if (!jp) continue;
-    if (!jp.hinge) throw new Error(`joint ${jp.name}: the baseline builds hinges only (the quad bot has no ball joints)`);
+    if (!jp.hinge)
+      throw new Error(`joint ${jp.name}: the baseline builds hinges only (the quad bot has no ball joints)`);
     const m = hingeMapping(jp);
     const a1 = jp.frame1.p;
     const a2 = jp.frame2.p;
-    const data = RAPIER.JointData.revoluteWithAxes({ x: a1[0], y: a1[1], z: a1[2] }, { x: a2[0], y: a2[1], z: a2[2] }, { x: m.axis1[0], y: m.axis1[1], z: m.axis1[2] }, { x: m.axis2[0], y: m.axis2[1], z: m.axis2[2] });
-    const joint = world.createImpulseJoint(data, bodies[jp.parent] as RAPIER.RigidBody, bodies[jp.child] as RAPIER.RigidBody, true) as RAPIER.RevoluteImpulseJoint;
+    const data = RAPIER.JointData.revoluteWithAxes(
+      { x: a1[0], y: a1[1], z: a1[2] },
+      { x: a2[0], y: a2[1], z: a2[2] },
+      { x: m.axis1[0], y: m.axis1[1], z: m.axis1[2] },
+      { x: m.axis2[0], y: m.axis2[1], z: m.axis2[2] },
+    );
+    const joint = world.createImpulseJoint(
+      data,
+      bodies[jp.parent] as RAPIER.RigidBody,
+      bodies[jp.child] as RAPIER.RigidBody,
+      true,
+    ) as RAPIER.RevoluteImpulseJoint;
     joint.setContactsEnabled(false);
     const [lo, hi] = jp.limits[0];
     const l1 = m.offset + m.sign * lo;
@@ -93,7 +120,8 @@ function episode(plan: BodyPlan, req: Request, genomeJson: string): { fitness: n
   const inputs = [1];
   const outputs = new Float64Array(net.outputCount);
   let fitness = 0;
-  const unit = (o: number | undefined): number => (o === undefined || Number.isNaN(o) ? 0.5 : Math.min(1, Math.max(0, o)));
+  const unit = (o: number | undefined): number =>
+    o === undefined || Number.isNaN(o) ? 0.5 : Math.min(1, Math.max(0, o));
   for (let frame = 1; frame <= req.frames; frame += 1) {
     net.activate(inputs, outputs);
     for (let j = 0; j < plan.joints.length; j += 1) {
@@ -104,7 +132,12 @@ function episode(plan: BodyPlan, req: Request, genomeJson: string): { fitness: n
       const a = unit(outputs[6 * j]);
       const v = unit(outputs[6 * j + 3]);
       const [lo, hi] = jp.limits[0];
-      joint.configureMotor(m.offset + m.sign * (lo + a * (hi - lo)), m.sign * (2 * v - 1) * jp.maxSpeed, jp.stiffness, jp.damping);
+      joint.configureMotor(
+        m.offset + m.sign * (lo + a * (hi - lo)),
+        m.sign * (2 * v - 1) * jp.maxSpeed,
+        jp.stiffness,
+        jp.damping,
+      );
     }
     b.world.step();
     // Read every part back, as a JS project does to score and draw its creatures.

@@ -24,7 +24,12 @@ function start(): void {
     h(
       'header',
       { class: 'topbar' },
-      h('a', { class: 'brand', attrs: { href: '#/' } }, h('span', { class: 'brand-mark', attrs: { 'aria-hidden': 'true' } }), 'Creature Farm'),
+      h(
+        'a',
+        { class: 'brand', attrs: { href: '#/' } },
+        h('span', { class: 'brand-mark', attrs: { 'aria-hidden': 'true' } }),
+        'Creature Farm',
+      ),
       nav,
       h('span', { class: 'tagline' }, 'NEAT evolves brains for simulated creatures'),
     ),
@@ -48,7 +53,14 @@ function start(): void {
     setChildren(
       nav,
       ...PAGES.filter((p) => p.inNav !== false).map((p) =>
-        h('a', { class: p === page ? 'nav-link active' : 'nav-link', attrs: { href: `#/${p.path}`, ...(p === page ? { 'aria-current': 'page' } : {}) } }, p.title),
+        h(
+          'a',
+          {
+            class: p === page ? 'nav-link active' : 'nav-link',
+            attrs: { href: `#/${p.path}`, ...(p === page ? { 'aria-current': 'page' } : {}) },
+          },
+          p.title,
+        ),
       ),
     );
     document.title = `${page.title} · Creature Farm`;

@@ -97,13 +97,15 @@ export function parseImportResult(text: string): ImportedCreature {
   if (!isObject(v) || !isObject(v.report)) throw new Error('import result: expected an object with a report');
   const creatureJson = str(v.creature, 'creature');
   const creature: unknown = JSON.parse(creatureJson);
-  if (!isObject(creature) || !isObject(creature.source) || !isObject(creature.source.transform)) throw new Error('import result: the creature names no source model');
+  if (!isObject(creature) || !isObject(creature.source) || !isObject(creature.source.transform))
+    throw new Error('import result: the creature names no source model');
   const src = creature.source;
   const tr = src.transform as Json;
   const r = v.report;
   const shapes = parsePartShapes(JSON.stringify(v.partShapes));
   const rest = v.restPoses;
-  if (!Array.isArray(rest) || rest.length !== shapes.length * 7) throw new Error('import result: restPoses must be 7 numbers per part');
+  if (!Array.isArray(rest) || rest.length !== shapes.length * 7)
+    throw new Error('import result: restPoses must be 7 numbers per part');
   const templates = Array.isArray(v.templates) ? v.templates : [];
   return {
     creatureJson,
@@ -142,11 +144,18 @@ export function parseImportResult(text: string): ImportedCreature {
     feet: Array.isArray(v.feet) ? v.feet.map((n, i) => str(n, `feet[${i}]`)) : [],
     legMetres: typeof v.legMetres === 'number' ? num(v.legMetres, 'legMetres') : 0,
     sizeWarning: v.sizeWarning === null || v.sizeWarning === undefined ? null : str(v.sizeWarning, 'sizeWarning'),
-    suggestedScale: v.suggestedScale === null || v.suggestedScale === undefined ? null : num(v.suggestedScale, 'suggestedScale'),
+    suggestedScale:
+      v.suggestedScale === null || v.suggestedScale === undefined ? null : num(v.suggestedScale, 'suggestedScale'),
   };
 }
 
 /** The task files an environment starts from for one template of an imported creature. */
 export function templateTaskFiles(c: ImportedCreature, t: TaskTemplateFile): LoadedTaskFiles {
-  return { id: t.name, builtin: false, taskJson: t.json, creatureJson: c.creatureJson, defaults: readTaskDefaults(t.json, `${t.name}.task.json`) };
+  return {
+    id: t.name,
+    builtin: false,
+    taskJson: t.json,
+    creatureJson: c.creatureJson,
+    defaults: readTaskDefaults(t.json, `${t.name}.task.json`),
+  };
 }

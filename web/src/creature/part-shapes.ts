@@ -19,7 +19,9 @@ const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null 
 
 function size(v: unknown, path: string): number {
   if (typeof v !== 'number' || !Number.isFinite(v) || v < SIZE_RANGE_M.min || v > SIZE_RANGE_M.max) {
-    throw new Error(`part shapes ${path}: expected a size in metres (${SIZE_RANGE_M.min}–${SIZE_RANGE_M.max}), got ${JSON.stringify(v)}`);
+    throw new Error(
+      `part shapes ${path}: expected a size in metres (${SIZE_RANGE_M.min}–${SIZE_RANGE_M.max}), got ${JSON.stringify(v)}`,
+    );
   }
   return v;
 }
@@ -33,7 +35,8 @@ export function parsePartShapes(text: string): PartShape[] {
     throw new Error(`part shapes are not JSON: ${err instanceof Error ? err.message : String(err)}`);
   }
   if (!Array.isArray(value)) throw new Error('part shapes: expected a list');
-  if (value.length === 0 || value.length > MAX_PARTS) throw new Error(`part shapes: ${value.length} parts; expected 1 to ${MAX_PARTS}`);
+  if (value.length === 0 || value.length > MAX_PARTS)
+    throw new Error(`part shapes: ${value.length} parts; expected 1 to ${MAX_PARTS}`);
   return value.map((p: unknown, i: number): PartShape => {
     const at = `[${i}]`;
     if (!isObject(p)) throw new Error(`part shapes ${at}: expected an object`);
@@ -44,10 +47,21 @@ export function parsePartShapes(text: string): PartShape[] {
       case 'box': {
         const s = p.size;
         if (!Array.isArray(s) || s.length !== 3) throw new Error(`part shapes ${at}.size: expected [x, y, z]`);
-        return { name, colour, kind: 'box', size: [size(s[0], `${at}.size[0]`), size(s[1], `${at}.size[1]`), size(s[2], `${at}.size[2]`)] };
+        return {
+          name,
+          colour,
+          kind: 'box',
+          size: [size(s[0], `${at}.size[0]`), size(s[1], `${at}.size[1]`), size(s[2], `${at}.size[2]`)],
+        };
       }
       case 'capsule':
-        return { name, colour, kind: 'capsule', radius: size(p.radius, `${at}.radius`), length: size(p.length, `${at}.length`) };
+        return {
+          name,
+          colour,
+          kind: 'capsule',
+          radius: size(p.radius, `${at}.radius`),
+          length: size(p.length, `${at}.length`),
+        };
       case 'sphere':
         return { name, colour, kind: 'sphere', radius: size(p.radius, `${at}.radius`) };
       default:
@@ -70,7 +84,9 @@ export function geometryKey(p: PartShape): string {
 }
 
 /** Part indices grouped by geometry, groups in order of their first part. */
-export function groupByGeometry(parts: readonly PartShape[]): Array<{ key: string; shape: PartShape; parts: number[] }> {
+export function groupByGeometry(
+  parts: readonly PartShape[],
+): Array<{ key: string; shape: PartShape; parts: number[] }> {
   const groups = new Map<string, { key: string; shape: PartShape; parts: number[] }>();
   parts.forEach((p, i) => {
     const key = geometryKey(p);

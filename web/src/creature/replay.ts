@@ -9,7 +9,12 @@
 export const REPLAY_HOLD_MS = 800;
 
 /** The frame to show `elapsedMs` after the replay started. */
-export function replayFrameAt(elapsedMs: number, frameCount: number, dtSeconds: number, holdMs = REPLAY_HOLD_MS): number {
+export function replayFrameAt(
+  elapsedMs: number,
+  frameCount: number,
+  dtSeconds: number,
+  holdMs = REPLAY_HOLD_MS,
+): number {
   if (frameCount <= 1 || !(dtSeconds > 0) || !Number.isFinite(elapsedMs) || elapsedMs < 0) return 0;
   const playMs = frameCount * dtSeconds * 1000;
   const t = elapsedMs % (playMs + Math.max(0, holdMs));

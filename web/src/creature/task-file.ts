@@ -48,7 +48,8 @@ type Json = Record<string, unknown>;
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
 
 function parseObject(text: string, file: string): Json {
-  if (text.length > MAX_FILE_CHARS) throw new Error(`${file}: ${text.length} characters is more than the ${MAX_FILE_CHARS} accepted`);
+  if (text.length > MAX_FILE_CHARS)
+    throw new Error(`${file}: ${text.length} characters is more than the ${MAX_FILE_CHARS} accepted`);
   let value: unknown;
   try {
     value = JSON.parse(text);
@@ -69,7 +70,8 @@ function str(o: Json, key: string, file: string, fallback?: string): string {
 function num(o: Json, key: string, file: string, fallback?: number): number {
   const v = o[key];
   if (v === undefined && fallback !== undefined) return fallback;
-  if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0) throw new Error(`${file}: field "${key}" must be a positive number`);
+  if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0)
+    throw new Error(`${file}: field "${key}" must be a positive number`);
   return v;
 }
 
@@ -83,7 +85,10 @@ export function readTaskDefaults(text: string, file: string): TaskDefaults {
   const conditions = isObject(solved) && Array.isArray(solved.all) ? solved.all : [];
   const travels = conditions.some((c) => isObject(c) && typeof c.slot === 'string' && c.slot.endsWith('.x'));
   const group = str(o, 'group', file, 'paper');
-  if (!isTaskFileGroup(group)) throw new Error(`${file}: field "group" must be one of ${TASK_FILE_GROUPS.map((g) => `"${g}"`).join(', ')}, not "${group}"`);
+  if (!isTaskFileGroup(group))
+    throw new Error(
+      `${file}: field "group" must be one of ${TASK_FILE_GROUPS.map((g) => `"${g}"`).join(', ')}, not "${group}"`,
+    );
   const population = num(o, 'population', file);
   if (!Number.isInteger(population)) throw new Error(`${file}: field "population" must be a whole number`);
   return {
@@ -122,7 +127,8 @@ export function taskTextWithOverrides(text: string, defaults: TaskDefaults, over
   const solved = o.solved;
   if (isObject(solved) && Array.isArray(solved.all)) {
     for (const c of solved.all) {
-      if (isObject(c) && typeof c.last_seconds === 'number' && c.last_seconds > over.episodeSeconds) c.last_seconds = over.episodeSeconds;
+      if (isObject(c) && typeof c.last_seconds === 'number' && c.last_seconds > over.episodeSeconds)
+        c.last_seconds = over.episodeSeconds;
     }
   }
   return JSON.stringify(o, null, 2);
@@ -130,7 +136,8 @@ export function taskTextWithOverrides(text: string, defaults: TaskDefaults, over
 
 /** Brings a population and an episode length into the accepted ranges (whole creatures). */
 export function clampTaskOverrides(over: TaskOverrides): TaskOverrides {
-  const clamp = (v: number, lo: number, hi: number, fallback: number): number => (Number.isFinite(v) ? Math.min(hi, Math.max(lo, v)) : fallback);
+  const clamp = (v: number, lo: number, hi: number, fallback: number): number =>
+    Number.isFinite(v) ? Math.min(hi, Math.max(lo, v)) : fallback;
   return {
     population: Math.round(clamp(over.population, POPULATION_RANGE.min, POPULATION_RANGE.max, POPULATION_RANGE.min)),
     episodeSeconds: clamp(over.episodeSeconds, EPISODE_SECONDS_RANGE.min, EPISODE_SECONDS_RANGE.max, 5),

@@ -48,18 +48,90 @@ export interface TaskEntry {
 
 /** The picker's entries, in order. */
 export const TASKS: readonly TaskEntry[] = [
-  { id: 'quadbot-stand', group: 'paper', title: 'Quad bot: stand up', blurb: 'Paper §5.3 — from lying folded to standing.', creature: 'quadbot' },
-  { id: 'spider-walk', group: 'paper', title: 'Spider: walk forward', blurb: 'Paper §5.1 — the 84 walking spiders.', creature: 'spider' },
-  { id: 'spiderbot-stand', group: 'paper', title: 'Spider bot: stand up', blurb: 'Paper §5.4 — eight legs, 16 hinges.', creature: 'spiderbot' },
-  { id: 'humanoid-arm', group: 'paper', title: 'Humanoid: raise an arm', blurb: 'Paper §5.2 — only the right arm is driven.', creature: 'humanoid' },
-  { id: 'quadbot-walk', group: 'challenge', title: 'Quad bot: walk 3 m', blurb: 'Challenge — get up and walk a 1 m lane.', creature: 'quadbot' },
-  { id: 'spiderbot-walk', group: 'challenge', title: 'Spider bot: walk 3 m', blurb: 'Challenge — eight legs down a 1 m lane.', creature: 'spiderbot' },
-  { id: 'spider-walk-smooth', group: 'challenge', title: 'Spider: walk, not scurry', blurb: 'Challenge — 2 m in slow steps.', creature: 'spider' },
-  { id: 'spider-steps', group: 'challenge', title: 'Spider: climb the steps', blurb: 'Challenge — five low steps onto a landing.', creature: 'spider' },
-  { id: 'quadbot-jump', group: 'challenge', title: 'Quad bot: jump', blurb: 'Challenge — all four feet off the ground, land standing.', creature: 'quadbot' },
-  { id: 'humanoid-stand', group: 'challenge', title: 'Humanoid: keep balance', blurb: 'Challenge — every joint driven, perturbed start.', creature: 'humanoid' },
-  { id: 'quadbot-wave', group: 'two_stage', title: 'Quad bot: wave (from a stand)', blurb: 'Two-stage — start from a stand champion, lift the front-right leg.', creature: 'quadbot' },
-  { id: 'xor', group: 'demo', title: 'XOR teaching demo', blurb: 'NEAT grows a hidden node to compute XOR.', creature: '' },
+  {
+    id: 'quadbot-stand',
+    group: 'paper',
+    title: 'Quad bot: stand up',
+    blurb: 'Paper §5.3 — from lying folded to standing.',
+    creature: 'quadbot',
+  },
+  {
+    id: 'spider-walk',
+    group: 'paper',
+    title: 'Spider: walk forward',
+    blurb: 'Paper §5.1 — the 84 walking spiders.',
+    creature: 'spider',
+  },
+  {
+    id: 'spiderbot-stand',
+    group: 'paper',
+    title: 'Spider bot: stand up',
+    blurb: 'Paper §5.4 — eight legs, 16 hinges.',
+    creature: 'spiderbot',
+  },
+  {
+    id: 'humanoid-arm',
+    group: 'paper',
+    title: 'Humanoid: raise an arm',
+    blurb: 'Paper §5.2 — only the right arm is driven.',
+    creature: 'humanoid',
+  },
+  {
+    id: 'quadbot-walk',
+    group: 'challenge',
+    title: 'Quad bot: walk 3 m',
+    blurb: 'Challenge — get up and walk a 1 m lane.',
+    creature: 'quadbot',
+  },
+  {
+    id: 'spiderbot-walk',
+    group: 'challenge',
+    title: 'Spider bot: walk 3 m',
+    blurb: 'Challenge — eight legs down a 1 m lane.',
+    creature: 'spiderbot',
+  },
+  {
+    id: 'spider-walk-smooth',
+    group: 'challenge',
+    title: 'Spider: walk, not scurry',
+    blurb: 'Challenge — 2 m in slow steps.',
+    creature: 'spider',
+  },
+  {
+    id: 'spider-steps',
+    group: 'challenge',
+    title: 'Spider: climb the steps',
+    blurb: 'Challenge — five low steps onto a landing.',
+    creature: 'spider',
+  },
+  {
+    id: 'quadbot-jump',
+    group: 'challenge',
+    title: 'Quad bot: jump',
+    blurb: 'Challenge — all four feet off the ground, land standing.',
+    creature: 'quadbot',
+  },
+  {
+    id: 'humanoid-stand',
+    group: 'challenge',
+    title: 'Humanoid: keep balance',
+    blurb: 'Challenge — every joint driven, perturbed start.',
+    creature: 'humanoid',
+  },
+  {
+    id: 'quadbot-wave',
+    group: 'two_stage',
+    title: 'Quad bot: wave (from a stand)',
+    blurb: 'Two-stage — start from a stand champion, lift the front-right leg.',
+    creature: 'quadbot',
+  },
+  {
+    id: 'xor',
+    group: 'demo',
+    title: 'XOR teaching demo',
+    blurb: 'NEAT grows a hidden node to compute XOR.',
+    creature: '',
+  },
 ];
 
 /** The creature task ids, in picker order. */
@@ -93,7 +165,8 @@ async function fetchText(url: string): Promise<string> {
   const res = await fetch(url);
   if (!res.ok) throw new Error(`${url}: HTTP ${res.status} ${res.statusText}`);
   const text = await res.text();
-  if (text.length > MAX_FETCH_BYTES) throw new Error(`${url}: ${text.length} characters is more than the ${MAX_FETCH_BYTES} accepted`);
+  if (text.length > MAX_FETCH_BYTES)
+    throw new Error(`${url}: ${text.length} characters is more than the ${MAX_FETCH_BYTES} accepted`);
   return text;
 }
 

@@ -41,7 +41,8 @@ export function parseWorldShapes(text: string): WorldBox[] {
     const [x, y, z] = numbers(b.position, 3, `${at}.position`, (v) => Math.abs(v) <= EXTENT_M, 'coordinates in metres');
     const q = numbers(b.rotation, 4, `${at}.rotation`, (v) => Math.abs(v) <= 1.001, 'quaternion components');
     const len = Math.hypot(q[0] as number, q[1] as number, q[2] as number, q[3] as number);
-    if (Math.abs(len - 1) > 1e-3) throw new Error(`world shapes ${at}.rotation: not a unit quaternion (length ${len.toFixed(4)})`);
+    if (Math.abs(len - 1) > 1e-3)
+      throw new Error(`world shapes ${at}.rotation: not a unit quaternion (length ${len.toFixed(4)})`);
     const [sx, sy, sz] = numbers(b.size, 3, `${at}.size`, (v) => v > 0 && v <= 2 * EXTENT_M, 'edge lengths in metres');
     out.push({
       label: typeof b.label === 'string' ? b.label.slice(0, 64) : `box ${i}`,
@@ -50,6 +51,7 @@ export function parseWorldShapes(text: string): WorldBox[] {
       size: [sx as number, sy as number, sz as number],
     });
   });
-  if (out.length > MAX_WORLD_BOXES) throw new Error(`world shapes: ${out.length} boxes; at most ${MAX_WORLD_BOXES} are drawn`);
+  if (out.length > MAX_WORLD_BOXES)
+    throw new Error(`world shapes: ${out.length} boxes; at most ${MAX_WORLD_BOXES} are drawn`);
   return out;
 }

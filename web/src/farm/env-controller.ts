@@ -95,7 +95,22 @@ export interface EnvSnapshot {
 
 /** A snapshot before the worker said anything. */
 function emptySnapshot(runId: string): EnvSnapshot {
-  return { shapes: null, world: [], poses: null, posesReceived: 0, watchSpecies: new Uint32Array(0), watchCreatures: 0, initial: null, replay: null, network: null, gait: null, runId, opened: null, checkpoint: null, neatStatus: null };
+  return {
+    shapes: null,
+    world: [],
+    poses: null,
+    posesReceived: 0,
+    watchSpecies: new Uint32Array(0),
+    watchCreatures: 0,
+    initial: null,
+    replay: null,
+    network: null,
+    gait: null,
+    runId,
+    opened: null,
+    checkpoint: null,
+    neatStatus: null,
+  };
 }
 
 /** A saved run to continue: its checkpoint, the texts it ran on, its charts' history. */
@@ -207,7 +222,13 @@ export class EnvController {
     const s = this.settings;
     return new EnvModel(
       this.id,
-      { task: s.files.id, seed: s.seed, population: s.task.population, episodeSeconds: s.task.episodeSeconds, helpers: s.helpers },
+      {
+        task: s.files.id,
+        seed: s.seed,
+        population: s.task.population,
+        episodeSeconds: s.task.episodeSeconds,
+        helpers: s.helpers,
+      },
       s.mode,
       s.evaluator,
     );
@@ -297,8 +318,19 @@ export class EnvController {
    */
   exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<TakeHomeAnswer<Uint8Array>> {
     const copy = model?.slice(0);
-    const bytes = (a: TakeHomeAnswer<string | Uint8Array>) => (a.value instanceof Uint8Array ? { ...a, value: a.value } : undefined);
-    return this.request((requestId) => ({ type: 'env/export', requestId, fps, ...(copy ? { model: copy } : {}), ...(clip ? { clip } : {}) }), bytes, copy ? [copy] : []);
+    const bytes = (a: TakeHomeAnswer<string | Uint8Array>) =>
+      a.value instanceof Uint8Array ? { ...a, value: a.value } : undefined;
+    return this.request(
+      (requestId) => ({
+        type: 'env/export',
+        requestId,
+        fps,
+        ...(copy ? { model: copy } : {}),
+        ...(clip ? { clip } : {}),
+      }),
+      bytes,
+      copy ? [copy] : [],
+    );
   }
 
   /** The whole run as `.run.json` text; `generation`: the one it continues from. */
@@ -306,7 +338,11 @@ export class EnvController {
     return this.request((requestId) => ({ type: 'env/run-file', requestId }), text);
   }
 
-  private request<T>(message: (requestId: number) => MainToEnv, pick: (a: TakeHomeAnswer<string | Uint8Array>) => T | undefined, transfer: Transferable[] = []): Promise<T> {
+  private request<T>(
+    message: (requestId: number) => MainToEnv,
+    pick: (a: TakeHomeAnswer<string | Uint8Array>) => T | undefined,
+    transfer: Transferable[] = [],
+  ): Promise<T> {
     const client = this.client;
     if (!client) return Promise.reject(new Error('the environment is not running'));
     return this.pending.request((requestId) => client.send(message(requestId), transfer), pick);
@@ -361,7 +397,10 @@ export class EnvController {
   /** Sends the NEAT values (all tunable keys) to the environment. */
   applyNeat(values: Record<string, number>): void {
     this.current = { ...this.current, neat: { ...values } };
-    this.client?.send({ type: 'env/neat', overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values) });
+    this.client?.send({
+      type: 'env/neat',
+      overridesJson: neatOverridesJson(this.settings.files.defaults.neat, values),
+    });
   }
 
   /** The task file's NEAT values for the panel's "restore defaults". */
@@ -373,7 +412,10 @@ export class EnvController {
   noteDraft(source: string, diagnostics: EvaluatorDiagnostic[]): void {
     this.state.evaluatorDraft = source;
     this.state.evaluatorProblems = diagnostics;
-    if (diagnostics.length === 0 && (!this.client || this.state.status === 'loading' || this.state.status === 'failed')) {
+    if (
+      diagnostics.length === 0 &&
+      (!this.client || this.state.status === 'loading' || this.state.status === 'failed')
+    ) {
       this.current = { ...this.current, evaluator: source };
       this.state.evaluatorInForce = source;
     }
@@ -384,15 +426,23 @@ export class EnvController {
     switch (msg.type) {
       case 'env/ready':
         try {
-          this.show({ shapes: parsePartShapes(msg.info.partShapesJson), world: parseWorldShapes(msg.info.worldShapesJson) });
+          this.show({
+            shapes: parsePartShapes(msg.info.partShapesJson),
+            world: parseWorldShapes(msg.info.worldShapesJson),
+          });
         } catch (err) {
-          m.applyError('reading the creature’s part shapes and world', err instanceof Error ? err.message : String(err), false);
+          m.applyError(
+            'reading the creature’s part shapes and world',
+            err instanceof Error ? err.message : String(err),
+            false,
+          );
           this.notify(this, 'error');
         }
         m.applyReady(msg.info);
         this.notify(this, 'ready');
         // The page may have been edited meanwhile: bring the environment up to date.
-        if (m.evaluatorDraft !== this.current.evaluator && m.evaluatorProblems.length === 0) this.applyEvaluator(m.evaluatorDraft);
+        if (m.evaluatorDraft !== this.current.evaluator && m.evaluatorProblems.length === 0)
+          this.applyEvaluator(m.evaluatorDraft);
         if (this.visible) this.client?.send({ type: 'env/view', visible: true });
         break;
       case 'env/state':
@@ -447,7 +497,12 @@ export class EnvController {
         // The file's own settings are what runs: the page shows them and saves them.
         const r = msg.run;
         this.show({ opened: r });
-        m.restoreHistory({ fitness: { generations: r.history.generations, best: r.history.best, mean: r.history.mean }, species: r.history.species, solvedAt: r.history.solvedAt, last: null });
+        m.restoreHistory({
+          fitness: { generations: r.history.generations, best: r.history.best, mean: r.history.mean },
+          species: r.history.species,
+          solvedAt: r.history.solvedAt,
+          last: null,
+        });
         m.generation = r.generation;
         this.current = { ...this.current, evaluator: r.evaluator };
         m.evaluatorInForce = r.evaluator;

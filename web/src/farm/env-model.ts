@@ -121,7 +121,8 @@ export class EnvModel {
     const before = `${this.status} ${this.mode}`;
     this.mode = mode;
     this.generation = generation;
-    const started = this.generationsDone > 0 || this.status === 'running' || this.status === 'pausing' || this.status === 'paused';
+    const started =
+      this.generationsDone > 0 || this.status === 'running' || this.status === 'pausing' || this.status === 'paused';
     if (running) this.status = 'running';
     else if (!this.info) this.status = 'loading';
     else if (finishing) this.status = 'pausing';
@@ -135,7 +136,17 @@ export class EnvModel {
   }
 
   applyGeneration(r: GenerationReport, now = 0): void {
-    this.recent.push({ generation: r.generation, best: r.best, mean: r.mean, evaluateMs: r.evaluateMs, busyMs: r.busyMs, advanceMs: r.advanceMs, creatureSteps: r.creatureSteps, workers: r.workers, at: now });
+    this.recent.push({
+      generation: r.generation,
+      best: r.best,
+      mean: r.mean,
+      evaluateMs: r.evaluateMs,
+      busyMs: r.busyMs,
+      advanceMs: r.advanceMs,
+      creatureSteps: r.creatureSteps,
+      workers: r.workers,
+      at: now,
+    });
     if (this.recent.length > MAX_RECENT) this.recent.shift();
     this.last = r;
     this.generationsDone += 1;
@@ -156,7 +167,12 @@ export class EnvModel {
 
   /** The run's history, for saving it (copies of the series; reports are never changed once received). */
   history(): RunHistory {
-    return { fitness: this.fitness.snapshot(), species: this.species.snapshot(), solvedAt: this.solvedAt, last: this.last };
+    return {
+      fitness: this.fitness.snapshot(),
+      species: this.species.snapshot(),
+      solvedAt: this.solvedAt,
+      last: this.last,
+    };
   }
 
   /**

@@ -52,25 +52,180 @@ export const NEAT_DEFAULTS: Readonly<Record<string, number>> = {
 
 /** The panel's keys, in display order. */
 export const NEAT_PARAMS: readonly NeatParamSpec[] = [
-  { key: 'weight_mutate_prob', label: 'weight mutation', group: 'Mutation', min: 0, max: 1, step: 0.01, help: 'Chance that an offspring’s weights are mutated.' },
-  { key: 'weight_gene_prob', label: 'genes touched', group: 'Mutation', min: 0, max: 1, step: 0.01, help: 'Per gene, once weights mutate: chance this one changes.' },
-  { key: 'weight_perturb_prob', label: 'perturb (vs replace)', group: 'Mutation', min: 0, max: 1, step: 0.01, help: 'Per changed gene: nudge the weight rather than draw a new one.' },
-  { key: 'weight_perturb_power', label: 'perturb size', group: 'Mutation', min: 0, max: 5, step: 0.05, help: 'Standard deviation of a weight nudge.' },
-  { key: 'weight_max', label: 'weight limit', group: 'Mutation', min: 0.5, max: 30, step: 0.5, help: 'Weights are clamped to ± this.' },
-  { key: 'activation_mutate_prob', label: 'activation change', group: 'Mutation', min: 0, max: 1, step: 0.01, help: 'Chance to switch one node’s activation function.' },
-  { key: 'add_node_prob', label: 'add node', group: 'Structure', min: 0, max: 1, step: 0.005, help: 'Chance to split a connection with a new hidden node.' },
-  { key: 'add_connection_prob', label: 'add connection', group: 'Structure', min: 0, max: 1, step: 0.01, help: 'Chance to connect two unconnected nodes.' },
-  { key: 'delete_node_prob', label: 'delete node', group: 'Structure', min: 0, max: 1, step: 0.001, help: 'AccNEAT’s subtractive mutation: remove a hidden node.' },
-  { key: 'delete_connection_prob', label: 'delete connection', group: 'Structure', min: 0, max: 1, step: 0.005, help: 'AccNEAT’s subtractive mutation: remove a connection.' },
-  { key: 'toggle_enable_prob', label: 'toggle link', group: 'Structure', min: 0, max: 1, step: 0.005, help: 'Chance to flip one connection’s enabled flag.' },
-  { key: 'compatibility_threshold', label: 'compatibility δt', group: 'Speciation', min: 0.3, max: 20, step: 0.1, help: 'Distance under which two genomes share a species (adapts toward the target).' },
-  { key: 'target_species', label: 'target species', group: 'Speciation', min: 0, max: 50, step: 1, integer: true, help: 'The threshold adapts toward this many species (0: fixed).' },
-  { key: 'stagnation_limit', label: 'stagnation limit', group: 'Speciation', min: 1, max: 200, step: 1, integer: true, help: 'Generations without improvement before a species is removed.' },
-  { key: 'survival_threshold', label: 'survivors', group: 'Reproduction', min: 0.05, max: 1, step: 0.01, help: 'Fraction of each species allowed to reproduce.' },
-  { key: 'elitism', label: 'elites per species', group: 'Reproduction', min: 0, max: 10, step: 1, integer: true, help: 'Champions copied unchanged into the next generation.' },
-  { key: 'mutate_only_prob', label: 'mutation only', group: 'Reproduction', min: 0, max: 1, step: 0.01, help: 'Fraction of offspring made without crossover.' },
-  { key: 'crossover_only_prob', label: 'crossover only', group: 'Reproduction', min: 0, max: 1, step: 0.01, help: 'Chance a crossover child is not mutated.' },
-  { key: 'interspecies_mating_prob', label: 'interspecies mating', group: 'Reproduction', min: 0, max: 1, step: 0.001, help: 'Chance a crossover takes its second parent from another species.' },
+  {
+    key: 'weight_mutate_prob',
+    label: 'weight mutation',
+    group: 'Mutation',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Chance that an offspring’s weights are mutated.',
+  },
+  {
+    key: 'weight_gene_prob',
+    label: 'genes touched',
+    group: 'Mutation',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Per gene, once weights mutate: chance this one changes.',
+  },
+  {
+    key: 'weight_perturb_prob',
+    label: 'perturb (vs replace)',
+    group: 'Mutation',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Per changed gene: nudge the weight rather than draw a new one.',
+  },
+  {
+    key: 'weight_perturb_power',
+    label: 'perturb size',
+    group: 'Mutation',
+    min: 0,
+    max: 5,
+    step: 0.05,
+    help: 'Standard deviation of a weight nudge.',
+  },
+  {
+    key: 'weight_max',
+    label: 'weight limit',
+    group: 'Mutation',
+    min: 0.5,
+    max: 30,
+    step: 0.5,
+    help: 'Weights are clamped to ± this.',
+  },
+  {
+    key: 'activation_mutate_prob',
+    label: 'activation change',
+    group: 'Mutation',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Chance to switch one node’s activation function.',
+  },
+  {
+    key: 'add_node_prob',
+    label: 'add node',
+    group: 'Structure',
+    min: 0,
+    max: 1,
+    step: 0.005,
+    help: 'Chance to split a connection with a new hidden node.',
+  },
+  {
+    key: 'add_connection_prob',
+    label: 'add connection',
+    group: 'Structure',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Chance to connect two unconnected nodes.',
+  },
+  {
+    key: 'delete_node_prob',
+    label: 'delete node',
+    group: 'Structure',
+    min: 0,
+    max: 1,
+    step: 0.001,
+    help: 'AccNEAT’s subtractive mutation: remove a hidden node.',
+  },
+  {
+    key: 'delete_connection_prob',
+    label: 'delete connection',
+    group: 'Structure',
+    min: 0,
+    max: 1,
+    step: 0.005,
+    help: 'AccNEAT’s subtractive mutation: remove a connection.',
+  },
+  {
+    key: 'toggle_enable_prob',
+    label: 'toggle link',
+    group: 'Structure',
+    min: 0,
+    max: 1,
+    step: 0.005,
+    help: 'Chance to flip one connection’s enabled flag.',
+  },
+  {
+    key: 'compatibility_threshold',
+    label: 'compatibility δt',
+    group: 'Speciation',
+    min: 0.3,
+    max: 20,
+    step: 0.1,
+    help: 'Distance under which two genomes share a species (adapts toward the target).',
+  },
+  {
+    key: 'target_species',
+    label: 'target species',
+    group: 'Speciation',
+    min: 0,
+    max: 50,
+    step: 1,
+    integer: true,
+    help: 'The threshold adapts toward this many species (0: fixed).',
+  },
+  {
+    key: 'stagnation_limit',
+    label: 'stagnation limit',
+    group: 'Speciation',
+    min: 1,
+    max: 200,
+    step: 1,
+    integer: true,
+    help: 'Generations without improvement before a species is removed.',
+  },
+  {
+    key: 'survival_threshold',
+    label: 'survivors',
+    group: 'Reproduction',
+    min: 0.05,
+    max: 1,
+    step: 0.01,
+    help: 'Fraction of each species allowed to reproduce.',
+  },
+  {
+    key: 'elitism',
+    label: 'elites per species',
+    group: 'Reproduction',
+    min: 0,
+    max: 10,
+    step: 1,
+    integer: true,
+    help: 'Champions copied unchanged into the next generation.',
+  },
+  {
+    key: 'mutate_only_prob',
+    label: 'mutation only',
+    group: 'Reproduction',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Fraction of offspring made without crossover.',
+  },
+  {
+    key: 'crossover_only_prob',
+    label: 'crossover only',
+    group: 'Reproduction',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    help: 'Chance a crossover child is not mutated.',
+  },
+  {
+    key: 'interspecies_mating_prob',
+    label: 'interspecies mating',
+    group: 'Reproduction',
+    min: 0,
+    max: 1,
+    step: 0.001,
+    help: 'Chance a crossover takes its second parent from another species.',
+  },
 ];
 
 const SPEC_BY_KEY = new Map(NEAT_PARAMS.map((p) => [p.key, p]));
@@ -80,7 +235,8 @@ export function taskNeatDefaults(taskNeat: Readonly<Record<string, unknown>>): R
   const out: Record<string, number> = {};
   for (const p of NEAT_PARAMS) {
     const fromTask = taskNeat[p.key];
-    out[p.key] = typeof fromTask === 'number' && Number.isFinite(fromTask) ? fromTask : (NEAT_DEFAULTS[p.key] as number);
+    out[p.key] =
+      typeof fromTask === 'number' && Number.isFinite(fromTask) ? fromTask : (NEAT_DEFAULTS[p.key] as number);
   }
   return out;
 }
@@ -89,10 +245,14 @@ export function taskNeatDefaults(taskNeat: Readonly<Record<string, unknown>>): R
  * A value for `key` brought into its range (whole for integer keys), or an
  * error message naming the key when it is not a finite number.
  */
-export function clampNeatValue(key: string, value: unknown): { ok: true; value: number } | { ok: false; error: string } {
+export function clampNeatValue(
+  key: string,
+  value: unknown,
+): { ok: true; value: number } | { ok: false; error: string } {
   const spec = SPEC_BY_KEY.get(key);
   if (!spec) return { ok: false, error: `${key}: not a tunable NEAT parameter` };
-  if (typeof value !== 'number' || !Number.isFinite(value)) return { ok: false, error: `${key}: expected a number, got ${JSON.stringify(value)}` };
+  if (typeof value !== 'number' || !Number.isFinite(value))
+    return { ok: false, error: `${key}: expected a number, got ${JSON.stringify(value)}` };
   let v = Math.min(spec.max, Math.max(spec.min, value));
   if (spec.integer) v = Math.round(v);
   return { ok: true, value: v };
@@ -102,7 +262,10 @@ export function clampNeatValue(key: string, value: unknown): { ok: true; value: 
  * The overrides JSON sent to the engine: the task file's own `neat` keys
  * (so nothing it sets is lost), then every tunable key with its current value.
  */
-export function neatOverridesJson(taskNeat: Readonly<Record<string, unknown>>, values: Readonly<Record<string, number>>): string {
+export function neatOverridesJson(
+  taskNeat: Readonly<Record<string, unknown>>,
+  values: Readonly<Record<string, number>>,
+): string {
   const out: Record<string, unknown> = { ...taskNeat };
   for (const p of NEAT_PARAMS) {
     const v = values[p.key];
@@ -112,6 +275,9 @@ export function neatOverridesJson(taskNeat: Readonly<Record<string, unknown>>, v
 }
 
 /** Keys whose value differs from the defaults, for the panel's "changed" note. */
-export function changedKeys(values: Readonly<Record<string, number>>, defaults: Readonly<Record<string, number>>): string[] {
+export function changedKeys(
+  values: Readonly<Record<string, number>>,
+  defaults: Readonly<Record<string, number>>,
+): string[] {
   return NEAT_PARAMS.filter((p) => values[p.key] !== defaults[p.key]).map((p) => p.key);
 }

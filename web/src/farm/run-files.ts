@@ -46,9 +46,11 @@ export function peekRunFile(name: string, text: string): { task: string; seed: n
   } catch (err) {
     throw new Error(`${name} is not JSON: ${err instanceof Error ? err.message : String(err)}`);
   }
-  if (typeof v !== 'object' || v === null || Array.isArray(v)) throw new Error(`${name} is not a run file (not a JSON object)`);
+  if (typeof v !== 'object' || v === null || Array.isArray(v))
+    throw new Error(`${name} is not a run file (not a JSON object)`);
   const o = v as Record<string, unknown>;
-  if (o.format !== 'creature-farm/run') throw new Error(`${name} is not a run file: its "format" is not "creature-farm/run"`);
+  if (o.format !== 'creature-farm/run')
+    throw new Error(`${name} is not a run file: its "format" is not "creature-farm/run"`);
   if (typeof o.task !== 'string') throw new Error(`${name}: "task" must be the task's name`);
   const seed = typeof o.seed === 'number' && Number.isInteger(o.seed) && o.seed >= 0 ? o.seed % 0x1_0000_0000 : 0;
   return { task: o.task, seed };
@@ -61,11 +63,17 @@ export function peekRunFile(name: string, text: string): { task: string; seed: n
  * defaults; null when the texts cannot be read that way (the panels then
  * keep what they had).
  */
-export function openedRunSettings(run: OpenedRun, file: string): { task: TaskOverrides; neat: Record<string, number> } | null {
+export function openedRunSettings(
+  run: OpenedRun,
+  file: string,
+): { task: TaskOverrides; neat: Record<string, number> } | null {
   try {
     const defaults = readTaskDefaults(run.taskJson, file);
     const parsed: unknown = run.neatOverrides ? JSON.parse(run.neatOverrides) : {};
-    const overrides = typeof parsed === 'object' && parsed !== null && !Array.isArray(parsed) ? (parsed as Record<string, unknown>) : {};
+    const overrides =
+      typeof parsed === 'object' && parsed !== null && !Array.isArray(parsed)
+        ? (parsed as Record<string, unknown>)
+        : {};
     return {
       task: clampTaskOverrides({ population: run.populationSize, episodeSeconds: defaults.episodeSeconds }),
       neat: taskNeatDefaults({ ...defaults.neat, ...overrides }),

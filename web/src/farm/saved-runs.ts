@@ -113,8 +113,10 @@ export function newRunId(): string {
 export function describeStorageError(err: unknown): string {
   const name = err instanceof DOMException || err instanceof Error ? err.name : '';
   const message = err instanceof Error || err instanceof DOMException ? err.message : String(err);
-  if (name === 'QuotaExceededError') return 'the browser’s storage for this site is full (delete old saved runs, or free space in the browser’s settings)';
-  if (name === 'SecurityError' || name === 'InvalidStateError') return `the browser does not allow storage here (private mode or blocked site data): ${message}`;
+  if (name === 'QuotaExceededError')
+    return 'the browser’s storage for this site is full (delete old saved runs, or free space in the browser’s settings)';
+  if (name === 'SecurityError' || name === 'InvalidStateError')
+    return `the browser does not allow storage here (private mode or blocked site data): ${message}`;
   return message || name || 'unknown storage error';
 }
 

@@ -25,12 +25,14 @@ type Json = Record<string, unknown>;
 const isObject = (v: unknown): v is Json => typeof v === 'object' && v !== null && !Array.isArray(v);
 
 function numbers(v: unknown, n: number, what: string): number[] {
-  if (!Array.isArray(v) || v.length !== n || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) throw new Error(`${what}: expected ${n} numbers`);
+  if (!Array.isArray(v) || v.length !== n || !v.every((x) => typeof x === 'number' && Number.isFinite(x)))
+    throw new Error(`${what}: expected ${n} numbers`);
   return v as number[];
 }
 
 function node(v: unknown, what: string): number {
-  if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > MAX_BONE_NODE) throw new Error(`${what}: expected a node index from 0 to ${MAX_BONE_NODE}`);
+  if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > MAX_BONE_NODE)
+    throw new Error(`${what}: expected a node index from 0 to ${MAX_BONE_NODE}`);
   return v;
 }
 
@@ -39,7 +41,8 @@ function bone(v: unknown, at: string): SkinBone {
   const offset = v.offset;
   if (!isObject(offset)) throw new Error(`${at}.offset: expected an object`);
   const merged = v.merged ?? [];
-  if (!Array.isArray(merged) || merged.length > MAX_MERGED_BONES) throw new Error(`${at}.merged: expected at most ${MAX_MERGED_BONES} bones`);
+  if (!Array.isArray(merged) || merged.length > MAX_MERGED_BONES)
+    throw new Error(`${at}.merged: expected at most ${MAX_MERGED_BONES} bones`);
   const [tx, ty, tz] = numbers(offset.translation, 3, `${at}.offset.translation`) as [number, number, number];
   const [qx, qy, qz, qw] = numbers(offset.rotation, 4, `${at}.offset.rotation`) as [number, number, number, number];
   const len = Math.hypot(qx, qy, qz, qw);
@@ -64,13 +67,20 @@ export function readSkinSource(creatureJson: string): SkinSource | null {
   const c: unknown = JSON.parse(creatureJson);
   if (!isObject(c) || !isObject(c.source)) return null;
   const src = c.source;
-  if (typeof src.file !== 'string' || src.file.length === 0) throw new Error('source.file: expected the model’s file name');
-  if (typeof src.hash !== 'string' || !/^[0-9a-f]{16}$/.test(src.hash)) throw new Error('source.hash: expected 16 hex digits');
-  if (typeof src.bytes !== 'number' || !Number.isInteger(src.bytes) || src.bytes < 1) throw new Error('source.bytes: expected the model’s size');
+  if (typeof src.file !== 'string' || src.file.length === 0)
+    throw new Error('source.file: expected the model’s file name');
+  if (typeof src.hash !== 'string' || !/^[0-9a-f]{16}$/.test(src.hash))
+    throw new Error('source.hash: expected 16 hex digits');
+  if (typeof src.bytes !== 'number' || !Number.isInteger(src.bytes) || src.bytes < 1)
+    throw new Error('source.bytes: expected the model’s size');
   const unitScale = src.unit_scale ?? 1;
-  if (typeof unitScale !== 'number' || !(unitScale > 0) || !Number.isFinite(unitScale)) throw new Error('source.unit_scale: expected a positive number');
-  if (!Array.isArray(c.parts) || c.parts.length === 0 || c.parts.length > MAX_PARTS) throw new Error(`parts: expected 1 to ${MAX_PARTS} parts`);
-  const parts = c.parts.map((p: unknown, i) => (isObject(p) && p.bone !== undefined ? bone(p.bone, `parts[${i}].bone`) : null));
+  if (typeof unitScale !== 'number' || !(unitScale > 0) || !Number.isFinite(unitScale))
+    throw new Error('source.unit_scale: expected a positive number');
+  if (!Array.isArray(c.parts) || c.parts.length === 0 || c.parts.length > MAX_PARTS)
+    throw new Error(`parts: expected 1 to ${MAX_PARTS} parts`);
+  const parts = c.parts.map((p: unknown, i) =>
+    isObject(p) && p.bone !== undefined ? bone(p.bone, `parts[${i}].bone`) : null,
+  );
   if (parts.every((p) => p === null)) throw new Error('no part names a bone of the model');
   const binding: SkinBinding = { unitScale, parts };
   if (!isSkinBinding(binding)) throw new Error('the bone binding is out of range');

@@ -22,7 +22,8 @@ export class SpeciesHistory {
   private entries: Entry[] = [];
 
   constructor(readonly capacity = 2_000) {
-    if (!Number.isInteger(capacity) || capacity < 2) throw new Error(`SpeciesHistory: capacity must be an integer ≥ 2, got ${capacity}`);
+    if (!Number.isInteger(capacity) || capacity < 2)
+      throw new Error(`SpeciesHistory: capacity must be an integer ≥ 2, got ${capacity}`);
   }
 
   /** Adds one generation's species. */

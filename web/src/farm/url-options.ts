@@ -118,7 +118,9 @@ export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems:
         else bad(key, value, 'a share link’s payload (base64url)');
         break;
       default:
-        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, skin, from)`);
+        problems.push(
+          `URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, skin, from)`,
+        );
     }
   }
   return { options, problems };

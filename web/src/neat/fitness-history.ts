@@ -13,7 +13,8 @@ export class FitnessHistoryRecorder {
 
   /** `capacity` ≥ 2: entries kept before thinning. */
   constructor(readonly capacity = 2_000) {
-    if (!Number.isInteger(capacity) || capacity < 2) throw new Error(`FitnessHistoryRecorder: capacity must be an integer ≥ 2, got ${capacity}`);
+    if (!Number.isInteger(capacity) || capacity < 2)
+      throw new Error(`FitnessHistoryRecorder: capacity must be an integer ≥ 2, got ${capacity}`);
   }
 
   /** Adds one generation's numbers. */

@@ -51,7 +51,10 @@ export function networkViewFromValue(value: unknown): NetworkView {
   if (!Array.isArray(g.nodes)) throw new GenomeViewError(`${base}nodes`, 'expected an array');
   if (!Array.isArray(g.connections)) throw new GenomeViewError(`${base}connections`, 'expected an array');
   if (g.nodes.length > MAX_VIEW_NODES) {
-    throw new GenomeViewError(`${base}nodes`, `${g.nodes.length} nodes is more than the ${MAX_VIEW_NODES} a diagram shows`);
+    throw new GenomeViewError(
+      `${base}nodes`,
+      `${g.nodes.length} nodes is more than the ${MAX_VIEW_NODES} a diagram shows`,
+    );
   }
   if (g.connections.length > MAX_VIEW_LINKS) {
     throw new GenomeViewError(

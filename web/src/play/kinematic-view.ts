@@ -21,7 +21,9 @@ const FOV_DEG = 40;
 
 function parse(bytes: Uint8Array): Promise<GLTF> {
   const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
-  return new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, (err) => reject(err instanceof Error ? err : new Error(String(err)))));
+  return new Promise((resolve, reject) =>
+    new GLTFLoader().parse(buffer, '', resolve, (err) => reject(err instanceof Error ? err : new Error(String(err)))),
+  );
 }
 
 export class KinematicView {
@@ -74,7 +76,9 @@ export class KinematicView {
   /** Loads `glb` (parts are its first `partCount` nodes, as the exporter writes them) and starts playing it in a loop. */
   static async create(host: HTMLElement, glb: Uint8Array, partCount: number): Promise<KinematicView> {
     const gltf = await parse(glb);
-    const nodes = await Promise.all(Array.from({ length: partCount }, (_, i) => gltf.parser.getDependency('node', i) as Promise<THREE.Object3D>));
+    const nodes = await Promise.all(
+      Array.from({ length: partCount }, (_, i) => gltf.parser.getDependency('node', i) as Promise<THREE.Object3D>),
+    );
     return new KinematicView(host, gltf, nodes);
   }
 

@@ -54,7 +54,10 @@ declare global {
 }
 
 /** What the page records as it goes, and the hooks report. */
-export type PlayProgress = Pick<PlayHooks, 'state' | 'physicsFrames' | 'shownFrame' | 'heldFrame' | 'dtSeconds' | 'kinematicState'>;
+export type PlayProgress = Pick<
+  PlayHooks,
+  'state' | 'physicsFrames' | 'shownFrame' | 'heldFrame' | 'dtSeconds' | 'kinematicState'
+>;
 
 /** Installs `window.__play` over the page's `progress`; the returned function takes it down with the page. */
 export function playHooks(progress: PlayProgress, src: PlaySources): () => void {

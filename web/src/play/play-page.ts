@@ -37,18 +37,28 @@ import { compiledModule } from '../workers/wasm-module';
 import { parsePartShapes } from '../creature/part-shapes';
 import { parseWorldShapes } from '../creature/world-shapes';
 import { frameAtSeconds } from '../creature/replay';
-import { CREATURE_TASK_IDS, isCreatureTaskId, loadBuiltinFile, loadTaskFiles, TASKS, tasksOfCreature } from '../creature/tasks';
+import {
+  CREATURE_TASK_IDS,
+  isCreatureTaskId,
+  loadBuiltinFile,
+  loadTaskFiles,
+  TASKS,
+  tasksOfCreature,
+} from '../creature/tasks';
 import type { KinematicView } from './kinematic-view';
 import { playHooks, type PlayProgress, type PlayState } from './play-hooks';
 
 /** One fact of the card: its name, and its value (`valueClass` play-text: words that may wrap; else kept on one line). */
-const fact = (name: string, value: HTMLElement, valueClass = ''): HTMLElement => h('div', { class: 'play-fact' }, h('dt', {}, name), h('dd', valueClass ? { class: valueClass } : {}, value));
+const fact = (name: string, value: HTMLElement, valueClass = ''): HTMLElement =>
+  h('div', { class: 'play-fact' }, h('dt', {}, name), h('dd', valueClass ? { class: valueClass } : {}, value));
 const message = (err: unknown): string => (err instanceof Error ? err.message : String(err));
 /** Seconds as captions show them (ms precision, no trailing zeros). */
 const seconds = (s: number): string => String(Number(s.toFixed(3)));
 /** The caption's note on a held replay ('' while it plays). */
 const heldText = (v: SharedView, held: number | null): string =>
-  held === null ? '' : ` · held at ${seconds(held * v.dtSeconds)} s (frame ${held}, of ${v.replay.frameCount} recorded)`;
+  held === null
+    ? ''
+    : ` · held at ${seconds(held * v.dtSeconds)} s (frame ${held}, of ${v.replay.frameCount} recorded)`;
 
 function mount(container: HTMLElement): () => void {
   let disposed = false;
@@ -66,25 +76,88 @@ function mount(container: HTMLElement): () => void {
   const recomputed = h('span', { testid: 'play-recomputed' }, '–');
   const verdict = h('p', { class: 'play-verdict', testid: 'play-verdict' });
   const notes = h('div', { class: 'play-warning', testid: 'play-notes' });
-  const downloadBtn = h('button', { class: 'btn', testid: 'play-download', attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' } }, 'Download');
-  const exportBtn = h('button', { class: 'btn', testid: 'play-export', attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' } }, 'Export animation');
-  const rigInput = h('input', { testid: 'play-export-rig-input', hidden: true, attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json' } });
-  const rigBtn = h('button', { class: 'btn', testid: 'play-export-rig', attrs: { type: 'button', title: 'An imported creature: pick the model it was imported from (or a file exported on it, to add this clip to its clips) to get the clip on that model’s own rig' } }, 'Export on its model…');
+  const downloadBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'play-download',
+      attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' },
+    },
+    'Download',
+  );
+  const exportBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'play-export',
+      attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' },
+    },
+    'Export animation',
+  );
+  const rigInput = h('input', {
+    testid: 'play-export-rig-input',
+    hidden: true,
+    attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json' },
+  });
+  const rigBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'play-export-rig',
+      attrs: {
+        type: 'button',
+        title:
+          'An imported creature: pick the model it was imported from (or a file exported on it, to add this clip to its clips) to get the clip on that model’s own rig',
+      },
+    },
+    'Export on its model…',
+  );
   const clip = clipOptions('play-export');
-  const fpsSelect = h('select', { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } }, h('option', { attrs: { value: '0' } }, 'physics rate'), h('option', { attrs: { value: '30' } }, '30 fps'));
-  const evolveLink = h('a', { class: 'btn btn-primary', testid: 'play-evolve', hidden: true, attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' } }, 'Evolve from this');
+  const fpsSelect = h(
+    'select',
+    { testid: 'play-export-fps', attrs: { 'aria-label': 'Animation frame rate' } },
+    h('option', { attrs: { value: '0' } }, 'physics rate'),
+    h('option', { attrs: { value: '30' } }, '30 fps'),
+  );
+  const evolveLink = h(
+    'a',
+    {
+      class: 'btn btn-primary',
+      testid: 'play-evolve',
+      hidden: true,
+      attrs: { title: 'A new run on the farm whose first population is this champion and mutated copies of it' },
+    },
+    'Evolve from this',
+  );
   // On the link's task or another task of the same creature (e.g. a stand champion goes on to quadbot-wave).
   const evolveTask = h('select', { testid: 'play-evolve-task', attrs: { 'aria-label': 'Task to evolve on' } });
-  const evolveTaskField = h('label', { class: 'field', hidden: true }, h('span', { class: 'field-label' }, 'Evolve on task'), evolveTask);
+  const evolveTaskField = h(
+    'label',
+    { class: 'field', hidden: true },
+    h('span', { class: 'field-label' }, 'Evolve on task'),
+    evolveTask,
+  );
   const actionNote = h('p', { class: 'take-home-note', testid: 'play-action-note', attrs: { 'aria-live': 'polite' } });
   const details = h(
     'div',
     { class: 'play-details', hidden: true },
-    h('dl', { class: 'play-facts' }, fact('Task', task, 'play-text'), fact('Generation', generation), fact('Stored fitness', stored), fact('Recomputed here', recomputed)),
+    h(
+      'dl',
+      { class: 'play-facts' },
+      fact('Task', task, 'play-text'),
+      fact('Generation', generation),
+      fact('Stored fitness', stored),
+      fact('Recomputed here', recomputed),
+    ),
     verdict,
     notes,
     h('div', { class: 'button-row' }, downloadBtn, exportBtn, rigBtn, rigInput),
-    h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
+    h(
+      'label',
+      { class: 'field take-home-fps' },
+      h('span', { class: 'field-label' }, 'Animation frame rate'),
+      fpsSelect,
+    ),
     clip.element,
     evolveTaskField,
     h('div', { class: 'button-row' }, evolveLink),
@@ -92,23 +165,56 @@ function mount(container: HTMLElement): () => void {
   );
   const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
-  const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true, attrs: { 'data-state': 'fallback' } });
-  const view = h('div', { class: 'card play-view scene-wrap', hidden: true }, sceneHost, h('div', { class: 'scene-notes' }, caption, skinNote));
+  const skinNote = h('div', {
+    class: 'scene-skin-note',
+    testid: 'scene-skin-note',
+    hidden: true,
+    attrs: { 'data-state': 'fallback' },
+  });
+  const view = h(
+    'div',
+    { class: 'card play-view scene-wrap', hidden: true },
+    sceneHost,
+    h('div', { class: 'scene-notes' }, caption, skinNote),
+  );
   const kinematicHost = h('div', { class: 'scene-host', testid: 'kinematic' });
-  const kinematicCaption = h('div', { class: 'scene-caption', testid: 'kinematic-caption' }, 'Kinematic replay: loading the exported clip…');
-  const kinematicCard = h('div', { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true }, kinematicHost, h('div', { class: 'scene-notes' }, kinematicCaption));
+  const kinematicCaption = h(
+    'div',
+    { class: 'scene-caption', testid: 'kinematic-caption' },
+    'Kinematic replay: loading the exported clip…',
+  );
+  const kinematicCard = h(
+    'div',
+    { class: 'card play-view scene-wrap', testid: 'kinematic-card', hidden: true },
+    kinematicHost,
+    h('div', { class: 'scene-notes' }, kinematicCaption),
+  );
   setChildren(
     container,
     h(
       'section',
       { class: 'page page-play', testid: 'play-page' },
-      h('div', { class: 'play-grid' }, h('aside', { class: 'card' }, h('h2', {}, 'Shared creature'), status, problem, details), h('div', { class: 'play-pair' }, view, kinematicCard)),
+      h(
+        'div',
+        { class: 'play-grid' },
+        h('aside', { class: 'card' }, h('h2', {}, 'Shared creature'), status, problem, details),
+        h('div', { class: 'play-pair' }, view, kinematicCard),
+      ),
     ),
   );
 
-  const progress: PlayProgress = { state: 'loading', physicsFrames: 0, shownFrame: -1, heldFrame: null, dtSeconds: 0, kinematicState: 'loading' };
+  const progress: PlayProgress = {
+    state: 'loading',
+    physicsFrames: 0,
+    shownFrame: -1,
+    heldFrame: null,
+    dtSeconds: 0,
+    kinematicState: 'loading',
+  };
   // `window.__play`, in the test build only (production drops the call and the module).
-  const removeHooks = __TEST_BUILD__ ? playHooks(progress, { scene: () => scene, kinematic: () => kinematic, replay: () => replay }) : null;
+  const removeHooks = __TEST_BUILD__
+    ? playHooks(progress, { scene: () => scene, kinematic: () => kinematic, replay: () => replay })
+    : null;
   const setState = (s: PlayState): void => {
     progress.state = s;
     container.dataset.playState = s;
@@ -129,7 +235,12 @@ function mount(container: HTMLElement): () => void {
    * imported creature), whose model it does not carry; `held`: the frame
    * both replays are held at (null: they play).
    */
-  async function show(v: SharedView, payload: string | null, embeddedCreature: boolean, held: number | null): Promise<void> {
+  async function show(
+    v: SharedView,
+    payload: string | null,
+    embeddedCreature: boolean,
+    held: number | null,
+  ): Promise<void> {
     task.textContent = v.taskName;
     generation.textContent = String(v.generation);
     stored.textContent = String(v.storedFitness);
@@ -149,7 +260,10 @@ function mount(container: HTMLElement): () => void {
       evolveTaskField.hidden = false;
       evolveLink.hidden = false;
     }
-    status.textContent = payload === null && !v.hasStoredFitness ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.` : `The ${championOfGeneration(v.generation)}, run seed ${v.runSeed}.`;
+    status.textContent =
+      payload === null && !v.hasStoredFitness
+        ? `Genome file on ${v.taskName}, episode seed ${v.runSeed}.`
+        : `The ${championOfGeneration(v.generation)}, run seed ${v.runSeed}.`;
     details.hidden = false;
     view.hidden = false;
     const shapes = parsePartShapes(v.partShapesJson);
@@ -173,12 +287,20 @@ function mount(container: HTMLElement): () => void {
       progress.shownFrame = frame;
     };
     const hold = held === null ? {} : { holdFrame: held };
-    s.playReplay({ poses: v.replay.poses, frameCount: v.replay.frameCount, partCount: v.replay.partCount, dtSeconds: v.dtSeconds, species: 0, ...hold });
+    s.playReplay({
+      poses: v.replay.poses,
+      frameCount: v.replay.frameCount,
+      partCount: v.replay.partCount,
+      dtSeconds: v.dtSeconds,
+      species: 0,
+      ...hold,
+    });
     caption.textContent = `${v.taskName} · ${championOfGeneration(v.generation)} · physics replay (Rapier, recomputed here)${heldText(v, held)}`;
     if (embeddedCreature) {
       // The farm draws an imported creature as its mesh only with the model the user imported there.
       skinNote.hidden = false;
-      skinNote.textContent = 'Drawn as bodies: this link carries the creature file but not the model it was imported from, so the original mesh cannot be shown here.';
+      skinNote.textContent =
+        'Drawn as bodies: this link carries the creature file but not the model it was imported from, so the original mesh cannot be shown here.';
     }
     setState('shown');
     void showKinematic(v, held);
@@ -248,7 +370,10 @@ function mount(container: HTMLElement): () => void {
       kinematic = k;
       if (held !== null) k.hold(held * v.dtSeconds);
       const drawn = k.drawing ? '' : ' (not drawn: this browser gives no WebGL here)';
-      say(`${v.taskName} · kinematic replay: the exported .glb clip (${bytes.length} bytes), keyframes only, no physics${heldText(v, held)}${drawn}`, 'shown');
+      say(
+        `${v.taskName} · kinematic replay: the exported .glb clip (${bytes.length} bytes), keyframes only, no physics${heldText(v, held)}${drawn}`,
+        'shown',
+      );
     } catch (err) {
       say(`The kinematic replay could not be shown: ${message(err)}`, message(err));
     }
@@ -278,7 +403,13 @@ function mount(container: HTMLElement): () => void {
     } catch (err) {
       return fail(`This link cannot be opened: ${message(err)}`);
     }
-    if (!disposed) await showOrFail(opened, payload, description.creatureBuiltin === null, request.kind === 'link' ? request.at : null);
+    if (!disposed)
+      await showOrFail(
+        opened,
+        payload,
+        description.creatureBuiltin === null,
+        request.kind === 'link' ? request.at : null,
+      );
   }
 
   /** `#/play?src=`: a run file opens its champion; a genome file needs `task=` (and takes `seed=`). */
@@ -302,8 +433,12 @@ function mount(container: HTMLElement): () => void {
         return fail(`This run file cannot be opened: ${message(err)}`);
       }
     } else {
-      if (!task) return fail(`${src} is a genome file, which does not say its task: add &task=<name> to the link (${CREATURE_TASK_IDS.join(', ')}).`);
-      if (!isCreatureTaskId(task)) return fail(`task=${task} is not a built-in task: use one of ${CREATURE_TASK_IDS.join(', ')}.`);
+      if (!task)
+        return fail(
+          `${src} is a genome file, which does not say its task: add &task=<name> to the link (${CREATURE_TASK_IDS.join(', ')}).`,
+        );
+      if (!isCreatureTaskId(task))
+        return fail(`task=${task} is not a built-in task: use one of ${CREATURE_TASK_IDS.join(', ')}.`);
       status.textContent = `Replaying the genome file on ${task}…`;
       try {
         const files = await loadTaskFiles(task);
@@ -316,13 +451,20 @@ function mount(container: HTMLElement): () => void {
   }
 
   /** `at`: the `t=` to hold at (null: play); past the episode's end it is a problem. */
-  async function showOrFail(opened: SharedView, payload: string | null, embeddedCreature: boolean, at: number | null): Promise<void> {
+  async function showOrFail(
+    opened: SharedView,
+    payload: string | null,
+    embeddedCreature: boolean,
+    at: number | null,
+  ): Promise<void> {
     let held: number | null = null;
     if (at !== null) {
       held = frameAtSeconds(at, opened.replay.frameCount, opened.dtSeconds);
       if (held === null) {
         const last = Math.max(0, opened.replay.frameCount - 1);
-        return fail(`t=${at} is past the end of this episode: its last frame is at ${seconds(last * opened.dtSeconds)} s (frame ${last}; ${opened.dtSeconds.toPrecision(4)} s a frame).`);
+        return fail(
+          `t=${at} is past the end of this episode: its last frame is at ${seconds(last * opened.dtSeconds)} s (frame ${last}; ${opened.dtSeconds.toPrecision(4)} s a frame).`,
+        );
       }
     }
     try {

@@ -15,7 +15,8 @@ export const isInt = (v: unknown, min: number, max: number): v is number =>
 /** Ids, counts, generations and frame numbers: whole numbers JS holds exactly. */
 export const isCount = (v: unknown): v is number => isInt(v, 0, Number.MAX_SAFE_INTEGER);
 export const isText = (v: unknown, maxChars: number): v is string => typeof v === 'string' && v.length <= maxChars;
-export const isModule = (v: unknown): v is WebAssembly.Module => typeof WebAssembly !== 'undefined' && v instanceof WebAssembly.Module;
+export const isModule = (v: unknown): v is WebAssembly.Module =>
+  typeof WebAssembly !== 'undefined' && v instanceof WebAssembly.Module;
 /** The `during`/`message`/`fatal` triple every `*error` message carries. */
 export const isFailure = (v: Record<string, unknown>): boolean =>
   typeof v.during === 'string' && typeof v.message === 'string' && typeof v.fatal === 'boolean';

@@ -32,7 +32,17 @@
  * (a Rust panic): the worker stops and must be replaced; nothing else is affected.
  */
 import { MAX_MODEL_BYTES } from './import';
-import { isCount, isFailure, isFiniteNumber, isInt, isModule, isNumber, isNumberArray, isObject, isText } from './checks';
+import {
+  isCount,
+  isFailure,
+  isFiniteNumber,
+  isInt,
+  isModule,
+  isNumber,
+  isNumberArray,
+  isObject,
+  isText,
+} from './checks';
 import {
   isDiagnostics,
   isNetworkView,
@@ -129,7 +139,9 @@ export function exportNoteOf(reportJson: string): string {
 }
 
 export function isClipChoice(v: unknown): v is ClipChoice {
-  return isObject(v) && typeof v.loop === 'boolean' && typeof v.inPlace === 'boolean' && isText(v.name, MAX_CLIP_NAME_CHARS);
+  return (
+    isObject(v) && typeof v.loop === 'boolean' && typeof v.inPlace === 'boolean' && isText(v.name, MAX_CLIP_NAME_CHARS)
+  );
 }
 
 /** Main thread → environment worker. */
@@ -226,7 +238,13 @@ export type EnvToMain =
    * diagram (null if unreadable); `gait` the generation champion's gait, for
    * the gait table (null if it could not be measured).
    */
-  | { type: 'env/generation'; envId: number; report: GenerationReport; network: NetworkView | null; gait: ChampionGait | null }
+  | {
+      type: 'env/generation';
+      envId: number;
+      report: GenerationReport;
+      network: NetworkView | null;
+      gait: ChampionGait | null;
+    }
   | {
       type: 'env/watch-begin';
       envId: number;
@@ -240,17 +258,38 @@ export type EnvToMain =
    * (so a fresh or reset environment shows its farm before Start): every
    * creature's start pose (frame 0 of its episode) and its species.
    */
-  | { type: 'env/initial'; envId: number; generation: number; creatures: number; species: Uint32Array; poses: Float32Array }
+  | {
+      type: 'env/initial';
+      envId: number;
+      generation: number;
+      creatures: number;
+      species: Uint32Array;
+      poses: Float32Array;
+    }
   | { type: 'env/replay'; envId: number; replay: ChampionReplay }
   /** The check of `source` (an `env/evaluator`'s): valid when `diagnostics` is empty, then in force from `fromGeneration`. */
-  | { type: 'env/evaluator-result'; envId: number; source: string; diagnostics: EvaluatorDiagnostic[]; fromGeneration: number }
+  | {
+      type: 'env/evaluator-result';
+      envId: number;
+      source: string;
+      diagnostics: EvaluatorDiagnostic[];
+      fromGeneration: number;
+    }
   /** `error`: '' when the NEAT values were accepted (they apply from `fromGeneration`), else the engine's message. */
   | { type: 'env/neat-result'; envId: number; error: string; fromGeneration: number }
   | { type: 'env/error'; envId: number; during: string; message: string; fatal: boolean }
   /** Answer to `env/share`: `payload` ('' on failure, then `error` says why). */
   | { type: 'env/share-result'; envId: number; requestId: number; payload: string; generation: number; error: string }
   /** Answer to `env/export`: the `.glb` bytes (empty on failure, then `error` says why) and what the clip holds. */
-  | { type: 'env/export-result'; envId: number; requestId: number; bytes: Uint8Array; generation: number; note: string; error: string }
+  | {
+      type: 'env/export-result';
+      envId: number;
+      requestId: number;
+      bytes: Uint8Array;
+      generation: number;
+      note: string;
+      error: string;
+    }
   /**
    * After every finished generation (right after its `env/generation`): the
    * whole run as `checkpoint()` bytes, awaiting `generation`, for the page
@@ -273,12 +312,23 @@ export interface OpenedRun {
   /** The generation it continues from. */
   generation: number;
   /** Best and mean fitness and species sizes of every generation the file holds. */
-  history: { generations: number[]; best: number[]; mean: number[]; species: Array<{ generation: number; sizes: Array<[number, number]> }>; solvedAt: number | null };
+  history: {
+    generations: number[];
+    best: number[];
+    mean: number[];
+    species: Array<{ generation: number; sizes: Array<[number, number]> }>;
+    solvedAt: number | null;
+  };
 }
 
 /** Checks one generation's species sizes ([id, size] pairs), as the charts' history keeps them. */
 export function isSpeciesSizes(e: unknown): e is { generation: number; sizes: Array<[number, number]> } {
-  return isObject(e) && isCount(e.generation) && Array.isArray(e.sizes) && e.sizes.every((p: unknown) => Array.isArray(p) && p.length === 2 && isCount(p[0]) && isCount(p[1]));
+  return (
+    isObject(e) &&
+    isCount(e.generation) &&
+    Array.isArray(e.sizes) &&
+    e.sizes.every((p: unknown) => Array.isArray(p) && p.length === 2 && isCount(p[0]) && isCount(p[1]))
+  );
 }
 
 function isOpenedRun(v: unknown): v is OpenedRun {
@@ -323,10 +373,7 @@ export interface ChampionReplay {
 /** Checks the files of a task (sizes only; the Rust side checks their content). */
 export function isTaskFiles(v: unknown): v is TaskFiles {
   return (
-    isObject(v) &&
-    isText(v.name, 200) &&
-    isText(v.taskJson, MAX_FILE_CHARS) &&
-    isText(v.creatureJson, MAX_FILE_CHARS)
+    isObject(v) && isText(v.name, 200) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS)
   );
 }
 
@@ -372,7 +419,12 @@ export function isMainToEnv(v: unknown): v is MainToEnv {
     case 'env/share':
       return isCount(v.requestId) && isText(v.taskBuiltin, 40) && isText(v.creatureBuiltin, 40);
     case 'env/export':
-      return isCount(v.requestId) && (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) && (v.clip === undefined || isClipChoice(v.clip));
+      return (
+        isCount(v.requestId) &&
+        (v.fps === 0 || v.fps === 30) &&
+        (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) &&
+        (v.clip === undefined || isClipChoice(v.clip))
+      );
     case 'env/run-file':
       return isCount(v.requestId);
     default:
@@ -415,20 +467,18 @@ export function isGenerationReport(v: unknown): v is GenerationReport {
 
 /** Checks a replay: array sizes agree with the counts. */
 export function isChampionReplay(v: unknown): v is ChampionReplay {
-  if (
-    !(
-      isObject(v) &&
-      isCount(v.generation) &&
-      isCount(v.species) &&
-      isCount(v.frameCount) &&
-      isCount(v.partCount) &&
-      v.poses instanceof Float32Array &&
-      v.activations instanceof Float32Array &&
-      Array.isArray(v.activationNodes) &&
-      v.activationNodes.every(isCount) &&
-      (v.network === null || isNetworkView(v.network))
-    )
-  ) {
+  if (!(
+    isObject(v) &&
+    isCount(v.generation) &&
+    isCount(v.species) &&
+    isCount(v.frameCount) &&
+    isCount(v.partCount) &&
+    v.poses instanceof Float32Array &&
+    v.activations instanceof Float32Array &&
+    Array.isArray(v.activationNodes) &&
+    v.activationNodes.every(isCount) &&
+    (v.network === null || isNetworkView(v.network))
+  )) {
     return false;
   }
   const frames = v.frameCount as number;
@@ -446,7 +496,12 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
     case 'env/ready':
       return isEnvInfo(v.info);
     case 'env/state':
-      return typeof v.running === 'boolean' && isSpeedMode(v.mode) && isCount(v.generation) && typeof v.finishing === 'boolean';
+      return (
+        typeof v.running === 'boolean' &&
+        isSpeedMode(v.mode) &&
+        isCount(v.generation) &&
+        typeof v.finishing === 'boolean'
+      );
     case 'env/progress':
       return (
         (v.phase === 'evaluate' || v.phase === 'watch') &&
@@ -455,13 +510,13 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
         (v.done as number) <= (v.total as number)
       );
     case 'env/generation':
-      return isGenerationReport(v.report) && (v.network === null || isNetworkView(v.network)) && (v.gait === null || isChampionGait(v.gait));
-    case 'env/watch-begin':
       return (
-        isCount(v.creatures) &&
-        v.species instanceof Uint32Array &&
-        v.species.length === v.creatures
+        isGenerationReport(v.report) &&
+        (v.network === null || isNetworkView(v.network)) &&
+        (v.gait === null || isChampionGait(v.gait))
       );
+    case 'env/watch-begin':
+      return isCount(v.creatures) && v.species instanceof Uint32Array && v.species.length === v.creatures;
     case 'env/poses':
       return v.poses instanceof Float32Array && v.poses.length % 7 === 0;
     case 'env/initial':
@@ -483,13 +538,34 @@ export function isEnvToMain(v: unknown): v is EnvToMain {
     case 'env/error':
       return isFailure(v);
     case 'env/share-result':
-      return isCount(v.requestId) && isText(v.payload, MAX_LINK_CHARS) && isCount(v.generation) && typeof v.error === 'string';
+      return (
+        isCount(v.requestId) &&
+        isText(v.payload, MAX_LINK_CHARS) &&
+        isCount(v.generation) &&
+        typeof v.error === 'string'
+      );
     case 'env/export-result':
-      return isCount(v.requestId) && v.bytes instanceof Uint8Array && isCount(v.generation) && isText(v.note, 2000) && typeof v.error === 'string';
+      return (
+        isCount(v.requestId) &&
+        v.bytes instanceof Uint8Array &&
+        isCount(v.generation) &&
+        isText(v.note, 2000) &&
+        typeof v.error === 'string'
+      );
     case 'env/checkpoint':
-      return isCount(v.generation) && v.bytes instanceof Uint8Array && v.bytes.length <= MAX_CHECKPOINT_BYTES && typeof v.error === 'string';
+      return (
+        isCount(v.generation) &&
+        v.bytes instanceof Uint8Array &&
+        v.bytes.length <= MAX_CHECKPOINT_BYTES &&
+        typeof v.error === 'string'
+      );
     case 'env/run-file-result':
-      return isCount(v.requestId) && isText(v.text, MAX_RUN_FILE_CHARS) && isCount(v.generation) && typeof v.error === 'string';
+      return (
+        isCount(v.requestId) &&
+        isText(v.text, MAX_RUN_FILE_CHARS) &&
+        isCount(v.generation) &&
+        typeof v.error === 'string'
+      );
     case 'env/run-opened':
       return isOpenedRun(v.run);
     default:

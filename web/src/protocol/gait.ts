@@ -43,17 +43,27 @@ export interface ChampionGait {
   costOfTransport: number | null;
 }
 
-const GAIT_KEYS = ['feet', 'step_frequency_hz', 'duty_factor', 'distance_m', 'mean_speed_m_s', 'effort_j', 'cost_of_transport'] as const;
+const GAIT_KEYS = [
+  'feet',
+  'step_frequency_hz',
+  'duty_factor',
+  'distance_m',
+  'mean_speed_m_s',
+  'effort_j',
+  'cost_of_transport',
+] as const;
 const FOOT_KEYS = ['part', 'step_frequency_hz', 'duty_factor'] as const;
 
 function exactKeys(o: Record<string, unknown>, keys: readonly string[], path: string): void {
   for (const k of keys) if (!(k in o)) throw new Error(`champion gait: "${path}${k}" is missing`);
-  for (const k of Object.keys(o)) if (!keys.includes(k)) throw new Error(`champion gait: "${path}${k}" is not a field of the gait`);
+  for (const k of Object.keys(o))
+    if (!keys.includes(k)) throw new Error(`champion gait: "${path}${k}" is not a field of the gait`);
 }
 
 function finite(o: Record<string, unknown>, key: string, path: string): number {
   const v = o[key];
-  if (!isFiniteNumber(v)) throw new Error(`champion gait: "${path}${key}" must be a finite number, got ${JSON.stringify(v)}`);
+  if (!isFiniteNumber(v))
+    throw new Error(`champion gait: "${path}${key}" must be a finite number, got ${JSON.stringify(v)}`);
   return v;
 }
 
@@ -63,16 +73,22 @@ export function championGaitFromJson(text: string, generation: number): Champion
   if (!isObject(value)) throw new Error('champion gait: expected a JSON object');
   exactKeys(value, GAIT_KEYS, '');
   const rawFeet = value.feet;
-  if (!Array.isArray(rawFeet) || rawFeet.length > MAX_GAIT_FEET) throw new Error(`champion gait: "feet" must be a list of at most ${MAX_GAIT_FEET}`);
+  if (!Array.isArray(rawFeet) || rawFeet.length > MAX_GAIT_FEET)
+    throw new Error(`champion gait: "feet" must be a list of at most ${MAX_GAIT_FEET}`);
   const feet = rawFeet.map((f: unknown, i: number): FootGait => {
     const path = `feet[${i}].`;
     if (!isObject(f)) throw new Error(`champion gait: "feet[${i}]" must be an object`);
     exactKeys(f, FOOT_KEYS, path);
     if (!isText(f.part, 200)) throw new Error(`champion gait: "${path}part" must be a name`);
-    return { part: f.part, stepFrequencyHz: finite(f, 'step_frequency_hz', path), dutyFactor: finite(f, 'duty_factor', path) };
+    return {
+      part: f.part,
+      stepFrequencyHz: finite(f, 'step_frequency_hz', path),
+      dutyFactor: finite(f, 'duty_factor', path),
+    };
   });
   const cot = value.cost_of_transport;
-  if (cot !== null && !isFiniteNumber(cot)) throw new Error(`champion gait: "cost_of_transport" must be a finite number or null, got ${JSON.stringify(cot)}`);
+  if (cot !== null && !isFiniteNumber(cot))
+    throw new Error(`champion gait: "cost_of_transport" must be a finite number or null, got ${JSON.stringify(cot)}`);
   return {
     generation,
     feet,

@@ -11,7 +11,14 @@ import { MAX_EVALUATOR_CHARS, MAX_FILE_CHARS, MAX_HELPERS } from './views';
 
 /** Environment worker → helper worker. */
 export type EnvToHelper =
-  | { type: 'helper/init'; module: WebAssembly.Module; taskJson: string; creatureJson: string; evaluator: string; index: number }
+  | {
+      type: 'helper/init';
+      module: WebAssembly.Module;
+      taskJson: string;
+      creatureJson: string;
+      evaluator: string;
+      index: number;
+    }
   | { type: 'helper/evaluate'; job: number; start: number; count: number; genomes: Uint8Array; seed: number }
   | { type: 'helper/evaluator'; source: string };
 
@@ -34,7 +41,13 @@ export function isEnvToHelper(v: unknown): v is EnvToHelper {
         isInt(v.index, 0, MAX_HELPERS)
       );
     case 'helper/evaluate':
-      return isCount(v.job) && isCount(v.start) && isCount(v.count) && v.genomes instanceof Uint8Array && isInt(v.seed, 0, Number.MAX_SAFE_INTEGER);
+      return (
+        isCount(v.job) &&
+        isCount(v.start) &&
+        isCount(v.count) &&
+        v.genomes instanceof Uint8Array &&
+        isInt(v.seed, 0, Number.MAX_SAFE_INTEGER)
+      );
     case 'helper/evaluator':
       return isText(v.source, MAX_EVALUATOR_CHARS);
     default:

@@ -33,7 +33,12 @@ export function isMainToImport(v: unknown): v is MainToImport {
     case 'import/init':
       return isModule(v.module);
     case 'import/run':
-      return isCount(v.id) && v.bytes instanceof ArrayBuffer && v.bytes.byteLength <= MAX_MODEL_BYTES && isText(v.optionsJson, MAX_IMPORT_OPTIONS_CHARS);
+      return (
+        isCount(v.id) &&
+        v.bytes instanceof ArrayBuffer &&
+        v.bytes.byteLength <= MAX_MODEL_BYTES &&
+        isText(v.optionsJson, MAX_IMPORT_OPTIONS_CHARS)
+      );
     default:
       return false;
   }

@@ -28,7 +28,12 @@ export function isMainToLint(v: unknown): v is MainToLint {
     case 'lint/init':
       return isModule(v.module);
     case 'lint/check':
-      return isCount(v.id) && isText(v.source, MAX_EVALUATOR_CHARS) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS);
+      return (
+        isCount(v.id) &&
+        isText(v.source, MAX_EVALUATOR_CHARS) &&
+        isText(v.taskJson, MAX_FILE_CHARS) &&
+        isText(v.creatureJson, MAX_FILE_CHARS)
+      );
     case 'lint/names':
       return isCount(v.id) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS);
     default:
@@ -41,11 +46,19 @@ export function isLintToMain(v: unknown): v is LintToMain {
   if (!isObject(v)) return false;
   switch (v.type) {
     case 'lint/ready':
-      return Array.isArray(v.functions) && v.functions.every((f) => isObject(f) && typeof f.name === 'string' && typeof f.help === 'string');
+      return (
+        Array.isArray(v.functions) &&
+        v.functions.every((f) => isObject(f) && typeof f.name === 'string' && typeof f.help === 'string')
+      );
     case 'lint/result':
       return isCount(v.id) && isDiagnostics(v.diagnostics);
     case 'lint/names-result':
-      return isCount(v.id) && Array.isArray(v.names) && v.names.length <= 100_000 && v.names.every((n) => typeof n === 'string');
+      return (
+        isCount(v.id) &&
+        Array.isArray(v.names) &&
+        v.names.length <= 100_000 &&
+        v.names.every((n) => typeof n === 'string')
+      );
     case 'lint/error':
       return (v.id === null || isCount(v.id)) && isFailure(v);
     default:

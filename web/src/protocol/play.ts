@@ -19,7 +19,14 @@
  * message saying what is wrong.
  */
 import { isCount, isFiniteNumber, isInt, isModule, isNumber, isObject, isText } from './checks';
-import { isChampionReplay, isClipChoice, MAX_LINK_CHARS, type ChampionReplay, type ClipChoice, type ExportFps } from './env';
+import {
+  isChampionReplay,
+  isClipChoice,
+  MAX_LINK_CHARS,
+  type ChampionReplay,
+  type ClipChoice,
+  type ExportFps,
+} from './env';
 import { MAX_MODEL_BYTES } from './import';
 import { MAX_FILE_CHARS } from './views';
 
@@ -155,15 +162,28 @@ export function isMainToPlay(v: unknown): v is MainToPlay {
     case 'play/describe':
       return isText(v.payload, MAX_LINK_CHARS);
     case 'play/open':
-      return isText(v.payload, MAX_LINK_CHARS) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS);
+      return (
+        isText(v.payload, MAX_LINK_CHARS) &&
+        isText(v.taskJson, MAX_FILE_CHARS) &&
+        isText(v.creatureJson, MAX_FILE_CHARS)
+      );
     case 'play/genome':
       return true;
     case 'play/export':
-      return (v.fps === 0 || v.fps === 30) && (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) && (v.clip === undefined || isClipChoice(v.clip));
+      return (
+        (v.fps === 0 || v.fps === 30) &&
+        (v.model === undefined || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES)) &&
+        (v.clip === undefined || isClipChoice(v.clip))
+      );
     case 'play/open-run':
       return isText(v.text, MAX_SRC_CHARS);
     case 'play/open-genome':
-      return isText(v.genomeJson, MAX_SRC_CHARS) && isText(v.taskJson, MAX_FILE_CHARS) && isText(v.creatureJson, MAX_FILE_CHARS) && isInt(v.seed, 0, 0xffff_ffff);
+      return (
+        isText(v.genomeJson, MAX_SRC_CHARS) &&
+        isText(v.taskJson, MAX_FILE_CHARS) &&
+        isText(v.creatureJson, MAX_FILE_CHARS) &&
+        isInt(v.seed, 0, 0xffff_ffff)
+      );
     default:
       return false;
   }

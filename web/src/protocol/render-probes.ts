@@ -33,7 +33,12 @@ export type ProbeFromRender =
   | { type: 'render/skin-probe-result'; id: number; parts: SkinProbePart[] | null };
 
 function isSkinProbePart(v: unknown): v is SkinProbePart {
-  return isObject(v) && isNumberArray(v.body) && (v.bone === null || isNumberArray(v.bone)) && (v.vertex === null || isNumberArray(v.vertex));
+  return (
+    isObject(v) &&
+    isNumberArray(v.body) &&
+    (v.bone === null || isNumberArray(v.bone)) &&
+    (v.vertex === null || isNumberArray(v.vertex))
+  );
 }
 
 /** Is `v` (an object) a probe request? */
@@ -45,7 +50,16 @@ export function isProbeToRender(v: Record<string, unknown>): boolean {
 
 /** Is `v` (an object) a probe's answer? */
 export function isProbeFromRender(v: Record<string, unknown>): boolean {
-  if (v.type === 'render/probe-result') return isCount(v.id) && Array.isArray(v.points) && v.points.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber));
-  if (v.type === 'render/skin-probe-result') return isCount(v.id) && (v.parts === null || (Array.isArray(v.parts) && v.parts.length <= 64 && v.parts.every(isSkinProbePart)));
+  if (v.type === 'render/probe-result')
+    return (
+      isCount(v.id) &&
+      Array.isArray(v.points) &&
+      v.points.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber))
+    );
+  if (v.type === 'render/skin-probe-result')
+    return (
+      isCount(v.id) &&
+      (v.parts === null || (Array.isArray(v.parts) && v.parts.length <= 64 && v.parts.every(isSkinProbePart)))
+    );
   return false;
 }

@@ -127,7 +127,15 @@ export type MainToRender =
   | { type: 'render/farm'; count: number; species: Uint32Array }
   | { type: 'render/poses'; poses: Float32Array }
   /** `holdFrame`: show that recorded frame only (a still), instead of playing the replay. */
-  | { type: 'render/replay'; poses: Float32Array; frameCount: number; partCount: number; dtSeconds: number; species: number; holdFrame?: number }
+  | {
+      type: 'render/replay';
+      poses: Float32Array;
+      frameCount: number;
+      partCount: number;
+      dtSeconds: number;
+      species: number;
+      holdFrame?: number;
+    }
   /** The original model for the current creature (after `render/creature`); null clears it (bodies as shapes). */
   | { type: 'render/skin'; model: ArrayBuffer | null; binding: SkinBinding | null }
   /** Whether the model (true) or the bodies as shapes (false) are drawn when a model is loaded. */
@@ -148,11 +156,26 @@ export type RenderToMain =
   | { type: 'render/error'; message: string }
   | ProbeFromRender;
 
-const EVENT_KINDS: readonly string[] = ['pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'wheel', 'contextmenu'];
+const EVENT_KINDS: readonly string[] = [
+  'pointerdown',
+  'pointermove',
+  'pointerup',
+  'pointercancel',
+  'wheel',
+  'contextmenu',
+];
 const isFinite3 = (v: unknown): boolean => Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
 
 function isRenderWorldBox(v: unknown): v is RenderWorldBox {
-  return isObject(v) && typeof v.label === 'string' && isFinite3(v.position) && Array.isArray(v.rotation) && v.rotation.length === 4 && v.rotation.every(isFiniteNumber) && isFinite3(v.size);
+  return (
+    isObject(v) &&
+    typeof v.label === 'string' &&
+    isFinite3(v.position) &&
+    Array.isArray(v.rotation) &&
+    v.rotation.length === 4 &&
+    v.rotation.every(isFiniteNumber) &&
+    isFinite3(v.size)
+  );
 }
 
 function isRenderPart(v: unknown): v is RenderPart {
@@ -209,7 +232,12 @@ export function isSkinBinding(v: unknown): v is SkinBinding {
 }
 
 const isSize = (v: Record<string, unknown>): boolean =>
-  isFiniteNumber(v.width) && isFiniteNumber(v.height) && isFiniteNumber(v.pixelRatio) && (v.width as number) >= 0 && (v.height as number) >= 0 && (v.pixelRatio as number) > 0;
+  isFiniteNumber(v.width) &&
+  isFiniteNumber(v.height) &&
+  isFiniteNumber(v.pixelRatio) &&
+  (v.width as number) >= 0 &&
+  (v.height as number) >= 0 &&
+  (v.pixelRatio as number) > 0;
 
 /** Is `v` a message the render worker understands? */
 export function isMainToRender(v: unknown): v is MainToRender {
@@ -222,7 +250,14 @@ export function isMainToRender(v: unknown): v is MainToRender {
     case 'render/event':
       return isForwardedEvent(v.event);
     case 'render/creature':
-      return Array.isArray(v.parts) && v.parts.length > 0 && v.parts.length <= 64 && v.parts.every(isRenderPart) && isInt(v.capacity, 1, 10_000) && typeof v.walking === 'boolean';
+      return (
+        Array.isArray(v.parts) &&
+        v.parts.length > 0 &&
+        v.parts.length <= 64 &&
+        v.parts.every(isRenderPart) &&
+        isInt(v.capacity, 1, 10_000) &&
+        typeof v.walking === 'boolean'
+      );
     case 'render/world':
       return Array.isArray(v.boxes) && v.boxes.length <= MAX_WORLD_BOXES && v.boxes.every(isRenderWorldBox);
     case 'render/farm':
@@ -241,7 +276,10 @@ export function isMainToRender(v: unknown): v is MainToRender {
         (v.holdFrame === undefined || isInt(v.holdFrame, 0, (v.frameCount as number) - 1))
       );
     case 'render/skin':
-      return (v.model === null && v.binding === null) || (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES && isSkinBinding(v.binding));
+      return (
+        (v.model === null && v.binding === null) ||
+        (v.model instanceof ArrayBuffer && v.model.byteLength <= MAX_MODEL_BYTES && isSkinBinding(v.binding))
+      );
     case 'render/skin-shown':
       return typeof v.on === 'boolean';
     case 'render/follow':

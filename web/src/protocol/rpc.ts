@@ -35,7 +35,11 @@ export class PendingRequests<Answer> {
    * undefined for an answer of the wrong kind (the request fails with
    * "unexpected answer"). If `send` throws, the request fails with that.
    */
-  request<T>(send: (id: number) => void, pick: (answer: Answer) => T | undefined, options: RequestOptions = {}): Promise<T> {
+  request<T>(
+    send: (id: number) => void,
+    pick: (answer: Answer) => T | undefined,
+    options: RequestOptions = {},
+  ): Promise<T> {
     const id = this.nextId++;
     return new Promise<T>((resolve, reject) => {
       const waiter: Waiter<Answer> = {
@@ -49,7 +53,10 @@ export class PendingRequests<Answer> {
       };
       if (options.timeoutMs !== undefined) {
         const ms = options.timeoutMs;
-        waiter.timer = setTimeout(() => this.reject(id, new Error(`${options.what ?? 'the request'} took longer than ${ms} ms`)), ms);
+        waiter.timer = setTimeout(
+          () => this.reject(id, new Error(`${options.what ?? 'the request'} took longer than ${ms} ms`)),
+          ms,
+        );
       }
       this.waiting.set(id, waiter);
       try {

@@ -72,7 +72,8 @@ export function isNetworkView(v: unknown): v is NetworkView {
   const kinds = ['input', 'bias', 'hidden', 'output'];
   return (
     v.nodes.every(
-      (n) => isObject(n) && isFiniteNumber(n.id) && kinds.includes(n.kind as string) && typeof n.activation === 'string',
+      (n) =>
+        isObject(n) && isFiniteNumber(n.id) && kinds.includes(n.kind as string) && typeof n.activation === 'string',
     ) &&
     v.links.every(
       (l) =>
@@ -116,4 +117,5 @@ export function isEvaluatorDiagnostic(v: unknown): v is EvaluatorDiagnostic {
   );
 }
 
-export const isDiagnostics = (v: unknown): v is EvaluatorDiagnostic[] => Array.isArray(v) && v.every(isEvaluatorDiagnostic);
+export const isDiagnostics = (v: unknown): v is EvaluatorDiagnostic[] =>
+  Array.isArray(v) && v.every(isEvaluatorDiagnostic);

@@ -30,9 +30,7 @@ export interface XorRunSettings {
 
 /** Main thread → worker. */
 export type MainToWorker =
-  | { type: 'xor/start'; settings: XorRunSettings }
-  | { type: 'xor/pause' }
-  | { type: 'xor/resume' };
+  { type: 'xor/start'; settings: XorRunSettings } | { type: 'xor/pause' } | { type: 'xor/resume' };
 
 /** The state of an XOR run after one generation, for the page. */
 export interface XorProgress {

@@ -27,7 +27,12 @@ export function geometryFor(shape: PartShape): THREE.BufferGeometry {
       return new THREE.BoxGeometry(shape.size[0], shape.size[1], shape.size[2]);
     case 'capsule':
       // The file gives the end-to-end length; three.js wants the straight middle.
-      return new THREE.CapsuleGeometry(shape.radius, Math.max(0, shape.length - 2 * shape.radius), CAPSULE_CAP_SEGMENTS, RADIAL_SEGMENTS);
+      return new THREE.CapsuleGeometry(
+        shape.radius,
+        Math.max(0, shape.length - 2 * shape.radius),
+        CAPSULE_CAP_SEGMENTS,
+        RADIAL_SEGMENTS,
+      );
     case 'sphere':
       return new THREE.SphereGeometry(shape.radius, SPHERE_H_SEGMENTS, SPHERE_V_SEGMENTS);
   }

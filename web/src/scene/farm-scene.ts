@@ -93,10 +93,25 @@ export class FarmScene {
     controlsElement: ControlsElement,
     readonly software: boolean,
   ) {
-    this.stats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+    this.stats = {
+      content: 'empty',
+      creatures: 0,
+      framesRendered: 0,
+      poseUpdates: 0,
+      drawnPoseUpdates: 0,
+      replayClockMs: 0,
+      renderMs: 0,
+      software,
+      skin: 'none',
+      skinNote: '',
+      skinMs: 0,
+      worldBoxes: 0,
+    };
     this.world = new WorldMesh(software);
     // Lambert shading costs fewer operations per pixel than PBR: on a CPU rasteriser that is the frame rate.
-    this.material = software ? new THREE.MeshLambertMaterial({ color: 0xffffff }) : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
+    this.material = software
+      ? new THREE.MeshLambertMaterial({ color: 0xffffff })
+      : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, powerPreference: 'high-performance' });
     this.renderer.shadowMap.enabled = true;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
@@ -207,7 +222,8 @@ export class FarmScene {
       this.stats.skin = 'failed';
       this.stats.skinNote = why.slice(0, 300);
     };
-    if (binding.parts.length !== this.creatures?.partCount) return fail(`the model binds ${binding.parts.length} parts; the creature has ${this.creatures?.partCount ?? 0}`);
+    if (binding.parts.length !== this.creatures?.partCount)
+      return fail(`the model binds ${binding.parts.length} parts; the creature has ${this.creatures?.partCount ?? 0}`);
     SkinnedCreatures.load(model, binding).then(
       (skin) => {
         if (serial !== this.skinSerial || this.disposed) return skin.dispose();
@@ -216,7 +232,8 @@ export class FarmScene {
         this.showSkin();
       },
       (err: unknown) => {
-        if (serial === this.skinSerial) fail(`three.js could not use the model: ${err instanceof Error ? err.message : String(err)}`);
+        if (serial === this.skinSerial)
+          fail(`three.js could not use the model: ${err instanceof Error ? err.message : String(err)}`);
       },
     );
   }
@@ -291,7 +308,10 @@ export class FarmScene {
     let radius = 1;
     const centre = new THREE.Vector3(0, 0.2, 0);
     if (this.stats.content === 'farm' && this.grid) {
-      radius = Math.max(1, (Math.max(this.grid.columns * this.grid.spacingZ, this.grid.rows * this.grid.spacingX) / 2) * 1.05);
+      radius = Math.max(
+        1,
+        (Math.max(this.grid.columns * this.grid.spacingZ, this.grid.rows * this.grid.spacingX) / 2) * 1.05,
+      );
     } else if (this.lastPoses && this.lastPoses.length >= c.partCount * POSE_FLOATS) {
       // The box around the creature's parts: a humanoid is tall, a quad bot flat.
       const lo = new THREE.Vector3(Infinity, Infinity, Infinity);
@@ -299,7 +319,11 @@ export class FarmScene {
       c.shapes.forEach((shape, i) => {
         const o = i * POSE_FLOATS;
         const r = boundingRadius(shape);
-        const p = new THREE.Vector3(this.lastPoses?.[o] ?? 0, this.lastPoses?.[o + 1] ?? 0, this.lastPoses?.[o + 2] ?? 0);
+        const p = new THREE.Vector3(
+          this.lastPoses?.[o] ?? 0,
+          this.lastPoses?.[o + 1] ?? 0,
+          this.lastPoses?.[o + 2] ?? 0,
+        );
         if (![p.x, p.y, p.z].every(Number.isFinite)) return;
         lo.min(p.clone().subScalar(r));
         hi.max(p.clone().addScalar(r));
@@ -321,7 +345,13 @@ export class FarmScene {
     const c = this.creatures;
     const poses = this.lastPoses;
     if (!__TEST_BUILD__ || !c || !poses) return [];
-    return screenPoints(this.view.camera, poses, this.offsets, { creatures: c.creatures, parts: c.partCount, cssWidth: this.cssWidth, cssHeight: this.cssHeight }, n);
+    return screenPoints(
+      this.view.camera,
+      poses,
+      this.offsets,
+      { creatures: c.creatures, parts: c.partCount, cssWidth: this.cssWidth, cssHeight: this.cssHeight },
+      n,
+    );
   }
 
   /** The first creature's bodies against its skinned mesh (null unless the model is shown); test build only. */

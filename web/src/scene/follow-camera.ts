@@ -19,7 +19,12 @@ export type ControlsElement = ConstructorParameters<typeof OrbitControls>[1];
  * `partCount` parts): the one whose first part is furthest along x
  * (`walking`) or highest; null when none has a finite position.
  */
-export function leaderIndex(poses: Float32Array, partCount: number, creatures: number, walking: boolean): number | null {
+export function leaderIndex(
+  poses: Float32Array,
+  partCount: number,
+  creatures: number,
+  walking: boolean,
+): number | null {
   const stride = partCount * POSE_FLOATS;
   let best = -Infinity;
   let index: number | null = null;

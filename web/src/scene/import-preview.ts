@@ -44,7 +44,15 @@ export class ImportPreview {
     const group = new THREE.Group();
     const bodies = new THREE.Group();
     c.shapes.forEach((shape, i) => {
-      const m = new THREE.Mesh(geometryFor(shape), new THREE.MeshStandardMaterial({ color: shape.colour, transparent: true, opacity: BODY_OPACITY, depthWrite: false }));
+      const m = new THREE.Mesh(
+        geometryFor(shape),
+        new THREE.MeshStandardMaterial({
+          color: shape.colour,
+          transparent: true,
+          opacity: BODY_OPACITY,
+          depthWrite: false,
+        }),
+      );
       const p = c.restPoses.subarray(i * 7, i * 7 + 7);
       m.position.set(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0);
       m.quaternion.set(p[3] ?? 0, p[4] ?? 0, p[5] ?? 0, p[6] ?? 1);

@@ -69,8 +69,26 @@ class EventProxy {
     return this;
   }
 
-  getBoundingClientRect(): { left: number; top: number; width: number; height: number; right: number; bottom: number; x: number; y: number } {
-    return { left: 0, top: 0, x: 0, y: 0, width: this.clientWidth, height: this.clientHeight, right: this.clientWidth, bottom: this.clientHeight };
+  getBoundingClientRect(): {
+    left: number;
+    top: number;
+    width: number;
+    height: number;
+    right: number;
+    bottom: number;
+    x: number;
+    y: number;
+  } {
+    return {
+      left: 0,
+      top: 0,
+      x: 0,
+      y: 0,
+      width: this.clientWidth,
+      height: this.clientHeight,
+      right: this.clientWidth,
+      bottom: this.clientHeight,
+    };
   }
 
   setPointerCapture(): void {}
@@ -188,7 +206,11 @@ self.onmessage = (event: MessageEvent<unknown>) => {
       default:
         // The probes (protocol/render-probes.ts): the test build only; production drops this branch.
         if (__TEST_BUILD__) {
-          post(msg.type === 'render/probe' ? { type: 'render/probe-result', id: msg.id, points: s.probe(msg.n) } : { type: 'render/skin-probe-result', id: msg.id, parts: s.skinProbe() });
+          post(
+            msg.type === 'render/probe'
+              ? { type: 'render/probe-result', id: msg.id, points: s.probe(msg.n) }
+              : { type: 'render/skin-probe-result', id: msg.id, parts: s.skinProbe() },
+          );
         }
     }
   } catch (err) {

@@ -32,7 +32,11 @@ export function screenPoints(
   for (let i = 0; i < Math.min(n, view.creatures); i += 1) {
     const o = i * view.parts * POSE_FLOATS;
     if (o + 2 >= poses.length) break;
-    v.set((poses[o] as number) + (offsets[2 * i] ?? 0), poses[o + 1] as number, (poses[o + 2] as number) + (offsets[2 * i + 1] ?? 0));
+    v.set(
+      (poses[o] as number) + (offsets[2 * i] ?? 0),
+      poses[o + 1] as number,
+      (poses[o + 2] as number) + (offsets[2 * i + 1] ?? 0),
+    );
     v.project(camera);
     out.push([((v.x + 1) / 2) * view.cssWidth, ((1 - v.y) / 2) * view.cssHeight]);
   }
@@ -40,7 +44,11 @@ export function screenPoints(
 }
 
 /** Per part, a vertex of some skinned mesh (`skinnedIndex` into `nodes`) its bone moves with weight ≥ PROBE_MIN_WEIGHT. */
-export function findProbeVertices(nodes: THREE.Object3D[], skinnedIndex: number[], boneIndex: Array<number | null>): Array<ProbeVertex | null> {
+export function findProbeVertices(
+  nodes: THREE.Object3D[],
+  skinnedIndex: number[],
+  boneIndex: Array<number | null>,
+): Array<ProbeVertex | null> {
   return boneIndex.map((bi) => {
     if (bi === null) return null;
     const bone = nodes[bi];
@@ -67,7 +75,12 @@ export function findProbeVertices(nodes: THREE.Object3D[], skinnedIndex: number[
  */
 export function probeSkin(
   copy: { root: THREE.Object3D; nodes: THREE.Object3D[] },
-  rig: { boneIndex: Array<number | null>; skinnedIndex: number[]; probeVertices: Array<ProbeVertex | null>; partCount: number },
+  rig: {
+    boneIndex: Array<number | null>;
+    skinnedIndex: number[];
+    probeVertices: Array<ProbeVertex | null>;
+    partCount: number;
+  },
   poses: Float32Array,
   ox: number,
   oz: number,

@@ -6,7 +6,15 @@
  * the page itself, behind the same methods, so the page does not care
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
-import { isRenderToMain, type ForwardedEvent, type MainToRender, type RenderWorldBox, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
+import {
+  isRenderToMain,
+  type ForwardedEvent,
+  type MainToRender,
+  type RenderWorldBox,
+  type SceneStats,
+  type SkinBinding,
+  type SkinProbePart,
+} from '../protocol/render';
 import type { ProbeFromRender } from '../protocol/render-probes';
 import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
@@ -15,9 +23,26 @@ import type { FarmScene } from './farm-scene';
 import type { ReplayData } from './replay-clock';
 
 /** The statistics before the view reports any. */
-export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+export const EMPTY_SCENE_STATS: SceneStats = {
+  content: 'empty',
+  creatures: 0,
+  framesRendered: 0,
+  poseUpdates: 0,
+  drawnPoseUpdates: 0,
+  replayClockMs: 0,
+  renderMs: 0,
+  software: false,
+  skin: 'none',
+  skinNote: '',
+  skinMs: 0,
+  worldBoxes: 0,
+};
 
-function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
+function forwarded(
+  kind: ForwardedEvent['kind'],
+  e: PointerEvent | WheelEvent | MouseEvent,
+  rect: DOMRect,
+): ForwardedEvent {
   const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
   return {
     kind,
@@ -82,19 +107,25 @@ export class SceneView {
         e.preventDefault();
         this.onError?.(`the 3D view stopped: ${e.message || 'its worker failed'}`);
       };
-      this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [offscreen]);
+      this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [
+        offscreen,
+      ]);
       this.forwardEvents();
     }
     this.resizeObserver = new ResizeObserver(() => {
       const s = this.size();
-      if (this.worker) this.post({ type: 'render/size', width: s.width, height: s.height, pixelRatio: window.devicePixelRatio || 1 });
+      if (this.worker)
+        this.post({ type: 'render/size', width: s.width, height: s.height, pixelRatio: window.devicePixelRatio || 1 });
       else this.local?.setSize(s.width, s.height, window.devicePixelRatio || 1);
     });
     this.resizeObserver.observe(host);
   }
 
   private size(): { width: number; height: number } {
-    return { width: Math.max(1, Math.floor(this.host.clientWidth)), height: Math.max(1, Math.floor(this.host.clientHeight)) };
+    return {
+      width: Math.max(1, Math.floor(this.host.clientWidth)),
+      height: Math.max(1, Math.floor(this.host.clientHeight)),
+    };
   }
 
   private post(msg: MainToRender, transfer: Transferable[] = []): void {
@@ -129,7 +160,11 @@ export class SceneView {
   /** Forwards the canvas's pointer and wheel events to the worker's camera controls. */
   private forwardEvents(): void {
     const c = this.canvas;
-    const on = <K extends keyof HTMLElementEventMap>(type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions): void => {
+    const on = <K extends keyof HTMLElementEventMap>(
+      type: K,
+      fn: (e: HTMLElementEventMap[K]) => void,
+      opts?: AddEventListenerOptions,
+    ): void => {
       c.addEventListener(type, fn, opts);
       this.removers.push(() => c.removeEventListener(type, fn, opts));
     };
@@ -199,7 +234,18 @@ export class SceneView {
     }
     const poses = r.poses.slice();
     const hold = r.holdFrame === undefined ? {} : { holdFrame: r.holdFrame };
-    this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species, ...hold }, [poses.buffer]);
+    this.post(
+      {
+        type: 'render/replay',
+        poses,
+        frameCount: r.frameCount,
+        partCount: r.partCount,
+        dtSeconds: r.dtSeconds,
+        species: r.species,
+        ...hold,
+      },
+      [poses.buffer],
+    );
   }
 
   /**
@@ -227,7 +273,9 @@ export class SceneView {
     if (this.local) return Promise.resolve(this.local.skinProbe());
     // A view disposed meanwhile answers null, as one that shows no model.
     const parts = (a: ProbeFromRender) => (a.type === 'render/skin-probe-result' ? a.parts : undefined);
-    return this.probes.request((id) => this.post({ type: 'render/skin-probe', id }), parts, { what: 'the skin probe' }).catch(() => null);
+    return this.probes
+      .request((id) => this.post({ type: 'render/skin-probe', id }), parts, { what: 'the skin probe' })
+      .catch(() => null);
   }
 
   setFollow(on: boolean): void {
@@ -256,7 +304,9 @@ export class SceneView {
     if (this.local) return Promise.resolve(this.local.probe(n));
     // A view disposed meanwhile answers no points.
     const points = (a: ProbeFromRender) => (a.type === 'render/probe-result' ? a.points : undefined);
-    return this.probes.request((id) => this.post({ type: 'render/probe', id, n }), points, { what: 'the probe' }).catch((): Array<[number, number]> => []);
+    return this.probes
+      .request((id) => this.post({ type: 'render/probe', id, n }), points, { what: 'the probe' })
+      .catch((): Array<[number, number]> => []);
   }
 
   /** The latest statistics (from the worker, a quarter of a second old at most). */

@@ -77,7 +77,9 @@ export class SkinnedCreatures {
     readonly binding: SkinBinding,
     readonly partCount: number,
   ) {
-    this.scales = binding.parts.map((b) => (b ? new THREE.Vector3(...b.scale).multiplyScalar(binding.unitScale) : null));
+    this.scales = binding.parts.map((b) =>
+      b ? new THREE.Vector3(...b.scale).multiplyScalar(binding.unitScale) : null,
+    );
     this.offsetT = binding.parts.map((b) => (b ? new THREE.Vector3(...b.translation) : null));
     this.offsetQ = binding.parts.map((b) => (b ? new THREE.Quaternion(...b.rotation).normalize() : null));
     this.partWorld = binding.parts.map(() => new THREE.Matrix4());
@@ -178,7 +180,11 @@ export class SkinnedCreatures {
       const oz = offsets[2 * i + 1] ?? 0;
       if (!this.partMatrices(poses, i * parts * POSE_FLOATS, ox, oz)) continue;
       const copy = this.copies[i] as Copy;
-      for (const h of this.heads) (copy.nodes[h.index] as THREE.Object3D).matrixWorld.multiplyMatrices(this.partWorld[h.part] as THREE.Matrix4, h.rel);
+      for (const h of this.heads)
+        (copy.nodes[h.index] as THREE.Object3D).matrixWorld.multiplyMatrices(
+          this.partWorld[h.part] as THREE.Matrix4,
+          h.rel,
+        );
     }
   }
 
@@ -217,7 +223,9 @@ export class SkinnedCreatures {
     const free = (o: THREE.Object3D): void => {
       if (!(o instanceof THREE.Mesh)) return;
       const mats: THREE.Material[] = Array.isArray(o.material) ? o.material : [o.material];
-      const textures = mats.flatMap((m) => Object.values(m).filter((v): v is THREE.Texture => v instanceof THREE.Texture));
+      const textures = mats.flatMap((m) =>
+        Object.values(m).filter((v): v is THREE.Texture => v instanceof THREE.Texture),
+      );
       for (const x of [o.geometry, ...mats, ...textures]) {
         if (seen.has(x)) continue;
         seen.add(x);

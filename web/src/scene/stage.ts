@@ -42,7 +42,8 @@ export function isSoftwareWebGL(): boolean {
     const doc = (globalThis as { document?: { createElement(tag: 'canvas'): OffscreenCanvas } }).document;
     const canvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(1, 1) : doc?.createElement('canvas');
     if (!canvas) return false;
-    const gl = (canvas.getContext('webgl2') ?? canvas.getContext('webgl')) as WebGLRenderingContext | WebGL2RenderingContext | null;
+    const gl = (canvas.getContext('webgl2') ?? canvas.getContext('webgl')) as
+      WebGLRenderingContext | WebGL2RenderingContext | null;
     if (!gl) return false;
     const ext = gl.getExtension('WEBGL_debug_renderer_info');
     const renderer = ext ? String(gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER));
@@ -82,7 +83,9 @@ export class Stage {
 
     const ground = new THREE.Mesh(
       new THREE.PlaneGeometry(400, 400),
-      software ? new THREE.MeshLambertMaterial({ color: 0x6d7a5c }) : new THREE.MeshStandardMaterial({ color: 0x6d7a5c, roughness: 0.95, metalness: 0 }),
+      software
+        ? new THREE.MeshLambertMaterial({ color: 0x6d7a5c })
+        : new THREE.MeshStandardMaterial({ color: 0x6d7a5c, roughness: 0.95, metalness: 0 }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.receiveShadow = true;

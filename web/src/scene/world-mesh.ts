@@ -25,7 +25,9 @@ export class WorldMesh {
   private readonly material: THREE.Material;
 
   constructor(software: boolean) {
-    this.material = software ? new THREE.MeshLambertMaterial({ color: WORLD_COLOUR }) : new THREE.MeshStandardMaterial({ color: WORLD_COLOUR, roughness: 0.85, metalness: 0 });
+    this.material = software
+      ? new THREE.MeshLambertMaterial({ color: WORLD_COLOUR })
+      : new THREE.MeshStandardMaterial({ color: WORLD_COLOUR, roughness: 0.85, metalness: 0 });
     this.object.name = 'world';
   }
 
@@ -48,7 +50,10 @@ export class WorldMesh {
    */
   place(offsets: Float32Array): void {
     const n = this.boxes.length;
-    const same = this.placedFor !== null && this.placedFor.length === offsets.length && this.placedFor.every((v, i) => v === offsets[i]);
+    const same =
+      this.placedFor !== null &&
+      this.placedFor.length === offsets.length &&
+      this.placedFor.every((v, i) => v === offsets[i]);
     if (n === 0 || (this.mesh !== null && same)) return;
     this.clear();
     const copies = Math.max(1, Math.min(offsets.length / 2, Math.floor(MAX_WORLD_INSTANCES / n)));

@@ -23,7 +23,9 @@ function mib(bytes: number): string {
 /** `declared`: the size the server announced; else the file is only known to be longer than `max`. */
 function tooBig(url: string, max: number, declared?: number): Error {
   const size = declared === undefined ? `more than ${mib(max)}` : mib(declared);
-  return new Error(`${url} is ${size}; the page reads at most ${mib(max)} from a link. Share a smaller file (a genome file rather than the whole run).`);
+  return new Error(
+    `${url} is ${size}; the page reads at most ${mib(max)} from a link. Share a smaller file (a genome file rather than the whole run).`,
+  );
 }
 
 /** Says why `fetch` itself failed (it gives only "Failed to fetch"): offline, a wrong host, or CORS. */
@@ -39,7 +41,9 @@ export function networkFailure(url: string, pageOrigin: string, err: unknown): E
   }
   const detail = err instanceof Error && err.message ? ` (the browser said: ${err.message})` : '';
   if (origin && origin !== pageOrigin && protocol === 'http:') {
-    return new Error(`Could not read ${url}${detail}: the page reads files from other sites only over https (its Content-Security-Policy and the browser's mixed-content rule): use an https:// address.`);
+    return new Error(
+      `Could not read ${url}${detail}: the page reads files from other sites only over https (its Content-Security-Policy and the browser's mixed-content rule): use an https:// address.`,
+    );
   }
   if (origin && origin !== pageOrigin) {
     return new Error(
@@ -55,7 +59,10 @@ export function networkFailure(url: string, pageOrigin: string, err: unknown): E
  * Content-Length over the cap is refused before reading, and the body is
  * read chunk by chunk and abandoned as soon as it passes the cap.
  */
-export async function fetchBounded(url: string, opts: { maxBytes?: number; pageOrigin?: string; fetchImpl?: typeof fetch } = {}): Promise<string> {
+export async function fetchBounded(
+  url: string,
+  opts: { maxBytes?: number; pageOrigin?: string; fetchImpl?: typeof fetch } = {},
+): Promise<string> {
   const maxBytes = opts.maxBytes ?? MAX_SRC_BYTES;
   const pageOrigin = opts.pageOrigin ?? (typeof location === 'undefined' ? 'http://localhost' : location.origin);
   const doFetch = opts.fetchImpl ?? fetch;
@@ -66,7 +73,12 @@ export async function fetchBounded(url: string, opts: { maxBytes?: number; pageO
     throw networkFailure(url, pageOrigin, err);
   }
   if (!res.ok) {
-    const hint = res.status === 404 ? 'no file at that address: check the link' : res.status === 403 ? 'the server refuses to give it' : 'the server could not give it';
+    const hint =
+      res.status === 404
+        ? 'no file at that address: check the link'
+        : res.status === 403
+          ? 'the server refuses to give it'
+          : 'the server could not give it';
     throw new Error(`${url}: HTTP ${res.status}${res.statusText ? ` ${res.statusText}` : ''} — ${hint}.`);
   }
   const declared = Number(res.headers.get('content-length') ?? '');
@@ -112,8 +124,11 @@ export function srcFileKind(url: string, text: string): SrcFileKind {
   try {
     v = JSON.parse(text);
   } catch (err) {
-    throw new Error(`${url} is not JSON (${err instanceof Error ? err.message : String(err)}): expected a .run.json or .genome.json file.`);
+    throw new Error(
+      `${url} is not JSON (${err instanceof Error ? err.message : String(err)}): expected a .run.json or .genome.json file.`,
+    );
   }
-  if (typeof v !== 'object' || v === null || Array.isArray(v)) throw new Error(`${url} is not a JSON object: expected a .run.json or .genome.json file.`);
+  if (typeof v !== 'object' || v === null || Array.isArray(v))
+    throw new Error(`${url} is not a JSON object: expected a .run.json or .genome.json file.`);
   return (v as { format?: unknown }).format === RUN_FORMAT ? 'run' : 'genome';
 }

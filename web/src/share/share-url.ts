@@ -72,12 +72,19 @@ export function parsePlayHash(hash: string): PlayRequest {
   const tText = raw.get('t');
   const at = tText === undefined ? null : holdSeconds(tText);
   if (tText !== undefined && at === null) {
-    return { kind: 'problem', message: `t=${tText.slice(0, 20)} is not an episode time: give seconds from 0 to ${MAX_HOLD_SECONDS} (e.g. t=1.5).` };
+    return {
+      kind: 'problem',
+      message: `t=${tText.slice(0, 20)} is not an episode time: give seconds from 0 to ${MAX_HOLD_SECONDS} (e.g. t=1.5).`,
+    };
   }
   const c = raw.get('c');
   if (c !== undefined) {
     if (c.length === 0) return { kind: 'problem', message: 'The link has no creature in it (c= is empty).' };
-    if (c.length > MAX_PAYLOAD_CHARS) return { kind: 'problem', message: `The link is ${c.length} characters long; at most ${MAX_PAYLOAD_CHARS} are accepted.` };
+    if (c.length > MAX_PAYLOAD_CHARS)
+      return {
+        kind: 'problem',
+        message: `The link is ${c.length} characters long; at most ${MAX_PAYLOAD_CHARS} are accepted.`,
+      };
     return { kind: 'link', payload: c, at };
   }
   const src = raw.get('src');
@@ -90,16 +97,28 @@ export function parsePlayHash(hash: string): PlayRequest {
     }
     // blob: is a file dropped on the farm (the page made the address; another site's cannot be read).
     if (!/^(https?:\/\/|blob:https?:\/\/)/i.test(url) && !url.startsWith('/') && !url.startsWith('.')) {
-      return { kind: 'problem', message: `src= must be an http(s) address or a path on this site, not "${url.slice(0, 60)}".` };
+      return {
+        kind: 'problem',
+        message: `src= must be an http(s) address or a path on this site, not "${url.slice(0, 60)}".`,
+      };
     }
     const task = raw.get('task') ?? '';
-    if (!/^[a-z0-9-]{0,40}$/.test(task)) return { kind: 'problem', message: `task=${task.slice(0, 40)} is not a built-in task name (e.g. task=quadbot-stand).` };
+    if (!/^[a-z0-9-]{0,40}$/.test(task))
+      return {
+        kind: 'problem',
+        message: `task=${task.slice(0, 40)} is not a built-in task name (e.g. task=quadbot-stand).`,
+      };
     const seedText = raw.get('seed') ?? '0';
     const seed = /^\d{1,10}$/.test(seedText) ? Number(seedText) : Number.NaN;
-    if (!(seed <= 0xffff_ffff)) return { kind: 'problem', message: `seed=${seedText.slice(0, 20)} is not a whole number from 0 to 4294967295.` };
+    if (!(seed <= 0xffff_ffff))
+      return { kind: 'problem', message: `seed=${seedText.slice(0, 20)} is not a whole number from 0 to 4294967295.` };
     return { kind: 'file', src: url, task, seed, at };
   }
-  return { kind: 'problem', message: 'Nothing to show: open a share link (#/play?c=…), a run file (#/play?src=…) or a genome file (#/play?src=…&task=…).' };
+  return {
+    kind: 'problem',
+    message:
+      'Nothing to show: open a share link (#/play?c=…), a run file (#/play?src=…) or a genome file (#/play?src=…&task=…).',
+  };
 }
 
 /**

@@ -31,13 +31,25 @@ export function exactNumber(x: number): string {
 
 export function verdictOf(v: VerdictInput): Verdict {
   const notes: string[] = [];
-  if (!v.filesMatch) notes.push('The built-in task or creature files changed since this link was made: the replay uses this site’s current files, so it may differ.');
-  if (v.evaluatorEdited) notes.push('The link carries its own evaluator (edited by its author), used here instead of the task’s.');
+  if (!v.filesMatch)
+    notes.push(
+      'The built-in task or creature files changed since this link was made: the replay uses this site’s current files, so it may differ.',
+    );
+  if (v.evaluatorEdited)
+    notes.push('The link carries its own evaluator (edited by its author), used here instead of the task’s.');
   if (v.hasStoredFitness === false) {
-    return { state: 'recomputed', text: `Fitness computed here: ${exactNumber(v.recomputedFitness)} (a genome file stores no fitness to compare with).`, notes };
+    return {
+      state: 'recomputed',
+      text: `Fitness computed here: ${exactNumber(v.recomputedFitness)} (a genome file stores no fitness to compare with).`,
+      notes,
+    };
   }
   if (v.fitnessMatches) {
-    return { state: 'identical', text: `Fitness recomputed here: identical bits (${exactNumber(v.recomputedFitness)}).`, notes };
+    return {
+      state: 'identical',
+      text: `Fitness recomputed here: identical bits (${exactNumber(v.recomputedFitness)}).`,
+      notes,
+    };
   }
   const diff = v.recomputedFitness - v.storedFitness;
   return {

@@ -97,7 +97,13 @@ export class FitnessChart extends SizedChart {
         ...(maxFitness === undefined ? {} : { y: { range: [0, maxFitness] as uPlot.Range.MinMax } }),
       },
       axes: [
-        { ...axisStyle(), label: 'generation', labelSize: 16, labelFont: '11px system-ui, sans-serif', incrs: GENERATION_STEPS },
+        {
+          ...axisStyle(),
+          label: 'generation',
+          labelSize: 16,
+          labelFont: '11px system-ui, sans-serif',
+          incrs: GENERATION_STEPS,
+        },
         { ...axisStyle(), size: 52 },
       ],
       series: [
@@ -196,9 +202,18 @@ export class SpeciesChart extends SizedChart {
       height: this.height,
       legend: { show: false },
       cursor: { drag: { x: false, y: false } },
-      scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] }, y: { range: (_u, _min, max) => [0, Math.max(1, max)] } },
+      scales: {
+        x: { time: false, range: (_u, min, max) => [min, Math.max(min + 1, max)] },
+        y: { range: (_u, _min, max) => [0, Math.max(1, max)] },
+      },
       axes: [
-        { ...axisStyle(), label: 'generation', labelSize: 16, labelFont: '11px system-ui, sans-serif', incrs: GENERATION_STEPS },
+        {
+          ...axisStyle(),
+          label: 'generation',
+          labelSize: 16,
+          labelFont: '11px system-ui, sans-serif',
+          incrs: GENERATION_STEPS,
+        },
         { ...axisStyle(), size: 52 },
       ],
       series,

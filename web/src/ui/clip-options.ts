@@ -18,15 +18,36 @@ export interface ClipOptions {
 export function clipOptions(prefix: string): ClipOptions {
   const loop = h('input', { testid: `${prefix}-loop`, attrs: { type: 'checkbox' } });
   const inPlace = h('input', { testid: `${prefix}-in-place`, attrs: { type: 'checkbox' } });
-  const name = h('input', { testid: `${prefix}-name`, attrs: { type: 'text', maxlength: String(MAX_CLIP_NAME_CHARS), placeholder: 'the task’s name', 'aria-label': 'Clip name' } });
+  const name = h('input', {
+    testid: `${prefix}-name`,
+    attrs: {
+      type: 'text',
+      maxlength: String(MAX_CLIP_NAME_CHARS),
+      placeholder: 'the task’s name',
+      'aria-label': 'Clip name',
+    },
+  });
   const element = h(
     'div',
     { class: 'clip-options' },
     h(
       'div',
       { class: 'check-row' },
-      h('label', { class: 'check', title: 'Whole cycles of the champion’s steady gait, cut so that the last frame flows into the first' }, loop, 'Loop'),
-      h('label', { class: 'check', title: 'Leave the root’s horizontal travel out (root motion for the engine to drive)' }, inPlace, 'In place'),
+      h(
+        'label',
+        {
+          class: 'check',
+          title: 'Whole cycles of the champion’s steady gait, cut so that the last frame flows into the first',
+        },
+        loop,
+        'Loop',
+      ),
+      h(
+        'label',
+        { class: 'check', title: 'Leave the root’s horizontal travel out (root motion for the engine to drive)' },
+        inPlace,
+        'In place',
+      ),
     ),
     h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Clip name'), name),
   );

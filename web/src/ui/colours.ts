@@ -48,6 +48,10 @@ export function parseHexColour(text: string): [number, number, number] {
 }
 
 /** `a` blended toward `b` by `t` (0 gives `a`), channel by channel in sRGB as the view always drew them. */
-export function mixRgb(a: readonly [number, number, number], b: readonly [number, number, number], t: number): [number, number, number] {
+export function mixRgb(
+  a: readonly [number, number, number],
+  b: readonly [number, number, number],
+  t: number,
+): [number, number, number] {
   return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 }

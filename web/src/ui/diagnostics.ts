@@ -34,7 +34,11 @@ export function offsetOf(doc: string, starts: readonly number[], line: number, c
 }
 
 /** The `[from, to)` UTF-16 range of a diagnostic in `doc`. */
-export function diagnosticOffsets(doc: string, d: EvaluatorDiagnostic, starts: readonly number[] = lineStarts(doc)): { from: number; to: number } {
+export function diagnosticOffsets(
+  doc: string,
+  d: EvaluatorDiagnostic,
+  starts: readonly number[] = lineStarts(doc),
+): { from: number; to: number } {
   const from = offsetOf(doc, starts, d.line, d.column);
   const to = Math.max(from, offsetOf(doc, starts, d.endLine, d.endColumn));
   return { from, to };

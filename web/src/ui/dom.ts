@@ -49,6 +49,12 @@ export function setChildren(el: Element, ...children: Array<Node | string>): voi
 /** A statistics tile (label, value, optional unit); `value` is the element to write into. */
 export function statTile(label: string, testid: string, unit = ''): { tile: HTMLElement; value: HTMLElement } {
   const value = h('span', { class: 'stat-value', testid }, '–');
-  const tile = h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value, unit ? h('span', { class: 'stat-unit' }, unit) : null);
+  const tile = h(
+    'div',
+    { class: 'stat' },
+    h('span', { class: 'stat-label' }, label),
+    value,
+    unit ? h('span', { class: 'stat-unit' }, unit) : null,
+  );
   return { tile, value };
 }

@@ -10,7 +10,13 @@
  */
 import { autocompletion, closeBrackets, type Completion, type CompletionContext } from '@codemirror/autocomplete';
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
-import { bracketMatching, HighlightStyle, StreamLanguage, syntaxHighlighting, type StringStream } from '@codemirror/language';
+import {
+  bracketMatching,
+  HighlightStyle,
+  StreamLanguage,
+  syntaxHighlighting,
+  type StringStream,
+} from '@codemirror/language';
 import { linter, lintGutter, type Diagnostic } from '@codemirror/lint';
 import { EditorState } from '@codemirror/state';
 import { drawSelection, EditorView, highlightActiveLine, keymap, lineNumbers, placeholder } from '@codemirror/view';
@@ -65,13 +71,21 @@ const highlight = HighlightStyle.define([
 
 const theme = EditorView.theme(
   {
-    '&': { backgroundColor: 'var(--bg-inset)', color: 'var(--text)', fontSize: '13px', border: '1px solid var(--border)', borderRadius: '8px' },
+    '&': {
+      backgroundColor: 'var(--bg-inset)',
+      color: 'var(--text)',
+      fontSize: '13px',
+      border: '1px solid var(--border)',
+      borderRadius: '8px',
+    },
     '&.cm-focused': { outline: '2px solid var(--accent-2)', outlineOffset: '1px' },
     '.cm-content': { fontFamily: 'var(--mono)', caretColor: 'var(--accent)', padding: '6px 0' },
     '.cm-gutters': { backgroundColor: 'transparent', color: 'var(--text-dim)', border: 'none' },
     '.cm-activeLine': { backgroundColor: 'rgba(255,255,255,0.035)' },
     '.cm-activeLineGutter': { backgroundColor: 'transparent', color: 'var(--text)' },
-    '.cm-selectionBackground, &.cm-focused .cm-selectionBackground, ::selection': { backgroundColor: 'rgba(75,159,240,0.3) !important' },
+    '.cm-selectionBackground, &.cm-focused .cm-selectionBackground, ::selection': {
+      backgroundColor: 'rgba(75,159,240,0.3) !important',
+    },
     '.cm-tooltip': { backgroundColor: 'var(--bg-raised)', border: '1px solid var(--border)', color: 'var(--text)' },
     '.cm-tooltip-autocomplete ul li[aria-selected]': { backgroundColor: 'rgba(240,160,75,0.25)', color: 'var(--text)' },
     '.cm-diagnostic-error': { borderLeftColor: 'var(--bad)' },
@@ -100,12 +114,19 @@ export class EvaluatorEditor {
   private names: Completion[] = [];
   private functions: Completion[] = [];
 
-  constructor(parent: HTMLElement, private readonly options: EvaluatorEditorOptions) {
+  constructor(
+    parent: HTMLElement,
+    private readonly options: EvaluatorEditorOptions,
+  ) {
     const keywords: Completion[] = [...KEYWORDS].map((k) => ({ label: k, type: 'keyword' }));
     const complete = (ctx: CompletionContext) => {
       const word = ctx.matchBefore(/[A-Za-z_][A-Za-z0-9_.]*/);
       if (!word || (word.from === word.to && !ctx.explicit)) return null;
-      return { from: word.from, options: [...this.names, ...this.functions, ...keywords], validFor: /^[A-Za-z0-9_.]*$/ };
+      return {
+        from: word.from,
+        options: [...this.names, ...this.functions, ...keywords],
+        validFor: /^[A-Za-z0-9_.]*$/,
+      };
     };
     this.view = new EditorView({
       parent,
@@ -126,7 +147,10 @@ export class EvaluatorEditor {
           keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
           placeholder('fitness += body.y * time'),
           EditorView.lineWrapping,
-          EditorView.contentAttributes.of({ 'aria-label': 'Evaluator (fitness expression)', 'data-testid': 'evaluator-input' }),
+          EditorView.contentAttributes.of({
+            'aria-label': 'Evaluator (fitness expression)',
+            'data-testid': 'evaluator-input',
+          }),
           EditorView.updateListener.of((u) => {
             if (u.docChanged) options.onEdit?.(u.state.doc.toString());
           }),
@@ -143,7 +167,14 @@ export class EvaluatorEditor {
       found = await this.options.check(source);
     } catch (err) {
       // The checker itself failed (it restarts on the next check): say so in place.
-      return [{ from: 0, to: 0, severity: 'warning', message: `The evaluator could not be checked: ${err instanceof Error ? err.message : String(err)}` }];
+      return [
+        {
+          from: 0,
+          to: 0,
+          severity: 'warning',
+          message: `The evaluator could not be checked: ${err instanceof Error ? err.message : String(err)}`,
+        },
+      ];
     }
     this.options.onChecked({ source, diagnostics: found });
     const starts = lineStarts(source);

@@ -28,7 +28,12 @@ function titled<T extends SVGElement>(el: T, text: string): T {
 }
 
 /** Short label drawn inside a node: given names or x1, x2 … for inputs, 1 for the bias (it always outputs 1), y1 … for outputs. */
-export function nodeLabel(node: PlacedNode, inputNames: readonly string[], outputNames: readonly string[], index: number): string {
+export function nodeLabel(
+  node: PlacedNode,
+  inputNames: readonly string[],
+  outputNames: readonly string[],
+  index: number,
+): string {
   if (node.kind === 'bias') return '1';
   if (node.kind === 'input') return inputNames[index] ?? `x${index + 1}`;
   if (node.kind === 'output') return outputNames[index] ?? `y${index + 1}`;
@@ -70,7 +75,11 @@ export interface DiagramOptions {
 
 /** Renders `net` into a new <svg> element. */
 export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SVGSVGElement {
-  const layout = layoutNetwork(net, { width: opts.width, height: opts.height, padding: (opts.nodeRadius ?? NODE_RADIUS) * 2.5 });
+  const layout = layoutNetwork(net, {
+    width: opts.width,
+    height: opts.height,
+    padding: (opts.nodeRadius ?? NODE_RADIUS) * 2.5,
+  });
   const root = svg('svg', {
     viewBox: `0 0 ${opts.width} ${opts.height}`,
     class: 'network-diagram',
@@ -108,7 +117,9 @@ export function renderNetworkDiagram(net: NetworkView, opts: DiagramOptions): SV
       t.textContent = label;
       g.append(t);
     }
-    nodes.append(titled(g, `${n.kind} node ${n.id}${n.kind === 'hidden' || n.kind === 'output' ? `, ${n.activation}` : ''}`));
+    nodes.append(
+      titled(g, `${n.kind} node ${n.id}${n.kind === 'hidden' || n.kind === 'output' ? `, ${n.activation}` : ''}`),
+    );
   }
   root.append(links, nodes);
   return root;
@@ -136,7 +147,12 @@ const circlesOf = new WeakMap<SVGSVGElement, Map<number, { circle: SVGCircleElem
  * Called many times a second while a replay runs, so it looks the circles up
  * once per diagram and writes only the fills that change.
  */
-export function setNodeActivations(root: SVGSVGElement, nodeIds: readonly number[], values: ArrayLike<number>, offset = 0): void {
+export function setNodeActivations(
+  root: SVGSVGElement,
+  nodeIds: readonly number[],
+  values: ArrayLike<number>,
+  offset = 0,
+): void {
   let circles = circlesOf.get(root);
   if (!circles) {
     circles = new Map();

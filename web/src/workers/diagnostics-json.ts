@@ -18,7 +18,8 @@ function position(o: Json, names: readonly string[], path: string): number {
   for (const name of names) {
     const v = o[name];
     if (v === undefined) continue;
-    if (typeof v !== 'number' || !Number.isInteger(v) || v < 1) throw new Error(`${path}.${name}: expected a whole number ≥ 1, got ${JSON.stringify(v)}`);
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 1)
+      throw new Error(`${path}.${name}: expected a whole number ≥ 1, got ${JSON.stringify(v)}`);
     return v;
   }
   throw new Error(`${path}: missing ${names.join(' / ')}`);

@@ -14,14 +14,23 @@ export class EnvClient {
     init: EnvInit,
     private readonly onMessage: (msg: EnvToMain) => void,
   ) {
-    const worker = new Worker(new URL('./env/env.worker.ts', import.meta.url), { type: 'module', name: `environment-${init.envId}` });
+    const worker = new Worker(new URL('./env/env.worker.ts', import.meta.url), {
+      type: 'module',
+      name: `environment-${init.envId}`,
+    });
     this.worker = worker;
     const envId = init.envId;
     worker.onmessage = (event: MessageEvent<unknown>) => {
       if (this.worker !== worker) return;
       const data = event.data;
       if (!isEnvToMain(data)) {
-        this.onMessage({ type: 'env/error', envId, during: 'receiving a message', message: 'the environment worker sent a message of unknown shape', fatal: false });
+        this.onMessage({
+          type: 'env/error',
+          envId,
+          during: 'receiving a message',
+          message: 'the environment worker sent a message of unknown shape',
+          fatal: false,
+        });
         return;
       }
       this.onMessage(data);
@@ -31,10 +40,22 @@ export class EnvClient {
       if (this.worker !== worker) return;
       const where = event.filename ? ` (${event.filename}:${event.lineno}:${event.colno})` : '';
       this.terminate();
-      this.onMessage({ type: 'env/error', envId, during: 'running the environment worker', message: `${event.message || 'the worker failed to start'}${where}`, fatal: true });
+      this.onMessage({
+        type: 'env/error',
+        envId,
+        during: 'running the environment worker',
+        message: `${event.message || 'the worker failed to start'}${where}`,
+        fatal: true,
+      });
     };
     worker.onmessageerror = () => {
-      this.onMessage({ type: 'env/error', envId, during: 'receiving a message', message: 'a message from the environment worker could not be read', fatal: false });
+      this.onMessage({
+        type: 'env/error',
+        envId,
+        during: 'receiving a message',
+        message: 'a message from the environment worker could not be read',
+        fatal: false,
+      });
     };
     this.send({ type: 'env/init', init });
   }

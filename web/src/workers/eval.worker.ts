@@ -31,11 +31,23 @@ function fail(job: number | null, during: string, err: unknown): void {
 self.onmessage = async (event: MessageEvent<unknown>) => {
   const msg = event.data;
   if (poisoned) {
-    post({ type: 'helper/error', job: null, during: 'handling a message', message: 'this helper hit a WASM trap earlier and must be restarted', fatal: true });
+    post({
+      type: 'helper/error',
+      job: null,
+      during: 'handling a message',
+      message: 'this helper hit a WASM trap earlier and must be restarted',
+      fatal: true,
+    });
     return;
   }
   if (!isEnvToHelper(msg)) {
-    post({ type: 'helper/error', job: null, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
+    post({
+      type: 'helper/error',
+      job: null,
+      during: 'reading a message',
+      message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`,
+      fatal: false,
+    });
     return;
   }
   switch (msg.type) {
@@ -62,7 +74,13 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
       break;
     case 'helper/evaluate': {
       if (!evaluator) {
-        post({ type: 'helper/error', job: msg.job, during: 'evaluating', message: 'helper not initialised', fatal: false });
+        post({
+          type: 'helper/error',
+          job: msg.job,
+          during: 'evaluating',
+          message: 'helper not initialised',
+          fatal: false,
+        });
         return;
       }
       const t0 = performance.now();
@@ -77,9 +95,14 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
           batch.free();
         }
         if (fitness.length !== msg.count || flags.length !== msg.count) {
-          throw new Error(`the evaluator returned ${fitness.length} fitness values and ${flags.length} flags for ${msg.count} genomes`);
+          throw new Error(
+            `the evaluator returned ${fitness.length} fitness values and ${flags.length} flags for ${msg.count} genomes`,
+          );
         }
-        post({ type: 'helper/result', job: msg.job, start: msg.start, fitness, flags, ms: performance.now() - t0 }, [fitness.buffer, flags.buffer]);
+        post({ type: 'helper/result', job: msg.job, start: msg.start, fitness, flags, ms: performance.now() - t0 }, [
+          fitness.buffer,
+          flags.buffer,
+        ]);
       } catch (err) {
         fail(msg.job, `evaluating genomes ${msg.start}–${msg.start + msg.count - 1}`, err);
       }

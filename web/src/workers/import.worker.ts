@@ -23,7 +23,13 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
   const msg = event.data;
   if (poisoned) return;
   if (!isMainToImport(msg)) {
-    post({ type: 'import/error', id: null, during: 'reading a message', message: 'unknown message (or a model over 64 MiB)', fatal: false });
+    post({
+      type: 'import/error',
+      id: null,
+      during: 'reading a message',
+      message: 'unknown message (or a model over 64 MiB)',
+      fatal: false,
+    });
     return;
   }
   if (msg.type === 'import/init') {
@@ -34,12 +40,24 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
       post({ type: 'import/ready' });
     } catch (err) {
       poisoned = true;
-      post({ type: 'import/error', id: null, during: 'starting the importer', message: describeFailure(err).message, fatal: true });
+      post({
+        type: 'import/error',
+        id: null,
+        during: 'starting the importer',
+        message: describeFailure(err).message,
+        fatal: true,
+      });
     }
     return;
   }
   if (!ready) {
-    post({ type: 'import/error', id: msg.id, during: 'importing the model', message: 'the importer is not ready yet', fatal: false });
+    post({
+      type: 'import/error',
+      id: msg.id,
+      during: 'importing the model',
+      message: 'the importer is not ready yet',
+      fatal: false,
+    });
     return;
   }
   try {

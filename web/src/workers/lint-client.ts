@@ -24,12 +24,16 @@ export class LintClient {
 
   /** Diagnostics of `source` against the task (empty when it is valid). */
   check(source: string, taskJson: string, creatureJson: string): Promise<EvaluatorDiagnostic[]> {
-    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }, (a) => ('diagnostics' in a ? a.diagnostics : undefined));
+    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }, (a) =>
+      'diagnostics' in a ? a.diagnostics : undefined,
+    );
   }
 
   /** The names an evaluator of this task can read, for autocomplete. */
   names(taskJson: string, creatureJson: string): Promise<string[]> {
-    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }, (a) => ('names' in a ? a.names : undefined));
+    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }, (a) =>
+      'names' in a ? a.names : undefined,
+    );
   }
 
   private request<T>(msg: MainToLint, pick: (a: LintAnswer) => T | undefined): Promise<T> {
@@ -44,7 +48,10 @@ export class LintClient {
   }
 
   private start(): Worker {
-    const worker = new Worker(new URL('./lint.worker.ts', import.meta.url), { type: 'module', name: 'evaluator-checker' });
+    const worker = new Worker(new URL('./lint.worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'evaluator-checker',
+    });
     this.worker = worker;
     worker.onmessage = (event: MessageEvent<unknown>) => {
       const msg = event.data;

@@ -26,10 +26,14 @@ function builtinFunctions(): Array<{ name: string; help: string }> {
   if (!Array.isArray(value)) return [];
   const out: Array<{ name: string; help: string }> = [];
   for (const item of value.slice(0, 500)) {
-    if (Array.isArray(item) && typeof item[0] === 'string' && typeof item[1] === 'string') out.push({ name: item[0], help: item[1] });
+    if (Array.isArray(item) && typeof item[0] === 'string' && typeof item[1] === 'string')
+      out.push({ name: item[0], help: item[1] });
     else if (typeof item === 'object' && item !== null && typeof (item as { name?: unknown }).name === 'string') {
       const o = item as { name: string; help?: unknown; signature?: unknown };
-      out.push({ name: o.name, help: typeof o.help === 'string' ? o.help : typeof o.signature === 'string' ? o.signature : '' });
+      out.push({
+        name: o.name,
+        help: typeof o.help === 'string' ? o.help : typeof o.signature === 'string' ? o.signature : '',
+      });
     }
   }
   return out;
@@ -57,12 +61,24 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
       post({ type: 'lint/ready', functions });
     } catch (err) {
       poisoned = true;
-      post({ type: 'lint/error', id: null, during: 'starting the evaluator checker', message: describeFailure(err).message, fatal: true });
+      post({
+        type: 'lint/error',
+        id: null,
+        during: 'starting the evaluator checker',
+        message: describeFailure(err).message,
+        fatal: true,
+      });
     }
     return;
   }
   if (!ready) {
-    post({ type: 'lint/error', id: msg.id, during: 'checking the evaluator', message: 'the checker is not ready yet', fatal: false });
+    post({
+      type: 'lint/error',
+      id: msg.id,
+      during: 'checking the evaluator',
+      message: 'the checker is not ready yet',
+      fatal: false,
+    });
     return;
   }
   try {

@@ -5,7 +5,13 @@
  * cannot leave the page without a working worker.
  */
 import type { ClipChoice, ExportFps } from '../protocol/env';
-import { isPlayToMain, type MainToPlay, type PlayToMain, type ShareDescription, type SharedView } from '../protocol/play';
+import {
+  isPlayToMain,
+  type MainToPlay,
+  type PlayToMain,
+  type ShareDescription,
+  type SharedView,
+} from '../protocol/play';
 import { PendingRequests } from '../protocol/rpc';
 
 type Answer = Exclude<PlayToMain, { type: 'play/failed' }>;
@@ -18,7 +24,9 @@ export class PlayClient {
   constructor(private readonly module: WebAssembly.Module) {}
 
   describe(payload: string): Promise<ShareDescription> {
-    return this.request({ type: 'play/describe', payload }, (a) => (a.type === 'play/described' ? a.description : undefined));
+    return this.request({ type: 'play/describe', payload }, (a) =>
+      a.type === 'play/described' ? a.description : undefined,
+    );
   }
 
   open(payload: string, taskJson: string, creatureJson: string): Promise<SharedView> {
@@ -44,9 +52,17 @@ export class PlayClient {
    * (transferred) on an imported creature's original rig; `clip` chooses a
    * loop, in place, the name (absent: the whole episode).
    */
-  exportAnimation(fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): Promise<{ bytes: Uint8Array; note: string }> {
+  exportAnimation(
+    fps: ExportFps,
+    model?: ArrayBuffer,
+    clip?: ClipChoice,
+  ): Promise<{ bytes: Uint8Array; note: string }> {
     const msg: Request = { type: 'play/export', fps, ...(model ? { model } : {}), ...(clip ? { clip } : {}) };
-    return this.request(msg, (a) => (a.type === 'play/export' ? { bytes: a.bytes, note: a.note } : undefined), model ? [model] : []);
+    return this.request(
+      msg,
+      (a) => (a.type === 'play/export' ? { bytes: a.bytes, note: a.note } : undefined),
+      model ? [model] : [],
+    );
   }
 
   terminate(): void {
@@ -61,7 +77,10 @@ export class PlayClient {
   }
 
   private start(): Worker {
-    const worker = new Worker(new URL('./play.worker.ts', import.meta.url), { type: 'module', name: 'shared-creature' });
+    const worker = new Worker(new URL('./play.worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'shared-creature',
+    });
     this.worker = worker;
     worker.onmessage = (event: MessageEvent<unknown>) => {
       const msg = event.data;

@@ -7,7 +7,13 @@
  */
 import { networkViewFromJson } from '../neat/genome-view';
 import { EXPORT_TOLERANCE, exportNoteOf } from '../protocol/env';
-import { isMainToPlay, parseShareDescription, type MainToPlay, type PlayToMain, type SharedView } from '../protocol/play';
+import {
+  isMainToPlay,
+  parseShareDescription,
+  type MainToPlay,
+  type PlayToMain,
+  type SharedView,
+} from '../protocol/play';
 import type { NetworkView } from '../protocol/views';
 import { describeShareLink, instantiate, SharedCreature } from './sim-binding';
 import { describeFailure } from './worker-kit';
@@ -54,7 +60,16 @@ function open(make: () => SharedCreature, evaluatorEdited: boolean): SharedView 
     partShapesJson: s.partShapesJson(),
     worldShapesJson: s.worldShapesJson(),
     dtSeconds: s.dtSeconds,
-    replay: { generation: s.generation, species: 0, frameCount, partCount, poses, activations: new Float32Array(0), activationNodes: [], network: network(s) },
+    replay: {
+      generation: s.generation,
+      species: 0,
+      frameCount,
+      partCount,
+      poses,
+      activations: new Float32Array(0),
+      activationNodes: [],
+      network: network(s),
+    },
   };
 }
 
@@ -75,7 +90,10 @@ function answer(msg: Exclude<MainToPlay, { type: 'play/init' }>): void {
       return;
     }
     case 'play/open-genome': {
-      const view = open(() => SharedCreature.fromGenome(msg.genomeJson, msg.taskJson, msg.creatureJson, msg.seed), false);
+      const view = open(
+        () => SharedCreature.fromGenome(msg.genomeJson, msg.taskJson, msg.creatureJson, msg.seed),
+        false,
+      );
       post({ type: 'play/opened', id: msg.id, view }, [view.replay.poses.buffer]);
       return;
     }
@@ -87,7 +105,9 @@ function answer(msg: Exclude<MainToPlay, { type: 'play/init' }>): void {
       if (!shared) throw new Error('no link is open');
       const { mm, deg } = EXPORT_TOLERANCE;
       const clip = msg.clip ? JSON.stringify(msg.clip) : undefined;
-      const bytes = msg.model ? shared.exportRigAnimation(new Uint8Array(msg.model), msg.fps, mm, deg, clip) : shared.exportAnimation(msg.fps, mm, deg, clip);
+      const bytes = msg.model
+        ? shared.exportRigAnimation(new Uint8Array(msg.model), msg.fps, mm, deg, clip)
+        : shared.exportAnimation(msg.fps, mm, deg, clip);
       post({ type: 'play/export', id: msg.id, bytes, note: exportNoteOf(shared.exportReport()) }, [bytes.buffer]);
       return;
     }
@@ -111,7 +131,13 @@ self.onmessage = async (event: MessageEvent<unknown>) => {
     return;
   }
   if (poisoned || !ready) {
-    post({ type: 'play/failed', id: msg.id, during: DURING[msg.type], message: poisoned ? 'the worker stopped after an earlier failure' : 'the worker was not started', fatal: true });
+    post({
+      type: 'play/failed',
+      id: msg.id,
+      during: DURING[msg.type],
+      message: poisoned ? 'the worker stopped after an earlier failure' : 'the worker was not started',
+      fatal: true,
+    });
     return;
   }
   try {

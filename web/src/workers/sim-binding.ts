@@ -20,7 +20,18 @@ import init, {
   slotNamesJson,
 } from '../wasm/pkg/creature_farm.js';
 
-export { builtinFunctionsJson, checkEvaluator, describeRunFile, describeShareLink, importGltf, linkChampionBytes, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
+export {
+  builtinFunctionsJson,
+  checkEvaluator,
+  describeRunFile,
+  describeShareLink,
+  importGltf,
+  linkChampionBytes,
+  SharedCreature,
+  SimEnvironment,
+  SimEvaluator,
+  slotNamesJson,
+};
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {

@@ -73,12 +73,14 @@ export function isWasmTrap(err: unknown): boolean {
 export function describeWasmError(err: unknown, panicText: string | null): DescribedError {
   if (isWasmTrap(err)) {
     const trap = err instanceof Error ? err.message : String(err);
-    const message = panicText ? `Rust panic: ${panicText.trim()} (${trap})` : `WASM trap: ${trap} (no panic message was captured)`;
+    const message = panicText
+      ? `Rust panic: ${panicText.trim()} (${trap})`
+      : `WASM trap: ${trap} (no panic message was captured)`;
     return { message: clip(message), fatal: true };
   }
   if (err instanceof Error) {
     const name = err.name && err.name !== 'Error' ? `${err.name}: ` : '';
     return { message: clip(`${name}${err.message}`), fatal: false };
   }
-  return { message: clip(typeof err === 'string' ? err : JSON.stringify(err) ?? String(err)), fatal: false };
+  return { message: clip(typeof err === 'string' ? err : (JSON.stringify(err) ?? String(err))), fatal: false };
 }

@@ -49,7 +49,8 @@ export class XorWorkerClient {
       const where = event.filename ? ` (${event.filename}:${event.lineno}:${event.colno})` : '';
       this.fail(worker, `${event.message || 'the worker failed to start'}${where}`, 'running the worker');
     };
-    worker.onmessageerror = () => this.fail(worker, 'a message from the worker could not be read', 'receiving a message');
+    worker.onmessageerror = () =>
+      this.fail(worker, 'a message from the worker could not be read', 'receiving a message');
     this.worker = worker;
     this.ready = false;
     return worker;
@@ -58,7 +59,12 @@ export class XorWorkerClient {
   private receive(worker: Worker, data: unknown): void {
     if (worker !== this.worker) return; // a message from a replaced worker
     if (!isWorkerToMain(data)) {
-      this.onMessage({ type: 'error', during: 'receiving a message', message: 'the worker sent a message of unknown shape', fatal: false });
+      this.onMessage({
+        type: 'error',
+        during: 'receiving a message',
+        message: 'the worker sent a message of unknown shape',
+        fatal: false,
+      });
       return;
     }
     if (data.type === 'ready') {

@@ -32,7 +32,13 @@ const DIAGRAM_W = 560;
 const DIAGRAM_H = 300;
 
 function field(label: string, input: HTMLElement, hint?: string): HTMLElement {
-  return h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input, hint ? h('span', { class: 'field-hint' }, hint) : null);
+  return h(
+    'label',
+    { class: 'field' },
+    h('span', { class: 'field-label' }, label),
+    input,
+    hint ? h('span', { class: 'field-hint' }, hint) : null,
+  );
 }
 
 function mount(container: HTMLElement): () => void {
@@ -42,12 +48,25 @@ function mount(container: HTMLElement): () => void {
   let runNumber = 0;
 
   // ---- controls
-  const seedInput = h('input', { testid: 'xor-seed', attrs: { type: 'number', min: '0', max: '4294967295', step: '1', value: '1', inputmode: 'numeric' } });
+  const seedInput = h('input', {
+    testid: 'xor-seed',
+    attrs: { type: 'number', min: '0', max: '4294967295', step: '1', value: '1', inputmode: 'numeric' },
+  });
   const maxGenInput = h('input', {
     testid: 'xor-max-generations',
-    attrs: { type: 'number', min: '1', max: String(MAX_GENERATIONS_LIMIT), step: '1', value: '300', inputmode: 'numeric' },
+    attrs: {
+      type: 'number',
+      min: '1',
+      max: String(MAX_GENERATIONS_LIMIT),
+      step: '1',
+      value: '300',
+      inputmode: 'numeric',
+    },
   });
-  const configInput = h('textarea', { testid: 'xor-config', attrs: { rows: '6', spellcheck: 'false', 'aria-label': 'NEAT config overrides (JSON)' } });
+  const configInput = h('textarea', {
+    testid: 'xor-config',
+    attrs: { rows: '6', spellcheck: 'false', 'aria-label': 'NEAT config overrides (JSON)' },
+  });
   const settingsError = h('p', { class: 'field-error', testid: 'xor-settings-error', hidden: true });
   const primary = h('button', { class: 'btn btn-primary', testid: 'xor-start', attrs: { type: 'button' } }, 'Start');
   const reset = h('button', { class: 'btn', testid: 'xor-reset', attrs: { type: 'button' } }, 'Reset');
@@ -68,11 +87,19 @@ function mount(container: HTMLElement): () => void {
     'div',
     { class: 'error-banner', testid: 'error-banner', hidden: true, attrs: { role: 'alert' } },
     h('div', { class: 'error-body' }, errorTitle, errorText),
-    h('button', { class: 'btn btn-small', attrs: { type: 'button' }, on: { click: () => (errorBanner.hidden = true) } }, 'Dismiss'),
+    h(
+      'button',
+      { class: 'btn btn-small', attrs: { type: 'button' }, on: { click: () => (errorBanner.hidden = true) } },
+      'Dismiss',
+    ),
   );
 
   // ---- results
-  const diagramHolder = h('div', { class: 'diagram', testid: 'xor-network' }, h('p', { class: 'placeholder' }, 'The best network appears here once evolution starts.'));
+  const diagramHolder = h(
+    'div',
+    { class: 'diagram', testid: 'xor-network' },
+    h('p', { class: 'placeholder' }, 'The best network appears here once evolution starts.'),
+  );
   const diagramCaption = h('p', { class: 'caption', testid: 'xor-network-caption' });
   const truthBody = h('tbody', {});
   const chartHolder = h('div', { class: 'chart' });
@@ -107,7 +134,11 @@ function mount(container: HTMLElement): () => void {
           'details',
           { class: 'config' },
           h('summary', {}, 'NEAT config overrides'),
-          field('JSON', configInput, 'Overrides of NeatConfig (the engine\'s XOR settings to start with). Applied on Start.'),
+          field(
+            'JSON',
+            configInput,
+            "Overrides of NeatConfig (the engine's XOR settings to start with). Applied on Start.",
+          ),
         ),
         settingsError,
       ),
@@ -116,7 +147,12 @@ function mount(container: HTMLElement): () => void {
         { class: 'card card-stats' },
         h('div', { class: 'status-row' }, statePill, solvedNote),
         h('div', { class: 'stats' }, gen.tile, best.tile, species.tile, popSize.tile, speed.tile),
-        h('div', { class: 'chart-head' }, h('h2', {}, 'Fitness'), h('span', { class: 'legend-inline' }, 'best and mean per generation')),
+        h(
+          'div',
+          { class: 'chart-head' },
+          h('h2', {}, 'Fitness'),
+          h('span', { class: 'legend-inline' }, 'best and mean per generation'),
+        ),
         chartHolder,
       ),
       h(
@@ -142,7 +178,19 @@ function mount(container: HTMLElement): () => void {
         h(
           'table',
           { class: 'truth', testid: 'xor-truth' },
-          h('thead', {}, h('tr', {}, h('th', {}, 'a'), h('th', {}, 'b'), h('th', {}, 'a xor b'), h('th', {}, 'output'), h('th', {}, ''))),
+          h(
+            'thead',
+            {},
+            h(
+              'tr',
+              {},
+              h('th', {}, 'a'),
+              h('th', {}, 'b'),
+              h('th', {}, 'a xor b'),
+              h('th', {}, 'output'),
+              h('th', {}, ''),
+            ),
+          ),
           truthBody,
         ),
         h('p', { class: 'caption' }, 'Solved when all four outputs are on the right side of 0.5.'),
@@ -177,7 +225,14 @@ function mount(container: HTMLElement): () => void {
     state = next;
     statePill.textContent = state === 'loading' && workerReady ? STATE_TEXT.idle : STATE_TEXT[state];
     statePill.dataset.state = state;
-    primary.textContent = state === 'running' ? 'Pause' : state === 'paused' ? 'Resume' : state === 'idle' || state === 'loading' ? 'Start' : 'Start again';
+    primary.textContent =
+      state === 'running'
+        ? 'Pause'
+        : state === 'paused'
+          ? 'Resume'
+          : state === 'idle' || state === 'loading'
+            ? 'Start'
+            : 'Start again';
     for (const el of [seedInput, maxGenInput, configInput]) el.disabled = state === 'running' || state === 'paused';
   }
 
@@ -190,7 +245,15 @@ function mount(container: HTMLElement): () => void {
     renderTruth(p.shownOutputs);
     chart.update(p.history, null);
     if (p.network) {
-      setChildren(diagramHolder, renderNetworkDiagram(p.network, { width: DIAGRAM_W, height: DIAGRAM_H, inputNames: ['a', 'b'], outputNames: ['y'] }));
+      setChildren(
+        diagramHolder,
+        renderNetworkDiagram(p.network, {
+          width: DIAGRAM_W,
+          height: DIAGRAM_H,
+          inputNames: ['a', 'b'],
+          outputNames: ['y'],
+        }),
+      );
       const hidden = p.network.nodes.filter((n) => n.kind === 'hidden').length;
       const enabled = p.network.links.filter((l) => l.enabled).length;
       diagramCaption.textContent = `${hidden} hidden node${hidden === 1 ? '' : 's'}, ${enabled} enabled link${enabled === 1 ? '' : 's'} (of ${p.network.links.length}).`;
@@ -238,7 +301,11 @@ function mount(container: HTMLElement): () => void {
   client.warmUp();
 
   function readSettings(): XorRunSettings | null {
-    const input: SettingsInput = { seed: seedInput.value, maxGenerations: maxGenInput.value, configJson: configInput.value };
+    const input: SettingsInput = {
+      seed: seedInput.value,
+      maxGenerations: maxGenInput.value,
+      configJson: configInput.value,
+    };
     const parsed = parseXorSettings(input);
     if (!parsed.ok) {
       settingsError.textContent = parsed.error;
@@ -254,7 +321,10 @@ function mount(container: HTMLElement): () => void {
     solvedNote.hidden = true;
     renderTruth([]);
     chart.clear();
-    setChildren(diagramHolder, h('p', { class: 'placeholder' }, 'The best network appears here once evolution starts.'));
+    setChildren(
+      diagramHolder,
+      h('p', { class: 'placeholder' }, 'The best network appears here once evolution starts.'),
+    );
     diagramCaption.textContent = '';
   }
 

@@ -35,7 +35,10 @@ export function parseXorSettings(input: SettingsInput): SettingsResult {
   if (typeof maxGenerations === 'string') return { ok: false, error: maxGenerations };
   const configJson = input.configJson.trim() === '' ? '{}' : input.configJson;
   if (configJson.length > MAX_CONFIG_CHARS) {
-    return { ok: false, error: `NEAT config: ${configJson.length} characters is more than the ${MAX_CONFIG_CHARS} accepted` };
+    return {
+      ok: false,
+      error: `NEAT config: ${configJson.length} characters is more than the ${MAX_CONFIG_CHARS} accepted`,
+    };
   }
   let value: unknown;
   try {

@@ -12,16 +12,15 @@ import init, { NeatPopulation, xorConfigJson } from '../wasm/pkg/creature_farm.j
 import { FitnessHistoryRecorder } from '../neat/fitness-history';
 import { networkViewFromJson } from '../neat/genome-view';
 import { parseGenerationStats } from '../neat/stats';
-import {
-  isXorSolved,
-  XOR_CASES,
-  XOR_INPUTS,
-  XOR_OUTPUTS,
-  xorFitness,
-  xorInputBatch,
-} from './xor-task';
+import { isXorSolved, XOR_CASES, XOR_INPUTS, XOR_OUTPUTS, xorFitness, xorInputBatch } from './xor-task';
 import type { NetworkView } from '../protocol/views';
-import { isMainToWorker, type StopReason, type WorkerToMain, type XorProgress, type XorRunSettings } from '../protocol/xor';
+import {
+  isMainToWorker,
+  type StopReason,
+  type WorkerToMain,
+  type XorProgress,
+  type XorRunSettings,
+} from '../protocol/xor';
 import { describeFailure, Yielder } from '../workers/worker-kit';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -86,7 +85,9 @@ class XorRun {
     for (let i = 0; i < size; i += 1) {
       const out = this.pop.activateBatch(i, this.batch, XOR_CASES.length);
       if (out.length !== XOR_CASES.length * XOR_OUTPUTS) {
-        throw new Error(`activateBatch(${i}) returned ${out.length} values, expected ${XOR_CASES.length * XOR_OUTPUTS}`);
+        throw new Error(
+          `activateBatch(${i}) returned ${out.length} values, expected ${XOR_CASES.length * XOR_OUTPUTS}`,
+        );
       }
       outputs.push(out);
       const f = xorFitness(out);
@@ -239,11 +240,21 @@ async function boot(): Promise<void> {
   self.onmessage = (event: MessageEvent<unknown>) => {
     const msg = event.data;
     if (poisoned) {
-      post({ type: 'error', during: 'handling a message', message: 'this worker hit a WASM trap earlier and must be restarted', fatal: true });
+      post({
+        type: 'error',
+        during: 'handling a message',
+        message: 'this worker hit a WASM trap earlier and must be restarted',
+        fatal: true,
+      });
       return;
     }
     if (!isMainToWorker(msg)) {
-      post({ type: 'error', during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
+      post({
+        type: 'error',
+        during: 'reading a message',
+        message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`,
+        fatal: false,
+      });
       return;
     }
     try {

@@ -28,10 +28,20 @@ export function chartsPanel(ctx: FarmContext): ChartsPanel {
   const element = h(
     'div',
     { class: 'card farm-charts' },
-    h('div', { class: 'chart-head' }, h('h2', {}, 'Fitness'), h('span', { class: 'legend-inline' }, 'best and mean per generation')),
+    h(
+      'div',
+      { class: 'chart-head' },
+      h('h2', {}, 'Fitness'),
+      h('span', { class: 'legend-inline' }, 'best and mean per generation'),
+    ),
     fitnessHost,
     solvedCriterion,
-    h('div', { class: 'chart-head' }, h('h2', {}, 'Species'), h('span', { class: 'legend-inline' }, 'members per species, stacked; colours as in the view')),
+    h(
+      'div',
+      { class: 'chart-head' },
+      h('h2', {}, 'Species'),
+      h('span', { class: 'legend-inline' }, 'members per species, stacked; colours as in the view'),
+    ),
     speciesHost,
     gaitTable(ctx),
   );

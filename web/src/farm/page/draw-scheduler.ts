@@ -20,7 +20,20 @@
  */
 
 /** The page's views, in the order a frame draws them. */
-export const VIEW_PARTS = ['head', 'controls', 'stats', 'progress', 'evaluator', 'params', 'fitness', 'species', 'gait', 'network', 'activations', 'tabs'] as const;
+export const VIEW_PARTS = [
+  'head',
+  'controls',
+  'stats',
+  'progress',
+  'evaluator',
+  'params',
+  'fitness',
+  'species',
+  'gait',
+  'network',
+  'activations',
+  'tabs',
+] as const;
 export type ViewPart = (typeof VIEW_PARTS)[number];
 
 /**
@@ -29,15 +42,45 @@ export type ViewPart = (typeof VIEW_PARTS)[number];
  * core busy each of those takes many times its CPU time in wall time, so
  * the numbers change a few times a second, not at the frame rate.
  */
-const VIEW_MIN_MS: Partial<Record<ViewPart, number>> = { tabs: 250, fitness: 300, species: 300, gait: 300, network: 700, stats: 250, progress: 200, activations: 100 };
+const VIEW_MIN_MS: Partial<Record<ViewPart, number>> = {
+  tabs: 250,
+  fitness: 300,
+  species: 300,
+  gait: 300,
+  network: 700,
+  stats: 250,
+  progress: 200,
+  activations: 100,
+};
 /** Least time between two frames that redraw the views evolution updates by itself (ms). */
 const PERIODIC_FRAME_MS = 100;
 const HEAVY: ReadonlySet<ViewPart> = new Set<ViewPart>(['fitness', 'species', 'network', 'tabs']);
-const PERIODIC: ReadonlySet<ViewPart> = new Set<ViewPart>(['tabs', 'stats', 'progress', 'fitness', 'species', 'gait', 'network', 'activations']);
+const PERIODIC: ReadonlySet<ViewPart> = new Set<ViewPart>([
+  'tabs',
+  'stats',
+  'progress',
+  'fitness',
+  'species',
+  'gait',
+  'network',
+  'activations',
+]);
 /** `drawAll` leaves these to their own events (the diagram's activations follow the replay's frames). */
 const NOT_IN_DRAW_ALL: ReadonlySet<ViewPart> = new Set<ViewPart>(['activations']);
 /** The order `drawAll` draws in. */
-const DRAW_ALL_ORDER: readonly ViewPart[] = ['head', 'tabs', 'controls', 'stats', 'progress', 'fitness', 'species', 'gait', 'network', 'evaluator', 'params'];
+const DRAW_ALL_ORDER: readonly ViewPart[] = [
+  'head',
+  'tabs',
+  'controls',
+  'stats',
+  'progress',
+  'fitness',
+  'species',
+  'gait',
+  'network',
+  'evaluator',
+  'params',
+];
 
 export class DrawScheduler {
   private readonly renderers = new Map<ViewPart, Array<() => void>>();
@@ -61,7 +104,8 @@ export class DrawScheduler {
     // A view that answers the user is drawn on the next frame even while a
     // timer waits for the throttled ones.
     const urgent = parts.some((p) => !PERIODIC.has(p));
-    if (this.frame === 0 && (this.timer === null || urgent) && !this.disposed) this.frame = requestAnimationFrame((now) => this.draw(now));
+    if (this.frame === 0 && (this.timer === null || urgent) && !this.disposed)
+      this.frame = requestAnimationFrame((now) => this.draw(now));
   }
 
   /** Draws `part` now, outside the throttle. */

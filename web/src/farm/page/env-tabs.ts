@@ -13,7 +13,15 @@ export const MAX_ENVS = 6;
 
 export function envTabsPanel(ctx: FarmContext): HTMLElement {
   const tabs = h('div', { class: 'env-tabs', testid: 'env-tabs', attrs: { role: 'tablist' } });
-  const addEnvBtn = h('button', { class: 'env-add', testid: 'env-add', attrs: { type: 'button', title: 'Another environment side by side: same task, next seed' } }, '+ Environment');
+  const addEnvBtn = h(
+    'button',
+    {
+      class: 'env-add',
+      testid: 'env-add',
+      attrs: { type: 'button', title: 'Another environment side by side: same task, next seed' },
+    },
+    '+ Environment',
+  );
   addEnvBtn.addEventListener('click', () => ctx.actions.addEnv());
   /** The tabs' elements by environment, and which layout (environments, selection) they were built for. */
   let parts = new Map<EnvController, { dot: HTMLElement; tab: HTMLElement; label: Text; gen: HTMLElement }>();
@@ -34,10 +42,33 @@ export function envTabsPanel(ctx: FarmContext): HTMLElement {
           const gen = h('span', { class: 'env-tab-gen', testid: `env-tab-gen-${env.id}` });
           const tab = h(
             'div',
-            { class: `env-tab${active ? ' active' : ''}`, testid: `env-tab-${env.id}`, attrs: { role: 'tab', 'aria-selected': String(active) } },
+            {
+              class: `env-tab${active ? ' active' : ''}`,
+              testid: `env-tab-${env.id}`,
+              attrs: { role: 'tab', 'aria-selected': String(active) },
+            },
             dot,
-            h('button', { class: 'env-tab-label', attrs: { type: 'button' }, on: { click: () => ctx.actions.selectEnv(env) } }, label, gen),
-            envs.length > 1 ? h('button', { class: 'env-close', attrs: { type: 'button', 'aria-label': `Close environment ${env.id}`, title: 'Close this environment' }, on: { click: () => ctx.actions.removeEnv(env) } }, '×') : null,
+            h(
+              'button',
+              { class: 'env-tab-label', attrs: { type: 'button' }, on: { click: () => ctx.actions.selectEnv(env) } },
+              label,
+              gen,
+            ),
+            envs.length > 1
+              ? h(
+                  'button',
+                  {
+                    class: 'env-close',
+                    attrs: {
+                      type: 'button',
+                      'aria-label': `Close environment ${env.id}`,
+                      title: 'Close this environment',
+                    },
+                    on: { click: () => ctx.actions.removeEnv(env) },
+                  },
+                  '×',
+                )
+              : null,
           );
           parts.set(env, { dot, tab, label, gen });
           return tab;

@@ -7,7 +7,13 @@
  * which the panels subscribe to. `farm-page.ts` assembles the panels around it.
  */
 import { clampTaskOverrides, readTaskDefaults } from '../../creature/task-file';
-import { CREATURE_TASK_IDS, isCreatureTaskId, loadTaskFiles, type CreatureTaskId, type LoadedTaskFiles } from '../../creature/tasks';
+import {
+  CREATURE_TASK_IDS,
+  isCreatureTaskId,
+  loadTaskFiles,
+  type CreatureTaskId,
+  type LoadedTaskFiles,
+} from '../../creature/tasks';
 import type { SpeedMode } from '../../protocol/views';
 import { LintClient } from '../../workers/lint-client';
 import { compiledModule } from '../../workers/wasm-module';
@@ -80,7 +86,8 @@ export class FarmEnvironments implements FarmActions {
       ctx.signals.started.dispatch({ evaluator: f.defaults.evaluator });
       const count = Math.max(1, Math.min(MAX_URL_ENVS, url.envs ?? 1));
       const seed0 = url.seed ?? 1;
-      for (let i = 0; i < count; i += 1) this.add({ ...this.defaultSettings(f, (seed0 + i) % 0x1_0000_0000), fromLink: url.from ?? '' }, i === 0);
+      for (let i = 0; i < count; i += 1)
+        this.add({ ...this.defaultSettings(f, (seed0 + i) % 0x1_0000_0000), fromLink: url.from ?? '' }, i === 0);
       if (ctx.selected) this.selectEnv(ctx.selected);
     } catch (err) {
       view.setOverlayText('Could not start');
@@ -153,7 +160,18 @@ export class FarmEnvironments implements FarmActions {
     if (!base) return;
     const maxSeed = Math.max(...this.ctx.envs.map((e) => e.settings.seed));
     const s = base.settings;
-    this.add({ ...s, task: { ...s.task }, neat: { ...s.neat }, seed: (maxSeed + 1) % 0x1_0000_0000, evaluator: s.evaluator, resume: null, runFile: null }, true);
+    this.add(
+      {
+        ...s,
+        task: { ...s.task },
+        neat: { ...s.neat },
+        seed: (maxSeed + 1) % 0x1_0000_0000,
+        evaluator: s.evaluator,
+        resume: null,
+        runFile: null,
+      },
+      true,
+    );
   }
 
   removeEnv(env: EnvController): void {
@@ -201,10 +219,15 @@ export class FarmEnvironments implements FarmActions {
     }
     const e = env.model.error;
     if (env !== ctx.selected) {
-      if (what === 'error' && e) banner.show(`Environment ${env.id} (${env.settings.files.id}): error while ${e.during}`, e.message);
+      if (what === 'error' && e)
+        banner.show(`Environment ${env.id} (${env.settings.files.id}): error while ${e.during}`, e.message);
       return;
     }
-    if (what === 'error' && e) banner.show(`Error while ${e.during}${e.fatal ? ' — this environment stopped; Reset starts it again' : ''}`, e.message);
+    if (what === 'error' && e)
+      banner.show(
+        `Error while ${e.during}${e.fatal ? ' — this environment stopped; Reset starts it again' : ''}`,
+        e.message,
+      );
     ctx.signals.selectedEvent.dispatch(what);
   }
 
@@ -250,13 +273,19 @@ export class FarmEnvironments implements FarmActions {
         if (this.ctx.disposed) return;
         this.evolveFiles(f, env);
       },
-      (err: unknown) => this.banner.show(`Could not load the task ${id}`, err instanceof Error ? err.message : String(err)),
+      (err: unknown) =>
+        this.banner.show(`Could not load the task ${id}`, err instanceof Error ? err.message : String(err)),
     );
   }
 
   /** Restarts `env` on `f` with `f`'s defaults and `seed`, keeping its helpers and speed unless `changes` say otherwise. */
   private restart(env: EnvController, f: LoadedTaskFiles, seed: number, changes: Partial<EnvSettings> = {}): void {
-    env.useSettings({ ...this.defaultSettings(f, seed), helpers: env.settings.helpers, mode: env.settings.mode, ...changes });
+    env.useSettings({
+      ...this.defaultSettings(f, seed),
+      helpers: env.settings.helpers,
+      mode: env.settings.mode,
+      ...changes,
+    });
     this.banner.hide();
     env.start(true);
     this.showSelected('task');
@@ -278,14 +307,33 @@ export class FarmEnvironments implements FarmActions {
     // A built-in task shows its own files' panels; an imported creature's run carries its files.
     const loaded = isCreatureTaskId(run.task)
       ? this.files(run.task)
-      : Promise.resolve<LoadedTaskFiles>({ id: run.task, builtin: false, taskJson: run.taskJson, creatureJson: run.creatureJson, defaults: readTaskDefaults(run.taskJson, `${run.task}.task.json`) });
+      : Promise.resolve<LoadedTaskFiles>({
+          id: run.task,
+          builtin: false,
+          taskJson: run.taskJson,
+          creatureJson: run.creatureJson,
+          defaults: readTaskDefaults(run.taskJson, `${run.task}.task.json`),
+        });
     return loaded.then(
       (f) => {
         if (this.ctx.disposed) return;
-        const resume = { runId: run.id, checkpoint: run.checkpoint, taskJson: run.taskJson, creatureJson: run.creatureJson, history: run.history };
-        this.restart(env, f, run.seed, { task: { ...run.overrides }, neat: { ...run.neat }, evaluator: run.evaluator, mode: run.mode, resume });
+        const resume = {
+          runId: run.id,
+          checkpoint: run.checkpoint,
+          taskJson: run.taskJson,
+          creatureJson: run.creatureJson,
+          history: run.history,
+        };
+        this.restart(env, f, run.seed, {
+          task: { ...run.overrides },
+          neat: { ...run.neat },
+          evaluator: run.evaluator,
+          mode: run.mode,
+          resume,
+        });
       },
-      (err: unknown) => this.banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
+      (err: unknown) =>
+        this.banner.show(`Could not load the task ${run.task}`, err instanceof Error ? err.message : String(err)),
     );
   }
 
@@ -293,14 +341,20 @@ export class FarmEnvironments implements FarmActions {
     const env = this.ctx.selected;
     if (!env) return;
     const refuse = (why: string): void => this.banner.show(`Could not open ${file.name}`, why);
-    if (file.size > MAX_RUN_FILE_BYTES) return refuse(`it is ${(file.size / 2 ** 20).toFixed(1)} MiB; run files of at most ${MAX_RUN_FILE_BYTES / 2 ** 20} MiB are opened.`);
+    if (file.size > MAX_RUN_FILE_BYTES)
+      return refuse(
+        `it is ${(file.size / 2 ** 20).toFixed(1)} MiB; run files of at most ${MAX_RUN_FILE_BYTES / 2 ** 20} MiB are opened.`,
+      );
     let peek: { task: string; seed: number };
     let text: string;
     let f: LoadedTaskFiles;
     try {
       text = await file.text();
       peek = peekRunFile(file.name, text);
-      if (!isCreatureTaskId(peek.task)) return refuse(`it is a run of "${peek.task.slice(0, 40)}"; the farm continues runs of ${CREATURE_TASK_IDS.join(', ')}.`);
+      if (!isCreatureTaskId(peek.task))
+        return refuse(
+          `it is a run of "${peek.task.slice(0, 40)}"; the farm continues runs of ${CREATURE_TASK_IDS.join(', ')}.`,
+        );
       f = await this.files(peek.task);
     } catch (err) {
       return refuse(err instanceof Error ? err.message : String(err));

@@ -14,7 +14,11 @@ export function errorBanner(): ErrorBanner {
     'div',
     { class: 'error-banner', testid: 'error-banner', hidden: true, attrs: { role: 'alert' } },
     h('div', { class: 'error-body' }, title, text),
-    h('button', { class: 'btn btn-small', attrs: { type: 'button' }, on: { click: () => (element.hidden = true) } }, 'Dismiss'),
+    h(
+      'button',
+      { class: 'btn btn-small', attrs: { type: 'button' }, on: { click: () => (element.hidden = true) } },
+      'Dismiss',
+    ),
   );
   return {
     element,
@@ -31,5 +35,9 @@ export function errorBanner(): ErrorBanner {
 
 /** The URL options the page could not use, said once at the top. */
 export function urlProblemsNote(problems: readonly string[]): HTMLElement {
-  return h('p', { class: 'field-error', testid: 'farm-url-problems', hidden: problems.length === 0 }, problems.join('; '));
+  return h(
+    'p',
+    { class: 'field-error', testid: 'farm-url-problems', hidden: problems.length === 0 },
+    problems.join('; '),
+  );
 }

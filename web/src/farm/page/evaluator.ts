@@ -18,11 +18,21 @@ export interface EvaluatorPanel {
 export function evaluatorPanel(ctx: FarmContext): EvaluatorPanel {
   const editorHost = h('div', { class: 'editor-host' });
   const evalStatus = h('p', { class: 'evaluator-status', testid: 'evaluator-status' });
-  const restoreEvalBtn = h('button', { class: 'btn btn-small', testid: 'evaluator-restore', attrs: { type: 'button' } }, 'Task’s evaluator');
+  const restoreEvalBtn = h(
+    'button',
+    { class: 'btn btn-small', testid: 'evaluator-restore', attrs: { type: 'button' } },
+    'Task’s evaluator',
+  );
   const element = h(
     'div',
     { class: 'card farm-editor' },
-    h('div', { class: 'chart-head' }, h('h2', {}, 'Evaluator'), h('span', { class: 'legend-inline' }, 'scores each creature every frame; checked as you type'), restoreEvalBtn),
+    h(
+      'div',
+      { class: 'chart-head' },
+      h('h2', {}, 'Evaluator'),
+      h('span', { class: 'legend-inline' }, 'scores each creature every frame; checked as you type'),
+      restoreEvalBtn,
+    ),
     editorHost,
     evalStatus,
   );
@@ -43,7 +53,11 @@ export function evaluatorPanel(ctx: FarmContext): EvaluatorPanel {
     } else {
       evalStatus.classList.add('good');
       evalStatus.textContent =
-        m.evaluatorFrom > 0 ? `Valid. In force from generation ${m.evaluatorFrom}.` : m.generationsDone > 0 ? 'Valid. In force since generation 0.' : 'Valid. Applies from generation 0.';
+        m.evaluatorFrom > 0
+          ? `Valid. In force from generation ${m.evaluatorFrom}.`
+          : m.generationsDone > 0
+            ? 'Valid. In force since generation 0.'
+            : 'Valid. Applies from generation 0.';
     }
   });
 

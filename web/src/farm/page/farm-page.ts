@@ -59,7 +59,13 @@ function mount(container: HTMLElement): () => void {
     { class: 'page page-farm' },
     banner.element,
     urlProblemsNote(urlProblems),
-    url.from ? h('p', { class: 'take-home-note', testid: 'farm-seeded' }, 'Evolve from this: the first population is the shared champion and mutated copies of it (Reset starts from it again; another task starts from scratch).') : null,
+    url.from
+      ? h(
+          'p',
+          { class: 'take-home-note', testid: 'farm-seeded' },
+          'Evolve from this: the first population is the shared champion and mutated copies of it (Reset starts from it again; another task starts from scratch).',
+        )
+      : null,
     h(
       'div',
       { class: 'farm-grid' },
@@ -71,7 +77,16 @@ function mount(container: HTMLElement): () => void {
         h(
           'p',
           { class: 'byo-jump' },
-          h('button', { class: 'btn', testid: 'farm-byo-jump', attrs: { type: 'button', title: 'Import a rigged .glb / .gltf model (or an example) and evolve it' }, on: { click: () => byo.reveal() } }, 'Bring your own creature (rigged glTF) ↓'),
+          h(
+            'button',
+            {
+              class: 'btn',
+              testid: 'farm-byo-jump',
+              attrs: { type: 'button', title: 'Import a rigged .glb / .gltf model (or an example) and evolve it' },
+              on: { click: () => byo.reveal() },
+            },
+            'Bring your own creature (rigged glTF) ↓',
+          ),
         ),
         stats,
         takeHome,
@@ -89,11 +104,20 @@ function mount(container: HTMLElement): () => void {
   setChildren(container, view);
   container.classList.add('content-wide');
   charts.attached();
-  const removeInput = installPageInput(container, ctx, { toggleFollow: () => toolbar.toggleFollow(), frameView: () => scene.frameView() });
+  const removeInput = installPageInput(container, ctx, {
+    toggleFollow: () => toolbar.toggleFollow(),
+    frameView: () => scene.frameView(),
+  });
 
   // `window.__farm`, in the test build only (production drops the call and the module).
   const removeHooks = __TEST_BUILD__
-    ? installFarmHooks({ ready: () => farm.ready, selected: () => ctx.selected, envs: ctx.envs, chartPoints: () => charts.chartPoints, scene })
+    ? installFarmHooks({
+        ready: () => farm.ready,
+        selected: () => ctx.selected,
+        envs: ctx.envs,
+        chartPoints: () => charts.chartPoints,
+        scene,
+      })
     : null;
 
   ctx.draw.drawNow('controls');

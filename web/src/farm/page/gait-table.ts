@@ -20,7 +20,13 @@ function fixed(v: number | null, digits: number): string {
 /** The rows of one gait: a row per foot, then the creature's summary line. */
 function rows(g: ChampionGait): HTMLTableRowElement[] {
   const feet = g.feet.map((f) =>
-    h('tr', { testid: 'farm-gait-foot' }, h('th', { attrs: { scope: 'row' } }, f.part), h('td', {}, fixed(f.stepFrequencyHz, 2)), h('td', {}, fixed(f.dutyFactor, 2))),
+    h(
+      'tr',
+      { testid: 'farm-gait-foot' },
+      h('th', { attrs: { scope: 'row' } }, f.part),
+      h('td', {}, fixed(f.stepFrequencyHz, 2)),
+      h('td', {}, fixed(f.dutyFactor, 2)),
+    ),
   );
   if (feet.length === 0) feet.push(h('tr', {}, h('td', { attrs: { colspan: '3' } }, 'no part touched the ground')));
   return feet;
@@ -42,7 +48,17 @@ export function gaitTable(ctx: FarmContext): HTMLElement {
     h(
       'table',
       { class: 'gait-feet' },
-      h('thead', {}, h('tr', {}, h('th', { attrs: { scope: 'col' } }, 'foot'), h('th', { attrs: { scope: 'col' } }, 'steps/s (Hz)'), h('th', { attrs: { scope: 'col' } }, 'duty factor'))),
+      h(
+        'thead',
+        {},
+        h(
+          'tr',
+          {},
+          h('th', { attrs: { scope: 'col' } }, 'foot'),
+          h('th', { attrs: { scope: 'col' } }, 'steps/s (Hz)'),
+          h('th', { attrs: { scope: 'col' } }, 'duty factor'),
+        ),
+      ),
       body,
     ),
     h(

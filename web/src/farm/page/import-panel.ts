@@ -20,12 +20,29 @@ import { ImportPreview } from '../../scene/import-preview';
 import { h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { ImportClient } from '../../workers/import-client';
-import { creatureNameFor, parseImportResult, templateTaskFiles, type ImportedCreature, type TaskTemplateFile } from '../../creature/imported-creature';
+import {
+  creatureNameFor,
+  parseImportResult,
+  templateTaskFiles,
+  type ImportedCreature,
+  type TaskTemplateFile,
+} from '../../creature/imported-creature';
 import { readSkinSource } from '../skin-binding';
 import { setText, type FarmContext } from './context';
 
-function numberField(label: string, testid: string, value: number, min: number, max: number, step: number, title: string): { label: HTMLLabelElement; input: HTMLInputElement } {
-  const input = h('input', { testid, attrs: { type: 'number', min: String(min), max: String(max), step: String(step), value: String(value), title } });
+function numberField(
+  label: string,
+  testid: string,
+  value: number,
+  min: number,
+  max: number,
+  step: number,
+  title: string,
+): { label: HTMLLabelElement; input: HTMLInputElement } {
+  const input = h('input', {
+    testid,
+    attrs: { type: 'number', min: String(min), max: String(max), step: String(step), value: String(value), title },
+  });
   return { label: h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input), input };
 }
 
@@ -49,33 +66,109 @@ const TEMPLATE_LABELS: Record<TaskTemplateFile['kind'], string> = {
 };
 
 export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal(): void; destroy(): void } {
-  const fileInput = h('input', { testid: 'import-file', attrs: { type: 'file', accept: '.glb,.gltf,model/gltf-binary,model/gltf+json', 'aria-label': 'Choose a rigged glTF model' } });
-  const drop = h('div', { class: 'import-drop', testid: 'import-drop' }, h('span', {}, 'Drop a rigged .glb or .gltf here, or '), fileInput);
-  const merge = numberField('Merge threshold', 'import-merge', 0.02, 0, 0.5, 0.005, 'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent');
+  const fileInput = h('input', {
+    testid: 'import-file',
+    attrs: {
+      type: 'file',
+      accept: '.glb,.gltf,model/gltf-binary,model/gltf+json',
+      'aria-label': 'Choose a rigged glTF model',
+    },
+  });
+  const drop = h(
+    'div',
+    { class: 'import-drop', testid: 'import-drop' },
+    h('span', {}, 'Drop a rigged .glb or .gltf here, or '),
+    fileInput,
+  );
+  const merge = numberField(
+    'Merge threshold',
+    'import-merge',
+    0.02,
+    0,
+    0.5,
+    0.005,
+    'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent',
+  );
   const density = numberField('Density kg/m³', 'import-density', 1000, 10, 20000, 50, 'Density of every body');
-  const limits = numberField('Joint-limit scale', 'import-limits', 1, 0.25, 4, 0.05, 'Multiplies every joint limit of the import');
-  const scale = numberField('Scale', 'import-scale', 1, 0.001, 1000, 0.05, 'Multiplies the size the importer infers (a model built 4× too large: 0.25)');
-  const exampleSelect = h('select', { testid: 'import-example', attrs: { 'aria-label': 'Example model' } }, ...EXAMPLE_MODELS.map((m) => h('option', { attrs: { value: m.file } }, m.title)));
-  const exampleBtn = h('button', { class: 'btn', testid: 'import-example-load', attrs: { type: 'button', title: 'Import one of the example models that come with the page (CC0 / CC-BY, see models/LICENSES.md)' } }, 'Try it');
-  const sizeBtn = h('button', { class: 'btn', testid: 'import-use-scale', attrs: { type: 'button' } }, 'Use that scale');
+  const limits = numberField(
+    'Joint-limit scale',
+    'import-limits',
+    1,
+    0.25,
+    4,
+    0.05,
+    'Multiplies every joint limit of the import',
+  );
+  const scale = numberField(
+    'Scale',
+    'import-scale',
+    1,
+    0.001,
+    1000,
+    0.05,
+    'Multiplies the size the importer infers (a model built 4× too large: 0.25)',
+  );
+  const exampleSelect = h(
+    'select',
+    { testid: 'import-example', attrs: { 'aria-label': 'Example model' } },
+    ...EXAMPLE_MODELS.map((m) => h('option', { attrs: { value: m.file } }, m.title)),
+  );
+  const exampleBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'import-example-load',
+      attrs: {
+        type: 'button',
+        title: 'Import one of the example models that come with the page (CC0 / CC-BY, see models/LICENSES.md)',
+      },
+    },
+    'Try it',
+  );
+  const sizeBtn = h(
+    'button',
+    { class: 'btn', testid: 'import-use-scale', attrs: { type: 'button' } },
+    'Use that scale',
+  );
   const sizeNote = h('div', { class: 'import-size-warning', testid: 'import-size-warning', hidden: true });
   const feetNote = h('p', { class: 'import-feet', testid: 'import-feet' });
   const feetChoice = h('div', { class: 'import-feet-choice', testid: 'import-feet-choice' });
   const templateText = h('p', { class: 'task-blurb', testid: 'import-template-description' });
   const raiseSelect = h('select', { testid: 'import-raise', attrs: { 'aria-label': 'Part the raise template lifts' } });
-  const note = h('p', { class: 'import-note', testid: 'import-note', attrs: { 'aria-live': 'polite' } }, 'No model yet.');
+  const note = h(
+    'p',
+    { class: 'import-note', testid: 'import-note', attrs: { 'aria-live': 'polite' } },
+    'No model yet.',
+  );
   const warnings = h('ul', { class: 'import-warnings', testid: 'import-warnings' });
   const canvas = h('canvas', { class: 'import-preview', testid: 'import-preview' });
   const meshBox = h('input', { testid: 'import-show-mesh', attrs: { type: 'checkbox', checked: '' } });
   const bodiesBox = h('input', { testid: 'import-show-bodies', attrs: { type: 'checkbox', checked: '' } });
   const templateSelect = h('select', { testid: 'import-template', attrs: { 'aria-label': 'Task template' } });
-  const evolveBtn = h('button', { class: 'btn btn-primary', testid: 'import-evolve', attrs: { type: 'button', title: 'Start the selected environment on this creature and template' } }, 'Evolve');
-  const downloadBtn = h('button', { class: 'btn', testid: 'import-download', attrs: { type: 'button' } }, 'Download creature file');
+  const evolveBtn = h(
+    'button',
+    {
+      class: 'btn btn-primary',
+      testid: 'import-evolve',
+      attrs: { type: 'button', title: 'Start the selected environment on this creature and template' },
+    },
+    'Evolve',
+  );
+  const downloadBtn = h(
+    'button',
+    { class: 'btn', testid: 'import-download', attrs: { type: 'button' } },
+    'Download creature file',
+  );
   const result = h(
     'div',
     { class: 'import-result', hidden: true },
     canvas,
-    h('div', { class: 'check-row' }, h('label', { class: 'check' }, meshBox, 'Model'), h('label', { class: 'check' }, bodiesBox, 'Bodies')),
+    h(
+      'div',
+      { class: 'check-row' },
+      h('label', { class: 'check' }, meshBox, 'Model'),
+      h('label', { class: 'check' }, bodiesBox, 'Bodies'),
+    ),
     feetNote,
     h('details', { class: 'import-feet-details' }, h('summary', {}, 'Change the feet'), feetChoice),
     h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Template'), templateSelect),
@@ -88,7 +181,13 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     { class: 'import-panel', testid: 'farm-import' },
     h('h3', { class: 'panel-title' }, 'Bring your own creature'),
     drop,
-    h('div', { class: 'import-example-row' }, h('span', {}, 'No model at hand? Try an example: '), exampleSelect, exampleBtn),
+    h(
+      'div',
+      { class: 'import-example-row' },
+      h('span', {}, 'No model at hand? Try an example: '),
+      exampleSelect,
+      exampleBtn,
+    ),
     h('div', { class: 'import-options' }, merge.label, density.label, limits.label, scale.label),
     note,
     sizeNote,
@@ -111,9 +210,20 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
   };
 
   const optionsJson = (fileName: string): string => {
-    const n = (input: HTMLInputElement, fallback: number): number => (Number.isFinite(input.valueAsNumber) ? input.valueAsNumber : fallback);
-    const raise = imported && raiseSelect.value && imported.partNames.includes(raiseSelect.value) ? raiseSelect.value : undefined;
-    return JSON.stringify({ name: creatureNameFor(fileName), fileName, mergeThreshold: n(merge.input, 0.02), density: n(density.input, 1000), limitScale: n(limits.input, 1), scale: n(scale.input, 1), raisePart: raise, feet: chosenFeet ?? undefined });
+    const n = (input: HTMLInputElement, fallback: number): number =>
+      Number.isFinite(input.valueAsNumber) ? input.valueAsNumber : fallback;
+    const raise =
+      imported && raiseSelect.value && imported.partNames.includes(raiseSelect.value) ? raiseSelect.value : undefined;
+    return JSON.stringify({
+      name: creatureNameFor(fileName),
+      fileName,
+      mergeThreshold: n(merge.input, 0.02),
+      density: n(density.input, 1000),
+      limitScale: n(limits.input, 1),
+      scale: n(scale.input, 1),
+      raisePart: raise,
+      feet: chosenFeet ?? undefined,
+    });
   };
 
   async function runImport(): Promise<void> {
@@ -150,7 +260,10 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     const r = c.report;
     note.dataset.state = 'ok';
     note.dataset.parts = String(r.parts);
-    setText(note, `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`);
+    setText(
+      note,
+      `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`,
+    );
     warnings.replaceChildren(...r.warnings.map((w) => h('li', {}, w)));
     sizeNote.hidden = c.sizeWarning === null;
     if (c.sizeWarning !== null) {
@@ -158,7 +271,12 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
       setText(sizeBtn, `Use scale ${c.suggestedScale ?? 1}`);
       sizeNote.replaceChildren(h('span', {}, `Size: ${c.sizeWarning}. `), sizeBtn);
     }
-    setText(feetNote, c.feet.length > 0 ? `Feet (${c.feet.length} legs, ${c.legMetres.toFixed(2)} m long): ${c.feet.join(', ')}${chosenFeet ? ' (your choice)' : ''}` : 'No feet found (no paired parts rest on the ground): walk becomes a crawl.');
+    setText(
+      feetNote,
+      c.feet.length > 0
+        ? `Feet (${c.feet.length} legs, ${c.legMetres.toFixed(2)} m long): ${c.feet.join(', ')}${chosenFeet ? ' (your choice)' : ''}`
+        : 'No feet found (no paired parts rest on the ground): walk becomes a crawl.',
+    );
     feetChoice.replaceChildren(
       ...c.partNames.slice(1).map((p) => {
         const box = h('input', { attrs: { type: 'checkbox', value: p } });
@@ -167,8 +285,13 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
       }),
     );
     const chosenTemplate = templateSelect.value;
-    const label = (t: TaskTemplateFile): string => (t.kind === 'raise' ? `Raise ${c.raisePart}` : TEMPLATE_LABELS[t.kind]);
-    templateSelect.replaceChildren(...c.templates.map((t) => h('option', { attrs: { value: t.kind, title: t.description } }, `${label(t)} (${t.name})`)));
+    const label = (t: TaskTemplateFile): string =>
+      t.kind === 'raise' ? `Raise ${c.raisePart}` : TEMPLATE_LABELS[t.kind];
+    templateSelect.replaceChildren(
+      ...c.templates.map((t) =>
+        h('option', { attrs: { value: t.kind, title: t.description } }, `${label(t)} (${t.name})`),
+      ),
+    );
     if (chosenTemplate) templateSelect.value = chosenTemplate;
     showTemplateText();
     raiseSelect.replaceChildren(...c.partNames.slice(1).map((p) => h('option', { attrs: { value: p } }, p)));
@@ -177,7 +300,8 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     try {
       preview ??= new ImportPreview(canvas);
       await preview.show(c, model.bytes);
-      if (!preview.meshShown) setText(note, `${note.textContent ?? ''} (three.js could not draw the model itself; the bodies are shown)`);
+      if (!preview.meshShown)
+        setText(note, `${note.textContent ?? ''} (three.js could not draw the model itself; the bodies are shown)`);
     } catch (err) {
       // No WebGL: the report and the buttons still work.
       canvas.hidden = true;
@@ -236,7 +360,9 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
       if (bytes.byteLength > MAX_MODEL_BYTES) throw new Error('larger than 64 MiB');
       takeModel(file, bytes);
     };
-    load().catch((err: unknown) => fail(`models/${file}: could not be fetched (${err instanceof Error ? err.message : String(err)})`));
+    load().catch((err: unknown) =>
+      fail(`models/${file}: could not be fetched (${err instanceof Error ? err.message : String(err)})`),
+    );
   });
   sizeBtn.addEventListener('click', () => {
     const v = Number(sizeBtn.dataset.scale);
@@ -249,7 +375,8 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     void runImport();
   });
   templateSelect.addEventListener('change', showTemplateText);
-  for (const input of [merge.input, density.input, limits.input, scale.input]) input.addEventListener('change', () => void runImport());
+  for (const input of [merge.input, density.input, limits.input, scale.input])
+    input.addEventListener('change', () => void runImport());
   raiseSelect.addEventListener('change', () => void runImport());
   const toggles = (): void => preview?.setVisible(meshBox.checked, bodiesBox.checked);
   meshBox.addEventListener('change', toggles);

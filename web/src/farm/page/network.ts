@@ -14,7 +14,8 @@ export interface NetworkPanel {
   showReplayFrame(frame: number): void;
 }
 
-const placeholder = (): HTMLElement => h('p', { class: 'placeholder' }, 'The champion’s network appears after the first generation.');
+const placeholder = (): HTMLElement =>
+  h('p', { class: 'placeholder' }, 'The champion’s network appears after the first generation.');
 
 export function networkPanel(ctx: FarmContext): NetworkPanel {
   const networkHost = h('div', { class: 'diagram diagram-farm', testid: 'farm-network' }, placeholder());
@@ -61,7 +62,12 @@ export function networkPanel(ctx: FarmContext): NetworkPanel {
     shownNetworkKey = key;
     const columns = new Map<string, number>();
     for (const n of net.nodes) columns.set(n.kind, (columns.get(n.kind) ?? 0) + 1);
-    const tallest = Math.max(columns.get('input') ?? 0, columns.get('output') ?? 0, (columns.get('hidden') ?? 0) / 2, 4);
+    const tallest = Math.max(
+      columns.get('input') ?? 0,
+      columns.get('output') ?? 0,
+      (columns.get('hidden') ?? 0) / 2,
+      4,
+    );
     // Big networks (the spider bot has 96 outputs) get small nodes and a tall drawing, all of it in view.
     const radius = tallest > 60 ? 3 : tallest > 30 ? 4.5 : tallest > 14 ? 6.5 : 10;
     const height = Math.max(260, Math.min(1000, tallest * (2 * radius + 3) + 40));
@@ -75,7 +81,8 @@ export function networkPanel(ctx: FarmContext): NetworkPanel {
   ctx.draw.register('activations', () => {
     const r = ctx.selected?.snapshot.replay;
     const frame = replayFrame;
-    if (networkSvg && r && r.activationNodes.length > 0 && frame < r.frameCount) setNodeActivations(networkSvg, r.activationNodes, r.activations, frame * r.activationNodes.length);
+    if (networkSvg && r && r.activationNodes.length > 0 && frame < r.frameCount)
+      setNodeActivations(networkSvg, r.activationNodes, r.activations, frame * r.activationNodes.length);
   });
   ctx.signals.selectedEvent.add((what) => {
     if (what === 'ready' || what === 'generation' || what === 'replay') ctx.draw.invalidate('network');

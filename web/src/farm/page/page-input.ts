@@ -30,7 +30,11 @@ export function installPageInput(container: HTMLElement, ctx: FarmContext, panel
     else if (kind === 'genome') {
       const task = ctx.selected?.settings.files.id ?? 'quadbot-stand';
       location.hash = `#/play?src=${encodeURIComponent(URL.createObjectURL(file))}&task=${task}`;
-    } else actions.showError(`Could not open ${file.name}`, 'drop a .run.json (the run continues here) or a .genome.json (it replays in the shared creature view).');
+    } else
+      actions.showError(
+        `Could not open ${file.name}`,
+        'drop a .run.json (the run continues here) or a .genome.json (it replays in the shared creature view).',
+      );
   };
   const onKey = (e: KeyboardEvent): void => {
     const target = e.target instanceof HTMLElement ? e.target : null;

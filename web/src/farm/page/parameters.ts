@@ -32,11 +32,20 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
     const parts: string[] = [];
     const s = env.settings;
     const started = env.model.setup;
-    if (s.seed !== started.seed || s.task.population !== started.population || s.task.episodeSeconds !== started.episodeSeconds || s.helpers !== started.helpers) {
+    if (
+      s.seed !== started.seed ||
+      s.task.population !== started.population ||
+      s.task.episodeSeconds !== started.episodeSeconds ||
+      s.helpers !== started.helpers
+    ) {
       parts.push('Run parameters changed: Reset to apply them.');
     }
     if (env.snapshot.neatStatus) {
-      parts.push(env.snapshot.neatStatus.error ? `NEAT parameters refused: ${env.snapshot.neatStatus.error}` : `NEAT parameters apply from generation ${env.snapshot.neatStatus.fromGeneration}.`);
+      parts.push(
+        env.snapshot.neatStatus.error
+          ? `NEAT parameters refused: ${env.snapshot.neatStatus.error}`
+          : `NEAT parameters apply from generation ${env.snapshot.neatStatus.fromGeneration}.`,
+      );
     }
     paramsNote.textContent = parts.join(' ');
     paramsNote.classList.toggle('bad', Boolean(env.snapshot.neatStatus?.error));
@@ -62,7 +71,12 @@ export function parametersPanel(ctx: FarmContext): ParametersPanel {
     gui = new GUI({ container: paramsHost, title: 'Parameters', width: 268 });
     gui.domElement.dataset.testid = 'farm-gui';
     const run = gui.addFolder('Run (applied on Reset)');
-    const runValues = { seed: env.settings.seed, population: env.settings.task.population, episode: env.settings.task.episodeSeconds, helpers: env.settings.helpers };
+    const runValues = {
+      seed: env.settings.seed,
+      population: env.settings.task.population,
+      episode: env.settings.task.episodeSeconds,
+      helpers: env.settings.helpers,
+    };
     const after = (): void => ctx.draw.drawNow('params');
     run
       .add(runValues, 'seed')

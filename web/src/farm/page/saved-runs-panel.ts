@@ -24,7 +24,13 @@ function savedWhen(ms: number): string {
 export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
   const list = h('ul', { class: 'saved-runs', testid: 'farm-saved-runs' });
   const note = h('p', { class: 'take-home-note', testid: 'farm-saved-note', attrs: { 'aria-live': 'polite' } });
-  const element = h('div', { class: 'take-home', testid: 'farm-saved-card' }, h('h3', { class: 'panel-title' }, 'Saved runs'), list, note);
+  const element = h(
+    'div',
+    { class: 'take-home', testid: 'farm-saved-card' },
+    h('h3', { class: 'panel-title' }, 'Saved runs'),
+    list,
+    note,
+  );
   let store: SavedRuns | null = null;
   /** Why nothing can be saved ('' while storage works). */
   let unavailable = '';
@@ -37,11 +43,30 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
   };
 
   function row(run: SavedRunSummary): HTMLElement {
-    const resume = h('button', { class: 'btn btn-small', testid: 'farm-resume-run', attrs: { type: 'button' } }, `Resume run (${run.task}, generation ${run.generation})`);
-    const remove = h('button', { class: 'btn btn-small', testid: 'farm-delete-run', attrs: { type: 'button', 'aria-label': `Delete the saved ${run.task} run` } }, 'Delete');
+    const resume = h(
+      'button',
+      { class: 'btn btn-small', testid: 'farm-resume-run', attrs: { type: 'button' } },
+      `Resume run (${run.task}, generation ${run.generation})`,
+    );
+    const remove = h(
+      'button',
+      {
+        class: 'btn btn-small',
+        testid: 'farm-delete-run',
+        attrs: { type: 'button', 'aria-label': `Delete the saved ${run.task} run` },
+      },
+      'Delete',
+    );
     resume.addEventListener('click', () => void open(run.id));
     remove.addEventListener('click', () => void drop(run.id));
-    return h('li', { attrs: { 'data-run': run.id } }, resume, ' ', remove, h('span', { class: 'caption' }, ` seed ${run.seed}, saved ${savedWhen(run.savedAt)}`));
+    return h(
+      'li',
+      { attrs: { 'data-run': run.id } },
+      resume,
+      ' ',
+      remove,
+      h('span', { class: 'caption' }, ` seed ${run.seed}, saved ${savedWhen(run.savedAt)}`),
+    );
   }
 
   async function refresh(): Promise<void> {
@@ -67,7 +92,10 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
       return;
     }
     if (!run) {
-      say(`That saved run is gone or was saved by another version of the page (not version ${SAVED_RUN_VERSION}).`, 'error');
+      say(
+        `That saved run is gone or was saved by another version of the page (not version ${SAVED_RUN_VERSION}).`,
+        'error',
+      );
     } else {
       await ctx.actions.resumeRun(run);
       say(`Resumed the ${run.task} run at generation ${run.generation}.`, 'ok');
@@ -89,7 +117,10 @@ export function savedRunsPanel(ctx: FarmContext): SavedRunsPanel {
     const cp = env.snapshot.checkpoint;
     if (!cp) return;
     if (!store) {
-      say(unavailable ? `Runs are not saved: ${unavailable}. Evolution goes on.` : 'Opening the saved runs…', unavailable ? 'error' : 'ok');
+      say(
+        unavailable ? `Runs are not saved: ${unavailable}. Evolution goes on.` : 'Opening the saved runs…',
+        unavailable ? 'error' : 'ok',
+      );
       return;
     }
     if (cp.error) {

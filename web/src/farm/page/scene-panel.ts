@@ -54,12 +54,29 @@ interface Shown {
 export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => void): ScenePanel {
   const sceneHost = h('div', { class: 'scene-host', testid: 'scene' });
   const overlayText = h('span', {}, 'Compiling WebAssembly…');
-  const overlay = h('div', { class: 'scene-overlay', testid: 'scene-overlay' }, h('span', { class: 'spinner', attrs: { 'aria-hidden': 'true' } }), overlayText);
+  const overlay = h(
+    'div',
+    { class: 'scene-overlay', testid: 'scene-overlay' },
+    h('span', { class: 'spinner', attrs: { 'aria-hidden': 'true' } }),
+    overlayText,
+  );
   const caption = h('div', { class: 'scene-caption', testid: 'scene-caption' });
   const hint = h('div', { class: 'scene-hint' }, 'drag to orbit · wheel to zoom · right-drag to pan');
-  const viewOff = h('div', { class: 'scene-off', testid: 'scene-off', hidden: true }, '3D view off — every core evolves. Tick “3D view” to draw again.');
+  const viewOff = h(
+    'div',
+    { class: 'scene-off', testid: 'scene-off', hidden: true },
+    '3D view off — every core evolves. Tick “3D view” to draw again.',
+  );
   const skinNote = h('div', { class: 'scene-skin-note', testid: 'scene-skin-note', hidden: true });
-  const element = h('div', { class: 'scene-wrap' }, sceneHost, overlay, h('div', { class: 'scene-notes' }, caption, skinNote), hint, viewOff);
+  const element = h(
+    'div',
+    { class: 'scene-wrap' },
+    sceneHost,
+    overlay,
+    h('div', { class: 'scene-notes' }, caption, skinNote),
+    hint,
+    viewOff,
+  );
   let scene: SceneView | null = null;
   let follow = false;
   let enabled = ctx.url.view;
@@ -79,7 +96,12 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     const since = performance.now();
     const check = (): void => {
       const info = scene?.info;
-      const drawn = info !== undefined && info.content !== 'empty' && info.creatures > 0 && info.poseUpdates > 0 && info.drawnPoseUpdates === info.poseUpdates;
+      const drawn =
+        info !== undefined &&
+        info.content !== 'empty' &&
+        info.creatures > 0 &&
+        info.poseUpdates > 0 &&
+        info.drawnPoseUpdates === info.poseUpdates;
       if (!enabled || !scene || drawn || performance.now() - since > DRAWN_WAIT_MS) {
         overlay.hidden = true;
         stopWaiting();
@@ -96,7 +118,11 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
   };
   function setCreature(env: EnvController): void {
     if (!scene || !env.snapshot.shapes) return;
-    scene.setCreature(env.snapshot.shapes, Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population), env.settings.files.defaults.travels);
+    scene.setCreature(
+      env.snapshot.shapes,
+      Math.max(env.model.info?.populationSize ?? 1, env.settings.task.population),
+      env.settings.files.defaults.travels,
+    );
     scene.setWorld(env.snapshot.world);
     setSkin(env);
   }
@@ -108,7 +134,10 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     try {
       source = readSkinSource(env.settings.files.creatureJson);
     } catch (err) {
-      skinModel = { file: 'its model', why: `its bone binding cannot be read (${err instanceof Error ? err.message : String(err)})` };
+      skinModel = {
+        file: 'its model',
+        why: `its bone binding cannot be read (${err instanceof Error ? err.message : String(err)})`,
+      };
     }
     const model = source ? ctx.models.get(source.hash) : null;
     if (source && model) {
@@ -116,7 +145,11 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       skinModel = { file: source.file, why: '' };
     } else {
       scene?.setSkin(null, null);
-      if (source) skinModel = { file: source.file, why: `${source.file} is not loaded in this page; import it under “Bring your own creature” to see its mesh` };
+      if (source)
+        skinModel = {
+          file: source.file,
+          why: `${source.file} is not loaded in this page; import it under “Bring your own creature” to see its mesh`,
+        };
     }
     scene?.setSkinShown(skinShown);
     updateSkinNote();
@@ -135,7 +168,11 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
       else text = `Loading ${skinModel.file}…`;
     }
     skinNote.hidden = text === '';
-    skinNote.dataset.state = !skinModel ? 'none' : skinModel.why || info?.skin === 'failed' ? 'fallback' : (info?.skin ?? 'loading');
+    skinNote.dataset.state = !skinModel
+      ? 'none'
+      : skinModel.why || info?.skin === 'failed'
+        ? 'fallback'
+        : (info?.skin ?? 'loading');
     setText(skinNote, text);
   }
   const skinTimer = setInterval(() => {
@@ -162,7 +199,12 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     if (shown.env === env && shown.kind === 'farm' && shown.farmGeneration === generation) return;
     scene.showFarm(env.snapshot.watchCreatures, env.snapshot.watchSpecies);
     shown = { env, kind: 'farm', replay: null, farmGeneration: generation };
-    setText(caption, env.model.mode === 'watch' ? `Generation ${generation} · ${env.snapshot.watchCreatures} creatures at real time` : `Generation ${generation} · finishing at full speed`);
+    setText(
+      caption,
+      env.model.mode === 'watch'
+        ? `Generation ${generation} · ${env.snapshot.watchCreatures} creatures at real time`
+        : `Generation ${generation} · finishing at full speed`,
+    );
   }
 
   /**
@@ -193,7 +235,13 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     if (env.model.mode === 'turbo' && env.snapshot.replay) {
       const r = env.snapshot.replay;
       if (shown.env !== env || shown.kind !== 'replay' || shown.replay !== r) {
-        scene.playReplay({ poses: r.poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: env.model.info?.dtSeconds ?? 1 / 60, species: r.species });
+        scene.playReplay({
+          poses: r.poses,
+          frameCount: r.frameCount,
+          partCount: r.partCount,
+          dtSeconds: env.model.info?.dtSeconds ?? 1 / 60,
+          species: r.species,
+        });
         shown = { env, kind: 'replay', replay: r, farmGeneration: -1 };
       }
       setText(caption, `Replay of the ${championOfGeneration(r.generation)}`);
@@ -202,7 +250,12 @@ export function scenePanel(ctx: FarmContext, onReplayFrame: (frame: number) => v
     } else if (env.snapshot.initial && env.model.generationsDone === 0 && env.snapshot.watchCreatures === 0) {
       showInitial(env);
     } else if (shown.kind === 'none') {
-      setText(caption, env.model.mode === 'watch' ? 'Watch mode: press Start to see the generation live' : 'Turbo: the champion replays here after each generation');
+      setText(
+        caption,
+        env.model.mode === 'watch'
+          ? 'Watch mode: press Start to see the generation live'
+          : 'Turbo: the champion replays here after each generation',
+      );
     }
   }
 

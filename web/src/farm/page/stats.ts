@@ -37,11 +37,17 @@ export function statsPanel(ctx: FarmContext): HTMLElement {
     setText(tiles.evals.value, m?.throughput ? perSecond(m.throughput.evaluationsPerSecond) : '–');
     setText(tiles.steps.value, m?.throughput ? perSecond(m.throughput.creatureStepsPerSecond) : '–');
     const helpers = m?.info?.helpers ?? 0;
-    setText(tiles.workers.value, m?.info ? (m.throughput ? String(m.throughput.workers) : String(Math.max(1, helpers))) : '–');
-    tiles.workers.tile.title = m?.info ? `${helpers} helper worker${helpers === 1 ? '' : 's'} (${ctx.cores} cores); watch mode steps every creature in the environment worker` : '';
+    setText(
+      tiles.workers.value,
+      m?.info ? (m.throughput ? String(m.throughput.workers) : String(Math.max(1, helpers))) : '–',
+    );
+    tiles.workers.tile.title = m?.info
+      ? `${helpers} helper worker${helpers === 1 ? '' : 's'} (${ctx.cores} cores); watch mode steps every creature in the environment worker`
+      : '';
   });
   ctx.signals.selectedEvent.add((what) => {
-    if (what === 'ready' || what === 'status' || what === 'generation' || what === 'error') ctx.draw.invalidate('stats');
+    if (what === 'ready' || what === 'status' || what === 'generation' || what === 'error')
+      ctx.draw.invalidate('stats');
   });
   return h('div', { class: 'stats stats-farm' }, ...Object.values(tiles).map((t) => t.tile));
 }

@@ -29,11 +29,50 @@ import { runFileName } from '../run-files';
 import { setText, type FarmContext } from './context';
 
 export function takeHomePanel(ctx: FarmContext): HTMLElement {
-  const shareBtn = h('button', { class: 'btn', testid: 'farm-share', attrs: { type: 'button', title: 'Copy a link that replays the last champion' } }, 'Share');
-  const exportBtn = h('button', { class: 'btn', testid: 'farm-export', attrs: { type: 'button', title: 'Download the last champion’s replay as a glTF (.glb) animation' } }, 'Export animation');
-  const downloadRunBtn = h('button', { class: 'btn', testid: 'farm-download-run', attrs: { type: 'button', title: 'Save the whole run (population included) as a .run.json that can be continued here or with the CLI' } }, 'Download run');
-  const openRunInput = h('input', { testid: 'farm-open-run-input', hidden: true, attrs: { type: 'file', accept: '.json,application/json' } });
-  const openRunBtn = h('button', { class: 'btn', testid: 'farm-open-run', attrs: { type: 'button', title: 'Continue a .run.json from its last generation (or drop one on the page)' } }, 'Open run…');
+  const shareBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-share',
+      attrs: { type: 'button', title: 'Copy a link that replays the last champion' },
+    },
+    'Share',
+  );
+  const exportBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-export',
+      attrs: { type: 'button', title: 'Download the last champion’s replay as a glTF (.glb) animation' },
+    },
+    'Export animation',
+  );
+  const downloadRunBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-download-run',
+      attrs: {
+        type: 'button',
+        title: 'Save the whole run (population included) as a .run.json that can be continued here or with the CLI',
+      },
+    },
+    'Download run',
+  );
+  const openRunInput = h('input', {
+    testid: 'farm-open-run-input',
+    hidden: true,
+    attrs: { type: 'file', accept: '.json,application/json' },
+  });
+  const openRunBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-open-run',
+      attrs: { type: 'button', title: 'Continue a .run.json from its last generation (or drop one on the page)' },
+    },
+    'Open run…',
+  );
   const fpsSelect = h(
     'select',
     { testid: 'farm-export-fps', attrs: { 'aria-label': 'Animation frame rate' } },
@@ -42,10 +81,19 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
   );
   const clip = clipOptions('farm-export');
   const addBox = h('input', { testid: 'farm-export-add', attrs: { type: 'checkbox' } });
-  const addLabel = h('label', { class: 'check', hidden: true, title: 'Write this clip into the rig file exported last, next to its clips' }, addBox, 'Add to the last file');
+  const addLabel = h(
+    'label',
+    { class: 'check', hidden: true, title: 'Write this clip into the rig file exported last, next to its clips' },
+    addBox,
+    'Add to the last file',
+  );
   /** The last rig export: the next clip may go into it. */
   let lastRig: { hash: string; bytes: Uint8Array; name: string } | null = null;
-  const linkField = h('input', { class: 'share-link', testid: 'farm-share-link', attrs: { type: 'text', readonly: '', 'aria-label': 'Share link', placeholder: 'the link appears here' } });
+  const linkField = h('input', {
+    class: 'share-link',
+    testid: 'farm-share-link',
+    attrs: { type: 'text', readonly: '', 'aria-label': 'Share link', placeholder: 'the link appears here' },
+  });
   const note = h('p', { class: 'take-home-note', testid: 'farm-share-note', attrs: { 'aria-live': 'polite' } });
   linkField.addEventListener('focus', () => linkField.select());
 
@@ -55,7 +103,12 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     h('h3', { class: 'panel-title' }, 'Take it home'),
     h('div', { class: 'button-row' }, shareBtn, exportBtn),
     h('div', { class: 'button-row' }, downloadRunBtn, openRunBtn, openRunInput),
-    h('label', { class: 'field take-home-fps' }, h('span', { class: 'field-label' }, 'Animation frame rate'), fpsSelect),
+    h(
+      'label',
+      { class: 'field take-home-fps' },
+      h('span', { class: 'field-label' }, 'Animation frame rate'),
+      fpsSelect,
+    ),
     clip.element,
     addLabel,
     linkField,
@@ -129,8 +182,17 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
         const name = `${championFileStem(env.settings.files.id, generation)}${model ? '-rig' : ''}.glb`;
         downloadFile(name, value, 'model/gltf-binary');
         note.dataset.state = 'ok';
-        const how = into ? ` on the rig of ${model?.file}, with the clips of ${into.name}` : model ? ` on the rig of ${model.file}` : hash ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)' : '';
-        setText(note, `Downloaded ${name}, the ${championOfGeneration(generation)} (${value.length} bytes)${how}${holds ? `: ${holds}` : ''}.`);
+        const how = into
+          ? ` on the rig of ${model?.file}, with the clips of ${into.name}`
+          : model
+            ? ` on the rig of ${model.file}`
+            : hash
+              ? ' (the bodies’ shapes: drop the creature’s model on “Bring your own creature” to export on its rig)'
+              : '';
+        setText(
+          note,
+          `Downloaded ${name}, the ${championOfGeneration(generation)} (${value.length} bytes)${how}${holds ? `: ${holds}` : ''}.`,
+        );
         if (model && hash) {
           lastRig = { hash, bytes: value, name };
           addLabel.hidden = false;
@@ -155,7 +217,10 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
         const name = runFileName(env.settings.files.id, env.settings.seed, champion);
         downloadFile(name, value, 'application/json');
         note.dataset.state = 'ok';
-        setText(note, `Downloaded ${name} (${value.length} characters), up to the ${championOfGeneration(champion)}: Open run continues it here at generation ${generation}, \`npm run evolve -- --resume\` natively.`);
+        setText(
+          note,
+          `Downloaded ${name} (${value.length} characters), up to the ${championOfGeneration(champion)}: Open run continues it here at generation ${generation}, \`npm run evolve -- --resume\` natively.`,
+        );
         update();
       },
       (err: unknown) => {

@@ -52,24 +52,74 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
   const showTask = (id: string): void => {
     if (TASKS.some((t) => t.id === id)) importedGroup.remove();
     else {
-      importedGroup.replaceChildren(h('option', { attrs: { value: id, title: 'The task the import panel started' } }, id));
+      importedGroup.replaceChildren(
+        h('option', { attrs: { value: id, title: 'The task the import panel started' } }, id),
+      );
       if (!importedGroup.isConnected) taskSelect.append(importedGroup);
     }
     taskSelect.value = id;
   };
   const taskBlurb = h('p', { class: 'task-blurb', testid: 'farm-task-blurb' });
-  const startBtn = h('button', { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } }, 'Start');
-  const stepBtn = h('button', { class: 'btn', testid: 'farm-step', attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' } }, 'Step');
-  const resetBtn = h('button', { class: 'btn', testid: 'farm-reset', attrs: { type: 'button', title: 'A new population from the seed, with the run parameters' } }, 'Reset');
-  const watchBtn = h('button', { class: 'seg', testid: 'farm-speed-watch', attrs: { type: 'button', 'aria-pressed': 'false', title: 'Every creature simulated at real time and drawn (T)' } }, 'Watch');
-  const turboBtn = h('button', { class: 'seg', testid: 'farm-speed-turbo', attrs: { type: 'button', 'aria-pressed': 'false', title: 'As fast as the cores allow; the last champion replays (T)' } }, 'Turbo');
+  const startBtn = h(
+    'button',
+    { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } },
+    'Start',
+  );
+  const stepBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-step',
+      attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' },
+    },
+    'Step',
+  );
+  const resetBtn = h(
+    'button',
+    {
+      class: 'btn',
+      testid: 'farm-reset',
+      attrs: { type: 'button', title: 'A new population from the seed, with the run parameters' },
+    },
+    'Reset',
+  );
+  const watchBtn = h(
+    'button',
+    {
+      class: 'seg',
+      testid: 'farm-speed-watch',
+      attrs: { type: 'button', 'aria-pressed': 'false', title: 'Every creature simulated at real time and drawn (T)' },
+    },
+    'Watch',
+  );
+  const turboBtn = h(
+    'button',
+    {
+      class: 'seg',
+      testid: 'farm-speed-turbo',
+      attrs: {
+        type: 'button',
+        'aria-pressed': 'false',
+        title: 'As fast as the cores allow; the last champion replays (T)',
+      },
+    },
+    'Turbo',
+  );
   const followBox = h('input', { testid: 'farm-follow', attrs: { type: 'checkbox' } });
   const viewBox = h('input', { testid: 'farm-view-on', attrs: { type: 'checkbox' } });
   viewBox.checked = ctx.url.view;
   const skinBox = h('input', { testid: 'farm-skin', attrs: { type: 'checkbox' } });
   skinBox.checked = ctx.url.skin;
   const progressFill = h('div', { class: 'progress-fill' });
-  const progressBar = h('div', { class: 'progress', testid: 'farm-progress', attrs: { role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' } }, progressFill);
+  const progressBar = h(
+    'div',
+    {
+      class: 'progress',
+      testid: 'farm-progress',
+      attrs: { role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' },
+    },
+    progressFill,
+  );
   const progressText = h('span', { class: 'progress-text', testid: 'farm-progress-text' });
   const statePill = h('span', { class: 'pill', testid: 'farm-status' }, 'Loading…');
   const solvedNote = h('span', { class: 'solved-note', testid: 'farm-solved', hidden: true });
@@ -80,9 +130,32 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     h('label', { class: 'field' }, h('span', { class: 'field-label' }, 'Task'), taskSelect),
     taskBlurb,
     h('div', { class: 'button-row' }, startBtn, stepBtn, resetBtn),
-    h('div', { class: 'seg-row' }, h('span', { class: 'field-label' }, 'Speed'), h('div', { class: 'segmented', attrs: { role: 'group', 'aria-label': 'Speed' } }, watchBtn, turboBtn)),
-    h('div', { class: 'check-row' }, h('label', { class: 'check' }, followBox, 'Follow the champion'), h('label', { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' }, viewBox, '3D view'),
-      h('label', { class: 'check', title: 'Imported creatures: draw the original model, its skeleton following the bodies (off: the bodies as shapes; URL option skin=off)' }, skinBox, 'Model mesh'),
+    h(
+      'div',
+      { class: 'seg-row' },
+      h('span', { class: 'field-label' }, 'Speed'),
+      h('div', { class: 'segmented', attrs: { role: 'group', 'aria-label': 'Speed' } }, watchBtn, turboBtn),
+    ),
+    h(
+      'div',
+      { class: 'check-row' },
+      h('label', { class: 'check' }, followBox, 'Follow the champion'),
+      h(
+        'label',
+        { class: 'check', title: 'Switch drawing off to give every core to evolution (slow machines)' },
+        viewBox,
+        '3D view',
+      ),
+      h(
+        'label',
+        {
+          class: 'check',
+          title:
+            'Imported creatures: draw the original model, its skeleton following the bodies (off: the bodies as shapes; URL option skin=off)',
+        },
+        skinBox,
+        'Model mesh',
+      ),
     ),
     h('div', { class: 'status-row' }, statePill, solvedNote),
     progressBar,
@@ -101,7 +174,10 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     const status = m?.status ?? 'loading';
     setText(statePill, STATUS_TEXT[status]);
     statePill.dataset.state = status;
-    setText(startBtn, status === 'running' ? 'Pause' : status === 'paused' || status === 'pausing' ? 'Resume' : 'Start');
+    setText(
+      startBtn,
+      status === 'running' ? 'Pause' : status === 'paused' || status === 'pausing' ? 'Resume' : 'Start',
+    );
     startBtn.disabled = status === 'loading' || status === 'failed';
     stepBtn.disabled = status === 'loading' || status === 'failed' || status === 'running' || status === 'pausing';
     resetBtn.disabled = !ctx.selected;
@@ -115,7 +191,11 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     progressFill.style.transform = `scaleX(${Math.max(0, Math.min(1, p)).toFixed(3)})`;
     progressBar.setAttribute('aria-valuenow', String(Math.round(p * 100)));
     if (!m || m.status === 'loading') setText(progressText, '');
-    else setText(progressText, `Generation ${m.generation}: ${m.progressPhase === 'watch' ? 'episode' : 'evaluated'} ${Math.round(p * 100)} %`);
+    else
+      setText(
+        progressText,
+        `Generation ${m.generation}: ${m.progressPhase === 'watch' ? 'episode' : 'evaluated'} ${Math.round(p * 100)} %`,
+      );
   });
   draw.register('stats', () => {
     const m = ctx.selected?.model;

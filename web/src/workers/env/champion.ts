@@ -44,7 +44,10 @@ export function generationReport(s: SimGenerationStats, t: GenerationTiming): Ge
  * show it; either is null when it cannot be read (that does not stop
  * evolution: the diagram keeps the last network, the table shows no gait).
  */
-export function readChampion(env: SimEnvironment, generation: number): { network: NetworkView | null; gait: ChampionGait | null } {
+export function readChampion(
+  env: SimEnvironment,
+  generation: number,
+): { network: NetworkView | null; gait: ChampionGait | null } {
   let network: NetworkView | null = null;
   try {
     network = networkViewFromJson(env.championJson());
@@ -62,7 +65,11 @@ export function readChampion(env: SimEnvironment, generation: number): { network
 }
 
 /** Records the champion's episode (and its network's activations) for the page to replay; throws what the engine threw. */
-export function recordChampionReplay(env: SimEnvironment, network: NetworkView | null, species: number): ChampionReplay {
+export function recordChampionReplay(
+  env: SimEnvironment,
+  network: NetworkView | null,
+  species: number,
+): ChampionReplay {
   const poses = env.recordChampion();
   const partCount = env.partCount();
   const frameCount = partCount > 0 ? Math.floor(poses.length / (partCount * POSE_FLOATS)) : 0;
@@ -85,7 +92,11 @@ export function recordChampionReplay(env: SimEnvironment, network: NetworkView |
  * order (championJson's `nodes`). The recording has one more pose frame
  * (frame 0, the start) than network activations; that row is left at zero.
  */
-function championActivations(env: SimEnvironment, frames: number, network: NetworkView | null): { values: Float32Array; nodes: number[] } {
+function championActivations(
+  env: SimEnvironment,
+  frames: number,
+  network: NetworkView | null,
+): { values: Float32Array; nodes: number[] } {
   if (!network || frames === 0 || network.nodes.length === 0) return { values: new Float32Array(0), nodes: [] };
   const raw = env.championActivations();
   const nodes = network.nodes.map((n) => n.id);

@@ -27,8 +27,10 @@ export interface Chunk {
  * helpers' busy share is a detail of `npm run bench:browser`).
  */
 export function scheduleChunks(total: number, workers: number, minChunk = 1): Chunk[] {
-  if (!Number.isInteger(total) || total < 0) throw new Error(`scheduleChunks: total must be a whole number ≥ 0, got ${total}`);
-  if (!Number.isInteger(workers) || workers < 1) throw new Error(`scheduleChunks: workers must be a whole number ≥ 1, got ${workers}`);
+  if (!Number.isInteger(total) || total < 0)
+    throw new Error(`scheduleChunks: total must be a whole number ≥ 0, got ${total}`);
+  if (!Number.isInteger(workers) || workers < 1)
+    throw new Error(`scheduleChunks: workers must be a whole number ≥ 1, got ${workers}`);
   const least = Math.max(1, Math.floor(minChunk));
   const chunks: Chunk[] = [];
   let start = 0;
@@ -51,7 +53,8 @@ export class FitnessAssembler {
   busyMs = 0;
 
   constructor(readonly total: number) {
-    if (!Number.isInteger(total) || total < 0) throw new Error(`FitnessAssembler: total must be a whole number ≥ 0, got ${total}`);
+    if (!Number.isInteger(total) || total < 0)
+      throw new Error(`FitnessAssembler: total must be a whole number ≥ 0, got ${total}`);
     this.fitness = new Float64Array(total);
     this.flags = new Uint8Array(total);
     this.filled = new Uint8Array(total);

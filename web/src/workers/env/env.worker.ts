@@ -10,7 +10,14 @@ import { parseDiagnosticsJson } from '../diagnostics-json';
 import { instantiate, SimEnvironment } from '../sim-binding';
 import { describeFailure } from '../worker-kit';
 import { Environment } from './environment';
-import { answerExport, answerRunFile, answerShare, environmentFromLink, environmentFromRunFile, postCheckpoint } from './take-home';
+import {
+  answerExport,
+  answerRunFile,
+  answerShare,
+  environmentFromLink,
+  environmentFromRunFile,
+  postCheckpoint,
+} from './take-home';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -63,7 +70,10 @@ async function boot(given: EnvInit): Promise<void> {
     }
   } catch (err) {
     // The files or settings were refused: nothing to run, the page says why.
-    reportFatal(`${init.restore ? 'restoring' : init.runFile ? 'opening the run file of' : 'creating'} the ${init.task.name} environment`, err);
+    reportFatal(
+      `${init.restore ? 'restoring' : init.runFile ? 'opening the run file of' : 'creating'} the ${init.task.name} environment`,
+      err,
+    );
     return;
   }
   const made = env;
@@ -80,7 +90,13 @@ self.onmessage = (event: MessageEvent<unknown>) => {
   const msg = event.data;
   if (dead) return;
   if (!isMainToEnv(msg)) {
-    post({ type: 'env/error', envId, during: 'reading a message', message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`, fatal: false });
+    post({
+      type: 'env/error',
+      envId,
+      during: 'reading a message',
+      message: `unknown message: ${JSON.stringify(msg)?.slice(0, 200)}`,
+      fatal: false,
+    });
     return;
   }
   if (msg.type === 'env/init') {

@@ -26,7 +26,14 @@ import { describeFailure, Yielder } from '../worker-kit';
 import { generationReport, readChampion, recordChampionReplay } from './champion';
 import { FitnessAssembler, scheduleChunks, type Chunk } from './chunking';
 import { HelperPool } from './helper-pool';
-import { initialSession, sessionReducer, sessionStatus, type SessionEffect, type SessionEvent, type SessionState } from './session-state';
+import {
+  initialSession,
+  sessionReducer,
+  sessionStatus,
+  type SessionEffect,
+  type SessionEvent,
+  type SessionState,
+} from './session-state';
 import { parseSimGenerationStats } from './sim-stats';
 
 /** Posts a message to the page (the worker's `postMessage`). */
@@ -141,7 +148,10 @@ export class Environment {
       this.fail(`placing generation ${generation} at rest`, err, false);
       return;
     }
-    this.post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [species.buffer, poses.buffer]);
+    this.post({ type: 'env/initial', envId: this.init.envId, generation, creatures: species.length, species, poses }, [
+      species.buffer,
+      poses.buffer,
+    ]);
   }
 
   // ---------------------------------------------------------------- commands
@@ -176,7 +186,13 @@ export class Environment {
     }
     // Accepted, it applies from the next beginGeneration (Rust keeps it until then).
     const diagnostics = parseDiagnosticsJson(diagnosticsJson);
-    this.post({ type: 'env/evaluator-result', envId: this.init.envId, source, diagnostics, fromGeneration: this.nextGeneration() });
+    this.post({
+      type: 'env/evaluator-result',
+      envId: this.init.envId,
+      source,
+      diagnostics,
+      fromGeneration: this.nextGeneration(),
+    });
   }
 
   setActiveHelpers(n: number): void {
@@ -191,7 +207,13 @@ export class Environment {
       // A refusal is an Error with the engine's message; a trap stops the environment.
       const d = describeFailure(err);
       if (d.fatal) {
-        this.dispatch({ type: 'failed', during: 'applying the NEAT parameters', message: d.message, fatal: true, endsGeneration: false });
+        this.dispatch({
+          type: 'failed',
+          during: 'applying the NEAT parameters',
+          message: d.message,
+          fatal: true,
+          endsGeneration: false,
+        });
         return;
       }
       error = d.message;
@@ -244,7 +266,13 @@ export class Environment {
         this.yielder.then(() => this.dispatch({ type: 'pump' }));
         break;
       case 'post-error':
-        this.post({ type: 'env/error', envId: this.init.envId, during: effect.during, message: effect.message, fatal: effect.fatal });
+        this.post({
+          type: 'env/error',
+          envId: this.init.envId,
+          during: effect.during,
+          message: effect.message,
+          fatal: effect.fatal,
+        });
         break;
       case 'stop-helpers':
         this.pool?.terminate();
@@ -313,12 +341,27 @@ export class Environment {
     const workers = this.pool?.activeCount ?? 1;
     const chunks = scheduleChunks(size, workers);
     void this.evaluateTurbo(generation, chunks, seed, assembler).then((ok) => {
-      if (ok) this.finishGeneration(assembler.fitness, assembler.flags, species, performance.now() - t0, assembler.busyMs, workers, 'turbo', size * this.frames);
+      if (ok)
+        this.finishGeneration(
+          assembler.fitness,
+          assembler.flags,
+          species,
+          performance.now() - t0,
+          assembler.busyMs,
+          workers,
+          'turbo',
+          size * this.frames,
+        );
     });
   }
 
   /** Evaluates every chunk into `assembler`; false when it failed (reported) or the engine stopped meanwhile. */
-  private async evaluateTurbo(generation: number, chunks: Chunk[], seed: number, assembler: FitnessAssembler): Promise<boolean> {
+  private async evaluateTurbo(
+    generation: number,
+    chunks: Chunk[],
+    seed: number,
+    assembler: FitnessAssembler,
+  ): Promise<boolean> {
     try {
       if (this.pool) {
         const withBytes = chunks.map((c) => ({ ...c, genomes: this.env.genomesBinary(c.start, c.end) }));
@@ -394,10 +437,13 @@ export class Environment {
 
   private scheduleWatch(delayMs: number): void {
     if (this.watchTimer !== null) clearTimeout(this.watchTimer);
-    this.watchTimer = setTimeout(() => {
-      this.watchTimer = null;
-      this.watchTick();
-    }, Math.max(0, delayMs));
+    this.watchTimer = setTimeout(
+      () => {
+        this.watchTimer = null;
+        this.watchTick();
+      },
+      Math.max(0, delayMs),
+    );
   }
 
   /** Posts every creature's current pose (copied out of the WASM memory only here, when it is shown). */
@@ -446,7 +492,16 @@ export class Environment {
         const seconds = (performance.now() - w.startedAt) / 1000;
         this.watch = null;
         // Watch mode steps every creature here, between frames: its busy time is not measured apart.
-        this.finishGeneration(fitness, flags, species, seconds * 1000, seconds * 1000, 1, fast ? 'turbo' : 'watch', fitness.length * w.totalFrames);
+        this.finishGeneration(
+          fitness,
+          flags,
+          species,
+          seconds * 1000,
+          seconds * 1000,
+          1,
+          fast ? 'turbo' : 'watch',
+          fitness.length * w.totalFrames,
+        );
         return;
       }
     } catch (err) {
@@ -512,7 +567,12 @@ export class Environment {
   }
 
   private postState(): void {
-    this.post({ type: 'env/state', envId: this.init.envId, ...sessionStatus(this.session), generation: this.safeGeneration() });
+    this.post({
+      type: 'env/state',
+      envId: this.init.envId,
+      ...sessionStatus(this.session),
+      generation: this.safeGeneration(),
+    });
   }
 
   /**

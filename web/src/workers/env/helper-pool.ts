@@ -119,11 +119,23 @@ export class HelperPool {
   }
 
   /** Evaluates `chunks`; resolves when every one has a result. */
-  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void): Promise<void> {
+  run(
+    chunks: GenomeChunk[],
+    seed: number,
+    onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void,
+  ): Promise<void> {
     if (this.failed) return Promise.reject(this.failed);
     if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
     return new Promise((resolve, reject) => {
-      this.current = { queue: [...chunks], seed, outstanding: chunks.length, onResult, resolve, reject, jobs: new Set() };
+      this.current = {
+        queue: [...chunks],
+        seed,
+        outstanding: chunks.length,
+        onResult,
+        resolve,
+        reject,
+        jobs: new Set(),
+      };
       if (chunks.length === 0) {
         this.current = null;
         resolve();
@@ -156,7 +168,18 @@ export class HelperPool {
       slot.pending += 1;
       const job = (this.job += 1);
       c.jobs.add(job);
-      this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
+      this.send(
+        slot,
+        {
+          type: 'helper/evaluate',
+          job,
+          start: chunk.start,
+          count: chunk.end - chunk.start,
+          genomes: chunk.genomes,
+          seed: c.seed,
+        },
+        [chunk.genomes.buffer],
+      );
     }
   }
 

@@ -57,7 +57,13 @@ export type SessionEvent =
    * Something failed; `fatal`: a trap (the instance is unusable);
    * `endsGeneration`: it was the generation under way that failed (it is abandoned).
    */
-  | { readonly type: 'failed'; readonly during: string; readonly message: string; readonly fatal: boolean; readonly endsGeneration: boolean };
+  | {
+      readonly type: 'failed';
+      readonly during: string;
+      readonly message: string;
+      readonly fatal: boolean;
+      readonly endsGeneration: boolean;
+    };
 
 /** What the glue must do, in order. */
 export type SessionEffect =
@@ -92,7 +98,16 @@ export interface SessionStep {
 
 /** A session before Start: paused, nothing under way. */
 export function initialSession(mode: SpeedMode, visible: boolean, generation: number): SessionState {
-  return { running: false, stepOnce: false, mode, visible, poisoned: false, disposed: false, inFlight: { kind: 'none' }, hasChampion: generation > 0 };
+  return {
+    running: false,
+    stepOnce: false,
+    mode,
+    visible,
+    poisoned: false,
+    disposed: false,
+    inFlight: { kind: 'none' },
+    hasChampion: generation > 0,
+  };
 }
 
 /** The `env/state` message's fields for `s` (all but the engine's generation). */
@@ -118,13 +133,15 @@ export function sessionReducer(s: SessionState, event: SessionEvent): SessionSte
     case 'run': {
       if (s.poisoned || s.disposed) return { state: s, effects: [] };
       const next = { ...s, running: true, stepOnce: false };
-      const resume: SessionEffect[] = s.inFlight.kind === 'watch' && !s.inFlight.fast && !s.running ? [{ kind: 'resume-watch' }] : [];
+      const resume: SessionEffect[] =
+        s.inFlight.kind === 'watch' && !s.inFlight.fast && !s.running ? [{ kind: 'resume-watch' }] : [];
       return { state: next, effects: [...resume, POST_STATE, ...pump(next)] };
     }
     case 'pause': {
       if (s.disposed) return { state: s, effects: [] };
       const next = { ...s, running: false, stepOnce: false };
-      const freeze: SessionEffect[] = s.running && s.inFlight.kind === 'watch' && !s.inFlight.fast ? [{ kind: 'freeze-watch' }] : [];
+      const freeze: SessionEffect[] =
+        s.running && s.inFlight.kind === 'watch' && !s.inFlight.fast ? [{ kind: 'freeze-watch' }] : [];
       return { state: next, effects: [...freeze, POST_STATE] };
     }
     case 'step': {
@@ -151,7 +168,13 @@ export function sessionReducer(s: SessionState, event: SessionEvent): SessionSte
     }
     case 'visible': {
       const next = { ...s, visible: event.visible };
-      const replay = !s.disposed && !s.poisoned && event.visible && s.mode === 'turbo' && s.inFlight.kind === 'none' && s.hasChampion;
+      const replay =
+        !s.disposed &&
+        !s.poisoned &&
+        event.visible &&
+        s.mode === 'turbo' &&
+        s.inFlight.kind === 'none' &&
+        s.hasChampion;
       return { state: next, effects: replay ? [{ kind: 'post-replay' }] : [] };
     }
     case 'dispose':
@@ -160,14 +183,24 @@ export function sessionReducer(s: SessionState, event: SessionEvent): SessionSte
     case 'pump':
       return { state: s, effects: pump(s) };
     case 'began': {
-      const inFlight: SessionInFlight = event.kind === 'turbo' ? { kind: 'turbo', generation: event.generation } : { kind: 'watch', generation: event.generation, fast: false };
+      const inFlight: SessionInFlight =
+        event.kind === 'turbo'
+          ? { kind: 'turbo', generation: event.generation }
+          : { kind: 'watch', generation: event.generation, fast: false };
       return { state: { ...s, inFlight }, effects: [] };
     }
     case 'finished': {
       if (s.disposed || s.poisoned) return { state: { ...s, inFlight: { kind: 'none' } }, effects: [] };
       const stop = s.stepOnce;
-      const next = { ...s, inFlight: { kind: 'none' } as const, hasChampion: true, stepOnce: false, running: stop ? false : s.running };
-      const replay: SessionEffect[] = next.visible && (event.ranAs === 'turbo' || next.mode === 'turbo') ? [{ kind: 'post-replay' }] : [];
+      const next = {
+        ...s,
+        inFlight: { kind: 'none' } as const,
+        hasChampion: true,
+        stepOnce: false,
+        running: stop ? false : s.running,
+      };
+      const replay: SessionEffect[] =
+        next.visible && (event.ranAs === 'turbo' || next.mode === 'turbo') ? [{ kind: 'post-replay' }] : [];
       return { state: next, effects: [POST_STATE, ...replay, { kind: 'yield-then-pump' }] };
     }
     case 'failed': {

@@ -66,7 +66,8 @@ function fail(path: string, want: string, got: unknown): never {
 /** Exactly `keys`, no more, no fewer. */
 function checkKeys(o: Json, keys: readonly string[], path: string): void {
   for (const k of keys) if (!(k in o)) throw new Error(`generation report: "${path}${k}" is missing`);
-  for (const k of Object.keys(o)) if (!keys.includes(k)) throw new Error(`generation report: "${path}${k}" is not a field of the report`);
+  for (const k of Object.keys(o))
+    if (!keys.includes(k)) throw new Error(`generation report: "${path}${k}" is not a field of the report`);
 }
 
 function count(o: Json, key: string, path = ''): number {
@@ -103,7 +104,8 @@ export function parseSimGenerationStats(text: string): SimGenerationStats {
     return { id: count(s, 'id', path), size: count(s, 'size', path), best: fitness(s, 'best', path) };
   });
   const first = value.firstSolvedGeneration;
-  if (first !== null && (typeof first !== 'number' || !Number.isSafeInteger(first) || first < 0)) fail('firstSolvedGeneration', 'a whole number ≥ 0 or null', first);
+  if (first !== null && (typeof first !== 'number' || !Number.isSafeInteger(first) || first < 0))
+    fail('firstSolvedGeneration', 'a whole number ≥ 0 or null', first);
   if (typeof value.championSolved !== 'boolean') fail('championSolved', 'true or false', value.championSolved);
   return {
     generation: count(value, 'generation'),

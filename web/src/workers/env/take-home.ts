@@ -33,18 +33,43 @@ function attempt<T>(make: () => T, empty: T): { value: T; error: string } {
 }
 
 /** Answers `env/share`. */
-export function answerShare(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, taskBuiltin: string, creatureBuiltin: string): void {
-  const { value: payload, error } = attempt(() => env.shareLink(init.task.taskJson, init.task.creatureJson, taskBuiltin, creatureBuiltin), '');
+export function answerShare(
+  env: SimEnvironment,
+  init: EnvInit,
+  post: Post,
+  requestId: number,
+  taskBuiltin: string,
+  creatureBuiltin: string,
+): void {
+  const { value: payload, error } = attempt(
+    () => env.shareLink(init.task.taskJson, init.task.creatureJson, taskBuiltin, creatureBuiltin),
+    '',
+  );
   post({ type: 'env/share-result', envId: init.envId, requestId, payload, generation: lastEvaluated(env), error });
 }
 
 /** Answers `env/export` (the bytes are transferred): on `model`'s rig when given, else the shapes; `clip` as chosen. */
-export function answerExport(env: SimEnvironment, init: EnvInit, post: Post, requestId: number, fps: ExportFps, model?: ArrayBuffer, clip?: ClipChoice): void {
+export function answerExport(
+  env: SimEnvironment,
+  init: EnvInit,
+  post: Post,
+  requestId: number,
+  fps: ExportFps,
+  model?: ArrayBuffer,
+  clip?: ClipChoice,
+): void {
   const { mm, deg } = EXPORT_TOLERANCE;
   const c = clip ? JSON.stringify(clip) : undefined;
-  const { value: bytes, error } = attempt(() => (model ? env.exportRigAnimation(new Uint8Array(model), fps, mm, deg, c) : env.exportAnimation(fps, mm, deg, c)), new Uint8Array(0));
+  const { value: bytes, error } = attempt(
+    () =>
+      model ? env.exportRigAnimation(new Uint8Array(model), fps, mm, deg, c) : env.exportAnimation(fps, mm, deg, c),
+    new Uint8Array(0),
+  );
   const note = error ? '' : exportNoteOf(env.exportReport());
-  post({ type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), note, error }, [bytes.buffer]);
+  post(
+    { type: 'env/export-result', envId: init.envId, requestId, bytes, generation: lastEvaluated(env), note, error },
+    [bytes.buffer],
+  );
 }
 
 /**
@@ -98,7 +123,10 @@ function readDescription(json: string): RunDescription {
  * the decoder's message (file, field, line:column), or why a version 1
  * file cannot continue.
  */
-export function environmentFromRunFile(init: EnvInit, text: string): { env: SimEnvironment; init: EnvInit; opened: OpenedRun } {
+export function environmentFromRunFile(
+  init: EnvInit,
+  text: string,
+): { env: SimEnvironment; init: EnvInit; opened: OpenedRun } {
   const d = readDescription(describeRunFile(text));
   if (!d.canContinue) throw new Error(d.cannotContinueReason ?? 'this run file cannot be continued');
   const env = SimEnvironment.fromRunFile(text);
@@ -121,7 +149,15 @@ export function environmentFromRunFile(init: EnvInit, text: string): { env: SimE
     generation: env.generation(),
     history,
   };
-  return { env, init: { ...init, task: { ...init.task, taskJson: d.taskJson, creatureJson: d.creatureJson }, evaluator: d.evaluatorSource }, opened };
+  return {
+    env,
+    init: {
+      ...init,
+      task: { ...init.task, taskJson: d.taskJson, creatureJson: d.creatureJson },
+      evaluator: d.evaluatorSource,
+    },
+    opened,
+  };
 }
 
 /**
@@ -132,5 +168,11 @@ export function environmentFromRunFile(init: EnvInit, text: string): { env: SimE
  * behaviour. The engine refuses a genome whose inputs or outputs do not fit.
  */
 export function environmentFromLink(init: EnvInit, from: FromLink): SimEnvironment {
-  return SimEnvironment.fromChampion(init.task.taskJson, init.task.creatureJson, linkChampionBytes(from.payload), init.seed, init.neatOverridesJson);
+  return SimEnvironment.fromChampion(
+    init.task.taskJson,
+    init.task.creatureJson,
+    linkChampionBytes(from.payload),
+    init.seed,
+    init.neatOverridesJson,
+  );
 }
