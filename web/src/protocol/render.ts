@@ -52,6 +52,22 @@ export interface SceneStats {
   worldBoxes: number;
 }
 
+/** The statistics before the view reports any. */
+export const EMPTY_SCENE_STATS: SceneStats = {
+  content: 'empty',
+  creatures: 0,
+  framesRendered: 0,
+  poseUpdates: 0,
+  drawnPoseUpdates: 0,
+  replayClockMs: 0,
+  renderMs: 0,
+  software: false,
+  skin: 'none',
+  skinNote: '',
+  skinMs: 0,
+  worldBoxes: 0,
+};
+
 /** Most bones one part may carry along (the creature format's limit of merged bones). */
 export const MAX_MERGED_BONES = 256;
 /** Largest glTF node index a binding may name (the creature format's limit). */
@@ -117,6 +133,19 @@ export interface RenderWorldBox {
 }
 
 /** Main thread → render worker. */
+/**
+ * A recorded champion episode for the view to play in a loop at real time,
+ * or with `holdFrame` to show that recorded frame only (a still).
+ */
+export interface ReplayData {
+  poses: Float32Array;
+  frameCount: number;
+  partCount: number;
+  dtSeconds: number;
+  species: number;
+  holdFrame?: number;
+}
+
 export type MainToRender =
   | { type: 'render/init'; canvas: OffscreenCanvas; width: number; height: number; pixelRatio: number }
   | { type: 'render/size'; width: number; height: number; pixelRatio: number }
@@ -126,16 +155,7 @@ export type MainToRender =
   | { type: 'render/world'; boxes: RenderWorldBox[] }
   | { type: 'render/farm'; count: number; species: Uint32Array }
   | { type: 'render/poses'; poses: Float32Array }
-  /** `holdFrame`: show that recorded frame only (a still), instead of playing the replay. */
-  | {
-      type: 'render/replay';
-      poses: Float32Array;
-      frameCount: number;
-      partCount: number;
-      dtSeconds: number;
-      species: number;
-      holdFrame?: number;
-    }
+  | ({ type: 'render/replay' } & ReplayData)
   /** The original model for the current creature (after `render/creature`); null clears it (bodies as shapes). */
   | { type: 'render/skin'; model: ArrayBuffer | null; binding: SkinBinding | null }
   /** Whether the model (true) or the bodies as shapes (false) are drawn when a model is loaded. */

@@ -22,17 +22,24 @@
 import * as THREE from 'three';
 import { creatureRadius, farmGrid, POSE_FLOATS, type FarmGrid } from '../creature/farm-layout';
 import { boundingRadius, type PartShape } from '../creature/part-shapes';
-import type { RenderWorldBox, SceneStats, SkinBinding, SkinProbePart } from '../protocol/render';
+import {
+  EMPTY_SCENE_STATS,
+  type RenderWorldBox,
+  type ReplayData,
+  type SceneStats,
+  type SkinBinding,
+  type SkinProbePart,
+} from '../protocol/render';
 import type { SpeedMode } from '../protocol/views';
 import { CreatureInstances } from './creature-mesh';
 import { FollowCamera, leaderIndex, type ControlsElement } from './follow-camera';
-import { ReplayClock, type ReplayData } from './replay-clock';
+import { ReplayClock } from './replay-clock';
 import { screenPoints } from './scene-probes';
 import { WorldMesh } from './world-mesh';
 import { MAX_SKINNED_CREATURES, SkinnedCreatures } from './skinned-creatures';
 import { isSoftwareWebGL, Stage } from './stage';
 
-export { isSoftwareWebGL, type ControlsElement, type ReplayData };
+export { isSoftwareWebGL, type ControlsElement };
 
 /** Fraction of the CSS-pixel resolution rendered with software WebGL (then scaled up by the browser). */
 const SOFTWARE_RESOLUTION = 0.5;
@@ -93,20 +100,7 @@ export class FarmScene {
     controlsElement: ControlsElement,
     readonly software: boolean,
   ) {
-    this.stats = {
-      content: 'empty',
-      creatures: 0,
-      framesRendered: 0,
-      poseUpdates: 0,
-      drawnPoseUpdates: 0,
-      replayClockMs: 0,
-      renderMs: 0,
-      software,
-      skin: 'none',
-      skinNote: '',
-      skinMs: 0,
-      worldBoxes: 0,
-    };
+    this.stats = { ...EMPTY_SCENE_STATS, software };
     this.world = new WorldMesh(software);
     // Lambert shading costs fewer operations per pixel than PBR: on a CPU rasteriser that is the frame rate.
     this.material = software

@@ -6,16 +6,7 @@
  */
 import { POSE_FLOATS } from '../creature/farm-layout';
 import { replayFrameAt } from '../creature/replay';
-
-/** A recorded champion episode to play in a loop, or to hold at `holdFrame` (a still). */
-export interface ReplayData {
-  poses: Float32Array;
-  frameCount: number;
-  partCount: number;
-  dtSeconds: number;
-  species: number;
-  holdFrame?: number;
-}
+import type { ReplayData } from '../protocol/render';
 
 export class ReplayClock {
   /** The frame on screen (-1 before the first). */

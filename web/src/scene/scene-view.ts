@@ -7,9 +7,11 @@
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
 import {
+  EMPTY_SCENE_STATS,
   isRenderToMain,
   type ForwardedEvent,
   type MainToRender,
+  type ReplayData,
   type RenderWorldBox,
   type SceneStats,
   type SkinBinding,
@@ -20,23 +22,8 @@ import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
 import type { PartShape } from '../creature/part-shapes';
 import type { FarmScene } from './farm-scene';
-import type { ReplayData } from './replay-clock';
 
-/** The statistics before the view reports any. */
-export const EMPTY_SCENE_STATS: SceneStats = {
-  content: 'empty',
-  creatures: 0,
-  framesRendered: 0,
-  poseUpdates: 0,
-  drawnPoseUpdates: 0,
-  replayClockMs: 0,
-  renderMs: 0,
-  software: false,
-  skin: 'none',
-  skinNote: '',
-  skinMs: 0,
-  worldBoxes: 0,
-};
+export { EMPTY_SCENE_STATS };
 
 function forwarded(
   kind: ForwardedEvent['kind'],
