@@ -58,7 +58,7 @@ const SECTIONS = [
   },
   {
     id: 'imports',
-    title: 'Import check: no circles, no unexplained long files (web/src, rust/*/src)',
+    title: 'Import check: no circles, web/src in its folder order, no unexplained long files (web/src, rust/*/src)',
     groups: ['imports'],
     cmd: node('scripts/check-imports.mjs', ['web', 'rust']),
   },

@@ -7,18 +7,7 @@
  *
  * Only the workers import this; the main thread never runs physics.
  */
-import init, {
-  builtinFunctionsJson,
-  checkEvaluator,
-  describeRunFile,
-  describeShareLink,
-  importGltf,
-  linkChampionBytes,
-  SharedCreature,
-  SimEnvironment,
-  SimEvaluator,
-  slotNamesJson,
-} from '../wasm/pkg/creature_farm.js';
+import init from '../wasm/pkg/creature_farm.js';
 
 export {
   builtinFunctionsJson,
@@ -31,7 +20,7 @@ export {
   SimEnvironment,
   SimEvaluator,
   slotNamesJson,
-};
+} from '../wasm/pkg/creature_farm.js';
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {
