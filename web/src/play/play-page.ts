@@ -29,7 +29,7 @@ import { fetchBounded, srcFileKind } from '../share/fetch-file';
 import { championFileStem, championOfGeneration, evolveFromHash, parsePlayHash } from '../share/share-url';
 import { verdictOf } from '../share/verdict';
 import { clipOptions } from '../ui/clip-options';
-import { h, setChildren } from '../ui/dom';
+import { button, h, setChildren } from '../ui/dom';
 import { downloadFile } from '../ui/download';
 import type { PageDefinition } from '../ui/page';
 import { PlayClient } from '../workers/play-client';
@@ -76,22 +76,12 @@ function mount(container: HTMLElement): () => void {
   const recomputed = h('span', { testid: 'play-recomputed' }, '–');
   const verdict = h('p', { class: 'play-verdict', testid: 'play-verdict' });
   const notes = h('div', { class: 'play-warning', testid: 'play-notes' });
-  const downloadBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'play-download',
-      attrs: { type: 'button', title: 'Save the champion as a NEAT genome file' },
-    },
+  const downloadBtn = button(
+    { class: 'btn', testid: 'play-download', title: 'Save the champion as a NEAT genome file' },
     'Download',
   );
-  const exportBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'play-export',
-      attrs: { type: 'button', title: 'Save the replay as a glTF (.glb) animation' },
-    },
+  const exportBtn = button(
+    { class: 'btn', testid: 'play-export', title: 'Save the replay as a glTF (.glb) animation' },
     'Export animation',
   );
   const rigInput = h('input', {

@@ -41,6 +41,18 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
+/**
+ * A `<button type="button">` (never a form's submit) with its class, test
+ * id and tooltip, as most of the pages' buttons are.
+ */
+export function button(props: { class: string; testid: string; title: string }, label: string): HTMLButtonElement {
+  return h(
+    'button',
+    { class: props.class, testid: props.testid, attrs: { type: 'button', title: props.title } },
+    label,
+  );
+}
+
 /** Replaces all children of `el`. */
 export function setChildren(el: Element, ...children: Array<Node | string>): void {
   el.replaceChildren(...children);

@@ -4,7 +4,7 @@
  * rebuilt when environments come, go or the selection moves; otherwise only
  * their texts change.
  */
-import { h, setChildren } from '../../ui/dom';
+import { button, h, setChildren } from '../../ui/dom';
 import type { EnvController } from '../env-controller';
 import { setText, type FarmContext } from './context';
 
@@ -13,13 +13,8 @@ export const MAX_ENVS = 6;
 
 export function envTabsPanel(ctx: FarmContext): HTMLElement {
   const tabs = h('div', { class: 'env-tabs', testid: 'env-tabs', attrs: { role: 'tablist' } });
-  const addEnvBtn = h(
-    'button',
-    {
-      class: 'env-add',
-      testid: 'env-add',
-      attrs: { type: 'button', title: 'Another environment side by side: same task, next seed' },
-    },
+  const addEnvBtn = button(
+    { class: 'env-add', testid: 'env-add', title: 'Another environment side by side: same task, next seed' },
     '+ Environment',
   );
   addEnvBtn.addEventListener('click', () => ctx.actions.addEnv());

@@ -17,7 +17,7 @@
  */
 import { MAX_MODEL_BYTES } from '../../protocol/import';
 import { ImportPreview } from '../../scene/import-preview';
-import { h } from '../../ui/dom';
+import { button, h } from '../../ui/dom';
 import { downloadFile } from '../../ui/download';
 import { ImportClient } from '../../workers/import-client';
 import {
@@ -145,12 +145,11 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
   const meshBox = h('input', { testid: 'import-show-mesh', attrs: { type: 'checkbox', checked: '' } });
   const bodiesBox = h('input', { testid: 'import-show-bodies', attrs: { type: 'checkbox', checked: '' } });
   const templateSelect = h('select', { testid: 'import-template', attrs: { 'aria-label': 'Task template' } });
-  const evolveBtn = h(
-    'button',
+  const evolveBtn = button(
     {
       class: 'btn btn-primary',
       testid: 'import-evolve',
-      attrs: { type: 'button', title: 'Start the selected environment on this creature and template' },
+      title: 'Start the selected environment on this creature and template',
     },
     'Evolve',
   );

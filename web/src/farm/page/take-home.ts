@@ -21,7 +21,7 @@
  */
 import type { ExportFps } from '../../protocol/env';
 import { championFileStem, championOfGeneration, shareUrl } from '../../share/share-url';
-import { h } from '../../ui/dom';
+import { button, h } from '../../ui/dom';
 import { clipOptions } from '../../ui/clip-options';
 import { downloadFile } from '../../ui/download';
 import { creatureModelHash } from '../model-store';
@@ -29,22 +29,12 @@ import { runFileName } from '../run-files';
 import { setText, type FarmContext } from './context';
 
 export function takeHomePanel(ctx: FarmContext): HTMLElement {
-  const shareBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'farm-share',
-      attrs: { type: 'button', title: 'Copy a link that replays the last champion' },
-    },
+  const shareBtn = button(
+    { class: 'btn', testid: 'farm-share', title: 'Copy a link that replays the last champion' },
     'Share',
   );
-  const exportBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'farm-export',
-      attrs: { type: 'button', title: 'Download the last champion’s replay as a glTF (.glb) animation' },
-    },
+  const exportBtn = button(
+    { class: 'btn', testid: 'farm-export', title: 'Download the last champion’s replay as a glTF (.glb) animation' },
     'Export animation',
   );
   const downloadRunBtn = h(
@@ -64,12 +54,11 @@ export function takeHomePanel(ctx: FarmContext): HTMLElement {
     hidden: true,
     attrs: { type: 'file', accept: '.json,application/json' },
   });
-  const openRunBtn = h(
-    'button',
+  const openRunBtn = button(
     {
       class: 'btn',
       testid: 'farm-open-run',
-      attrs: { type: 'button', title: 'Continue a .run.json from its last generation (or drop one on the page)' },
+      title: 'Continue a .run.json from its last generation (or drop one on the page)',
     },
     'Open run…',
   );

@@ -5,7 +5,7 @@
  * and the generation's progress. Draws the 'head' (task blurb), 'controls'
  * and 'progress' views and the solved note of 'stats'.
  */
-import { h } from '../../ui/dom';
+import { button, h } from '../../ui/dom';
 import type { EnvStatus } from '../env-model';
 import { isCreatureTaskId, TASK_GROUP_TITLES, TASKS, type TaskGroup } from '../../creature/tasks';
 import { setText, type FarmContext } from './context';
@@ -60,27 +60,13 @@ export function toolbarPanel(ctx: FarmContext, view: ViewSwitches): Toolbar {
     taskSelect.value = id;
   };
   const taskBlurb = h('p', { class: 'task-blurb', testid: 'farm-task-blurb' });
-  const startBtn = h(
-    'button',
-    { class: 'btn btn-primary', testid: 'farm-start', attrs: { type: 'button', title: 'Start or pause (Space)' } },
-    'Start',
-  );
-  const stepBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'farm-step',
-      attrs: { type: 'button', title: 'Run one generation as fast as possible, then pause (N)' },
-    },
+  const startBtn = button({ class: 'btn btn-primary', testid: 'farm-start', title: 'Start or pause (Space)' }, 'Start');
+  const stepBtn = button(
+    { class: 'btn', testid: 'farm-step', title: 'Run one generation as fast as possible, then pause (N)' },
     'Step',
   );
-  const resetBtn = h(
-    'button',
-    {
-      class: 'btn',
-      testid: 'farm-reset',
-      attrs: { type: 'button', title: 'A new population from the seed, with the run parameters' },
-    },
+  const resetBtn = button(
+    { class: 'btn', testid: 'farm-reset', title: 'A new population from the seed, with the run parameters' },
     'Reset',
   );
   const watchBtn = h(
