@@ -5,54 +5,41 @@
  * cannot switch importing off.
  */
 import { isImportToMain, type MainToImport } from '../protocol/import';
-import { anyAnswer, PendingRequests } from '../protocol/rpc';
+import { anyAnswer } from '../protocol/rpc';
+import { ReplaceableWorker } from './replaceable-worker';
+
+/** Why the imports in flight fail when the importer stopped by itself. */
+const IMPORTER_STOPPED = 'the importer stopped; try again';
 
 export class ImportClient {
-  private worker: Worker | null = null;
-  /** Imports in flight; an answer is `importGltf`'s JSON text. */
-  private readonly pending = new PendingRequests<string>();
+  /** The importer; an answer is `importGltf`'s JSON text. */
+  private readonly host: ReplaceableWorker<string>;
 
-  constructor(private readonly module: WebAssembly.Module) {}
+  constructor(module: WebAssembly.Module) {
+    this.host = new ReplaceableWorker({
+      spawn: () => new Worker(new URL('./import.worker.ts', import.meta.url), { type: 'module', name: 'importer' }),
+      init: (worker) => worker.postMessage({ type: 'import/init', module } satisfies MainToImport),
+      onMessage: (data) => this.receive(data),
+      crashed: () => IMPORTER_STOPPED,
+    });
+  }
 
   /** Imports `bytes` with the panel's options; resolves with `importGltf`'s JSON text. */
   run(bytes: ArrayBuffer, optionsJson: string): Promise<string> {
-    const worker = this.worker ?? this.start();
-    return this.pending.request((id) => {
-      const msg: MainToImport = { type: 'import/run', id, bytes, optionsJson };
-      worker.postMessage(msg, [bytes]);
-    }, anyAnswer);
+    const msg = (id: number): MainToImport => ({ type: 'import/run', id, bytes, optionsJson });
+    return this.host.request(msg, anyAnswer, [bytes]);
   }
 
   terminate(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error('the importer was stopped'));
+    this.host.stop('the importer was stopped');
   }
 
-  private start(): Worker {
-    const worker = new Worker(new URL('./import.worker.ts', import.meta.url), { type: 'module', name: 'importer' });
-    this.worker = worker;
-    worker.onmessage = (event: MessageEvent<unknown>) => {
-      const msg = event.data;
-      if (!isImportToMain(msg) || msg.type === 'import/ready') return;
-      if (msg.type === 'import/result') this.pending.resolve(msg.id, msg.json);
-      else {
-        if (msg.id !== null) this.pending.reject(msg.id, new Error(msg.message));
-        if (msg.fatal) this.replace();
-      }
-    };
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.replace();
-    };
-    const init: MainToImport = { type: 'import/init', module: this.module };
-    worker.postMessage(init);
-    return worker;
-  }
-
-  private replace(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error('the importer stopped; try again'));
+  private receive(msg: unknown): void {
+    if (!isImportToMain(msg) || msg.type === 'import/ready') return;
+    if (msg.type === 'import/result') this.host.pending.resolve(msg.id, msg.json);
+    else {
+      if (msg.id !== null) this.host.pending.reject(msg.id, new Error(msg.message));
+      if (msg.fatal) this.host.stop(IMPORTER_STOPPED);
+    }
   }
 }

@@ -4,22 +4,31 @@
  * the next check, so one bad text cannot switch checking off.
  */
 import { isLintToMain, type MainToLint } from '../protocol/lint';
-import { PendingRequests } from '../protocol/rpc';
 import type { EvaluatorDiagnostic } from '../protocol/views';
+import { ReplaceableWorker } from './replaceable-worker';
 
 /** A check's answer: its diagnostics, or the names. */
 type LintAnswer = { diagnostics: EvaluatorDiagnostic[] } | { names: string[] };
 
+/** Why the checks in flight fail when the checker stopped by itself. */
+const CHECKER_STOPPED = 'the evaluator checker stopped; it restarts on the next check';
+
 export class LintClient {
-  private worker: Worker | null = null;
-  private readonly pending = new PendingRequests<LintAnswer>();
+  private readonly host: ReplaceableWorker<LintAnswer>;
   private functionsResolve: ((f: Array<{ name: string; help: string }>) => void) | null = null;
   /** The language's built-in functions (name, help), once the checker has started. */
   readonly functions: Promise<Array<{ name: string; help: string }>>;
 
-  constructor(private readonly module: WebAssembly.Module) {
+  constructor(module: WebAssembly.Module) {
     this.functions = new Promise((resolve) => (this.functionsResolve = resolve));
-    this.start();
+    this.host = new ReplaceableWorker({
+      spawn: () =>
+        new Worker(new URL('./lint.worker.ts', import.meta.url), { type: 'module', name: 'evaluator-checker' }),
+      init: (worker) => worker.postMessage({ type: 'lint/init', module } satisfies MainToLint),
+      onMessage: (data) => this.receive(data),
+      crashed: () => CHECKER_STOPPED,
+    });
+    this.host.start();
   }
 
   /** Diagnostics of `source` against the task (empty when it is valid). */
@@ -37,48 +46,24 @@ export class LintClient {
   }
 
   private request<T>(msg: MainToLint, pick: (a: LintAnswer) => T | undefined): Promise<T> {
-    const worker = this.worker ?? this.start();
-    return this.pending.request((id) => worker.postMessage({ ...msg, id }), pick, { what: msg.type });
+    return this.host.request((id) => ({ ...msg, id }), pick, [], { what: msg.type });
   }
 
   terminate(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error('the evaluator checker was stopped'));
+    this.host.stop('the evaluator checker was stopped');
   }
 
-  private start(): Worker {
-    const worker = new Worker(new URL('./lint.worker.ts', import.meta.url), {
-      type: 'module',
-      name: 'evaluator-checker',
-    });
-    this.worker = worker;
-    worker.onmessage = (event: MessageEvent<unknown>) => {
-      const msg = event.data;
-      if (!isLintToMain(msg)) return;
-      if (msg.type === 'lint/ready') {
-        this.functionsResolve?.(msg.functions);
-        this.functionsResolve = null;
-        return;
-      }
-      if (msg.type === 'lint/result') this.pending.resolve(msg.id, { diagnostics: msg.diagnostics });
-      else if (msg.type === 'lint/names-result') this.pending.resolve(msg.id, { names: msg.names });
-      else {
-        if (msg.id !== null) this.pending.reject(msg.id, new Error(`${msg.during}: ${msg.message}`));
-        if (msg.fatal) this.replace();
-      }
-    };
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.replace();
-    };
-    worker.postMessage({ type: 'lint/init', module: this.module });
-    return worker;
-  }
-
-  private replace(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error('the evaluator checker stopped; it restarts on the next check'));
+  private receive(msg: unknown): void {
+    if (!isLintToMain(msg)) return;
+    const { pending } = this.host;
+    if (msg.type === 'lint/ready') {
+      this.functionsResolve?.(msg.functions);
+      this.functionsResolve = null;
+    } else if (msg.type === 'lint/result') pending.resolve(msg.id, { diagnostics: msg.diagnostics });
+    else if (msg.type === 'lint/names-result') pending.resolve(msg.id, { names: msg.names });
+    else {
+      if (msg.id !== null) pending.reject(msg.id, new Error(`${msg.during}: ${msg.message}`));
+      if (msg.fatal) this.host.stop(CHECKER_STOPPED);
+    }
   }
 }

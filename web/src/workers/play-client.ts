@@ -12,16 +12,23 @@ import {
   type ShareDescription,
   type SharedView,
 } from '../protocol/play';
-import { PendingRequests } from '../protocol/rpc';
+import { ReplaceableWorker } from './replaceable-worker';
 
 type Answer = Exclude<PlayToMain, { type: 'play/failed' }>;
 type Request = MainToPlay extends infer M ? (M extends { id: number } ? Omit<M, 'id'> : never) : never;
 
 export class PlayClient {
-  private worker: Worker | null = null;
-  private readonly pending = new PendingRequests<Answer>();
+  private readonly host: ReplaceableWorker<Answer>;
 
-  constructor(private readonly module: WebAssembly.Module) {}
+  constructor(module: WebAssembly.Module) {
+    this.host = new ReplaceableWorker({
+      spawn: () =>
+        new Worker(new URL('./play.worker.ts', import.meta.url), { type: 'module', name: 'shared-creature' }),
+      init: (worker) => worker.postMessage({ type: 'play/init', module } satisfies MainToPlay),
+      onMessage: (data) => this.receive(data),
+      crashed: (event) => event.message || 'the worker failed',
+    });
+  }
 
   describe(payload: string): Promise<ShareDescription> {
     return this.request({ type: 'play/describe', payload }, (a) =>
@@ -66,42 +73,19 @@ export class PlayClient {
   }
 
   terminate(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error('the shared creature view was closed'));
+    this.host.stop('the shared creature view was closed');
   }
 
   private request<T>(msg: Request, pick: (a: Answer) => T | undefined, transfer: Transferable[] = []): Promise<T> {
-    const worker = this.worker ?? this.start();
-    return this.pending.request((id) => worker.postMessage({ ...msg, id }, transfer), pick, { what: msg.type });
+    return this.host.request((id) => ({ ...msg, id }), pick, transfer, { what: msg.type });
   }
 
-  private start(): Worker {
-    const worker = new Worker(new URL('./play.worker.ts', import.meta.url), {
-      type: 'module',
-      name: 'shared-creature',
-    });
-    this.worker = worker;
-    worker.onmessage = (event: MessageEvent<unknown>) => {
-      const msg = event.data;
-      if (!isPlayToMain(msg)) return;
-      if (msg.type === 'play/failed') {
-        this.pending.reject(msg.id, new Error(msg.message));
-        if (msg.fatal) this.replace('the worker stopped');
-      } else this.pending.resolve(msg.id, msg);
-    };
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.replace(event.message || 'the worker failed');
-    };
-    worker.postMessage({ type: 'play/init', module: this.module } satisfies MainToPlay);
-    return worker;
-  }
-
-  private replace(why: string): void {
-    this.worker?.terminate();
-    this.worker = null;
-    this.pending.rejectAll(new Error(why));
+  private receive(msg: unknown): void {
+    if (!isPlayToMain(msg)) return;
+    if (msg.type === 'play/failed') {
+      this.host.pending.reject(msg.id, new Error(msg.message));
+      if (msg.fatal) this.host.stop('the worker stopped');
+    } else this.host.pending.resolve(msg.id, msg);
   }
 }
 
