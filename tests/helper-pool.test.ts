@@ -1,23 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import type { EnvToHelper, HelperToEnv } from '../web/src/protocol/helper';
+import type { EnvToHelper } from '../web/src/protocol/helper';
 import { HelperPool, type GenomeChunk, type HelperWorker } from '../web/src/workers/env/helper-pool';
+import { FakeWorker } from './support/fake-worker';
 
-/** A helper worker that records what it was sent and answers when the test says. */
-class FakeHelper implements HelperWorker {
-  readonly sent: EnvToHelper[] = [];
-  terminated = false;
-  onmessage: ((e: MessageEvent<unknown>) => void) | null = null;
-  onerror: ((e: ErrorEvent) => void) | null = null;
-
-  postMessage(msg: EnvToHelper): void {
-    this.sent.push(msg);
-  }
-  terminate(): void {
-    this.terminated = true;
-  }
-  reply(msg: HelperToEnv | Record<string, unknown>): void {
-    this.onmessage?.({ data: msg } as MessageEvent<unknown>);
-  }
+/** A helper worker that answers when the test says. */
+class FakeHelper extends FakeWorker<EnvToHelper> implements HelperWorker {
   /** The chunks sent and not answered yet. */
   get jobs(): Array<Extract<EnvToHelper, { type: 'helper/evaluate' }>> {
     return this.sent.filter(

@@ -1,20 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { anyAnswer } from '../web/src/protocol/rpc';
 import { ReplaceableWorker } from '../web/src/workers/replaceable-worker';
-
-/** A worker that records what it was sent. */
-class FakeWorker {
-  readonly sent: unknown[] = [];
-  terminated = false;
-  onmessage: ((e: MessageEvent<unknown>) => void) | null = null;
-  onerror: ((e: ErrorEvent) => void) | null = null;
-  postMessage(msg: unknown): void {
-    this.sent.push(msg);
-  }
-  terminate(): void {
-    this.terminated = true;
-  }
-}
+import { FakeWorker } from './support/fake-worker';
 
 function makeHost() {
   const workers: FakeWorker[] = [];
@@ -40,7 +27,7 @@ describe('a replaceable worker', () => {
     const b = host.request((id) => ({ type: 'job', id }), anyAnswer);
     expect(workers).toHaveLength(1);
     expect(workers[0]?.sent).toEqual([{ type: 'init' }, { type: 'job', id: 1 }, { type: 'job', id: 2 }]);
-    workers[0]?.onmessage?.({ data: 'hello' } as MessageEvent<unknown>);
+    workers[0]?.reply('hello');
     expect(received).toEqual(['hello']);
     host.pending.resolve(2, 'two');
     host.pending.resolve(1, 'one');
