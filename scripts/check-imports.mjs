@@ -9,6 +9,9 @@
 //   file that defines the item, so a folder's `mod.rs` front door is not a
 //   circle with the files behind it; a crate's root file (`lib.rs`, `main.rs`,
 //   `bin/*.rs`) counts for circles between files, not between folders);
+// - in `web/src`, imports only go down the folder order of WEB_LAYERS (the
+//   page below nothing, the geometry of creatures below the farm, the 3D
+//   view and the play page), and every folder has its place in it;
 // - no source file over MAX_LINES lines unless ALLOWED_LONG_FILES says why;
 // - no path to a folder outside the checkout (the sibling `shared`, where the example
 //   models once were) in code, tests, scripts or package.json: a clone of
@@ -46,6 +49,27 @@ export const ALLOWED_LONG_FILES = new Map([
     'advance is the NEAT generation (speciate, stagnation, shares, reproduction) in the order the paper gives it; its tests are in population_tests.rs',
   ],
 ]);
+
+/**
+ * The folders of web/src from the bottom up: a file may import files of its
+ * own folder and of folders in lower layers only (not of its layer's other
+ * folders, nor higher). `.` is web/src itself (the entry point).
+ */
+export const WEB_LAYERS = [
+  // Message shapes and guards shared by the page and the workers.
+  ['protocol'],
+  // What a creature is (part shapes, layout, replay, world, task files), the NEAT views, share links, DOM widgets.
+  ['creature', 'neat', 'share', 'ui'],
+  // The workers' common pieces and clients.
+  ['workers'],
+  // The environment worker; the 3D view.
+  ['workers/env', 'scene'],
+  // The farm's page model, the play page, the XOR page.
+  ['farm', 'play', 'xor'],
+  // The farm page's panels.
+  ['farm/page'],
+  ['.'],
+];
 
 /** Folders of web/src that are generated, not written (wasm-bindgen's output). */
 const WEB_GENERATED = ['wasm/pkg'];
@@ -222,14 +246,18 @@ export function stripRust(text) {
       let depth = 1;
       i += 2;
       while (i < n && depth > 0) {
-        if (text[i] === '/' && text[i + 1] === '*') (depth += 1), (i += 2);
-        else if (text[i] === '*' && text[i + 1] === '/') (depth -= 1), (i += 2);
+        if (text[i] === '/' && text[i + 1] === '*') ((depth += 1), (i += 2));
+        else if (text[i] === '*' && text[i + 1] === '/') ((depth -= 1), (i += 2));
         else {
           if (text[i] === '\n') out += '\n';
           i += 1;
         }
       }
-    } else if ((c === 'r' || (c === 'b' && d === 'r')) && /^b?r#*"/.test(text.slice(i, i + 40)) && !/\w/.test(text[i - 1] ?? '')) {
+    } else if (
+      (c === 'r' || (c === 'b' && d === 'r')) &&
+      /^b?r#*"/.test(text.slice(i, i + 40)) &&
+      !/\w/.test(text[i - 1] ?? '')
+    ) {
       const m = /^b?r(#*)"/.exec(text.slice(i));
       const close = `"${m[1]}`;
       const end = text.indexOf(close, i + m[0].length);
@@ -282,7 +310,11 @@ export function expandUseTree(tree) {
     parts.push(s.slice(from));
     return parts.map((x) => x.trim()).filter(Boolean);
   };
-  const segments = (s) => s.split('::').map((x) => x.trim()).filter(Boolean);
+  const segments = (s) =>
+    s
+      .split('::')
+      .map((x) => x.trim())
+      .filter(Boolean);
   const walkTree = (prefix, s) => {
     const brace = s.indexOf('{');
     if (brace < 0) {
@@ -434,10 +466,12 @@ function rustCrateGraph(rootFile, root) {
       if (t && t !== info.file) targets.add(rel(t));
     };
     const decls = declsOf.get(info.file);
-    for (const d of decls) for (const u of expandUseTree(d.tree)) add(absolute(info, inlinePathAt(info, d.index), u.segs));
+    for (const d of decls)
+      for (const u of expandUseTree(d.tree)) add(absolute(info, inlinePathAt(info, d.index), u.segs));
     // Paths in code (`crate::a::f()`, `super::X`), outside the use declarations.
     let code = info.text;
-    for (const d of [...decls].reverse()) code = code.slice(0, d.index) + ' '.repeat(d.end - d.index) + code.slice(d.end);
+    for (const d of [...decls].reverse())
+      code = code.slice(0, d.index) + ' '.repeat(d.end - d.index) + code.slice(d.end);
     for (const m of code.matchAll(/(?<![\w:])((?:crate|super)(?:::[A-Za-z_]\w*)+)/g)) {
       add(absolute(info, inlinePathAt(info, m.index), m[1].split('::')));
     }
@@ -509,6 +543,33 @@ export function outsidePaths(root) {
   return out.sort();
 }
 
+/**
+ * Imports against the folder order (`layers`, folders relative to `srcDir`
+ * from the bottom up): one line for each import from a folder to one not
+ * below it, and one for each folder that has no layer.
+ */
+export function layerFindings(graph, srcDir, layers = WEB_LAYERS) {
+  const layerOf = new Map(layers.flatMap((folders, i) => folders.map((f) => [f, i])));
+  const folder = (file) => posix(relative(srcDir, dirname(file))) || '.';
+  const out = [];
+  const unplaced = new Set();
+  for (const [from, targets] of [...graph].sort(([a], [b]) => a.localeCompare(b))) {
+    const a = folder(from);
+    if (!layerOf.has(a)) unplaced.add(a);
+    for (const to of [...targets].sort()) {
+      const b = folder(to);
+      if (a === b || !layerOf.has(a) || !layerOf.has(b)) continue;
+      if (layerOf.get(b) >= layerOf.get(a)) {
+        const why = layerOf.get(b) === layerOf.get(a) ? 'beside it' : 'above it';
+        out.push(`${from} imports ${to}: ${b} is ${why} in the folder order (WEB_LAYERS in scripts/check-imports.mjs)`);
+      }
+    }
+  }
+  for (const f of [...unplaced].sort())
+    out.push(`folder ${f} has no place in the folder order (add it to WEB_LAYERS in scripts/check-imports.mjs)`);
+  return out;
+}
+
 /** Checks the `web` and/or `rust` trees under `root`; returns the findings as lines (empty: clean). */
 export function check(root, trees = ['web', 'rust']) {
   const problems = [];
@@ -516,11 +577,21 @@ export function check(root, trees = ['web', 'rust']) {
     for (const c of findCycles(graph)) problems.push(`${label}: import circle between files: ${c.join(' → ')}`);
     const folders = folderGraph(graph, (f) => posix(dirname(f)), roots);
     for (const c of findCycles(folders)) problems.push(`${label}: import circle between folders: ${c.join(' → ')}`);
-    for (const { file, lines } of longFiles(files, root)) problems.push(`${label}: ${file} has ${lines} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`);
+    for (const { file, lines } of longFiles(files, root))
+      problems.push(
+        `${label}: ${file} has ${lines} lines (over ${MAX_LINES}; split it or explain it in ALLOWED_LONG_FILES in scripts/check-imports.mjs)`,
+      );
   };
-  if (trees.includes('web')) report('web', tsGraph(join(root, 'web', 'src'), root));
+  if (trees.includes('web')) {
+    const web = tsGraph(join(root, 'web', 'src'), root);
+    report('web', web);
+    for (const line of layerFindings(web.graph, 'web/src')) problems.push(`web: ${line}`);
+  }
   if (trees.includes('rust')) report('rust', rustGraph(join(root, 'rust'), root));
-  for (const at of outsidePaths(root)) problems.push(`${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`);
+  for (const at of outsidePaths(root))
+    problems.push(
+      `${at}: a path outside the checkout (the sibling shared folder); a clone of this repository alone must build and test, so keep what it needs inside (the example models are in web/public/models)`,
+    );
   return problems;
 }
 
@@ -531,15 +602,22 @@ function main(argv) {
     if (argv[i] === '--root') root = resolve(argv[++i] ?? '.');
     else if (argv[i] === 'web' || argv[i] === 'rust') trees.push(argv[i]);
     else {
-      console.error(`check-imports: unknown argument "${argv[i]}"; usage: node scripts/check-imports.mjs [--root DIR] [web] [rust]`);
+      console.error(
+        `check-imports: unknown argument "${argv[i]}"; usage: node scripts/check-imports.mjs [--root DIR] [web] [rust]`,
+      );
       return 2;
     }
   }
   const chosen = trees.length > 0 ? trees : ['web', 'rust'];
   const problems = check(root, chosen);
   for (const p of problems) console.log(p);
-  console.log(problems.length === 0 ? `check-imports: ${chosen.join(' and ')}: no import circles, no file over ${MAX_LINES} lines unexplained, no path outside the checkout` : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`);
+  console.log(
+    problems.length === 0
+      ? `check-imports: ${chosen.join(' and ')}: no import circles, web/src in its folder order, no file over ${MAX_LINES} lines unexplained, no path outside the checkout`
+      : `check-imports: ${problems.length} problem${problems.length === 1 ? '' : 's'}`,
+  );
   return problems.length === 0 ? 0 : 1;
 }
 
-if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) process.exitCode = main(process.argv.slice(2));
+if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href)
+  process.exitCode = main(process.argv.slice(2));

@@ -16,7 +16,7 @@
 // section's `stamp`, scripts/lib/stamps.mjs), the Python bindings in setup.
 //
 // Usage: node scripts/test.mjs [group...]
-//   groups: rust (fmt, clippy, cargo test), imports, typecheck, unit, browser, python; default all.
+//   groups: rust (fmt, clippy, cargo test), imports, typecheck (format check, tsc), unit, browser, python; default all.
 
 import { join } from 'node:path';
 import { ROOT, StepError, formatSeconds, run, section } from './lib/run.mjs';
@@ -24,6 +24,8 @@ import { webBuildStamp } from './lib/stamps.mjs';
 import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
 const bin = (name) => join(ROOT, 'node_modules', '.bin', name);
+/** What Prettier formats (as `npm run fmt`; .prettierignore leaves out the generated module). */
+const PRETTIER_FILES = ['{web,tests,playwright,scripts}/**/*.{ts,mts,mjs}', '*.config.ts'];
 const node = (script, args = []) => [process.execPath, [join(ROOT, script), ...args]];
 
 /**
@@ -43,7 +45,10 @@ const SECTIONS = [
     id: 'rust-clippy',
     title: 'Rust: cargo clippy --workspace --all-targets -- -D warnings',
     groups: ['rust'],
-    cmd: ['cargo', ['clippy', '--manifest-path', WORKSPACE_MANIFEST, '--workspace', '--all-targets', '--', '-D', 'warnings']],
+    cmd: [
+      'cargo',
+      ['clippy', '--manifest-path', WORKSPACE_MANIFEST, '--workspace', '--all-targets', '--', '-D', 'warnings'],
+    ],
   },
   {
     id: 'rust-test',
@@ -53,9 +58,15 @@ const SECTIONS = [
   },
   {
     id: 'imports',
-    title: 'Import check: no circles, no unexplained long files (web/src, rust/*/src)',
+    title: 'Import check: no circles, web/src in its folder order, no unexplained long files (web/src, rust/*/src)',
     groups: ['imports'],
     cmd: node('scripts/check-imports.mjs', ['web', 'rust']),
+  },
+  {
+    id: 'format',
+    title: 'TypeScript format: prettier --check (web, tests, playwright, scripts; `npm run fmt` writes it)',
+    groups: ['typecheck'],
+    cmd: [bin('prettier'), ['--check', '--log-level', 'warn', ...PRETTIER_FILES]],
   },
   {
     id: 'wasm',
@@ -84,10 +95,15 @@ const SECTIONS = [
   },
   {
     id: 'web-build',
-    title: 'Web app builds: production (web/dist, checked free of test code) and test (web/dist-test, served to the browser tests)',
+    title:
+      'Web app builds: production (web/dist, checked free of test code) and test (web/dist-test, served to the browser tests)',
     groups: ['browser'],
     needs: ['wasm'],
-    cmds: [[bin('vite'), ['build', '--config', 'web/vite.config.ts']], [bin('vite'), ['build', '--config', 'web/vite.config.ts', '--mode', 'test']], node('scripts/check-bundle.mjs')],
+    cmds: [
+      [bin('vite'), ['build', '--config', 'web/vite.config.ts']],
+      [bin('vite'), ['build', '--config', 'web/vite.config.ts', '--mode', 'test']],
+      node('scripts/check-bundle.mjs'),
+    ],
     stamp: webBuildStamp,
   },
   {

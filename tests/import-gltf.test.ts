@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readModel } from '../scripts/lib/models.mjs';
 import init, { importGltf } from '../web/src/wasm/pkg/creature_farm.js';
-import { creatureNameFor, parseImportResult, templateTaskFiles } from '../web/src/farm/imported-creature';
+import { creatureNameFor, parseImportResult, templateTaskFiles } from '../web/src/creature/imported-creature';
 
 const model = readModel;
 
@@ -25,7 +25,9 @@ describe('importGltf', () => {
     ['RiggedFigure.glb', 19, 15],
     ['spider-animations.glb', 56, 27],
   ])('imports %s: %i bones → %i parts, with rest pose and templates', (file, bones, parts) => {
-    const c = parseImportResult(importGltf(model(file), JSON.stringify({ name: creatureNameFor(file), fileName: file })));
+    const c = parseImportResult(
+      importGltf(model(file), JSON.stringify({ name: creatureNameFor(file), fileName: file })),
+    );
     expect(c.report.bones).toBe(bones);
     expect(c.report.parts).toBe(parts);
     expect(c.shapes).toHaveLength(parts);

@@ -14,7 +14,7 @@ import { isCount, isInt, isObject, isText } from '../protocol/checks';
 import { isGenerationReport, isSpeciesSizes, MAX_CHECKPOINT_BYTES } from '../protocol/env';
 import { isFitnessHistory, isSpeedMode, MAX_EVALUATOR_CHARS, MAX_FILE_CHARS, type SpeedMode } from '../protocol/views';
 import type { RunHistory } from './env-model';
-import type { TaskOverrides } from './task-file';
+import type { TaskOverrides } from '../creature/task-file';
 
 /** Layout version of a saved record; records of another version are not offered. */
 export const SAVED_RUN_VERSION = 1;
@@ -113,8 +113,10 @@ export function newRunId(): string {
 export function describeStorageError(err: unknown): string {
   const name = err instanceof DOMException || err instanceof Error ? err.name : '';
   const message = err instanceof Error || err instanceof DOMException ? err.message : String(err);
-  if (name === 'QuotaExceededError') return 'the browser’s storage for this site is full (delete old saved runs, or free space in the browser’s settings)';
-  if (name === 'SecurityError' || name === 'InvalidStateError') return `the browser does not allow storage here (private mode or blocked site data): ${message}`;
+  if (name === 'QuotaExceededError')
+    return 'the browser’s storage for this site is full (delete old saved runs, or free space in the browser’s settings)';
+  if (name === 'SecurityError' || name === 'InvalidStateError')
+    return `the browser does not allow storage here (private mode or blocked site data): ${message}`;
   return message || name || 'unknown storage error';
 }
 

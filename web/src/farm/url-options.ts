@@ -20,8 +20,8 @@
  */
 import { MAX_HELPERS, type SpeedMode } from '../protocol/views';
 import { isPayloadText } from '../share/share-url';
-import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from './task-file';
-import { isCreatureTaskId, type CreatureTaskId } from './tasks';
+import { EPISODE_SECONDS_RANGE, POPULATION_RANGE } from '../creature/task-file';
+import { isCreatureTaskId, type CreatureTaskId } from '../creature/tasks';
 
 /** Most environments the page opens from a link. */
 export const MAX_URL_ENVS = 4;
@@ -118,7 +118,9 @@ export function parseFarmUrl(hash: string): { options: FarmUrlOptions; problems:
         else bad(key, value, 'a share link’s payload (base64url)');
         break;
       default:
-        problems.push(`URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, skin, from)`);
+        problems.push(
+          `URL option ${key.slice(0, 40)} is not known (task, pop, episode, seed, mode, helpers, envs, start, view, skin, from)`,
+        );
     }
   }
   return { options, problems };

@@ -6,15 +6,30 @@
  * the page itself, behind the same methods, so the page does not care
  * (three.js is then loaded on demand: the page's own bundle does not carry it).
  */
-import { isRenderToMain, type ForwardedEvent, type MainToRender, type RenderWorldBox, type SceneStats, type SkinBinding, type SkinProbePart } from '../protocol/render';
+import {
+  EMPTY_SCENE_STATS,
+  isRenderToMain,
+  type ForwardedEvent,
+  type MainToRender,
+  type ReplayData,
+  type RenderWorldBox,
+  type SceneStats,
+  type SkinBinding,
+  type SkinProbePart,
+} from '../protocol/render';
+import type { ProbeFromRender } from '../protocol/render-probes';
+import { PendingRequests } from '../protocol/rpc';
 import type { SpeedMode } from '../protocol/views';
-import type { PartShape } from '../farm/part-shapes';
-import type { FarmScene, ReplayData } from './farm-scene';
+import type { PartShape } from '../creature/part-shapes';
+import type { FarmScene } from './farm-scene';
 
-/** The statistics before the view reports any. */
-export const EMPTY_SCENE_STATS: SceneStats = { content: 'empty', creatures: 0, framesRendered: 0, poseUpdates: 0, drawnPoseUpdates: 0, replayClockMs: 0, renderMs: 0, software: false, skin: 'none', skinNote: '', skinMs: 0, worldBoxes: 0 };
+export { EMPTY_SCENE_STATS };
 
-function forwarded(kind: ForwardedEvent['kind'], e: PointerEvent | WheelEvent | MouseEvent, rect: DOMRect): ForwardedEvent {
+function forwarded(
+  kind: ForwardedEvent['kind'],
+  e: PointerEvent | WheelEvent | MouseEvent,
+  rect: DOMRect,
+): ForwardedEvent {
   const p = e as Partial<PointerEvent> & Partial<WheelEvent>;
   return {
     kind,
@@ -39,9 +54,8 @@ export class SceneView {
   private worker: Worker | null = null;
   private local: FarmScene | null = null;
   private stats: SceneStats = EMPTY_SCENE_STATS;
-  private probes = new Map<number, (points: Array<[number, number]>) => void>();
-  private skinProbes = new Map<number, (parts: SkinProbePart[] | null) => void>();
-  private nextProbe = 1;
+  /** Probes awaiting the worker's answer (test build): the answer message itself. */
+  private readonly probes = new PendingRequests<ProbeFromRender>();
   private readonly resizeObserver: ResizeObserver;
   private readonly removers: Array<() => void> = [];
   /** Called when the replay shows another frame (at most ~15 times a second). */
@@ -80,19 +94,25 @@ export class SceneView {
         e.preventDefault();
         this.onError?.(`the 3D view stopped: ${e.message || 'its worker failed'}`);
       };
-      this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [offscreen]);
+      this.post({ type: 'render/init', canvas: offscreen, width, height, pixelRatio: window.devicePixelRatio || 1 }, [
+        offscreen,
+      ]);
       this.forwardEvents();
     }
     this.resizeObserver = new ResizeObserver(() => {
       const s = this.size();
-      if (this.worker) this.post({ type: 'render/size', width: s.width, height: s.height, pixelRatio: window.devicePixelRatio || 1 });
+      if (this.worker)
+        this.post({ type: 'render/size', width: s.width, height: s.height, pixelRatio: window.devicePixelRatio || 1 });
       else this.local?.setSize(s.width, s.height, window.devicePixelRatio || 1);
     });
     this.resizeObserver.observe(host);
   }
 
   private size(): { width: number; height: number } {
-    return { width: Math.max(1, Math.floor(this.host.clientWidth)), height: Math.max(1, Math.floor(this.host.clientHeight)) };
+    return {
+      width: Math.max(1, Math.floor(this.host.clientWidth)),
+      height: Math.max(1, Math.floor(this.host.clientHeight)),
+    };
   }
 
   private post(msg: MainToRender, transfer: Transferable[] = []): void {
@@ -120,17 +140,18 @@ export class SceneView {
       default:
         // A probe's answer (test build only; production accepts none).
         if (!__TEST_BUILD__) break;
-        if (data.type === 'render/probe-result') this.probes.get(data.id)?.(data.points);
-        else this.skinProbes.get(data.id)?.(data.parts);
-        this.probes.delete(data.id);
-        this.skinProbes.delete(data.id);
+        this.probes.resolve(data.id, data);
     }
   }
 
   /** Forwards the canvas's pointer and wheel events to the worker's camera controls. */
   private forwardEvents(): void {
     const c = this.canvas;
-    const on = <K extends keyof HTMLElementEventMap>(type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions): void => {
+    const on = <K extends keyof HTMLElementEventMap>(
+      type: K,
+      fn: (e: HTMLElementEventMap[K]) => void,
+      opts?: AddEventListenerOptions,
+    ): void => {
       c.addEventListener(type, fn, opts);
       this.removers.push(() => c.removeEventListener(type, fn, opts));
     };
@@ -166,15 +187,15 @@ export class SceneView {
     c.style.touchAction = 'none';
   }
 
-  setCreature(shapes: PartShape[], capacity: number, walking: boolean): void {
+  setCreature(shapes: readonly PartShape[], capacity: number, walking: boolean): void {
     if (this.local) this.local.setCreature(shapes, capacity, walking);
-    else this.post({ type: 'render/creature', parts: shapes, capacity, walking });
+    else this.post({ type: 'render/creature', parts: [...shapes], capacity, walking });
   }
 
   /** The task world's static boxes (steps, slopes); [] for flat ground. */
-  setWorld(boxes: RenderWorldBox[]): void {
+  setWorld(boxes: readonly RenderWorldBox[]): void {
     if (this.local) this.local.setWorld(boxes);
-    else this.post({ type: 'render/world', boxes });
+    else this.post({ type: 'render/world', boxes: [...boxes] });
   }
 
   showFarm(count: number, species: Uint32Array): void {
@@ -200,7 +221,18 @@ export class SceneView {
     }
     const poses = r.poses.slice();
     const hold = r.holdFrame === undefined ? {} : { holdFrame: r.holdFrame };
-    this.post({ type: 'render/replay', poses, frameCount: r.frameCount, partCount: r.partCount, dtSeconds: r.dtSeconds, species: r.species, ...hold }, [poses.buffer]);
+    this.post(
+      {
+        type: 'render/replay',
+        poses,
+        frameCount: r.frameCount,
+        partCount: r.partCount,
+        dtSeconds: r.dtSeconds,
+        species: r.species,
+        ...hold,
+      },
+      [poses.buffer],
+    );
   }
 
   /**
@@ -226,11 +258,11 @@ export class SceneView {
   skinProbe(): Promise<SkinProbePart[] | null> {
     if (!__TEST_BUILD__) return Promise.resolve(null);
     if (this.local) return Promise.resolve(this.local.skinProbe());
-    const id = this.nextProbe++;
-    return new Promise((resolve) => {
-      this.skinProbes.set(id, resolve);
-      this.post({ type: 'render/skin-probe', id });
-    });
+    // A view disposed meanwhile answers null, as one that shows no model.
+    const parts = (a: ProbeFromRender) => (a.type === 'render/skin-probe-result' ? a.parts : undefined);
+    return this.probes
+      .request((id) => this.post({ type: 'render/skin-probe', id }), parts, { what: 'the skin probe' })
+      .catch(() => null);
   }
 
   setFollow(on: boolean): void {
@@ -257,11 +289,11 @@ export class SceneView {
   probe(n: number): Promise<Array<[number, number]>> {
     if (!__TEST_BUILD__) return Promise.resolve([]);
     if (this.local) return Promise.resolve(this.local.probe(n));
-    const id = this.nextProbe++;
-    return new Promise((resolve) => {
-      this.probes.set(id, resolve);
-      this.post({ type: 'render/probe', id, n });
-    });
+    // A view disposed meanwhile answers no points.
+    const points = (a: ProbeFromRender) => (a.type === 'render/probe-result' ? a.points : undefined);
+    return this.probes
+      .request((id) => this.post({ type: 'render/probe', id, n }), points, { what: 'the probe' })
+      .catch((): Array<[number, number]> => []);
   }
 
   /** The latest statistics (from the worker, a quarter of a second old at most). */
@@ -275,10 +307,7 @@ export class SceneView {
     this.worker?.terminate();
     this.worker = null;
     this.local?.dispose();
-    for (const resolve of this.probes.values()) resolve([]);
-    this.probes.clear();
-    for (const resolve of this.skinProbes.values()) resolve(null);
-    this.skinProbes.clear();
+    this.probes.rejectAll(new Error('the 3D view was disposed'));
     this.canvas.remove();
   }
 }

@@ -41,6 +41,18 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
+/**
+ * A `<button type="button">` (never a form's submit) with its class, test
+ * id and tooltip, as most of the pages' buttons are.
+ */
+export function button(props: { class: string; testid: string; title: string }, label: string): HTMLButtonElement {
+  return h(
+    'button',
+    { class: props.class, testid: props.testid, attrs: { type: 'button', title: props.title } },
+    label,
+  );
+}
+
 /** Replaces all children of `el`. */
 export function setChildren(el: Element, ...children: Array<Node | string>): void {
   el.replaceChildren(...children);
@@ -49,6 +61,12 @@ export function setChildren(el: Element, ...children: Array<Node | string>): voi
 /** A statistics tile (label, value, optional unit); `value` is the element to write into. */
 export function statTile(label: string, testid: string, unit = ''): { tile: HTMLElement; value: HTMLElement } {
   const value = h('span', { class: 'stat-value', testid }, '–');
-  const tile = h('div', { class: 'stat' }, h('span', { class: 'stat-label' }, label), value, unit ? h('span', { class: 'stat-unit' }, unit) : null);
+  const tile = h(
+    'div',
+    { class: 'stat' },
+    h('span', { class: 'stat-label' }, label),
+    value,
+    unit ? h('span', { class: 'stat-unit' }, unit) : null,
+  );
   return { tile, value };
 }

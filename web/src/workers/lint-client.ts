@@ -5,80 +5,65 @@
  */
 import { isLintToMain, type MainToLint } from '../protocol/lint';
 import type { EvaluatorDiagnostic } from '../protocol/views';
+import { ReplaceableWorker } from './replaceable-worker';
 
-type Waiter = { resolve: (d: EvaluatorDiagnostic[] | string[]) => void; reject: (e: Error) => void };
+/** A check's answer: its diagnostics, or the names. */
+type LintAnswer = { diagnostics: EvaluatorDiagnostic[] } | { names: string[] };
+
+/** Why the checks in flight fail when the checker stopped by itself. */
+const CHECKER_STOPPED = 'the evaluator checker stopped; it restarts on the next check';
 
 export class LintClient {
-  private worker: Worker | null = null;
-  private nextId = 1;
-  private readonly waiting = new Map<number, Waiter>();
+  private readonly host: ReplaceableWorker<LintAnswer>;
   private functionsResolve: ((f: Array<{ name: string; help: string }>) => void) | null = null;
   /** The language's built-in functions (name, help), once the checker has started. */
   readonly functions: Promise<Array<{ name: string; help: string }>>;
 
-  constructor(private readonly module: WebAssembly.Module) {
+  constructor(module: WebAssembly.Module) {
     this.functions = new Promise((resolve) => (this.functionsResolve = resolve));
-    this.start();
+    this.host = new ReplaceableWorker({
+      spawn: () =>
+        new Worker(new URL('./lint.worker.ts', import.meta.url), { type: 'module', name: 'evaluator-checker' }),
+      init: (worker) => worker.postMessage({ type: 'lint/init', module } satisfies MainToLint),
+      onMessage: (data) => this.receive(data),
+      crashed: () => CHECKER_STOPPED,
+    });
+    this.host.start();
   }
 
   /** Diagnostics of `source` against the task (empty when it is valid). */
   check(source: string, taskJson: string, creatureJson: string): Promise<EvaluatorDiagnostic[]> {
-    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }) as Promise<EvaluatorDiagnostic[]>;
+    return this.request({ type: 'lint/check', id: 0, source, taskJson, creatureJson }, (a) =>
+      'diagnostics' in a ? a.diagnostics : undefined,
+    );
   }
 
   /** The names an evaluator of this task can read, for autocomplete. */
   names(taskJson: string, creatureJson: string): Promise<string[]> {
-    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }) as Promise<string[]>;
+    return this.request({ type: 'lint/names', id: 0, taskJson, creatureJson }, (a) =>
+      'names' in a ? a.names : undefined,
+    );
   }
 
-  private request(msg: MainToLint): Promise<EvaluatorDiagnostic[] | string[]> {
-    const worker = this.worker ?? this.start();
-    const id = this.nextId++;
-    return new Promise((resolve, reject) => {
-      this.waiting.set(id, { resolve, reject });
-      worker.postMessage({ ...msg, id });
-    });
+  private request<T>(msg: MainToLint, pick: (a: LintAnswer) => T | undefined): Promise<T> {
+    return this.host.request((id) => ({ ...msg, id }), pick, [], { what: msg.type });
   }
 
   terminate(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the evaluator checker was stopped'));
-    this.waiting.clear();
+    this.host.stop('the evaluator checker was stopped');
   }
 
-  private start(): Worker {
-    const worker = new Worker(new URL('./lint.worker.ts', import.meta.url), { type: 'module', name: 'evaluator-checker' });
-    this.worker = worker;
-    worker.onmessage = (event: MessageEvent<unknown>) => {
-      const msg = event.data;
-      if (!isLintToMain(msg)) return;
-      if (msg.type === 'lint/ready') {
-        this.functionsResolve?.(msg.functions);
-        this.functionsResolve = null;
-        return;
-      }
-      const waiter = msg.id === null ? undefined : this.waiting.get(msg.id);
-      if (msg.id !== null) this.waiting.delete(msg.id);
-      if (msg.type === 'lint/result') waiter?.resolve(msg.diagnostics);
-      else if (msg.type === 'lint/names-result') waiter?.resolve(msg.names);
-      else {
-        waiter?.reject(new Error(`${msg.during}: ${msg.message}`));
-        if (msg.fatal) this.replace();
-      }
-    };
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.replace();
-    };
-    worker.postMessage({ type: 'lint/init', module: this.module });
-    return worker;
-  }
-
-  private replace(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    for (const w of this.waiting.values()) w.reject(new Error('the evaluator checker stopped; it restarts on the next check'));
-    this.waiting.clear();
+  private receive(msg: unknown): void {
+    if (!isLintToMain(msg)) return;
+    const { pending } = this.host;
+    if (msg.type === 'lint/ready') {
+      this.functionsResolve?.(msg.functions);
+      this.functionsResolve = null;
+    } else if (msg.type === 'lint/result') pending.resolve(msg.id, { diagnostics: msg.diagnostics });
+    else if (msg.type === 'lint/names-result') pending.resolve(msg.id, { names: msg.names });
+    else {
+      if (msg.id !== null) pending.reject(msg.id, new Error(`${msg.during}: ${msg.message}`));
+      if (msg.fatal) this.host.stop(CHECKER_STOPPED);
+    }
   }
 }

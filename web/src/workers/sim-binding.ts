@@ -7,7 +7,9 @@
  *
  * Only the workers import this; the main thread never runs physics.
  */
-import init, {
+import init from '../wasm/pkg/creature_farm.js';
+
+export {
   builtinFunctionsJson,
   checkEvaluator,
   describeRunFile,
@@ -19,8 +21,6 @@ import init, {
   SimEvaluator,
   slotNamesJson,
 } from '../wasm/pkg/creature_farm.js';
-
-export { builtinFunctionsJson, checkEvaluator, describeRunFile, describeShareLink, importGltf, linkChampionBytes, SharedCreature, SimEnvironment, SimEvaluator, slotNamesJson };
 
 /** Instantiates the shared module in this worker (no fetch, no compile). */
 export async function instantiate(module: WebAssembly.Module): Promise<void> {

@@ -8,9 +8,22 @@
 import { isHelperToEnv, type EnvToHelper } from '../../protocol/helper';
 import type { Chunk } from './chunking';
 
+/** What the pool needs of a helper worker (a `Worker`; a fake in the unit tests). */
+export interface HelperWorker {
+  postMessage(msg: EnvToHelper, transfer: Transferable[]): void;
+  terminate(): void;
+  onmessage: ((e: MessageEvent<unknown>) => void) | null;
+  onerror: ((e: ErrorEvent) => void) | null;
+}
+
+/** Starts helper `index` (the module worker `../eval.worker.ts`). */
+function spawnHelper(index: number): HelperWorker {
+  return new Worker(new URL('../eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${index}` });
+}
+
 /** A helper worker and its state. */
 interface HelperSlot {
-  worker: Worker;
+  worker: HelperWorker;
   /** Chunks sent to it and not answered yet (at most PIPELINE_DEPTH). */
   pending: number;
 }
@@ -58,9 +71,10 @@ export class HelperPool {
     taskJson: string,
     creatureJson: string,
     evaluator: string,
+    spawn: (index: number) => HelperWorker = spawnHelper,
   ) {
     for (let i = 0; i < count; i += 1) {
-      const worker = new Worker(new URL('../eval.worker.ts', import.meta.url), { type: 'module', name: `helper-${i}` });
+      const worker = spawn(i);
       const slot: HelperSlot = { worker, pending: 0 };
       worker.onmessage = (e: MessageEvent<unknown>) => this.receive(slot, e.data);
       worker.onerror = (e: ErrorEvent) => {
@@ -105,11 +119,23 @@ export class HelperPool {
   }
 
   /** Evaluates `chunks`; resolves when every one has a result. */
-  run(chunks: GenomeChunk[], seed: number, onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void): Promise<void> {
+  run(
+    chunks: GenomeChunk[],
+    seed: number,
+    onResult: (start: number, fitness: Float64Array, flags: Uint8Array, ms: number) => void,
+  ): Promise<void> {
     if (this.failed) return Promise.reject(this.failed);
     if (this.current) return Promise.reject(new Error('a generation is already being evaluated'));
     return new Promise((resolve, reject) => {
-      this.current = { queue: [...chunks], seed, outstanding: chunks.length, onResult, resolve, reject, jobs: new Set() };
+      this.current = {
+        queue: [...chunks],
+        seed,
+        outstanding: chunks.length,
+        onResult,
+        resolve,
+        reject,
+        jobs: new Set(),
+      };
       if (chunks.length === 0) {
         this.current = null;
         resolve();
@@ -142,7 +168,18 @@ export class HelperPool {
       slot.pending += 1;
       const job = (this.job += 1);
       c.jobs.add(job);
-      this.send(slot, { type: 'helper/evaluate', job, start: chunk.start, count: chunk.end - chunk.start, genomes: chunk.genomes, seed: c.seed }, [chunk.genomes.buffer]);
+      this.send(
+        slot,
+        {
+          type: 'helper/evaluate',
+          job,
+          start: chunk.start,
+          count: chunk.end - chunk.start,
+          genomes: chunk.genomes,
+          seed: c.seed,
+        },
+        [chunk.genomes.buffer],
+      );
     }
   }
 
