@@ -309,5 +309,14 @@ fn the_first_batch_is_neat_generation_zero_so_the_baseline_is_fair() {
         2,
     )
     .expect("baseline");
-    assert!(two.filled().len() >= byproduct.filled().len());
+    // A second generation keeps every cell the first filled, each with an
+    // elite at least as fit (an archive never trades an elite for a worse one).
+    for c in byproduct.filled() {
+        let (one, later) = (&byproduct.cells()[c], &two.cells()[c]);
+        let (Some(one), Some(later)) = (one, later) else {
+            panic!("cell {c} emptied by a second generation");
+        };
+        assert!(later.fitness >= one.fitness, "cell {c}: {} < {}", later.fitness, one.fitness);
+    }
+    assert_ne!(&two, &byproduct, "the second generation added or replaced nothing");
 }
