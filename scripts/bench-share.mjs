@@ -36,16 +36,15 @@
 // validator errors; 0 panics over >= 10^6 inputs; the seeded wave solved in
 // fewer mean generations than from scratch.
 
-import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { runSimBin, simBinJson } from './lib/cargo-bin.mjs';
 import { loadGlb, poseErrors, validatorErrors } from './lib/gltf-check.mjs';
 import { MODELS_DIR } from './lib/models.mjs';
 import { comparableRun, evolveWasm } from './lib/run-compare.mjs';
 import { ROOT, StepError, info, runMain, section } from './lib/run.mjs';
-import { WORKSPACE_MANIFEST } from './lib/toolchain.mjs';
 
 const CREATURES = join(ROOT, 'web', 'public', 'creatures');
 
@@ -60,33 +59,6 @@ function option(name, fallback) {
 function textOption(name) {
   const i = process.argv.indexOf(name);
   return i < 0 ? undefined : process.argv[i + 1];
-}
-
-/** Runs a release binary of sim-wasm and returns the JSON object of its last stdout line (`json` false: nothing). */
-function cargoJson(bin, args, json = true) {
-  const all = [
-    'run',
-    '--quiet',
-    '--release',
-    '--manifest-path',
-    WORKSPACE_MANIFEST,
-    '-p',
-    'sim-wasm',
-    '--bin',
-    bin,
-    '--',
-    ...args,
-  ];
-  info(`$ cargo ${all.join(' ')}`);
-  const r = spawnSync('cargo', all, {
-    cwd: ROOT,
-    encoding: 'utf8',
-    stdio: ['ignore', 'pipe', 'inherit'],
-    maxBuffer: 64 << 20,
-  });
-  const last = (r.stdout ?? '').trim().split('\n').pop() ?? '';
-  if (r.status !== 0 && !(json && last.startsWith('{'))) throw new StepError(`${bin} failed (exit ${r.status})`);
-  return json ? JSON.parse(last) : undefined;
 }
 
 /** The link lengths of a folder `bench_share --out` wrote (`<task>.link`, `<task>.embedded.link`). */
@@ -113,7 +85,7 @@ function customTasks(dir) {
     info(`no ${model}: the custom creature is measured with the built-in files embedded only`);
     return [];
   }
-  cargoJson('import', [model, '--out', join(dir, 'figure.creature.json'), '--task-templates'], false);
+  runSimBin('import', [model, '--out', join(dir, 'figure.creature.json'), '--task-templates']);
   return ['--custom', join(dir, 'figure-stand.task.json')];
 }
 
@@ -133,7 +105,7 @@ async function checkResume(dir) {
   const task = 'quadbot-stand';
   const seed = '1';
   const file = (name) => join(dir, `${name}.run.json`);
-  const evolve = (args) => cargoJson('evolve', args, false);
+  const evolve = (args) => runSimBin('evolve', args);
   evolve(['--task', task, '--seed', seed, '--generations', '15', '--out', file('native-15')]);
   evolve(['--task', task, '--seed', seed, '--generations', '10', '--out', file('native-10')]);
   const whole = JSON.stringify(comparableRun(readFileSync(file('native-15'), 'utf8')));
@@ -169,7 +141,7 @@ async function checkIncremental(dir, seeds, maxGenerations) {
   const pkg = await wasmPackage();
   const file = (name) => join(dir, `${name}.run.json`);
   const read = (name) => JSON.parse(readFileSync(file(name), 'utf8'));
-  const evolve = (args) => cargoJson('evolve', args, false);
+  const evolve = (args) => runSimBin('evolve', args);
   evolve(['--task', 'quadbot-stand', '--seed', '1', '--generations', '30', '--out', file('stand')]);
   const waveJson = readFileSync(join(CREATURES, 'quadbot-wave.task.json'), 'utf8');
   const standJson = readFileSync(join(CREATURES, 'quadbot-stand.task.json'), 'utf8');
@@ -271,7 +243,7 @@ await runMain('bench:share', async () => {
   );
   const links = given
     ? measuredLinks(given)
-    : cargoJson('bench_share', [
+    : simBinJson('bench_share', [
         '--generations',
         String(generations),
         '--seed',
@@ -298,7 +270,7 @@ await runMain('bench:share', async () => {
   );
 
   section(`fuzz: ${fuzzIterations} inputs over every decoder`);
-  const fuzz = cargoJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
+  const fuzz = simBinJson('fuzz_decoders', ['--iterations', String(fuzzIterations)]);
 
   console.log(
     JSON.stringify({

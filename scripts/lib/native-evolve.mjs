@@ -2,11 +2,10 @@
 // sim-wasm's `evolve` binary on one thread, same task and seed as the WASM
 // run, so it evaluates the very same genomes (evaluation is deterministic).
 
-import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ROOT, StepError, info } from './run.mjs';
-import { WORKSPACE_MANIFEST } from './toolchain.mjs';
+import { runSimBin } from './cargo-bin.mjs';
+import { ROOT, StepError } from './run.mjs';
 
 /**
  * Runs `evolve --threads 1` for `generations` generations and returns, per
@@ -16,19 +15,7 @@ import { WORKSPACE_MANIFEST } from './toolchain.mjs';
  */
 export function nativeEvolve(task, seed, generations) {
   const out = join(ROOT, 'rust', 'target', `bench-native-${task}-seed${seed}.run.json`);
-  const args = [
-    'run',
-    '--quiet',
-    '--release',
-    '--manifest-path',
-    WORKSPACE_MANIFEST,
-    '-p',
-    'sim-wasm',
-    '--bin',
-    'evolve',
-    '--',
-  ];
-  args.push(
+  runSimBin('evolve', [
     '--task',
     task,
     '--seed',
@@ -39,10 +26,7 @@ export function nativeEvolve(task, seed, generations) {
     '1',
     '--out',
     out,
-  );
-  info(`$ cargo ${args.join(' ')}`);
-  const r = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'ignore', 'inherit'] });
-  if (r.status !== 0) throw new StepError(`cargo run --bin evolve failed (exit ${r.status})`);
+  ]);
   const run = JSON.parse(readFileSync(out, 'utf8'));
   if (!Array.isArray(run.statistics)) throw new StepError(`${out}: no statistics`);
   const perGeneration = new Map();

@@ -316,7 +316,15 @@ fn the_first_batch_is_neat_generation_zero_so_the_baseline_is_fair() {
         let (Some(one), Some(later)) = (one, later) else {
             panic!("cell {c} emptied by a second generation");
         };
-        assert!(later.fitness >= one.fitness, "cell {c}: {} < {}", later.fitness, one.fitness);
+        assert!(
+            later.fitness >= one.fitness,
+            "cell {c}: {} < {}",
+            later.fitness,
+            one.fitness
+        );
     }
-    assert_ne!(&two, &byproduct, "the second generation added or replaced nothing");
+    assert_ne!(
+        &two, &byproduct,
+        "the second generation added or replaced nothing"
+    );
 }

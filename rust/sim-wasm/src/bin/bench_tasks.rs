@@ -29,7 +29,11 @@
 //! champion's gait, mean over seeds; `null` when undefined for every seed),
 //! `wall_seconds_to_solve` (mean over solved seeds) and
 //! `energy_flagged_episodes` (episodes the energy audit broke, all
-//! generations of all seeds). A learning curve per task (best fitness so far
+//! generations of all seeds), `champion_disagrees_share` (generations in
+//! which some genome met the criterion but the champion did not, over all
+//! generations run), `foot_step_frequency_hz` (the last champion's step rate
+//! per foot-like part, mean over seeds) and `champion_mean_up_y` (its root's
+//! mean up axis; `npm run bench:templates` reads these three). A learning curve per task (best fitness so far
 //! per generation, one line per seed) is written as plain SVG to
 //! `<svg-dir>/learning-curve-<task>.svg` (default `docs/`).
 
@@ -163,6 +167,27 @@ struct TaskResult {
     cost_of_transport: Option<f64>,
     wall_seconds_to_solve: Option<f64>,
     energy_flagged_episodes: usize,
+    /// Share of all generations run in which some genome met the criterion
+    /// but the champion did not (fitness and criterion disagree).
+    champion_disagrees_share: f64,
+    /// The last champion's step frequency per foot-like part (Hz), mean over
+    /// the seeds whose champion touched the ground with it.
+    foot_step_frequency_hz: std::collections::BTreeMap<String, f64>,
+    /// The last champion's mean root up axis (vertical component), mean over seeds.
+    champion_mean_up_y: Option<f64>,
+}
+
+/// Each foot's step frequency, mean over the gaits that list it.
+fn foot_rates(gaits: &[sim::scoring::Gait]) -> std::collections::BTreeMap<String, f64> {
+    let mut sums: std::collections::BTreeMap<String, (f64, u32)> = Default::default();
+    for foot in gaits.iter().flat_map(|g| &g.feet) {
+        let e = sums.entry(foot.part.clone()).or_default();
+        e.0 += foot.step_frequency_hz;
+        e.1 += 1;
+    }
+    sums.into_iter()
+        .map(|(k, (s, n))| (k, s / f64::from(n)))
+        .collect()
 }
 
 /// The mean of the present values (`None` when there are none).
@@ -263,7 +288,8 @@ fn run(args: &Args) -> Result<(), String> {
         let (mut steps, mut wall, mut generations) = (0u64, 0.0f64, 0u64);
         let mut solved_at = Vec::new();
         let (mut curves, mut gaits, mut solve_walls) = (Vec::new(), Vec::new(), Vec::new());
-        let (mut gen0_solved, mut flagged) = (0usize, 0usize);
+        let (mut gen0_solved, mut flagged, mut disagree) = (0usize, 0usize, 0u64);
+        let mut up_ys = Vec::new();
         for seed in 1..=seeds {
             let mut evolution = Evolution::new(task.clone(), seed).map_err(|e| e.to_string())?;
             let mut solved = None;
@@ -276,6 +302,9 @@ fn run(args: &Args) -> Result<(), String> {
                 seed_wall += report.wall_seconds;
                 generations += 1;
                 flagged += report.energy_flagged_count;
+                if report.solved_count > 0 && !report.champion_solved {
+                    disagree += 1;
+                }
                 curve.push(report.neat.best_ever_fitness);
                 if report.champion_solved && solved.is_none() {
                     solved = Some(report.neat.generation);
@@ -291,6 +320,10 @@ fn run(args: &Args) -> Result<(), String> {
             if let Some(champion) = evolution.last_champion() {
                 let e = evaluate(&champion.genome, evolution.task(), champion.seed, false)
                     .map_err(|e| e.to_string())?;
+                let up = sim::model::FIXED_COMPONENTS
+                    .iter()
+                    .position(|c| *c == "root.mean_up_y");
+                up_ys.push(up.and_then(|i| e.behaviour.get(i).copied()));
                 gaits.push(e.gait);
             }
             curves.push(curve);
@@ -327,6 +360,9 @@ fn run(args: &Args) -> Result<(), String> {
             cost_of_transport: mean(gaits.iter().map(|g| g.cost_of_transport)),
             wall_seconds_to_solve: mean(solve_walls.iter().map(|w| Some(*w))),
             energy_flagged_episodes: flagged,
+            champion_disagrees_share: disagree as f64 / generations.max(1) as f64,
+            foot_step_frequency_hz: foot_rates(&gaits),
+            champion_mean_up_y: mean(up_ys.into_iter()),
             task: task.name().to_string(),
             seeds,
             solved: solved_at.iter().filter(|s| s.is_some()).count(),

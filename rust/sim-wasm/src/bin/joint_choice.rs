@@ -12,7 +12,9 @@
 //! `jitter` (mean part speed over the last 5 s, m/s; 0 = perfectly still),
 //! `steps/s` (creature-steps per second on one core).
 //!
-//! Run: `cargo run --release -p sim-wasm --bin joint_choice`
+//! Run: `cargo run --release -p sim-wasm --bin joint_choice` (the built-in
+//! creatures), or `-- --task FILE.task.json` (repeatable) for any task's
+//! creature, e.g. an imported model's template: does its rest pose hold?
 
 use clap::Parser;
 use sim::episode::{Brain, Episode};
@@ -21,6 +23,14 @@ use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
 use std::time::Instant;
 
 const SECONDS: f32 = 10.0;
+
+/// The built-in tasks measured without `--task`.
+const DEFAULT_TASKS: [&str; 4] = [
+    "quadbot-stand",
+    "spiderbot-stand",
+    "spider-walk",
+    "humanoid-arm",
+];
 
 /// (joint formulation, solver iterations, PGS iterations) to compare.
 const CONFIGS: [(JointBackend, usize, usize); 7] = [
@@ -50,9 +60,12 @@ struct Stats {
     broken: bool,
     drift: f32,
     err_deg: f32,
+    /// The joint with the largest angle error.
+    worst: Option<usize>,
     jitter: f32,
     steps_per_s: f64,
     root_y: f32,
+    up_y: f32,
 }
 
 fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) -> Stats {
@@ -64,6 +77,7 @@ fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) ->
     let plan = task.body_plan();
     let parts = plan.parts.len();
     let (mut err, mut speed_sum, mut speed_n) = (0.0f32, 0.0f64, 0u64);
+    let mut worst = None;
     let t0 = Instant::now();
     for f in 0..frames {
         ep.read_sensors(&mut inputs);
@@ -78,8 +92,10 @@ fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) ->
                 for (j, jp) in plan.joints.iter().enumerate() {
                     let a = ep.joint_angles(j);
                     for i in 0..3 {
-                        if jp.free[i] {
-                            err = err.max((a[i] - target[j][i]).abs());
+                        let e = (a[i] - target[j][i]).abs();
+                        if jp.free[i] && e > err {
+                            err = e;
+                            worst = Some(j);
                         }
                     }
                 }
@@ -91,14 +107,18 @@ fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) ->
         }
     }
     let elapsed = t0.elapsed().as_secs_f64();
-    let end = ep.part_pose(0).map(|p| p.translation).unwrap_or_default();
+    let end_pose = ep.part_pose(0);
+    let end = end_pose.map(|p| p.translation).unwrap_or_default();
+    let up_y = end_pose.map_or(1.0, |p| (p.rotation * rapier3d::math::Vector::Y).y);
     Stats {
         broken: ep.is_broken(),
         drift: ((end.x - start.x).powi(2) + (end.z - start.z).powi(2)).sqrt(),
         err_deg: err.to_degrees(),
+        worst,
         jitter: (speed_sum / speed_n.max(1) as f64) as f32,
         steps_per_s: ep.frame() as f64 / elapsed,
         root_y: end.y,
+        up_y,
     }
 }
 
@@ -120,19 +140,25 @@ fn pose_target(name: &str, task: &LoadedTask) -> Vec<[f32; 3]> {
 /// Measures Rapier impulse joints against multibody joints on the built-in creatures.
 #[derive(Debug, Parser)]
 #[command(name = "joint_choice")]
-struct Args {}
+struct Args {
+    /// A built-in task name or a .task.json path whose creature to measure
+    /// (repeatable; default: quadbot-stand, spiderbot-stand, spider-walk, humanoid-arm)
+    #[arg(long, value_name = "NAME|PATH")]
+    task: Vec<String>,
+}
 
 fn main() {
-    Args::parse();
-    println!("| task | joints | iters×pgs | scenario | broken | drift m | err° | jitter m/s | root y m | steps/s |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for name in [
-        "quadbot-stand",
-        "spiderbot-stand",
-        "spider-walk",
-        "humanoid-arm",
-    ] {
-        let base = match sim::model::load_builtin_task(name) {
+    let args = Args::parse();
+    let tasks = if args.task.is_empty() {
+        DEFAULT_TASKS.iter().map(|t| t.to_string()).collect()
+    } else {
+        args.task
+    };
+    println!("| task | joints | iters×pgs | scenario | broken | drift m | err° (worst joint) | jitter m/s | root y m | root up_y | steps/s |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for name in &tasks {
+        let name = name.as_str();
+        let base = match sim::model::load_task_arg(name) {
             Ok(t) => t,
             Err(e) => {
                 eprintln!("{e}");
@@ -174,12 +200,17 @@ fn main() {
                     let again = run(&task, brain.clone_box().as_mut(), target.as_deref());
                     s.steps_per_s = s.steps_per_s.max(again.steps_per_s);
                     println!(
-                        "| {name} | {joints:?} | {iters}×{pgs} | {label} | {} | {:.3} | {} | {:.4} | {:.3} | {:.0} |",
+                        "| {name} | {joints:?} | {iters}×{pgs} | {label} | {} | {:.3} | {} | {:.4} | {:.3} | {:.2} | {:.0} |",
                         if s.broken { "YES" } else { "no" },
                         s.drift,
-                        if target.is_some() { format!("{:.1}", s.err_deg) } else { "-".to_string() },
+                        match (&target, s.worst) {
+                            (Some(_), Some(j)) => format!("{:.1} ({})", s.err_deg, task.creature().joints[j].name),
+                            (Some(_), None) => format!("{:.1}", s.err_deg),
+                            (None, _) => "-".to_string(),
+                        },
                         s.jitter,
                         s.root_y,
+                        s.up_y,
                         s.steps_per_s
                     );
                 }

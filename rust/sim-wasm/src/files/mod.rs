@@ -14,6 +14,7 @@ pub mod bounds;
 mod builtin;
 mod check;
 mod creature;
+mod driven_axes;
 mod errors;
 pub mod genome_list;
 mod locate;

@@ -404,21 +404,7 @@ impl TaskDef {
             }
         }
         if let Some(axes) = &self.driven_axes {
-            for (name, letters) in axes {
-                check_axis_letters(&format!("driven_axes.{name}"), letters)?;
-            }
-            if axes.len() > MAX_JOINTS {
-                return Err(Issue::new(
-                    "driven_axes",
-                    format!("{} joints; at most {MAX_JOINTS}", axes.len()),
-                ));
-            }
-            if self.motor_mapping == MotorMapping::Paper {
-                return Err(Issue::new(
-                    "driven_axes",
-                    "needs \"motor_mapping\": \"compact\" (the paper mapping has 6 outputs per joint whatever it drives)",
-                ));
-            }
+            super::driven_axes::check(axes, self.motor_mapping == MotorMapping::Compact)?;
         }
         self.check_world()?;
         check::vec3(
@@ -592,30 +578,4 @@ fn check_sensor(at: &str, s: &SensorDef) -> Result<(), Issue> {
             check::in_range(&format!("{at}.phase_deg"), *phase_deg, -360.0, 360.0, "°")
         }
     }
-}
-
-/// `letters` is a non-empty set of distinct axes among `x`, `y`, `z`.
-fn check_axis_letters(at: &str, letters: &str) -> Result<(), Issue> {
-    let mut seen = [false; 3];
-    for c in letters.chars() {
-        let i = match c {
-            'x' => 0,
-            'y' => 1,
-            'z' => 2,
-            _ => {
-                return Err(Issue::new(
-                    at,
-                    format!("'{c}' is not an axis: list some of x, y, z (e.g. \"z\")"),
-                ))
-            }
-        };
-        if seen[i] {
-            return Err(Issue::new(at, format!("axis '{c}' is listed twice")));
-        }
-        seen[i] = true;
-    }
-    if letters.is_empty() {
-        return Err(Issue::new(at, "list at least one axis (x, y, z)"));
-    }
-    Ok(())
 }
