@@ -187,3 +187,39 @@ fn limit_scale_widens_and_narrows_the_limits() {
     let (narrow, base, wide) = (range(0.5), range(1.0), range(2.0));
     assert!(narrow < base && base < wide, "{narrow} {base} {wide}");
 }
+
+#[test]
+fn the_import_says_when_a_rig_does_not_carry_its_own_weight_at_rest() {
+    // The built-in spider stands still holding rest (within a degree or so).
+    let spider = sim::model::load_builtin_task("spider-walk").expect("built-in");
+    let sag = sim::episode::rest_sag(&spider, 3.0);
+    assert!(
+        sag.max_joint_error_deg < 3.0 && sag.tilt_deg < 3.0,
+        "{sag:?}"
+    );
+    assert_eq!(sim::episode::rest_sag_warning(&spider, 8), None);
+    // The example dog at its offered size teeters onto its head (docs/tasks.md):
+    // the import warns, naming the joint and the tilt.
+    let dog = import_creature(
+        &import_util::model("dog.glb"),
+        &ImportOptions {
+            name: "dog".to_string(),
+            file_name: "dog.glb".to_string(),
+            scale: 0.259,
+            ..ImportOptions::default()
+        },
+    )
+    .expect("imports");
+    let w =
+        sim::episode::imported_rest_warning(&dog.creature, &dog.plan, None).expect("the dog sags");
+    assert!(
+        w.contains("does not carry its own weight") && w.contains("_joint'"),
+        "{w}"
+    );
+    // A biped that falls over is not warned of (it cannot stand without balancing).
+    let figure = imported("RiggedFigure.glb", "figure");
+    assert_eq!(
+        sim::episode::imported_rest_warning(&figure.creature, &figure.plan, None),
+        None
+    );
+}

@@ -328,3 +328,30 @@ fn the_first_batch_is_neat_generation_zero_so_the_baseline_is_fair() {
         "the second generation added or replaced nothing"
     );
 }
+
+#[test]
+fn the_map_picture_is_wide_enough_for_its_title_and_legend() {
+    let (map, _) = run_for(small_run(5), 1, 1);
+    let title = "a long title that is wider than the ten columns of the grid below it";
+    let svg = sim::variety::map_svg(map.archive(), map.floor(), title);
+    let width: f64 = svg
+        .split("width=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .and_then(|w| w.parse().ok())
+        .expect("an svg width");
+    // 13 px title glyphs at about 0.6 of the font size, from the 56 px margin.
+    assert!(width >= 56.0 + 0.6 * 13.0 * title.len() as f64, "{width}");
+    let legend = svg
+        .lines()
+        .find(|l| l.contains("colour: fitness"))
+        .expect("a legend");
+    let chars = legend
+        .split('>')
+        .nth(1)
+        .map_or(0, |t| t.split('<').next().unwrap_or("").len());
+    assert!(
+        width >= 56.0 + 0.6 * 11.0 * chars as f64,
+        "{width} for {chars} legend characters"
+    );
+}

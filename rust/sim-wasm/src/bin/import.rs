@@ -14,6 +14,7 @@
 
 use clap::Parser;
 use sim::cli::read_model;
+use sim::episode::imported_rest_warning;
 use sim::files::CREATURE_SUFFIX;
 use sim::model::{
     body_figures, import_creature, size_warning, task_templates_with, ImportFailure, ImportOptions,
@@ -163,6 +164,9 @@ fn main() -> ExitCode {
         }
     }
     if let Some((w, _)) = size_warning(&figures, r.mass_kg, args.scale) {
+        println!("warning: {w}");
+    }
+    if let Some(w) = imported_rest_warning(creature, plan, args.feet.as_deref()) {
         println!("warning: {w}");
     }
     let mut written = vec![(args.out.clone(), imported.result.creature_json.clone())];

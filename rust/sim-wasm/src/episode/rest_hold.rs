@@ -1,10 +1,16 @@
 //! How still a creature stays when its motors hold the rest pose: the check
 //! that an imported ragdoll does not blast itself apart on the first step
-//! (no two bodies overlapping, motors strong enough for the load).
+//! (no two bodies overlapping, motors strong enough for the load), and
+//! whether it carries its own weight standing at rest ([`rest_sag`]).
 
+use super::brain::Brain;
+use super::creature_world::Episode;
 use super::episode_run::{run_episode_with, RunOptions};
 use super::scripted::ConstantBrain;
-use crate::model::LoadedTask;
+use crate::files::{CreatureDef, TaskDef};
+use crate::model::{
+    body_figures, task_template_with, BodyPlan, LoadedTask, TemplateKind, TemplateOptions,
+};
 use crate::scoring::Scorer;
 
 /// What holding rest for one episode of `task` showed.
@@ -59,4 +65,114 @@ pub fn hold_rest(task: &LoadedTask, seed: u64) -> RestHold {
         frames: r.frames,
         broken: r.broken_reason.or_else(|| r.broken.then(String::new)),
     }
+}
+
+/// How a creature carries its own weight while every motor holds rest.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RestSag {
+    /// Largest angle any free joint axis reached away from rest, degrees.
+    pub max_joint_error_deg: f64,
+    /// The joint that gave most (index), if any moved.
+    pub worst_joint: Option<usize>,
+    /// How far the root's up axis turned from where it started, degrees.
+    pub tilt_deg: f64,
+}
+
+/// Runs `task`'s creature (its world and start) for `seconds` with every
+/// motor holding the rest pose and measures how far it gives: a built-in
+/// creature stays within a degree (the quad bot 0.8°); an imported rig that
+/// sags or teeters onto its head by tens of degrees cannot be asked to walk
+/// (docs/tasks.md, *Imported rigs do not hold their rest pose*).
+pub fn rest_sag(task: &LoadedTask, seconds: f32) -> RestSag {
+    let frames = (seconds / task.dt()).round().max(1.0) as u32;
+    let mut ep = Episode::new(task, 0);
+    let mut brain = ConstantBrain::hold_rest(task);
+    let mut inputs = vec![0.0; task.input_count()];
+    let mut outputs = vec![0.5; task.output_count()];
+    let up = |ep: &Episode| {
+        ep.part_pose(0).map_or(rapier3d::math::Vector::Y, |p| {
+            p.rotation * rapier3d::math::Vector::Y
+        })
+    };
+    let start_up = up(&ep);
+    let plan = task.body_plan();
+    let (mut worst, mut max) = (None, 0.0f32);
+    for _ in 0..frames {
+        ep.read_sensors(&mut inputs);
+        brain.activate(&inputs, &mut outputs);
+        ep.apply_outputs(&outputs);
+        ep.step();
+        if ep.is_broken() {
+            break;
+        }
+        for (j, jp) in plan.joints.iter().enumerate() {
+            let a = ep.joint_angles(j);
+            for i in (0..3).filter(|&i| jp.free[i]) {
+                let e = (a[i] - jp.rest[i]).abs();
+                if e > max {
+                    (max, worst) = (e, Some(j));
+                }
+            }
+        }
+    }
+    let cos = f64::from(start_up.dot(up(&ep))).clamp(-1.0, 1.0);
+    RestSag {
+        max_joint_error_deg: f64::from(max).to_degrees(),
+        worst_joint: worst,
+        tilt_deg: libm::acos(cos).to_degrees(),
+    }
+}
+
+/// Joint give beyond which a creature standing at rest is said to sag, degrees.
+pub const SAG_JOINT_DEG: f64 = 10.0;
+/// Body tilt beyond which a creature on three or more legs is said to tip, degrees.
+pub const SAG_TILT_DEG: f64 = 15.0;
+
+/// A warning for the import when `task`'s creature (standing at its rest
+/// pose, `legs` feet) does not carry its own weight over 3 s: a joint gives
+/// more than [`SAG_JOINT_DEG`] or, on three or more legs, the body tips more
+/// than [`SAG_TILT_DEG`]. A creature on fewer legs is warned of only when a
+/// joint gives while the body stays upright: a biped cannot stand without
+/// balancing, so its fall (and the bends of its landing) is not the rig's
+/// fault. `None` when it stands.
+pub fn rest_sag_warning(task: &LoadedTask, legs: usize) -> Option<String> {
+    let sag = rest_sag(task, 3.0);
+    let tipped = sag.tilt_deg > SAG_TILT_DEG;
+    let gives = sag.max_joint_error_deg > SAG_JOINT_DEG;
+    let sags = if legs >= 3 {
+        gives || tipped
+    } else {
+        gives && !tipped // a fallen biped bends on impact: not the rig's fault
+    };
+    if !sags {
+        return None;
+    }
+    let joint = sag
+        .worst_joint
+        .map_or("-", |j| task.creature().joints[j].name.as_str());
+    Some(format!(
+        "holding its rest pose for 3 s, joint '{joint}' gives {:.0}° and the body tips {:.0}°: the rig does not carry its own weight at rest, so stand up, walk and turn are unlikely to be learned on it (docs/tasks.md, \"Imported rigs do not hold their rest pose\")",
+        sag.max_joint_error_deg, sag.tilt_deg
+    ))
+}
+
+/// [`rest_sag_warning`] for an imported creature (the CLI `import` and the
+/// page's `importGltf` both add it to the importer's warnings): its stand
+/// template started upright at rest, with the feet chosen (`None`: detected).
+/// `None` also when no such task can be made (the import's other checks say why).
+pub fn imported_rest_warning(
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    feet: Option<&[String]>,
+) -> Option<String> {
+    let figures = body_figures(creature, plan, feet).ok()?;
+    let options = TemplateOptions {
+        raise_part: None,
+        feet: feet.map(<[String]>::to_vec),
+    };
+    let stand = task_template_with(TemplateKind::Stand, creature, plan, &options).ok()?;
+    let mut task = TaskDef::from_json(&stand.json, "stand.task.json").ok()?;
+    task.start = Default::default();
+    let loaded = LoadedTask::new(task, creature.clone()).ok()?;
+    rest_sag_warning(&loaded, figures.legs())
 }

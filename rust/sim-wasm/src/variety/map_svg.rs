@@ -24,8 +24,15 @@ pub fn map_svg(archive: &Archive, floor: f64, title: &str) -> String {
         }
     }
     let top = best.iter().flatten().map(|(f, _)| *f).fold(floor, f64::max);
+    let legend = format!("colour: fitness (dark {floor:.2}, bright {top:.2}); ring: solved");
+    // Wide enough for the grid, the title and the legend (sans-serif glyphs
+    // average about 0.6 of the font size), so no text is cut off.
+    let text_w = |chars: usize, font_px: f64| MARGIN_PX + 0.6 * font_px * chars as f64 + 8.0;
     let (w, h) = (
-        MARGIN_PX * 1.5 + CELL_PX * ax.bins as f64,
+        (MARGIN_PX * 1.5 + CELL_PX * ax.bins as f64)
+            .max(text_w(title.chars().count(), 13.0))
+            .max(text_w(legend.chars().count(), 11.0))
+            .ceil(),
         MARGIN_PX * 2.0 + CELL_PX * ay.bins as f64,
     );
     let mut s = String::new();
@@ -98,7 +105,7 @@ pub fn map_svg(archive: &Archive, floor: f64, title: &str) -> String {
     );
     let _ = writeln!(
         s,
-        r##"<text x="{}" y="{}" fill="#999">colour: fitness (dark {floor:.2}, bright {top:.2}); ring: solved</text>"##,
+        r##"<text x="{}" y="{}" fill="#999">{legend}</text>"##,
         MARGIN_PX,
         base + 36.0
     );

@@ -4,6 +4,7 @@
 //! (`import_creature`, `task_templates`).
 
 use super::convert::js;
+use crate::episode::imported_rest_warning;
 use crate::files::TaskDef;
 use crate::model::{
     body_figures, default_raise_part, import_creature, size_warning, task_templates_with,
@@ -83,6 +84,12 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         .collect();
     let r = &imported.result.report;
     let warning = size_warning(&figures, r.mass_kg, options.scale);
+    let mut warnings = r.warnings.clone();
+    warnings.extend(imported_rest_warning(
+        creature,
+        plan,
+        template_options.feet.as_deref(),
+    ));
     Ok(serde_json::json!({
         "creature": imported.result.creature_json,
         "report": {
@@ -97,7 +104,7 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
             "sizeM": r.size_m,
             "massKg": r.mass_kg,
             "vertices": r.vertices,
-            "warnings": r.warnings,
+            "warnings": warnings,
         },
         "partShapes": loaded.part_shapes(),
         "restPoses": rest,
