@@ -17,8 +17,8 @@
 //! creature, e.g. an imported model's template: does its rest pose hold?
 
 use clap::Parser;
+use sim::episode::{largest_joint_error, ConstantBrain, SineBrain};
 use sim::episode::{Brain, Episode};
-use sim::episode::{ConstantBrain, SineBrain};
 use sim::model::{JointBackend, LoadedTask, PhysicsSettings};
 use std::time::Instant;
 
@@ -89,15 +89,9 @@ fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) ->
         }
         if f >= frames / 2 {
             if let Some(target) = target {
-                for (j, jp) in plan.joints.iter().enumerate() {
-                    let a = ep.joint_angles(j);
-                    for i in 0..3 {
-                        let e = (a[i] - target[j][i]).abs();
-                        if jp.free[i] && e > err {
-                            err = e;
-                            worst = Some(j);
-                        }
-                    }
+                let (e, j) = largest_joint_error(&ep, plan, target);
+                if e > err {
+                    (err, worst) = (e, j);
                 }
             }
             for i in 0..parts {

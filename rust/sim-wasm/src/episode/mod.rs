@@ -22,7 +22,7 @@ pub use creature_world::{Episode, SPAWN_CLEARANCE_M};
 pub use energy_audit::{AUDIT_WINDOW_S, TOLERANCE_BODY_LIFTS, TOLERANCE_WORK_FRACTION};
 pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
 pub use rest_hold::{
-    hold_rest, imported_rest_warning, rest_sag, rest_sag_warning, RestHold, RestSag, SAG_JOINT_DEG,
-    SAG_TILT_DEG,
+    hold_rest, imported_rest_warning, largest_joint_error, rest_sag, rest_sag_warning, RestHold,
+    RestSag, SAG_JOINT_DEG, SAG_TILT_DEG,
 };
 pub use scripted::{outputs_for_pose, ConstantBrain, SineBrain, SquareBrain};

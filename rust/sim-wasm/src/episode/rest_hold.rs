@@ -96,6 +96,7 @@ pub fn rest_sag(task: &LoadedTask, seconds: f32) -> RestSag {
     };
     let start_up = up(&ep);
     let plan = task.body_plan();
+    let rest: Vec<[f32; 3]> = plan.joints.iter().map(|j| j.rest).collect();
     let (mut worst, mut max) = (None, 0.0f32);
     for _ in 0..frames {
         ep.read_sensors(&mut inputs);
@@ -105,14 +106,9 @@ pub fn rest_sag(task: &LoadedTask, seconds: f32) -> RestSag {
         if ep.is_broken() {
             break;
         }
-        for (j, jp) in plan.joints.iter().enumerate() {
-            let a = ep.joint_angles(j);
-            for i in (0..3).filter(|&i| jp.free[i]) {
-                let e = (a[i] - jp.rest[i]).abs();
-                if e > max {
-                    (max, worst) = (e, Some(j));
-                }
-            }
+        let (e, j) = largest_joint_error(&ep, plan, &rest);
+        if e > max {
+            (max, worst) = (e, j);
         }
     }
     let cos = f64::from(start_up.dot(up(&ep))).clamp(-1.0, 1.0);
@@ -121,6 +117,26 @@ pub fn rest_sag(task: &LoadedTask, seconds: f32) -> RestSag {
         worst_joint: worst,
         tilt_deg: libm::acos(cos).to_degrees(),
     }
+}
+
+/// The largest difference (radians) between any free joint axis of `ep`
+/// and `target` (radians per joint and axis), and the joint it is on.
+pub fn largest_joint_error(
+    ep: &Episode,
+    plan: &BodyPlan,
+    target: &[[f32; 3]],
+) -> (f32, Option<usize>) {
+    let (mut max, mut worst) = (0.0f32, None);
+    for (j, (jp, t)) in plan.joints.iter().zip(target).enumerate() {
+        let a = ep.joint_angles(j);
+        for i in (0..3).filter(|&i| jp.free[i]) {
+            let e = (a[i] - t[i]).abs();
+            if e > max {
+                (max, worst) = (e, Some(j));
+            }
+        }
+    }
+    (max, worst)
 }
 
 /// Joint give beyond which a creature standing at rest is said to sag, degrees.
