@@ -80,10 +80,7 @@ fn run(task: &LoadedTask, brain: &mut dyn Brain, target: Option<&[[f32; 3]]>) ->
     let mut worst = None;
     let t0 = Instant::now();
     for f in 0..frames {
-        ep.read_sensors(&mut inputs);
-        brain.activate(&inputs, &mut outputs);
-        ep.apply_outputs(&outputs);
-        ep.step();
+        ep.step_with(brain, &mut inputs, &mut outputs);
         if ep.is_broken() {
             break;
         }

@@ -424,6 +424,21 @@ impl Episode {
         self.contacts = contacts;
     }
 
+    /// One frame driven by `brain`: sensors into `inputs`, its outputs onto
+    /// the motors, one physics step. `inputs` and `outputs` are the caller's
+    /// buffers (the task's input and output counts), reused frame to frame.
+    pub fn step_with(
+        &mut self,
+        brain: &mut dyn super::brain::Brain,
+        inputs: &mut [f32],
+        outputs: &mut [f32],
+    ) {
+        self.read_sensors(inputs);
+        brain.activate(inputs, outputs);
+        self.apply_outputs(outputs);
+        self.step();
+    }
+
     /// Advances one physics step (no-op once broken), then checks for explosions.
     pub fn step(&mut self) {
         if self.broken.is_some() {

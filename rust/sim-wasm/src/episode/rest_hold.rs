@@ -3,7 +3,6 @@
 //! (no two bodies overlapping, motors strong enough for the load), and
 //! whether it carries its own weight standing at rest ([`rest_sag`]).
 
-use super::brain::Brain;
 use super::creature_world::Episode;
 use super::episode_run::{run_episode_with, RunOptions};
 use super::scripted::ConstantBrain;
@@ -99,10 +98,7 @@ pub fn rest_sag(task: &LoadedTask, seconds: f32) -> RestSag {
     let rest: Vec<[f32; 3]> = plan.joints.iter().map(|j| j.rest).collect();
     let (mut worst, mut max) = (None, 0.0f32);
     for _ in 0..frames {
-        ep.read_sensors(&mut inputs);
-        brain.activate(&inputs, &mut outputs);
-        ep.apply_outputs(&outputs);
-        ep.step();
+        ep.step_with(&mut brain, &mut inputs, &mut outputs);
         if ep.is_broken() {
             break;
         }
