@@ -15,6 +15,7 @@ mod motors;
 mod physics;
 mod rest_hold;
 mod scripted;
+mod sensing;
 
 pub use brain::Brain;
 pub use broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
