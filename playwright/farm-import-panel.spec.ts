@@ -2,7 +2,8 @@
  * The import card as a newcomer meets it (issue 19 §4, issue 18 §4), at
  * 1440×900: the jump button near the top brings the card into view; *Try
  * it* imports an example model from `models/`; the card names the feet and
- * warns about a body far from its kind's size with the scale that fixes it;
+ * warns about a body far from its kind's size with the scale that fixes it,
+ * and says which body detail it chose;
  * each template's description shows before *Evolve*; while the imported
  * task runs, the Task picker shows it selected.
  */
@@ -21,7 +22,10 @@ test('an example model: found, sized, described, and its task shown in the picke
   await page.getByTestId('import-example-load').click();
   const note = page.getByTestId('import-note');
   await expect(note).toHaveText(/dog\.glb: 48 bones/, { timeout: 30_000 });
-  await expect(page.getByTestId('import-feet')).toHaveText(/Feet \(4 legs.*front_leg_tip_l/);
+  await expect(page.getByTestId('import-feet')).toHaveText(/Feet \(4 legs.*front_leg_/);
+  // The body detail the importer chose: the dog cut at the default 0.02 sags at rest.
+  await expect(page.getByTestId('import-detail')).toContainText('chosen because the finer 0.02');
+  await expect(page.getByTestId('import-merge')).toHaveAttribute('placeholder', /^auto \(0\.0\d\)$/);
   // 3.86 m long: far from a four-legged creature's usual size; the offered scale fixes it.
   const warning = page.getByTestId('import-size-warning');
   await expect(warning).toBeVisible();

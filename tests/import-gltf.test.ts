@@ -62,6 +62,20 @@ describe('importGltf', () => {
     expect(() => importGltf(model('RiggedFigure.glb'), opts({ limitScale: 9 }))).toThrow(/limit_scale/);
   });
 
+  it('chooses the finest body detail that holds its rest pose unless a threshold is given', () => {
+    const opts = (o: object): string => JSON.stringify({ name: 'dog', fileName: 'dog.glb', scale: 0.259, ...o });
+    const auto = parseImportResult(importGltf(model('dog.glb'), opts({})));
+    expect(auto.detail).not.toBeNull();
+    expect(auto.detail!.holds).toBe(true);
+    expect(auto.detail!.mergeThreshold).toBeGreaterThan(0.02);
+    expect(auto.detail!.summary).toContain(`merge threshold ${auto.detail!.mergeThreshold}`);
+    expect(auto.report.warnings.join('\n')).not.toContain('does not carry its own weight');
+    const fine = parseImportResult(importGltf(model('dog.glb'), opts({ mergeThreshold: 0.02 })));
+    expect(fine.detail).toBeNull();
+    expect(fine.report.parts).toBeGreaterThan(auto.report.parts);
+    expect(fine.report.warnings.join('\n')).toContain('does not carry its own weight');
+  });
+
   it('names creatures after their files', () => {
     expect(creatureNameFor('My Hero (final).GLB')).toBe('my-hero-final');
     expect(creatureNameFor('###.gltf')).toBe('imported');

@@ -20,6 +20,7 @@
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 pub mod accessor;
+pub mod balance;
 pub mod container;
 pub mod emit;
 pub mod error;

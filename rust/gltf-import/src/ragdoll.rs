@@ -6,9 +6,11 @@
 //! ([`crate::select`]), everything else merged into its nearest ancestor with
 //! a body; shapes fitted to the vertices ([`crate::fit`]); joints at the child
 //! bone's head, linked to the nearest ancestor with a body
-//! ([`crate::joints`]); neighbour mass ratios kept within [`MAX_MASS_RATIO`];
+//! ([`crate::joints`]); the centre of mass over the feet ([`crate::balance`]);
+//! neighbour mass ratios kept within [`MAX_MASS_RATIO`];
 //! and no two non-adjacent bodies touching at rest ([`crate::overlap`]).
 
+use crate::balance;
 use crate::error::{ErrorKind, ImportError, Result};
 use crate::fit::{self, Fitted};
 use crate::joints::{self, Joint};
@@ -272,7 +274,6 @@ pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
         ));
     }
 
-    // Densities: keep jointed neighbours within MAX_MASS_RATIO by making light ones denser.
     // Bodies standing on the ground are made heavier, as the built-in
     // creatures' feet are: a heavy foot under a light leg keeps impulse
     // joints together when the ground pushes back.
@@ -286,17 +287,56 @@ pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
         })
         .collect();
     let vol: Vec<f64> = fits.iter().map(|f| f.volume()).collect();
-    for _pass in 0..6 {
-        for k in 1..nbody {
-            let p = parent_body[k].unwrap_or(0);
-            let (mp, mc) = (vol[p] * density[p], vol[k] * density[k]);
-            if mp > MAX_MASS_RATIO * mc {
-                density[k] = (mp / (MAX_MASS_RATIO * vol[k])).min(MAX_DENSITY);
-            } else if mc > MAX_MASS_RATIO * mp {
-                density[p] = (mc / (MAX_MASS_RATIO * vol[p])).min(MAX_DENSITY);
+    // Neighbour mass ratios within MAX_MASS_RATIO, light ones made denser;
+    // kept again after the balance, which lightens parts.
+    let keep_ratios = |density: &mut Vec<f64>| {
+        for _pass in 0..6 {
+            for k in 1..nbody {
+                let p = parent_body[k].unwrap_or(0);
+                let (mp, mc) = (vol[p] * density[p], vol[k] * density[k]);
+                if mp > MAX_MASS_RATIO * mc {
+                    density[k] = (mp / (MAX_MASS_RATIO * vol[k])).min(MAX_DENSITY);
+                } else if mc > MAX_MASS_RATIO * mp {
+                    density[p] = (mc / (MAX_MASS_RATIO * vol[p])).min(MAX_DENSITY);
+                }
             }
         }
+    };
+    keep_ratios(&mut density);
+    // Balance: the centre of mass over the feet at rest (see `balance.rs`).
+    let mut on_legs = vec![false; nbody];
+    on_legs[0] = true;
+    // The feet's forward span: from the rearmost to the foremost centre of
+    // a part on the ground (their middles, not their toes: a leg that gives
+    // a little at rest still carries the body).
+    let mut feet_x = [f64::INFINITY, f64::NEG_INFINITY];
+    for k in (1..nbody).filter(|&k| grounded[k]) {
+        let x = fits[k].centre.x;
+        feet_x = [feet_x[0].min(x), feet_x[1].max(x)];
+        let mut x = Some(k);
+        while let Some(b) = x {
+            on_legs[b] = true;
+            x = parent_body[b];
+        }
     }
+    let centres: Vec<V3> = fits.iter().map(|f| f.centre).collect();
+    if let Some(b) =
+        balance::balance_over_feet(&centres, &vol, &mut density, &on_legs, feet_x, size_m)
+    {
+        let list: Vec<&str> = b.lightened.iter().map(|&k| names[k].as_str()).collect();
+        let x0 = fits[0].centre.x;
+        warnings.push(format!(
+            "{} parts off the legs ({}) were made {:.0} % as dense, so that the centre of mass lies over the feet at rest ({:.3} m forward of the root, was {:.3} m; the feet's centres span {:.3} to {:.3} m)",
+            list.len(),
+            list.join(", "),
+            100.0 * b.factor,
+            b.com_x[1] - x0,
+            b.com_x[0] - x0,
+            feet_x[0] - x0,
+            feet_x[1] - x0
+        ));
+    }
+    keep_ratios(&mut density);
     let raised = (0..nbody)
         .filter(|&k| !grounded[k] && density[k] > opts.density_kg_m3 * 1.0001)
         .count();

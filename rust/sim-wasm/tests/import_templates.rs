@@ -188,6 +188,17 @@ fn limit_scale_widens_and_narrows_the_limits() {
     assert!(narrow < base && base < wide, "{narrow} {base} {wide}");
 }
 
+/// The example dog at the size the importer offers it (0.259: 1 m long).
+fn dog_options(merge_threshold: f64) -> ImportOptions {
+    ImportOptions {
+        name: "dog".to_string(),
+        file_name: "dog.glb".to_string(),
+        scale: 0.259,
+        min_weight_share: merge_threshold,
+        ..ImportOptions::default()
+    }
+}
+
 #[test]
 fn the_import_says_when_a_rig_does_not_carry_its_own_weight_at_rest() {
     // The built-in spider stands still holding rest (within a degree or so).
@@ -200,16 +211,7 @@ fn the_import_says_when_a_rig_does_not_carry_its_own_weight_at_rest() {
     assert_eq!(sim::episode::rest_sag_warning(&spider, 8), None);
     // The example dog at its offered size teeters onto its head (docs/tasks.md):
     // the import warns, naming the joint and the tilt.
-    let dog = import_creature(
-        &import_util::model("dog.glb"),
-        &ImportOptions {
-            name: "dog".to_string(),
-            file_name: "dog.glb".to_string(),
-            scale: 0.259,
-            ..ImportOptions::default()
-        },
-    )
-    .expect("imports");
+    let dog = import_creature(&import_util::model("dog.glb"), &dog_options(0.02)).expect("imports");
     let w =
         sim::episode::imported_rest_warning(&dog.creature, &dog.plan, None).expect("the dog sags");
     assert!(
@@ -221,5 +223,88 @@ fn the_import_says_when_a_rig_does_not_carry_its_own_weight_at_rest() {
     assert_eq!(
         sim::episode::imported_rest_warning(&figure.creature, &figure.plan, None),
         None
+    );
+}
+
+#[test]
+fn without_a_threshold_the_import_keeps_the_finest_rig_that_holds_its_rest_pose() {
+    // The example dog at its offered size: 24 parts at the default 0.02 sag
+    // (the test above); the importer goes coarser until a rig stands still.
+    let bytes = import_util::model("dog.glb");
+    let (dog, choice) =
+        sim::episode::import_holding_rest(&bytes, &dog_options(0.02), None).expect("imports");
+    assert!(choice.holds, "{choice:?}");
+    assert!(
+        choice.threshold > sim::episode::DETAIL_LADDER[0],
+        "{choice:?}"
+    );
+    assert_eq!(
+        sim::episode::imported_rest_warning(&dog.creature, &dog.plan, None),
+        None
+    );
+    // Every finer rung was passed over, each for its rest-pose warning.
+    let finer: Vec<f64> = sim::episode::DETAIL_LADDER
+        .iter()
+        .copied()
+        .filter(|t| *t < choice.threshold)
+        .collect();
+    let passed: Vec<f64> = choice.passed_over.iter().map(|(t, _)| *t).collect();
+    assert_eq!(passed, finer);
+    assert!(choice
+        .passed_over
+        .iter()
+        .all(|(_, why)| why.contains("does not carry its own weight")));
+    let line = choice.summary(dog.creature.parts.len());
+    assert!(line.contains("chosen because the finer 0.02"), "{line}");
+    // Fewer, larger bodies: the same bones, merged.
+    assert!(
+        dog.creature.parts.len() < 24,
+        "{}",
+        dog.creature.parts.len()
+    );
+    // A rig that already holds is kept at the finest rung.
+    let spider_builtin_like = imported("RiggedSimple.glb", "simple");
+    let (simple, choice) = sim::episode::import_holding_rest(
+        &import_util::model("RiggedSimple.glb"),
+        &ImportOptions {
+            name: "simple".to_string(),
+            file_name: "RiggedSimple.glb".to_string(),
+            ..ImportOptions::default()
+        },
+        None,
+    )
+    .expect("imports");
+    assert_eq!(
+        choice.threshold,
+        sim::episode::DETAIL_LADDER[0],
+        "{choice:?}"
+    );
+    assert!(choice.passed_over.is_empty());
+    assert_eq!(
+        simple.creature.parts.len(),
+        spider_builtin_like.creature.parts.len()
+    );
+}
+
+#[test]
+fn a_heavy_head_is_lightened_so_the_body_balances_over_its_feet() {
+    // The dog's head box holds its neck and chest; at uniform density the
+    // centre of mass lies at the front edge of its feet and it tips at rest.
+    let dog = import_creature(&import_util::model("dog.glb"), &dog_options(0.06)).expect("imports");
+    let w = dog
+        .result
+        .report
+        .warnings
+        .iter()
+        .find(|w| w.contains("off the legs"))
+        .expect("a balance note");
+    assert!(w.contains("head"), "{w}");
+    let head = dog.creature.part_index("head").expect("a head");
+    let root = &dog.creature.parts[0];
+    assert!(
+        dog.creature.parts[head].density < root.density,
+        "head {} root {}",
+        dog.creature.parts[head].density,
+        root.density
     );
 }

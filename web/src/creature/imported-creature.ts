@@ -62,6 +62,30 @@ export interface ImportedCreature {
   sizeWarning: string | null;
   /** The scale that warning offers. */
   suggestedScale: number | null;
+  /**
+   * The body detail the importer chose when no merge threshold was given:
+   * the finest whose rig holds its rest pose (`null` when the user set one).
+   */
+  detail: ImportDetail | null;
+}
+
+/** Which merge threshold an import without one kept, and why. */
+export interface ImportDetail {
+  mergeThreshold: number;
+  /** `false` when no threshold tried gave a rig that holds its rest pose. */
+  holds: boolean;
+  /** One line for the panel. */
+  summary: string;
+}
+
+function parseDetail(v: unknown): ImportDetail | null {
+  if (v === null || v === undefined) return null;
+  if (!isObject(v)) throw new Error('import result: detail is not an object');
+  return {
+    mergeThreshold: num(v.mergeThreshold, 'detail.mergeThreshold'),
+    holds: v.holds === true,
+    summary: str(v.summary, 'detail.summary'),
+  };
 }
 
 type Json = Record<string, unknown>;
@@ -146,6 +170,7 @@ export function parseImportResult(text: string): ImportedCreature {
     sizeWarning: v.sizeWarning === null || v.sizeWarning === undefined ? null : str(v.sizeWarning, 'sizeWarning'),
     suggestedScale:
       v.suggestedScale === null || v.suggestedScale === undefined ? null : num(v.suggestedScale, 'suggestedScale'),
+    detail: parseDetail(v.detail),
   };
 }
 

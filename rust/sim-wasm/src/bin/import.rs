@@ -5,6 +5,9 @@
 //! [--merge-threshold X] [--density D] [--scale S] [--task-templates] [--raise PART]
 //! [--feet A,B] [--parts]`
 //!
+//! Without `--merge-threshold` the body detail is chosen: the finest
+//! threshold whose rig holds its rest pose (`sim::episode::import_holding_rest`).
+//!
 //! Prints the report (bones, weighted bones, parts, joints, warnings), the
 //! feet the templates found and, when the body is far from the usual size
 //! of its kind, a warning with the `--scale` that fixes it. With
@@ -14,7 +17,7 @@
 
 use clap::Parser;
 use sim::cli::read_model;
-use sim::episode::imported_rest_warning;
+use sim::episode::{import_holding_rest, imported_rest_warning};
 use sim::files::CREATURE_SUFFIX;
 use sim::model::{
     body_figures, import_creature, size_warning, task_templates_with, ImportFailure, ImportOptions,
@@ -32,9 +35,9 @@ struct Args {
     /// Where to write the creature file (NAME.creature.json; NAME becomes its name)
     #[arg(long, value_name = "PATH")]
     out: PathBuf,
-    /// Weight share a bone must move to get its own body (0 to 0.5)
-    #[arg(long, value_name = "X", default_value_t = ImportOptions::default().min_weight_share)]
-    merge_threshold: f64,
+    /// Weight share a bone must move to get its own body (0 to 0.5); default: the finest of 0.02, 0.03, 0.04, 0.06, 0.08 whose rig holds its rest pose
+    #[arg(long, value_name = "X")]
+    merge_threshold: Option<f64>,
     /// Body density, kg/m³
     #[arg(long, value_name = "D", default_value_t = ImportOptions::default().density_kg_m3)]
     density: f64,
@@ -82,12 +85,19 @@ fn main() -> ExitCode {
     let options = ImportOptions {
         name: name.to_string(),
         file_name: file_name(&args.model),
-        min_weight_share: args.merge_threshold,
+        min_weight_share: args
+            .merge_threshold
+            .unwrap_or(ImportOptions::default().min_weight_share),
         density_kg_m3: args.density,
         scale: args.scale,
         ..ImportOptions::default()
     };
-    let imported = match import_creature(&bytes, &options) {
+    let imported = match args.merge_threshold {
+        Some(_) => import_creature(&bytes, &options).map(|i| (i, None)),
+        None => import_holding_rest(&bytes, &options, args.feet.as_deref())
+            .map(|(i, choice)| (i, Some(choice))),
+    };
+    let (imported, detail) = match imported {
         Ok(i) => i,
         Err(e @ ImportFailure::Import(_)) => {
             eprintln!("import: {}: {e}", args.model.display());
@@ -112,6 +122,9 @@ fn main() -> ExitCode {
         r.mass_kg,
         r.scale_reason
     );
+    if let Some(choice) = &detail {
+        println!("{}", choice.summary(r.parts));
+    }
     for w in &r.warnings {
         println!("warning: {w}");
     }

@@ -4,7 +4,7 @@
 //! (`import_creature`, `task_templates`).
 
 use super::convert::js;
-use crate::episode::imported_rest_warning;
+use crate::episode::{import_holding_rest, imported_rest_warning};
 use crate::files::TaskDef;
 use crate::model::{
     body_figures, default_raise_part, import_creature, size_warning, task_templates_with,
@@ -36,7 +36,10 @@ struct PageImportOptions {
 /// "restPoses": [x, y, z, qx, qy, qz, qw per part, standing on y = 0],
 /// "lift": metres the creature was raised to stand, "templates": [{kind,
 /// name, json}], "raisePart", "partNames", "feet": [part names], "legMetres",
-/// "sizeWarning": text or null, "suggestedScale": number or null}`. Throws an Error with the
+/// "sizeWarning": text or null, "suggestedScale": number or null, "detail":
+/// {mergeThreshold, holds, summary} or null}`; `detail` says which threshold was chosen
+/// when none was given (the finest whose rig holds its rest pose, see
+/// `crate::episode::import_holding_rest`). Throws an Error with the
 /// importer's message for a refused file.
 #[wasm_bindgen(js_name = importGltf)]
 pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> {
@@ -52,7 +55,15 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         scale: o.scale.unwrap_or(d.scale),
         ..d
     };
-    let imported = import_creature(bytes, &options).map_err(js)?;
+    // No threshold given: the finest rig that holds its rest pose.
+    let (imported, detail) = match o.merge_threshold {
+        Some(_) => (import_creature(bytes, &options).map_err(js)?, None),
+        None => {
+            let (i, choice) =
+                import_holding_rest(bytes, &options, o.feet.as_deref()).map_err(js)?;
+            (i, Some(choice))
+        }
+    };
     let (creature, plan) = (&imported.creature, &imported.plan);
     // A part chosen before a re-import may be gone (merged): then the default.
     let raise = o
@@ -118,6 +129,11 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         "partNames": creature.parts.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(),
         "feet": figures.feet.iter().map(|&i| creature.parts[i].name.as_str()).collect::<Vec<_>>(),
         "legMetres": figures.leg_m,
+        "detail": detail.map(|d| serde_json::json!({
+            "mergeThreshold": d.threshold,
+            "holds": d.holds,
+            "summary": d.summary(r.parts),
+        })),
         "sizeWarning": warning.as_ref().map(|w| w.0.as_str()),
         "suggestedScale": warning.as_ref().map(|w| w.1),
     })

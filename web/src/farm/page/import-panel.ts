@@ -87,8 +87,11 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     0,
     0.5,
     0.005,
-    'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent',
+    'Share of the vertices a bone must move to get its own body; smaller bones merge into their parent. Empty: the finest rig that holds its rest pose',
   );
+  // Empty by default: the importer chooses the body detail (`detail` in the result).
+  merge.input.value = '';
+  merge.input.placeholder = 'auto';
   const density = numberField('Density kg/m³', 'import-density', 1000, 10, 20000, 50, 'Density of every body');
   const limits = numberField(
     'Joint-limit scale',
@@ -216,7 +219,7 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     return JSON.stringify({
       name: creatureNameFor(fileName),
       fileName,
-      mergeThreshold: n(merge.input, 0.02),
+      mergeThreshold: Number.isFinite(merge.input.valueAsNumber) ? merge.input.valueAsNumber : undefined,
       density: n(density.input, 1000),
       limitScale: n(limits.input, 1),
       scale: n(scale.input, 1),
@@ -263,7 +266,11 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
       note,
       `${model.name}: ${r.bones} bones (${r.weightedBones} weighted) → ${r.parts} parts, ${r.joints} joints (${r.hinges} hinges); ${r.sizeM.toFixed(2)} m, ${r.massKg.toFixed(1)} kg; ${r.scaleReason}`,
     );
-    warnings.replaceChildren(...r.warnings.map((w) => h('li', {}, w)));
+    merge.input.placeholder = c.detail ? `auto (${c.detail.mergeThreshold})` : 'auto';
+    warnings.replaceChildren(
+      ...(c.detail ? [h('li', { testid: 'import-detail' }, c.detail.summary)] : []),
+      ...r.warnings.map((w) => h('li', {}, w)),
+    );
     sizeNote.hidden = c.sizeWarning === null;
     if (c.sizeWarning !== null) {
       sizeBtn.dataset.scale = String(c.suggestedScale ?? 1);

@@ -1,0 +1,129 @@
+//! How much body detail an imported creature gets: the finest merge
+//! threshold at which its rig carries its own weight at rest.
+//!
+//! A rig cut into many small bodies (the default 0.02 gives the example dog
+//! 24 parts, five per leg) is a long chain of light links that Rapier's
+//! solver does not hold together at the 1/60 s step every task uses: holding
+//! its rest pose, the dog's joints give 100° and it falls on its nose. The
+//! same rig with fewer, larger bodies holds within a few degrees (measured
+//! per threshold in docs/creatures.md, "Body detail"). A creature that cannot
+//! stand at rest cannot learn to walk, so when the user leaves the threshold
+//! to the importer, it tries [`DETAIL_LADDER`] from fine to coarse and keeps
+//! the first rig that passes [`imported_rest_warning`]'s test.
+
+use super::rest_hold::imported_rest_warning;
+use crate::model::{import_creature, ImportFailure, ImportOptions, ImportedCreature};
+use gltf_import::{ErrorKind, ImportError};
+
+/// The merge thresholds tried, finest first (the importer's default first).
+pub const DETAIL_LADDER: [f64; 5] = [0.02, 0.03, 0.04, 0.06, 0.08];
+
+/// Which threshold was kept, and what the finer ones did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DetailChoice {
+    /// The merge threshold of the creature returned.
+    pub threshold: f64,
+    /// Whether that creature holds its rest pose (`false`: no threshold of
+    /// the ladder gave one that does, and the finest import is returned).
+    pub holds: bool,
+    /// Every threshold tried before the one kept, with why it was passed
+    /// over (its rest-pose warning, or the import's error).
+    pub passed_over: Vec<(f64, String)>,
+}
+
+impl DetailChoice {
+    /// One line for the import report.
+    pub fn summary(&self, parts: usize) -> String {
+        if self.passed_over.is_empty() {
+            return format!(
+                "body detail: merge threshold {} ({parts} parts), the finest tried; it holds its rest pose",
+                self.threshold
+            );
+        }
+        let finer: Vec<String> = self
+            .passed_over
+            .iter()
+            .map(|(t, _)| t.to_string())
+            .collect();
+        if self.holds {
+            format!(
+                "body detail: merge threshold {} ({parts} parts), chosen because the finer {} do not hold their rest pose (set a threshold to choose yourself)",
+                self.threshold,
+                finer.join(", ")
+            )
+        } else {
+            format!(
+                "body detail: merge threshold {} ({parts} parts); no threshold up to {} gave a rig that holds its rest pose",
+                self.threshold,
+                DETAIL_LADDER[DETAIL_LADDER.len() - 1]
+            )
+        }
+    }
+}
+
+/// Imports `bytes` at each threshold of [`DETAIL_LADDER`] (`options`'
+/// own threshold is ignored) and returns the first creature that holds its
+/// rest pose, tested with `feet` where the creature has them (else its
+/// detected feet). When none holds, the finest creature that imported is
+/// returned with `holds: false`; when none imports, the finest rung's error.
+pub fn import_holding_rest(
+    bytes: &[u8],
+    options: &ImportOptions,
+    feet: Option<&[String]>,
+) -> Result<(ImportedCreature, DetailChoice), ImportFailure> {
+    let mut finest: Option<(ImportedCreature, f64)> = None;
+    let mut first_error: Option<ImportFailure> = None;
+    let mut passed_over = Vec::new();
+    for &threshold in &DETAIL_LADDER {
+        let o = ImportOptions {
+            min_weight_share: threshold,
+            ..options.clone()
+        };
+        let imported = match import_creature(bytes, &o) {
+            Ok(i) => i,
+            Err(e) => {
+                passed_over.push((threshold, e.to_string()));
+                first_error.get_or_insert(e);
+                continue;
+            }
+        };
+        let own_feet = feet.filter(|f| {
+            f.iter()
+                .all(|p| imported.creature.part_index(p).is_some_and(|i| i > 0))
+        });
+        match imported_rest_warning(&imported.creature, &imported.plan, own_feet) {
+            None => {
+                let choice = DetailChoice {
+                    threshold,
+                    holds: true,
+                    passed_over,
+                };
+                return Ok((imported, choice));
+            }
+            Some(w) => {
+                passed_over.push((threshold, w));
+                if finest.is_none() {
+                    finest = Some((imported, threshold));
+                }
+            }
+        }
+    }
+    let Some((imported, threshold)) = finest else {
+        // No rung imported: the finest rung's error says why.
+        return Err(first_error.unwrap_or_else(|| {
+            ImportFailure::Import(ImportError::new(
+                ErrorKind::Degenerate,
+                "no merge threshold to try".to_string(),
+            ))
+        }));
+    };
+    passed_over.retain(|(t, _)| *t < threshold);
+    Ok((
+        imported,
+        DetailChoice {
+            threshold,
+            holds: false,
+            passed_over,
+        },
+    ))
+}
