@@ -74,7 +74,7 @@ describe('importGltf', () => {
     expect(fine.detail).toBeNull();
     expect(fine.report.parts).toBeGreaterThan(auto.report.parts);
     expect(fine.report.warnings.join('\n')).toContain('does not carry its own weight');
-  });
+  }, 60_000); // two imports of the dog, each trying body details and stand tips in the physics
 
   it('names creatures after their files', () => {
     expect(creatureNameFor('My Hero (final).GLB')).toBe('my-hero-final');

@@ -308,3 +308,42 @@ fn a_heavy_head_is_lightened_so_the_body_balances_over_its_feet() {
         root.density
     );
 }
+
+#[test]
+fn stand_starts_tipped_until_standing_takes_a_controller() {
+    // The dog that holds its rest pose rights itself from the default 40°
+    // (its generation 0 "solved" stand): the import tips the start further.
+    let bytes = import_util::model("dog.glb");
+    let (dog, _) =
+        sim::episode::import_holding_rest(&bytes, &dog_options(0.02), None).expect("imports");
+    let options = sim::model::TemplateOptions::default();
+    let stand =
+        sim::evolution::calibrated_stand(&dog.creature, &dog.plan, &options).expect("a template");
+    assert!(stand.asks && stand.raised, "{stand:?}");
+    assert!(stand.tip_deg > 40.0 && stand.tip_deg <= sim::evolution::MAX_TIP_DEG);
+    let file: serde_json::Value = serde_json::from_str(&stand.template.json).expect("json");
+    assert_eq!(file["start"]["roll_deg"].as_f64(), Some(stand.tip_deg));
+    assert!(stand
+        .summary()
+        .contains(&format!("starts tipped {}°", stand.tip_deg)));
+    // From that start, holding rest does not stand.
+    let task =
+        sim::files::TaskDef::from_json(&stand.template.json, "stand.task.json").expect("valid");
+    let loaded = sim::model::LoadedTask::new(task, dog.creature.clone()).expect("loads");
+    let evo = EvolutionTask::new(loaded).expect("compiles");
+    let mut brain = sim::episode::ConstantBrain::hold_rest(evo.loaded());
+    let mut scorer = sim::scoring::ProgramScorer::new(evo.program_arc());
+    let r = sim::episode::run_episode(evo.loaded(), &mut brain, &mut scorer, 1, false);
+    assert!(!r.solved);
+    // A tip the caller sets is where the search starts.
+    let from_60 = sim::evolution::calibrated_stand(
+        &dog.creature,
+        &dog.plan,
+        &sim::model::TemplateOptions {
+            stand_tip_deg: Some(60.0),
+            ..options
+        },
+    )
+    .expect("a template");
+    assert!(from_60.tip_deg >= 60.0, "{from_60:?}");
+}

@@ -18,10 +18,11 @@
 use clap::Parser;
 use sim::cli::read_model;
 use sim::episode::{import_holding_rest, imported_rest_warning};
+use sim::evolution::calibrated_stand;
 use sim::files::CREATURE_SUFFIX;
 use sim::model::{
     body_figures, import_creature, size_warning, task_templates_with, ImportFailure, ImportOptions,
-    TemplateOptions,
+    TemplateKind, TemplateOptions,
 };
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -187,8 +188,17 @@ fn main() -> ExitCode {
         let options = TemplateOptions {
             raise_part: args.raise.clone(),
             feet: args.feet.clone(),
+            stand_tip_deg: None,
         };
-        match task_templates_with(creature, plan, &options) {
+        let templates = task_templates_with(creature, plan, &options).and_then(|mut ts| {
+            let stand = calibrated_stand(creature, plan, &options)?;
+            println!("{}", stand.summary());
+            if let Some(t) = ts.iter_mut().find(|t| t.kind == TemplateKind::Stand) {
+                *t = stand.template;
+            }
+            Ok(ts)
+        });
+        match templates {
             Ok(ts) => {
                 let dir = args.out.parent().unwrap_or(Path::new("."));
                 for t in ts {

@@ -181,6 +181,7 @@ pub fn imported_rest_warning(
     let options = TemplateOptions {
         raise_part: None,
         feet: feet.map(<[String]>::to_vec),
+        stand_tip_deg: None,
     };
     let stand = task_template_with(TemplateKind::Stand, creature, plan, &options).ok()?;
     let mut task = TaskDef::from_json(&stand.json, "stand.task.json").ok()?;

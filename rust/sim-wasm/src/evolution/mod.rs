@@ -15,6 +15,7 @@ mod run_file;
 mod run_resume;
 #[cfg(not(target_arch = "wasm32"))]
 mod saved_champion;
+mod stand_calibration;
 #[cfg(not(target_arch = "wasm32"))]
 mod thread_pool;
 mod watch;
@@ -41,6 +42,10 @@ pub use run_resume::{Continuation, ResumeError, ResumeState};
 #[cfg(not(target_arch = "wasm32"))]
 pub use saved_champion::{
     champion_from_file, champion_from_link, champion_from_text, SavedChampion,
+};
+pub use stand_calibration::{
+    calibrated_stand, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG, PROBE_SEEDS,
+    TIP_STEP_DEG,
 };
 #[cfg(not(target_arch = "wasm32"))]
 pub use thread_pool::with_threads;

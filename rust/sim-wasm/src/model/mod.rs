@@ -49,8 +49,8 @@ pub use solved_criterion::SolvedCriterion;
 #[cfg(not(target_arch = "wasm32"))]
 pub use task_files::{load_builtin_task, load_task, load_task_arg, TaskFiles};
 pub use task_templates::{
-    default_raise_part, task_template, task_template_with, task_templates, task_templates_with,
-    TaskTemplate, TemplateKind, TemplateOptions,
+    default_raise_part, default_stand_tip_deg, task_template, task_template_with, task_templates,
+    task_templates_with, TaskTemplate, TemplateKind, TemplateOptions,
 };
 pub use template_scale::{TemplateScale, MAX_STEP_CAP_HZ, MIN_FOOT_STEP_HZ};
 pub use template_turn::{TURN_SECONDS, TURN_TARGET_DEG, TURN_TOLERANCE_DEG};

@@ -120,6 +120,19 @@ pub struct TemplateOptions {
     pub raise_part: Option<String>,
     /// The feet (part names; `None`: detected, see [`body_figures`]).
     pub feet: Option<Vec<String>>,
+    /// How far *stand* starts tipped onto its side, degrees (`None`:
+    /// [`default_stand_tip_deg`]); the import raises it until holding rest
+    /// no longer stands (`evolution::calibrated_stand`).
+    pub stand_tip_deg: Option<f64>,
+}
+
+/// The tip *stand* starts from unless told: 40° with four or more legs, 15° with fewer.
+pub fn default_stand_tip_deg(legs: usize) -> f64 {
+    if legs >= 4 {
+        40.0
+    } else {
+        15.0
+    }
 }
 
 /// One template for `creature` (`raise_part`: the part *raise* lifts; `None`
@@ -132,7 +145,7 @@ pub fn task_template(
 ) -> Result<TaskTemplate, String> {
     let options = TemplateOptions {
         raise_part: raise_part.map(str::to_string),
-        feet: None,
+        ..TemplateOptions::default()
     };
     task_template_with(kind, creature, plan, &options)
 }
@@ -215,7 +228,9 @@ pub fn task_template_with(
             // recovery (measured: untipped, the dog's generation 0 already
             // had a genome that met the criterion).
             let tall = f.height_m > f.size_m;
-            let tip = if f.legs() >= 4 { 40 } else { 15 };
+            let tip = options
+                .stand_tip_deg
+                .unwrap_or_else(|| default_stand_tip_deg(f.legs()));
             let (start, from) = if !lying {
                 (
                     json!({"position": [0, mm(0.2 * s.leg_m), 0], "roll_deg": tip, "pose_noise_deg": 20}),
@@ -371,7 +386,7 @@ pub fn task_templates(
 ) -> Result<Vec<TaskTemplate>, String> {
     let options = TemplateOptions {
         raise_part: raise_part.map(str::to_string),
-        feet: None,
+        ..TemplateOptions::default()
     };
     task_templates_with(creature, plan, &options)
 }

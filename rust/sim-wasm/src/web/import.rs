@@ -5,10 +5,11 @@
 
 use super::convert::js;
 use crate::episode::{import_holding_rest, imported_rest_warning};
+use crate::evolution::calibrated_stand;
 use crate::files::TaskDef;
 use crate::model::{
     body_figures, default_raise_part, import_creature, size_warning, task_templates_with,
-    ImportOptions, LoadedTask, TemplateOptions,
+    ImportOptions, LoadedTask, TemplateKind, TemplateOptions,
 };
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -79,8 +80,15 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
     let template_options = TemplateOptions {
         raise_part: Some(raise.clone()),
         feet,
+        stand_tip_deg: None,
     };
-    let templates = task_templates_with(creature, plan, &template_options).map_err(js)?;
+    let mut templates = task_templates_with(creature, plan, &template_options).map_err(js)?;
+    // Stand starts tipped until holding rest no longer rights the body.
+    let stand = calibrated_stand(creature, plan, &template_options).map_err(js)?;
+    let stand_note = stand.summary();
+    if let Some(t) = templates.iter_mut().find(|t| t.kind == TemplateKind::Stand) {
+        *t = stand.template;
+    }
     let stand = templates.first().ok_or_else(|| js("no task template"))?;
     let task = TaskDef::from_json(&stand.json, "stand.task.json").map_err(js)?;
     let loaded = LoadedTask::new(task, creature.clone()).map_err(js)?;
@@ -96,6 +104,9 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
     let r = &imported.result.report;
     let warning = size_warning(&figures, r.mass_kg, options.scale);
     let mut warnings = r.warnings.clone();
+    if !stand_note.is_empty() {
+        warnings.push(stand_note);
+    }
     warnings.extend(imported_rest_warning(
         creature,
         plan,
