@@ -34,6 +34,13 @@ pub struct DetailChoice {
 impl DetailChoice {
     /// One line for the import report.
     pub fn summary(&self, parts: usize) -> String {
+        if !self.holds {
+            return format!(
+                "body detail: merge threshold {} ({parts} parts); no threshold up to {} gave a rig that holds its rest pose",
+                self.threshold,
+                DETAIL_LADDER[DETAIL_LADDER.len() - 1]
+            );
+        }
         if self.passed_over.is_empty() {
             return format!(
                 "body detail: merge threshold {} ({parts} parts), the finest tried; it holds its rest pose",
@@ -45,19 +52,11 @@ impl DetailChoice {
             .iter()
             .map(|(t, _)| t.to_string())
             .collect();
-        if self.holds {
-            format!(
-                "body detail: merge threshold {} ({parts} parts), chosen because the finer {} do not hold their rest pose (set a threshold to choose yourself)",
-                self.threshold,
-                finer.join(", ")
-            )
-        } else {
-            format!(
-                "body detail: merge threshold {} ({parts} parts); no threshold up to {} gave a rig that holds its rest pose",
-                self.threshold,
-                DETAIL_LADDER[DETAIL_LADDER.len() - 1]
-            )
-        }
+        format!(
+            "body detail: merge threshold {} ({parts} parts), chosen because the finer {} do not hold their rest pose (set a threshold to choose yourself)",
+            self.threshold,
+            finer.join(", ")
+        )
     }
 }
 
@@ -126,4 +125,34 @@ pub fn import_holding_rest(
             passed_over,
         },
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn choice(threshold: f64, holds: bool, finer: &[f64]) -> DetailChoice {
+        DetailChoice {
+            threshold,
+            holds,
+            passed_over: finer.iter().map(|t| (*t, "sags".to_string())).collect(),
+        }
+    }
+
+    #[test]
+    fn the_summary_says_which_threshold_and_why() {
+        let kept = choice(0.06, true, &[0.02, 0.03, 0.04]).summary(9);
+        assert!(
+            kept.contains(
+                "merge threshold 0.06 (9 parts), chosen because the finer 0.02, 0.03, 0.04"
+            ),
+            "{kept}"
+        );
+        let finest = choice(0.02, true, &[]).summary(15);
+        assert!(finest.contains("the finest tried; it holds"), "{finest}");
+        // None held: never "holds", even with no finer rung passed over.
+        let none = choice(0.02, false, &[]).summary(20);
+        assert!(none.contains("no threshold up to 0.08"), "{none}");
+        assert!(!none.contains("it holds"), "{none}");
+    }
 }
