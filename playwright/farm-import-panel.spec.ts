@@ -3,7 +3,7 @@
  * 1440×900: the jump button near the top brings the card into view; *Try
  * it* imports an example model from `models/`; the card names the feet and
  * warns about a body far from its kind's size with the scale that fixes it,
- * and says which body detail it chose;
+ * and says which body detail it chose; a click on a foot in the preview drops it from the feet;
  * each template's description shows before *Evolve*; while the imported
  * task runs, the Task picker shows it selected.
  */
@@ -34,6 +34,29 @@ test('an example model: found, sized, described, and its task shown in the picke
   await expect(page.getByTestId('import-scale')).toHaveValue('0.259');
   await expect(warning).toBeHidden({ timeout: 30_000 });
   await expect(note).toHaveText(/0\.9\d m/);
+
+  // The feet are drawn solid in the preview; a click on one drops it from the feet.
+  const preview = page.getByTestId('import-preview');
+  await preview.scrollIntoViewIfNeeded();
+  const box = (await preview.boundingBox())!;
+  const seen = new Set<string>();
+  let foot: string | null = null;
+  for (let j = 1; j < 12 && !foot; j += 1) {
+    for (let i = 1; i < 16 && !foot; i += 1) {
+      const [x, y] = [box.x + (box.width * i) / 16, box.y + (box.height * j) / 12];
+      await page.mouse.move(x, y);
+      const title = (await preview.getAttribute('title')) ?? '';
+      seen.add(title.split(':')[0]!);
+      const m = /^(\S+) \(foot\)/.exec(title);
+      if (m) {
+        foot = m[1]!;
+        await page.mouse.click(x, y);
+      }
+    }
+  }
+  expect(foot, `a foot under some point of the preview (parts seen: ${[...seen].join(', ')})`).not.toBeNull();
+  await expect(page.getByTestId('import-feet')).toHaveText(/Feet \(3 legs.*\(your choice\)/, { timeout: 30_000 });
+  await expect(page.getByTestId('import-feet')).not.toContainText(foot!);
 
   await page.getByTestId('import-template').selectOption('walk');
   await expect(page.getByTestId('import-template-description')).toContainText('Walk forward');

@@ -2,8 +2,11 @@
  * The *Bring your own creature* preview: the original model (three.js
  * `GLTFLoader`, placed by the importer's file → creature transform) with the
  * ragdoll's bodies drawn over it at rest, so the user sees what each part
- * covers before evolving. Drawn on demand (after each import), on the main
- * thread: one model and a few dozen shapes, no animation.
+ * covers before evolving. The feet the templates use are drawn solid; the
+ * part under the pointer is named in the canvas's tooltip, and a click on a
+ * part hands its name to `onPick` (the panel toggles it as a foot). Drawn on
+ * demand (after each import and on hover), on the main thread: one model and
+ * a few dozen shapes, no animation.
  *
  * The model is parsed only after the importer accepted it, so nothing the
  * importer refuses (external URIs among them) reaches the loader.
@@ -15,6 +18,8 @@ import { geometryFor } from './creature-mesh';
 
 /** How see-through the bodies are over the mesh (0–1). */
 const BODY_OPACITY = 0.45;
+/** How see-through the feet are: nearly solid, so the user sees which parts the templates step on. */
+const FOOT_OPACITY = 0.9;
 
 export class ImportPreview {
   private readonly renderer: THREE.WebGLRenderer;
@@ -25,6 +30,10 @@ export class ImportPreview {
   private showBodies = true;
   private mesh: THREE.Object3D | null = null;
   private bodies: THREE.Group | null = null;
+  private feet = new Set<string>();
+  private readonly ray = new THREE.Raycaster();
+  /** Called with the part a click lands on (not the root: it cannot be a foot). */
+  onPick: ((part: string) => void) | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
@@ -36,21 +45,47 @@ export class ImportPreview {
     this.scene.add(sun);
     const grid = new THREE.GridHelper(4, 16, '#9aa4b2', '#c9d0da');
     this.scene.add(grid);
+    canvas.addEventListener('pointermove', (e) => {
+      const part = this.partAt(e.clientX, e.clientY);
+      canvas.title = part
+        ? `${part}${this.feet.has(part) ? ' (foot)' : ''}: click to ${this.feet.has(part) ? 'drop it from' : 'add it to'} the feet`
+        : '';
+      canvas.style.cursor = part ? 'pointer' : '';
+    });
+    canvas.addEventListener('click', (e) => {
+      const part = this.partAt(e.clientX, e.clientY);
+      if (part) this.onPick?.(part);
+    });
+  }
+
+  /** The part drawn under a point (client px), or null: the root and empty space count as none. */
+  partAt(clientX: number, clientY: number): string | null {
+    if (!this.bodies || !this.showBodies) return null;
+    const r = this.canvas.getBoundingClientRect();
+    if (r.width <= 0 || r.height <= 0) return null;
+    const ndc = new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    this.ray.setFromCamera(ndc, this.camera);
+    const hit = this.ray.intersectObjects(this.bodies.children, false)[0];
+    const index = hit ? this.bodies.children.indexOf(hit.object) : -1;
+    return index > 0 ? hit!.object.name : null;
   }
 
   /** Shows `c` over its model (`modelBytes`, the file the user gave). */
   async show(c: ImportedCreature, modelBytes: ArrayBuffer): Promise<void> {
     this.clear();
+    this.feet = new Set(c.feet);
     const group = new THREE.Group();
     const bodies = new THREE.Group();
     c.shapes.forEach((shape, i) => {
+      const foot = this.feet.has(shape.name);
       const m = new THREE.Mesh(
         geometryFor(shape),
         new THREE.MeshStandardMaterial({
           color: shape.colour,
           transparent: true,
-          opacity: BODY_OPACITY,
+          opacity: foot ? FOOT_OPACITY : BODY_OPACITY,
           depthWrite: false,
+          emissive: foot ? new THREE.Color('#3a5a2a') : new THREE.Color('#000000'),
         }),
       );
       const p = c.restPoses.subarray(i * 7, i * 7 + 7);

@@ -46,6 +46,11 @@ function numberField(
   return { label: h('label', { class: 'field' }, h('span', { class: 'field-label' }, label), input), input };
 }
 
+/** `feet` with `part` added, or taken out if it was one (the preview's click, in part order kept). */
+export function toggledFoot(feet: readonly string[], part: string): string[] {
+  return feet.includes(part) ? feet.filter((f) => f !== part) : [...feet, part];
+}
+
 /** The example models of `public/models/` (LICENSES.md there), with what they are. */
 export const EXAMPLE_MODELS: readonly { file: string; title: string }[] = [
   { file: 'dog.glb', title: 'Dog (four legs)' },
@@ -305,6 +310,7 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     result.hidden = false;
     try {
       preview ??= new ImportPreview(canvas);
+      preview.onPick = pickFoot;
       await preview.show(c, model.bytes);
       if (!preview.meshShown)
         setText(note, `${note.textContent ?? ''} (three.js could not draw the model itself; the bodies are shown)`);
@@ -380,6 +386,12 @@ export function importPanel(ctx: FarmContext): { element: HTMLElement; reveal():
     chosenFeet = [...feetChoice.querySelectorAll('input')].filter((b) => b.checked).map((b) => b.value);
     void runImport();
   });
+  // A click on a part in the preview toggles it as a foot, as its box under *Change the feet* does.
+  const pickFoot = (part: string): void => {
+    if (!imported) return;
+    chosenFeet = toggledFoot(chosenFeet ?? imported.feet, part);
+    void runImport();
+  };
   templateSelect.addEventListener('change', showTemplateText);
   for (const input of [merge.input, density.input, limits.input, scale.input])
     input.addEventListener('change', () => void runImport());
