@@ -231,8 +231,10 @@ fn without_a_threshold_the_import_keeps_the_finest_rig_that_holds_its_rest_pose(
     // The example dog at its offered size: 24 parts at the default 0.02 sag
     // (the test above); the importer goes coarser until a rig stands still.
     let bytes = import_util::model("dog.glb");
-    let (dog, choice) =
-        sim::episode::import_holding_rest(&bytes, &dog_options(0.02), None).expect("imports");
+    let auto =
+        sim::episode::import_with_detail(&bytes, &dog_options(0.02), None, None).expect("imports");
+    let (dog, choice) = (auto.imported, auto.detail.expect("a detail chosen"));
+    assert_eq!(auto.rest_warning, None);
     assert!(choice.holds, "{choice:?}");
     assert!(
         choice.threshold > sim::episode::DETAIL_LADDER[0],
@@ -262,8 +264,16 @@ fn without_a_threshold_the_import_keeps_the_finest_rig_that_holds_its_rest_pose(
         "{}",
         dog.creature.parts.len()
     );
+    // A threshold given is kept, and the rest-pose test says the rig sags.
+    let fine = sim::episode::import_with_detail(&bytes, &dog_options(0.02), Some(0.02), None)
+        .expect("imports");
+    assert!(fine.detail.is_none());
+    assert_eq!(fine.imported.creature.parts.len(), 24);
+    assert!(fine
+        .rest_warning
+        .is_some_and(|w| w.contains("does not carry its own weight")));
     // A rig that already holds is kept at the finest rung.
-    let spider_builtin_like = imported("RiggedSimple.glb", "simple");
+    let simple_at_default = imported("RiggedSimple.glb", "simple");
     let (simple, choice) = sim::episode::import_holding_rest(
         &import_util::model("RiggedSimple.glb"),
         &ImportOptions {
@@ -273,6 +283,7 @@ fn without_a_threshold_the_import_keeps_the_finest_rig_that_holds_its_rest_pose(
         },
         None,
     )
+    .map(|d| (d.imported, d.detail.expect("a detail chosen")))
     .expect("imports");
     assert_eq!(
         choice.threshold,
@@ -282,7 +293,7 @@ fn without_a_threshold_the_import_keeps_the_finest_rig_that_holds_its_rest_pose(
     assert!(choice.passed_over.is_empty());
     assert_eq!(
         simple.creature.parts.len(),
-        spider_builtin_like.creature.parts.len()
+        simple_at_default.creature.parts.len()
     );
 }
 
@@ -314,8 +325,9 @@ fn stand_starts_tipped_until_standing_takes_a_controller() {
     // The dog that holds its rest pose rights itself from the default 40°
     // (its generation 0 "solved" stand): the import tips the start further.
     let bytes = import_util::model("dog.glb");
-    let (dog, _) =
-        sim::episode::import_holding_rest(&bytes, &dog_options(0.02), None).expect("imports");
+    let dog = sim::episode::import_holding_rest(&bytes, &dog_options(0.02), None)
+        .expect("imports")
+        .imported;
     let options = sim::model::TemplateOptions::default();
     let stand =
         sim::evolution::calibrated_stand(&dog.creature, &dog.plan, &options).expect("a template");
@@ -325,7 +337,17 @@ fn stand_starts_tipped_until_standing_takes_a_controller() {
     assert_eq!(file["start"]["roll_deg"].as_f64(), Some(stand.tip_deg));
     assert!(stand
         .summary()
-        .contains(&format!("starts tipped {}°", stand.tip_deg)));
+        .is_some_and(|l| l.contains(&format!("starts tipped {}°", stand.tip_deg))));
+    // The import's templates carry that stand, and its note.
+    let (templates, note) =
+        sim::evolution::import_task_templates(&dog.creature, &dog.plan, &options)
+            .expect("templates");
+    let written = templates
+        .iter()
+        .find(|t| t.kind == TemplateKind::Stand)
+        .expect("a stand template");
+    assert_eq!(written, &stand.template);
+    assert_eq!(note, stand.summary());
     // From that start, holding rest does not stand.
     let task =
         sim::files::TaskDef::from_json(&stand.template.json, "stand.task.json").expect("valid");

@@ -6,7 +6,7 @@
 //! [--feet A,B] [--parts]`
 //!
 //! Without `--merge-threshold` the body detail is chosen: the finest
-//! threshold whose rig holds its rest pose (`sim::episode::import_holding_rest`).
+//! threshold whose rig holds its rest pose (`sim::episode::import_with_detail`).
 //!
 //! Prints the report (bones, weighted bones, parts, joints, warnings), the
 //! feet the templates found and, when the body is far from the usual size
@@ -17,13 +17,10 @@
 
 use clap::Parser;
 use sim::cli::read_model;
-use sim::episode::{import_holding_rest, imported_rest_warning};
-use sim::evolution::calibrated_stand;
+use sim::episode::{import_with_detail, DetailedImport};
+use sim::evolution::import_task_templates;
 use sim::files::CREATURE_SUFFIX;
-use sim::model::{
-    body_figures, import_creature, size_warning, task_templates_with, ImportFailure, ImportOptions,
-    TemplateKind, TemplateOptions,
-};
+use sim::model::{body_figures, size_warning, ImportFailure, ImportOptions, TemplateOptions};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -86,19 +83,15 @@ fn main() -> ExitCode {
     let options = ImportOptions {
         name: name.to_string(),
         file_name: file_name(&args.model),
-        min_weight_share: args
-            .merge_threshold
-            .unwrap_or(ImportOptions::default().min_weight_share),
         density_kg_m3: args.density,
         scale: args.scale,
         ..ImportOptions::default()
     };
-    let imported = match args.merge_threshold {
-        Some(_) => import_creature(&bytes, &options).map(|i| (i, None)),
-        None => import_holding_rest(&bytes, &options, args.feet.as_deref())
-            .map(|(i, choice)| (i, Some(choice))),
-    };
-    let (imported, detail) = match imported {
+    let DetailedImport {
+        imported,
+        detail,
+        rest_warning,
+    } = match import_with_detail(&bytes, &options, args.merge_threshold, args.feet.as_deref()) {
         Ok(i) => i,
         Err(e @ ImportFailure::Import(_)) => {
             eprintln!("import: {}: {e}", args.model.display());
@@ -180,7 +173,7 @@ fn main() -> ExitCode {
     if let Some((w, _)) = size_warning(&figures, r.mass_kg, args.scale) {
         println!("warning: {w}");
     }
-    if let Some(w) = imported_rest_warning(creature, plan, args.feet.as_deref()) {
+    if let Some(w) = &rest_warning {
         println!("warning: {w}");
     }
     let mut written = vec![(args.out.clone(), imported.result.creature_json.clone())];
@@ -190,16 +183,11 @@ fn main() -> ExitCode {
             feet: args.feet.clone(),
             stand_tip_deg: None,
         };
-        let templates = task_templates_with(creature, plan, &options).and_then(|mut ts| {
-            let stand = calibrated_stand(creature, plan, &options)?;
-            println!("{}", stand.summary());
-            if let Some(t) = ts.iter_mut().find(|t| t.kind == TemplateKind::Stand) {
-                *t = stand.template;
-            }
-            Ok(ts)
-        });
-        match templates {
-            Ok(ts) => {
+        match import_task_templates(creature, plan, &options) {
+            Ok((ts, note)) => {
+                if let Some(note) = note {
+                    println!("{note}");
+                }
                 let dir = args.out.parent().unwrap_or(Path::new("."));
                 for t in ts {
                     written.push((dir.join(format!("{}.task.json", t.name)), t.json));

@@ -23,7 +23,9 @@ pub use broken::{Broken, MAX_DISTANCE_M, MAX_SPEED_M_S, MAX_SPIN_RAD_S};
 pub use creature_world::{Episode, SPAWN_CLEARANCE_M};
 pub use energy_audit::{AUDIT_WINDOW_S, TOLERANCE_BODY_LIFTS, TOLERANCE_WORK_FRACTION};
 pub use episode_run::{run_episode, run_episode_with, EpisodeResult, EpisodeRun, RunOptions};
-pub use rest_detail::{import_holding_rest, DetailChoice, DETAIL_LADDER};
+pub use rest_detail::{
+    import_holding_rest, import_with_detail, DetailChoice, DetailedImport, DETAIL_LADDER,
+};
 pub use rest_hold::{
     hold_rest, imported_rest_warning, largest_joint_error, rest_sag, rest_sag_warning, RestHold,
     RestSag, SAG_JOINT_DEG, SAG_TILT_DEG,

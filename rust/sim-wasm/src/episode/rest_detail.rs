@@ -60,17 +60,68 @@ impl DetailChoice {
     }
 }
 
+/// An import as the CLI and the page make it: the creature, the body detail
+/// chosen (when no threshold was given) and its rest-pose warning.
+#[derive(Debug, Clone)]
+pub struct DetailedImport {
+    /// The creature kept.
+    pub imported: ImportedCreature,
+    /// Which threshold was kept and why (`None`: the caller gave one).
+    pub detail: Option<DetailChoice>,
+    /// [`imported_rest_warning`] of the creature kept (`None`: it holds).
+    pub rest_warning: Option<String>,
+}
+
+/// `feet` if every one is a part of `creature` other than its root, else
+/// `None` (the detected feet): feet chosen before a re-import may be merged away.
+fn feet_of<'a>(imported: &ImportedCreature, feet: Option<&'a [String]>) -> Option<&'a [String]> {
+    feet.filter(|f| {
+        f.iter()
+            .all(|p| imported.creature.part_index(p).is_some_and(|i| i > 0))
+    })
+}
+
+/// The one import path of the CLI `import` and the page's `importGltf`:
+/// at `threshold` when given ([`import_creature`]), else the finest rung
+/// that holds ([`import_holding_rest`]); the rest-pose test runs once per
+/// creature either way.
+pub fn import_with_detail(
+    bytes: &[u8],
+    options: &ImportOptions,
+    threshold: Option<f64>,
+    feet: Option<&[String]>,
+) -> Result<DetailedImport, ImportFailure> {
+    match threshold {
+        Some(t) => {
+            let o = ImportOptions {
+                min_weight_share: t,
+                ..options.clone()
+            };
+            let imported = import_creature(bytes, &o)?;
+            let rest_warning =
+                imported_rest_warning(&imported.creature, &imported.plan, feet_of(&imported, feet));
+            Ok(DetailedImport {
+                imported,
+                detail: None,
+                rest_warning,
+            })
+        }
+        None => import_holding_rest(bytes, options, feet),
+    }
+}
+
 /// Imports `bytes` at each threshold of [`DETAIL_LADDER`] (`options`'
 /// own threshold is ignored) and returns the first creature that holds its
 /// rest pose, tested with `feet` where the creature has them (else its
 /// detected feet). When none holds, the finest creature that imported is
-/// returned with `holds: false`; when none imports, the finest rung's error.
+/// returned with `holds: false` and its warning; when none imports, the
+/// finest rung's error. The kept rung's rest-pose test is not run again.
 pub fn import_holding_rest(
     bytes: &[u8],
     options: &ImportOptions,
     feet: Option<&[String]>,
-) -> Result<(ImportedCreature, DetailChoice), ImportFailure> {
-    let mut finest: Option<(ImportedCreature, f64)> = None;
+) -> Result<DetailedImport, ImportFailure> {
+    let mut finest: Option<(ImportedCreature, f64, String)> = None;
     let mut first_error: Option<ImportFailure> = None;
     let mut passed_over = Vec::new();
     for &threshold in &DETAIL_LADDER {
@@ -86,28 +137,28 @@ pub fn import_holding_rest(
                 continue;
             }
         };
-        let own_feet = feet.filter(|f| {
-            f.iter()
-                .all(|p| imported.creature.part_index(p).is_some_and(|i| i > 0))
-        });
-        match imported_rest_warning(&imported.creature, &imported.plan, own_feet) {
+        match imported_rest_warning(&imported.creature, &imported.plan, feet_of(&imported, feet)) {
             None => {
-                let choice = DetailChoice {
+                let detail = DetailChoice {
                     threshold,
                     holds: true,
                     passed_over,
                 };
-                return Ok((imported, choice));
+                return Ok(DetailedImport {
+                    imported,
+                    detail: Some(detail),
+                    rest_warning: None,
+                });
             }
             Some(w) => {
-                passed_over.push((threshold, w));
+                passed_over.push((threshold, w.clone()));
                 if finest.is_none() {
-                    finest = Some((imported, threshold));
+                    finest = Some((imported, threshold, w));
                 }
             }
         }
     }
-    let Some((imported, threshold)) = finest else {
+    let Some((imported, threshold, warning)) = finest else {
         // No rung imported: the finest rung's error says why.
         return Err(first_error.unwrap_or_else(|| {
             ImportFailure::Import(ImportError::new(
@@ -117,14 +168,15 @@ pub fn import_holding_rest(
         }));
     };
     passed_over.retain(|(t, _)| *t < threshold);
-    Ok((
+    Ok(DetailedImport {
         imported,
-        DetailChoice {
+        detail: Some(DetailChoice {
             threshold,
             holds: false,
             passed_over,
-        },
-    ))
+        }),
+        rest_warning: Some(warning),
+    })
 }
 
 #[cfg(test)]

@@ -44,8 +44,8 @@ pub use saved_champion::{
     champion_from_file, champion_from_link, champion_from_text, SavedChampion,
 };
 pub use stand_calibration::{
-    calibrated_stand, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG, PROBE_SEEDS,
-    TIP_STEP_DEG,
+    calibrated_stand, import_task_templates, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG,
+    PROBE_SEEDS, TIP_STEP_DEG,
 };
 #[cfg(not(target_arch = "wasm32"))]
 pub use thread_pool::with_threads;

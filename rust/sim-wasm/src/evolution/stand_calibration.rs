@@ -16,8 +16,8 @@ use super::evolution_task::EvolutionTask;
 use crate::episode::{run_episode, ConstantBrain};
 use crate::files::{CreatureDef, TaskDef};
 use crate::model::{
-    body_figures, default_stand_tip_deg, task_template_with, BodyPlan, LoadedTask, TaskTemplate,
-    TemplateKind, TemplateOptions,
+    body_figures, default_stand_tip_deg, task_template_with, task_templates_with, BodyPlan,
+    LoadedTask, TaskTemplate, TemplateKind, TemplateOptions,
 };
 use crate::scoring::ProgramScorer;
 
@@ -45,21 +45,21 @@ pub struct CalibratedStand {
 }
 
 impl CalibratedStand {
-    /// One line for the import report when the tip was raised or asks
-    /// nothing; empty when the default tip already asks for a controller.
-    pub fn summary(&self) -> String {
+    /// One line for the import report when the tip was raised or stand asks
+    /// little; `None` when the default tip already asks for a controller.
+    pub fn summary(&self) -> Option<String> {
         if !self.asks {
-            format!(
+            Some(format!(
                 "stand template: tipped up to {MAX_TIP_DEG}°, the body still stands without learning (holding rest or at generation 0), so stand asks little of a controller; it starts tipped {}°",
                 self.tip_deg
-            )
+            ))
         } else if self.raised {
-            format!(
+            Some(format!(
                 "stand template: starts tipped {}°, because from a smaller tip the body stands without learning (holding rest or at generation 0)",
                 self.tip_deg
-            )
+            ))
         } else {
-            String::new()
+            None
         }
     }
 }
@@ -105,6 +105,7 @@ pub fn calibrated_stand(
         .stand_tip_deg
         .unwrap_or_else(|| default_stand_tip_deg(legs));
     let mut tip = first;
+    let mut first_template = None;
     loop {
         let o = TemplateOptions {
             stand_tip_deg: Some(tip),
@@ -115,6 +116,7 @@ pub fn calibrated_stand(
             TaskDef::from_json(&template.json, "stand.task.json").map_err(|e| e.to_string())?;
         let loaded = LoadedTask::new(def, creature.clone()).map_err(|e| e.to_string())?;
         let task = EvolutionTask::new(loaded).map_err(|e| e.to_string())?;
+        let first_template = first_template.get_or_insert_with(|| template.clone());
         if !stands_without_learning(&task) {
             return Ok(CalibratedStand {
                 template,
@@ -124,12 +126,8 @@ pub fn calibrated_stand(
             });
         }
         if tip >= MAX_TIP_DEG {
-            let o = TemplateOptions {
-                stand_tip_deg: Some(first),
-                ..options.clone()
-            };
             return Ok(CalibratedStand {
-                template: task_template_with(TemplateKind::Stand, creature, plan, &o)?,
+                template: first_template.clone(),
                 tip_deg: first,
                 asks: false,
                 raised: false,
@@ -137,4 +135,27 @@ pub fn calibrated_stand(
         }
         tip = (tip + TIP_STEP_DEG).min(MAX_TIP_DEG);
     }
+}
+
+/// The task templates an import writes (CLI `import --task-templates` and
+/// the page's `importGltf`): [`task_templates_with`], with *stand* replaced
+/// by [`calibrated_stand`]'s, and that calibration's report line.
+pub fn import_task_templates(
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    options: &TemplateOptions,
+) -> Result<(Vec<TaskTemplate>, Option<String>), String> {
+    let stand = calibrated_stand(creature, plan, options)?;
+    let note = stand.summary();
+    let templates = task_templates_with(creature, plan, options)?
+        .into_iter()
+        .map(|t| {
+            if t.kind == TemplateKind::Stand {
+                stand.template.clone()
+            } else {
+                t
+            }
+        })
+        .collect();
+    Ok((templates, note))
 }

@@ -1,15 +1,15 @@
 //! Bring your own creature: `importGltf` runs the importer on a dropped
 //! model (in the page's import worker, never on the main thread) and returns
-//! everything the panel shows. Thin: the work is in `crate::model`
-//! (`import_creature`, `task_templates`).
+//! everything the panel shows. Thin: the work is in
+//! `crate::episode::import_with_detail` (the creature, its body detail and
+//! rest-pose warning) and `crate::evolution::import_task_templates`.
 
 use super::convert::js;
-use crate::episode::{import_holding_rest, imported_rest_warning};
-use crate::evolution::calibrated_stand;
+use crate::episode::{import_with_detail, DetailedImport};
+use crate::evolution::import_task_templates;
 use crate::files::TaskDef;
 use crate::model::{
-    body_figures, default_raise_part, import_creature, size_warning, task_templates_with,
-    ImportOptions, LoadedTask, TemplateKind, TemplateOptions,
+    body_figures, default_raise_part, size_warning, ImportOptions, LoadedTask, TemplateOptions,
 };
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -50,21 +50,17 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
     let options = ImportOptions {
         name: o.name.unwrap_or(d.name),
         file_name: o.file_name.unwrap_or(d.file_name),
-        min_weight_share: o.merge_threshold.unwrap_or(d.min_weight_share),
         density_kg_m3: o.density.unwrap_or(d.density_kg_m3),
         limit_scale: o.limit_scale.unwrap_or(d.limit_scale),
         scale: o.scale.unwrap_or(d.scale),
         ..d
     };
     // No threshold given: the finest rig that holds its rest pose.
-    let (imported, detail) = match o.merge_threshold {
-        Some(_) => (import_creature(bytes, &options).map_err(js)?, None),
-        None => {
-            let (i, choice) =
-                import_holding_rest(bytes, &options, o.feet.as_deref()).map_err(js)?;
-            (i, Some(choice))
-        }
-    };
+    let DetailedImport {
+        imported,
+        detail,
+        rest_warning,
+    } = import_with_detail(bytes, &options, o.merge_threshold, o.feet.as_deref()).map_err(js)?;
     let (creature, plan) = (&imported.creature, &imported.plan);
     // A part chosen before a re-import may be gone (merged): then the default.
     let raise = o
@@ -82,13 +78,9 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         feet,
         stand_tip_deg: None,
     };
-    let mut templates = task_templates_with(creature, plan, &template_options).map_err(js)?;
-    // Stand starts tipped until holding rest no longer rights the body.
-    let stand = calibrated_stand(creature, plan, &template_options).map_err(js)?;
-    let stand_note = stand.summary();
-    if let Some(t) = templates.iter_mut().find(|t| t.kind == TemplateKind::Stand) {
-        *t = stand.template;
-    }
+    // Stand starts tipped until standing takes a controller.
+    let (templates, stand_note) =
+        import_task_templates(creature, plan, &template_options).map_err(js)?;
     let stand = templates.first().ok_or_else(|| js("no task template"))?;
     let task = TaskDef::from_json(&stand.json, "stand.task.json").map_err(js)?;
     let loaded = LoadedTask::new(task, creature.clone()).map_err(js)?;
@@ -104,14 +96,8 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
     let r = &imported.result.report;
     let warning = size_warning(&figures, r.mass_kg, options.scale);
     let mut warnings = r.warnings.clone();
-    if !stand_note.is_empty() {
-        warnings.push(stand_note);
-    }
-    warnings.extend(imported_rest_warning(
-        creature,
-        plan,
-        template_options.feet.as_deref(),
-    ));
+    warnings.extend(stand_note);
+    warnings.extend(rest_warning);
     Ok(serde_json::json!({
         "creature": imported.result.creature_json,
         "report": {

@@ -47,7 +47,7 @@ function numberField(
 }
 
 /** `feet` with `part` added, or taken out if it was one (the preview's click, in part order kept). */
-export function toggledFoot(feet: readonly string[], part: string): string[] {
+function toggledFoot(feet: readonly string[], part: string): string[] {
   return feet.includes(part) ? feet.filter((f) => f !== part) : [...feet, part];
 }
 
