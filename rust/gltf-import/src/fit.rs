@@ -132,6 +132,42 @@ pub fn principal_extent(pts: &[V3]) -> f64 {
     r[0].1 - r[0].0
 }
 
+/// How much larger a level box may be than the tilted one that fits a
+/// grounded part best and still be preferred: a tilted box stands on an
+/// edge or corner, which reaches below every vertex (the dog's ankle box
+/// at merge threshold 0.04 stood 3.8 cm below its paw and lifted the front
+/// feet off the ground), while a level one stands on its sole, exactly at
+/// the lowest vertex.
+const LEVEL_VOLUME_TOLERANCE: f64 = 1.5;
+
+/// Box volume of `pts` in `frame`, m³.
+fn box_volume(pts: &[V3], frame: &M3) -> f64 {
+    ranges(pts, frame)
+        .iter()
+        .map(|(lo, hi)| (hi - lo).max(1e-6))
+        .product()
+}
+
+/// A frame with local y straight up and local x the horizontal heading of
+/// `frame`'s long axis, when its box is at most [`LEVEL_VOLUME_TOLERANCE`]
+/// times `frame`'s; otherwise `frame`.
+fn level_if_close(pts: &[V3], frame: M3) -> M3 {
+    // The horizontal part of an axis, when it is not nearly vertical.
+    let flat = |a: V3| {
+        let h = v3(a.x, 0.0, a.z);
+        (h.length() > 0.3).then(|| h.normalized()).flatten()
+    };
+    let heading = flat(frame.c[0])
+        .or_else(|| flat(frame.c[1]))
+        .unwrap_or(V3::X);
+    let level = M3::from_cols(heading, V3::Y, heading.cross(V3::Y));
+    if box_volume(pts, &level) <= LEVEL_VOLUME_TOLERANCE * box_volume(pts, &frame) {
+        level
+    } else {
+        frame
+    }
+}
+
 /// Fits a non-root part to its vertices plus its joint points (its own head
 /// and its body children's heads, so the shape reaches every joint it carries).
 /// Two frames compete: the principal axes of the points and a frame along the
@@ -140,7 +176,16 @@ pub fn principal_extent(pts: &[V3]) -> f64 {
 /// vertices alone (a ring at a weight boundary) would tilt the fit.
 /// `on_ground` marks a part that rests on the ground at rest (a foot): it
 /// stays a box when it lies flat, since a capsule would roll under the model.
-pub fn fit_part(pts: &[V3], joints: &[V3], bone_dir: Option<V3>, on_ground: bool) -> Fitted {
+/// A grounded part that ends its chain (`ends_chain`: a foot, not a belly)
+/// gets a level box when that is not much larger ([`LEVEL_VOLUME_TOLERANCE`]),
+/// so it stands on its sole.
+pub fn fit_part(
+    pts: &[V3],
+    joints: &[V3],
+    bone_dir: Option<V3>,
+    on_ground: bool,
+    ends_chain: bool,
+) -> Fitted {
     let mut all: Vec<V3> = Vec::with_capacity(pts.len() + joints.len());
     all.extend_from_slice(pts);
     all.extend_from_slice(joints);
@@ -172,6 +217,11 @@ pub fn fit_part(pts: &[V3], joints: &[V3], bone_dir: Option<V3>, on_ground: bool
             }
         }
         None => pca,
+    };
+    let frame = if on_ground && ends_chain {
+        level_if_close(&all, frame)
+    } else {
+        frame
     };
     let (u, v) = (frame.c[0], frame.c[1]);
     let r = ranges(&all, &frame);
@@ -243,5 +293,89 @@ pub fn fit_root(pts: &[V3], joints: &[V3]) -> Fitted {
                 clamp_half(0.5 * ext[2]),
             ),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Lowest point of a fitted box, m.
+    fn lowest(f: &Fitted) -> f64 {
+        match f.shape {
+            ShapeKind::Box { half } => {
+                let h = half.arr();
+                f.centre.y - (0..3).map(|i| f.rot.c[i].y.abs() * h[i]).sum::<f64>()
+            }
+            ShapeKind::Capsule { .. } => f64::NAN,
+        }
+    }
+
+    /// A paw: a slab 16 × 6 × 8 cm tilted 30° nose-down, its lowest vertex at y = 0.
+    fn paw() -> (Vec<V3>, V3) {
+        let (s, c) = (30f64.to_radians().sin(), 30f64.to_radians().cos());
+        let mut pts = Vec::new();
+        for &x in &[-0.08, 0.08] {
+            for &y in &[-0.03, 0.03] {
+                for &z in &[-0.04, 0.04] {
+                    pts.push(v3(c * x + s * y, -s * x + c * y, z));
+                }
+            }
+        }
+        let low = pts.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+        let pts: Vec<V3> = pts.iter().map(|p| v3(p.x, p.y - low, p.z)).collect();
+        (pts, v3(c, -s, 0.0))
+    }
+
+    #[test]
+    fn a_slab_keeps_its_tight_tilted_box() {
+        // A flat slab tilted 30°: its own box fits it closely, and a level
+        // one would be far larger, so it stays.
+        let (pts, along) = paw();
+        let head = pts[0];
+        let tilted = fit_part(&pts, &[head], Some(along), true, false);
+        let foot = fit_part(&pts, &[head], Some(along), true, true);
+        assert_eq!(foot, tilted, "{foot:?}\n{tilted:?}");
+        assert!(
+            box_volume(&pts, &foot.rot) * LEVEL_VOLUME_TOLERANCE < {
+                let level = M3::from_cols(V3::X, V3::Y, V3::X.cross(V3::Y));
+                box_volume(&pts, &level)
+            }
+        );
+    }
+
+    #[test]
+    fn a_rounded_paw_no_longer_stands_on_a_corner() {
+        // A paw whose vertices are a rounded blob: its bone-aligned box
+        // pokes its corner below every vertex, the level one does not.
+        let (_, along) = paw();
+        let mut pts = Vec::new();
+        for i in 0..24 {
+            let a = f64::from(i) * std::f64::consts::TAU / 24.0;
+            for &z in &[-0.03, 0.0, 0.03] {
+                // An ellipse 10 × 4 cm in the bone's plane, tilted with it.
+                let (x, y) = (0.1 * a.cos(), 0.04 * a.sin());
+                pts.push(v3(along.x * x - along.y * y, along.y * x + along.x * y, z));
+            }
+        }
+        let low = pts.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+        let head = pts[0];
+        let tilted = fit_part(&pts, &[head], Some(along), true, false);
+        let level = fit_part(&pts, &[head], Some(along), true, true);
+        assert!(
+            lowest(&tilted) < low - 0.005,
+            "{} vs {low}",
+            lowest(&tilted)
+        );
+        assert!(
+            (lowest(&level) - low).abs() < 1e-9,
+            "{} vs {low}",
+            lowest(&level)
+        );
+        assert!(
+            (level.rot.c[1].y - 1.0).abs() < 1e-12,
+            "local y straight up"
+        );
+        assert!(level.volume() <= LEVEL_VOLUME_TOLERANCE * tilted.volume());
     }
 }

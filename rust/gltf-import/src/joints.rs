@@ -81,7 +81,12 @@ pub fn build_joints(
         };
         let siblings = children_of(p).count();
         let both_long = is_elongated(&fits[k]) && is_elongated(&fits[p]);
-        let hint = naming::hinge_hint(words[k]).or_else(|| naming::below_hint(words[p]));
+        // A name says knee or elbow only where the parent carries this body
+        // alone: a lower leg whose thigh was merged into the hips hangs from
+        // a branch point, and a hinge there would be a hip that cannot swing out.
+        let hint = (siblings == 1)
+            .then(|| naming::hinge_hint(words[k]).or_else(|| naming::below_hint(words[p])))
+            .flatten();
         let bend = d_parent.map(|dp| libm::acos(dp.dot(d_child).clamp(-1.0, 1.0)).to_degrees());
         let geometric_hinge = p != 0
             && siblings == 1

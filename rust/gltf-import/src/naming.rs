@@ -92,6 +92,14 @@ fn has(words: &[String], list: &[&str]) -> bool {
     words.iter().any(|w| list.contains(&w.as_str()))
 }
 
+/// `a` and `b` next to each other in either order: `LowerLeg` and the
+/// animal rigs' `Leg_Lower` name the same bone.
+fn adjacent(words: &[String], a: &str, b: &str) -> bool {
+    words
+        .windows(2)
+        .any(|w| (w[0] == a && w[1] == b) || (w[0] == b && w[1] == a))
+}
+
 /// Bones that never get a body of their own, whatever their weights:
 /// twist/roll bones, fingers and toes, faces, IK and helper bones.
 pub fn never_a_body(words: &[String]) -> bool {
@@ -142,7 +150,7 @@ pub enum HingeHint {
 
 /// Whether the bone below a joint names a knee or an elbow.
 pub fn hinge_hint(words: &[String]) -> Option<HingeHint> {
-    let pair = |a: &str, b: &str| words.windows(2).any(|w| w[0] == a && w[1] == b);
+    let pair = |a: &str, b: &str| adjacent(words, a, b);
     if has(
         words,
         &["knee", "shin", "calf", "tibia", "shank", "lowerleg"],
@@ -163,7 +171,7 @@ pub fn hinge_hint(words: &[String]) -> Option<HingeHint> {
 /// rigs whose shin is just `Leg` (Mixamo) or whose forearm has no telling name.
 pub fn below_hint(parent_words: &[String]) -> Option<HingeHint> {
     let w = parent_words;
-    let pair = |a: &str, b: &str| w.windows(2).any(|x| x[0] == a && x[1] == b);
+    let pair = |a: &str, b: &str| adjacent(w, a, b);
     if has(w, &["thigh", "upleg", "upperleg", "femur"]) || pair("up", "leg") || pair("upper", "leg")
     {
         return Some(HingeHint::Knee);
@@ -199,6 +207,15 @@ mod tests {
         );
         assert_eq!(below_hint(&words("upper_arm.L")), Some(HingeHint::Elbow));
         assert_eq!(below_hint(&words("spine")), None);
+        // Animal rigs name the part first and the segment after it.
+        assert_eq!(
+            below_hint(&words("Back_Leg_Upper_L")),
+            Some(HingeHint::Knee)
+        );
+        assert_eq!(
+            hinge_hint(&words("Front_Leg_Lower_R")),
+            Some(HingeHint::Knee)
+        );
         assert!(never_a_body(&words("upperarm_twist_01_l")));
     }
 

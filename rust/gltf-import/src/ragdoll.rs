@@ -162,6 +162,7 @@ pub fn build(model: &Model, opts: &ImportOptions) -> Result<Ragdoll> {
             &joint_pts,
             (target - head).normalized(),
             on_ground,
+            kids.is_empty(),
         ));
     }
 

@@ -1,11 +1,13 @@
-//! The imported figure and spider can evolve *stand* (hold standing) for a
-//! few generations without a physics blow-up.
+//! The imported figure and spider, as a user gets them (the size the
+//! importer offers, the body detail it chooses), can evolve *stand* (hold
+//! standing) for a few generations without a physics blow-up.
 
 mod import_util;
 
-use gltf_import::{import_gltf, ImportOptions};
+use sim::episode::import_with_detail;
 use sim::evolution::{Evolution, EvolutionTask};
 use sim::files::CreatureDef;
+use sim::model::ImportOptions;
 
 fn stand_json(creature: &CreatureDef, seconds: f64, population: u32) -> String {
     let root = &creature.parts[0].name;
@@ -25,16 +27,17 @@ fn stand_json(creature: &CreatureDef, seconds: f64, population: u32) -> String {
     )
 }
 
-fn evolve(file: &str, name: &str) {
+fn evolve(file: &str, name: &str, scale: f64) {
     let bytes = import_util::model(file);
-    let r = import_gltf(
-        &bytes,
-        &ImportOptions {
-            name: name.to_string(),
-            ..ImportOptions::default()
-        },
-    )
-    .expect("imports");
+    let options = ImportOptions {
+        name: name.to_string(),
+        scale,
+        ..ImportOptions::default()
+    };
+    let r = import_with_detail(&bytes, &options, None, None)
+        .expect("imports")
+        .imported
+        .result;
     let creature = CreatureDef::from_json(&r.creature_json, "c.creature.json").expect("loads");
     let task = EvolutionTask::from_json(
         &stand_json(&creature, 3.0, 30),
@@ -71,10 +74,11 @@ fn evolve(file: &str, name: &str) {
 
 #[test]
 fn figure_evolves_stand_without_blowups() {
-    evolve("RiggedFigure.glb", "figure");
+    evolve("RiggedFigure.glb", "figure", 1.0);
 }
 
 #[test]
 fn spider_evolves_stand_without_blowups() {
-    evolve("spider-animations.glb", "spider");
+    // 0.157: 0.48 m across, the size the importer offers.
+    evolve("spider-animations.glb", "spider", 0.157);
 }

@@ -22,9 +22,28 @@ fn imported(file: &str, name: &str) -> ImportedCreature {
     .unwrap_or_else(|e| panic!("{file}: {e}"))
 }
 
+/// `file`'s creature as a user gets it: at `scale` (the size the importer
+/// offers) and the body detail the import chooses (the finest that holds
+/// its rest pose).
+fn imported_as_offered(file: &str, name: &str, scale: f64) -> ImportedCreature {
+    let options = ImportOptions {
+        name: name.to_string(),
+        file_name: file.to_string(),
+        scale,
+        ..ImportOptions::default()
+    };
+    sim::episode::import_with_detail(&import_util::model(file), &options, None, None)
+        .unwrap_or_else(|e| panic!("{file}: {e}"))
+        .imported
+}
+
 /// Every template of `file`'s creature, 3 generations of population 12.
 fn evolve_templates(file: &str, name: &str) {
-    let c = imported(file, name);
+    evolve_templates_of(&imported(file, name), name);
+}
+
+/// Every template of `c`, 3 generations of population 12.
+fn evolve_templates_of(c: &ImportedCreature, name: &str) {
     let templates = task_templates(&c.creature, &c.plan, None).expect("templates");
     assert_eq!(templates.len(), TemplateKind::ALL.len());
     for t in &templates {
@@ -59,9 +78,48 @@ fn figure_templates_evolve() {
     evolve_templates("RiggedFigure.glb", "figure");
 }
 
+/// The spider at the size the importer offers (0.157: 0.48 m across). At
+/// its finest detail (27 parts) a random controller tears a leg joint in a
+/// few episodes of every generation; the import keeps the 12-part rig that
+/// holds its rest pose, and that one never tears.
 #[test]
 fn spider_templates_evolve() {
-    evolve_templates("spider-animations.glb", "spider");
+    evolve_templates_of(
+        &imported_as_offered("spider-animations.glb", "spider", 0.157),
+        "spider",
+    );
+}
+
+#[test]
+fn the_dog_stands_on_all_four_soles_with_hinged_hind_knees() {
+    // Its hind paws are tilted: their boxes used to stand on a corner 3.8 cm
+    // below the mesh, lifting the front paws off the ground. Level soles
+    // put all four down, and the rig with knees holds its rest pose.
+    let dog = imported_as_offered("dog.glb", "dog", 0.259);
+    let figures = sim::model::body_figures(&dog.creature, &dog.plan, None).expect("figures");
+    assert_eq!(figures.legs(), 4);
+    for &f in &figures.feet {
+        assert!(
+            figures.part_soles_m[f] < 0.005,
+            "{}: sole {} m above the ground",
+            dog.creature.parts[f].name,
+            figures.part_soles_m[f]
+        );
+    }
+    // The hind legs have a thigh and a lower leg each ("Back_Leg_Upper" names
+    // the thigh), joined by a knee hinge.
+    let knees: Vec<&str> = dog
+        .creature
+        .joints
+        .iter()
+        .filter(|j| j.kind == sim::files::JointKind::Hinge)
+        .map(|j| j.name.as_str())
+        .collect();
+    assert_eq!(
+        knees,
+        ["back_leg_ankle_l_joint", "back_leg_ankle_r_joint"],
+        "{knees:?}"
+    );
 }
 
 #[test]

@@ -64,10 +64,26 @@ pub fn walk_fields(
     let late = (goal * LATE_SHARE * 1000.0).round() / 1000.0;
     let tip = (0.5 * f.root_up_y * 1000.0).round() / 1000.0;
     let (uh, uy, lane, ph) = (s.up_height_m, s.up_y, s.lane_half_m, s.min_phase_s);
-    let mut ev = vec![
-        format!("let up = {root}.y > {uh} and {root}.up_y > {uy}   # standing, level"),
-        format!("fitness += ({root}.x - last.{root}.x) * (up ? 10 : 1)"),
-    ];
+    let mut ev = vec![format!(
+        "let up = {root}.y > {uh} and {root}.up_y > {uy}   # standing, level"
+    )];
+    if feet.is_empty() {
+        ev.push(format!(
+            "fitness += ({root}.x - last.{root}.x) * (up ? 10 : 1)"
+        ));
+    } else {
+        // A leap in the first second (before a hop ends the episode) would
+        // otherwise pay ten times over: the dog with knees learned to jump
+        // 0.5 m and stop, and never walked.
+        let since = each(feet, ", ", |n| format!("{n}.since_contact"));
+        ev.push(format!(
+            "let walking = up and min({since}) < {}   # up, level and a foot down",
+            s.hop_s
+        ));
+        ev.push(format!(
+            "fitness += ({root}.x - last.{root}.x) * (walking ? 10 : 1)"
+        ));
+    }
     let mut all = vec![
         json!({"type": "gain", "slot": format!("{root}.x"), "at_least": goal}),
         json!({"type": "gain_over", "slot": format!("{root}.x"), "at_least": late, "last_seconds": 5}),
@@ -138,8 +154,13 @@ pub fn walk_fields(
         "fitness -= {effort_price} * frame_effort   # effort, in body weights lifted a metre"
     ));
     let description = format!(
-        "Walk forward (+x) along a {:.2} m lane: fitness adds each frame's forward progress of '{root}', ten times over while it is up (above {uh} m, 70% of rest) and level; takes off the effort (joules over body weight). {gait_text} Solved: {goal} m gained in {WALK_SECONDS} s (Froude-scaled speed {} m/s), {late} m of it in the last 5 s, in the lane, up and level from 1 s on{}. Generated from the body's size (docs/creatures.md, Task templates).",
+        "Walk forward (+x) along a {:.2} m lane: fitness adds each frame's forward progress of '{root}', ten times over while it is up (above {uh} m, 70% of rest) and level{}; takes off the effort (joules over body weight). {gait_text} Solved: {goal} m gained in {WALK_SECONDS} s (Froude-scaled speed {} m/s), {late} m of it in the last 5 s, in the lane, up and level from 1 s on{}. Generated from the body's size (docs/creatures.md, Task templates).",
         2.0 * lane,
+        if feet.is_empty() {
+            ""
+        } else {
+            " with a foot down (a leap pays once over)"
+        },
         s.walk_speed_m_s,
         if feet.is_empty() {
             String::new()
