@@ -3,7 +3,9 @@
 //! statistics and the population of 15 uninterrupted generations (other
 //! thread counts, too); `--from` starts a new run from a run file's or a
 //! genome file's champion; a version 1 file is refused by `--resume` with the
-//! reason; `--flagged-genomes` saves an episode the energy audit broke.
+//! reason; `--flagged-genomes` saves an episode the energy audit broke; a
+//! champion whose episode ended early is reported as such, not as every
+//! condition unmet.
 
 mod support;
 
@@ -249,6 +251,40 @@ fn flagged_genomes_saves_the_episode_the_audit_broke() {
     assert_eq!(
         genome,
         neat::Genome::from_json(&fixture).unwrap_or_else(|e| panic!("{e}"))
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_champion_whose_episode_ended_early_is_reported_so() {
+    let dir = scratch("ended-early");
+    let creatures = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../web/public/creatures");
+    let mut task: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(creatures.join("quadbot-stand.task.json")).expect("task"),
+    )
+    .expect("task JSON");
+    task["name"] = serde_json::json!("stand-briefly");
+    task["evaluator"] = serde_json::json!("fitness += body.y\nend if time >= 0.5");
+    let path = dir.join("stand-briefly.task.json");
+    std::fs::write(&path, task.to_string()).expect("write task");
+    std::fs::copy(
+        creatures.join("quadbot.creature.json"),
+        dir.join("quadbot.creature.json"),
+    )
+    .expect("copy creature");
+    let text = ok(&[
+        "--task",
+        s(&path),
+        "--neat",
+        NEAT,
+        "--generations",
+        "1",
+        "--out",
+        s(&dir.join("run.json")),
+    ]);
+    assert!(
+        text.contains("its episode ended at 0.50 s of 5.00 s") && !text.contains("NOT met"),
+        "{text}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -279,18 +279,31 @@ fn champion_report(evolution: &Evolution) -> Option<String> {
         false,
     )
     .ok()?;
-    let def = &evolution.task().loaded().task().solved;
-    let conditions: Vec<String> = def
-        .all
-        .iter()
-        .zip(&e.conditions_met)
-        .map(|(c, met)| format!("{} {}", c.summary(), if *met { "met" } else { "NOT met" }))
-        .collect();
+    let loaded = evolution.task().loaded();
+    let verdict = if e.frames < loaded.frames() && !e.broken() {
+        // Every condition is judged on the whole episode, so listing each
+        // as "NOT met" would hide the one reason.
+        format!(
+            "its episode ended at {:.2} s of {:.2} s (one of the evaluator's `end if` rules), so no condition is judged",
+            f64::from(e.frames) * f64::from(loaded.dt()),
+            f64::from(loaded.frames()) * f64::from(loaded.dt())
+        )
+    } else {
+        loaded
+            .task()
+            .solved
+            .all
+            .iter()
+            .zip(&e.conditions_met)
+            .map(|(c, met)| format!("{} {}", c.summary(), if *met { "met" } else { "NOT met" }))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
     Some(format!(
         "champion (generation {}, fitness {:.3}): {}\n{}",
         champion.generation,
         e.fitness,
-        conditions.join("; "),
+        verdict,
         gait_summary(&e.gait)
     ))
 }

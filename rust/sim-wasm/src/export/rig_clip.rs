@@ -403,7 +403,10 @@ pub fn export_rig_clip(
         duration_s: *times.last().unwrap_or(&0.0),
         frames: times.len(),
         keys_written,
-        keys_sampled: times.len() * (n + roots.iter().filter(|&&r| r).count()),
+        // The riders' two rest keys count as sampled too (they are written
+        // whole), so "kept" never exceeds "sampled".
+        keys_sampled: times.len() * (n + roots.iter().filter(|&&r| r).count())
+            + riders.len() * ends.len(),
         loop_cut: cut,
         in_place: options.in_place,
         frame_s: dt,
