@@ -32,7 +32,9 @@
 // and says so; `--no-blender` skips that column (null).
 //
 // Usage: node scripts/bench-clips.mjs [--models A.glb,B.glb] [--generations N]
-//   [--population N] [--no-blender] [--absorb-sweep]
+//   [--population N (0: the template's own)] [--offered-scale (import at the
+//   scale the size check offers, as a user would)] [--until-solved (stop each
+//   evolution at its first solved champion)] [--no-blender] [--absorb-sweep]
 // Needs the WASM build (`npm run build:wasm`).
 
 import { spawnSync } from 'node:child_process';
@@ -68,9 +70,9 @@ function option(name, fallback) {
   return v;
 }
 
-function count(name, fallback) {
+function count(name, fallback, least = 1) {
   const v = Number(option(name, String(fallback)));
-  if (!Number.isInteger(v) || v < 1) throw new StepError(`${name} takes a whole number`);
+  if (!Number.isInteger(v) || v < least) throw new StepError(`${name} takes a whole number of at least ${least}`);
   return v;
 }
 
@@ -127,13 +129,21 @@ function headsApart(blender, three) {
   return { worst, compared };
 }
 
+/** The scale the importer's size check offers for `file` (1 when it offers none). */
+function offeredScale(wasm, bytes, file) {
+  const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName: file })));
+  return typeof c.suggestedScale === 'number' ? c.suggestedScale : 1;
+}
+
 const evenly = (duration, n) => Array.from({ length: n }, (_, i) => (duration * i) / (n - 1));
 const round = (v, d) => (v === null ? null : Number(v.toFixed(d)));
 
 runMain('bench:clips', async () => {
   const models = option('--models', MODEL_FILES.join(',')).split(',');
   const generations = count('--generations', 20);
-  const population = count('--population', 30);
+  const population = count('--population', 30, 0);
+  const offered = process.argv.includes('--offered-scale');
+  const untilSolved = process.argv.includes('--until-solved');
   const blender = process.argv.includes('--no-blender') ? null : blenderCommand();
   if (blender) info(`Blender: ${probe(blender, ['--version'])?.split('\n')[0]}`);
   const wasm = await import(pathToFileURL(join(ROOT, 'web', 'src', 'wasm', 'pkg', 'creature_farm.js')).href);
@@ -146,7 +156,13 @@ runMain('bench:clips', async () => {
     const evolved = {};
     for (const kind of ['stand', 'walk']) {
       try {
-        evolved[kind] = evolveImported(wasm, original, file, kind, { population, generations, seed: 1 });
+        evolved[kind] = evolveImported(wasm, original, file, kind, {
+          population,
+          generations,
+          seed: 1,
+          scale: offered ? offeredScale(wasm, original, file) : 1,
+          untilSolved,
+        });
       } catch (err) {
         warn(`${file}: ${err instanceof Error ? err.message : String(err)}`);
       }

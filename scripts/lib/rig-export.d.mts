@@ -15,14 +15,15 @@ export interface ImportedStand {
   dt: number;
 }
 
-export function evolveHere(env: SimEnvironment, generations: number): SimEnvironment;
+/** Evolves `generations` generations, or until a champion solves the task with `untilSolved`. */
+export function evolveHere(env: SimEnvironment, generations: number, untilSolved?: boolean): SimEnvironment;
 
 export function evolveImported(
   wasm: { importGltf: (bytes: Uint8Array, options: string) => string; SimEnvironment: typeof SimEnvironment },
   bytes: Uint8Array,
   fileName: string,
   kind: string,
-  options: { population: number; generations: number; seed: number },
+  options: { population: number; generations: number; seed: number; scale?: number; untilSolved?: boolean },
 ): ImportedStand;
 
 export function evolveImportedStand(

@@ -6,14 +6,15 @@
 // `exportRigAnimation`). The caller has initialised the WASM module.
 
 /** Runs `generations` generations of `env`, evaluating every genome in this thread. */
-export function evolveHere(env, generations) {
+export function evolveHere(env, generations, untilSolved = false) {
   for (let g = 0; g < generations; g += 1) {
     env.beginGeneration();
     const batch = env.evaluateRange(0, env.populationSize());
     const fitness = batch.fitness;
     const flags = batch.flags;
     batch.free();
-    env.advance(fitness, flags, fitness.length * env.frames());
+    const report = JSON.parse(env.advance(fitness, flags, fitness.length * env.frames()));
+    if (untilSolved && report.championSolved) break;
   }
   return env;
 }
@@ -33,13 +34,22 @@ export function evolveImportedStand(wasm, bytes, fileName, options) {
  * 'walk', …; `npm run bench:clips` evolves a stand and a walk); the
  * template is returned as `stand` too.
  */
-export function evolveImported(wasm, bytes, fileName, kind, { population, generations, seed }) {
-  const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName })));
+export function evolveImported(
+  wasm,
+  bytes,
+  fileName,
+  kind,
+  { population, generations, seed, scale = 1, untilSolved = false },
+) {
+  const c = JSON.parse(wasm.importGltf(bytes, JSON.stringify({ name: 'figure', fileName, scale })));
   const stand = (c.templates ?? []).find((t) => t.kind === kind);
   if (!stand) throw new Error(`${fileName}: no ${kind} template`);
+  // Population 0: the template's own.
+  const neat = population > 0 ? { population_size: population } : {};
   const env = evolveHere(
-    new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify({ population_size: population })),
+    new wasm.SimEnvironment(stand.json, c.creature, seed, JSON.stringify(neat)),
     generations,
+    untilSolved,
   );
   return {
     env,
