@@ -204,13 +204,7 @@ pub fn fit_part(
             };
             let v = u.perpendicular(hint);
             let bone = M3::from_cols(u, v, u.cross(v));
-            let vol = |f: &M3| {
-                ranges(&all, f)
-                    .iter()
-                    .map(|(lo, hi)| (hi - lo).max(1e-6))
-                    .product::<f64>()
-            };
-            if vol(&bone) <= 1.05 * vol(&pca) {
+            if box_volume(&all, &bone) <= 1.05 * box_volume(&all, &pca) {
                 bone
             } else {
                 pca

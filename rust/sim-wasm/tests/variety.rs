@@ -136,6 +136,42 @@ fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
     assert_eq!(archive.distinct_solved(0.15), vec![0, 5, 1]);
     assert_eq!(archive.distinct_solved(0.25), vec![0]);
     assert_eq!(archive.most_different(0.25, false), vec![19, 0]);
+    // The focused parents: every solved elite (in cell order), never the
+    // fitter unsolved one.
+    assert_eq!(archive.best_cells(0.1), vec![0, 1, 5]);
+    assert_eq!(archive.best_cells(1.0), vec![0, 1, 5]);
+    // Without a solved elite: the fittest share, at least one cell.
+    let mut unsolved = Archive::new(grid());
+    unsolved.insert(elite(1.0, [0.1, -0.9], 1));
+    unsolved.insert(elite(3.0, [0.3, -0.9], 2));
+    unsolved.insert(elite(2.0, [0.1, -0.4], 3));
+    assert_eq!(unsolved.best_cells(0.0), vec![5]);
+    assert_eq!(unsolved.best_cells(0.5), vec![5, 1]);
+    assert_eq!(unsolved.best_cells(1.0), vec![5, 1, 0]);
+    assert!(Archive::new(grid()).best_cells(0.1).is_empty());
+}
+
+#[test]
+fn the_default_grid_spans_half_to_one_and_a_half_rest_heights() {
+    // Walk evaluators end an episode when the body drops, so heights under
+    // half the rest height never hold an elite: the range starts there.
+    let task = builtin("quadbot-walk");
+    let spec = MapSpec::for_task(task.loaded()).expect("default grid");
+    let plan = task.loaded().body_plan();
+    let rest = plan.rest_poses();
+    let h = f64::from(rest[0].translation.y - plan.lowest_y(&rest));
+    let height = &spec.axes[1];
+    assert_eq!(height.name, "body_height_m");
+    assert!(
+        height.min <= 0.5 * h && height.min > 0.45 * h,
+        "{} for {h}",
+        height.min
+    );
+    assert!(
+        height.max >= 1.5 * h && height.max < 1.55 * h,
+        "{} for {h}",
+        height.max
+    );
 }
 
 #[test]
@@ -249,13 +285,16 @@ fn a_map_run_resumes_from_its_file_bit_for_bit_on_any_thread_count() {
 fn a_tiny_map_run_is_pinned_by_its_hash() {
     // Pins the whole archive (genomes, fitness bits, cells) of a 3-iteration
     // run: a change to selection, variation, evaluation or the file format
-    // shows here. Update the hash only for an intended change, and say so.
+    // shows here. Update the hash only for an intended change, and say so:
+    // 2026-12-25, NEAT until the first solved elite, then half the parents
+    // from the solved elites, and the height range from half the rest
+    // height (docs/variety.md).
     let (map, history) = run_for(small_run(11), 3, 2);
     let text = MapFile::of(&map, &history).to_json();
     let hash = format!("{:016x}", sim::files::content_hash(&text));
     assert_eq!(
         hash,
-        "9eab94dbf13774ab",
+        "9c86107ff7c4f1c7",
         "map file hash; cells filled {:?}",
         map.archive().filled()
     );
@@ -354,4 +393,43 @@ fn the_map_picture_is_wide_enough_for_its_title_and_legend() {
         width >= 56.0 + 0.6 * 11.0 * chars as f64,
         "{width} for {chars} legend characters"
     );
+}
+
+#[test]
+fn until_an_elite_is_solved_the_map_is_the_neat_byproduct_and_resumes_so() {
+    // quadbot-walk is not solved in three generations of 12: NEAT breeds
+    // every batch, so the archive is exactly NEAT's by-product.
+    let task = builtin("quadbot-walk");
+    let spec = MapSpec::for_task(task.loaded()).expect("default grid");
+    let mut cfg = task.neat_config().clone();
+    cfg.population_size = 12;
+    let fresh = || MapRun::new(task.clone(), spec.clone(), cfg.clone(), 4).expect("map run");
+    let (whole, history) = run_for(fresh(), 3, 2);
+    assert!(whole.breeds_with_neat(), "{:?}", whole.figures());
+    let (byproduct, floor) =
+        sim::variety::byproduct_archive(task.clone(), spec.clone(), cfg.clone(), 4, 3)
+            .expect("baseline");
+    assert_eq!(&byproduct, whole.archive());
+    assert_eq!(floor, whole.floor());
+    // The NEAT population travels in the map file, so a resume goes on bit for bit.
+    let (part, history_part) = run_for(fresh(), 2, 1);
+    let saved = MapFile::of(&part, &history_part).to_json();
+    assert!(
+        saved.contains("\"neat_population\":\""),
+        "the population is saved"
+    );
+    let file = MapFile::from_json(&saved, "part.map.json").expect("reads back");
+    let (resumed, mut resumed_history) = file.resume("part.map.json").expect("resumes");
+    let (resumed, more) = run_for(resumed, 1, 2);
+    resumed_history.extend(more);
+    assert!(
+        MapFile::of(&resumed, &resumed_history).to_json()
+            == MapFile::of(&whole, &history).to_json(),
+        "3 iterations differ from 2 + 1 resumed"
+    );
+    // A damaged population is refused with its field.
+    let mut bad = file.clone();
+    bad.neat_population = Some("0g".into());
+    let e = bad.resume("bad.map.json").expect_err("refused");
+    assert!(e.contains("neat_population"), "{e}");
 }

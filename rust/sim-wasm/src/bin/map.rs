@@ -141,6 +141,7 @@ fn run(args: &Args) -> Result<(), String> {
     );
     let bar = progress_bar(target - map.evaluations());
     while map.evaluations() < target {
+        let neat_before = map.breeds_with_neat();
         let report = map.step().map_err(|e| e.to_string())?;
         bar.suspend(|| {
             println!(
@@ -150,7 +151,13 @@ fn run(args: &Args) -> Result<(), String> {
                 report.placed,
                 figures_line(&report.figures),
                 report.best_fitness
-            )
+            );
+            if neat_before && !map.breeds_with_neat() {
+                println!(
+                    "  the first solved elite: the archive breeds the batches from iteration {} on (NEAT bred them until now)",
+                    report.iteration + 1
+                );
+            }
         });
         bar.set_position(report.evaluations.min(target) - (target - args.evaluations));
         history.push(IterationEntry::from(&report));

@@ -80,6 +80,34 @@ impl Archive {
             .collect()
     }
 
+    /// The cells the map run's focused selection breeds from: every solved
+    /// elite when there is one, else the best `share` of the filled cells
+    /// (at least one when any is filled), the fitter first, the lower cell
+    /// index on a tie, so the order is total and a pick from it deterministic.
+    pub fn best_cells(&self, share: f64) -> Vec<usize> {
+        let solved: Vec<usize> = self
+            .filled()
+            .into_iter()
+            .filter(|&c| self.cells[c].as_ref().is_some_and(Elite::solved))
+            .collect();
+        if !solved.is_empty() {
+            return solved;
+        }
+        let key = |c: usize| {
+            self.cells[c]
+                .as_ref()
+                .map_or((false, f64::NEG_INFINITY), |e| (e.solved(), e.fitness))
+        };
+        let mut ranked = self.filled();
+        let keep = ((share * ranked.len() as f64).ceil() as usize).max(1);
+        ranked.sort_by(|&a, &b| {
+            let (ka, kb) = (key(a), key(b));
+            kb.0.cmp(&ka.0).then(kb.1.total_cmp(&ka.1)).then(a.cmp(&b))
+        });
+        ranked.truncate(keep);
+        ranked
+    }
+
     /// Puts `elite` in the cell of its values when that cell is empty or
     /// its elite is strictly less fit (an equal one stays: the first found
     /// keeps its place, so insertion order alone decides ties). Returns the

@@ -54,6 +54,10 @@ pub struct MapFile {
     pub tracker: [u32; 2],
     /// The batch awaiting evaluation.
     pub batch: Vec<GenomeJson>,
+    /// While NEAT still breeds the batches (no elite solved yet): the NEAT
+    /// population's binary form in lower-case hexadecimal (absent after).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub neat_population: Option<String>,
     /// Every filled cell, in cell order.
     pub cells: Vec<CellEntry>,
     /// The figures after every iteration.
@@ -142,6 +146,7 @@ impl MapFile {
             rng: state.rng.map(|w| format!("{w:016x}")),
             tracker: [state.tracker.0, state.tracker.1],
             batch: state.batch.into_iter().map(GenomeJson).collect(),
+            neat_population: state.neat.as_deref().map(to_hex),
             cells: run
                 .archive()
                 .cells()
@@ -236,6 +241,10 @@ impl MapFile {
             *w = u64::from_str_radix(text, 16)
                 .map_err(|e| at(&format!("rng[{i}]"), format!("'{text}': {e}")))?;
         }
+        let neat = match &self.neat_population {
+            None => None,
+            Some(text) => Some(from_hex(text).map_err(|e| at("neat_population", e))?),
+        };
         let state = MapState {
             seed: self.seed,
             iteration: self.iteration,
@@ -244,9 +253,33 @@ impl MapFile {
             rng,
             tracker: (self.tracker[0], self.tracker[1]),
             batch: self.batch.iter().map(|g| g.0.clone()).collect(),
+            neat,
         };
         let run = MapRun::resume(task, self.config.clone(), archive, state)
             .map_err(|e| at("batch", e.to_string()))?;
         Ok((run, self.history.clone()))
     }
+}
+
+/// `bytes` as lower-case hexadecimal.
+fn to_hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// The bytes of hexadecimal `text`, or what is wrong with it.
+fn from_hex(text: &str) -> Result<Vec<u8>, String> {
+    if text.len() % 2 != 0 {
+        return Err(format!(
+            "{} hexadecimal digits: not whole bytes",
+            text.len()
+        ));
+    }
+    (0..text.len())
+        .step_by(2)
+        .map(|i| {
+            text.get(i..i + 2)
+                .and_then(|pair| u8::from_str_radix(pair, 16).ok())
+                .ok_or_else(|| format!("byte {i}: not two hexadecimal digits"))
+        })
+        .collect()
 }

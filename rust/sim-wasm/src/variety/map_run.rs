@@ -7,12 +7,24 @@
 //!   seed (the same genomes, the same episode seed), so a map run and a NEAT
 //!   run start from one place and the NEAT by-product baseline
 //!   ([`byproduct_archive`]) is a fair comparison.
-//! - **Selection** is uniform over filled cells (Mouret & Clune's original):
-//!   it needs no state beyond the archive, so a checkpoint of the archive,
-//!   the RNG and the innovation counters resumes bit for bit, and it does
-//!   not starve the map's edges the way fitness-proportional picks do.
-//!   Curiosity-weighted selection (Cully & Demiris 2018) would need a score
-//!   per cell carried across resumes; not worth it at these archive sizes.
+//! - **NEAT until the first solved elite** (a hybrid emitter): while no
+//!   elite meets the task's solved criterion, each batch is the next
+//!   generation of that NEAT population, every genome offered to the
+//!   archive, so until then the map *is* the NEAT by-product. Speciated NEAT
+//!   reaches a walk criterion where breeding from the archive alone did not
+//!   (docs/variety.md). From the first solved elite on, the archive breeds
+//!   (below), taking over NEAT's innovation counters and RNG.
+//! - **Selection**: each child's first parent is, with probability
+//!   [`FOCUS_SHARE`], a solved elite (or, while none is, one of the best
+//!   [`FOCUS_POOL`] share of the filled cells), otherwise any filled cell,
+//!   uniformly (Mouret & Clune's original). Uniform picks alone spread
+//!   the map but never optimise hard enough to meet a walk criterion in a
+//!   NEAT run's budget (docs/variety.md); the focused half breeds from the
+//!   best and, once an elite is solved, from the solved ones, whose mutants
+//!   mostly stay solved and land in neighbouring cells. Both picks read only
+//!   the archive, so a checkpoint of the archive, the RNG and the innovation
+//!   counters still resumes bit for bit. Curiosity-weighted selection (Cully
+//!   & Demiris 2018) would need a score per cell carried across resumes.
 //! - **Variation**: with the config's `mutate_only_prob` one elite is copied
 //!   and mutated; otherwise two elites are crossed (the fitter parent's
 //!   disjoint genes win) and the child mutated unless `crossover_only_prob`
@@ -28,11 +40,17 @@
 use super::archive::{Archive, Elite, MapFigures};
 use super::map_spec::MapSpec;
 use crate::evolution::{
-    evaluate_genomes, evaluation_seed, EvaluateError, Evaluation, EvolutionTask,
+    evaluate_genomes, evaluation_seed, selection_fitness, EvaluateError, Evaluation, EvolutionTask,
 };
 use neat::crossover::crossover;
 use neat::mutation::mutate;
 use neat::{Genome, InnovationTracker, NeatConfig, NeatError, Population, Rng};
+
+/// The share of children whose first parent comes from the focus pool.
+pub const FOCUS_SHARE: f64 = 0.5;
+/// The focus pool while no elite is solved: this share of the filled cells
+/// (at least one), the fittest; once any is solved, the solved elites.
+pub const FOCUS_POOL: f64 = 0.1;
 
 /// What a batch's evaluation gives the archive, per genome.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,6 +104,9 @@ pub struct MapRun {
     evaluations: u64,
     floor: Option<f64>,
     batch: Vec<Genome>,
+    /// The NEAT population whose generation is the batch, until the archive
+    /// holds a solved elite.
+    neat: Option<Population>,
 }
 
 /// The resumable state of a map run (what a map file carries besides the
@@ -106,6 +127,9 @@ pub struct MapState {
     pub tracker: (u32, u32),
     /// The batch awaiting evaluation.
     pub batch: Vec<Genome>,
+    /// The NEAT population (its binary form) while NEAT still breeds the
+    /// batches; `None` once the archive does.
+    pub neat: Option<Vec<u8>>,
 }
 
 impl MapRun {
@@ -130,6 +154,7 @@ impl MapRun {
             evaluations: 0,
             floor: None,
             batch: pop.genomes().to_vec(),
+            neat: Some(pop),
         })
     }
 
@@ -151,6 +176,24 @@ impl MapRun {
         let rng = Rng::from_state(state.rng).ok_or_else(|| EvaluateError {
             message: "the map's RNG state is all zeros".into(),
         })?;
+        let neat = match &state.neat {
+            None => None,
+            Some(bytes) => {
+                let pop = Population::from_bytes(bytes)?;
+                let (i, o) = (task.loaded().input_count(), task.loaded().output_count());
+                if pop.num_inputs() != i || pop.num_outputs() != o || pop.genomes() != state.batch {
+                    return Err(MapError::Evaluate(EvaluateError {
+                        message: format!(
+                            "the NEAT population ({} genomes, {} inputs, {} outputs) is not the batch awaiting evaluation on a task of {i} inputs and {o} outputs",
+                            pop.size(),
+                            pop.num_inputs(),
+                            pop.num_outputs()
+                        ),
+                    }));
+                }
+                Some(pop)
+            }
+        };
         Ok(MapRun {
             task,
             cfg,
@@ -162,6 +205,7 @@ impl MapRun {
             evaluations: state.evaluations,
             floor: state.floor,
             batch: state.batch,
+            neat,
         })
     }
 
@@ -175,7 +219,13 @@ impl MapRun {
             rng: self.rng.state(),
             tracker: (self.tracker.next_node_id(), self.tracker.next_innovation()),
             batch: self.batch.clone(),
+            neat: self.neat.as_ref().map(Population::to_bytes),
         }
+    }
+
+    /// Whether NEAT still breeds the batches (no elite solved yet).
+    pub fn breeds_with_neat(&self) -> bool {
+        self.neat.is_some()
     }
 
     /// The task.
@@ -302,7 +352,24 @@ impl MapRun {
             creature_steps,
         };
         self.iteration += 1;
-        self.batch = self.breed(scored.len());
+        self.batch = match self.neat.take() {
+            Some(mut pop) if report.figures.solved_cells == 0 => {
+                let raw: Vec<f64> = scored.iter().map(|s| s.fitness).collect();
+                let flag_bytes: Vec<u8> = scored.iter().map(|s| s.flags).collect();
+                pop.advance(&selection_fitness(&raw, &flag_bytes))?;
+                let next = pop.genomes().to_vec();
+                self.neat = Some(pop);
+                next
+            }
+            Some(pop) => {
+                // The first solved elite: the archive breeds from here on,
+                // with NEAT's counters and random stream.
+                self.tracker = pop.tracker().clone();
+                self.rng = pop.rng().clone();
+                self.breed(scored.len())
+            }
+            None => self.breed(scored.len()),
+        };
         Ok(report)
     }
 
@@ -315,13 +382,18 @@ impl MapRun {
             self.task.loaded().input_count(),
             self.task.loaded().output_count(),
         );
+        let focus = self.archive.best_cells(FOCUS_POOL);
         let mut out = Vec::with_capacity(n);
         for _ in 0..n {
             if filled.is_empty() {
                 out.push(Genome::initial(&self.cfg, inputs, outputs, &mut self.rng));
                 continue;
             }
-            let pick = filled[self.rng.below(filled.len())];
+            let pick = if self.rng.chance(FOCUS_SHARE) {
+                focus[self.rng.below(focus.len())]
+            } else {
+                filled[self.rng.below(filled.len())]
+            };
             let a = self.archive.cells()[pick].as_ref().expect("a filled cell");
             let mut child = a.genome.clone();
             let mutate_only = filled.len() == 1 || self.rng.chance(self.cfg.mutate_only_prob);

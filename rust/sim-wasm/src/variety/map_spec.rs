@@ -4,9 +4,11 @@
 //! A task file may set the grid (`variety` section, [`VarietyDef`]); without
 //! one, [`MapSpec::for_task`] takes the default that suits every creature:
 //! the feet's **duty factor** (0…1: a creature that runs on tiptoe versus
-//! one that shuffles with its feet down) against the **body height** (0 to
+//! one that shuffles with its feet down) against the **body height** (0.5 to
 //! 1.5 × the root's rest height above the ground: crouched versus tall), ten
-//! bins each.
+//! bins each. The height range starts at half the rest height, not at the
+//! ground: the walk evaluators end an episode when the body drops, so no
+//! elite's mean height falls much below that, and bins under it stay empty.
 
 use crate::evolution::Evaluation;
 use crate::files::{GaitMeasure, Issue, LoadError, MapAxisDef, VarietyDef};
@@ -266,7 +268,7 @@ fn default_grid(task: &LoadedTask) -> VarietyDef {
             },
             MapAxisDef {
                 measure: "body_height_m".into(),
-                min: 0.0,
+                min: round_down(0.5 * root_height),
                 max: round_up(1.5 * root_height),
                 bins: 10,
             },
@@ -278,4 +280,10 @@ fn default_grid(task: &LoadedTask) -> VarietyDef {
 fn round_up(x: f64) -> f64 {
     let scale = libm::pow(10.0, libm::floor(libm::log10(x)) - 1.0);
     libm::ceil(x / scale) * scale
+}
+
+/// `x` rounded down to two significant digits.
+fn round_down(x: f64) -> f64 {
+    let scale = libm::pow(10.0, libm::floor(libm::log10(x)) - 1.0);
+    libm::floor(x / scale) * scale
 }

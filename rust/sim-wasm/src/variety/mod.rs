@@ -14,6 +14,8 @@ pub use archive::{Archive, Elite, MapFigures, DISTINCT_DISTANCE};
 pub use map_file::{
     CellEntry, IterationEntry, MapFile, MAP_FORMAT, MAP_VERSION, MAX_MAP_FILE_BYTES,
 };
-pub use map_run::{byproduct_archive, IterationReport, MapError, MapRun, MapState, Scored};
+pub use map_run::{
+    byproduct_archive, IterationReport, MapError, MapRun, MapState, Scored, FOCUS_POOL, FOCUS_SHARE,
+};
 pub use map_spec::{MapAxis, MapSpec, Measure, MEASURE_NAMES};
 pub use map_svg::map_svg;
