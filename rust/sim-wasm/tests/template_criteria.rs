@@ -284,33 +284,49 @@ fn walk_criterion_agrees_with_its_fitness() {
     }
 }
 
-/// A quarter turn in 3 s, held, is solved; half of it, or the turn made
-/// while walking away, is not, and pays less.
+/// A quarter turn in 3 s, stepping, then held, is solved; half of it, the
+/// turn made while walking away, or the turn on planted feet (skated round)
+/// is not, and pays less.
 #[test]
 fn turn_criterion_agrees_with_its_fitness() {
     for file in ["dog.glb", "RiggedFigure.glb"] {
         let c = imported(file, 1.0);
         let f = body_figures(&c.creature, &c.plan, None).expect("figures");
         let feet = feet_of(&c, &f);
-        let (task, _) = template(&c, TemplateKind::Turn);
-        let run = |angle_deg: f64, drift_m_s: f64| {
+        let (task, v) = template(&c, TemplateKind::Turn);
+        let clock = v["sensors"][4]["frequency_hz"].as_f64().expect("clock");
+        // Two groups of feet half a stance apart (0.6 of a period down):
+        // the second starts in the air for as long as a step lasts, and the
+        // stepping stops mid-period, when both are down.
+        let stop = ((3.0 * clock).floor() + 0.5) / clock;
+        let run = |angle_deg: f64, drift_m_s: f64, steps: bool| {
             let rows = series(&task, &feet, |t| Frame {
                 x: drift_m_s * t,
                 y: f.root_height_m,
                 z: 0.0,
                 up_y: f.root_up_y,
                 yaw: angle_deg.to_radians() * (t / 3.0).min(1.0),
-                feet_down: vec![true; feet.len()],
+                // Stepping at the clock while it turns (the feet in two groups), then standing.
+                feet_down: (0..feet.len())
+                    .map(|k| {
+                        !(steps && t < stop)
+                            || stepping(t, clock, 0.6, if k % 3 == 0 { 0.0 } else { 0.6 })
+                    })
+                    .collect(),
             });
             score(&task, &rows)
         };
-        let (turn, turn_ok) = run(90.0, 0.0);
-        let (half, half_ok) = run(45.0, 0.0);
-        let (away, away_ok) = run(90.0, 0.5 * f.size_m.max(f.leg_m));
+        let (turn, turn_ok) = run(90.0, 0.0, true);
+        let (half, half_ok) = run(45.0, 0.0, true);
+        let (away, away_ok) = run(90.0, 0.5 * f.size_m.max(f.leg_m), true);
+        let (skate, skate_ok) = run(90.0, 0.0, false);
         assert!(
-            turn_ok && !half_ok && !away_ok,
-            "{file}: {turn_ok} {half_ok} {away_ok}"
+            turn_ok && !half_ok && !away_ok && !skate_ok,
+            "{file}: {turn_ok} {half_ok} {away_ok} {skate_ok}"
         );
-        assert!(turn > half && turn > away, "{file}: {turn} {half} {away}");
+        assert!(
+            turn > half && turn > away && turn > skate,
+            "{file}: {turn} {half} {away} {skate}"
+        );
     }
 }

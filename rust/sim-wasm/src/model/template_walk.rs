@@ -51,6 +51,36 @@ pub fn chatter_lines(feet: &[&str], s: &TemplateScale) -> Vec<String> {
     ]
 }
 
+/// Evaluator lines that define `downs` (touch-downs this frame), the
+/// chatter price ([`chatter_lines`]) and pay [`TemplateScale::step_bonus`]
+/// per touch-down that is not a tap: a step of every foot pays (walk and
+/// turn). None without feet.
+pub fn step_lines(feet: &[&str], s: &TemplateScale) -> Vec<String> {
+    if feet.is_empty() {
+        return Vec::new();
+    }
+    let downs = each(feet, " + ", |n| format!("({n}.contact > last.{n}.contact)"));
+    let mut lines = vec![format!("let downs = {downs}   # touch-downs this frame")];
+    lines.extend(chatter_lines(feet, s));
+    lines.push(format!(
+        "fitness += {} * (downs - taps)   # a step of every foot pays",
+        s.step_bonus
+    ));
+    lines
+}
+
+/// The evaluator line that defines `walking`: up (the `up` the line before
+/// defines), level and a foot down (touched within the hop time). Progress
+/// pays fully only then, so a leap earns nothing (walk and turn). `feet`
+/// must not be empty.
+pub fn foot_down_line(feet: &[&str], s: &TemplateScale) -> String {
+    let since = each(feet, ", ", |n| format!("{n}.since_contact"));
+    format!(
+        "let walking = up and min({since}) < {}   # up, level and a foot down",
+        s.hop_s
+    )
+}
+
 /// The walk task's evaluator, sensors and solved criterion for `root` and
 /// `feet` (names), as JSON fields to merge into the task.
 pub fn walk_fields(
@@ -75,11 +105,7 @@ pub fn walk_fields(
         // A leap in the first second (before a hop ends the episode) would
         // otherwise pay ten times over: the dog with knees learned to jump
         // 0.5 m and stop, and never walked.
-        let since = each(feet, ", ", |n| format!("{n}.since_contact"));
-        ev.push(format!(
-            "let walking = up and min({since}) < {}   # up, level and a foot down",
-            s.hop_s
-        ));
+        ev.push(foot_down_line(feet, s));
         ev.push(format!(
             "fitness += ({root}.x - last.{root}.x) * (walking ? 10 : 1)"
         ));
@@ -94,19 +120,13 @@ pub fn walk_fields(
     let gait_text = if feet.is_empty() {
         "It has no feet (no paired parts rest on the ground), so this is a crawl: only progress, the lane and effort count.".to_string()
     } else {
-        let downs = each(feet, " + ", |n| format!("({n}.contact > last.{n}.contact)"));
         let air = each(feet, " + ", |n| format!("(1 - {n}.contact)"));
         let since = each(feet, ", ", |n| format!("{n}.since_contact"));
         let planted = each(feet, " + ", |n| {
             format!("max(0, {n}.contact_seconds - {})", s.planted_s)
         });
-        ev.push(format!("let downs = {downs}   # touch-downs this frame"));
-        ev.extend(chatter_lines(feet, s));
+        ev.extend(step_lines(feet, s));
         ev.extend([
-            format!(
-                "fitness += {} * (downs - taps)   # a step of every foot pays",
-                s.step_bonus
-            ),
             format!(
                 "fitness += {} * ({air}) * dt   # feet in the air, not dragged",
                 s.air_bonus
