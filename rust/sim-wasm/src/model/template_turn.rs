@@ -17,7 +17,7 @@
 
 use super::body_figures::BodyFigures;
 use super::template_scale::TemplateScale;
-use super::template_walk::{foot_down_line, step_lines};
+use super::template_walk::{paid_progress, step_lines};
 use serde_json::{json, Value};
 
 /// Simulated seconds of a turn episode.
@@ -60,16 +60,13 @@ pub fn turn_fields(
     // quarter turn (fwd_z from 0 to -1), and only with a foot down, so a
     // leap that spins the body earns nothing (the walk's lesson). The old
     // 0.1 per second of heading left the quarter turn worth under one.
-    if feet.is_empty() {
-        ev.push(format!(
-            "fitness += 10 * (last.{root}.fwd_z - {root}.fwd_z) * (up ? 1 : 0)   # the turn made on the way"
-        ));
-    } else {
-        ev.push(foot_down_line(feet, s));
-        ev.push(format!(
-            "fitness += 10 * (last.{root}.fwd_z - {root}.fwd_z) * (walking ? 1 : 0)   # the turn made on the way, a foot down"
-        ));
-    }
+    ev.extend(paid_progress(
+        feet,
+        s,
+        &format!("10 * (last.{root}.fwd_z - {root}.fwd_z)"),
+        "1 : 0",
+        "   # the turn made on the way",
+    ));
     ev.extend(step_lines(feet, s));
     ev.push("end if time > 1 and not up   # fell, crouched or tilted".to_string());
     ev.push(format!(

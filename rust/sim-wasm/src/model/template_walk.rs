@@ -81,6 +81,25 @@ pub fn foot_down_line(feet: &[&str], s: &TemplateScale) -> String {
     )
 }
 
+/// Evaluator lines that add `progress` times `factors` (`"full : else"`):
+/// the full factor while `walking` ([`foot_down_line`]), or while `up` for
+/// a body without feet; `comment` ends the line.
+pub fn paid_progress(
+    feet: &[&str],
+    s: &TemplateScale,
+    progress: &str,
+    factors: &str,
+    comment: &str,
+) -> Vec<String> {
+    if feet.is_empty() {
+        return vec![format!("fitness += {progress} * (up ? {factors}){comment}")];
+    }
+    vec![
+        foot_down_line(feet, s),
+        format!("fitness += {progress} * (walking ? {factors}){comment}"),
+    ]
+}
+
 /// The walk task's evaluator, sensors and solved criterion for `root` and
 /// `feet` (names), as JSON fields to merge into the task.
 pub fn walk_fields(
@@ -97,19 +116,16 @@ pub fn walk_fields(
     let mut ev = vec![format!(
         "let up = {root}.y > {uh} and {root}.up_y > {uy}   # standing, level"
     )];
-    if feet.is_empty() {
-        ev.push(format!(
-            "fitness += ({root}.x - last.{root}.x) * (up ? 10 : 1)"
-        ));
-    } else {
-        // A leap in the first second (before a hop ends the episode) would
-        // otherwise pay ten times over: the dog with knees learned to jump
-        // 0.5 m and stop, and never walked.
-        ev.push(foot_down_line(feet, s));
-        ev.push(format!(
-            "fitness += ({root}.x - last.{root}.x) * (walking ? 10 : 1)"
-        ));
-    }
+    // A leap in the first second (before a hop ends the episode) would
+    // otherwise pay ten times over: the dog with knees learned to jump
+    // 0.5 m and stop, and never walked.
+    ev.extend(paid_progress(
+        feet,
+        s,
+        &format!("({root}.x - last.{root}.x)"),
+        "10 : 1",
+        "",
+    ));
     let mut all = vec![
         json!({"type": "gain", "slot": format!("{root}.x"), "at_least": goal}),
         json!({"type": "gain_over", "slot": format!("{root}.x"), "at_least": late, "last_seconds": 5}),
