@@ -5,8 +5,8 @@
  * covers before evolving. The feet the templates use are drawn solid; the
  * part under the pointer is named in the canvas's tooltip, and a click on a
  * part hands its name to `onPick` (the panel toggles it as a foot). Drawn on
- * demand (after each import and on hover), on the main thread: one model and
- * a few dozen shapes, no animation.
+ * demand (after each import; hovering only sets the tooltip), on the main
+ * thread: one model and a few dozen shapes, no animation.
  *
  * The model is parsed only after the importer accepted it, so nothing the
  * importer refuses (external URIs among them) reaches the loader.

@@ -91,6 +91,7 @@ fn main() -> ExitCode {
         imported,
         detail,
         rest_warning,
+        ..
     } = match import_with_detail(&bytes, &options, args.merge_threshold, args.feet.as_deref()) {
         Ok(i) => i,
         Err(e @ ImportFailure::Import(_)) => {

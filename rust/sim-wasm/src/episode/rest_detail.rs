@@ -70,6 +70,10 @@ pub struct DetailedImport {
     pub detail: Option<DetailChoice>,
     /// [`imported_rest_warning`] of the creature kept (`None`: it holds).
     pub rest_warning: Option<String>,
+    /// The feet asked for, when every one is still a part of the creature
+    /// kept (other than its root); `None`: the detected feet (feet chosen
+    /// before a re-import may have been merged away). Its templates use these.
+    pub feet: Option<Vec<String>>,
 }
 
 /// `feet` if every one is a part of `creature` other than its root, else
@@ -98,9 +102,10 @@ pub fn import_with_detail(
                 ..options.clone()
             };
             let imported = import_creature(bytes, &o)?;
-            let rest_warning =
-                imported_rest_warning(&imported.creature, &imported.plan, feet_of(&imported, feet));
+            let kept = feet_of(&imported, feet);
+            let rest_warning = imported_rest_warning(&imported.creature, &imported.plan, kept);
             Ok(DetailedImport {
+                feet: kept.map(<[String]>::to_vec),
                 imported,
                 detail: None,
                 rest_warning,
@@ -121,7 +126,7 @@ pub fn import_holding_rest(
     options: &ImportOptions,
     feet: Option<&[String]>,
 ) -> Result<DetailedImport, ImportFailure> {
-    let mut finest: Option<(ImportedCreature, f64, String)> = None;
+    let mut finest: Option<(ImportedCreature, f64, String, Option<Vec<String>>)> = None;
     let mut first_error: Option<ImportFailure> = None;
     let mut passed_over = Vec::new();
     for &threshold in &DETAIL_LADDER {
@@ -137,7 +142,8 @@ pub fn import_holding_rest(
                 continue;
             }
         };
-        match imported_rest_warning(&imported.creature, &imported.plan, feet_of(&imported, feet)) {
+        let kept = feet_of(&imported, feet).map(<[String]>::to_vec);
+        match imported_rest_warning(&imported.creature, &imported.plan, kept.as_deref()) {
             None => {
                 let detail = DetailChoice {
                     threshold,
@@ -148,17 +154,18 @@ pub fn import_holding_rest(
                     imported,
                     detail: Some(detail),
                     rest_warning: None,
+                    feet: kept,
                 });
             }
             Some(w) => {
                 passed_over.push((threshold, w.clone()));
                 if finest.is_none() {
-                    finest = Some((imported, threshold, w));
+                    finest = Some((imported, threshold, w, kept));
                 }
             }
         }
     }
-    let Some((imported, threshold, warning)) = finest else {
+    let Some((imported, threshold, warning, kept)) = finest else {
         // No rung imported: the finest rung's error says why.
         return Err(first_error.unwrap_or_else(|| {
             ImportFailure::Import(ImportError::new(
@@ -176,6 +183,7 @@ pub fn import_holding_rest(
             passed_over,
         }),
         rest_warning: Some(warning),
+        feet: kept,
     })
 }
 

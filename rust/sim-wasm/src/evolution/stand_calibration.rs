@@ -16,8 +16,8 @@ use super::evolution_task::EvolutionTask;
 use crate::episode::{run_episode, ConstantBrain};
 use crate::files::{CreatureDef, TaskDef};
 use crate::model::{
-    body_figures, default_stand_tip_deg, task_template_with, task_templates_with, BodyPlan,
-    LoadedTask, TaskTemplate, TemplateKind, TemplateOptions,
+    body_figures, default_stand_tip_deg, task_template_with, BodyPlan, LoadedTask, TaskTemplate,
+    TemplateKind, TemplateOptions,
 };
 use crate::scoring::ProgramScorer;
 
@@ -138,8 +138,9 @@ pub fn calibrated_stand(
 }
 
 /// The task templates an import writes (CLI `import --task-templates` and
-/// the page's `importGltf`): [`task_templates_with`], with *stand* replaced
-/// by [`calibrated_stand`]'s, and that calibration's report line.
+/// the page's `importGltf`): those of [`crate::model::task_templates_with`],
+/// in its order, with *stand* [`calibrated_stand`]'s (the default stand is
+/// never built), and that calibration's report line.
 pub fn import_task_templates(
     creature: &CreatureDef,
     plan: &BodyPlan,
@@ -147,15 +148,12 @@ pub fn import_task_templates(
 ) -> Result<(Vec<TaskTemplate>, Option<String>), String> {
     let stand = calibrated_stand(creature, plan, options)?;
     let note = stand.summary();
-    let templates = task_templates_with(creature, plan, options)?
-        .into_iter()
-        .map(|t| {
-            if t.kind == TemplateKind::Stand {
-                stand.template.clone()
-            } else {
-                t
-            }
+    let templates = TemplateKind::ALL
+        .iter()
+        .map(|&k| match k {
+            TemplateKind::Stand => Ok(stand.template.clone()),
+            _ => task_template_with(k, creature, plan, options),
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     Ok((templates, note))
 }

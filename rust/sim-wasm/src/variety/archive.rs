@@ -93,17 +93,14 @@ impl Archive {
         if !solved.is_empty() {
             return solved;
         }
-        let key = |c: usize| {
+        let fitness = |c: usize| {
             self.cells[c]
                 .as_ref()
-                .map_or((false, f64::NEG_INFINITY), |e| (e.solved(), e.fitness))
+                .map_or(f64::NEG_INFINITY, |e| e.fitness)
         };
         let mut ranked = self.filled();
         let keep = ((share * ranked.len() as f64).ceil() as usize).max(1);
-        ranked.sort_by(|&a, &b| {
-            let (ka, kb) = (key(a), key(b));
-            kb.0.cmp(&ka.0).then(kb.1.total_cmp(&ka.1)).then(a.cmp(&b))
-        });
+        ranked.sort_by(|&a, &b| fitness(b).total_cmp(&fitness(a)).then(a.cmp(&b)));
         ranked.truncate(keep);
         ranked
     }

@@ -60,6 +60,7 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         imported,
         detail,
         rest_warning,
+        feet,
     } = import_with_detail(bytes, &options, o.merge_threshold, o.feet.as_deref()).map_err(js)?;
     let (creature, plan) = (&imported.creature, &imported.plan);
     // A part chosen before a re-import may be gone (merged): then the default.
@@ -67,11 +68,7 @@ pub fn import_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsError> 
         .raise_part
         .filter(|p| creature.part_index(p).is_some_and(|i| i > 0))
         .unwrap_or_else(|| default_raise_part(creature, plan));
-    // Feet chosen before a re-import may be gone too: then detected.
-    let feet = o.feet.filter(|f| {
-        f.iter()
-            .all(|p| creature.part_index(p).is_some_and(|i| i > 0))
-    });
+    // Feet chosen before a re-import may be gone too: `feet` is then `None` (detected).
     let figures = body_figures(creature, plan, feet.as_deref()).map_err(js)?;
     let template_options = TemplateOptions {
         raise_part: Some(raise.clone()),
