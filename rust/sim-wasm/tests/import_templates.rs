@@ -378,6 +378,31 @@ fn a_heavy_head_is_lightened_so_the_body_balances_over_its_feet() {
     );
 }
 
+/// The spider's body rests 6 mm above the ground between its legs, so at
+/// 80 % of its rest height it "stood" lying flat, from every tip (solved at
+/// generation 0). Its stand asks the body lifted a quarter of a leg clear,
+/// and from the default tip that already takes a controller.
+#[test]
+fn the_spider_stands_by_lifting_its_body() {
+    let c = imported_as_offered("spider-animations.glb", "spider", 0.157);
+    let options = sim::model::TemplateOptions::default();
+    let stand =
+        sim::evolution::calibrated_stand(&c.creature, &c.plan, &options).expect("a template");
+    assert!(stand.asks && !stand.raised, "{stand:?}");
+    let f = sim::model::body_figures(&c.creature, &c.plan, None).expect("figures");
+    let v: serde_json::Value = serde_json::from_str(&stand.template.json).expect("json");
+    let height = v["solved"]["all"][0]["value"].as_f64().expect("height");
+    let underside = height - (f.root_height_m - f.part_soles_m[0]);
+    assert!(f.part_soles_m[0] < 0.01, "rests at {}", f.part_soles_m[0]);
+    assert!(
+        (underside - 0.25 * f.leg_m).abs() < 0.001,
+        "underside {underside} leg {}",
+        f.leg_m
+    );
+    let text = v["description"].as_str().expect("description");
+    assert!(text.contains("clear of the ground"), "{text}");
+}
+
 #[test]
 fn stand_starts_tipped_until_standing_takes_a_controller() {
     // The dog that holds its rest pose rights itself from the default 40°

@@ -45,7 +45,7 @@ pub use saved_champion::{
 };
 pub use stand_calibration::{
     calibrated_stand, import_task_templates, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG,
-    PROBE_SEEDS, TIP_STEP_DEG,
+    PROBE_SEEDS, TIP_MARGIN_DEG, TIP_STEP_DEG,
 };
 #[cfg(not(target_arch = "wasm32"))]
 pub use thread_pool::with_threads;

@@ -7,9 +7,11 @@
 //! generation 0, so the template asked nothing and the clip it gave was the
 //! rest pose. [`calibrated_stand`] tips the start further, step by step,
 //! until neither a brain that does nothing nor any genome of a first
-//! generation meets the criterion from it. When no tip up to
-//! [`MAX_TIP_DEG`] asks for a controller (a flat, wide spider rights itself
-//! from 85°), the default tip is kept and the import says so.
+//! generation meets the criterion from it, then [`TIP_MARGIN_DEG`] more.
+//! When no tip up to [`MAX_TIP_DEG`] asks for a controller, the default tip
+//! is kept and the import says so. (The flat spider righted itself from
+//! 85° until its stand asked the body lifted clear of the ground:
+//! `TemplateScale::stand_height_m`.)
 
 use super::evolution_loop::{evaluate_genomes, Evolution};
 use super::evolution_task::EvolutionTask;
@@ -23,6 +25,11 @@ use crate::scoring::ProgramScorer;
 
 /// Degrees added to the tip per step, and the most it is raised to.
 pub const TIP_STEP_DEG: f64 = 15.0;
+/// Degrees past the first tip that asks for a controller (when the tip was
+/// raised): at the dog's first, 55°, generation 0 of seed 5 still stood
+/// (its pose noise let it fall back onto its feet); at 60° none of ten
+/// seeds' did (docs/tasks.md, *A stand the dog learns*).
+pub const TIP_MARGIN_DEG: f64 = 5.0;
 /// The largest tip tried, degrees (beyond it the creature lies on its side: *stand up*).
 pub const MAX_TIP_DEG: f64 = 85.0;
 /// Genomes of the first generation probed (its first ones: they are drawn
@@ -107,17 +114,24 @@ pub fn calibrated_stand(
     let mut tip = first;
     let mut first_template = None;
     loop {
-        let o = TemplateOptions {
-            stand_tip_deg: Some(tip),
-            ..options.clone()
-        };
-        let template = task_template_with(TemplateKind::Stand, creature, plan, &o)?;
-        let def =
-            TaskDef::from_json(&template.json, "stand.task.json").map_err(|e| e.to_string())?;
-        let loaded = LoadedTask::new(def, creature.clone()).map_err(|e| e.to_string())?;
-        let task = EvolutionTask::new(loaded).map_err(|e| e.to_string())?;
+        let (template, task) = stand_at(creature, plan, options, tip)?;
         let first_template = first_template.get_or_insert_with(|| template.clone());
         if !stands_without_learning(&task) {
+            if tip > first {
+                // Just past the tip the body stops righting itself, the
+                // pose noise still lets a lucky episode fall back onto
+                // its feet: go a little further when that too asks.
+                let beyond = (tip + TIP_MARGIN_DEG).min(MAX_TIP_DEG);
+                let (further, task) = stand_at(creature, plan, options, beyond)?;
+                if beyond > tip && !stands_without_learning(&task) {
+                    return Ok(CalibratedStand {
+                        template: further,
+                        tip_deg: beyond,
+                        asks: true,
+                        raised: true,
+                    });
+                }
+            }
             return Ok(CalibratedStand {
                 template,
                 tip_deg: tip,
@@ -135,6 +149,24 @@ pub fn calibrated_stand(
         }
         tip = (tip + TIP_STEP_DEG).min(MAX_TIP_DEG);
     }
+}
+
+/// The *stand* template started `tip` degrees over, and its task.
+fn stand_at(
+    creature: &CreatureDef,
+    plan: &BodyPlan,
+    options: &TemplateOptions,
+    tip: f64,
+) -> Result<(TaskTemplate, EvolutionTask), String> {
+    let o = TemplateOptions {
+        stand_tip_deg: Some(tip),
+        ..options.clone()
+    };
+    let template = task_template_with(TemplateKind::Stand, creature, plan, &o)?;
+    let def = TaskDef::from_json(&template.json, "stand.task.json").map_err(|e| e.to_string())?;
+    let loaded = LoadedTask::new(def, creature.clone()).map_err(|e| e.to_string())?;
+    let task = EvolutionTask::new(loaded).map_err(|e| e.to_string())?;
+    Ok((template, task))
 }
 
 /// The task templates an import writes (CLI `import --task-templates` and

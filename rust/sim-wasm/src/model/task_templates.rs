@@ -162,6 +162,20 @@ fn standing(root: &str, feet: &[&str], height: f64, up: f64) -> String {
     text
 }
 
+/// How the stand height was chosen, for the description: 80 % of rest, or
+/// (a body resting on its belly) the underside lifted clear of the ground.
+fn lift_text(height: f64, rest: f64, rest_sole: f64, leg: f64) -> String {
+    if height > rest {
+        format!(
+            ", its underside {:.3} m clear of the ground (at rest it is {:.3} m; a quarter of its {leg} m leg is asked)",
+            height - (rest - rest_sole),
+            rest_sole
+        )
+    } else {
+        format!(", 80% of its {rest:.2} m rest height")
+    }
+}
+
 /// A foot counts as down when it touched within this many seconds (stand templates).
 const FEET_DOWN_S: f64 = 0.5;
 
@@ -213,7 +227,7 @@ pub fn task_template_with(
     // wins (measured: at a full unit the dog's mean stand fitness was negative).
     let weight = (f.mass_kg * 9.81).max(1e-6);
     let stand_price = mm4(STAND_EFFORT_PRICE / (weight * s.leg_m));
-    let stand_height = mm(0.8 * h);
+    let stand_height = s.stand_height_m;
     let task = match kind {
         TemplateKind::Stand | TemplateKind::StandUp => {
             let lying = kind == TemplateKind::StandUp;
@@ -252,13 +266,14 @@ pub fn task_template_with(
             };
             json!({
                 "name": name,
-                "description": format!("{}: the creature starts {from}. Fitness adds the elapsed time on every frame it stands ('{root}' at least {stand_height} m high, 80% of its {h:.2} m rest height, level{}), a little for height and uprightness on the way, and takes off its effort (joules over body weight × leg). Solved when it stands so for the last {last} s. Generated from the body ({feet_text}; docs/creatures.md, Task templates).",
+                "description": format!("{}: the creature starts {from}. Fitness adds the elapsed time on every frame it stands ('{root}' at least {stand_height} m high{}, level{}), up to {STAND_WAY_PER_S} per second for height × uprightness on the way, and takes off its effort (joules over body weight × leg). Solved when it stands so for the last {last} s. Generated from the body ({feet_text}; docs/creatures.md, Task templates).",
                     if lying { "Stand up from lying" } else { "Stand" },
+                    lift_text(stand_height, h, f.part_soles_m[0], s.leg_m),
                     if feet.is_empty() { String::new() } else { format!(", every foot down within {FEET_DOWN_S} s") }),
                 "creature": creature.name,
                 "episode_seconds": episode,
                 "population": 60,
-                "evaluator": format!("let standing = {ok}\nfitness += (standing ? time : 0) * dt\nfitness += 0.1 * min({root}.y / {}, 1) * max(0, {root}.up_y) * dt   # on the way up\nfitness -= {stand_price} * frame_effort   # effort", mm(h.max(0.01))),
+                "evaluator": format!("let standing = {ok}\nfitness += (standing ? time : 0) * dt\nfitness += {STAND_WAY_PER_S} * min({root}.y / {}, 1) * max(0, {root}.up_y) * dt   # on the way up\nfitness -= {stand_price} * frame_effort   # effort", mm(h.max(stand_height).max(0.01))),
                 "sensors": [{"type": "walk"}, {"type": "up", "part": root}, {"type": "height", "part": root, "scale": mm(h.max(0.05))}, {"type": "joint_orientation", "scale": "limits"}],
                 "motor_mapping": "compact",
                 "start": start,
@@ -365,6 +380,13 @@ pub fn task_template_with(
         json: text + "\n",
     })
 }
+
+/// Stand fitness per second for the root's height share × uprightness,
+/// standing or not: the way up pays. At 0.1 the dog tipped onto its side
+/// (55°) learned nothing on seeds 2 and 3 in 150 generations (best fitness
+/// about 0: a solve came only from an episode whose pose noise let it fall
+/// back onto its feet); at 1 it rolls up and is solved at 44 and 17.
+const STAND_WAY_PER_S: f64 = 1.0;
 
 /// Share of a unit of stand fitness one body weight lifted one leg length costs.
 const STAND_EFFORT_PRICE: f64 = 0.1;

@@ -14,6 +14,10 @@ const G: f64 = 9.81;
 pub const MAX_STEP_CAP_HZ: f64 = 3.0;
 /// Each foot must step at least this often over a walk (issue 18), Hz.
 pub const MIN_FOOT_STEP_HZ: f64 = 0.5;
+/// *Stand* holds the root's underside at least this share of a leg clear
+/// of the ground: a body that rests lower (the example spider's, 6 mm on
+/// 7 cm legs) lies at rest, and would "stand" by doing nothing.
+pub const STAND_CLEARANCE_SHARE: f64 = 0.25;
 
 /// The derived thresholds and prices.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +44,10 @@ pub struct TemplateScale {
     pub walk_speed_m_s: f64,
     /// "Up": the root at least this high (70 % of its rest height), m.
     pub up_height_m: f64,
+    /// "Standing" (the stand templates): the root at least this high, the
+    /// larger of 80 % of its rest height and its underside
+    /// [`STAND_CLEARANCE_SHARE`] of a leg clear of the ground, m.
+    pub stand_height_m: f64,
     /// "Level": the root's up axis at least this vertical (85 % of rest).
     pub up_y: f64,
     /// Fitness per step of a foot: a leg length shared by the feet (quad bot: 0.29 per foot).
@@ -53,6 +61,14 @@ pub struct TemplateScale {
 
 fn round3(v: f64) -> f64 {
     (v * 1000.0).round() / 1000.0
+}
+
+/// [`TemplateScale::stand_height_m`] before rounding.
+fn stand_height(f: &BodyFigures) -> f64 {
+    let h = f.root_height_m;
+    // The root's centre above its own underside at rest.
+    let half_depth = h - f.part_soles_m.first().copied().unwrap_or(0.0);
+    (0.8 * h).max(half_depth + STAND_CLEARANCE_SHARE * f.leg_m)
 }
 
 impl TemplateScale {
@@ -75,6 +91,7 @@ impl TemplateScale {
             lane_half_m: round3(f.size_m.max(2.0 * leg)),
             walk_speed_m_s: round3(0.14 * libm::sqrt(G * leg)),
             up_height_m: round3(0.7 * f.root_height_m),
+            stand_height_m: round3(stand_height(f)),
             up_y: round3(0.85 * f.root_up_y),
             step_bonus,
             air_bonus: round3(3.4 * leg * share),
@@ -101,7 +118,8 @@ mod tests {
             mass_kg: 10.0,
             feet: vec![1, 2, 3, 4],
             part_heights_m: vec![leg; 5],
-            part_soles_m: vec![0.0; 5],
+            // The root a tenth of a leg deep, the feet on the ground.
+            part_soles_m: vec![0.9 * leg, 0.0, 0.0, 0.0, 0.0],
             part_forward_m: vec![0.0; 5],
             part_side_m: vec![0.0; 5],
         }
@@ -135,6 +153,18 @@ mod tests {
         assert!((horse.clock_hz / bot.clock_hz - 0.5).abs() < 0.002);
         assert!((horse.walk_speed_m_s / bot.walk_speed_m_s - 2.0).abs() < 0.01);
         assert_eq!(horse.lane_half_m, 4.0 * bot.lane_half_m);
+    }
+
+    /// A standing body keeps 80 % of its rest height; one whose root rests
+    /// on the ground (a spider's belly) is asked to lift it a quarter of a leg.
+    #[test]
+    fn a_body_resting_on_its_belly_stands_by_lifting_it() {
+        assert_eq!(TemplateScale::of(&body(0.29, 0.6)).stand_height_m, 0.232);
+        let mut spider = body(0.065, 0.43);
+        spider.root_height_m = 0.032;
+        spider.part_soles_m[0] = 0.006;
+        // 0.026 m from centre to underside, plus 0.01625 m of clearance.
+        assert_eq!(TemplateScale::of(&spider).stand_height_m, 0.042);
     }
 
     /// Short legs would clock fast: the clock stops at 2.5 Hz and the cap at 3 Hz.
