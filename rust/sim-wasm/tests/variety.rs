@@ -120,6 +120,30 @@ fn a_cell_keeps_its_elite_until_a_strictly_fitter_one_comes() {
 }
 
 #[test]
+fn a_solved_elite_is_displaced_only_by_a_fitter_solved_one() {
+    let mut archive = Archive::new(grid());
+    let solved = |fitness, values, tag| {
+        let mut e = elite(fitness, values, tag);
+        e.flags = flags::SOLVED;
+        e
+    };
+    assert_eq!(archive.insert(elite(5.0, [0.1, -0.9], 1)), Some(0));
+    assert_eq!(
+        archive.insert(solved(2.0, [0.1, -0.9], 2)),
+        Some(0),
+        "a solved one displaces a fitter unsolved one"
+    );
+    assert_eq!(
+        archive.insert(elite(9.0, [0.1, -0.9], 3)),
+        None,
+        "a fitter unsolved one does not displace it"
+    );
+    assert_eq!(archive.insert(solved(2.0, [0.1, -0.9], 4)), None, "equal");
+    assert_eq!(archive.insert(solved(2.5, [0.1, -0.9], 5)), Some(0));
+    assert_eq!(archive.cells()[0].as_ref().map(|e| e.seed), Some(5));
+}
+
+#[test]
 fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
     let mut archive = Archive::new(grid());
     let solved = |fitness, values, tag| {

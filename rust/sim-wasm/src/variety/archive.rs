@@ -106,9 +106,11 @@ impl Archive {
     }
 
     /// Puts `elite` in the cell of its values when that cell is empty or
-    /// its elite is strictly less fit (an equal one stays: the first found
-    /// keeps its place, so insertion order alone decides ties). Returns the
-    /// cell when it was placed.
+    /// its elite ranks strictly below: solved first, then fitness (a
+    /// solved elite is the motion an animator keeps, so no fitter unsolved
+    /// one displaces it; an equal one stays: the first found keeps its
+    /// place, so insertion order alone decides ties). Returns the cell when
+    /// it was placed.
     pub fn insert(&mut self, elite: Elite) -> Option<usize> {
         if !elite.fitness.is_finite() {
             return None;
@@ -116,7 +118,7 @@ impl Archive {
         let cell = self.spec.cell_of(&elite.values)?;
         let slot = &mut self.cells[cell];
         match slot {
-            Some(old) if old.fitness >= elite.fitness => None,
+            Some(old) if (old.solved(), old.fitness) >= (elite.solved(), elite.fitness) => None,
             _ => {
                 *slot = Some(elite);
                 Some(cell)
