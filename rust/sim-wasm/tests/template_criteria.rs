@@ -241,7 +241,7 @@ fn stand_criterion_agrees_with_its_fitness() {
 
 /// A walk at the template's clock is solved; the same speed in a scurry
 /// (feet at twice the cap) is not and pays less; so does a walk that
-/// drags one foot planted.
+/// drags one foot planted, and a bound (every foot up, the body in the air).
 #[test]
 fn walk_criterion_agrees_with_its_fitness() {
     for file in ["dog.glb", "RiggedFigure.glb"] {
@@ -253,33 +253,41 @@ fn walk_criterion_agrees_with_its_fitness() {
         let goal = v["solved"]["all"][0]["at_least"].as_f64().expect("goal");
         let cap = v["solved"]["all"][5]["value"].as_f64().expect("cap");
         let speed = 1.3 * goal / 10.0;
-        let run = |hz: f64, duty: f64, dragged: bool| {
-            let rows = series(&task, &feet, |t| Frame {
-                x: speed * t,
-                y: f.root_height_m,
-                z: 0.0,
-                up_y: f.root_up_y,
-                yaw: 0.0,
-                // Diagonal pairs in step (trot) or the two feet in turn.
-                feet_down: (0..feet.len())
-                    .map(|k| {
-                        (dragged && k == 0)
-                            || stepping(t, hz, duty, if k % 3 == 0 { 0.0 } else { 0.5 })
-                    })
-                    .collect(),
+        let run = |hz: f64, duty: f64, dragged: bool, bound: bool| {
+            let rows = series(&task, &feet, |t| {
+                // A bound: every foot up and the body above rest by
+                // 0.6 of a leg for the first 20 % of each period (a flight shorter
+                // than the hop time: only the leap height refuses it).
+                let flying = bound && (t * hz).fract() < 0.2;
+                Frame {
+                    x: speed * t,
+                    y: f.root_height_m + if flying { 0.6 * f.leg_m } else { 0.0 },
+                    z: 0.0,
+                    up_y: f.root_up_y,
+                    yaw: 0.0,
+                    // Diagonal pairs in step (trot) or the two feet in turn.
+                    feet_down: (0..feet.len())
+                        .map(|k| {
+                            !flying
+                                && ((dragged && k == 0)
+                                    || stepping(t, hz, duty, if k % 3 == 0 { 0.0 } else { 0.5 }))
+                        })
+                        .collect(),
+                }
             });
             score(&task, &rows)
         };
-        let (walk, walk_ok) = run(clock, 0.6, false);
-        let (scurry, scurry_ok) = run(2.0 * cap, 0.6, false);
-        let (drag, drag_ok) = run(clock, 0.6, true);
+        let (walk, walk_ok) = run(clock, 0.6, false, false);
+        let (scurry, scurry_ok) = run(2.0 * cap, 0.6, false, false);
+        let (drag, drag_ok) = run(clock, 0.6, true, false);
+        let (bound, bound_ok) = run(clock, 0.6, false, true);
         assert!(
-            walk_ok && !scurry_ok && !drag_ok,
-            "{file}: {walk_ok} {scurry_ok} {drag_ok}"
+            walk_ok && !scurry_ok && !drag_ok && !bound_ok,
+            "{file}: {walk_ok} {scurry_ok} {drag_ok} {bound_ok}"
         );
         assert!(
-            walk > scurry && walk > drag,
-            "{file}: {walk} {scurry} {drag}"
+            walk > scurry && walk > drag && walk > bound,
+            "{file}: {walk} {scurry} {drag} {bound}"
         );
     }
 }

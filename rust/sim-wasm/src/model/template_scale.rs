@@ -44,6 +44,10 @@ pub struct TemplateScale {
     pub walk_speed_m_s: f64,
     /// "Up": the root at least this high (70 % of its rest height), m.
     pub up_height_m: f64,
+    /// "Up" also means below this (rest height + half a leg): a root higher
+    /// is in the air, a leap (the spider's walk champions bounded to four
+    /// times their rest height and never walked), m.
+    pub leap_height_m: f64,
     /// "Standing" (the stand templates): the root at least this high, the
     /// larger of 80 % of its rest height and its underside
     /// [`STAND_CLEARANCE_SHARE`] of a leg clear of the ground, m.
@@ -91,6 +95,7 @@ impl TemplateScale {
             lane_half_m: round3(f.size_m.max(2.0 * leg)),
             walk_speed_m_s: round3(0.14 * libm::sqrt(G * leg)),
             up_height_m: round3(0.7 * f.root_height_m),
+            leap_height_m: round3(f.root_height_m + 0.5 * leg),
             stand_height_m: round3(stand_height(f)),
             up_y: round3(0.85 * f.root_up_y),
             step_bonus,
@@ -142,6 +147,7 @@ mod tests {
         assert_eq!((bot.hop_s, bot.leg_up_s), (0.135, 1.621));
         assert_eq!((bot.lane_half_m, bot.walk_speed_m_s), (0.6, 0.236));
         assert_eq!((bot.up_height_m, bot.step_bonus), (0.203, 0.29));
+        assert_eq!(bot.leap_height_m, 0.435);
         let horse = TemplateScale::of(&body(1.16, 2.4));
         assert_eq!(
             (horse.clock_hz, horse.step_cap_hz, horse.min_phase_s),

@@ -113,8 +113,9 @@ pub fn walk_fields(
     let late = (goal * LATE_SHARE * 1000.0).round() / 1000.0;
     let tip = (0.5 * f.root_up_y * 1000.0).round() / 1000.0;
     let (uh, uy, lane, ph) = (s.up_height_m, s.up_y, s.lane_half_m, s.min_phase_s);
+    let top = s.leap_height_m;
     let mut ev = vec![format!(
-        "let up = {root}.y > {uh} and {root}.up_y > {uy}   # standing, level"
+        "let up = {root}.y > {uh} and {root}.y < {top} and {root}.up_y > {uy}   # standing (not in the air), level"
     )];
     // A leap in the first second (before a hop ends the episode) would
     // otherwise pay ten times over: the dog with knees learned to jump
@@ -130,7 +131,7 @@ pub fn walk_fields(
         json!({"type": "gain", "slot": format!("{root}.x"), "at_least": goal}),
         json!({"type": "gain_over", "slot": format!("{root}.x"), "at_least": late, "last_seconds": 5}),
         json!({"type": "always_between", "slot": format!("{root}.z"), "min": -lane, "max": lane}),
-        json!({"type": "hold_above", "slot": format!("{root}.y"), "value": uh, "last_seconds": WALK_SECONDS - 1.0}),
+        json!({"type": "hold_between", "slot": format!("{root}.y"), "min": uh, "max": top, "last_seconds": WALK_SECONDS - 1.0}),
         json!({"type": "hold_above", "slot": format!("{root}.up_y"), "value": uy, "last_seconds": WALK_SECONDS - 1.0}),
     ];
     let gait_text = if feet.is_empty() {
@@ -156,7 +157,7 @@ pub fn walk_fields(
                 s.leg_up_s
             ),
         ]);
-        ev.push("end if time > 1 and not up   # fell, crouched or tilted".to_string());
+        ev.push("end if time > 1 and not up   # fell, crouched, tilted or leapt".to_string());
         ev.push(format!(
             "fitness -= {} * dt * ({planted})   # a foot planted too long",
             s.air_bonus
@@ -168,7 +169,7 @@ pub fn walk_fields(
             all.push(json!({"type": "hold_between", "slot": format!("{n}.since_contact"), "min": 0, "max": s.leg_up_s, "last_seconds": WALK_SECONDS - 1.0}));
         }
         format!(
-            "Feet: {} ({} legs, {:.2} m long). Fitness adds {} per step of any foot, {} per second each foot is in the air, takes {} off a touch-down after less than {ph} s in the air or a lift-off after less than {ph} s on the ground (a chattering foot, a scurry: no foot steps faster than {} Hz without paying), and {} per second per second a foot stands beyond {} s. The episode ends, after the first second, when no foot has touched for {} s (a hop), a foot has been up {} s, or the body is down or tilted. Inputs include a {} Hz clock (sine and cosine) to step to.",
+            "Feet: {} ({} legs, {:.2} m long). Fitness adds {} per step of any foot, {} per second each foot is in the air, takes {} off a touch-down after less than {ph} s in the air or a lift-off after less than {ph} s on the ground (a chattering foot, a scurry: no foot steps faster than {} Hz without paying), and {} per second per second a foot stands beyond {} s. The episode ends, after the first second, when no foot has touched for {} s (a hop), a foot has been up {} s, or the body is down, tilted or in the air. Inputs include a {} Hz clock (sine and cosine) to step to.",
             feet.join(", "),
             feet.len(),
             s.leg_m,
@@ -190,7 +191,7 @@ pub fn walk_fields(
         "fitness -= {effort_price} * frame_effort   # effort, in body weights lifted a metre"
     ));
     let description = format!(
-        "Walk forward (+x) along a {:.2} m lane: fitness adds each frame's forward progress of '{root}', ten times over while it is up (above {uh} m, 70% of rest) and level{}; takes off the effort (joules over body weight). {gait_text} Solved: {goal} m gained in {WALK_SECONDS} s (Froude-scaled speed {} m/s), {late} m of it in the last 5 s, in the lane, up and level from 1 s on{}. Generated from the body's size (docs/creatures.md, Task templates).",
+        "Walk forward (+x) along a {:.2} m lane: fitness adds each frame's forward progress of '{root}', ten times over while it is up (above {uh} m, 70% of rest, and below {top} m, rest + half a leg: higher is a leap) and level{}; takes off the effort (joules over body weight). {gait_text} Solved: {goal} m gained in {WALK_SECONDS} s (Froude-scaled speed {} m/s), {late} m of it in the last 5 s, in the lane, up and level from 1 s on{}. Generated from the body's size (docs/creatures.md, Task templates).",
         2.0 * lane,
         if feet.is_empty() {
             ""
