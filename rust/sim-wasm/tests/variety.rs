@@ -119,14 +119,16 @@ fn a_cell_keeps_its_elite_until_a_strictly_fitter_one_comes() {
     assert_eq!(f.solved_cells, 0);
 }
 
+/// [`elite`] flagged as meeting the task's criterion.
+fn solved(fitness: f64, values: [f64; 2], tag: u64) -> Elite {
+    let mut e = elite(fitness, values, tag);
+    e.flags = flags::SOLVED;
+    e
+}
+
 #[test]
 fn a_solved_elite_is_displaced_only_by_a_fitter_solved_one() {
     let mut archive = Archive::new(grid());
-    let solved = |fitness, values, tag| {
-        let mut e = elite(fitness, values, tag);
-        e.flags = flags::SOLVED;
-        e
-    };
     assert_eq!(archive.insert(elite(5.0, [0.1, -0.9], 1)), Some(0));
     assert_eq!(
         archive.insert(solved(2.0, [0.1, -0.9], 2)),
@@ -146,11 +148,6 @@ fn a_solved_elite_is_displaced_only_by_a_fitter_solved_one() {
 #[test]
 fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
     let mut archive = Archive::new(grid());
-    let solved = |fitness, values, tag| {
-        let mut e = elite(fitness, values, tag);
-        e.flags = flags::SOLVED;
-        e
-    };
     archive.insert(solved(3.0, [0.1, -0.9], 1)); // cell 0
     archive.insert(solved(2.0, [0.3, -0.9], 2)); // cell 5: 0.2 away on axis 0
     archive.insert(solved(1.0, [0.1, -0.4], 3)); // cell 1: 0.2 away on axis 1

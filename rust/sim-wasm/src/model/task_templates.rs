@@ -11,7 +11,7 @@
 
 use super::body_figures::body_figures;
 use super::body_plan::BodyPlan;
-use super::template_scale::TemplateScale;
+use super::template_scale::{TemplateScale, STAND_CLEARANCE_SHARE};
 use super::template_turn::{turn_fields, TURN_SECONDS};
 use super::template_walk::{walk_fields, WALK_SECONDS};
 use crate::files::bounds::MAX_NAME_LEN;
@@ -165,9 +165,9 @@ fn standing(root: &str, feet: &[&str], height: f64, up: f64) -> String {
 /// How the stand height was chosen, for the description: 80 % of rest, or
 /// (a body resting on its belly) the underside lifted clear of the ground.
 fn lift_text(height: f64, rest: f64, rest_sole: f64, leg: f64) -> String {
-    if height > rest {
+    if height > mm(0.8 * rest) {
         format!(
-            ", its underside {:.3} m clear of the ground (at rest it is {:.3} m; a quarter of its {leg} m leg is asked)",
+            ", its underside {:.3} m clear of the ground (at rest it is {:.3} m; {STAND_CLEARANCE_SHARE} of its {leg} m leg is asked)",
             height - (rest - rest_sole),
             rest_sole
         )
