@@ -11,7 +11,6 @@ mod support;
 
 use sim::evolution::{evaluate, evaluation_seed, RunFile};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use support::unclocked;
 
 const NEAT: &str = r#"{"population_size": 12}"#;
@@ -19,23 +18,12 @@ const NEAT: &str = r#"{"population_size": 12}"#;
 const STAND: [&str; 4] = ["--task", "quadbot-stand", "--neat", NEAT];
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cf-evolve-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+    support::scratch("evolve-cli", name)
 }
 
 /// Runs `evolve` with `args`; returns (success, stdout + stderr).
 fn evolve(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_evolve"))
-        .args(args)
-        .output()
-        .expect("evolve runs");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    (out.status.success(), text)
+    support::run_command(env!("CARGO_BIN_EXE_evolve"), args)
 }
 
 fn ok(args: &[&str]) -> String {

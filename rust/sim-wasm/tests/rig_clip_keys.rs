@@ -38,13 +38,13 @@ fn every_key_kept_is_every_key_sampled() {
     // No tolerance: every sampled key is written.
     let exact = ExportOptions::from_units(None, 0.0, 0.0, "stand");
     let s = export_rig_clip(&task, &episode.poses, &bytes, &exact).expect("exports");
-    assert_eq!(s.keys_written, s.keys_sampled);
+    assert_eq!(s.clip.keys_written, s.clip.keys_sampled);
     let reduced = ExportOptions::from_units(None, 1.0, 0.5, "stand");
     let s = export_rig_clip(&task, &episode.poses, &bytes, &reduced).expect("exports");
     assert!(
-        s.keys_written < s.keys_sampled,
+        s.clip.keys_written < s.clip.keys_sampled,
         "{} of {}",
-        s.keys_written,
-        s.keys_sampled
+        s.clip.keys_written,
+        s.clip.keys_sampled
     );
 }

@@ -167,5 +167,5 @@ fn the_replay_exports_as_an_animation() {
         g.animations().next().map(|a| a.channels().count()),
         Some(2 * loaded.creature().parts.len())
     );
-    assert!(s.keys_written < s.keys_sampled);
+    assert!(s.clip.keys_written < s.clip.keys_sampled);
 }

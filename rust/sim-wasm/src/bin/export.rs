@@ -21,12 +21,23 @@
 //! clip's last frame flows into its first (its closure is printed);
 //! `--in-place` leaves the root's horizontal travel out (root motion for
 //! the engine to drive); `--name` names the clip (default: the task).
+//!
+//! `--map FILE.map.json --pack K` writes a **variety pack** instead: the K
+//! most different elites of a quality-diversity map (`npm run map`; the
+//! fittest first, each next one far from those taken; `--solved-only`
+//! keeps to elites that meet the task's criterion; `--cells 12,40` names
+//! them instead), each replayed and checked like a champion, as K clips
+//! `<name>-1` … `<name>-K` in one file (on the original rig with
+//! `--model`), and with `--links FILE` their share links, one per line.
 
 use clap::Parser;
 use sim::cli::read_model;
 use sim::evolution::{open_run_champion, RunFile, MAX_RUN_FILE_BYTES};
 use sim::export::{export_replay, export_rig_clip, ExportOptions, FPS_RANGE};
 use sim::files::read_bounded_to;
+use sim::variety::{
+    export_pack, open_pack, pack_cells, MapFile, MAX_MAP_FILE_BYTES, MAX_PACK_CLIPS,
+};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -35,9 +46,36 @@ use std::process::ExitCode;
 #[command(name = "export")]
 struct Args {
     /// The run file (version 1 or 2)
-    #[arg(long, value_name = "FILE.run.json")]
-    run: PathBuf,
-    /// The .glb to write (default: the run file's name with .glb)
+    #[arg(
+        long,
+        value_name = "FILE.run.json",
+        required_unless_present = "map",
+        conflicts_with = "map"
+    )]
+    run: Option<PathBuf>,
+    /// A map file (`npm run map`): write a variety pack of its elites instead of a champion
+    #[arg(long, value_name = "FILE.map.json")]
+    map: Option<PathBuf>,
+    /// With --map: how many elites, the most different ones, fittest first
+    #[arg(long, value_name = "K", default_value_t = 6, requires = "map",
+          value_parser = clap::value_parser!(u64).range(1..=MAX_PACK_CLIPS as u64))]
+    pack: u64,
+    /// With --map: only elites that meet the task's solved criterion
+    #[arg(long, requires = "map")]
+    solved_only: bool,
+    /// With --map: these cells (comma-separated indices, as the map file lists them) instead
+    #[arg(
+        long,
+        value_name = "LIST",
+        requires = "map",
+        value_delimiter = ',',
+        conflicts_with = "solved_only"
+    )]
+    cells: Option<Vec<usize>>,
+    /// With --map: also write each clip's share link (`#/play?c=…`), one line per clip
+    #[arg(long, value_name = "FILE.txt", requires = "map")]
+    links: Option<PathBuf>,
+    /// The .glb to write (default: the run file's name with .glb, a map's with .pack.glb)
     #[arg(long, value_name = "FILE.glb")]
     out: Option<PathBuf>,
     /// The model an imported creature came from: write the clip on its original rig
@@ -88,8 +126,11 @@ fn parse_fps(text: &str) -> Result<Fps, String> {
 }
 
 fn run(args: &Args) -> Result<(), String> {
-    let text = read_bounded_to(&args.run, MAX_RUN_FILE_BYTES).map_err(|e| e.to_string())?;
-    let shown = args.run.display().to_string();
+    let Some(path) = &args.run else {
+        return pack(args);
+    };
+    let text = read_bounded_to(path, MAX_RUN_FILE_BYTES).map_err(|e| e.to_string())?;
+    let shown = path.display().to_string();
     let run = RunFile::from_json(&text, &shown).map_err(|e| e.to_string())?;
     let opened = open_run_champion(&run)?;
     println!(
@@ -97,15 +138,7 @@ fn run(args: &Args) -> Result<(), String> {
         run.champion.generation,
         opened.verdict()
     );
-    let mut options = ExportOptions::from_units(
-        args.fps.0,
-        args.max_error_mm,
-        args.max_error_deg,
-        args.name.as_deref().unwrap_or(opened.task.name()),
-    );
-    options.loop_clip = args.loop_clip;
-    options.in_place = args.in_place;
-    options.absorb_deg = args.absorb_deg;
+    let options = options(args, opened.task.name());
     let summary = match &args.model {
         Some(path) => {
             let bytes = read_model(path)?;
@@ -124,12 +157,102 @@ fn run(args: &Args) -> Result<(), String> {
         "{}: {} bytes, {:.2} s, {} frames, {} of {} keys kept",
         out.display(),
         summary.glb.len(),
-        summary.duration_s,
-        summary.frames,
-        summary.keys_written,
-        summary.keys_sampled
+        summary.clip.duration_s,
+        summary.clip.frames,
+        summary.clip.keys_written,
+        summary.clip.keys_sampled
     );
     println!("clip '{}': {}", options.name, summary.note());
+    Ok(())
+}
+
+/// The export options the arguments ask for, the clip named `default_name`
+/// unless `--name` says otherwise.
+fn options(args: &Args, default_name: &str) -> ExportOptions {
+    let mut options = ExportOptions::from_units(
+        args.fps.0,
+        args.max_error_mm,
+        args.max_error_deg,
+        args.name.as_deref().unwrap_or(default_name),
+    );
+    options.loop_clip = args.loop_clip;
+    options.in_place = args.in_place;
+    options.absorb_deg = args.absorb_deg;
+    options
+}
+
+/// `--map`: the variety pack.
+fn pack(args: &Args) -> Result<(), String> {
+    let Some(path) = &args.map else {
+        return Err("give --run FILE.run.json or --map FILE.map.json".into());
+    };
+    let shown = path.display().to_string();
+    let text = read_bounded_to(path, MAX_MAP_FILE_BYTES).map_err(|e| e.to_string())?;
+    let map = MapFile::from_json(&text, &shown).map_err(|e| e.to_string())?;
+    let cells = match &args.cells {
+        Some(list) => list.clone(),
+        None => {
+            let (run, _) = map.resume(&shown)?;
+            pack_cells(run.archive(), args.pack as usize, args.solved_only)
+        }
+    };
+    if cells.is_empty() && args.solved_only {
+        return Err(format!(
+            "{shown} has no solved elite yet ({} cells filled): leave out --solved-only, or run the map longer (`npm run map -- --resume {shown}`)",
+            map.cells.len()
+        ));
+    }
+    println!(
+        "variety pack of {shown} (task {}, {} cells filled): {} elites, cells {cells:?}",
+        map.task,
+        map.cells.len(),
+        cells.len()
+    );
+    let options = options(args, &map.task);
+    let elites = open_pack(&map, &cells, &options.name)?;
+    let model = match &args.model {
+        Some(p) => Some(read_model(p)?),
+        None => None,
+    };
+    let (glb, clips) = export_pack(&elites, model.as_deref(), &options)?;
+    let axes: Vec<&str> = map.grid.axes.iter().map(|a| a.measure.as_str()).collect();
+    let mut links = String::new();
+    for (e, clip) in elites.iter().zip(&clips) {
+        let values: Vec<String> = axes
+            .iter()
+            .zip(&e.entry.values)
+            .map(|(a, v)| format!("{a} {v:.3}"))
+            .collect();
+        println!(
+            "clip '{}': cell {} ({}), fitness {:.3}{}; {}; {}",
+            clip.name,
+            e.entry.cell,
+            values.join(", "),
+            e.entry.fitness,
+            if e.entry.solved { ", solved" } else { "" },
+            e.opened.verdict(),
+            clip.note()
+        );
+        links.push_str(&format!("{}\t#/play?c={}\n", clip.name, e.link()));
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(shown.trim_end_matches(".map.json")).with_extension("pack.glb")
+    });
+    std::fs::write(&out, &glb).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    println!(
+        "{}: {} bytes, {} clips",
+        out.display(),
+        glb.len(),
+        clips.len()
+    );
+    if let Some(p) = &args.links {
+        std::fs::write(p, links).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        println!(
+            "{}: {} share links (open one as <page address>#/play?c=…)",
+            p.display(),
+            clips.len()
+        );
+    }
     Ok(())
 }
 

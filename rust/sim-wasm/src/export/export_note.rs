@@ -3,9 +3,21 @@
 //! and the summary `exportReport()` gives the page and the benchmarks.
 
 use super::clip_cut::{CLOSURE_DEG, CLOSURE_M};
-use super::gltf_animation::ExportSummary;
+use super::export_options::{ClipSummary, ExportSummary};
 
 impl ExportSummary {
+    /// Its clip's [`ClipSummary::note`].
+    pub fn note(&self) -> String {
+        self.clip.note()
+    }
+
+    /// Its clip's [`ClipSummary::report_json`].
+    pub fn report_json(&self) -> String {
+        self.clip.report_json()
+    }
+}
+
+impl ClipSummary {
     /// What the clip holds, in a sentence for the export note and the CLI.
     pub fn note(&self) -> String {
         let cut = match &self.loop_cut {

@@ -22,7 +22,9 @@
 //! hemisphere (consecutive dot products >= 0, so interpolation takes the short
 //! way), one channel per node and property, no byte stride on animation data.
 
-use super::clip_cut::LoopCut;
+use super::export_options::{
+    check_recording, ClipRecording, ClipSummary, ExportOptions, ExportSummary,
+};
 use super::glb_parts::{component_bounds, glb_file};
 use super::keyframes::{
     angle_between, distance3, key_times, lerp3, reduce, refuse, sample_tracks, slerp, ExportError,
@@ -33,72 +35,6 @@ use crate::model::PartShape;
 use gltf_json as json;
 use json::validation::{Checked, USize64};
 use std::collections::BTreeMap;
-
-/// How to write the clip.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExportOptions {
-    /// Clip frame rate (frames per second); `None` keeps the physics rate.
-    pub fps: Option<f64>,
-    /// Largest position error a dropped key may leave (m); 0 keeps every key.
-    pub max_position_error_m: f64,
-    /// Largest rotation error a dropped key may leave (degrees); 0 keeps every key.
-    pub max_rotation_error_deg: f64,
-    /// Name of the clip, the root node and the scene.
-    pub name: String,
-    /// Cut a loop from the episode's steady part ([`super::clip_cut`]).
-    pub loop_clip: bool,
-    /// Leave the root's horizontal travel out (root motion for the engine).
-    pub in_place: bool,
-    /// On an original rig: how far (degrees) a bone may turn from its
-    /// body's rotation to take up the joints' separations (its followed
-    /// children's heads nearer their bodies); `None`: half the rotation
-    /// tolerance, the other half going to keyframe reduction.
-    pub absorb_deg: Option<f64>,
-}
-
-impl Default for ExportOptions {
-    /// The physics rate, reduced to about 1 mm and 0.5 degrees (the issue's
-    /// defaults; Unity's rotation tolerance is 0.5 degrees too).
-    fn default() -> Self {
-        ExportOptions {
-            fps: None,
-            max_position_error_m: 0.001,
-            max_rotation_error_deg: 0.5,
-            name: "creature".to_string(),
-            loop_clip: false,
-            in_place: false,
-            absorb_deg: None,
-        }
-    }
-}
-
-/// Lowest and highest clip rate accepted (frames per second).
-pub const FPS_RANGE: (f64, f64) = (1.0, 240.0);
-/// Largest tolerances accepted (coarser ones make a clip that no longer shows the motion).
-pub const MAX_POSITION_ERROR_M: f64 = 0.1;
-/// See [`MAX_POSITION_ERROR_M`].
-pub const MAX_ROTATION_ERROR_DEG: f64 = 10.0;
-
-/// What the export wrote, for the UI and the benchmark.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExportSummary {
-    /// The `.glb` bytes.
-    pub glb: Vec<u8>,
-    /// Clip length (s).
-    pub duration_s: f64,
-    /// Keys per channel before reduction.
-    pub frames: usize,
-    /// Keys written over all channels.
-    pub keys_written: usize,
-    /// Keys there would be without reduction (frames x channels).
-    pub keys_sampled: usize,
-    /// The loop the clip holds, when one was asked for.
-    pub loop_cut: Option<LoopCut>,
-    /// Whether the root's horizontal travel was left out.
-    pub in_place: bool,
-    /// Recording frame time (s): a loop's start and period in seconds.
-    pub frame_s: f64,
-}
 
 // ------------------------------------------------------------------ writing
 
@@ -244,52 +180,6 @@ impl Builder {
     }
 }
 
-/// Refuses a recording or options no clip can be written from: no parts,
-/// not whole frames, a frame time outside (0, 1] s, a rate or tolerances
-/// out of range. Both writers (shapes and the original rig) check with it.
-pub(super) fn check_recording(
-    parts: usize,
-    floats: usize,
-    frame_seconds: f64,
-    options: &ExportOptions,
-) -> Result<(), ExportError> {
-    if parts == 0 {
-        return Err(refuse("the creature has no parts"));
-    }
-    let per_frame = parts * POSE_FLOATS;
-    if floats < 2 * per_frame || floats % per_frame != 0 {
-        return Err(refuse(format!(
-            "the recording has {floats} floats, not a whole number (at least 2) of frames of {parts} parts x 7"
-        )));
-    }
-    if !(frame_seconds.is_finite() && frame_seconds > 0.0 && frame_seconds <= 1.0) {
-        return Err(refuse(format!(
-            "the frame time must be between 0 and 1 s, got {frame_seconds}"
-        )));
-    }
-    if let Some(fps) = options.fps {
-        if !(FPS_RANGE.0..=FPS_RANGE.1).contains(&fps) {
-            return Err(refuse(format!(
-                "the frame rate must be between {} and {} frames per second, got {fps}",
-                FPS_RANGE.0, FPS_RANGE.1
-            )));
-        }
-    }
-    if !(0.0..=MAX_POSITION_ERROR_M).contains(&options.max_position_error_m) {
-        return Err(refuse(format!(
-            "the position tolerance must be between 0 and {MAX_POSITION_ERROR_M} m, got {}",
-            options.max_position_error_m
-        )));
-    }
-    if !(0.0..=MAX_ROTATION_ERROR_DEG).contains(&options.max_rotation_error_deg) {
-        return Err(refuse(format!(
-            "the rotation tolerance must be between 0 and {MAX_ROTATION_ERROR_DEG} degrees, got {}",
-            options.max_rotation_error_deg
-        )));
-    }
-    Ok(())
-}
-
 /// Writes a recording as a `.glb` with one animation clip.
 ///
 /// `poses` holds `frames x parts.len() x 7` floats (frame 0 = the start),
@@ -300,14 +190,38 @@ pub fn export_animation(
     frame_seconds: f64,
     options: &ExportOptions,
 ) -> Result<ExportSummary, ExportError> {
-    check_recording(parts.len(), poses.len(), frame_seconds, options)?;
-    let per_frame = parts.len() * POSE_FLOATS;
-    let frames = poses.len() / per_frame;
-    let times = key_times(frames, frame_seconds, options.fps, options.loop_clip);
-    let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
-    let pos_tol = options.max_position_error_m;
-    let rot_tol = options.max_rotation_error_deg.to_radians();
+    let (glb, mut clips) = export_animations(
+        parts,
+        &[ClipRecording { poses, options }],
+        frame_seconds,
+        &options.name,
+    )?;
+    let clip = clips.pop().ok_or_else(|| refuse("no clip was written"))?;
+    Ok(ExportSummary { glb, clip })
+}
 
+/// Writes several recordings of one creature as one `.glb` (a variety
+/// pack): the part nodes once, placed at the first recording's first pose,
+/// and one clip per recording under its options' name, which must differ.
+/// `name` names the root node and the scene.
+pub fn export_animations(
+    parts: &[PartShape],
+    clips: &[ClipRecording<'_>],
+    frame_seconds: f64,
+    name: &str,
+) -> Result<(Vec<u8>, Vec<ClipSummary>), ExportError> {
+    let Some(first) = clips.first() else {
+        return Err(refuse("no recording to write"));
+    };
+    for (i, c) in clips.iter().enumerate() {
+        check_recording(parts.len(), c.poses.len(), frame_seconds, c.options)?;
+        if clips[..i].iter().any(|o| o.options.name == c.options.name) {
+            return Err(refuse(format!(
+                "two clips are named '{}': give each its own name",
+                c.options.name
+            )));
+        }
+    }
     let mut b = Builder {
         root: json::Root {
             asset: json::Asset {
@@ -322,6 +236,15 @@ pub fn export_animation(
         },
         bin: Vec::new(),
     };
+    // The nodes rest at the first clip's first sampled pose.
+    let frames = first.poses.len() / (parts.len() * POSE_FLOATS);
+    let times = key_times(
+        frames,
+        frame_seconds,
+        first.options.fps,
+        first.options.loop_clip,
+    );
+    let tracks = sample_tracks(parts, first.poses, frames, frame_seconds, &times)?;
     let mut part_nodes = Vec::with_capacity(parts.len());
     for (part, track) in parts.iter().zip(&tracks) {
         let mesh = b.mesh(part);
@@ -341,17 +264,51 @@ pub fn export_animation(
         }));
     }
     let root_node = b.root.push(json::Node {
-        name: Some(options.name.clone()),
+        name: Some(name.to_string()),
         children: Some(part_nodes.clone()),
         ..Default::default()
     });
     let scene = b.root.push(json::Scene {
         extensions: None,
         extras: Default::default(),
-        name: Some(options.name.clone()),
+        name: Some(name.to_string()),
         nodes: vec![root_node],
     });
     b.root.scene = Some(scene);
+    let mut summaries = Vec::with_capacity(clips.len());
+    for c in clips {
+        summaries.push(write_clip(&mut b, parts, &part_nodes, c, frame_seconds)?);
+    }
+    while b.bin.len() % 4 != 0 {
+        b.bin.push(0);
+    }
+    b.root.push(json::Buffer {
+        byte_length: USize64::from(b.bin.len()),
+        name: None,
+        uri: None,
+        extensions: None,
+        extras: Default::default(),
+    });
+    let json_text = json::serialize::to_vec(&b.root)
+        .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
+    Ok((glb_file(json_text, b.bin)?, summaries))
+}
+
+/// One clip's channels and samplers, on the part nodes `b` already holds.
+fn write_clip(
+    b: &mut Builder,
+    parts: &[PartShape],
+    part_nodes: &[json::Index<json::Node>],
+    clip: &ClipRecording<'_>,
+    frame_seconds: f64,
+) -> Result<ClipSummary, ExportError> {
+    let (poses, options) = (clip.poses, clip.options);
+    let per_frame = parts.len() * POSE_FLOATS;
+    let frames = poses.len() / per_frame;
+    let times = key_times(frames, frame_seconds, options.fps, options.loop_clip);
+    let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
+    let pos_tol = options.max_position_error_m;
+    let rot_tol = options.max_rotation_error_deg.to_radians();
 
     let mut samplers = Vec::new();
     let mut channels = Vec::new();
@@ -367,7 +324,7 @@ pub fn export_animation(
             (&keep_p, json::animation::Property::Translation),
             (&keep_r, json::animation::Property::Rotation),
         ] {
-            let input = time_values(&mut b, keep);
+            let input = time_values(b, keep);
             let output = if property == json::animation::Property::Translation {
                 let v: Vec<f32> = keep
                     .iter()
@@ -410,21 +367,8 @@ pub fn export_animation(
         name: Some(options.name.clone()),
         samplers,
     });
-    while b.bin.len() % 4 != 0 {
-        b.bin.push(0);
-    }
-    b.root.push(json::Buffer {
-        byte_length: USize64::from(b.bin.len()),
-        name: None,
-        uri: None,
-        extensions: None,
-        extras: Default::default(),
-    });
-    let json_text = json::serialize::to_vec(&b.root)
-        .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
-    let glb = glb_file(json_text, b.bin)?;
-    Ok(ExportSummary {
-        glb,
+    Ok(ClipSummary {
+        name: options.name.clone(),
         duration_s: *times.last().unwrap_or(&0.0),
         frames: times.len(),
         keys_written,
@@ -494,17 +438,17 @@ mod tests {
         let poses = recording(121, dt);
         let s = export_animation(&parts(), &poses, dt, &ExportOptions::default()).expect("export");
         assert_eq!(&s.glb[..4], b"glTF");
-        assert!((s.duration_s - 2.0).abs() < 1e-9);
+        assert!((s.clip.duration_s - 2.0).abs() < 1e-9);
         let g = gltf::Gltf::from_slice(&s.glb).expect("valid glTF");
         assert_eq!(g.nodes().count(), 4);
         assert_eq!(g.animations().count(), 1);
         assert_eq!(g.animations().next().map(|a| a.channels().count()), Some(6));
         // The resting head keeps only its first and last keys; the swinging leg keeps more.
         assert!(
-            s.keys_written < s.keys_sampled / 2,
+            s.clip.keys_written < s.clip.keys_sampled / 2,
             "{} of {}",
-            s.keys_written,
-            s.keys_sampled
+            s.clip.keys_written,
+            s.clip.keys_sampled
         );
     }
 
@@ -550,8 +494,8 @@ mod tests {
             ..ExportOptions::default()
         };
         let s = export_animation(&parts(), &poses, dt, &o).expect("export");
-        assert_eq!(s.frames, 301);
-        assert_eq!(s.keys_written, 301 * 6);
+        assert_eq!(s.clip.frames, 301);
+        assert_eq!(s.clip.keys_written, 301 * 6);
     }
 
     #[test]

@@ -7,6 +7,7 @@
 
 mod clip_cut;
 mod export_note;
+mod export_options;
 mod glb_parts;
 mod gltf_animation;
 mod keyframes;
@@ -16,10 +17,11 @@ mod rig_clip;
 mod rig_pose;
 
 pub use clip_cut::{LoopCut, CLOSURE_DEG, CLOSURE_M};
-pub use gltf_animation::{
-    export_animation, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
+pub use export_options::{
+    ClipRecording, ClipSummary, ExportOptions, ExportSummary, FPS_RANGE, MAX_POSITION_ERROR_M,
     MAX_ROTATION_ERROR_DEG,
 };
+pub use gltf_animation::{export_animation, export_animations};
 pub use keyframes::{ExportError, POSE_FLOATS};
-pub use replay_export::export_replay;
+pub use replay_export::{export_replay, export_replays};
 pub use rig_clip::{export_rig_clip, model_hash, MAX_ABSORB_DEG};

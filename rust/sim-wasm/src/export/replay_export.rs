@@ -6,8 +6,11 @@
 //! ([`super::clip_cut`]), as the rig writer cuts it.
 
 use super::clip_cut::{root_part, shape_recording};
-use super::gltf_animation::{check_recording, export_animation, ExportOptions, ExportSummary};
-use super::keyframes::ExportError;
+use super::export_options::{
+    check_recording, ClipRecording, ClipSummary, ExportOptions, ExportSummary,
+};
+use super::gltf_animation::export_animations;
+use super::keyframes::{refuse, ExportError};
 use crate::evolution::EvolutionTask;
 
 impl ExportOptions {
@@ -39,20 +42,43 @@ pub fn export_replay(
     poses: &[f32],
     options: &ExportOptions,
 ) -> Result<ExportSummary, ExportError> {
+    let (glb, mut clips) = export_replays(task, &[(poses, options)], &options.name)?;
+    let clip = clips.pop().ok_or_else(|| refuse("no clip was written"))?;
+    Ok(ExportSummary { glb, clip })
+}
+
+/// Several recorded episodes on `task` as one `.glb` (a variety pack):
+/// one node per part, one clip per recording, each cut as its options ask
+/// (a loop, in place); `name` names the root node and the scene.
+pub fn export_replays(
+    task: &EvolutionTask,
+    recordings: &[(&[f32], &ExportOptions)],
+    name: &str,
+) -> Result<(Vec<u8>, Vec<ClipSummary>), ExportError> {
     let loaded = task.loaded();
     let parts = loaded.part_shapes();
     let dt = f64::from(loaded.dt());
-    check_recording(parts.len(), poses.len(), dt, options)?;
     let root = root_part(loaded.creature());
-    let (shaped, cut) = shape_recording(
-        poses,
-        parts.len(),
-        root,
-        dt,
-        (options.loop_clip, options.in_place),
-    )?;
-    let mut summary = export_animation(&parts, &shaped, dt, options)?;
-    summary.loop_cut = cut;
-    summary.in_place = options.in_place;
-    Ok(summary)
+    let mut shaped = Vec::with_capacity(recordings.len());
+    for (poses, options) in recordings {
+        check_recording(parts.len(), poses.len(), dt, options)?;
+        shaped.push(shape_recording(
+            poses,
+            parts.len(),
+            root,
+            dt,
+            (options.loop_clip, options.in_place),
+        )?);
+    }
+    let clips: Vec<ClipRecording<'_>> = shaped
+        .iter()
+        .zip(recordings)
+        .map(|((poses, _), (_, options))| ClipRecording { poses, options })
+        .collect();
+    let (glb, mut summaries) = export_animations(&parts, &clips, dt, name)?;
+    for (s, ((_, cut), (_, options))) in summaries.iter_mut().zip(shaped.iter().zip(recordings)) {
+        s.loop_cut = *cut;
+        s.in_place = options.in_place;
+    }
+    Ok((glb, summaries))
 }

@@ -43,8 +43,8 @@
 //! tolerance too.
 
 use super::clip_cut::{root_part, shape_recording};
+use super::export_options::{check_recording, ClipSummary, ExportOptions, ExportSummary};
 use super::glb_parts::{component_bounds, glb_file};
-use super::gltf_animation::{check_recording, ExportOptions, ExportSummary};
 use super::keyframes::{
     angle_between, distance3, dot4, key_times, lerp3, reduce, refuse, sample_tracks, slerp,
     ExportError, POSE_FLOATS,
@@ -398,8 +398,8 @@ pub fn export_rig_clip(
             .push(json!({"sampler": samplers.len(), "target": {"node": node, "path": "rotation"}}));
         samplers.push(json!({"input": input, "output": output, "interpolation": "LINEAR"}));
     }
-    let mut summary = ExportSummary {
-        glb: Vec::new(),
+    let clip = ClipSummary {
+        name: options.name.clone(),
         duration_s: *times.last().unwrap_or(&0.0),
         frames: times.len(),
         keys_written,
@@ -414,7 +414,7 @@ pub fn export_rig_clip(
     app.push(
         "animations",
         json!({"name": options.name, "channels": channels, "samplers": samplers,
-               "extras": {"creatureFarm": {"sourceHash": source.hash, "note": summary.note()}}}),
+               "extras": {"creatureFarm": {"sourceHash": source.hash, "note": clip.note()}}}),
     )?;
     let mut bin = app.bin;
     while bin.len() % 4 != 0 {
@@ -423,8 +423,10 @@ pub fn export_rig_clip(
     gltf["buffers"][0]["byteLength"] = json!(bin.len());
     let json_text = serde_json::to_vec(&gltf)
         .map_err(|e| refuse(format!("writing the glTF JSON failed: {e}")))?;
-    summary.glb = glb_file(json_text, bin)?;
-    Ok(summary)
+    Ok(ExportSummary {
+        glb: glb_file(json_text, bin)?,
+        clip,
+    })
 }
 
 /// Whether the model's JSON is a file this exporter wrote on the model

@@ -77,3 +77,24 @@ pub fn unclocked(stats: &[GenerationReport]) -> Vec<GenerationReport> {
         })
         .collect()
 }
+
+/// A fresh scratch folder for one test of one command (`cf-<command>-<pid>-<name>`).
+pub fn scratch(command: &str, name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("cf-{command}-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Runs the binary `exe` with `args`; returns (success, stdout + stderr).
+pub fn run_command(exe: &str, args: &[&str]) -> (bool, String) {
+    let out = std::process::Command::new(exe)
+        .args(args)
+        .output()
+        .unwrap_or_else(|e| panic!("{exe} runs: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
