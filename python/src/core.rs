@@ -8,13 +8,12 @@
 //! No second implementation: tasks load with the CLI's rule (`TaskFiles`:
 //! a built-in name, from the copies embedded in the core, or a path),
 //! genomes cross as the browser helpers' binary genome lists, evaluation is
-//! the core's `Evaluator`, a generation advances with `Evolution::advance`,
+//! the core's `Evaluator`, a run is the core's `Session` (as the page's),
 //! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
 
-use neat::NeatConfig;
 use sim::evolution::{
-    champion_from_text, champion_link, read_checkpoint, with_threads, write_checkpoint,
-    Continuation, Evaluator, Evolution, EvolutionTask, RunFile, RunFiles, TaskError,
+    champion_from_text, with_threads, Evaluator, EvolutionTask, RunFile, RunFiles, Session,
+    TaskError,
 };
 use sim::files::{builtin_text, genome_list, CREATURE_SUFFIX, TASK_SUFFIX};
 /// A task's two files as text, with the names errors use: what a task is
@@ -151,43 +150,32 @@ pub fn evaluate(
     Ok(out)
 }
 
-/// One evolution run on the driver: the population, and the wall time of
-/// each generation as the caller measured it (for the run file).
-#[derive(Debug, Clone)]
+/// One evolution run on the driver (`sim::evolution::Session`), and the
+/// wall time of each generation as the caller measured it (for the run file).
 pub struct Run {
-    evo: Evolution,
+    session: Session,
     walls: Vec<f64>,
-    overrides: String,
     /// Wall seconds of the generations before (a continued run file's).
     wall_before: f64,
-}
-
-/// The task's NEAT config plus `overrides` (a JSON object; empty for none).
-fn config_with(task: &Task, overrides: &str) -> Result<NeatConfig, String> {
-    let mut cfg: NeatConfig = task.task.neat_config().clone();
-    if !overrides.trim().is_empty() {
-        cfg.apply_overrides_json(overrides)
-            .map_err(|e| e.to_string())?;
-    }
-    Ok(cfg)
 }
 
 impl Run {
     /// A new run of `task` seeded `seed`, with the task's NEAT config plus
     /// `overrides` (a JSON object; empty for none).
     pub fn new(task: &Task, seed: u64, overrides: &str) -> Result<Run, String> {
-        let cfg = config_with(task, overrides)?;
-        let evo =
-            Evolution::with_config(task.task.clone(), cfg, seed).map_err(|e| e.to_string())?;
-        Ok(Run::starting(evo, overrides))
+        Ok(Run::starting(Session::start(
+            task.task.clone(),
+            overrides,
+            seed,
+            None,
+        )?))
     }
 
     /// A run that starts here (no history before it).
-    fn starting(evo: Evolution, overrides: &str) -> Run {
+    fn starting(session: Session) -> Run {
         Run {
-            evo,
+            session,
             walls: Vec::new(),
-            overrides: overrides.to_string(),
             wall_before: 0.0,
         }
     }
@@ -204,35 +192,23 @@ impl Run {
         overrides: &str,
     ) -> Result<Run, String> {
         let champion = champion_from_text(saved, "the saved champion")?;
-        let cfg = config_with(task, overrides)?;
-        let evo = Evolution::from_champion(task.task.clone(), cfg, &champion.genome, seed)
-            .map_err(|e| e.to_string())?;
-        Ok(Run::starting(evo, overrides))
+        let session = Session::start(task.task.clone(), overrides, seed, Some(&champion.genome))?;
+        Ok(Run::starting(session))
     }
 
     /// The run as checkpoint bytes (the playground's `CFSE` format): seed,
     /// population, overrides, solved record; not the history.
     pub fn checkpoint(&self) -> Vec<u8> {
-        write_checkpoint(
-            &self.evo,
-            self.evo.task().evaluator_source(),
-            &self.overrides,
-        )
+        self.session.checkpoint()
     }
 
     /// Continues a run from [`Run::checkpoint`]'s bytes on the same task;
     /// the generations after it behave bit for bit as if it never stopped.
     /// Run files written later hold only the generations run since.
     pub fn resume(task: &Task, bytes: &[u8]) -> Result<Run, String> {
-        let restored = read_checkpoint(bytes, task.task.clone()).map_err(|e| e.to_string())?;
-        let mut evo = restored.evolution;
-        evo.set_keep_history(true);
-        Ok(Run {
-            evo,
-            walls: Vec::new(),
-            overrides: restored.overrides,
-            wall_before: 0.0,
-        })
+        let mut session = Session::restore(bytes, task.task.clone())?;
+        session.evolution_mut().set_keep_history(true);
+        Ok(Run::starting(session))
     }
 
     /// Continues a version 2 run file (written by `evolve`, the browser or
@@ -242,10 +218,9 @@ impl Run {
     /// in force, so Ray actors rebuild exactly that task.
     pub fn from_run_file(text: &str) -> Result<(Run, Task), String> {
         let file = RunFile::from_json(text, "run.json").map_err(|e| e.to_string())?;
-        let restored = file.continue_run().map_err(|e| e.to_string())?;
-        let evo = restored.evolution;
+        let session = Session::continuing(&file)?;
         let mut def = file.task_definition.clone();
-        def.evaluator = evo.task().evaluator_source().to_string();
+        def.evaluator = session.evolution().task().evaluator_source().to_string();
         let task = Task::from_source(TaskSource {
             task_json: serde_json::to_string_pretty(&def).map_err(|e| e.to_string())?,
             task_file: format!("{}{TASK_SUFFIX}", def.name),
@@ -254,9 +229,8 @@ impl Run {
         })?;
         let walls = file.statistics.iter().map(|s| s.wall_seconds).collect();
         let run = Run {
-            evo,
+            session,
             walls,
-            overrides: restored.overrides,
             wall_before: file.wall_seconds,
         };
         Ok((run, task))
@@ -264,39 +238,45 @@ impl Run {
 
     /// The run seed.
     pub fn seed(&self) -> u64 {
-        self.evo.seed()
+        self.session.evolution().seed()
     }
 
     /// The generation awaiting evaluation.
     pub fn generation(&self) -> u64 {
-        self.evo.generation()
+        self.session.evolution().generation()
     }
 
     /// Its episode seed (every genome of the generation uses it).
     pub fn evaluation_seed(&self) -> u64 {
-        self.evo.evaluation_seed()
+        self.session.evolution().evaluation_seed()
     }
 
     /// Genomes per generation.
     pub fn population_size(&self) -> usize {
-        self.evo.population().size()
+        self.session.evolution().population().size()
     }
 
     /// The first generation whose champion met the solved criterion.
     pub fn first_solved_generation(&self) -> Option<u64> {
-        self.evo.first_solved().map(|f| f.generation)
+        self.session
+            .evolution()
+            .first_solved()
+            .map(|f| f.generation)
     }
 
     /// Best fitness of the run so far (after the broken-creature penalty).
     pub fn best_fitness(&self) -> Option<f64> {
-        self.evo.population().champion_record().map(|c| c.fitness)
+        self.session
+            .evolution()
+            .population()
+            .champion_record()
+            .map(|c| c.fitness)
     }
 
     /// Genomes `start..end` of the generation awaiting evaluation as a
     /// binary genome list.
     pub fn genomes(&self, start: usize, end: usize) -> Result<Vec<u8>, String> {
-        let genomes = self.evo.genomes_in(start, end).map_err(|e| e.to_string())?;
-        Ok(genome_list::encode(genomes))
+        Ok(genome_list::encode(self.session.genomes_in(start, end)?))
     }
 
     /// Advances with the whole generation's scores (genome order): the
@@ -311,15 +291,12 @@ impl Run {
                 scored.behaviours.len()
             ));
         }
-        let mut report = self
-            .evo
-            .advance(
-                &scored.fitness,
-                &scored.flags,
-                Some(&scored.behaviours),
-                scored.creature_steps,
-            )
-            .map_err(|e| e.to_string())?;
+        let mut report = self.session.advance(
+            &scored.fitness,
+            &scored.flags,
+            Some(&scored.behaviours),
+            scored.creature_steps,
+        )?;
         report.wall_seconds = wall_seconds;
         self.walls.push(wall_seconds);
         serde_json::to_string(&report).map_err(|e| e.to_string())
@@ -328,9 +305,7 @@ impl Run {
     /// Evaluates and advances one generation here, on `threads` threads
     /// (results do not depend on it). Returns the report as JSON.
     pub fn step(&mut self, threads: usize) -> Result<String, String> {
-        let generation = self.evo.generation();
-        let report = with_threads(threads.max(1), || self.evo.step())?
-            .map_err(|e| format!("generation {generation}: {e}"))?;
+        let report = with_threads(threads.max(1), || self.session.step())??;
         self.walls.push(report.wall_seconds);
         serde_json::to_string(&report).map_err(|e| e.to_string())
     }
@@ -340,10 +315,6 @@ impl Run {
     /// file of `task` that is an unchanged built-in travels as its name and
     /// hash, any other as its text.
     pub fn share_link(&self, task: &Task) -> Result<String, String> {
-        let champion = self
-            .evo
-            .last_champion()
-            .ok_or("no generation has been evaluated yet: nothing to share")?;
         let source = task.source();
         let builtin = |text: &str, file: &str, suffix: &str| -> Option<String> {
             let name = file.strip_suffix(suffix)?;
@@ -362,27 +333,14 @@ impl Run {
             task_builtin: task_builtin.as_deref(),
             creature_builtin: creature_builtin.as_deref(),
         };
-        let link = champion_link(
-            files,
-            self.evo.task(),
-            &self.overrides,
-            self.evo.seed(),
-            champion,
-        )?;
-        Ok(link.encode())
+        Ok(self.session.share_link(files)?.encode())
     }
 
     /// The run file `evolve` writes for this run (pretty JSON, version 2: it
     /// can continue), with the generations' wall times as measured by the
     /// caller; `wall_seconds` adds to a continued file's.
     pub fn run_file_json(&self, wall_seconds: f64) -> Result<String, String> {
-        let continuation = Continuation {
-            evaluator_source: self.evo.task().evaluator_source(),
-            neat_overrides: &self.overrides,
-        };
-        let mut file =
-            RunFile::from_evolution(&self.evo, self.wall_before + wall_seconds, continuation)
-                .map_err(|e| e.to_string())?;
+        let mut file = self.session.run_file(self.wall_before + wall_seconds)?;
         for (entry, wall) in file.statistics.iter_mut().zip(&self.walls) {
             entry.wall_seconds = *wall;
         }

@@ -2,7 +2,8 @@
 //! evaluator and NEAT config), evaluating genomes on it ([`Evaluator`]), the
 //! generation loop ([`Evolution`]) and its reports, run files, watch mode
 //! (a generation stepped frame by frame), the environment checkpoint
-//! (`CFSE`), share links of champions (made and opened), and natively the
+//! (`CFSE`), share links of champions (made and opened), the run session
+//! the page and Python host ([`Session`]), and natively the
 //! saved champion a run starts from and the thread pool it evaluates on. `flags` stays a module: the bit names of an evaluation's flag byte.
 
 mod champion_link;
@@ -15,6 +16,7 @@ mod run_file;
 mod run_resume;
 #[cfg(not(target_arch = "wasm32"))]
 mod saved_champion;
+mod session;
 mod stand_calibration;
 #[cfg(not(target_arch = "wasm32"))]
 mod thread_pool;
@@ -43,6 +45,7 @@ pub use run_resume::{Continuation, ResumeError, ResumeState};
 pub use saved_champion::{
     champion_from_file, champion_from_link, champion_from_text, SavedChampion,
 };
+pub use session::{config_with, Session};
 pub use stand_calibration::{
     calibrated_stand, import_task_templates, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG,
     PROBE_SEEDS, TIP_MARGIN_DEG, TIP_STEP_DEG,

@@ -6,7 +6,6 @@ use crate::evolution::{EvolutionTask, MAX_JS_SEED};
 use crate::files::{file_name_for, CreatureDef, TaskDef, CREATURE_SUFFIX, TASK_SUFFIX};
 use crate::model::LoadedTask;
 use fitness_lang::Diagnostic;
-use neat::NeatConfig;
 use wasm_bindgen::prelude::*;
 
 /// A core error as a JS `Error` with its message.
@@ -58,15 +57,6 @@ pub(super) fn whole_from_js(value: f64, what: &str) -> Result<u64, JsError> {
             "{what} must be a whole number between 0 and 2^53 - 1, got {value}"
         )))
     }
-}
-
-/// The task's NEAT config with user overrides (a JSON object, `""` for none).
-pub(super) fn config_with(task: &EvolutionTask, overrides: &str) -> Result<NeatConfig, JsError> {
-    let mut cfg = task.neat_config().clone();
-    if !overrides.trim().is_empty() {
-        cfg.apply_overrides_json(overrides).map_err(js)?;
-    }
-    Ok(cfg)
 }
 
 /// `task` with the evaluator `source`, or an Error with its rendered diagnostics.

@@ -4,53 +4,38 @@
 //! and a run seeded from a shared champion.
 
 use super::batch::EvaluationBatch;
-use super::convert::{config_with, diagnostics_json, js, load_task, seed_from_js, whole_from_js};
+use super::convert::{diagnostics_json, js, load_task, seed_from_js, whole_from_js};
 use super::share::export_options;
-use crate::evolution::{
-    champion_link, read_checkpoint, write_checkpoint, Continuation, Evaluation, Evaluator,
-    Evolution, EvolutionTask, ReportView, RunFile, RunFiles, Watch,
-};
+use crate::evolution::{EvolutionTask, ReportView, RunFile, RunFiles, Session, Watch};
 use crate::export::{export_replay, export_rig_clip, ExportError, ExportOptions, ExportSummary};
 use crate::files::genome_list;
 use neat::Genome;
 use wasm_bindgen::prelude::*;
 
-/// One evolution environment: a population evolving on a task.
+/// One evolution environment: a population evolving on a task (its state
+/// is `evolution::Session`'s; this converts at the JS boundary).
 #[wasm_bindgen]
 pub struct SimEnvironment {
-    evo: Evolution,
-    /// Evaluates genomes here (`evaluateRange`), with the task in force.
-    evaluator: Evaluator,
-    /// Evaluator accepted by `setEvaluator`, applied by the next `beginGeneration`.
-    pending: Option<EvolutionTask>,
-    /// The task that evaluated the last advanced generation (for replays).
-    replay_task: Option<EvolutionTask>,
-    overrides: String,
-    watch: Option<Watch>,
-    replay: Option<Evaluation>,
+    session: Session,
     /// What the last export wrote (`exportReport`).
     note: String,
 }
 
+/// A session error as a JS `Error`.
+fn err(e: String) -> JsError {
+    JsError::new(&e)
+}
+
 impl SimEnvironment {
-    /// Wraps a run. The run keeps its statistics history (compact: about
-    /// 0.5 KiB a generation on quadbot-stand, docs/run-files.md) so
-    /// `runFile()` can write the whole run.
-    fn around(evo: Evolution, overrides: String) -> SimEnvironment {
+    fn around(session: Session) -> SimEnvironment {
         SimEnvironment {
-            evaluator: Evaluator::new(evo.task()),
-            evo,
-            pending: None,
-            replay_task: None,
-            overrides,
-            watch: None,
-            replay: None,
+            session,
             note: String::new(),
         }
     }
 
     /// The last champion's replay written by `write` (either export), on
-    /// the task that scored the champion's generation, as `record` replays it.
+    /// the task that scored the champion's generation.
     fn export_with(
         &mut self,
         fps: f64,
@@ -59,33 +44,15 @@ impl SimEnvironment {
         clip: Option<&str>,
         write: impl FnOnce(&EvolutionTask, &[f32], &ExportOptions) -> Result<ExportSummary, ExportError>,
     ) -> Result<Vec<u8>, JsError> {
-        let name = self.evo.task().name().to_string();
+        let name = self.session.evolution().task().name().to_string();
         let o = export_options(fps, max_error_mm, max_error_deg, &name, clip)?;
-        let task = self
-            .replay_task
-            .clone()
-            .unwrap_or_else(|| self.evo.task().clone());
-        let replay = self.record()?;
-        let summary = write(&task, &replay.poses, &o).map_err(js)?;
+        let summary = self
+            .session
+            .with_replay(|task, replay| write(task, &replay.poses, &o))
+            .map_err(err)?
+            .map_err(js)?;
         self.note = summary.report_json();
         Ok(summary.glb)
-    }
-
-    fn record(&mut self) -> Result<&Evaluation, JsError> {
-        if self.replay.is_none() {
-            let last = self
-                .evo
-                .last_champion()
-                .ok_or_else(|| JsError::new("no generation has been evaluated yet"))?;
-            let task = self.replay_task.as_ref().unwrap_or(self.evo.task());
-            let e = Evaluator::new(task)
-                .evaluate(&last.genome, last.seed, true)
-                .map_err(js)?;
-            self.replay = Some(e);
-        }
-        self.replay
-            .as_ref()
-            .ok_or_else(|| JsError::new("no replay recorded"))
     }
 
     /// What `new` and `fromChampion` share: the texts loaded, the seed and
@@ -100,15 +67,12 @@ impl SimEnvironment {
     ) -> Result<SimEnvironment, JsError> {
         let task = load_task(task_json, creature_json)?;
         let seed = seed_from_js(seed)?;
-        let cfg = config_with(&task, overrides_json)?;
-        let evo = match champion {
-            None => Evolution::with_config(task, cfg, seed).map_err(js)?,
-            Some(bytes) => {
-                let genome = Genome::from_bytes(bytes).map_err(js)?;
-                Evolution::from_champion(task, cfg, &genome, seed).map_err(js)?
-            }
+        let genome = match champion {
+            Some(bytes) => Some(Genome::from_bytes(bytes).map_err(js)?),
+            None => None,
         };
-        Ok(SimEnvironment::around(evo, overrides_json.to_string()))
+        let session = Session::start(task, overrides_json, seed, genome.as_ref()).map_err(err)?;
+        Ok(SimEnvironment::around(session))
     }
 }
 
@@ -130,54 +94,60 @@ impl SimEnvironment {
     /// Network inputs per frame.
     #[wasm_bindgen(js_name = inputCount)]
     pub fn input_count(&self) -> u32 {
-        self.evo.task().loaded().input_count() as u32
+        self.session.evolution().task().loaded().input_count() as u32
     }
 
     /// Network outputs per frame.
     #[wasm_bindgen(js_name = outputCount)]
     pub fn output_count(&self) -> u32 {
-        self.evo.task().loaded().output_count() as u32
+        self.session.evolution().task().loaded().output_count() as u32
     }
 
     /// Genomes per generation.
     #[wasm_bindgen(js_name = populationSize)]
     pub fn population_size(&self) -> u32 {
-        self.evo.population().size() as u32
+        self.session.evolution().population().size() as u32
     }
 
     /// The generation awaiting evaluation.
     pub fn generation(&self) -> f64 {
-        self.evo.generation() as f64
+        self.session.evolution().generation() as f64
     }
 
     /// Physics frames per episode (from the task file).
     pub fn frames(&self) -> u32 {
-        self.evo.task().loaded().frames()
+        self.session.evolution().task().loaded().frames()
     }
 
     /// Seconds per physics frame, as the task file gives it (the f64 value,
     /// not the f32 the physics steps with, so `frames × dt` is the episode).
     #[wasm_bindgen(js_name = dtSeconds)]
     pub fn dt_seconds(&self) -> f64 {
-        self.evo.task().loaded().task().dt_seconds
+        self.session.evolution().task().loaded().task().dt_seconds
     }
 
     /// Rigid parts per creature (7 pose floats each).
     #[wasm_bindgen(js_name = partCount)]
     pub fn part_count(&self) -> u32 {
-        self.evo.task().loaded().creature().parts.len() as u32
+        self.session
+            .evolution()
+            .task()
+            .loaded()
+            .creature()
+            .parts
+            .len() as u32
     }
 
     /// Part names, shapes, sizes and colours for the renderer (pose order).
     #[wasm_bindgen(js_name = partShapesJson)]
     pub fn part_shapes_json(&self) -> String {
-        self.evo.task().loaded().part_shapes_json()
+        self.session.evolution().task().loaded().part_shapes_json()
     }
 
     /// The world's static boxes (ground and objects) for the renderer.
     #[wasm_bindgen(js_name = worldShapesJson)]
     pub fn world_shapes_json(&self) -> String {
-        serde_json::to_string(&self.evo.task().loaded().world_shapes())
+        serde_json::to_string(&self.session.evolution().task().loaded().world_shapes())
             .unwrap_or_else(|_| "[]".to_string())
     }
 
@@ -185,7 +155,7 @@ impl SimEnvironment {
     /// with (pass it to `SimEvaluator.evaluate`).
     #[wasm_bindgen(js_name = evaluationSeed)]
     pub fn evaluation_seed(&self) -> f64 {
-        self.evo.evaluation_seed() as f64
+        self.session.evolution().evaluation_seed() as f64
     }
 
     /// Starts the current generation, turbo or watch: an evaluator accepted by
@@ -194,31 +164,29 @@ impl SimEnvironment {
     /// source in force, for the helpers. Nothing else switches evaluators.
     #[wasm_bindgen(js_name = beginGeneration)]
     pub fn begin_generation(&mut self) -> Result<String, JsError> {
-        if let Some(task) = self.pending.take() {
-            self.evo.set_task(task).map_err(js)?;
-            self.evaluator.set_task(self.evo.task());
-        }
-        Ok(self.evo.task().evaluator_source().to_string())
+        Ok(self.session.begin_generation().map_err(err)?.to_string())
     }
 
     /// Genomes `start..end` of the current generation (all when omitted) as a
     /// binary genome list for helper workers.
     #[wasm_bindgen(js_name = genomesBinary)]
     pub fn genomes_binary(&self, start: Option<u32>, end: Option<u32>) -> Result<Vec<u8>, JsError> {
-        let n = self.evo.population().size();
+        let n = self.session.evolution().population().size();
         let s = start.map_or(0, |s| s as usize);
         let e = end.map_or(n, |e| e as usize);
-        Ok(genome_list::encode(self.evo.genomes_in(s, e).map_err(js)?))
+        Ok(genome_list::encode(
+            self.session.genomes_in(s, e).map_err(err)?,
+        ))
     }
 
     /// Evaluates genomes `start..end` of the current generation here, with
     /// the evaluator in force (no helpers).
     #[wasm_bindgen(js_name = evaluateRange)]
     pub fn evaluate_range(&mut self, start: u32, end: u32) -> Result<EvaluationBatch, JsError> {
-        let (s, e) = (start as usize, end as usize);
-        let genomes = self.evo.genomes_in(s, e).map_err(js)?;
-        let seed = self.evo.evaluation_seed();
-        let scores = self.evaluator.evaluate_list(genomes, seed, s).map_err(js)?;
+        let scores = self
+            .session
+            .evaluate_range(start as usize, end as usize)
+            .map_err(err)?;
         Ok(EvaluationBatch { scores })
     }
 
@@ -234,18 +202,17 @@ impl SimEnvironment {
         creature_steps: f64,
     ) -> Result<String, JsError> {
         let steps = whole_from_js(creature_steps, "creature steps")?;
-        let report = self.evo.advance(fitness, flags, None, steps).map_err(js)?;
-        // The task that started this generation scored it: replays use it.
-        self.replay_task = Some(self.evo.task().clone());
-        self.replay = None;
-        self.watch = None;
+        let report = self
+            .session
+            .advance(fitness, flags, None, steps)
+            .map_err(err)?;
         serde_json::to_string(&ReportView::from(&report)).map_err(js)
     }
 
     /// Species id of every genome of the current generation (for colours).
     #[wasm_bindgen(js_name = speciesOfGenomes)]
     pub fn species_of_genomes(&self) -> Vec<u32> {
-        self.evo.species_of_genomes()
+        self.session.evolution().species_of_genomes()
     }
 
     /// Compiles a new evaluator; returns diagnostics JSON (`[]` when valid).
@@ -253,11 +220,8 @@ impl SimEnvironment {
     /// leaves the last valid one in force.
     #[wasm_bindgen(js_name = setEvaluator)]
     pub fn set_evaluator(&mut self, source: &str) -> String {
-        match self.evo.task().with_evaluator(source) {
-            Ok(task) => {
-                self.pending = Some(task);
-                "[]".to_string()
-            }
+        match self.session.set_evaluator(source) {
+            Ok(()) => "[]".to_string(),
             Err(d) => diagnostics_json(&d),
         }
     }
@@ -267,28 +231,22 @@ impl SimEnvironment {
     /// generation; `population_size` cannot change in a run.
     #[wasm_bindgen(js_name = setNeatOverrides)]
     pub fn set_neat_overrides(&mut self, json: &str) -> Result<(), JsError> {
-        let cfg = config_with(self.evo.task(), json)?;
-        self.evo.population_mut().set_config(cfg).map_err(js)?;
-        self.overrides = json.to_string();
-        Ok(())
+        self.session.set_neat_overrides(json).map_err(err)
     }
 
     /// Starts watching the current generation: one episode per genome, all
     /// at frame 0, with the evaluator in force.
     #[wasm_bindgen(js_name = watchBegin)]
     pub fn watch_begin(&mut self) -> Result<(), JsError> {
-        let genomes = self.evo.population().genomes();
-        let watch = Watch::begin(self.evo.task(), genomes, self.evo.evaluation_seed());
-        self.watch = Some(watch.map_err(js)?);
-        Ok(())
+        self.session.watch_begin().map_err(err)
     }
 
     /// Steps every watched creature `frames` frames (finished ones stay put).
     #[wasm_bindgen(js_name = watchStep)]
     pub fn watch_step(&mut self, frames: u32) -> Result<(), JsError> {
         let w = self
-            .watch
-            .as_mut()
+            .session
+            .watch_mut()
             .ok_or_else(|| JsError::new("watchStep before watchBegin"))?;
         w.step(frames);
         Ok(())
@@ -299,11 +257,12 @@ impl SimEnvironment {
     #[wasm_bindgen(js_name = watchPoses)]
     pub fn watch_poses(&self) -> Result<Vec<f32>, JsError> {
         let w = self
-            .watch
-            .as_ref()
+            .session
+            .watch()
             .ok_or_else(|| JsError::new("watchPoses before watchBegin"))?;
         let parts = self.part_count() as usize;
-        let mut poses = Vec::with_capacity(self.evo.population().size() * parts * 7);
+        let mut poses =
+            Vec::with_capacity(self.session.evolution().population().size() * parts * 7);
         w.write_poses(&mut poses);
         Ok(poses)
     }
@@ -311,40 +270,40 @@ impl SimEnvironment {
     /// Frames stepped since `watchBegin`.
     #[wasm_bindgen(js_name = watchFrame)]
     pub fn watch_frame(&self) -> u32 {
-        self.watch.as_ref().map_or(0, Watch::frame)
+        self.session.watch().map_or(0, Watch::frame)
     }
 
     /// Whether every watched episode is over.
     #[wasm_bindgen(js_name = watchDone)]
     pub fn watch_done(&self) -> bool {
-        self.watch.as_ref().is_some_and(Watch::done)
+        self.session.watch().is_some_and(Watch::done)
     }
 
     /// Raw fitness of every watched creature (final once `watchDone`), the
     /// same bits `evaluateRange` gives.
     #[wasm_bindgen(js_name = watchFitness)]
     pub fn watch_fitness(&self) -> Vec<f64> {
-        self.watch.as_ref().map_or_else(Vec::new, Watch::fitness)
+        self.session.watch().map_or_else(Vec::new, Watch::fitness)
     }
 
     /// Flags of every watched creature (0 while still running).
     #[wasm_bindgen(js_name = watchFlags)]
     pub fn watch_flags(&self) -> Vec<u8> {
-        self.watch.as_ref().map_or_else(Vec::new, Watch::flags)
+        self.session.watch().map_or_else(Vec::new, Watch::flags)
     }
 
     /// Records the last evaluated generation's champion: frames × parts × 7
     /// floats (frame 0 = start), the episode it was scored on.
     #[wasm_bindgen(js_name = recordChampion)]
     pub fn record_champion(&mut self) -> Result<Vec<f32>, JsError> {
-        Ok(self.record()?.poses.clone())
+        Ok(self.session.replay().map_err(err)?.poses.clone())
     }
 
     /// The recorded champion's network node values per frame: frames ×
     /// nodes floats, nodes in `championJson()`'s `nodes` order.
     #[wasm_bindgen(js_name = championActivations)]
     pub fn champion_activations(&mut self) -> Result<Vec<f32>, JsError> {
-        Ok(self.record()?.activations.clone())
+        Ok(self.session.replay().map_err(err)?.activations.clone())
     }
 
     /// The gait of the champion `recordChampion` replays (the same episode,
@@ -354,14 +313,15 @@ impl SimEnvironment {
     /// barely moved). Throws before the first `advance`.
     #[wasm_bindgen(js_name = championGaitJson)]
     pub fn champion_gait_json(&mut self) -> Result<String, JsError> {
-        serde_json::to_string(&self.record()?.gait).map_err(js)
+        serde_json::to_string(&self.session.replay().map_err(err)?.gait).map_err(js)
     }
 
     /// The last evaluated generation's champion as genome-file JSON (the
     /// genome `recordChampion` replays); `"null"` before the first `advance`.
     #[wasm_bindgen(js_name = championJson)]
     pub fn champion_json(&self) -> String {
-        self.evo
+        self.session
+            .evolution()
             .last_champion()
             .map_or_else(|| "null".to_string(), |c| c.genome.to_json())
     }
@@ -369,7 +329,8 @@ impl SimEnvironment {
     /// The run's best genome so far as genome-file JSON, `"null"` before the first `advance`.
     #[wasm_bindgen(js_name = bestGenomeJson)]
     pub fn best_genome_json(&self) -> String {
-        self.evo
+        self.session
+            .evolution()
             .population()
             .champion()
             .map_or_else(|| "null".to_string(), Genome::to_json)
@@ -378,8 +339,7 @@ impl SimEnvironment {
     /// The whole environment state (population, evaluator, overrides,
     /// solved record) as bytes; `SimEnvironment.restore` continues bit for bit.
     pub fn checkpoint(&self) -> Vec<u8> {
-        let task = self.pending.as_ref().unwrap_or(self.evo.task());
-        write_checkpoint(&self.evo, task.evaluator_source(), &self.overrides)
+        self.session.checkpoint()
     }
 
     /// Restores an environment from `checkpoint()` bytes and the same task
@@ -390,10 +350,8 @@ impl SimEnvironment {
         creature_json: &str,
     ) -> Result<SimEnvironment, JsError> {
         let base = load_task(task_json, creature_json)?;
-        let restored = read_checkpoint(bytes, base).map_err(js)?;
         Ok(SimEnvironment::around(
-            restored.evolution,
-            restored.overrides,
+            Session::restore(bytes, base).map_err(err)?,
         ))
     }
 
@@ -404,14 +362,7 @@ impl SimEnvironment {
     /// measured here (0).
     #[wasm_bindgen(js_name = runFile)]
     pub fn run_file(&self) -> Result<String, JsError> {
-        let task = self.pending.as_ref().unwrap_or(self.evo.task());
-        let c = Continuation {
-            evaluator_source: task.evaluator_source(),
-            neat_overrides: &self.overrides,
-        };
-        Ok(RunFile::from_evolution(&self.evo, 0.0, c)
-            .map_err(js)?
-            .to_json())
+        Ok(self.session.run_file(0.0).map_err(err)?.to_json())
     }
 
     /// Continues a run file (version 2) from its last generation: the next
@@ -422,10 +373,8 @@ impl SimEnvironment {
     #[wasm_bindgen(js_name = fromRunFile)]
     pub fn from_run_file(text: &str) -> Result<SimEnvironment, JsError> {
         let run = RunFile::from_json(text, "run.json").map_err(js)?;
-        let restored = run.continue_run().map_err(js)?;
         Ok(SimEnvironment::around(
-            restored.evolution,
-            restored.overrides,
+            Session::continuing(&run).map_err(err)?,
         ))
     }
 
@@ -433,7 +382,13 @@ impl SimEnvironment {
     /// included), as a JSON array of what `advance` returns, for the charts.
     #[wasm_bindgen(js_name = historyJson)]
     pub fn history_json(&self) -> String {
-        let views: Vec<ReportView> = self.evo.history().iter().map(ReportView::from).collect();
+        let views: Vec<ReportView> = self
+            .session
+            .evolution()
+            .history()
+            .iter()
+            .map(ReportView::from)
+            .collect();
         serde_json::to_string(&views).unwrap_or_else(|_| "[]".to_string())
     }
 
@@ -467,19 +422,13 @@ impl SimEnvironment {
         task_builtin: &str,
         creature_builtin: &str,
     ) -> Result<String, JsError> {
-        let champion = self.evo.last_champion().ok_or_else(|| {
-            JsError::new("no generation has been evaluated yet: nothing to share")
-        })?;
-        let scoring = self.replay_task.as_ref().unwrap_or(self.evo.task());
         let files = RunFiles {
             task_json,
             creature_json,
             task_builtin: Some(task_builtin).filter(|n| !n.trim().is_empty()),
             creature_builtin: Some(creature_builtin).filter(|n| !n.trim().is_empty()),
         };
-        let link = champion_link(files, scoring, &self.overrides, self.evo.seed(), champion)
-            .map_err(|e| JsError::new(&e))?;
-        Ok(link.encode())
+        Ok(self.session.share_link(files).map_err(err)?.encode())
     }
 
     /// The last evaluated generation's champion as a `.glb` animation clip
