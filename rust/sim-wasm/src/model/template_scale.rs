@@ -52,6 +52,13 @@ pub struct TemplateScale {
     /// larger of 80 % of its rest height and its underside
     /// [`STAND_CLEARANCE_SHARE`] of a leg clear of the ground, m.
     pub stand_height_m: f64,
+    /// A body that rests on its belly (the clearance rule set
+    /// [`TemplateScale::stand_height_m`]) is paid for feet in the air in the
+    /// walk only while its root is at least this high, halfway from its rest
+    /// height up to standing: lying on the belly, every foot can lift for
+    /// free, and the example spider's walk champions did (duty factor 0.12,
+    /// sliding on the belly). `None` for a body that stands on its legs, m.
+    pub carry_height_m: Option<f64>,
     /// "Level": the root's up axis at least this vertical (85 % of rest).
     pub up_y: f64,
     /// Fitness per step of a foot: a leg length shared by the feet (quad bot: 0.29 per foot).
@@ -97,6 +104,10 @@ impl TemplateScale {
             up_height_m: round3(0.7 * f.root_height_m),
             leap_height_m: round3(f.root_height_m + 0.5 * leg),
             stand_height_m: round3(stand_height(f)),
+            carry_height_m: {
+                let stand = stand_height(f);
+                (stand > 0.8 * f.root_height_m).then(|| round3(0.5 * (f.root_height_m + stand)))
+            },
             up_y: round3(0.85 * f.root_up_y),
             step_bonus,
             air_bonus: round3(3.4 * leg * share),
@@ -171,6 +182,10 @@ mod tests {
         spider.part_soles_m[0] = 0.006;
         // 0.026 m from centre to underside, plus 0.01625 m of clearance.
         assert_eq!(TemplateScale::of(&spider).stand_height_m, 0.042);
+        // Its walk pays for feet in the air only with the body carried
+        // halfway up to that; a body on its legs has no such floor.
+        assert_eq!(TemplateScale::of(&spider).carry_height_m, Some(0.037));
+        assert_eq!(TemplateScale::of(&body(0.29, 0.6)).carry_height_m, None);
     }
 
     /// Short legs would clock fast: the clock stops at 2.5 Hz and the cap at 3 Hz.

@@ -144,10 +144,16 @@ pub fn walk_fields(
         });
         ev.extend(step_lines(feet, s));
         ev.extend([
-            format!(
-                "fitness += {} * ({air}) * dt   # feet in the air, not dragged",
-                s.air_bonus
-            ),
+            match s.carry_height_m {
+                None => format!(
+                    "fitness += {} * ({air}) * dt   # feet in the air, not dragged",
+                    s.air_bonus
+                ),
+                Some(carry) => format!(
+                    "fitness += ({root}.y > {carry} ? {} : 0) * ({air}) * dt   # feet in the air while the body is carried, not dragged",
+                    s.air_bonus
+                ),
+            },
             format!(
                 "end if time > 1 and min({since}) > {}   # a hop or a leap",
                 s.hop_s
@@ -169,12 +175,15 @@ pub fn walk_fields(
             all.push(json!({"type": "hold_between", "slot": format!("{n}.since_contact"), "min": 0, "max": s.leg_up_s, "last_seconds": WALK_SECONDS - 1.0}));
         }
         format!(
-            "Feet: {} ({} legs, {:.2} m long). Fitness adds {} per step of any foot, {} per second each foot is in the air, takes {} off a touch-down after less than {ph} s in the air or a lift-off after less than {ph} s on the ground (a chattering foot, a scurry: no foot steps faster than {} Hz without paying), and {} per second per second a foot stands beyond {} s. The episode ends, after the first second, when no foot has touched for {} s (a hop), a foot has been up {} s, or the body is down, tilted or in the air. Inputs include a {} Hz clock (sine and cosine) to step to.",
+            "Feet: {} ({} legs, {:.2} m long). Fitness adds {} per step of any foot, {} per second each foot is in the air{}, takes {} off a touch-down after less than {ph} s in the air or a lift-off after less than {ph} s on the ground (a chattering foot, a scurry: no foot steps faster than {} Hz without paying), and {} per second per second a foot stands beyond {} s. The episode ends, after the first second, when no foot has touched for {} s (a hop), a foot has been up {} s, or the body is down, tilted or in the air. Inputs include a {} Hz clock (sine and cosine) to step to.",
             feet.join(", "),
             feet.len(),
             s.leg_m,
             s.step_bonus,
             s.air_bonus,
+            s.carry_height_m.map_or_else(String::new, |c| format!(
+                " while '{root}' is above {c} m (halfway up from rest to standing: lying on its belly, a body lifts its feet for free)"
+            )),
             s.chatter_price,
             s.step_cap_hz,
             s.air_bonus,
