@@ -361,6 +361,13 @@ impl Population {
         &self.tracker
     }
 
+    /// The innovation tracker, to share one innovation stream with genomes
+    /// made outside the population (a quality-diversity archive breeding
+    /// beside it): set it before [`advance`](Self::advance), read it after.
+    pub fn tracker_mut(&mut self) -> &mut InnovationTracker {
+        &mut self.tracker
+    }
+
     /// The generator's state (part of the checkpoint).
     pub fn rng(&self) -> &Rng {
         &self.rng

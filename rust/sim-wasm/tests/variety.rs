@@ -309,13 +309,14 @@ fn a_tiny_map_run_is_pinned_by_its_hash() {
     // shows here. Update the hash only for an intended change, and say so:
     // 2026-12-25, NEAT until the first solved elite, then half the parents
     // from the solved elites, and the height range from half the rest
-    // height (docs/variety.md).
+    // height (docs/variety.md); again 2026-12-25: NEAT goes on beside the
+    // archive after the first solved elite, the batches taking turns.
     let (map, history) = run_for(small_run(11), 3, 2);
     let text = MapFile::of(&map, &history).to_json();
     let hash = format!("{:016x}", sim::files::content_hash(&text));
     assert_eq!(
         hash,
-        "9c86107ff7c4f1c7",
+        "e0b9404d4600bff2",
         "map file hash; cells filled {:?}",
         map.archive().filled()
     );
@@ -453,4 +454,27 @@ fn until_an_elite_is_solved_the_map_is_the_neat_byproduct_and_resumes_so() {
     bad.neat_population = Some("0g".into());
     let e = bad.resume("bad.map.json").expect_err("refused");
     assert!(e.contains("neat_population"), "{e}");
+}
+
+#[test]
+fn after_the_first_solved_elite_the_archive_and_neat_take_turns() {
+    // quadbot-stand is solved in the first batch of 12 on this seed.
+    let mut map = small_run(11);
+    assert!(
+        map.batch_is_neat(),
+        "the first batch is NEAT's generation 0"
+    );
+    let mut turns = Vec::new();
+    for _ in 0..5 {
+        let report = pool(2).install(|| map.step()).expect("step");
+        turns.push((report.figures.solved_cells > 0, map.batch_is_neat()));
+    }
+    let first = turns.iter().position(|t| t.0).expect("an elite is solved");
+    let after: Vec<bool> = turns[first..].iter().map(|t| t.1).collect();
+    let want: Vec<bool> = (0..after.len()).map(|i| i % 2 == 1).collect();
+    assert_eq!(
+        after, want,
+        "archive, NEAT, archive, … after the first solved: {turns:?}"
+    );
+    assert!(!map.breeds_with_neat(), "NEAT no longer breeds every batch");
 }

@@ -154,7 +154,7 @@ fn run(args: &Args) -> Result<(), String> {
             );
             if neat_before && !map.breeds_with_neat() {
                 println!(
-                    "  the first solved elite: the archive breeds the batches from iteration {} on (NEAT bred them until now)",
+                    "  the first solved elite: from iteration {} on, the archive's offspring and NEAT's generations take turns (NEAT bred every batch until now)",
                     report.iteration + 1
                 );
             }

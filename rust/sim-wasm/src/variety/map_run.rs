@@ -12,8 +12,14 @@
 //!   generation of that NEAT population, every genome offered to the
 //!   archive, so until then the map *is* the NEAT by-product. Speciated NEAT
 //!   reaches a walk criterion where breeding from the archive alone did not
-//!   (docs/variety.md). From the first solved elite on, the archive breeds
-//!   (below), taking over NEAT's innovation counters and RNG.
+//!   (docs/variety.md). **Then NEAT beside the archive**: from the first
+//!   solved elite on, batches alternate between the archive's offspring
+//!   (below) and NEAT's next generation, so half the evaluations go on with
+//!   the population that found the first solved walk (NEAT's by-product kept
+//!   finding more solved cells after its first than the archive's offspring
+//!   did). Both draw innovation numbers from the run's one tracker (NEAT's
+//!   is set to it before it reproduces and read back after); the archive
+//!   breeds with its own random stream.
 //! - **Selection**: each child's first parent is, with probability
 //!   [`FOCUS_SHARE`], a solved elite (or, while none is, one of the best
 //!   [`FOCUS_POOL`] share of the filled cells), otherwise any filled cell,
@@ -45,6 +51,10 @@ use crate::evolution::{
 use neat::crossover::crossover;
 use neat::mutation::mutate;
 use neat::{Genome, InnovationTracker, NeatConfig, NeatError, Population, Rng};
+
+/// Mixed into the run seed for the archive's own random stream (NEAT's
+/// population draws from the run seed itself).
+const ARCHIVE_STREAM: u64 = 0x4152_4348_4956_4531;
 
 /// The share of children whose first parent comes from the focus pool.
 pub const FOCUS_SHARE: f64 = 0.5;
@@ -104,9 +114,11 @@ pub struct MapRun {
     evaluations: u64,
     floor: Option<f64>,
     batch: Vec<Genome>,
-    /// The NEAT population whose generation is the batch, until the archive
-    /// holds a solved elite.
+    /// The NEAT population (`None` only in a map file written before NEAT
+    /// went on beside the archive: the archive then breeds every batch).
     neat: Option<Population>,
+    /// Whether the batch is NEAT's generation (else the archive's offspring).
+    neat_batch: bool,
 }
 
 /// The resumable state of a map run (what a map file carries besides the
@@ -127,9 +139,10 @@ pub struct MapState {
     pub tracker: (u32, u32),
     /// The batch awaiting evaluation.
     pub batch: Vec<Genome>,
-    /// The NEAT population (its binary form) while NEAT still breeds the
-    /// batches; `None` once the archive does.
+    /// The NEAT population (its binary form).
     pub neat: Option<Vec<u8>>,
+    /// Whether the batch is NEAT's current generation.
+    pub neat_batch: bool,
 }
 
 impl MapRun {
@@ -148,13 +161,14 @@ impl MapRun {
             cfg,
             archive: Archive::new(spec),
             tracker: pop.tracker().clone(),
-            rng: pop.rng().clone(),
+            rng: Rng::seed_from_u64(seed ^ ARCHIVE_STREAM),
             seed,
             iteration: 0,
             evaluations: 0,
             floor: None,
             batch: pop.genomes().to_vec(),
             neat: Some(pop),
+            neat_batch: true,
         })
     }
 
@@ -181,7 +195,10 @@ impl MapRun {
             Some(bytes) => {
                 let pop = Population::from_bytes(bytes)?;
                 let (i, o) = (task.loaded().input_count(), task.loaded().output_count());
-                if pop.num_inputs() != i || pop.num_outputs() != o || pop.genomes() != state.batch {
+                if pop.num_inputs() != i
+                    || pop.num_outputs() != o
+                    || (state.neat_batch && pop.genomes() != state.batch)
+                {
                     return Err(MapError::Evaluate(EvaluateError {
                         message: format!(
                             "the NEAT population ({} genomes, {} inputs, {} outputs) is not the batch awaiting evaluation on a task of {i} inputs and {o} outputs",
@@ -205,6 +222,7 @@ impl MapRun {
             evaluations: state.evaluations,
             floor: state.floor,
             batch: state.batch,
+            neat_batch: state.neat_batch && neat.is_some(),
             neat,
         })
     }
@@ -220,12 +238,19 @@ impl MapRun {
             tracker: (self.tracker.next_node_id(), self.tracker.next_innovation()),
             batch: self.batch.clone(),
             neat: self.neat.as_ref().map(Population::to_bytes),
+            neat_batch: self.neat_batch,
         }
     }
 
-    /// Whether NEAT still breeds the batches (no elite solved yet).
+    /// Whether NEAT alone still breeds the batches (no elite solved yet).
     pub fn breeds_with_neat(&self) -> bool {
-        self.neat.is_some()
+        self.neat.is_some() && self.archive.figures(0.0).solved_cells == 0
+    }
+
+    /// Whether the batch awaiting evaluation is NEAT's generation (else the
+    /// archive's offspring).
+    pub fn batch_is_neat(&self) -> bool {
+        self.neat_batch
     }
 
     /// The task.
@@ -352,24 +377,24 @@ impl MapRun {
             creature_steps,
         };
         self.iteration += 1;
-        self.batch = match self.neat.take() {
-            Some(mut pop) if report.figures.solved_cells == 0 => {
-                let raw: Vec<f64> = scored.iter().map(|s| s.fitness).collect();
-                let flag_bytes: Vec<u8> = scored.iter().map(|s| s.flags).collect();
-                pop.advance(&selection_fitness(&raw, &flag_bytes))?;
-                let next = pop.genomes().to_vec();
-                self.neat = Some(pop);
-                next
+        let n = scored.len();
+        if let (true, Some(pop)) = (self.neat_batch, self.neat.as_mut()) {
+            let raw: Vec<f64> = scored.iter().map(|s| s.fitness).collect();
+            let flag_bytes: Vec<u8> = scored.iter().map(|s| s.flags).collect();
+            if report.figures.solved_cells > 0 {
+                // NEAT beside the archive: one innovation stream.
+                *pop.tracker_mut() = self.tracker.clone();
             }
-            Some(pop) => {
-                // The first solved elite: the archive breeds from here on,
-                // with NEAT's counters and random stream.
-                self.tracker = pop.tracker().clone();
-                self.rng = pop.rng().clone();
-                self.breed(scored.len())
-            }
-            None => self.breed(scored.len()),
+            pop.advance(&selection_fitness(&raw, &flag_bytes))?;
+            self.tracker = pop.tracker().clone();
+        }
+        let from_neat =
+            self.neat.is_some() && (report.figures.solved_cells == 0 || !self.neat_batch);
+        self.batch = match (&self.neat, from_neat) {
+            (Some(pop), true) => pop.genomes().to_vec(),
+            _ => self.breed(n),
         };
+        self.neat_batch = from_neat;
         Ok(report)
     }
 
