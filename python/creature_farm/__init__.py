@@ -13,7 +13,7 @@ with the same task and seed however the slices were spread.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence, overload
 
@@ -24,6 +24,7 @@ __all__ = [
     "CreatureFarmError",
     "EvaluationResult",
     "Evolution",
+    "Map",
     "Task",
     "evaluate",
     "genome_count",
@@ -42,13 +43,16 @@ class EvaluationResult:
 
     ``fitness`` is the evaluator's total before the broken-creature penalty
     (the driver's ``advance`` applies it, which needs ``flags``); the
-    behaviour descriptors end up in the run file's species champions.
+    behaviour descriptors end up in the run file's species champions;
+    ``values`` are each genome's values on a map's axes (evaluated with a
+    grid, for :class:`Map`; empty otherwise).
     """
 
     fitness: list[float]
     flags: bytes
     behaviours: list[list[float]]
     creature_steps: int
+    values: list[list[float]] = field(default_factory=list)
 
     def __len__(self) -> int:
         return len(self.fitness)
@@ -67,22 +71,111 @@ class EvaluationResult:
         fitness: list[float] = []
         flags = bytearray()
         behaviours: list[list[float]] = []
+        values: list[list[float]] = []
         steps = 0
         for p in parts:
             fitness.extend(p.fitness)
             flags.extend(p.flags)
             behaviours.extend(p.behaviours)
+            values.extend(p.values)
             steps += p.creature_steps
-        return EvaluationResult(fitness, bytes(flags), behaviours, steps)
+        return EvaluationResult(fitness, bytes(flags), behaviours, steps, values)
 
 
-def evaluate(task: Task, genomes: bytes, seed: int, first_index: int = 0) -> EvaluationResult:
+def evaluate(
+    task: Task, genomes: bytes, seed: int, first_index: int = 0, grid_json: str | None = None
+) -> EvaluationResult:
     """Evaluates a binary genome list with episode seed ``seed`` on this thread.
 
-    ``first_index`` only names genomes in errors (their index in the generation).
+    ``first_index`` only names genomes in errors (their index in the generation);
+    with ``grid_json`` (:meth:`Map.grid_json`) each genome's values on the map's
+    axes come back too.
     """
-    fitness, flags, behaviours, steps = _core.evaluate(task, genomes, seed, first_index)
-    return EvaluationResult(fitness, flags, behaviours, steps)
+    fitness, flags, behaviours, steps, values = _core.evaluate(task, genomes, seed, first_index, grid_json)
+    return EvaluationResult(fitness, flags, behaviours, steps, values)
+
+
+class Map:
+    """A quality-diversity map (MAP-Elites over NEAT genomes, as ``npm run map``).
+
+    The archive stays on the driver; each iteration's batch goes out as
+    binary genome lists to :func:`evaluate` with :meth:`grid_json`, and the
+    results come back to :meth:`advance` in genome order, so the map file is
+    the one ``npm run map`` writes for the same task and seed, bit for bit.
+    ``grid`` is a task file's ``variety`` section (dict or JSON text; default:
+    the task's, or duty factor × body height).
+    """
+
+    def __init__(
+        self,
+        task: Task,
+        seed: int,
+        overrides: dict[str, Any] | str | None = None,
+        grid: dict[str, Any] | str | None = None,
+    ) -> None:
+        text = overrides if isinstance(overrides, str) else json.dumps(overrides) if overrides else ""
+        grid_text = grid if isinstance(grid, str) else json.dumps(grid) if grid else ""
+        self.task = task
+        self._map = _core.Map(task, seed, text, grid_text)
+
+    @classmethod
+    def resume(cls, map_file_text: str) -> Map:
+        """Continues a map file bit for bit (its task, grid, seed and archive)."""
+        native, task = _core.Map.from_map_file(map_file_text)
+        m = cls.__new__(cls)
+        m.task = task
+        m._map = native
+        return m
+
+    def grid_json(self) -> str:
+        """The grid as JSON, for :func:`evaluate` (``grid_json=``)."""
+        return self._map.grid_json()
+
+    @property
+    def iteration(self) -> int:
+        return self._map.iteration
+
+    @property
+    def evaluations(self) -> int:
+        return self._map.evaluations
+
+    @property
+    def evaluation_seed(self) -> int:
+        return self._map.evaluation_seed
+
+    @property
+    def population_size(self) -> int:
+        """Genomes in the batch awaiting evaluation (the name a pool reads)."""
+        return self._map.batch_size
+
+    def genomes(self, start: int = 0, end: int | None = None) -> bytes:
+        """Genomes ``start..end`` of the batch as a binary genome list."""
+        return self._map.genomes(start, end)
+
+    def advance(self, result: EvaluationResult | Sequence[EvaluationResult]) -> dict[str, Any]:
+        """Places the whole batch's results (one, or slices in order, with
+        values); returns the iteration's figures (the map file's ``history`` entry)."""
+        whole = result if isinstance(result, EvaluationResult) else EvaluationResult.concat(result)
+        figures: dict[str, Any] = json.loads(
+            self._map.advance(whole.fitness, whole.flags, whole.values, whole.creature_steps)
+        )
+        return figures
+
+    def step(self, threads: int = 1) -> dict[str, Any]:
+        """Evaluates and advances one iteration in this process."""
+        figures: dict[str, Any] = json.loads(self._map.step(threads))
+        return figures
+
+    def map_file_json(self) -> str:
+        """The map file ``npm run map`` writes (JSON text; :meth:`resume` continues it)."""
+        return self._map.map_file_json()
+
+    def write_map_file(self, path: str | Path) -> Path:
+        """Writes the map file (creating folders); returns its path."""
+        out = Path(path)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(self.map_file_json(), encoding="utf-8")
+        return out
 
 
 class Evolution:

@@ -152,13 +152,18 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
         p.error("--overrides cannot change a resumed run (the file keeps its own)")
     if args.generations < 1:
         p.error("--generations must be at least 1")
+    check_cluster_args(p, args)
+    return args
+
+
+def check_cluster_args(p: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """The checks every Ray driver makes of ``--seed``, ``--actors`` and ``--chunk``."""
     if args.seed < 0:
         p.error("--seed must be a whole number >= 0")
     if args.actors is not None and args.actors < 1:
         p.error("--actors must be at least 1")
     if args.chunk is not None and args.chunk < 1:
         p.error("--chunk must be at least 1")
-    return args
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -21,22 +21,23 @@ from typing import Any, Callable
 import ray
 from ray.exceptions import RayActorError
 
-from . import EvaluationResult, Evolution, Task, evaluate
+from . import EvaluationResult, Evolution, Map, Task, evaluate
 
 
 @ray.remote(num_cpus=1, max_restarts=0)
 class EvaluatorActor:
     """One CPU's evaluator: holds the loaded task, evaluates genome lists."""
 
-    def __init__(self, source: tuple[str, str, str, str]) -> None:
+    def __init__(self, source: tuple[str, str, str, str], grid_json: str | None = None) -> None:
         self._task = Task.from_json(*source)
+        self._grid = grid_json
 
     def ready(self) -> int:
         """The worker's process id, once the task is loaded."""
         return os.getpid()
 
     def evaluate(self, genomes: bytes, seed: int, first_index: int) -> EvaluationResult:
-        return evaluate(self._task, genomes, seed, first_index)
+        return evaluate(self._task, genomes, seed, first_index, self._grid)
 
 
 @dataclass
@@ -76,12 +77,17 @@ Hook = Callable[["EvaluatorPool"], None]
 
 
 class EvaluatorPool:
-    """``actors`` Ray actors for one task; up to ``depth`` chunks queued per actor."""
+    """``actors`` Ray actors for one task; up to ``depth`` chunks queued per actor.
 
-    def __init__(self, task: Task, actors: int, depth: int = 2) -> None:
+    With ``grid_json`` (a :class:`Map`'s grid) the actors also return each
+    genome's values on the map's axes.
+    """
+
+    def __init__(self, task: Task, actors: int, depth: int = 2, grid_json: str | None = None) -> None:
         if actors < 1:
             raise ValueError(f"actors must be at least 1, got {actors}")
         self._source = task.source()
+        self._grid = grid_json
         self._depth = max(1, depth)
         self._actors: list[Any] = [self._spawn() for _ in range(actors)]
         self._incarnation = [0] * actors
@@ -91,7 +97,7 @@ class EvaluatorPool:
         ray.get([a.ready.remote() for a in self._actors])
 
     def _spawn(self) -> Any:
-        return EvaluatorActor.remote(self._source)  # type: ignore[attr-defined]
+        return EvaluatorActor.remote(self._source, self._grid)  # type: ignore[attr-defined]
 
     @property
     def size(self) -> int:
@@ -113,9 +119,9 @@ class EvaluatorPool:
         self.replaced += 1
 
     def evaluate_generation(
-        self, evolution: Evolution, chunk: int, on_submitted: Hook | None = None
+        self, evolution: Evolution | Map, chunk: int, on_submitted: Hook | None = None
     ) -> tuple[EvaluationResult, Traffic]:
-        """Scores of the generation awaiting evaluation, in genome order.
+        """Scores of the generation (or a map's batch) awaiting evaluation, in genome order.
 
         ``on_submitted`` runs once, right after the first chunks were handed
         out (the killed-actor test uses it).

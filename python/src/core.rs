@@ -12,13 +12,15 @@
 //! and run files are `RunFile::from_evolution`, exactly as `evolve` writes.
 
 use sim::evolution::{
-    champion_from_text, with_threads, Evaluator, EvolutionTask, RunFile, RunFiles, Session,
-    TaskError,
+    champion_from_text, config_with, with_threads, Evaluator, EvolutionTask, RunFile, RunFiles,
+    Session, TaskError,
 };
+use sim::files::VarietyDef;
 use sim::files::{builtin_text, genome_list, CREATURE_SUFFIX, TASK_SUFFIX};
 /// A task's two files as text, with the names errors use: what a task is
 /// rebuilt from on another process or machine (no file system needed there).
 pub use sim::model::TaskFiles as TaskSource;
+use sim::variety::{IterationEntry, MapFile, MapRun, MapSpec, MAX_MAP_FILE_BYTES};
 
 /// A task ready to evaluate and evolve, with the text it was built from.
 #[derive(Debug, Clone)]
@@ -112,6 +114,8 @@ pub struct Scored {
     pub behaviours: Vec<Vec<f64>>,
     /// Physics steps simulated, all genomes together.
     pub creature_steps: u64,
+    /// Each genome's values on a map's axes (empty unless a grid was given).
+    pub values: Vec<Vec<f64>>,
 }
 
 /// Number of genomes in a binary genome list (validated).
@@ -129,7 +133,9 @@ pub fn evaluate(
     genome_list: &[u8],
     seed: u64,
     first_index: usize,
+    grid: Option<&str>,
 ) -> Result<Scored, String> {
+    let spec = grid.map(|json| grid_spec(task, json)).transpose()?;
     let genomes = genome_list::decode(genome_list).map_err(|e| e.to_string())?;
     let mut evaluator = Evaluator::new(&task.task);
     let mut out = Scored {
@@ -137,6 +143,7 @@ pub fn evaluate(
         flags: Vec::with_capacity(genomes.len()),
         behaviours: Vec::with_capacity(genomes.len()),
         creature_steps: 0,
+        values: Vec::new(),
     };
     for (i, g) in genomes.iter().enumerate() {
         let e = evaluator
@@ -145,6 +152,9 @@ pub fn evaluate(
         out.fitness.push(e.fitness);
         out.flags.push(e.flags);
         out.creature_steps += u64::from(e.frames);
+        if let Some(spec) = &spec {
+            out.values.push(spec.values(&e));
+        }
         out.behaviours.push(e.behaviour);
     }
     Ok(out)
@@ -345,5 +355,143 @@ impl Run {
             entry.wall_seconds = *wall;
         }
         Ok(file.to_json())
+    }
+}
+
+/// A map's grid from its JSON (a task file's `variety` section) on `task`,
+/// refused with the field that is wrong.
+fn grid_spec(task: &Task, json: &str) -> Result<MapSpec, String> {
+    let def: VarietyDef = serde_json::from_str(json).map_err(|e| format!("the grid: {e}"))?;
+    MapSpec::resolve(&def, task.task.loaded())
+        .map_err(|i| format!("the grid: {}: {}", i.path, i.reason))
+}
+
+/// A quality-diversity map run on the driver (`sim::variety::MapRun`, as
+/// `npm run map`), with the figures of every iteration for its map file.
+pub struct Map {
+    run: MapRun,
+    history: Vec<IterationEntry>,
+}
+
+impl Map {
+    /// A new map of `task` seeded `seed`, with the task's NEAT config plus
+    /// `overrides`, over `grid` (a `variety` section's JSON; blank: the
+    /// task's grid or the default one).
+    pub fn new(task: &Task, seed: u64, overrides: &str, grid: &str) -> Result<Map, String> {
+        let spec = if grid.trim().is_empty() {
+            MapSpec::for_task(task.task.loaded()).map_err(|e| e.to_string())?
+        } else {
+            grid_spec(task, grid)?
+        };
+        let cfg = config_with(&task.task, overrides)?;
+        let run = MapRun::new(task.task.clone(), spec, cfg, seed).map_err(|e| e.to_string())?;
+        Ok(Map {
+            run,
+            history: Vec::new(),
+        })
+    }
+
+    /// Continues a map file (written by `npm run map` or this package) bit
+    /// for bit; returns the task to evaluate it on (the file's definitions).
+    pub fn from_map_file(text: &str) -> Result<(Map, Task), String> {
+        if text.len() > MAX_MAP_FILE_BYTES {
+            return Err(format!(
+                "the map file has {} bytes, more than the {MAX_MAP_FILE_BYTES} read",
+                text.len()
+            ));
+        }
+        let file = MapFile::from_json(text, "map.json").map_err(|e| e.to_string())?;
+        let (run, history) = file.resume("map.json")?;
+        let def = &file.task_definition;
+        let task = Task::from_source(TaskSource {
+            task_json: serde_json::to_string_pretty(def).map_err(|e| e.to_string())?,
+            task_file: format!("{}{TASK_SUFFIX}", def.name),
+            creature_json: serde_json::to_string_pretty(&file.creature_definition)
+                .map_err(|e| e.to_string())?,
+            creature_file: format!("{}{CREATURE_SUFFIX}", def.creature),
+        })?;
+        Ok((Map { run, history }, task))
+    }
+
+    /// The grid as a `variety` section's JSON (what actors evaluate with).
+    pub fn grid_json(&self) -> String {
+        serde_json::to_string(&self.run.archive().spec().to_def()).unwrap_or_default()
+    }
+
+    /// The iteration awaiting evaluation.
+    pub fn iteration(&self) -> u64 {
+        self.run.iteration()
+    }
+
+    /// Genomes evaluated so far.
+    pub fn evaluations(&self) -> u64 {
+        self.run.evaluations()
+    }
+
+    /// The batch's episode seed.
+    pub fn evaluation_seed(&self) -> u64 {
+        self.run.evaluation_seed()
+    }
+
+    /// Genomes in the batch awaiting evaluation.
+    pub fn batch_size(&self) -> usize {
+        self.run.batch().len()
+    }
+
+    /// Genomes `start..end` of the batch as a binary genome list.
+    pub fn genomes(&self, start: usize, end: usize) -> Result<Vec<u8>, String> {
+        let batch = self.run.batch();
+        if start > end || end > batch.len() {
+            return Err(format!(
+                "genomes {start}..{end} of a batch of {}",
+                batch.len()
+            ));
+        }
+        Ok(genome_list::encode(&batch[start..end]))
+    }
+
+    /// Places the whole batch's scores (with the grid's values) and breeds
+    /// the next batch; returns the iteration's figures as JSON (the map
+    /// file's `history` entry).
+    pub fn advance(&mut self, scored: &Scored) -> Result<String, String> {
+        let n = self.batch_size();
+        if scored.values.len() != n || scored.fitness.len() != n || scored.flags.len() != n {
+            return Err(format!(
+                "expected {n} scores with the grid's values (one per genome), got {} with {} values",
+                scored.fitness.len(),
+                scored.values.len()
+            ));
+        }
+        let placed: Vec<sim::variety::Scored> = (0..n)
+            .map(|i| sim::variety::Scored {
+                fitness: scored.fitness[i],
+                flags: scored.flags[i],
+                values: scored.values[i].clone(),
+            })
+            .collect();
+        let report = self
+            .run
+            .advance(&placed, scored.creature_steps)
+            .map_err(|e| e.to_string())?;
+        self.recorded(IterationEntry::from(&report))
+    }
+
+    /// Evaluates and advances one iteration in this process on `threads`
+    /// threads (results do not depend on it).
+    pub fn step(&mut self, threads: usize) -> Result<String, String> {
+        let run = &mut self.run;
+        let report = with_threads(threads.max(1), || run.step())?.map_err(|e| e.to_string())?;
+        self.recorded(IterationEntry::from(&report))
+    }
+
+    fn recorded(&mut self, entry: IterationEntry) -> Result<String, String> {
+        let json = serde_json::to_string(&entry).map_err(|e| e.to_string())?;
+        self.history.push(entry);
+        Ok(json)
+    }
+
+    /// The map file `npm run map` writes for this run (JSON text; resumable).
+    pub fn map_file_json(&self) -> String {
+        MapFile::of(&self.run, &self.history).to_json()
     }
 }

@@ -125,8 +125,15 @@ impl Task {
     }
 }
 
-/// Raw scores as plain Python values: (fitness, flags, behaviours, creature_steps).
-type ScoredTuple<'py> = (Vec<f64>, Bound<'py, PyBytes>, Vec<Vec<f64>>, u64);
+/// Raw scores as plain Python values: (fitness, flags, behaviours,
+/// creature_steps, values on a map's axes).
+type ScoredTuple<'py> = (
+    Vec<f64>,
+    Bound<'py, PyBytes>,
+    Vec<Vec<f64>>,
+    u64,
+    Vec<Vec<f64>>,
+);
 
 fn scored_tuple(py: Python<'_>, s: core::Scored) -> ScoredTuple<'_> {
     (
@@ -134,22 +141,25 @@ fn scored_tuple(py: Python<'_>, s: core::Scored) -> ScoredTuple<'_> {
         PyBytes::new(py, &s.flags),
         s.behaviours,
         s.creature_steps,
+        s.values,
     )
 }
 
-/// Evaluates a binary genome list with one episode seed, on this thread.
+/// Evaluates a binary genome list with one episode seed, on this thread;
+/// with `grid_json` (a map's grid) also each genome's values on its axes.
 #[pyfunction]
-#[pyo3(signature = (task, genomes, seed, first_index = 0))]
+#[pyo3(signature = (task, genomes, seed, first_index = 0, grid_json = None))]
 fn evaluate<'py>(
     py: Python<'py>,
     task: &Bound<'py, Task>,
     genomes: &[u8],
     seed: u64,
     first_index: usize,
+    grid_json: Option<&str>,
 ) -> PyResult<ScoredTuple<'py>> {
     let task = &task.get().inner;
     let scored = py
-        .detach(|| core::evaluate(task, genomes, seed, first_index))
+        .detach(|| core::evaluate(task, genomes, seed, first_index, grid_json))
         .map_err(err)?;
     Ok(scored_tuple(py, scored))
 }
@@ -272,6 +282,7 @@ impl Evolution {
             flags: flags.to_vec(),
             behaviours,
             creature_steps,
+            values: Vec::new(),
         };
         let inner = &mut self.inner;
         py.detach(|| inner.advance(&scored, wall_seconds))
@@ -298,12 +309,113 @@ impl Evolution {
     }
 }
 
+/// A quality-diversity map run (MAP-Elites over NEAT genomes), on the driver.
+#[pyclass(module = "creature_farm._core")]
+struct Map {
+    inner: core::Map,
+}
+
+#[pymethods]
+impl Map {
+    #[new]
+    #[pyo3(signature = (task, seed, overrides_json = "", grid_json = ""))]
+    fn new(
+        task: &Bound<'_, Task>,
+        seed: u64,
+        overrides_json: &str,
+        grid_json: &str,
+    ) -> PyResult<Map> {
+        core::Map::new(&task.get().inner, seed, overrides_json, grid_json)
+            .map(|inner| Map { inner })
+            .map_err(err)
+    }
+
+    /// Continues a map file; returns the map and the task to evaluate it on.
+    #[staticmethod]
+    fn from_map_file(py: Python<'_>, text: &str) -> PyResult<(Map, Task)> {
+        let (map, task) = py.detach(|| core::Map::from_map_file(text)).map_err(err)?;
+        Ok((Map { inner: map }, Task { inner: task }))
+    }
+
+    /// The grid as JSON (for `evaluate(..., grid_json=...)`).
+    fn grid_json(&self) -> String {
+        self.inner.grid_json()
+    }
+
+    #[getter]
+    fn iteration(&self) -> u64 {
+        self.inner.iteration()
+    }
+
+    #[getter]
+    fn evaluations(&self) -> u64 {
+        self.inner.evaluations()
+    }
+
+    #[getter]
+    fn evaluation_seed(&self) -> u64 {
+        self.inner.evaluation_seed()
+    }
+
+    #[getter]
+    fn batch_size(&self) -> usize {
+        self.inner.batch_size()
+    }
+
+    /// Genomes `start..end` of the batch awaiting evaluation (all by default).
+    #[pyo3(signature = (start = 0, end = None))]
+    fn genomes<'py>(
+        &self,
+        py: Python<'py>,
+        start: usize,
+        end: Option<usize>,
+    ) -> PyResult<Bound<'py, PyBytes>> {
+        let end = end.unwrap_or_else(|| self.inner.batch_size());
+        let bytes = self.inner.genomes(start, end).map_err(err)?;
+        Ok(PyBytes::new(py, &bytes))
+    }
+
+    /// Places the whole batch's raw scores and axis values; returns the
+    /// iteration's figures as JSON.
+    fn advance(
+        &mut self,
+        py: Python<'_>,
+        fitness: Vec<f64>,
+        flags: &[u8],
+        values: Vec<Vec<f64>>,
+        creature_steps: u64,
+    ) -> PyResult<String> {
+        let scored = core::Scored {
+            fitness,
+            flags: flags.to_vec(),
+            behaviours: Vec::new(),
+            creature_steps,
+            values,
+        };
+        let inner = &mut self.inner;
+        py.detach(|| inner.advance(&scored)).map_err(err)
+    }
+
+    /// Evaluates and advances one iteration in this process on `threads` threads.
+    #[pyo3(signature = (threads = 1))]
+    fn step(&mut self, py: Python<'_>, threads: usize) -> PyResult<String> {
+        let inner = &mut self.inner;
+        py.detach(|| inner.step(threads)).map_err(err)
+    }
+
+    /// The map file JSON `npm run map` writes for this run.
+    fn map_file_json(&self) -> String {
+        self.inner.map_file_json()
+    }
+}
+
 /// The native module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CreatureFarmError", m.py().get_type::<CreatureFarmError>())?;
     m.add_class::<Task>()?;
     m.add_class::<Evolution>()?;
+    m.add_class::<Map>()?;
     m.add_function(wrap_pyfunction!(evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(genome_count, m)?)?;
     Ok(())
