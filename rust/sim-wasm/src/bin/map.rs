@@ -190,6 +190,10 @@ fn run(args: &Args) -> Result<(), String> {
             .map_err(|e| format!("{}: {e}", svg.display()))?;
         println!("picture -> {}", svg.display());
     }
+    println!(
+        "take its most different elites home as clips: npm run export -- --map {} --pack 6 (docs/variety.md, The variety pack)",
+        out.display()
+    );
     let mut json = serde_json::json!({
         "task": task,
         "seed": file.seed,
