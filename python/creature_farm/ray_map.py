@@ -37,10 +37,11 @@ class RayMap:
 
 def iteration_line(f: dict[str, Any]) -> str:
     """One line per iteration, the layout of ``npm run map``'s."""
+    best = "–" if f["best_fitness"] is None else f"{f['best_fitness']:.3f}"
     return (
         f"iteration {f['iteration']:>4}  evaluations {f['evaluations']:>7}  placed {f['placed']:>3}"
         f"  coverage {100 * f['coverage']:5.1f}%  qd {f['qd_score']:10.2f}"
-        f"  solved cells {f['solved_cells']:>4}  distinct solved {f['distinct_solved']:>3}  best {f['best_fitness']:.3f}"
+        f"  solved cells {f['solved_cells']:>4}  distinct solved {f['distinct_solved']:>3}  best {best}"
     )
 
 

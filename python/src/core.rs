@@ -457,8 +457,9 @@ impl Map {
         let n = self.batch_size();
         if scored.values.len() != n || scored.fitness.len() != n || scored.flags.len() != n {
             return Err(format!(
-                "expected {n} scores with the grid's values (one per genome), got {} with {} values",
+                "expected {n} scores, flags and rows of the grid's values (one per genome), got {}, {} and {}",
                 scored.fitness.len(),
+                scored.flags.len(),
                 scored.values.len()
             ));
         }

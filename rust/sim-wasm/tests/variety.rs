@@ -156,7 +156,9 @@ fn distinct_solved_elites_are_picked_fittest_first_and_far_apart() {
     // 0.2 apart on a 0…1 axis: distinct at 0.15, not at 0.25
     assert_eq!(archive.distinct_solved(0.15), vec![0, 5, 1]);
     assert_eq!(archive.distinct_solved(0.25), vec![0]);
-    assert_eq!(archive.most_different(0.25, false), vec![19, 0]);
+    // A pack ranks as a cell does: the solved walk first, then the fitter
+    // unsolved elite far from it.
+    assert_eq!(archive.most_different(0.25, false), vec![0, 19]);
     // The focused parents: every solved elite (in cell order), never the
     // fitter unsolved one.
     assert_eq!(archive.best_cells(0.1), vec![0, 1, 5]);
@@ -477,4 +479,55 @@ fn after_the_first_solved_elite_the_archive_and_neat_take_turns() {
         "archive, NEAT, archive, … after the first solved: {turns:?}"
     );
     assert!(!map.breeds_with_neat(), "NEAT no longer breeds every batch");
+}
+
+#[test]
+fn a_map_resumes_bit_for_bit_with_the_archive_batch_pending() {
+    // quadbot-stand on seed 11 is solved in the first batch: iteration 1's
+    // batch is the archive's offspring, iteration 2's NEAT's generation.
+    let (whole, history) = run_for(small_run(11), 4, 2);
+    for split in [1, 2, 3] {
+        let (part, part_history) = run_for(small_run(11), split, 1);
+        let saved = MapFile::of(&part, &part_history).to_json();
+        let file = MapFile::from_json(&saved, "part.map.json").expect("reads back");
+        let (resumed, mut resumed_history) = file.resume("part.map.json").expect("resumes");
+        assert_eq!(resumed.batch_is_neat(), part.batch_is_neat());
+        let (resumed, more) = run_for(resumed, 4 - split, 2);
+        resumed_history.extend(more);
+        assert!(
+            MapFile::of(&resumed, &resumed_history).to_json()
+                == MapFile::of(&whole, &history).to_json(),
+            "4 iterations differ from {split} + {} resumed",
+            4 - split
+        );
+    }
+}
+
+#[test]
+fn a_map_refuses_scores_of_the_wrong_shape_and_a_file_with_no_batch() {
+    let mut map = small_run(5);
+    let n = map.batch().len();
+    let short: Vec<sim::variety::Scored> = (0..n)
+        .map(|_| sim::variety::Scored {
+            fitness: 1.0,
+            flags: 0,
+            values: vec![0.5],
+        })
+        .collect();
+    let e = map.advance(&short, 0).expect_err("one value for two axes");
+    assert!(
+        e.to_string().contains("1 values for a grid of 2 axes"),
+        "{e}"
+    );
+    let (map, history) = run_for(small_run(5), 1, 2);
+    let file = MapFile::of(&map, &history);
+    let mut empty = file.clone();
+    empty.batch.clear();
+    let e = empty.resume("empty.map.json").expect_err("no batch");
+    assert!(e.contains("batch"), "{e}");
+    let mut orphan = file.clone();
+    orphan.neat_population = None;
+    orphan.neat_batch = true;
+    let e = orphan.resume("orphan.map.json").expect_err("no population");
+    assert!(e.contains("NEAT population"), "{e}");
 }

@@ -57,7 +57,7 @@ struct Args {
     #[arg(long, value_name = "FILE.map.json")]
     map: Option<PathBuf>,
     /// With --map: how many elites, the most different ones, fittest first
-    #[arg(long, value_name = "K", default_value_t = 6, requires = "map",
+    #[arg(long, value_name = "K", default_value_t = 6, requires = "map", conflicts_with = "cells",
           value_parser = clap::value_parser!(u64).range(1..=MAX_PACK_CLIPS as u64))]
     pack: u64,
     /// With --map: only elites that meet the task's solved criterion
@@ -236,7 +236,7 @@ fn pack(args: &Args) -> Result<(), String> {
         links.push_str(&format!("{}\t#/play?c={}\n", clip.name, e.link()));
     }
     let out = args.out.clone().unwrap_or_else(|| {
-        PathBuf::from(shown.trim_end_matches(".map.json")).with_extension("pack.glb")
+        PathBuf::from(format!("{}.pack.glb", shown.trim_end_matches(".map.json")))
     });
     std::fs::write(&out, &glb).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     println!(

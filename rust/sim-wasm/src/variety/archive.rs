@@ -129,6 +129,13 @@ impl Archive {
     /// Restores one cell (from a map file); an error names a cell that does
     /// not exist or does not match its values.
     pub(crate) fn restore(&mut self, cell: usize, elite: Elite) -> Result<(), String> {
+        if elite.values.len() != self.spec.axes.len() {
+            return Err(format!(
+                "cell {cell}: {} values for a grid of {} axes",
+                elite.values.len(),
+                self.spec.axes.len()
+            ));
+        }
         match self.spec.cell_of(&elite.values) {
             Some(c) if c == cell => {
                 self.cells[cell] = Some(elite);
@@ -161,7 +168,8 @@ impl Archive {
     }
 
     /// Like [`Self::distinct_solved`] over every filled cell when
-    /// `solved_only` is false (a variety pack of a task nobody solved yet).
+    /// `solved_only` is false (a variety pack of a task nobody solved yet):
+    /// solved elites first, then the fittest, as a cell ranks them.
     pub fn most_different(&self, distance: f64, solved_only: bool) -> Vec<usize> {
         let mut order: Vec<usize> = (0..self.cells.len())
             .filter(|&i| match &self.cells[i] {
@@ -169,12 +177,16 @@ impl Archive {
                 None => false,
             })
             .collect();
-        let fit = |i: usize| {
+        // Ranked as cells rank elites: solved first, then fitter.
+        let rank = |i: usize| {
             self.cells[i]
                 .as_ref()
-                .map_or(f64::NEG_INFINITY, |e| e.fitness)
+                .map_or((false, f64::NEG_INFINITY), |e| (e.solved(), e.fitness))
         };
-        order.sort_by(|&a, &b| fit(b).total_cmp(&fit(a)).then(a.cmp(&b)));
+        order.sort_by(|&a, &b| {
+            let ((sa, fa), (sb, fb)) = (rank(a), rank(b));
+            sb.cmp(&sa).then(fb.total_cmp(&fa)).then(a.cmp(&b))
+        });
         let mut kept: Vec<usize> = Vec::new();
         for i in order {
             let v = &self.cells[i].as_ref().expect("filled").values;

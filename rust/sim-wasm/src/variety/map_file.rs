@@ -115,8 +115,9 @@ pub struct IterationEntry {
     pub solved_cells: usize,
     /// Solved elites pairwise apart (`variety::DISTINCT_DISTANCE`).
     pub distinct_solved: usize,
-    /// The best elite's fitness.
-    pub best_fitness: f64,
+    /// The best elite's fitness (`null` while the archive is empty: every
+    /// genome so far broken).
+    pub best_fitness: Option<f64>,
 }
 
 impl From<&IterationReport> for IterationEntry {
@@ -129,7 +130,7 @@ impl From<&IterationReport> for IterationEntry {
             qd_score: r.figures.qd_score,
             solved_cells: r.figures.solved_cells,
             distinct_solved: r.figures.distinct_solved,
-            best_fitness: r.best_fitness,
+            best_fitness: r.best_fitness.is_finite().then_some(r.best_fitness),
         }
     }
 }

@@ -180,6 +180,15 @@ impl MapRun {
         state: MapState,
     ) -> Result<MapRun, MapError> {
         cfg.validate().map_err(NeatError::from)?;
+        let refuse = |message: String| MapError::Evaluate(EvaluateError { message });
+        if state.batch.is_empty() {
+            return Err(refuse("the batch awaiting evaluation is empty".into()));
+        }
+        if state.neat_batch && state.neat.is_none() {
+            return Err(refuse(
+                "the batch is said to be NEAT's generation, but no NEAT population is saved".into(),
+            ));
+        }
         for g in state
             .batch
             .iter()
@@ -211,18 +220,35 @@ impl MapRun {
                 Some(pop)
             }
         };
+        // Above every id in the file: a map file written before NEAT went on
+        // beside the archive kept generation 0's counters while NEAT bred.
+        let mut tracker = InnovationTracker::new(state.tracker.0, state.tracker.1);
+        tracker.raise_above(
+            state
+                .batch
+                .iter()
+                .chain(archive.cells().iter().flatten().map(|e| &e.genome))
+                .chain(neat.iter().flat_map(|p| p.genomes())),
+        );
+        if let Some(pop) = &neat {
+            let t = pop.tracker();
+            tracker = InnovationTracker::new(
+                tracker.next_node_id().max(t.next_node_id()),
+                tracker.next_innovation().max(t.next_innovation()),
+            );
+        }
         Ok(MapRun {
             task,
             cfg,
             archive,
-            tracker: InnovationTracker::new(state.tracker.0, state.tracker.1),
+            tracker,
             rng,
             seed: state.seed,
             iteration: state.iteration,
             evaluations: state.evaluations,
             floor: state.floor,
             batch: state.batch,
-            neat_batch: state.neat_batch && neat.is_some(),
+            neat_batch: state.neat_batch,
             neat,
         })
     }
@@ -326,6 +352,19 @@ impl MapRun {
         scored: &[Scored],
         creature_steps: u64,
     ) -> Result<IterationReport, MapError> {
+        let axes = self.archive.spec().axes.len();
+        if let Some((i, s)) = scored
+            .iter()
+            .enumerate()
+            .find(|(_, s)| s.values.len() != axes)
+        {
+            return Err(MapError::Evaluate(EvaluateError {
+                message: format!(
+                    "genome {i}: {} values for a grid of {axes} axes",
+                    s.values.len()
+                ),
+            }));
+        }
         if scored.len() != self.batch.len() {
             return Err(MapError::Evaluate(EvaluateError {
                 message: format!(

@@ -135,7 +135,7 @@ pub fn export_pack(
                 .zip(&named)
                 .map(|(e, o)| (&e.opened.replay.poses[..], o))
                 .collect();
-            export_replays(task, &recordings, &options.name).map_err(|e| e.to_string())
+            export_replays(task, &recordings, options.name.trim()).map_err(|e| e.to_string())
         }
         Some(bytes) => {
             let mut file = bytes.to_vec();
