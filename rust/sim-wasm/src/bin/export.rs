@@ -145,8 +145,11 @@ fn run(args: &Args) -> Result<(), String> {
             export_rig_clip(&opened.task, &opened.replay.poses, &bytes, &options)
                 .map_err(|e| format!("{}: {e}", path.display()))?
         }
-        None => export_replay(&opened.task, &opened.replay.poses, &options)
-            .map_err(|e| e.to_string())?,
+        None => {
+            rig_hint(opened.task.loaded().creature());
+            export_replay(&opened.task, &opened.replay.poses, &options)
+                .map_err(|e| e.to_string())?
+        }
     };
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from(shown.trim_end_matches(".run.json")).with_extension("glb")
@@ -179,6 +182,17 @@ fn options(args: &Args, default_name: &str) -> ExportOptions {
     options.in_place = args.in_place;
     options.absorb_deg = args.absorb_deg;
     options
+}
+
+/// Says how to write the clips on the original rig when the creature was
+/// imported from a model and `--model` was not given.
+fn rig_hint(creature: &sim::files::CreatureDef) {
+    if let Some(source) = &creature.model_source {
+        println!(
+            "note: '{}' was imported from {}: add --model {} to write the clips on its original rig (these are its part shapes)",
+            creature.name, source.file, source.file
+        );
+    }
 }
 
 /// `--map`: the variety pack.
@@ -214,6 +228,9 @@ fn pack(args: &Args) -> Result<(), String> {
         Some(p) => Some(read_model(p)?),
         None => None,
     };
+    if model.is_none() {
+        rig_hint(&map.creature_definition);
+    }
     let (glb, clips) = export_pack(&elites, model.as_deref(), &options)?;
     let axes: Vec<&str> = map.grid.axes.iter().map(|a| a.measure.as_str()).collect();
     let mut links = String::new();
