@@ -527,7 +527,24 @@ fn a_map_refuses_scores_of_the_wrong_shape_and_a_file_with_no_batch() {
     assert!(e.contains("batch"), "{e}");
     let mut orphan = file.clone();
     orphan.neat_population = None;
-    orphan.neat_batch = true;
+    orphan.neat_batch = Some(true);
     let e = orphan.resume("orphan.map.json").expect_err("no population");
     assert!(e.contains("NEAT population"), "{e}");
+}
+
+#[test]
+fn a_map_file_from_before_the_turns_still_resumes() {
+    // Such a file, past its first solved elite, has neither the population
+    // nor `neat_batch`: the archive breeds every batch from there.
+    let (map, history) = run_for(small_run(11), 2, 2);
+    let mut v: serde_json::Value =
+        serde_json::from_str(&MapFile::of(&map, &history).to_json()).expect("json");
+    let o = v.as_object_mut().expect("object");
+    assert!(o.remove("neat_population").is_some() && o.remove("neat_batch").is_some());
+    let file = MapFile::from_json(&v.to_string(), "old.map.json").expect("reads");
+    let (resumed, _) = file.resume("old.map.json").expect("resumes");
+    assert!(!resumed.batch_is_neat(), "the archive's batch");
+    let (resumed, _) = run_for(resumed, 2, 2);
+    assert!(!resumed.batch_is_neat(), "and every batch after");
+    assert_eq!(resumed.evaluations(), map.evaluations() + 24);
 }

@@ -25,8 +25,8 @@ use clap::Parser;
 use neat::Genome;
 use sim::cli::{gait_summary, generation_line, progress_bar, variety_summary, MappingArg};
 use sim::evolution::{
-    champion_from_file, champion_from_link, flags, with_threads, Continuation, Evaluation,
-    Evolution, EvolutionTask, RunFile, SavedChampion, MAX_RUN_FILE_BYTES,
+    champion_from_file, champion_from_link, config_with, flags, with_threads, Continuation,
+    Evaluation, Evolution, EvolutionTask, RunFile, SavedChampion, MAX_RUN_FILE_BYTES,
 };
 use sim::files::read_bounded_to;
 use sim::model::load_task_arg;
@@ -125,11 +125,7 @@ fn resumed(path: &Path) -> Result<Started, String> {
 fn fresh(args: &Args, name: &str) -> Result<Started, String> {
     let task = task_of(args, name)?;
     let overrides = args.neat.clone().unwrap_or_default();
-    let mut cfg = task.neat_config().clone();
-    if !overrides.trim().is_empty() {
-        cfg.apply_overrides_json(&overrides)
-            .map_err(|e| format!("--neat: {e}"))?;
-    }
+    let cfg = config_with(&task, &overrides).map_err(|e| format!("--neat: {e}"))?;
     let saved: Option<SavedChampion> = match (&args.from, &args.from_link) {
         (Some(path), _) => Some(champion_from_file(path)?),
         (None, Some(text)) => {

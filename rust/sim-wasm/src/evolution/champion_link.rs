@@ -11,7 +11,7 @@
 //! mismatch is shown, never hidden.
 
 use super::evolution_loop::{evaluation_seed, LastChampion};
-use super::evolution_task::EvolutionTask;
+use super::evolution_task::{config_with, EvolutionTask};
 use super::genome_evaluator::{check_genome, evaluate, flags, Evaluation};
 use super::run_file::RunFile;
 use crate::files::{content_hash, FileRef, ShareLink, CREATURE_SUFFIX, TASK_SUFFIX};
@@ -181,11 +181,8 @@ pub fn open_link(
             )
         })?;
     }
-    if !link.neat_overrides.trim().is_empty() {
-        let mut cfg = task.neat_config().clone();
-        cfg.apply_overrides_json(&link.neat_overrides)
-            .map_err(|e| format!("the link's NEAT settings are refused: {e}"))?;
-    }
+    config_with(&task, &link.neat_overrides)
+        .map_err(|e| format!("the link's NEAT settings are refused: {e}"))?;
     check_genome(&link.genome, &task).map_err(|e| format!("the link's champion: {e}"))?;
     let replay = evaluate(&link.genome, &task, link.episode_seed, true)
         .map_err(|e| format!("the link's champion: {e}"))?;

@@ -157,3 +157,14 @@ impl EvolutionTask {
         &self.task.task().name
     }
 }
+
+/// The task's NEAT config with a user's overrides (a JSON object; blank for
+/// none), or why they are refused.
+pub fn config_with(task: &EvolutionTask, overrides: &str) -> Result<NeatConfig, String> {
+    let mut cfg = task.neat_config().clone();
+    if !overrides.trim().is_empty() {
+        cfg.apply_overrides_json(overrides)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(cfg)
+}

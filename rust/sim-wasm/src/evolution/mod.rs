@@ -31,7 +31,7 @@ pub use evolution_loop::{
     evaluate_genomes, evaluation_seed, Evolution, FirstSolved, LastChampion, SpeciesChampion,
     StepError, MAX_JS_SEED,
 };
-pub use evolution_task::{neat_config_for, EvolutionTask, TaskError};
+pub use evolution_task::{config_with, neat_config_for, EvolutionTask, TaskError};
 pub use genome_evaluator::{
     check_genome, evaluate, flags, selection_fitness, EvaluateError, Evaluation, Evaluator, Scores,
 };
@@ -45,7 +45,7 @@ pub use run_resume::{Continuation, ResumeError, ResumeState};
 pub use saved_champion::{
     champion_from_file, champion_from_link, champion_from_text, SavedChampion,
 };
-pub use session::{config_with, Session};
+pub use session::Session;
 pub use stand_calibration::{
     calibrated_stand, import_task_templates, CalibratedStand, FIRST_GENERATION_SAMPLE, MAX_TIP_DEG,
     PROBE_SEEDS, TIP_MARGIN_DEG, TIP_STEP_DEG,

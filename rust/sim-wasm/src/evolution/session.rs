@@ -10,7 +10,7 @@
 use super::champion_link::{champion_link, RunFiles};
 use super::checkpoint::{read_checkpoint, write_checkpoint, Restored};
 use super::evolution_loop::Evolution;
-use super::evolution_task::EvolutionTask;
+use super::evolution_task::{config_with, EvolutionTask};
 use super::genome_evaluator::{Evaluation, Evaluator, Scores};
 use super::report::GenerationReport;
 use super::run_file::RunFile;
@@ -18,18 +18,7 @@ use super::run_resume::Continuation;
 use super::watch::Watch;
 use crate::files::ShareLink;
 use fitness_lang::Diagnostic;
-use neat::{Genome, NeatConfig};
-
-/// The task's NEAT config with a user's overrides (a JSON object; blank for
-/// none), or why they are refused.
-pub fn config_with(task: &EvolutionTask, overrides: &str) -> Result<NeatConfig, String> {
-    let mut cfg = task.neat_config().clone();
-    if !overrides.trim().is_empty() {
-        cfg.apply_overrides_json(overrides)
-            .map_err(|e| e.to_string())?;
-    }
-    Ok(cfg)
-}
+use neat::Genome;
 
 /// A run and its session state (not `Clone`: a watch holds live physics worlds).
 pub struct Session {
@@ -51,7 +40,7 @@ pub struct Session {
 
 impl Session {
     /// Wraps a run whose overrides are `overrides`.
-    pub fn around(evo: Evolution, overrides: String) -> Session {
+    fn around(evo: Evolution, overrides: String) -> Session {
         Session {
             evaluator: Evaluator::new(evo.task()),
             evo,
@@ -110,11 +99,6 @@ impl Session {
     /// The run, to change what the session does not track (history keeping).
     pub fn evolution_mut(&mut self) -> &mut Evolution {
         &mut self.evo
-    }
-
-    /// The user's NEAT overrides as given.
-    pub fn overrides(&self) -> &str {
-        &self.overrides
     }
 
     /// The task that will score the next generation: a pending evaluator's,

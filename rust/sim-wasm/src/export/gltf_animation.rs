@@ -210,9 +210,9 @@ pub fn export_animations(
     frame_seconds: f64,
     name: &str,
 ) -> Result<(Vec<u8>, Vec<ClipSummary>), ExportError> {
-    let Some(first) = clips.first() else {
+    if clips.is_empty() {
         return Err(refuse("no recording to write"));
-    };
+    }
     for (i, c) in clips.iter().enumerate() {
         check_recording(parts.len(), c.poses.len(), frame_seconds, c.options)?;
         if clips[..i].iter().any(|o| o.options.name == c.options.name) {
@@ -236,30 +236,13 @@ pub fn export_animations(
         },
         bin: Vec::new(),
     };
-    // The nodes rest at the first clip's first sampled pose.
-    let frames = first.poses.len() / (parts.len() * POSE_FLOATS);
-    let times = key_times(
-        frames,
-        frame_seconds,
-        first.options.fps,
-        first.options.loop_clip,
-    );
-    let tracks = sample_tracks(parts, first.poses, frames, frame_seconds, &times)?;
+    // Placed at the first clip's first sampled pose by `write_clip`.
     let mut part_nodes = Vec::with_capacity(parts.len());
-    for (part, track) in parts.iter().zip(&tracks) {
+    for part in parts {
         let mesh = b.mesh(part);
-        let p = track.positions[0];
-        let q = track.rotations[0];
         part_nodes.push(b.root.push(json::Node {
             name: Some(part.name.clone()),
             mesh: Some(mesh),
-            translation: Some([p[0] as f32, p[1] as f32, p[2] as f32]),
-            rotation: Some(json::scene::UnitQuaternion([
-                q[0] as f32,
-                q[1] as f32,
-                q[2] as f32,
-                q[3] as f32,
-            ])),
             ..Default::default()
         }));
     }
@@ -276,8 +259,15 @@ pub fn export_animations(
     });
     b.root.scene = Some(scene);
     let mut summaries = Vec::with_capacity(clips.len());
-    for c in clips {
-        summaries.push(write_clip(&mut b, parts, &part_nodes, c, frame_seconds)?);
+    for (i, c) in clips.iter().enumerate() {
+        summaries.push(write_clip(
+            &mut b,
+            parts,
+            &part_nodes,
+            c,
+            frame_seconds,
+            i == 0,
+        )?);
     }
     while b.bin.len() % 4 != 0 {
         b.bin.push(0);
@@ -294,13 +284,15 @@ pub fn export_animations(
     Ok((glb_file(json_text, b.bin)?, summaries))
 }
 
-/// One clip's channels and samplers, on the part nodes `b` already holds.
+/// One clip's channels and samplers, on the part nodes `b` already holds;
+/// with `place_nodes` the nodes rest at its first sampled pose.
 fn write_clip(
     b: &mut Builder,
     parts: &[PartShape],
     part_nodes: &[json::Index<json::Node>],
     clip: &ClipRecording<'_>,
     frame_seconds: f64,
+    place_nodes: bool,
 ) -> Result<ClipSummary, ExportError> {
     let (poses, options) = (clip.poses, clip.options);
     let per_frame = parts.len() * POSE_FLOATS;
@@ -309,6 +301,19 @@ fn write_clip(
     let tracks = sample_tracks(parts, poses, frames, frame_seconds, &times)?;
     let pos_tol = options.max_position_error_m;
     let rot_tol = options.max_rotation_error_deg.to_radians();
+    if place_nodes {
+        for (node, track) in part_nodes.iter().zip(&tracks) {
+            let (p, q) = (track.positions[0], track.rotations[0]);
+            let n = &mut b.root.nodes[node.value()];
+            n.translation = Some([p[0] as f32, p[1] as f32, p[2] as f32]);
+            n.rotation = Some(json::scene::UnitQuaternion([
+                q[0] as f32,
+                q[1] as f32,
+                q[2] as f32,
+                q[3] as f32,
+            ]));
+        }
+    }
 
     let mut samplers = Vec::new();
     let mut channels = Vec::new();

@@ -11,7 +11,7 @@
 
 use super::body_figures::body_figures;
 use super::body_plan::BodyPlan;
-use super::template_scale::{TemplateScale, STAND_CLEARANCE_SHARE};
+use super::template_scale::{TemplateScale, STAND_CLEARANCE_SHARE, STAND_REST_SHARE};
 use super::template_turn::{turn_fields, TURN_SECONDS};
 use super::template_walk::{walk_fields, WALK_SECONDS};
 use crate::files::bounds::MAX_NAME_LEN;
@@ -164,15 +164,19 @@ fn standing(root: &str, feet: &[&str], height: f64, up: f64) -> String {
 
 /// How the stand height was chosen, for the description: 80 % of rest, or
 /// (a body resting on its belly) the underside lifted clear of the ground.
-fn lift_text(height: f64, rest: f64, rest_sole: f64, leg: f64) -> String {
-    if height > mm(0.8 * rest) {
+fn lift_text(s: &TemplateScale, rest: f64, rest_sole: f64) -> String {
+    let (height, leg) = (s.stand_height_m, s.leg_m);
+    if s.stand_lifts_body {
         format!(
             ", its underside {:.3} m clear of the ground (at rest it is {:.3} m; {STAND_CLEARANCE_SHARE} of its {leg} m leg is asked)",
             height - (rest - rest_sole),
             rest_sole
         )
     } else {
-        format!(", 80% of its {rest:.2} m rest height")
+        format!(
+            ", {:.0}% of its {rest:.2} m rest height",
+            100.0 * STAND_REST_SHARE
+        )
     }
 }
 
@@ -268,7 +272,7 @@ pub fn task_template_with(
                 "name": name,
                 "description": format!("{}: the creature starts {from}. Fitness adds the elapsed time on every frame it stands ('{root}' at least {stand_height} m high{}, level{}), up to {STAND_WAY_PER_S} per second for height × uprightness on the way, and takes off its effort (joules over body weight × leg). Solved when it stands so for the last {last} s. Generated from the body ({feet_text}; docs/creatures.md, Task templates).",
                     if lying { "Stand up from lying" } else { "Stand" },
-                    lift_text(stand_height, h, f.part_soles_m[0], s.leg_m),
+                    lift_text(&s, h, f.part_soles_m[0]),
                     if feet.is_empty() { String::new() } else { format!(", every foot down within {FEET_DOWN_S} s") }),
                 "creature": creature.name,
                 "episode_seconds": episode,

@@ -18,6 +18,9 @@ pub const MIN_FOOT_STEP_HZ: f64 = 0.5;
 /// of the ground: a body that rests lower (the example spider's, 6 mm on
 /// 7 cm legs) lies at rest, and would "stand" by doing nothing.
 pub const STAND_CLEARANCE_SHARE: f64 = 0.25;
+/// *Stand* holds the root at least this share of its rest height (unless
+/// the clearance rule asks more).
+pub const STAND_REST_SHARE: f64 = 0.8;
 
 /// The derived thresholds and prices.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,6 +55,9 @@ pub struct TemplateScale {
     /// larger of 80 % of its rest height and its underside
     /// [`STAND_CLEARANCE_SHARE`] of a leg clear of the ground, m.
     pub stand_height_m: f64,
+    /// Whether the clearance rule set [`TemplateScale::stand_height_m`]
+    /// (the body rests on its belly, so standing lifts it).
+    pub stand_lifts_body: bool,
     /// A body that rests on its belly (the clearance rule set
     /// [`TemplateScale::stand_height_m`]) is paid for feet in the air in the
     /// walk only while its root is at least this high, halfway from its rest
@@ -79,7 +85,7 @@ fn stand_height(f: &BodyFigures) -> f64 {
     let h = f.root_height_m;
     // The root's centre above its own underside at rest.
     let half_depth = h - f.part_soles_m.first().copied().unwrap_or(0.0);
-    (0.8 * h).max(half_depth + STAND_CLEARANCE_SHARE * f.leg_m)
+    (STAND_REST_SHARE * h).max(half_depth + STAND_CLEARANCE_SHARE * f.leg_m)
 }
 
 impl TemplateScale {
@@ -90,6 +96,8 @@ impl TemplateScale {
         let cap = round3((1.6 * clock).min(MAX_STEP_CAP_HZ));
         let share = 4.0 / f.legs().max(1) as f64;
         let step_bonus = round3(leg * share);
+        let stand = stand_height(f);
+        let lifts = stand > STAND_REST_SHARE * f.root_height_m;
         TemplateScale {
             leg_m: round3(leg),
             clock_hz: clock,
@@ -103,11 +111,9 @@ impl TemplateScale {
             walk_speed_m_s: round3(0.14 * libm::sqrt(G * leg)),
             up_height_m: round3(0.7 * f.root_height_m),
             leap_height_m: round3(f.root_height_m + 0.5 * leg),
-            stand_height_m: round3(stand_height(f)),
-            carry_height_m: {
-                let stand = stand_height(f);
-                (stand > 0.8 * f.root_height_m).then(|| round3(0.5 * (f.root_height_m + stand)))
-            },
+            stand_height_m: round3(stand),
+            stand_lifts_body: lifts,
+            carry_height_m: lifts.then(|| round3(0.5 * (f.root_height_m + stand))),
             up_y: round3(0.85 * f.root_up_y),
             step_bonus,
             air_bonus: round3(3.4 * leg * share),

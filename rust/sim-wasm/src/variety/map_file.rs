@@ -22,10 +22,6 @@ pub const MAP_VERSION: u32 = 1;
 /// Largest map file read (4,096 cells of genomes fit well inside).
 pub const MAX_MAP_FILE_BYTES: usize = 64 << 20;
 
-fn yes() -> bool {
-    true
-}
-
 /// A whole map run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -65,8 +61,11 @@ pub struct MapFile {
     pub neat_population: Option<String>,
     /// Whether the batch is NEAT's current generation (else the archive's
     /// offspring); absent in files written before the two alternated.
-    #[serde(default = "yes")]
-    pub neat_batch: bool,
+    /// A file without it holds NEAT's generation exactly when it holds a
+    /// population (NEAT bred every batch until the first solved elite, and
+    /// none after).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub neat_batch: Option<bool>,
     /// Every filled cell, in cell order.
     pub cells: Vec<CellEntry>,
     /// The figures after every iteration.
@@ -157,7 +156,7 @@ impl MapFile {
             tracker: [state.tracker.0, state.tracker.1],
             batch: state.batch.into_iter().map(GenomeJson).collect(),
             neat_population: state.neat.as_deref().map(to_hex),
-            neat_batch: state.neat_batch,
+            neat_batch: Some(state.neat_batch),
             cells: run
                 .archive()
                 .cells()
@@ -265,7 +264,7 @@ impl MapFile {
             tracker: (self.tracker[0], self.tracker[1]),
             batch: self.batch.iter().map(|g| g.0.clone()).collect(),
             neat,
-            neat_batch: self.neat_batch,
+            neat_batch: self.neat_batch.unwrap_or(self.neat_population.is_some()),
         };
         let run = MapRun::resume(task, self.config.clone(), archive, state)
             .map_err(|e| at("batch", e.to_string()))?;

@@ -230,13 +230,6 @@ impl MapRun {
                 .chain(archive.cells().iter().flatten().map(|e| &e.genome))
                 .chain(neat.iter().flat_map(|p| p.genomes())),
         );
-        if let Some(pop) = &neat {
-            let t = pop.tracker();
-            tracker = InnovationTracker::new(
-                tracker.next_node_id().max(t.next_node_id()),
-                tracker.next_innovation().max(t.next_innovation()),
-            );
-        }
         Ok(MapRun {
             task,
             cfg,
@@ -270,7 +263,7 @@ impl MapRun {
 
     /// Whether NEAT alone still breeds the batches (no elite solved yet).
     pub fn breeds_with_neat(&self) -> bool {
-        self.neat.is_some() && self.archive.figures(0.0).solved_cells == 0
+        self.neat.is_some() && !self.archive.cells().iter().flatten().any(Elite::solved)
     }
 
     /// Whether the batch awaiting evaluation is NEAT's generation (else the

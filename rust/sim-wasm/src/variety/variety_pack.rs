@@ -46,17 +46,13 @@ impl PackElite {
     }
 }
 
-/// The link of one of `map`'s elites: its task and creature embedded as
-/// the map ran them, the map's seed, the iteration that found it as its
-/// generation.
-fn elite_link(map: &MapFile, entry: &CellEntry) -> Result<ShareLink, String> {
-    let task = serde_json::to_string_pretty(&map.task_definition)
-        .map_err(|e| format!("the map's task: {e}"))?;
-    let creature = serde_json::to_string_pretty(&map.creature_definition)
-        .map_err(|e| format!("the map's creature: {e}"))?;
-    Ok(ShareLink {
-        task: FileRef::Embedded(task),
-        creature: FileRef::Embedded(creature),
+/// The link of one of `map`'s elites: its task and creature (`files`, the
+/// map's definitions as text) embedded as the map ran them, the map's seed,
+/// the iteration that found it as its generation.
+fn elite_link(map: &MapFile, files: &(String, String), entry: &CellEntry) -> ShareLink {
+    ShareLink {
+        task: FileRef::Embedded(files.0.clone()),
+        creature: FileRef::Embedded(files.1.clone()),
         evaluator: None,
         neat_overrides: String::new(),
         run_seed: map.seed,
@@ -65,7 +61,7 @@ fn elite_link(map: &MapFile, entry: &CellEntry) -> Result<ShareLink, String> {
         fitness: entry.fitness,
         flags: entry.flags,
         genome: entry.genome.0.clone(),
-    })
+    }
 }
 
 /// Replays the elites of `cells` of `map`, named `<prefix>-1`, `<prefix>-2`,
@@ -87,6 +83,12 @@ pub fn open_pack(map: &MapFile, cells: &[usize], prefix: &str) -> Result<Vec<Pac
             "the clips' name must have 1 to {MAX_PACK_PREFIX_CHARS} characters"
         ));
     }
+    let files = (
+        serde_json::to_string_pretty(&map.task_definition)
+            .map_err(|e| format!("the map's task: {e}"))?,
+        serde_json::to_string_pretty(&map.creature_definition)
+            .map_err(|e| format!("the map's creature: {e}"))?,
+    );
     let mut out: Vec<PackElite> = Vec::with_capacity(cells.len());
     for (i, &cell) in cells.iter().enumerate() {
         if cells[..i].contains(&cell) {
@@ -97,7 +99,7 @@ pub fn open_pack(map: &MapFile, cells: &[usize], prefix: &str) -> Result<Vec<Pac
             .iter()
             .find(|c| c.cell == cell)
             .ok_or_else(|| format!("cell {cell} of the map holds no elite"))?;
-        let opened = open_link(elite_link(map, entry)?, "", "")
+        let opened = open_link(elite_link(map, &files, entry), "", "")
             .map_err(|e| format!("cell {cell}: {}", e.replacen("the link's", "the map's", 1)))?;
         out.push(PackElite {
             clip: format!("{prefix}-{}", i + 1),
